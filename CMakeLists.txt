@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(saycan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SAYCAN_BUILD_TESTS "Build the tests" ON)
+option(SAYCAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(SAYCAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ompl REQUIRED)
+find_package(fcl REQUIRED)
+find_package(ccd REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Every part includes headers by their folder: "sim/robot_model.hpp".
+set(SAYCAN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(sim)
+add_subdirectory(bench)
+add_subdirectory(service)
+
+if(SAYCAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,262 @@
+#include "sim/collision_world.hpp"
+
+#include "sim/error.hpp"
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <limits>
+
+namespace saycan::sim {
+
+struct CollisionWorld::Tag {
+  std::string name;
+};
+
+struct CollisionWorld::Obstacle {
+  Tag tag;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  std::vector<PlacedShape> shapes;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+
+  void place(const Eigen::Isometry3d& p) {
+    pose = p;
+    for (std::size_t i = 0; i < objects.size(); ++i) set_pose(*objects[i], pose * shapes[i].origin);
+  }
+};
+
+// What one pass over the world looks for, and what it found.
+struct CollisionWorld::Query {
+  bool want_distance = false;
+  bool stop_at_first = true;
+  CollisionReport contact;
+  DistanceReport nearest{std::numeric_limits<double>::infinity(), "", ""};
+  fcl::CollisionRequestd collision_request;
+  fcl::DistanceRequestd distance_request;
+
+  // Returns true when the pass may stop.
+  bool test(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) {
+    if (want_distance) {
+      fcl::DistanceResultd result;
+      fcl::distance(a, b, distance_request, result);
+      if (result.min_distance < nearest.distance) {
+        nearest = {result.min_distance, name(a), name(b)};
+      }
+      return false;
+    }
+    if (!a->getAABB().overlap(b->getAABB())) return false;
+    fcl::CollisionResultd result;
+    if (fcl::collide(a, b, collision_request, result) == 0) return false;
+    if (!contact.collision) contact = {true, name(a), name(b)};
+    return stop_at_first;
+  }
+
+  static std::string name(const fcl::CollisionObjectd* o) { return static_cast<const Tag*>(o->getUserData())->name; }
+};
+
+bool CollisionWorld::on_collide(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+  return static_cast<Query*>(data)->test(a, b);
+}
+
+bool CollisionWorld::on_distance(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& distance) {
+  auto* query = static_cast<Query*>(data);
+  query->test(a, b);
+  distance = query->nearest.distance;  // lets the tree prune what cannot be nearer
+  return false;
+}
+
+CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot, std::shared_ptr<const SelfCollisionMatrix> self_collision)
+    : robot_(std::move(robot)),
+      self_collision_(std::move(self_collision)),
+      bodies_(*robot_),
+      environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {
+  const auto& bodies = bodies_.bodies();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    body_tags_.push_back(std::make_unique<Tag>(Tag{"link " + robot_->links()[bodies[i].link].name}));
+    bodies[i].object->setUserData(body_tags_.back().get());
+    for (std::size_t k = i + 1; k < bodies.size(); ++k) {
+      if (bodies[i].link != bodies[k].link && self_collision_->enabled(bodies[i].link, bodies[k].link)) {
+        self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(k));
+      }
+    }
+  }
+  environment_->setup();
+}
+
+CollisionWorld::CollisionWorld(const CollisionWorld& other)
+    : robot_(other.robot_),
+      self_collision_(other.self_collision_),
+      bodies_(other.bodies_),
+      self_pairs_(other.self_pairs_),
+      environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()),
+      held_name_(other.held_name_),
+      held_link_(other.held_link_),
+      held_offset_(other.held_offset_),
+      held_may_touch_(other.held_may_touch_) {
+  for (std::size_t i = 0; i < bodies_.bodies().size(); ++i) {
+    body_tags_.push_back(std::make_unique<Tag>(*other.body_tags_[i]));
+    bodies_.bodies()[i].object->setUserData(body_tags_.back().get());
+  }
+  auto copy = [](const Obstacle& from) {
+    auto o = std::make_unique<Obstacle>();
+    o->tag = from.tag;
+    o->shapes = from.shapes;
+    for (const auto& s : o->shapes) o->objects.push_back(std::make_unique<fcl::CollisionObjectd>(s.shape.geometry));
+    for (auto& obj : o->objects) obj->setUserData(&o->tag);
+    o->place(from.pose);
+    return o;
+  };
+  for (const auto& [name, o] : other.obstacles_) {
+    auto& mine = obstacles_[name] = copy(*o);
+    for (auto& obj : mine->objects) environment_->registerObject(obj.get());
+  }
+  if (other.held_) held_ = copy(*other.held_);
+  environment_->setup();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+void CollisionWorld::add_obstacle(const std::string& name, const std::vector<PlacedShape>& shapes, const Eigen::Isometry3d& pose) {
+  if (has_obstacle(name) || held_name_ == name) throw SimError("the collision world already has an obstacle named '" + name + "'");
+  if (shapes.empty()) throw SimError("obstacle '" + name + "' has no shapes");
+  auto o = std::make_unique<Obstacle>();
+  o->tag.name = name;
+  o->shapes = shapes;
+  for (const auto& s : shapes) {
+    o->objects.push_back(std::make_unique<fcl::CollisionObjectd>(s.shape.geometry));
+    o->objects.back()->setUserData(&o->tag);
+  }
+  o->place(pose);
+  for (auto& obj : o->objects) environment_->registerObject(obj.get());
+  environment_->update();
+  obstacles_[name] = std::move(o);
+}
+
+
+void CollisionWorld::set_obstacle_pose(const std::string& name, const Eigen::Isometry3d& pose) {
+  auto it = obstacles_.find(name);
+  if (it == obstacles_.end()) throw SimError("the collision world has no obstacle named '" + name + "'");
+  it->second->place(pose);
+  for (auto& obj : it->second->objects) environment_->update(obj.get());
+}
+
+void CollisionWorld::remove_obstacle(const std::string& name) {
+  auto it = obstacles_.find(name);
+  if (it == obstacles_.end()) throw SimError("the collision world has no obstacle named '" + name + "'");
+  for (auto& obj : it->second->objects) environment_->unregisterObject(obj.get());
+  obstacles_.erase(it);
+}
+
+bool CollisionWorld::has_obstacle(const std::string& name) const { return obstacles_.count(name) != 0; }
+
+Eigen::Isometry3d CollisionWorld::obstacle_pose(const std::string& name) const {
+  auto it = obstacles_.find(name);
+  if (it == obstacles_.end()) throw SimError("the collision world has no obstacle named '" + name + "'");
+  return it->second->pose;
+}
+
+std::vector<std::string> CollisionWorld::obstacle_names() const {
+  std::vector<std::string> names;
+  for (const auto& [name, o] : obstacles_) names.push_back(name);
+  return names;
+}
+
+void CollisionWorld::pose(const RobotState& state) {
+  robot_->link_transforms(state.q, link_poses_);
+  const Eigen::Isometry3d root = state.base.isometry();
+  bodies_.update(root, link_poses_);
+  world_link_poses_.resize(link_poses_.size());
+  for (std::size_t i = 0; i < link_poses_.size(); ++i) world_link_poses_[i] = root * link_poses_[i];
+  if (held_) held_->place(world_link_poses_[held_link_] * held_offset_);
+}
+
+void CollisionWorld::attach(const std::string& name, const std::string& link, const RobotState& state) {
+  if (held_) throw SimError("cannot attach '" + name + "': the gripper already holds '" + *held_name_ + "'");
+  auto it = obstacles_.find(name);
+  if (it == obstacles_.end()) throw SimError("cannot attach '" + name + "': no such obstacle");
+  const int l = robot_->link_index(link);
+  pose(state);
+  for (auto& obj : it->second->objects) environment_->unregisterObject(obj.get());
+  held_ = std::move(it->second);
+  obstacles_.erase(it);
+  held_name_ = name;
+  held_->tag.name = "held " + name;
+  held_link_ = l;
+  held_offset_ = world_link_poses_[l].inverse() * held_->pose;
+  held_may_touch_.assign(bodies_.bodies().size(), 0);
+  for (std::size_t b = 0; b < bodies_.bodies().size(); ++b) {
+    held_may_touch_[b] = robot_->is_ancestor(l, bodies_.bodies()[b].link) ? 1 : 0;
+  }
+}
+
+std::optional<std::string> CollisionWorld::detach(const RobotState& state) {
+  if (!held_) return std::nullopt;
+  pose(state);
+  auto name = *held_name_;
+  held_->tag.name = name;
+  for (auto& obj : held_->objects) environment_->registerObject(obj.get());
+  environment_->update();
+  obstacles_[name] = std::move(held_);
+  held_name_.reset();
+  held_link_ = -1;
+  return name;
+}
+
+Eigen::Isometry3d CollisionWorld::held_pose(const RobotState& state) {
+  if (!held_) throw SimError("the gripper holds nothing");
+  pose(state);
+  return held_->pose;
+}
+
+void CollisionWorld::run(const RobotState& state, Query& query) {
+  pose(state);
+  auto& bodies = bodies_.bodies();
+  auto stop = [&] { return query.contact.collision && query.stop_at_first; };
+  if (query.want_distance) {
+    // Distance needs every pair, so the broadphase only enumerates them.
+    for (auto& b : bodies) {
+      environment_->distance(b.object.get(), &query, on_distance);
+    }
+  } else {
+    for (auto& b : bodies) {
+      environment_->collide(b.object.get(), &query, on_collide);
+      if (stop()) return;
+    }
+  }
+  for (auto [i, k] : self_pairs_) {
+    if (query.test(bodies[i].object.get(), bodies[k].object.get())) return;
+  }
+  if (!held_) return;
+  for (auto& obj : held_->objects) {
+    if (query.want_distance) {
+      environment_->distance(obj.get(), &query, on_distance);
+    } else {
+      environment_->collide(obj.get(), &query, on_collide);
+      if (stop()) return;
+    }
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      if (!held_may_touch_[b] && query.test(obj.get(), bodies[b].object.get())) return;
+    }
+  }
+}
+
+bool CollisionWorld::in_collision(const RobotState& state) {
+  Query query;
+  run(state, query);
+  return query.contact.collision;
+}
+
+CollisionReport CollisionWorld::check(const RobotState& state) {
+  Query query;
+  run(state, query);
+  return query.contact;
+}
+
+DistanceReport CollisionWorld::min_distance(const RobotState& state) {
+  Query query;
+  query.want_distance = true;
+  run(state, query);
+  return query.nearest;
+}
+
+}  // namespace saycan::sim

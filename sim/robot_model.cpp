@@ -1,0 +1,293 @@
+#include "sim/robot_model.hpp"
+
+#include "sim/error.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+
+namespace saycan::sim {
+namespace {
+
+// urdfdom reports what is wrong through console_bridge and returns null; this handler keeps
+// those messages so that the exception can carry them instead of stderr noise.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      if (!messages.empty()) messages += "; ";
+      messages += text;
+    }
+  }
+  std::string messages;
+};
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return t;
+}
+
+std::filesystem::path resolve_mesh(const std::string& uri, const std::filesystem::path& base_dir) {
+  const std::string file_scheme = "file://";
+  const std::string package_scheme = "package://";
+  if (uri.rfind(file_scheme, 0) == 0) return uri.substr(file_scheme.size());
+  if (uri.rfind(package_scheme, 0) == 0) {
+    // package://NAME/rest: NAME is looked for in ROS_PACKAGE_PATH, then beside and above the
+    // URDF's folder, which is how a package's urdf/ and meshes/ folders usually sit.
+    const std::string rest = uri.substr(package_scheme.size());
+    const auto slash = rest.find('/');
+    const std::string package = rest.substr(0, slash);
+    const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    std::vector<std::filesystem::path> roots;
+    if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {
+      std::stringstream paths(env);
+      for (std::string p; std::getline(paths, p, ':');) roots.emplace_back(p);
+    }
+    for (auto dir = std::filesystem::absolute(base_dir); !dir.empty(); dir = dir.parent_path()) {
+      if (dir.filename() == package) return dir / inside;
+      roots.push_back(dir);
+      if (dir == dir.parent_path()) break;
+    }
+    for (const auto& root : roots) {
+      std::error_code ec;
+      if (std::filesystem::exists(root / package / inside, ec)) return root / package / inside;
+    }
+    return base_dir / inside;
+  }
+  const std::filesystem::path p(uri);
+  return p.is_absolute() ? p : base_dir / p;
+}
+
+PlacedShape convert_collision(const urdf::Collision& c, const std::string& link,
+                              const std::filesystem::path& base_dir) {
+  const std::string where = "link '" + link + "' collision" + (c.name.empty() ? "" : " '" + c.name + "'");
+  if (!c.geometry) throw SimError(where + " has no geometry");
+  PlacedShape placed;
+  placed.origin = to_isometry(c.origin);
+  try {
+    switch (c.geometry->type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(*c.geometry);
+        placed.shape = Shape::box({b.dim.x, b.dim.y, b.dim.z});
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cy = static_cast<const urdf::Cylinder&>(*c.geometry);
+        placed.shape = Shape::cylinder(cy.radius, cy.length);
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        placed.shape = Shape::sphere(static_cast<const urdf::Sphere&>(*c.geometry).radius);
+        break;
+      }
+      case urdf::Geometry::MESH: {
+        const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
+        placed.shape = Shape::mesh(resolve_mesh(m.filename, base_dir).string(), {m.scale.x, m.scale.y, m.scale.z});
+        break;
+      }
+      default:
+        throw SimError("unsupported geometry type");
+    }
+  } catch (const SimError& e) {
+    throw SimError(where + ": " + e.what());
+  }
+  return placed;
+}
+
+}  // namespace
+
+RobotModel RobotModel::from_urdf_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SimError("URDF file '" + path.string() + "' cannot be opened");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  try {
+    return from_urdf_string(buffer.str(), path.parent_path());
+  } catch (const SimError& e) {
+    throw SimError("URDF file '" + path.string() + "': " + e.what());
+  }
+}
+
+RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::filesystem::path& base_dir) {
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  {
+    static std::mutex parse_mutex;  // console_bridge's handler is process-wide
+    std::lock_guard lock(parse_mutex);
+    CapturingHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    urdf_model = urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+    if (!urdf_model) {
+      throw SimError("not a valid URDF: " + (handler.messages.empty() ? std::string("parse failed") : handler.messages));
+    }
+  }
+
+  RobotModel model;
+  model.name_ = urdf_model->getName();
+  std::map<std::string, int> link_ids;
+  for (const auto& [name, link] : urdf_model->links_) {
+    link_ids[name] = static_cast<int>(model.links_.size());
+    Link l;
+    l.name = name;
+    for (const auto& c : link->collision_array) {
+      if (c) l.collisions.push_back(convert_collision(*c, name, base_dir));
+    }
+    model.links_.push_back(std::move(l));
+  }
+
+  for (const auto& [name, j] : urdf_model->joints_) {
+    Joint joint;
+    joint.name = name;
+    auto parent = link_ids.find(j->parent_link_name);
+    auto child = link_ids.find(j->child_link_name);
+    if (parent == link_ids.end()) throw SimError("joint '" + name + "' names parent link '" + j->parent_link_name + "', which does not exist");
+    if (child == link_ids.end()) throw SimError("joint '" + name + "' names child link '" + j->child_link_name + "', which does not exist");
+    joint.parent_link = parent->second;
+    joint.child_link = child->second;
+    joint.origin = to_isometry(j->parent_to_joint_origin_transform);
+    switch (j->type) {
+      case urdf::Joint::FIXED: joint.type = JointType::Fixed; break;
+      case urdf::Joint::REVOLUTE: joint.type = JointType::Revolute; break;
+      case urdf::Joint::CONTINUOUS: joint.type = JointType::Continuous; break;
+      case urdf::Joint::PRISMATIC: joint.type = JointType::Prismatic; break;
+      default:
+        throw SimError("joint '" + name + "' has a type this loader does not support (fixed, revolute, continuous, prismatic are)");
+    }
+    if (joint.moves()) {
+      joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+      if (joint.axis.norm() < 1e-9) throw SimError("joint '" + name + "' has a zero axis");
+      joint.axis.normalize();
+      if (joint.type == JointType::Continuous) {
+        joint.lower = -std::numbers::pi;
+        joint.upper = std::numbers::pi;
+      } else {
+        if (!j->limits) throw SimError("joint '" + name + "' has no <limit>");
+        joint.lower = j->limits->lower;
+        joint.upper = j->limits->upper;
+        if (!(joint.lower <= joint.upper)) throw SimError("joint '" + name + "' has lower limit above upper limit");
+      }
+      joint.max_velocity = j->limits && j->limits->velocity > 0 ? j->limits->velocity : 1.0;
+    }
+    model.links_[joint.child_link].parent_joint = static_cast<int>(model.joints_.size());
+    model.links_[joint.parent_link].child_joints.push_back(static_cast<int>(model.joints_.size()));
+    model.joints_.push_back(std::move(joint));
+  }
+
+  // urdfdom has already refused a tree without a root or with a link of two parents, so a
+  // walk from the root reaches every link exactly once.
+  model.root_ = link_ids.at(urdf_model->getRoot()->name);
+  std::vector<int> stack{model.root_};
+  while (!stack.empty()) {
+    const int l = stack.back();
+    stack.pop_back();
+    for (int j : model.links_[l].child_joints) {
+      model.fk_order_.push_back(j);
+      stack.push_back(model.joints_[j].child_link);
+    }
+  }
+  if (model.fk_order_.size() != model.joints_.size()) throw SimError("the joints do not form a tree from the root link");
+
+  for (int j = 0; j < static_cast<int>(model.joints_.size()); ++j) {
+    auto& joint = model.joints_[j];
+    const auto mimic = urdf_model->joints_.at(joint.name)->mimic;
+    if (joint.moves() && mimic) {
+      joint.mimic_of = model.find_joint(mimic->joint_name);
+      if (joint.mimic_of < 0) throw SimError("joint '" + joint.name + "' mimics '" + mimic->joint_name + "', which does not exist");
+      joint.mimic_multiplier = mimic->multiplier;
+      joint.mimic_offset = mimic->offset;
+    } else if (joint.moves()) {
+      joint.variable = static_cast<int>(model.variable_joints_.size());
+      model.variable_joints_.push_back(j);
+    }
+  }
+  for (const auto& joint : model.joints_) {
+    if (joint.mimic_of >= 0 && model.joints_[joint.mimic_of].variable < 0) {
+      throw SimError("joint '" + joint.name + "' mimics '" + model.joints_[joint.mimic_of].name + "', which is not an independent moving joint");
+    }
+  }
+  return model;
+}
+
+int RobotModel::find_link(std::string_view name) const {
+  for (int i = 0; i < static_cast<int>(links_.size()); ++i) {
+    if (links_[i].name == name) return i;
+  }
+  return -1;
+}
+
+int RobotModel::find_joint(std::string_view name) const {
+  for (int i = 0; i < static_cast<int>(joints_.size()); ++i) {
+    if (joints_[i].name == name) return i;
+  }
+  return -1;
+}
+
+int RobotModel::link_index(std::string_view name) const {
+  const int i = find_link(name);
+  if (i < 0) throw SimError("robot '" + name_ + "' has no link '" + std::string(name) + "'");
+  return i;
+}
+
+int RobotModel::joint_index(std::string_view name) const {
+  const int i = find_joint(name);
+  if (i < 0) throw SimError("robot '" + name_ + "' has no joint '" + std::string(name) + "'");
+  return i;
+}
+
+Eigen::VectorXd RobotModel::neutral_positions() const {
+  Eigen::VectorXd q(variable_count());
+  for (int v = 0; v < variable_count(); ++v) {
+    const Joint& j = joints_[variable_joints_[v]];
+    q[v] = std::clamp(0.0, j.lower, j.upper);
+  }
+  return q;
+}
+
+double RobotModel::joint_value(int joint, const Eigen::VectorXd& q) const {
+  const Joint& j = joints_[joint];
+  if (j.variable >= 0) return q[j.variable];
+  if (j.mimic_of >= 0) return j.mimic_multiplier * q[joints_[j.mimic_of].variable] + j.mimic_offset;
+  return 0.0;
+}
+
+Eigen::Isometry3d RobotModel::joint_transform(int joint, double value) const {
+  const Joint& j = joints_[joint];
+  switch (j.type) {
+    case JointType::Fixed: return j.origin;
+    case JointType::Prismatic: return j.origin * Eigen::Translation3d(j.axis * value);
+    case JointType::Revolute:
+    case JointType::Continuous: return j.origin * Eigen::AngleAxisd(value, j.axis);
+  }
+  return j.origin;
+}
+
+void RobotModel::link_transforms(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& out) const {
+  out.resize(links_.size());
+  out[root_] = Eigen::Isometry3d::Identity();
+  for (int j : fk_order_) {
+    const Joint& joint = joints_[j];
+    out[joint.child_link] = out[joint.parent_link] * joint_transform(j, joint_value(j, q));
+  }
+}
+
+bool RobotModel::is_ancestor(int ancestor, int link) const {
+  for (int l = link; l >= 0;) {
+    if (l == ancestor) return true;
+    const int pj = links_[l].parent_joint;
+    l = pj < 0 ? -1 : joints_[pj].parent_link;
+  }
+  return false;
+}
+
+}  // namespace saycan::sim

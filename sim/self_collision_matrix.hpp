@@ -1,0 +1,37 @@
+// Which pairs of a robot's links are checked against each other. Like MoveIt's setup
+// assistant, pairs are disabled when they are adjacent, collide in (nearly) every sampled
+// state, or never collide in any: computed once per robot and shared by all its worlds.
+#pragma once
+
+#include "sim/robot_model.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace saycan::sim {
+
+class SelfCollisionMatrix {
+ public:
+  enum class Reason { Enabled, Adjacent, Always, Never };
+  struct Pair {
+    int first = -1;
+    int second = -1;
+    Reason reason = Reason::Enabled;
+  };
+
+  static SelfCollisionMatrix compute(const RobotModel& model, int samples = 4000, std::uint64_t seed = 1);
+
+  const std::vector<Pair>& pairs() const { return pairs_; }  // every pair of links with geometry
+  bool enabled(int first, int second) const;
+  int enabled_count() const;
+
+ private:
+  std::vector<Pair> pairs_;
+  std::vector<std::vector<char>> enabled_;  // [link][link]
+};
+
+const char* to_string(SelfCollisionMatrix::Reason reason);
+
+}  // namespace saycan::sim

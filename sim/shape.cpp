@@ -1,0 +1,155 @@
+#include "sim/shape.hpp"
+
+#include "sim/error.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+namespace saycan::sim {
+namespace {
+
+void require_positive(double value, const char* what) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    std::ostringstream msg;
+    msg << "shape " << what << " must be a positive finite number, got " << value;
+    throw SimError(msg.str());
+  }
+}
+
+// Collects the triangles of every mesh in the node tree with the node transforms applied, so
+// that a DAE file with nested nodes lands where its author placed it.
+void collect_triangles(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+                       const Eigen::Vector3d& scale, std::vector<fcl::Vector3d>& vertices,
+                       std::vector<fcl::Triangle>& triangles) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    if (node.mMeshes[m] >= scene.mNumMeshes) continue;
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    const auto base = vertices.size();
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      vertices.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
+      bool in_range = true;
+      for (unsigned k = 0; k < 3; ++k) in_range = in_range && face.mIndices[k] < mesh.mNumVertices;
+      if (!in_range) continue;
+      triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) {
+    collect_triangles(scene, *node.mChildren[c], transform, scale, vertices, triangles);
+  }
+}
+
+struct MeshBuild {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  double bounding_radius;
+};
+
+MeshBuild build_mesh(const std::string& path, const Eigen::Vector3d& scale) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw SimError("mesh file '" + path + "' does not exist or is not a regular file");
+  }
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw SimError("mesh file '" + path + "' could not be read: " + importer.GetErrorString());
+  }
+  std::vector<fcl::Vector3d> vertices;
+  std::vector<fcl::Triangle> triangles;
+  collect_triangles(*scene, *scene->mRootNode, aiMatrix4x4(), scale, vertices, triangles);
+  if (triangles.empty()) throw SimError("mesh file '" + path + "' holds no triangles");
+
+  double radius = 0.0;
+  for (const auto& v : vertices) radius = std::max(radius, v.norm());
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
+  model->addSubModel(vertices, triangles);
+  model->endModel();
+  model->computeLocalAABB();
+  return {model, radius};
+}
+
+}  // namespace
+
+Shape Shape::box(const Eigen::Vector3d& size) {
+  for (int i = 0; i < 3; ++i) require_positive(size[i], "box size");
+  Shape s;
+  s.kind = Kind::Box;
+  s.dimensions = size;
+  s.geometry = std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z());
+  s.bounding_radius = 0.5 * size.norm();
+  return s;
+}
+
+Shape Shape::cylinder(double radius, double length) {
+  require_positive(radius, "cylinder radius");
+  require_positive(length, "cylinder length");
+  Shape s;
+  s.kind = Kind::Cylinder;
+  s.dimensions = {radius, length, 0.0};
+  s.geometry = std::make_shared<fcl::Cylinderd>(radius, length);
+  s.bounding_radius = std::hypot(radius, 0.5 * length);
+  return s;
+}
+
+Shape Shape::sphere(double radius) {
+  require_positive(radius, "sphere radius");
+  Shape s;
+  s.kind = Kind::Sphere;
+  s.dimensions = {radius, 0.0, 0.0};
+  s.geometry = std::make_shared<fcl::Sphered>(radius);
+  s.bounding_radius = radius;
+  return s;
+}
+
+Shape Shape::mesh(const std::string& path, const Eigen::Vector3d& scale) {
+  for (int i = 0; i < 3; ++i) require_positive(scale[i], "mesh scale");
+  // The same file at the same scale is one BVH however many links or worlds use it.
+  static std::mutex cache_mutex;
+  static std::map<std::pair<std::string, std::array<double, 3>>, MeshBuild> cache;
+  const auto key = std::make_pair(path, std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+  MeshBuild build;
+  {
+    std::lock_guard lock(cache_mutex);
+    auto it = cache.find(key);
+    if (it == cache.end()) it = cache.emplace(key, build_mesh(path, scale)).first;
+    build = it->second;
+  }
+  Shape s;
+  s.kind = Kind::Mesh;
+  s.dimensions = scale;
+  s.mesh_file = path;
+  s.geometry = build.geometry;
+  s.bounding_radius = build.bounding_radius;
+  return s;
+}
+
+std::string Shape::describe() const {
+  std::ostringstream out;
+  switch (kind) {
+    case Kind::Box: out << "box " << dimensions.x() << "x" << dimensions.y() << "x" << dimensions.z(); break;
+    case Kind::Cylinder: out << "cylinder r=" << dimensions.x() << " l=" << dimensions.y(); break;
+    case Kind::Sphere: out << "sphere r=" << dimensions.x(); break;
+    case Kind::Mesh: out << "mesh " << mesh_file; break;
+  }
+  return out.str();
+}
+
+}  // namespace saycan::sim
