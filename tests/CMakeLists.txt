@@ -1,9 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(sim_tests
-  sim/robot_model_test.cpp
-)
+# One test binary per part; a test file is picked up by its name, *_test.cpp.
+file(GLOB SIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp)
+add_executable(sim_tests ${SIM_TEST_SOURCES})
 target_link_libraries(sim_tests PRIVATE saycan_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
