@@ -8,8 +8,20 @@ add_library(saycan_sim
   robot_bodies.cpp
   self_collision_matrix.cpp
   collision_world.cpp
+  json_reader.cpp
+  robot.cpp
+  scene.cpp
+  plan_result.cpp
+  motion_bound.cpp
+  planner_factory.cpp
+  ompl_solver.cpp
+  arm_planner.cpp
+  base_planner.cpp
+  trajectory.cpp
+  simulated_robot.cpp
 )
 target_include_directories(saycan_sim PUBLIC ${SAYCAN_SOURCE_ROOT} ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+target_compile_definitions(saycan_sim PRIVATE SAYCAN_DEFAULT_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
 target_link_libraries(saycan_sim
   PUBLIC Eigen3::Eigen fcl ${OMPL_LIBRARIES} nlohmann_json::nlohmann_json
   PRIVATE ${urdfdom_LIBRARIES} ccd assimp::assimp)

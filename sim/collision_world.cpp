@@ -208,6 +208,17 @@ Eigen::Isometry3d CollisionWorld::held_pose(const RobotState& state) {
   return held_->pose;
 }
 
+double CollisionWorld::held_reach(int link, const RobotState& state) {
+  if (!held_) return 0.0;
+  pose(state);
+  const Eigen::Vector3d origin = world_link_poses_[link].translation();
+  double reach = 0.0;
+  for (const auto& s : held_->shapes) {
+    reach = std::max(reach, ((held_->pose * s.origin).translation() - origin).norm() + s.shape.bounding_radius);
+  }
+  return reach;
+}
+
 void CollisionWorld::run(const RobotState& state, Query& query) {
   pose(state);
   auto& bodies = bodies_.bodies();

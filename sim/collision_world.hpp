@@ -60,6 +60,8 @@ class CollisionWorld {
   const std::optional<std::string>& held() const { return held_name_; }
   // Where the held object is in the world at `state`.
   Eigen::Isometry3d held_pose(const RobotState& state);
+  // How far the held object's geometry reaches from `link`'s origin at `state`; 0 if none.
+  double held_reach(int link, const RobotState& state);
 
   // The hot path of planning: true at the first contact found.
   bool in_collision(const RobotState& state);

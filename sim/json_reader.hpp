@@ -1,0 +1,45 @@
+// Strict reading of the JSON files of robots and scenes: every key is known, every value has
+// the expected type and range, and an error names the file and the path of the entry, e.g.
+// "kitchen.json: objects[3].size: expected 3 numbers".
+#pragma once
+
+#include "sim/error.hpp"
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+
+namespace saycan::sim {
+
+class JsonReader {
+ public:
+  JsonReader(const nlohmann::json& value, std::string path) : value_(value), path_(std::move(path)) {}
+
+  // Parses a file; throws SimError naming it when it cannot be read or is not JSON.
+  static nlohmann::json parse_file(const std::filesystem::path& file);
+
+  const nlohmann::json& value() const { return value_; }
+  const std::string& path() const { return path_; }
+  [[noreturn]] void fail(const std::string& what) const;
+
+  void require_object(std::initializer_list<std::string_view> allowed_keys) const;
+  bool has(std::string_view key) const { return value_.is_object() && value_.contains(key); }
+  JsonReader at(std::string_view key) const;  // a required member
+  JsonReader at(std::size_t index) const;     // an element of an array
+  std::size_t size() const;                   // of an array; fails on anything else
+
+  std::string string() const;
+  double number() const;
+  double positive() const;
+  Eigen::VectorXd numbers(int count = -1) const;  // -1: any length
+
+ private:
+  const nlohmann::json& value_;
+  std::string path_;
+};
+
+}  // namespace saycan::sim

@@ -1,0 +1,16 @@
+// OMPL geometric planners by name, so a command line or a config can choose one.
+#pragma once
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <string>
+#include <vector>
+
+namespace saycan::sim {
+
+// Throws SimError listing the known names when `name` is not one of them.
+ompl::base::PlannerPtr make_planner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
+const std::vector<std::string>& planner_names();
+
+}  // namespace saycan::sim

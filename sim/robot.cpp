@@ -1,0 +1,79 @@
+#include "sim/robot.hpp"
+
+#include "sim/json_reader.hpp"
+
+#include <cstdlib>
+
+namespace saycan::sim {
+
+RobotProfile RobotProfile::load(const std::filesystem::path& file) {
+  const auto json = JsonReader::parse_file(file);
+  const JsonReader root(json, file.filename().string());
+  root.require_object({"urdf", "arm", "gripper", "poses", "base"});
+  RobotProfile p;
+  p.urdf = file.parent_path() / root.at("urdf").string();
+  const auto arm = root.at("arm");
+  arm.require_object({"base_link", "tip_link"});
+  p.arm_base_link = arm.at("base_link").string();
+  p.arm_tip_link = arm.at("tip_link").string();
+  const auto gripper = root.at("gripper");
+  gripper.require_object({"link", "finger_joint", "open", "closed"});
+  p.gripper_link = gripper.at("link").string();
+  p.finger_joint = gripper.at("finger_joint").string();
+  p.gripper_open = gripper.at("open").number();
+  p.gripper_closed = gripper.at("closed").number();
+  if (root.has("poses")) {
+    const auto poses = root.at("poses");
+    if (!poses.value().is_object()) poses.fail("expected an object of named arm poses");
+    for (const auto& [name, value] : poses.value().items()) p.arm_poses[name] = poses.at(name).numbers();
+  }
+  if (root.has("base")) {
+    const auto base = root.at("base");
+    base.require_object({"max_linear_velocity", "max_angular_velocity"});
+    if (base.has("max_linear_velocity")) p.base_max_linear_velocity = base.at("max_linear_velocity").positive();
+    if (base.has("max_angular_velocity")) p.base_max_angular_velocity = base.at("max_angular_velocity").positive();
+  }
+  return p;
+}
+
+Robot Robot::load(const std::filesystem::path& profile_file) {
+  try {
+    return from_profile(RobotProfile::load(profile_file));
+  } catch (const SimError& e) {
+    throw SimError("robot profile '" + profile_file.string() + "': " + e.what());
+  }
+}
+
+Robot Robot::from_profile(RobotProfile profile) {
+  Robot r;
+  auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(profile.urdf));
+  r.arm = std::make_shared<KinematicChain>(model, profile.arm_base_link, profile.arm_tip_link);
+  model->link_index(profile.gripper_link);
+  model->joint_index(profile.finger_joint);
+  for (const auto& [name, q] : profile.arm_poses) {
+    if (q.size() != r.arm->dof()) {
+      throw SimError("arm pose '" + name + "' has " + std::to_string(q.size()) + " values for an arm of " + std::to_string(r.arm->dof()) + " joints");
+    }
+  }
+  r.self_collision = std::make_shared<SelfCollisionMatrix>(SelfCollisionMatrix::compute(*model));
+  r.model = std::move(model);
+  r.profile = std::move(profile);
+  return r;
+}
+
+const Eigen::VectorXd& Robot::arm_pose(const std::string& name) const {
+  auto it = profile.arm_poses.find(name);
+  if (it == profile.arm_poses.end()) {
+    std::string known;
+    for (const auto& [n, q] : profile.arm_poses) known += (known.empty() ? "" : ", ") + n;
+    throw SimError("the robot profile has no arm pose '" + name + "' (known: " + known + ")");
+  }
+  return it->second;
+}
+
+std::filesystem::path models_dir() {
+  if (const char* env = std::getenv("SAYCAN_MODELS_DIR"); env != nullptr && *env != '\0') return env;
+  return SAYCAN_DEFAULT_MODELS_DIR;
+}
+
+}  // namespace saycan::sim

@@ -1,0 +1,165 @@
+#include "sim/scene.hpp"
+
+#include "sim/json_reader.hpp"
+
+#include <set>
+
+namespace saycan::sim {
+namespace {
+
+// A shape entry names its kind by its one geometry key: {"box": [x, y, z]},
+// {"cylinder": [radius, length]} or {"sphere": radius}.
+Shape read_shape(const JsonReader& entry) {
+  int kinds = 0;
+  Shape shape;
+  if (entry.has("box")) {
+    ++kinds;
+    const auto v = entry.at("box").numbers(3);
+    shape = Shape::box(v);
+  }
+  if (entry.has("cylinder")) {
+    ++kinds;
+    const auto v = entry.at("cylinder").numbers(2);
+    shape = Shape::cylinder(v[0], v[1]);
+  }
+  if (entry.has("sphere")) {
+    ++kinds;
+    shape = Shape::sphere(entry.at("sphere").positive());
+  }
+  if (kinds != 1) entry.fail("expected exactly one of 'box', 'cylinder', 'sphere'");
+  return shape;
+}
+
+Shape read_shape_checked(const JsonReader& entry) {
+  try {
+    return read_shape(entry);
+  } catch (const SimError& e) {
+    const std::string what = e.what();
+    if (what.rfind(entry.path(), 0) == 0) throw;
+    entry.fail(what);
+  }
+}
+
+Eigen::Vector3d half_extents(const Shape& s) {
+  switch (s.kind) {
+    case Shape::Kind::Box: return 0.5 * s.dimensions;
+    case Shape::Kind::Cylinder: return {s.dimensions.x(), s.dimensions.x(), 0.5 * s.dimensions.y()};
+    case Shape::Kind::Sphere: return Eigen::Vector3d::Constant(s.dimensions.x());
+    case Shape::Kind::Mesh: break;
+  }
+  return Eigen::Vector3d::Constant(s.bounding_radius);
+}
+
+}  // namespace
+
+double SceneObject::height() const { return 2.0 * half_extents(shape).z(); }
+
+Scene Scene::load(const std::filesystem::path& file) {
+  const auto json = JsonReader::parse_file(file);
+  const JsonReader root(json, file.filename().string());
+  root.require_object({"name", "floor", "start", "furniture", "locations", "objects"});
+  Scene scene;
+  scene.name_ = root.has("name") ? root.at("name").string() : file.stem().string();
+
+  const auto floor = root.at("floor");
+  floor.require_object({"min", "max"});
+  scene.floor_min_ = floor.at("min").numbers(2);
+  scene.floor_max_ = floor.at("max").numbers(2);
+  if ((scene.floor_max_.array() <= scene.floor_min_.array()).any()) floor.fail("max must exceed min on both axes");
+
+  std::set<std::string> names;
+  const auto furniture = root.at("furniture");
+  for (std::size_t i = 0; i < furniture.size(); ++i) {
+    const auto f = furniture.at(i);
+    f.require_object({"name", "shapes"});
+    Furniture item;
+    item.name = f.at("name").string();
+    if (!names.insert(item.name).second) f.fail("the name '" + item.name + "' is used twice");
+    const auto shapes = f.at("shapes");
+    if (shapes.size() == 0) shapes.fail("expected at least one shape");
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+      const auto s = shapes.at(k);
+      s.require_object({"box", "cylinder", "sphere", "at"});
+      PlacedShape placed;
+      placed.shape = read_shape_checked(s);
+      placed.origin.translation() = s.at("at").numbers(3);
+      item.shapes.push_back(std::move(placed));
+    }
+    scene.furniture_.push_back(std::move(item));
+  }
+
+  std::set<std::string> location_names;
+  const auto locations = root.at("locations");
+  for (std::size_t i = 0; i < locations.size(); ++i) {
+    const auto l = locations.at(i);
+    l.require_object({"name", "kind", "nav", "surface"});
+    Location loc;
+    loc.name = l.at("name").string();
+    if (!location_names.insert(loc.name).second) l.fail("the location '" + loc.name + "' is defined twice");
+    loc.kind = l.at("kind").string();
+    const auto nav = l.at("nav").numbers(3);
+    loc.nav = {nav[0], nav[1], nav[2]};
+    if (l.has("surface")) {
+      const auto s = l.at("surface");
+      s.require_object({"min", "max", "height"});
+      Surface surface{s.at("min").numbers(2), s.at("max").numbers(2), s.at("height").positive()};
+      if ((surface.max.array() <= surface.min.array()).any()) s.fail("max must exceed min on both axes");
+      loc.surface = surface;
+    }
+    scene.locations_.push_back(std::move(loc));
+  }
+
+  scene.start_ = root.has("start") ? root.at("start").string() : scene.locations_.at(0).name;
+  if (!location_names.count(scene.start_)) root.at("start").fail("no location named '" + scene.start_ + "'");
+
+  const auto objects = root.at("objects");
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const auto o = objects.at(i);
+    o.require_object({"name", "category", "box", "cylinder", "sphere", "mass", "at", "xy"});
+    SceneObject obj;
+    obj.name = o.at("name").string();
+    if (!names.insert(obj.name).second) o.fail("the name '" + obj.name + "' is used twice");
+    obj.category = o.at("category").string();
+    obj.shape = read_shape_checked(o);
+    obj.mass = o.at("mass").positive();
+    obj.place = o.at("at").string();
+    const Location* loc = nullptr;
+    for (const auto& l : scene.locations_) loc = l.name == obj.place ? &l : loc;
+    if (loc == nullptr || !loc->surface) o.at("at").fail("'" + obj.place + "' is not a location with a surface");
+    const Eigen::Vector2d xy = o.at("xy").numbers(2);
+    const Eigen::Vector3d half = half_extents(obj.shape);
+    if (!loc->surface->contains(xy)) o.at("xy").fail("lies outside the surface of '" + obj.place + "'");
+    obj.pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), loc->surface->height + half.z() + 1e-3);
+    for (const auto& other : scene.objects_) {
+      if (other.place != obj.place) continue;
+      const Eigen::Vector3d other_half = half_extents(other.shape);
+      const Eigen::Vector2d gap = (other.pose.translation().head<2>() - xy).cwiseAbs() - (half + other_half).head<2>();
+      if ((gap.array() < 0).all()) o.fail("overlaps '" + other.name + "' on '" + obj.place + "'");
+    }
+    scene.objects_.push_back(std::move(obj));
+  }
+  return scene;
+}
+
+const Location& Scene::location(const std::string& name) const {
+  for (const auto& l : locations_) {
+    if (l.name == name) return l;
+  }
+  std::string known;
+  for (const auto& l : locations_) known += (known.empty() ? "" : ", ") + l.name;
+  throw SimError("scene '" + name_ + "' has no location '" + name + "' (known: " + known + ")");
+}
+
+const SceneObject& Scene::object(const std::string& name) const {
+  for (const auto& o : objects_) {
+    if (o.name == name) return o;
+  }
+  throw SimError("scene '" + name_ + "' has no object '" + name + "'");
+}
+
+void Scene::populate(CollisionWorld& world) const {
+  for (const auto& f : furniture_) world.add_obstacle(f.name, f.shapes, Eigen::Isometry3d::Identity());
+  for (const auto& o : objects_) world.add_obstacle(o.name, {PlacedShape{o.shape, Eigen::Isometry3d::Identity()}}, o.pose);
+}
+
+}  // namespace saycan::sim

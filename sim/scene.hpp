@@ -1,0 +1,78 @@
+// A scene: the floor the base may drive on, furniture (static collision geometry), named
+// locations (a navigation pose, and a surface where things can stand), and movable objects
+// with their category and default place. Read from JSON (models/scenes/kitchen.json is the
+// default kitchen); every entry is validated and errors name the entry.
+#pragma once
+
+#include "sim/collision_world.hpp"
+#include "sim/robot_state.hpp"
+#include "sim/shape.hpp"
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace saycan::sim {
+
+struct Furniture {
+  std::string name;
+  std::vector<PlacedShape> shapes;  // in the world frame
+};
+
+struct Surface {
+  Eigen::Vector2d min;
+  Eigen::Vector2d max;
+  double height = 0.0;
+  bool contains(const Eigen::Vector2d& xy) const {
+    return (xy.array() >= min.array()).all() && (xy.array() <= max.array()).all();
+  }
+};
+
+struct Location {
+  std::string name;
+  std::string kind;  // counter, table, person, bin
+  BasePose nav;      // where the base stands to work there
+  std::optional<Surface> surface;
+};
+
+struct SceneObject {
+  std::string name;
+  std::string category;
+  Shape shape;  // upright, its origin at its centre
+  double mass = 0.0;
+  std::string place;     // the location it stands on by default
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  double height() const;  // extent along z as it stands
+};
+
+class Scene {
+ public:
+  static Scene load(const std::filesystem::path& file);
+
+  const std::string& name() const { return name_; }
+  const Eigen::Vector2d& floor_min() const { return floor_min_; }
+  const Eigen::Vector2d& floor_max() const { return floor_max_; }
+  const std::string& start_location() const { return start_; }
+  const std::vector<Furniture>& furniture() const { return furniture_; }
+  const std::vector<Location>& locations() const { return locations_; }
+  const std::vector<SceneObject>& objects() const { return objects_; }
+
+  const Location& location(const std::string& name) const;  // throws SimError listing names
+  const SceneObject& object(const std::string& name) const;
+
+  // Adds the furniture and every object at its default pose.
+  void populate(CollisionWorld& world) const;
+
+ private:
+  std::string name_;
+  Eigen::Vector2d floor_min_, floor_max_;
+  std::string start_;
+  std::vector<Furniture> furniture_;
+  std::vector<Location> locations_;
+  std::vector<SceneObject> objects_;
+};
+
+}  // namespace saycan::sim

@@ -1,0 +1,59 @@
+#include "sim/simulated_robot.hpp"
+
+namespace saycan::sim {
+
+SimulatedRobot::SimulatedRobot(const Robot& robot, const Scene& scene)
+    : robot_(robot), scene_(scene), world_(robot.model, robot.self_collision) {
+  scene.populate(world_);
+  state_.base = scene.location(scene.start_location()).nav;
+  state_.q = robot.model->neutral_positions();
+  if (robot.profile.arm_poses.count("tucked")) robot.arm->insert(robot.arm_pose("tucked"), state_.q);
+  state_.q[robot.model->joints()[robot.model->joint_index(robot.profile.finger_joint)].variable] = robot.profile.gripper_open;
+}
+
+template <class Waypoint>
+MotionReport SimulatedRobot::execute(const Plan<Waypoint>& plan, const Trajectory<Waypoint>& trajectory) {
+  MotionReport report;
+  report.ok = plan.ok();
+  report.reason = plan.reason;
+  report.planning_seconds = plan.planning_seconds;
+  report.waypoints = plan.waypoints.size();
+  if (!plan.ok()) return report;
+  report.duration = trajectory.duration();
+  clock_ += trajectory.duration();
+  return report;
+}
+
+MotionReport SimulatedRobot::move_base(const BasePose& goal, const MotionOptions& options) {
+  BasePlanner planner(world_, scene_.floor_min(), scene_.floor_max());
+  const auto plan = planner.plan(state_, goal, options);
+  if (!plan.ok()) return execute(plan, BaseTrajectory{});
+  const auto trajectory = time_parameterize(plan.waypoints, robot_.profile.base_max_linear_velocity, robot_.profile.base_max_angular_velocity);
+  state_.base = trajectory.points.back();
+  return execute(plan, trajectory);
+}
+
+MotionReport SimulatedRobot::move_arm(const Eigen::VectorXd& arm_goal, const MotionOptions& options) {
+  ArmPlanner planner(world_, *robot_.arm);
+  const auto plan = planner.plan_to_joints(state_, arm_goal, options);
+  if (!plan.ok()) return execute(plan, ArmTrajectory{});
+  const auto trajectory = time_parameterize(plan.waypoints, robot_.arm->max_velocity());
+  robot_.arm->insert(trajectory.points.back(), state_.q);
+  return execute(plan, trajectory);
+}
+
+MotionReport SimulatedRobot::move_arm_to_pose(const Eigen::Isometry3d& tip_in_world, const MotionOptions& options) {
+  ArmPlanner planner(world_, *robot_.arm);
+  const auto plan = planner.plan_to_pose(state_, tip_in_world, options);
+  if (!plan.ok()) return execute(plan, ArmTrajectory{});
+  const auto trajectory = time_parameterize(plan.waypoints, robot_.arm->max_velocity());
+  robot_.arm->insert(trajectory.points.back(), state_.q);
+  return execute(plan, trajectory);
+}
+
+Eigen::Isometry3d SimulatedRobot::tip_pose() {
+  world_.pose(state_);
+  return world_.link_poses_world()[robot_.arm->tip_link()];
+}
+
+}  // namespace saycan::sim
