@@ -1,0 +1,9 @@
+# The saycan command line (and, later, the DDS service it runs).
+add_executable(saycan
+  main.cpp
+  cli.cpp
+  world_loading.cpp
+  motion_demo_command.cpp
+  bench_motion_command.cpp
+)
+target_link_libraries(saycan PRIVATE saycan_sim saycan_bench)

@@ -3,6 +3,7 @@
 #include "sim/error.hpp"
 
 #include <fcl/narrowphase/collision.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <limits>
@@ -11,6 +12,13 @@ namespace saycan::sim {
 
 struct CollisionWorld::Tag {
   std::string name;
+};
+
+// A broadphase query object whose box is set directly rather than computed from a shape.
+class CollisionWorld::AabbProbe : public fcl::CollisionObjectd {
+ public:
+  AabbProbe() : fcl::CollisionObjectd(std::make_shared<fcl::Sphered>(1e-3)) {}
+  void set_aabb(const fcl::AABBd& box) { aabb = box; }
 };
 
 struct CollisionWorld::Obstacle {
@@ -54,8 +62,10 @@ struct CollisionWorld::Query {
   static std::string name(const fcl::CollisionObjectd* o) { return static_cast<const Tag*>(o->getUserData())->name; }
 };
 
-bool CollisionWorld::on_collide(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
-  return static_cast<Query*>(data)->test(a, b);
+bool CollisionWorld::on_gather(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+  auto* nearby = static_cast<std::vector<fcl::CollisionObjectd*>*>(data);
+  nearby->push_back(a->getUserData() == nullptr ? b : a);  // the probe carries no tag
+  return false;
 }
 
 bool CollisionWorld::on_distance(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& distance) {
@@ -69,7 +79,8 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot, std::sha
     : robot_(std::move(robot)),
       self_collision_(std::move(self_collision)),
       bodies_(*robot_),
-      environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {
+      environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()),
+      probe_(std::make_unique<AabbProbe>()) {
   const auto& bodies = bodies_.bodies();
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     body_tags_.push_back(std::make_unique<Tag>(Tag{"link " + robot_->links()[bodies[i].link].name}));
@@ -89,6 +100,7 @@ CollisionWorld::CollisionWorld(const CollisionWorld& other)
       bodies_(other.bodies_),
       self_pairs_(other.self_pairs_),
       environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()),
+      probe_(std::make_unique<AabbProbe>()),
       held_name_(other.held_name_),
       held_link_(other.held_link_),
       held_offset_(other.held_offset_),
@@ -222,16 +234,32 @@ double CollisionWorld::held_reach(int link, const RobotState& state) {
 void CollisionWorld::run(const RobotState& state, Query& query) {
   pose(state);
   auto& bodies = bodies_.bodies();
-  auto stop = [&] { return query.contact.collision && query.stop_at_first; };
   if (query.want_distance) {
     // Distance needs every pair, so the broadphase only enumerates them.
-    for (auto& b : bodies) {
-      environment_->distance(b.object.get(), &query, on_distance);
+    for (auto& b : bodies) environment_->distance(b.object.get(), &query, on_distance);
+    if (held_) {
+      for (auto& obj : held_->objects) environment_->distance(obj.get(), &query, on_distance);
     }
   } else {
-    for (auto& b : bodies) {
-      environment_->collide(b.object.get(), &query, on_collide);
-      if (stop()) return;
+    // One broadphase query for the whole robot instead of one per body: the environment
+    // objects whose boxes meet the box around every body, which each body then tests.
+    fcl::AABBd around = bodies.front().object->getAABB();
+    for (const auto& b : bodies) around += b.object->getAABB();
+    if (held_) {
+      for (const auto& obj : held_->objects) around += obj->getAABB();
+    }
+    probe_->set_aabb(around);
+    nearby_.clear();
+    environment_->collide(probe_.get(), &nearby_, on_gather);
+    for (auto* other : nearby_) {
+      for (auto& b : bodies) {
+        if (query.test(b.object.get(), other)) return;
+      }
+      if (held_) {
+        for (auto& obj : held_->objects) {
+          if (query.test(obj.get(), other)) return;
+        }
+      }
     }
   }
   for (auto [i, k] : self_pairs_) {
@@ -239,12 +267,6 @@ void CollisionWorld::run(const RobotState& state, Query& query) {
   }
   if (!held_) return;
   for (auto& obj : held_->objects) {
-    if (query.want_distance) {
-      environment_->distance(obj.get(), &query, on_distance);
-    } else {
-      environment_->collide(obj.get(), &query, on_collide);
-      if (stop()) return;
-    }
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       if (!held_may_touch_[b] && query.test(obj.get(), bodies[b].object.get())) return;
     }

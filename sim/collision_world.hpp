@@ -79,9 +79,10 @@ class CollisionWorld {
   struct Obstacle;
   struct HeldBody;
   struct Query;
+  class AabbProbe;
 
   void run(const RobotState& state, Query& query);
-  static bool on_collide(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data);
+  static bool on_gather(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data);
   static bool on_distance(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& distance);
   void register_obstacle(Obstacle& o);
 
@@ -92,6 +93,8 @@ class CollisionWorld {
   std::vector<std::pair<int, int>> self_pairs_;  // body indices to check against each other
   std::map<std::string, std::unique_ptr<Obstacle>> obstacles_;
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> environment_;
+  std::unique_ptr<AabbProbe> probe_;
+  std::vector<fcl::CollisionObjectd*> nearby_;  // scratch of run()
   std::unique_ptr<Obstacle> held_;
   std::optional<std::string> held_name_;
   int held_link_ = -1;

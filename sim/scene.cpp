@@ -2,6 +2,8 @@
 
 #include "sim/json_reader.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace saycan::sim {
@@ -155,6 +157,20 @@ const SceneObject& Scene::object(const std::string& name) const {
     if (o.name == name) return o;
   }
   throw SimError("scene '" + name_ + "' has no object '" + name + "'");
+}
+
+BasePose Scene::approach_pose(const Location& location, const Eigen::Vector2d& xy) const {
+  BasePose pose = location.nav;
+  if (!location.surface) return pose;
+  const Eigen::Vector2d side(-std::sin(pose.theta), std::cos(pose.theta));
+  const Eigen::Vector2d nav(pose.x, pose.y);
+  // The slide stays within the surface's extent along the edge.
+  const double lo = std::min((location.surface->min - nav).dot(side), (location.surface->max - nav).dot(side));
+  const double hi = std::max((location.surface->min - nav).dot(side), (location.surface->max - nav).dot(side));
+  const Eigen::Vector2d p = nav + std::clamp((xy - nav).dot(side), lo, hi) * side;
+  pose.x = p.x();
+  pose.y = p.y();
+  return pose;
 }
 
 void Scene::populate(CollisionWorld& world) const {

@@ -63,6 +63,11 @@ class Scene {
   const Location& location(const std::string& name) const;  // throws SimError listing names
   const SceneObject& object(const std::string& name) const;
 
+  // Where the base stands to reach `xy` on the location's surface: the location's navigation
+  // pose slid along the surface edge until the point is straight ahead, as a person would
+  // step along a counter. Without a surface it is the navigation pose.
+  BasePose approach_pose(const Location& location, const Eigen::Vector2d& xy) const;
+
   // Adds the furniture and every object at its default pose.
   void populate(CollisionWorld& world) const;
 

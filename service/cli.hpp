@@ -1,0 +1,56 @@
+// The command line's small parts: options parsed strictly (an unknown option or a missing
+// value is a usage error naming it), and the table of subcommands.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace saycan::cli {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Args {
+ public:
+  // `flags` take no value (--json); `options` take one (--seed 3 or --seed=3). Everything
+  // after "--", and every word that is not an option, is positional.
+  Args(const std::vector<std::string>& words, const std::set<std::string>& flags, const std::set<std::string>& options);
+
+  bool flag(const std::string& name) const { return flags_.count(name) != 0; }
+  std::optional<std::string> value(const std::string& name) const;
+  std::string value_or(const std::string& name, const std::string& fallback) const;
+  long long integer_or(const std::string& name, long long fallback, long long min, long long max) const;
+  double number_or(const std::string& name, double fallback, double min, double max) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::set<std::string> flags_;
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positional_;
+};
+
+struct Command {
+  std::string name;     // "motion-demo", or "bench motion" for a command with a subject
+  std::string summary;  // one line for `saycan --help`
+  std::string help;     // the whole text of `saycan NAME --help`
+  std::function<int(const std::vector<std::string>& words)> run;
+};
+
+// Options every command that loads the robot and its scene takes.
+inline const std::set<std::string> kWorldOptions = {"robot", "scene"};
+inline constexpr const char* kWorldOptionsHelp =
+    "  --robot FILE    robot profile (JSON beside its URDF; default models/robot/saycan_robot.json)\n"
+    "  --scene FILE    scene (default models/scenes/kitchen.json)\n";
+
+Command motion_demo_command();
+Command bench_motion_command();
+
+}  // namespace saycan::cli

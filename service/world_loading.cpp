@@ -1,0 +1,13 @@
+#include "service/world_loading.hpp"
+
+namespace saycan::cli {
+
+sim::Robot load_robot(const Args& args) {
+  return sim::Robot::load(args.value_or("robot", (sim::models_dir() / "robot" / "saycan_robot.json").string()));
+}
+
+sim::Scene load_scene(const Args& args) {
+  return sim::Scene::load(args.value_or("scene", (sim::models_dir() / "scenes" / "kitchen.json").string()));
+}
+
+}  // namespace saycan::cli

@@ -1,0 +1,14 @@
+// Loads the robot and the scene a command works on, from --robot and --scene or the shipped
+// defaults under models/ (or $SAYCAN_MODELS_DIR).
+#pragma once
+
+#include "service/cli.hpp"
+#include "sim/robot.hpp"
+#include "sim/scene.hpp"
+
+namespace saycan::cli {
+
+sim::Robot load_robot(const Args& args);
+sim::Scene load_scene(const Args& args);
+
+}  // namespace saycan::cli
