@@ -2,6 +2,7 @@
 
 #include "sim/motion_bound.hpp"
 #include "sim/ompl_solver.hpp"
+#include "sim/planner_factory.hpp"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -21,6 +22,7 @@ std::string describe(const CollisionReport& c) { return c.first + " with " + c.s
 ArmPlanner::ArmPlanner(CollisionWorld& world, const KinematicChain& arm) : world_(world), arm_(arm) {}
 
 ArmPlan ArmPlanner::plan_to_joints(const RobotState& start, const Eigen::VectorXd& goal, const MotionOptions& options) {
+  require_planner(options.planner);
   if (goal.size() != arm_.dof()) {
     ArmPlan p;
     p.reason = "goal has " + std::to_string(goal.size()) + " joint values for an arm of " + std::to_string(arm_.dof());
@@ -72,8 +74,10 @@ std::vector<Eigen::VectorXd> ArmPlanner::goal_configurations(const RobotState& s
 }
 
 ArmPlan ArmPlanner::plan_to_pose(const RobotState& start, const Eigen::Isometry3d& tip_in_world, const MotionOptions& options) {
+  require_planner(options.planner);
   const auto began = std::chrono::steady_clock::now();
   ArmPlan failed;
+  if (!start_is_valid(start, failed)) return failed;
   auto goals = goal_configurations(start, tip_in_world, options.ik_goals, options.seed, failed.status, failed.reason);
   if (goals.empty()) {
     failed.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -84,17 +88,23 @@ ArmPlan ArmPlanner::plan_to_pose(const RobotState& start, const Eigen::Isometry3
   return p;
 }
 
-ArmPlan ArmPlanner::plan(const RobotState& start, const std::vector<Eigen::VectorXd>& goals, const MotionOptions& options) {
-  ArmPlan result;
+bool ArmPlanner::start_is_valid(const RobotState& start, ArmPlan& failure) {
   if (start.q.size() != world_.robot().variable_count()) {
-    result.reason = "start state has " + std::to_string(start.q.size()) + " joint values for a robot of " + std::to_string(world_.robot().variable_count());
-    return result;
+    failure.status = PlanStatus::InvalidRequest;
+    failure.reason = "start state has " + std::to_string(start.q.size()) + " joint values for a robot of " + std::to_string(world_.robot().variable_count());
+    return false;
   }
   if (const auto contact = world_.check(start); contact.collision) {
-    result.status = PlanStatus::StartInCollision;
-    result.reason = "start in collision (" + describe(contact) + ")";
-    return result;
+    failure.status = PlanStatus::StartInCollision;
+    failure.reason = "start in collision (" + describe(contact) + ")";
+    return false;
   }
+  return true;
+}
+
+ArmPlan ArmPlanner::plan(const RobotState& start, const std::vector<Eigen::VectorXd>& goals, const MotionOptions& options) {
+  ArmPlan result;
+  if (!start_is_valid(start, result)) return result;
   RobotState probe = start;
   std::vector<std::vector<double>> goal_reals;
   CollisionReport goal_contact;

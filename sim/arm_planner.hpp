@@ -27,6 +27,7 @@ class ArmPlanner {
 
  private:
   ArmPlan plan(const RobotState& start, const std::vector<Eigen::VectorXd>& goals, const MotionOptions& options);
+  bool start_is_valid(const RobotState& start, ArmPlan& failure);
 
   CollisionWorld& world_;
   const KinematicChain& arm_;

@@ -2,6 +2,7 @@
 
 #include "sim/motion_bound.hpp"
 #include "sim/ompl_solver.hpp"
+#include "sim/planner_factory.hpp"
 
 #include <ompl/base/spaces/SE2StateSpace.h>
 
@@ -28,6 +29,7 @@ double BasePlanner::robot_radius(const RobotState& state) {
 }
 
 BasePlan BasePlanner::plan(const RobotState& start, const BasePose& goal, const MotionOptions& options) {
+  require_planner(options.planner);
   BasePlan result;
   auto on_floor = [&](const BasePose& p) {
     return p.x >= floor_min_.x() && p.x <= floor_max_.x() && p.y >= floor_min_.y() && p.y <= floor_max_.y();

@@ -51,14 +51,16 @@ const std::vector<std::string>& planner_names() {
   return names;
 }
 
+void require_planner(const std::string& name) {
+  if (makers().count(name)) return;
+  std::string known;
+  for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
+  throw SimError("unknown planner '" + name + "' (known: " + known + ")");
+}
+
 ompl::base::PlannerPtr make_planner(const std::string& name, const ompl::base::SpaceInformationPtr& si) {
-  auto it = makers().find(name);
-  if (it == makers().end()) {
-    std::string known;
-    for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
-    throw SimError("unknown planner '" + name + "' (known: " + known + ")");
-  }
-  return it->second(si);
+  require_planner(name);
+  return makers().at(name)(si);
 }
 
 }  // namespace saycan::sim
