@@ -10,8 +10,10 @@ nlohmann::json JsonReader::parse_file(const std::filesystem::path& file) {
   if (!in) throw SimError("'" + file.string() + "' cannot be opened");
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw SimError("'" + file.string() + "' is not valid JSON: " + e.what());
+  } catch (const std::exception& e) {  // a read error, e.g. the path is a folder
+    throw SimError("'" + file.string() + "' cannot be read: " + e.what());
   }
 }
 

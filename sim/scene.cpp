@@ -111,6 +111,7 @@ Scene Scene::load(const std::filesystem::path& file) {
     scene.locations_.push_back(std::move(loc));
   }
 
+  if (scene.locations_.empty()) locations.fail("expected at least one location");
   scene.start_ = root.has("start") ? root.at("start").string() : scene.locations_.at(0).name;
   if (!location_names.count(scene.start_)) root.at("start").fail("no location named '" + scene.start_ + "'");
 
@@ -136,7 +137,7 @@ Scene Scene::load(const std::filesystem::path& file) {
       if (other.place != obj.place) continue;
       const Eigen::Vector3d other_half = half_extents(other.shape);
       const Eigen::Vector2d gap = (other.pose.translation().head<2>() - xy).cwiseAbs() - (half + other_half).head<2>();
-      if ((gap.array() < 0).all()) o.fail("overlaps '" + other.name + "' on '" + obj.place + "'");
+      if ((gap.array() < 0).all()) o.fail("'" + obj.name + "' overlaps '" + other.name + "' on '" + obj.place + "'");
     }
     scene.objects_.push_back(std::move(obj));
   }

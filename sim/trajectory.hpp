@@ -22,6 +22,7 @@ struct Trajectory {
   double duration() const { return times.empty() ? 0.0 : times.back(); }
   Waypoint at(double t) const {
     if (t <= 0.0 || points.size() == 1) return points.front();
+    if (t >= times.back()) return points.back();  // exactly: a + 1.0 * (b - a) can miss b by an ulp
     for (std::size_t i = 1; i < points.size(); ++i) {
       if (t <= times[i]) {
         const double span = times[i] - times[i - 1];
