@@ -1,3 +1,8 @@
 # saycan_bench: the benchmarks behind `saycan bench ...`.
 add_library(saycan_bench motion_benchmark.cpp)
 target_link_libraries(saycan_bench PUBLIC saycan_sim)
+
+# Micro-benchmarks of the inner loops, with Google Benchmark.
+find_package(benchmark REQUIRED)
+add_executable(motion_micro_bench micro/motion_micro_bench.cpp)
+target_link_libraries(motion_micro_bench PRIVATE saycan_sim benchmark::benchmark)

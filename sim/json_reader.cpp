@@ -17,7 +17,7 @@ nlohmann::json JsonReader::parse_file(const std::filesystem::path& file) {
   }
 }
 
-void JsonReader::fail(const std::string& what) const { throw SimError(path_ + ": " + what); }
+void JsonReader::fail(const std::string& what) const { throw SimError(path() + ": " + what); }
 
 void JsonReader::require_object(std::initializer_list<std::string_view> allowed_keys) const {
   if (!value_.is_object()) fail("expected an object");
@@ -36,12 +36,12 @@ JsonReader JsonReader::at(std::string_view key) const {
   if (!value_.is_object()) fail("expected an object");
   auto it = value_.find(key);
   if (it == value_.end()) fail("missing key '" + std::string(key) + "'");
-  return JsonReader(*it, path_ + "." + std::string(key));
+  return JsonReader(*it, file_, path_.empty() ? std::string(key) : path_ + "." + std::string(key));
 }
 
 JsonReader JsonReader::at(std::size_t index) const {
   if (!value_.is_array() || index >= value_.size()) fail("no element " + std::to_string(index));
-  return JsonReader(value_[index], path_ + "[" + std::to_string(index) + "]");
+  return JsonReader(value_[index], file_, path_ + "[" + std::to_string(index) + "]");
 }
 
 std::size_t JsonReader::size() const {

@@ -17,13 +17,15 @@ namespace saycan::sim {
 
 class JsonReader {
  public:
-  JsonReader(const nlohmann::json& value, std::string path) : value_(value), path_(std::move(path)) {}
+  JsonReader(const nlohmann::json& value, std::string file, std::string path = "")
+      : value_(value), file_(std::move(file)), path_(std::move(path)) {}
 
   // Parses a file; throws SimError naming it when it cannot be read or is not JSON.
   static nlohmann::json parse_file(const std::filesystem::path& file);
 
   const nlohmann::json& value() const { return value_; }
-  const std::string& path() const { return path_; }
+  // "kitchen.json: objects[3].size", or the file alone at the root.
+  std::string path() const { return path_.empty() ? file_ : file_ + ": " + path_; }
   [[noreturn]] void fail(const std::string& what) const;
 
   void require_object(std::initializer_list<std::string_view> allowed_keys) const;
@@ -39,6 +41,7 @@ class JsonReader {
 
  private:
   const nlohmann::json& value_;
+  std::string file_;
   std::string path_;
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace saycan::sim {
@@ -165,9 +166,14 @@ BasePose Scene::approach_pose(const Location& location, const Eigen::Vector2d& x
   if (!location.surface) return pose;
   const Eigen::Vector2d side(-std::sin(pose.theta), std::cos(pose.theta));
   const Eigen::Vector2d nav(pose.x, pose.y);
-  // The slide stays within the surface's extent along the edge.
-  const double lo = std::min((location.surface->min - nav).dot(side), (location.surface->max - nav).dot(side));
-  const double hi = std::max((location.surface->min - nav).dot(side), (location.surface->max - nav).dot(side));
+  // The slide stays within the surface's extent along the edge: the span of its corners.
+  const auto& s = *location.surface;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (const Eigen::Vector2d& corner : {s.min, s.max, Eigen::Vector2d(s.min.x(), s.max.y()), Eigen::Vector2d(s.max.x(), s.min.y())}) {
+    lo = std::min(lo, (corner - nav).dot(side));
+    hi = std::max(hi, (corner - nav).dot(side));
+  }
   const Eigen::Vector2d p = nav + std::clamp((xy - nav).dot(side), lo, hi) * side;
   pose.x = p.x();
   pose.y = p.y();

@@ -7,3 +7,9 @@ add_executable(sim_tests ${SIM_TEST_SOURCES})
 target_link_libraries(sim_tests PRIVATE saycan_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
+
+# The saycan command line, run as a user would.
+add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test.sh $<TARGET_FILE:saycan>)
+
+# The micro-benchmarks still run (briefly): a benchmark that no longer builds or crashes fails.
+add_test(NAME motion_micro_bench_runs COMMAND motion_micro_bench --benchmark_min_time=0.01)
