@@ -19,6 +19,9 @@ add_library(saycan_sim
   base_planner.cpp
   trajectory.cpp
   simulated_robot.cpp
+  grasp_pose.cpp
+  symbolic_state.cpp
+  kitchen.cpp
 )
 target_include_directories(saycan_sim PUBLIC ${SAYCAN_SOURCE_ROOT} ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(saycan_sim PRIVATE SAYCAN_DEFAULT_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")

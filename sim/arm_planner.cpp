@@ -17,6 +17,45 @@ namespace {
 
 std::string describe(const CollisionReport& c) { return c.first + " with " + c.second; }
 
+// The arm's joint space as an OMPL problem: the chain's joints move, everything else stays
+// as in the start state, and steps are checked at the resolution of the arm's motion bound.
+struct ArmProblem {
+  RobotState probe;
+  Eigen::VectorXd a, b;
+  ArmMotionBound bound;
+  OmplProblem ompl;
+
+  ArmProblem(CollisionWorld& world, const KinematicChain& arm, const RobotState& start)
+      : probe(start), a(arm.dof()), b(arm.dof()), bound(arm, world.held_reach(arm.tip_link(), start)) {
+    const int n = arm.dof();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+    ob::RealVectorBounds bounds(n);
+    for (int i = 0; i < n; ++i) {
+      bounds.setLow(i, arm.lower()[i]);
+      bounds.setHigh(i, arm.upper()[i]);
+    }
+    space->setBounds(bounds);
+    ompl.space = space;
+    ompl.valid = [this, &world, &arm](const ob::State* s) {
+      read(s, a);
+      arm.insert(a, probe.q);
+      return !world.in_collision(probe);
+    };
+    ompl.segments = [this](const ob::State* s1, const ob::State* s2) {
+      read(s1, a);
+      read(s2, b);
+      return bound.segments(a, b);
+    };
+  }
+  ArmProblem(const ArmProblem&) = delete;  // the callbacks point at this object
+  ArmProblem& operator=(const ArmProblem&) = delete;
+
+  static void read(const ob::State* s, Eigen::VectorXd& out) {
+    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = v[i];
+  }
+};
+
 }  // namespace
 
 ArmPlanner::ArmPlanner(CollisionWorld& world, const KinematicChain& arm) : world_(world), arm_(arm) {}
@@ -122,42 +161,67 @@ ArmPlan ArmPlanner::plan(const RobotState& start, const std::vector<Eigen::Vecto
     return result;
   }
 
+  ArmProblem problem(world_, arm_, start);
   const int n = arm_.dof();
-  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
-  ob::RealVectorBounds bounds(n);
-  for (int i = 0; i < n; ++i) {
-    bounds.setLow(i, arm_.lower()[i]);
-    bounds.setHigh(i, arm_.upper()[i]);
-  }
-  space->setBounds(bounds);
-  const ArmMotionBound motion(arm_, world_.held_reach(arm_.tip_link(), start));
-
-  Eigen::VectorXd a(n), b(n);
-  auto to_vector = [n](const ob::State* s, Eigen::VectorXd& out) {
-    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-    for (int i = 0; i < n; ++i) out[i] = v[i];
-  };
-  OmplProblem problem;
-  problem.space = space;
-  problem.valid = [&](const ob::State* s) {
-    to_vector(s, a);
-    arm_.insert(a, probe.q);
-    return !world_.in_collision(probe);
-  };
-  problem.segments = [&](const ob::State* s1, const ob::State* s2) {
-    to_vector(s1, a);
-    to_vector(s2, b);
-    return motion.segments(a, b);
-  };
-  probe = start;
   const Eigen::VectorXd from = arm_.extract(start.q);
-  const auto solved = solve_ompl(problem, std::vector<double>(from.data(), from.data() + n), goal_reals, options);
+  const auto solved = solve_ompl(problem.ompl, std::vector<double>(from.data(), from.data() + n), goal_reals, options);
   result.status = solved.status;
   result.reason = solved.reason;
   result.planning_seconds = solved.planning_seconds;
   result.states_checked = solved.states_checked;
   for (const auto& w : solved.waypoints) result.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(w.data(), n));
   return result;
+}
+
+ArmPlan ArmPlanner::plan_cartesian(const RobotState& start, const Eigen::Isometry3d& tip_in_world) {
+  const auto began = std::chrono::steady_clock::now();
+  ArmPlan result;
+  auto finish = [&](PlanStatus status, std::string reason) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    if (status != PlanStatus::Success) result.waypoints.clear();
+    return result;
+  };
+  if (!start_is_valid(start, result)) return result;
+  world_.pose(start);
+  const Eigen::Isometry3d target = world_.link_poses_world()[arm_.base_link()].inverse() * tip_in_world;
+  Eigen::VectorXd q = arm_.extract(start.q);
+  const Eigen::Isometry3d from = arm_.tip_pose(q);
+  const Eigen::Quaterniond r0(from.linear()), r1(target.linear());
+  const double distance = (target.translation() - from.translation()).norm();
+  const double turn = r0.angularDistance(r1);
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(distance / kCartesianStep, turn / kCartesianTurn))));
+
+  IkSolver ik(arm_);
+  result.waypoints.push_back(q);
+  for (int i = 1; i <= steps; ++i) {
+    const double s = static_cast<double>(i) / steps;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = from.translation() + s * (target.translation() - from.translation());
+    pose.linear() = r0.slerp(s, r1).toRotationMatrix();
+    double pe = 0.0, oe = 0.0;
+    const int percent = static_cast<int>(100.0 * s);
+    if (!ik.descend(pose, q, pe, oe)) {
+      return finish(PlanStatus::GoalUnreachable, "straight-line motion impossible (IK failed at " + std::to_string(percent) + "%)");
+    }
+    // A straight line of the tool is a short walk in joint space; a jump means IK switched
+    // branches and the arm would swing through space nobody checked as a line.
+    if ((q - result.waypoints.back()).cwiseAbs().maxCoeff() > kCartesianJointJump) {
+      return finish(PlanStatus::GoalUnreachable, "straight-line motion impossible (the arm would swing at " + std::to_string(percent) + "%)");
+    }
+    result.waypoints.push_back(q);
+  }
+  ArmProblem problem(world_, arm_, start);
+  std::vector<std::vector<double>> reals;
+  for (const auto& w : result.waypoints) reals.emplace_back(w.data(), w.data() + w.size());
+  if (const int bad = check_path_dense(problem.ompl, reals); bad >= 0) {
+    RobotState probe = start;
+    arm_.insert(result.waypoints[static_cast<std::size_t>(bad)], probe.q);
+    const auto contact = world_.check(probe);
+    return finish(PlanStatus::InvalidPath, "straight-line motion blocked" + (contact.collision ? " (" + describe(contact) + ")" : std::string()));
+  }
+  return finish(PlanStatus::Success, "");
 }
 
 }  // namespace saycan::sim

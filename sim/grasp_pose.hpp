@@ -1,24 +1,23 @@
 // Tool poses for reaching objects from above: the tool's z axis (its approach direction)
-// points down and its x axis points along `yaw` in the floor plane.
+// points down and its x axis points along a yaw in the floor plane; the fingers close along
+// the tool's y axis, so a box is taken across its narrow side.
 #pragma once
+
+#include "sim/scene.hpp"
 
 #include <Eigen/Geometry>
 
-#include <cmath>
-
 namespace saycan::sim {
 
-inline Eigen::Isometry3d top_down_pose(const Eigen::Vector3d& point, double yaw) {
-  Eigen::Matrix3d r;
-  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0);
-  const Eigen::Vector3d z(0.0, 0.0, -1.0);
-  r.col(0) = x;
-  r.col(1) = z.cross(x);
-  r.col(2) = z;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = r;
-  pose.translation() = point;
-  return pose;
-}
+Eigen::Isometry3d top_down_pose(const Eigen::Vector3d& point, double yaw);
+
+// How wide the fingers must open for the object, and how far below its top the tool's
+// centre goes when grasping it (shallow enough that the fingertips stay off the surface).
+double grasp_width(const SceneObject& object);
+double grasp_depth(const SceneObject& object);
+
+// The grasp of `object` standing at `pose` whose yaw is nearest `heading` (the robot's, so
+// that the wrist does not twist more than it must).
+Eigen::Isometry3d top_down_grasp(const SceneObject& object, const Eigen::Isometry3d& pose, double heading);
 
 }  // namespace saycan::sim

@@ -92,7 +92,36 @@ std::mutex& seeding_mutex() {
   return m;
 }
 
+// -1 when the first waypoint is valid and every step to the next passes the dense check.
+int first_invalid_segment(const ob::SpaceInformation& si, const std::vector<std::vector<double>>& path) {
+  ob::ScopedState<> a(si.getStateSpace()), b(si.getStateSpace());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    b = path[i];
+    const bool ok = i == 0 ? si.isValid(b.get()) : si.checkMotion(a.get(), b.get());
+    if (!ok) return static_cast<int>(i);
+    a = b;
+  }
+  return -1;
+}
+
+ob::SpaceInformationPtr checked_space(const OmplProblem& problem, int& checks) {
+  auto si = std::make_shared<ob::SpaceInformation>(problem.space);
+  si->setStateValidityChecker([&problem, &checks](const ob::State* s) {
+    ++checks;
+    return problem.valid(s);
+  });
+  si->setMotionValidator(std::make_shared<DenseMotionValidator>(si, problem.segments));
+  return si;
+}
+
 }  // namespace
+
+int check_path_dense(const OmplProblem& problem, const std::vector<std::vector<double>>& path) {
+  int checks = 0;
+  auto si = checked_space(problem, checks);
+  si->setup();
+  return first_invalid_segment(*si, path);
+}
 
 Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vector<double>& start,
                                      const std::vector<std::vector<double>>& goals, const MotionOptions& options) {
@@ -101,12 +130,7 @@ Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vect
   Plan<std::vector<double>> plan;
   int checks = 0;
 
-  auto si = std::make_shared<ob::SpaceInformation>(problem.space);
-  si->setStateValidityChecker([&](const ob::State* s) {
-    ++checks;
-    return problem.valid(s);
-  });
-  si->setMotionValidator(std::make_shared<DenseMotionValidator>(si, problem.segments));
+  auto si = checked_space(problem, checks);
 
   ob::PlannerPtr planner;
   std::unique_ptr<og::PathSimplifier> simplifier;
@@ -166,22 +190,20 @@ Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vect
     simplifier->smoothBSpline(path, 2);
   }
 
-  // The accepted path is checked again, segment by segment, at the dense resolution: the
-  // simplifier's output is not trusted blindly.
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-    const bool ok = i == 0 ? si->isValid(path.getState(0)) : si->checkMotion(path.getState(i - 1), path.getState(i));
-    if (!ok) {
-      plan.status = PlanStatus::InvalidPath;
-      plan.reason = "the planned path failed dense validation at segment " + std::to_string(i);
-      plan.planning_seconds = seconds();
-      plan.states_checked = checks;
-      return plan;
-    }
-  }
   for (std::size_t i = 0; i < path.getStateCount(); ++i) {
     std::vector<double> reals;
     problem.space->copyToReals(reals, path.getState(i));
     plan.waypoints.push_back(std::move(reals));
+  }
+  // The accepted path is checked again, segment by segment, at the dense resolution: the
+  // simplifier's output is not trusted blindly.
+  if (const int bad = first_invalid_segment(*si, plan.waypoints); bad >= 0) {
+    plan.waypoints.clear();
+    plan.status = PlanStatus::InvalidPath;
+    plan.reason = "the planned path failed dense validation at segment " + std::to_string(bad);
+    plan.planning_seconds = seconds();
+    plan.states_checked = checks;
+    return plan;
   }
   plan.status = PlanStatus::Success;
   plan.planning_seconds = seconds();

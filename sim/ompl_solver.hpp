@@ -25,4 +25,8 @@ struct OmplProblem {
 Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vector<double>& start,
                                      const std::vector<std::vector<double>>& goals, const MotionOptions& options);
 
+// Checks a given path (of the space's reals) the same way: -1 when it is valid, else the index
+// of the first waypoint that is invalid or cannot be reached densely from the one before.
+int check_path_dense(const OmplProblem& problem, const std::vector<std::vector<double>>& path);
+
 }  // namespace saycan::sim

@@ -17,11 +17,12 @@ RobotProfile RobotProfile::load(const std::filesystem::path& file) {
   p.arm_base_link = arm.at("base_link").string();
   p.arm_tip_link = arm.at("tip_link").string();
   const auto gripper = root.at("gripper");
-  gripper.require_object({"link", "finger_joint", "open", "closed"});
+  gripper.require_object({"link", "finger_joint", "open", "closed", "max_opening"});
   p.gripper_link = gripper.at("link").string();
   p.finger_joint = gripper.at("finger_joint").string();
   p.gripper_open = gripper.at("open").number();
   p.gripper_closed = gripper.at("closed").number();
+  p.gripper_max_opening = gripper.at("max_opening").positive();
   if (root.has("poses")) {
     const auto poses = root.at("poses");
     if (!poses.value().is_object()) poses.fail("expected an object of named arm poses");

@@ -43,6 +43,20 @@ Shape read_shape_checked(const JsonReader& entry) {
   }
 }
 
+std::vector<PlacedShape> read_placed_shapes(const JsonReader& shapes) {
+  if (shapes.size() == 0) shapes.fail("expected at least one shape");
+  std::vector<PlacedShape> out;
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    const auto s = shapes.at(k);
+    s.require_object({"box", "cylinder", "sphere", "at"});
+    PlacedShape placed;
+    placed.shape = read_shape_checked(s);
+    placed.origin.translation() = s.at("at").numbers(3);
+    out.push_back(std::move(placed));
+  }
+  return out;
+}
+
 Eigen::Vector3d half_extents(const Shape& s) {
   switch (s.kind) {
     case Shape::Kind::Box: return 0.5 * s.dimensions;
@@ -60,7 +74,7 @@ double SceneObject::height() const { return 2.0 * half_extents(shape).z(); }
 Scene Scene::load(const std::filesystem::path& file) {
   const auto json = JsonReader::parse_file(file);
   const JsonReader root(json, file.filename().string());
-  root.require_object({"name", "floor", "start", "furniture", "locations", "objects"});
+  root.require_object({"name", "floor", "start", "furniture", "locations", "objects", "drawers"});
   Scene scene;
   scene.name_ = root.has("name") ? root.at("name").string() : file.stem().string();
 
@@ -78,16 +92,7 @@ Scene Scene::load(const std::filesystem::path& file) {
     Furniture item;
     item.name = f.at("name").string();
     if (!names.insert(item.name).second) f.fail("the name '" + item.name + "' is used twice");
-    const auto shapes = f.at("shapes");
-    if (shapes.size() == 0) shapes.fail("expected at least one shape");
-    for (std::size_t k = 0; k < shapes.size(); ++k) {
-      const auto s = shapes.at(k);
-      s.require_object({"box", "cylinder", "sphere", "at"});
-      PlacedShape placed;
-      placed.shape = read_shape_checked(s);
-      placed.origin.translation() = s.at("at").numbers(3);
-      item.shapes.push_back(std::move(placed));
-    }
+    item.shapes = read_placed_shapes(f.at("shapes"));
     scene.furniture_.push_back(std::move(item));
   }
 
@@ -95,7 +100,7 @@ Scene Scene::load(const std::filesystem::path& file) {
   const auto locations = root.at("locations");
   for (std::size_t i = 0; i < locations.size(); ++i) {
     const auto l = locations.at(i);
-    l.require_object({"name", "kind", "nav", "surface"});
+    l.require_object({"name", "kind", "nav", "surface", "release"});
     Location loc;
     loc.name = l.at("name").string();
     if (!location_names.insert(loc.name).second) l.fail("the location '" + loc.name + "' is defined twice");
@@ -109,6 +114,7 @@ Scene Scene::load(const std::filesystem::path& file) {
       if ((surface.max.array() <= surface.min.array()).any()) s.fail("max must exceed min on both axes");
       loc.surface = surface;
     }
+    if (l.has("release")) loc.release = l.at("release").numbers(3);
     scene.locations_.push_back(std::move(loc));
   }
 
@@ -141,6 +147,30 @@ Scene Scene::load(const std::filesystem::path& file) {
       if ((gap.array() < 0).all()) o.fail("'" + obj.name + "' overlaps '" + other.name + "' on '" + obj.place + "'");
     }
     scene.objects_.push_back(std::move(obj));
+  }
+  if (root.has("drawers")) {
+    const auto drawers = root.at("drawers");
+    for (std::size_t i = 0; i < drawers.size(); ++i) {
+      const auto d = drawers.at(i);
+      d.require_object({"name", "location", "axis", "travel", "approach", "shapes", "handle", "interior"});
+      Drawer drawer;
+      drawer.name = d.at("name").string();
+      if (!names.insert(drawer.name).second) d.fail("the name '" + drawer.name + "' is used twice");
+      drawer.location = d.at("location").string();
+      if (!location_names.count(drawer.location)) d.at("location").fail("no location named '" + drawer.location + "'");
+      drawer.axis = d.at("axis").numbers(3);
+      if (drawer.axis.norm() < 1e-9) d.at("axis").fail("must not be zero");
+      drawer.axis.normalize();
+      drawer.travel = d.at("travel").positive();
+      const auto approach = d.at("approach").numbers(3);
+      drawer.approach = {approach[0], approach[1], approach[2]};
+      drawer.shapes = read_placed_shapes(d.at("shapes"));
+      drawer.handle = d.at("handle").numbers(3);
+      const auto interior = d.at("interior");
+      interior.require_object({"min", "max", "height"});
+      drawer.interior = {interior.at("min").numbers(2), interior.at("max").numbers(2), interior.at("height").positive()};
+      scene.drawers_.push_back(std::move(drawer));
+    }
   }
   return scene;
 }
@@ -182,6 +212,7 @@ BasePose Scene::approach_pose(const Location& location, const Eigen::Vector2d& x
 
 void Scene::populate(CollisionWorld& world) const {
   for (const auto& f : furniture_) world.add_obstacle(f.name, f.shapes, Eigen::Isometry3d::Identity());
+  for (const auto& d : drawers_) world.add_obstacle(d.name, d.shapes, d.pose(0.0));
   for (const auto& o : objects_) world.add_obstacle(o.name, {PlacedShape{o.shape, Eigen::Isometry3d::Identity()}}, o.pose);
 }
 

@@ -36,6 +36,22 @@ struct Location {
   std::string kind;  // counter, table, person, bin
   BasePose nav;      // where the base stands to work there
   std::optional<Surface> surface;
+  std::optional<Eigen::Vector3d> release;  // where a held object is let go: a hand, a bin's mouth
+};
+
+// A drawer slides along `axis` from closed (0) to open (`travel`). Its shapes, handle and
+// interior are given closed, in the world frame; its obstacle's pose is the slide.
+struct Drawer {
+  std::string name;
+  std::string location;  // the location it belongs to
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  double travel = 0.0;
+  BasePose approach;     // where the base stands to pull or push it
+  std::vector<PlacedShape> shapes;
+  Eigen::Vector3d handle = Eigen::Vector3d::Zero();
+  Surface interior;      // its floor, closed
+
+  Eigen::Isometry3d pose(double opening) const { return Eigen::Isometry3d(Eigen::Translation3d(axis * opening)); }
 };
 
 struct SceneObject {
@@ -59,6 +75,7 @@ class Scene {
   const std::vector<Furniture>& furniture() const { return furniture_; }
   const std::vector<Location>& locations() const { return locations_; }
   const std::vector<SceneObject>& objects() const { return objects_; }
+  const std::vector<Drawer>& drawers() const { return drawers_; }
 
   const Location& location(const std::string& name) const;  // throws SimError listing names
   const SceneObject& object(const std::string& name) const;
@@ -68,7 +85,7 @@ class Scene {
   // step along a counter. Without a surface it is the navigation pose.
   BasePose approach_pose(const Location& location, const Eigen::Vector2d& xy) const;
 
-  // Adds the furniture and every object at its default pose.
+  // Adds the furniture, the drawers (closed) and every object at its default pose.
   void populate(CollisionWorld& world) const;
 
  private:
@@ -78,6 +95,7 @@ class Scene {
   std::vector<Furniture> furniture_;
   std::vector<Location> locations_;
   std::vector<SceneObject> objects_;
+  std::vector<Drawer> drawers_;
 };
 
 }  // namespace saycan::sim

@@ -8,7 +8,22 @@ SimulatedRobot::SimulatedRobot(const Robot& robot, const Scene& scene)
   state_.base = scene.location(scene.start_location()).nav;
   state_.q = robot.model->neutral_positions();
   if (robot.profile.arm_poses.count("tucked")) robot.arm->insert(robot.arm_pose("tucked"), state_.q);
-  state_.q[robot.model->joints()[robot.model->joint_index(robot.profile.finger_joint)].variable] = robot.profile.gripper_open;
+  set_fingers(robot.profile.gripper_open);
+}
+
+void SimulatedRobot::set_fingers(double value) {
+  state_.q[robot_.model->joints()[robot_.model->joint_index(robot_.profile.finger_joint)].variable] = value;
+}
+
+void SimulatedRobot::grasp(const std::string& obstacle) {
+  world_.attach(obstacle, robot_.profile.gripper_link, state_);
+  set_fingers(robot_.profile.gripper_closed);
+}
+
+std::optional<std::string> SimulatedRobot::release() {
+  auto name = world_.detach(state_);
+  set_fingers(robot_.profile.gripper_open);
+  return name;
 }
 
 template <class Waypoint>
@@ -33,22 +48,26 @@ MotionReport SimulatedRobot::move_base(const BasePose& goal, const MotionOptions
   return execute(plan, trajectory);
 }
 
-MotionReport SimulatedRobot::move_arm(const Eigen::VectorXd& arm_goal, const MotionOptions& options) {
-  ArmPlanner planner(world_, *robot_.arm);
-  const auto plan = planner.plan_to_joints(state_, arm_goal, options);
+MotionReport SimulatedRobot::execute_arm(const ArmPlan& plan) {
   if (!plan.ok()) return execute(plan, ArmTrajectory{});
   const auto trajectory = time_parameterize(plan.waypoints, robot_.arm->max_velocity());
   robot_.arm->insert(trajectory.points.back(), state_.q);
   return execute(plan, trajectory);
 }
 
+MotionReport SimulatedRobot::move_arm(const Eigen::VectorXd& arm_goal, const MotionOptions& options) {
+  ArmPlanner planner(world_, *robot_.arm);
+  return execute_arm(planner.plan_to_joints(state_, arm_goal, options));
+}
+
 MotionReport SimulatedRobot::move_arm_to_pose(const Eigen::Isometry3d& tip_in_world, const MotionOptions& options) {
   ArmPlanner planner(world_, *robot_.arm);
-  const auto plan = planner.plan_to_pose(state_, tip_in_world, options);
-  if (!plan.ok()) return execute(plan, ArmTrajectory{});
-  const auto trajectory = time_parameterize(plan.waypoints, robot_.arm->max_velocity());
-  robot_.arm->insert(trajectory.points.back(), state_.q);
-  return execute(plan, trajectory);
+  return execute_arm(planner.plan_to_pose(state_, tip_in_world, options));
+}
+
+MotionReport SimulatedRobot::move_arm_straight(const Eigen::Isometry3d& tip_in_world) {
+  ArmPlanner planner(world_, *robot_.arm);
+  return execute_arm(planner.plan_cartesian(state_, tip_in_world));
 }
 
 Eigen::Isometry3d SimulatedRobot::tip_pose() {

@@ -38,12 +38,21 @@ class SimulatedRobot {
   MotionReport move_base(const BasePose& goal, const MotionOptions& options = {});
   MotionReport move_arm(const Eigen::VectorXd& arm_goal, const MotionOptions& options = {});
   MotionReport move_arm_to_pose(const Eigen::Isometry3d& tip_in_world, const MotionOptions& options = {});
+  MotionReport move_arm_straight(const Eigen::Isometry3d& tip_in_world);
+
+  // Closes the fingers on `obstacle` and holds it: from now on it moves with the gripper.
+  void grasp(const std::string& obstacle);
+  // Opens the fingers; what was held stays where it is now. Returns its name, if any.
+  std::optional<std::string> release();
+  const std::optional<std::string>& held() const { return world_.held(); }
 
   Eigen::Isometry3d tip_pose();  // the arm tip in the world at the current state
 
  private:
   template <class Waypoint>
   MotionReport execute(const Plan<Waypoint>& plan, const Trajectory<Waypoint>& trajectory);
+  MotionReport execute_arm(const ArmPlan& plan);
+  void set_fingers(double value);
 
   const Robot& robot_;
   const Scene& scene_;

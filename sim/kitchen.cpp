@@ -1,0 +1,252 @@
+#include "sim/kitchen.hpp"
+
+#include "sim/error.hpp"
+#include "sim/grasp_pose.hpp"
+#include "sim/motion_bound.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace saycan::sim {
+namespace {
+
+constexpr double kAtLocationDistance = 0.45;  // m from a location's working line
+constexpr double kAtLocationHeading = 0.6;    // rad from its heading
+constexpr double kOnSurfaceTolerance = 0.03;  // m between an object's bottom and a surface
+
+double footprint_radius(const SceneObject& o) {
+  const auto& d = o.shape.dimensions;
+  switch (o.shape.kind) {
+    case Shape::Kind::Box: return 0.5 * std::hypot(d.x(), d.y());
+    case Shape::Kind::Cylinder:
+    case Shape::Kind::Sphere: return d.x();
+    case Shape::Kind::Mesh: break;
+  }
+  return o.shape.bounding_radius;
+}
+
+}  // namespace
+
+Kitchen::Kitchen(const Robot& robot, const Scene& scene, std::uint64_t seed) : sim_(robot, scene), rng_(seed) {
+  for (const auto& d : scene.drawers()) drawer_openings_[d.name] = 0.0;
+}
+
+std::optional<std::string> Kitchen::robot_location() {
+  const BasePose b = sim_.state().base;
+  const Eigen::Vector2d here(b.x, b.y);
+  std::optional<std::string> best;
+  double best_distance = kAtLocationDistance;
+  auto consider = [&](const std::string& name, const BasePose& p) {
+    const double d = (Eigen::Vector2d(p.x, p.y) - here).norm();
+    if (d <= best_distance && std::abs(angle_difference(p.theta, b.theta)) <= kAtLocationHeading) {
+      best_distance = d;
+      best = name;
+    }
+  };
+  for (const auto& loc : scene().locations()) consider(loc.name, scene().approach_pose(loc, here));
+  for (const auto& d : scene().drawers()) consider(d.location, d.approach);
+  return best;
+}
+
+Eigen::Isometry3d Kitchen::object_pose(const std::string& object) {
+  if (world().held() == object) return world().held_pose(sim_.state());
+  if (!world().has_obstacle(object)) throw SimError("the " + object + " is not in the world (it is at the " + place_of(object) + ")");
+  return world().obstacle_pose(object);
+}
+
+std::string Kitchen::place_of(const std::string& object) {
+  if (auto it = away_.find(object); it != away_.end()) return it->second;
+  if (world().held() == object) return "gripper";
+  const auto& o = scene().object(object);
+  const Eigen::Vector3d p = world().obstacle_pose(object).translation();
+  const double bottom = p.z() - 0.5 * o.height();
+  for (const auto& d : scene().drawers()) {
+    const Eigen::Vector3d slide = d.axis * drawer_opening(d.name);
+    Surface floor = d.interior;
+    floor.min += slide.head<2>();
+    floor.max += slide.head<2>();
+    if (floor.contains(p.head<2>()) && std::abs(bottom - (d.interior.height + slide.z())) < kOnSurfaceTolerance) return d.name;
+  }
+  for (const auto& loc : scene().locations()) {
+    if (loc.surface && loc.surface->contains(p.head<2>()) && std::abs(bottom - loc.surface->height) < kOnSurfaceTolerance) return loc.name;
+  }
+  return "floor";
+}
+
+SymbolicState Kitchen::symbolic() {
+  SymbolicState s;
+  s.robot_at = robot_location();
+  s.holding = world().held();
+  for (const auto& o : scene().objects()) s.objects[o.name] = place_of(o.name);
+  for (const auto& d : scene().drawers()) s.drawers_open[d.name] = drawer_open(d.name);
+  return s;
+}
+
+double Kitchen::drawer_opening(const std::string& drawer) const {
+  auto it = drawer_openings_.find(drawer);
+  if (it == drawer_openings_.end()) throw SimError("the scene has no drawer '" + drawer + "'");
+  return it->second;
+}
+
+bool Kitchen::drawer_open(const std::string& drawer) const {
+  for (const auto& d : scene().drawers()) {
+    if (d.name == drawer) return drawer_opening(drawer) > 0.5 * d.travel;
+  }
+  throw SimError("the scene has no drawer '" + drawer + "'");
+}
+
+const Drawer* Kitchen::drawer_at(const std::string& location) const {
+  for (const auto& d : scene().drawers()) {
+    if (d.location == location) return &d;
+  }
+  return nullptr;
+}
+
+void Kitchen::set_drawer_opening(const std::string& drawer, double opening) {
+  const Drawer* d = nullptr;
+  for (const auto& candidate : scene().drawers()) d = candidate.name == drawer ? &candidate : d;
+  if (d == nullptr) throw SimError("the scene has no drawer '" + drawer + "'");
+  opening = std::clamp(opening, 0.0, d->travel);
+  std::vector<std::string> inside;
+  for (const auto& o : scene().objects()) {
+    if (world().has_obstacle(o.name) && place_of(o.name) == drawer) inside.push_back(o.name);
+  }
+  const Eigen::Vector3d shift = d->axis * (opening - drawer_openings_[drawer]);
+  drawer_openings_[drawer] = opening;
+  if (world().held() != drawer) world().set_obstacle_pose(drawer, d->pose(opening));
+  for (const auto& name : inside) {
+    world().set_obstacle_pose(name, Eigen::Translation3d(shift) * world().obstacle_pose(name));
+  }
+}
+
+void Kitchen::send_away(const std::string& object, const std::string& place) {
+  if (world().held() == object) throw SimError("the " + object + " is still in the gripper");
+  world().remove_obstacle(object);
+  away_[object] = place;
+}
+
+void Kitchen::perturb_base() {
+  if (!noise.enabled) return;
+  RobotState s = sim_.state();
+  std::normal_distribution<double> position(0.0, noise.base_position_sigma), heading(0.0, noise.base_heading_sigma);
+  s.base.x += position(rng_);
+  s.base.y += position(rng_);
+  s.base.theta = std::remainder(s.base.theta + heading(rng_), 2.0 * std::numbers::pi);
+  if (!world().in_collision(s)) sim_.set_state(s);
+}
+
+bool Kitchen::place_object(const SceneObject& object, const std::string& place) {
+  // Candidate spots over the whole surface, including its back edge; one time in three next
+  // to an object already there, so that clutter is common.
+  const Surface* surface = nullptr;
+  double lift = 0.0;
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+  for (const auto& loc : scene().locations()) surface = loc.name == place && loc.surface ? &*loc.surface : surface;
+  for (const auto& d : scene().drawers()) {
+    if (d.name != place) continue;
+    surface = &d.interior;
+    const Eigen::Vector3d slide = d.axis * drawer_opening(d.name);
+    shift = slide.head<2>();
+    lift = slide.z();
+  }
+  if (surface == nullptr) return false;
+  const double r = footprint_radius(object);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::string> neighbours;
+  for (const auto& o : scene().objects()) {
+    if (o.name != object.name && world().has_obstacle(o.name) && place_of(o.name) == place) neighbours.push_back(o.name);
+  }
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    Eigen::Vector2d xy;
+    if (!neighbours.empty() && unit(rng_) < 1.0 / 3.0) {
+      const auto& n = neighbours[std::uniform_int_distribution<std::size_t>(0, neighbours.size() - 1)(rng_)];
+      const double angle = 2.0 * std::numbers::pi * unit(rng_);
+      xy = world().obstacle_pose(n).translation().head<2>() + (r + footprint_radius(scene().object(n)) + 0.01 + 0.04 * unit(rng_)) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    } else {
+      xy = Eigen::Vector2d(surface->min.x() + r + (surface->max.x() - surface->min.x() - 2 * r) * unit(rng_),
+                           surface->min.y() + r + (surface->max.y() - surface->min.y() - 2 * r) * unit(rng_)) + shift;
+    }
+    Surface shifted = *surface;
+    shifted.min += shift + Eigen::Vector2d::Constant(r);
+    shifted.max += shift - Eigen::Vector2d::Constant(r);
+    if (!shifted.contains(xy)) continue;
+    bool free = true;
+    for (const auto& n : neighbours) {
+      const double gap = (world().obstacle_pose(n).translation().head<2>() - xy).norm() - r - footprint_radius(scene().object(n));
+      free = free && gap > 0.005;
+    }
+    if (!free) continue;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), surface->height + lift + 0.5 * object.height() + 1e-3);
+    if (object.shape.kind == Shape::Kind::Box) pose.linear() = Eigen::AngleAxisd(2.0 * std::numbers::pi * unit(rng_), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    world().set_obstacle_pose(object.name, pose);
+    return true;
+  }
+  return false;
+}
+
+void Kitchen::randomize() {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const auto& d : scene().drawers()) set_drawer_opening(d.name, unit(rng_) < 0.35 ? d.travel : 0.0);
+
+  std::vector<std::string> surfaces;
+  for (const auto& loc : scene().locations()) {
+    if (loc.surface) surfaces.push_back(loc.name);
+  }
+  for (const auto& o : scene().objects()) {
+    const double u = unit(rng_);
+    std::string place;
+    if (u < 0.05) {
+      send_away(o.name, "user");
+      continue;
+    }
+    if (u < 0.10) {
+      send_away(o.name, "trash can");
+      continue;
+    }
+    if (u < 0.18 && !scene().drawers().empty()) place = scene().drawers().front().name;
+    else place = surfaces[std::uniform_int_distribution<std::size_t>(0, surfaces.size() - 1)(rng_)];
+    if (!place_object(o, place)) place_object(o, o.place);
+  }
+
+  // The robot at a random location, anywhere along its working line.
+  const auto& locations = scene().locations();
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const auto& loc = locations[std::uniform_int_distribution<std::size_t>(0, locations.size() - 1)(rng_)];
+    RobotState s = sim_.state();
+    s.base = loc.nav;
+    if (loc.surface) {
+      const Eigen::Vector2d xy(loc.surface->min.x() + (loc.surface->max.x() - loc.surface->min.x()) * unit(rng_),
+                               loc.surface->min.y() + (loc.surface->max.y() - loc.surface->min.y()) * unit(rng_));
+      s.base = scene().approach_pose(loc, xy);
+    }
+    if (!world().in_collision(s)) {
+      sim_.set_state(s);
+      break;
+    }
+  }
+
+  // One time in four the gripper holds something that is still in the world.
+  if (unit(rng_) < 0.25) {
+    std::vector<const SceneObject*> candidates;
+    for (const auto& o : scene().objects()) {
+      if (world().has_obstacle(o.name) && grasp_width(o) <= robot().profile.gripper_max_opening) candidates.push_back(&o);
+    }
+    if (!candidates.empty()) {
+      const auto& o = *candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng_)];
+      const Eigen::Isometry3d before = world().obstacle_pose(o.name);
+      const Eigen::Isometry3d tool = sim_.tip_pose();
+      // Where the object hangs when held the way a top-down grasp takes it.
+      Eigen::Isometry3d held = Eigen::Isometry3d::Identity();
+      held.translation() = tool.translation() + tool.linear().col(2) * (0.5 * o.height() - grasp_depth(o));
+      world().set_obstacle_pose(o.name, held);
+      sim_.grasp(o.name);
+      if (world().in_collision(sim_.state())) {
+        sim_.release();
+        world().set_obstacle_pose(o.name, before);
+      }
+    }
+  }
+}
+
+}  // namespace saycan::sim
