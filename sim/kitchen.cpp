@@ -119,6 +119,61 @@ void Kitchen::set_drawer_opening(const std::string& drawer, double opening) {
   }
 }
 
+MotionReport Kitchen::slide_drawer(const std::string& drawer, double opening) {
+  const Drawer* d = nullptr;
+  for (const auto& candidate : scene().drawers()) d = candidate.name == drawer ? &candidate : d;
+  if (d == nullptr) throw SimError("the scene has no drawer '" + drawer + "'");
+  opening = std::clamp(opening, 0.0, d->travel);
+  const double before = drawer_opening(drawer);
+
+  // What lies in the drawer rides along; it leaves the world for the motion so that the
+  // drawer, held like an object, does not collide with its own contents.
+  std::vector<std::pair<std::string, Eigen::Isometry3d>> contents;
+  for (const auto& o : scene().objects()) {
+    if (world().has_obstacle(o.name) && place_of(o.name) == drawer) contents.emplace_back(o.name, world().obstacle_pose(o.name));
+  }
+  for (const auto& [name, pose] : contents) world().remove_obstacle(name);
+
+  sim_.grasp(drawer);
+  const Eigen::Isometry3d tool = Eigen::Translation3d(d->axis * (opening - before)) * sim_.tip_pose();
+  MotionReport report = sim_.move_arm_straight(tool);
+  sim_.release();
+  const double after = report.ok ? opening : before;
+  drawer_openings_[drawer] = after;
+  world().set_obstacle_pose(drawer, d->pose(after));
+  const Eigen::Translation3d shift(d->axis * (after - before));
+  for (const auto& [name, pose] : contents) {
+    world().add_obstacle(name, {PlacedShape{scene().object(name).shape, Eigen::Isometry3d::Identity()}}, shift * pose);
+  }
+  return report;
+}
+
+void Kitchen::settle(const std::string& object) {
+  const auto& o = scene().object(object);
+  Eigen::Isometry3d pose = world().obstacle_pose(object);
+  const Eigen::Vector2d xy = pose.translation().head<2>();
+  const double bottom = pose.translation().z() - 0.5 * o.height();
+  // The highest floor under the object that is not above it.
+  double floor = 0.0;
+  auto consider = [&](const Surface& s, double lift) {
+    if (s.contains(xy) && s.height + lift <= bottom + kOnSurfaceTolerance) floor = std::max(floor, s.height + lift);
+  };
+  for (const auto& loc : scene().locations()) {
+    if (loc.surface) consider(*loc.surface, 0.0);
+  }
+  for (const auto& d : scene().drawers()) {
+    const Eigen::Vector3d slide = d.axis * drawer_opening(d.name);
+    Surface s = d.interior;
+    s.min += slide.head<2>();
+    s.max += slide.head<2>();
+    consider(s, slide.z());
+  }
+  const Eigen::Vector3d x = pose.linear().col(0);
+  pose.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pose.translation().z() = floor + 0.5 * o.height() + 1e-3;
+  world().set_obstacle_pose(object, pose);
+}
+
 void Kitchen::send_away(const std::string& object, const std::string& place) {
   if (world().held() == object) throw SimError("the " + object + " is still in the gripper");
   world().remove_obstacle(object);

@@ -51,6 +51,14 @@ class Kitchen {
   bool drawer_open(const std::string& drawer) const;
   const Drawer* drawer_at(const std::string& location) const;  // the drawer of a location, if any
 
+  // Pulls or pushes a drawer whose handle the gripper is at, to `opening`: the gripper grips
+  // the handle and the tool moves in a straight line along the slide, the drawer and what lies
+  // in it moving along. Nothing moves when the motion is impossible.
+  MotionReport slide_drawer(const std::string& drawer, double opening);
+
+  // Lets go of an object on whatever lies under it (a surface or a drawer's floor), upright.
+  void settle(const std::string& object);
+
   // An object leaves the collision world for a place that is not a surface (the user's
   // hand, the trash can); the gripper must not hold it.
   void send_away(const std::string& object, const std::string& place);

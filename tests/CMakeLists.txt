@@ -13,3 +13,9 @@ add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test
 
 # The micro-benchmarks still run (briefly): a benchmark that no longer builds or crashes fails.
 add_test(NAME motion_micro_bench_runs COMMAND motion_micro_bench --benchmark_min_time=0.01)
+
+file(GLOB SKILLS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/skills/*_test.cpp)
+add_executable(skills_tests ${SKILLS_TEST_SOURCES})
+target_link_libraries(skills_tests PRIVATE saycan_skills GTest::gtest_main)
+target_compile_definitions(skills_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
+gtest_discover_tests(skills_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,66 @@
+#include "skills/drawer_skill.hpp"
+
+#include "skills/execution.hpp"
+#include "skills/pick_skill.hpp"
+
+namespace saycan::skills {
+namespace {
+
+constexpr double kOperatingDistance = 1.0;  // m from where the base stands to work the drawer
+
+// The tool faces the handle along the slide, fingers closing vertically across the bar.
+Eigen::Isometry3d handle_grip(const sim::Drawer& d, double opening) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d z = -d.axis;
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitZ();
+  pose.linear().col(0) = y.cross(z);
+  pose.linear().col(1) = y;
+  pose.linear().col(2) = z;
+  pose.translation() = d.handle + d.axis * opening;
+  return pose;
+}
+
+}  // namespace
+
+DrawerSkill::DrawerSkill(const sim::Drawer& drawer, const sim::Location& location, bool open)
+    : Skill((open ? "open the " : "close the ") + drawer.name, {open ? "open drawer" : "close drawer", std::nullopt, attributes_of(location)}),
+      drawer_(drawer.name),
+      location_(location.name),
+      open_(open) {}
+
+SkillOutcome DrawerSkill::execute(sim::Kitchen& kitchen) const {
+  Execution run(kitchen);
+  auto& sim = kitchen.sim();
+  const sim::Drawer* drawer = nullptr;
+  for (const auto& d : kitchen.scene().drawers()) drawer = d.name == drawer_ ? &d : drawer;
+  if (drawer == nullptr) return run.fail("the scene has no " + drawer_);
+  if (const auto& held = sim.held()) return run.fail("the gripper holds the " + *held + " and cannot take the handle");
+  const double opening = kitchen.drawer_opening(drawer_);
+  const double target = open_ ? drawer->travel : 0.0;
+  if (std::abs(opening - target) < 1e-3) return run.fail("the " + drawer_ + " is already " + (open_ ? "open" : "closed"));
+  const auto& base = sim.state().base;
+  if (std::hypot(base.x - drawer->approach.x, base.y - drawer->approach.y) > kOperatingDistance) {
+    return run.fail("the " + drawer_ + " is out of reach from here (it is at the " + location_ + ")");
+  }
+  if (!run.navigate(drawer->approach, "cannot stand in front of the " + drawer_)) return run.outcome();
+  const Eigen::Isometry3d grip = handle_grip(*drawer, opening);
+  const Eigen::Isometry3d before = Eigen::Translation3d(drawer->axis * kApproachDistance) * grip;
+  if (!run.reach(before, "cannot reach the " + drawer_ + " handle") || !run.straight(grip, "cannot take the " + drawer_ + " handle")) {
+    run.recover();
+    return run.outcome();
+  }
+  run.step(kitchen.slide_drawer(drawer_, target), open_ ? "cannot pull the " + drawer_ + " open" : "cannot push the " + drawer_ + " closed");
+  const Eigen::Isometry3d away = Eigen::Translation3d(drawer->axis * kApproachDistance) * handle_grip(*drawer, kitchen.drawer_opening(drawer_));
+  run.straight(away, "cannot let go of the " + drawer_ + " handle");
+  run.tuck("cannot tuck the arm");
+  return run.outcome();
+}
+
+bool DrawerSkill::apply_ideal(sim::SymbolicState& state) const {
+  auto it = state.drawers_open.find(drawer_);
+  if (it == state.drawers_open.end() || it->second == open_ || state.holding || state.robot_at != location_) return false;
+  it->second = open_;
+  return true;
+}
+
+}  // namespace saycan::skills

@@ -1,0 +1,96 @@
+#include "skills/pick_skill.hpp"
+
+#include "sim/grasp_pose.hpp"
+#include "skills/execution.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+namespace saycan::skills {
+namespace {
+constexpr double kHopelessReach = 1.2;  // m: beyond this nothing is tried
+}
+
+double horizontal_reach(sim::Kitchen& kitchen, const Eigen::Vector3d& point) {
+  auto& world = kitchen.world();
+  world.pose(kitchen.sim().state());
+  const Eigen::Vector3d shoulder = world.link_poses_world()[kitchen.robot().arm->base_link()].translation();
+  return (point - shoulder).head<2>().norm();
+}
+
+std::string place_phrase(const std::string& place) {
+  if (place == "user") return "with the user";
+  if (place == "gripper") return "in the gripper";
+  if (place == "floor") return "on the floor";
+  if (place == "trash can" || place == "drawer") return "in the " + place;
+  return "at the " + place;
+}
+
+PickSkill::PickSkill(const sim::SceneObject& object, KitchenLayout layout)
+    : Skill("pick up the " + object.name, {"pick", attributes_of(object), std::nullopt}), object_(object.name), layout_(std::move(layout)) {}
+
+SkillOutcome PickSkill::execute(sim::Kitchen& kitchen) const {
+  Execution run(kitchen);
+  auto& sim = kitchen.sim();
+  if (const auto& held = sim.held()) return run.fail("the gripper already holds the " + *held);
+  const std::string place = kitchen.place_of(object_);
+  if (!kitchen.world().has_obstacle(object_)) return run.fail("the " + object_ + " is not here (it is " + place_phrase(place) + ")");
+  const auto& object = kitchen.scene().object(object_);
+  const double width = sim::grasp_width(object);
+  if (width > kitchen.robot().profile.gripper_max_opening) {
+    std::ostringstream why;
+    why << "the " << object_ << " is too wide for the gripper (" << std::fixed << std::setprecision(1) << width * 100 << " cm)";
+    return run.fail(why.str());
+  }
+  const Eigen::Isometry3d pose = kitchen.object_pose(object_);
+  const double reach = horizontal_reach(kitchen, pose.translation());
+  if (reach > kHopelessReach) {
+    std::ostringstream why;
+    why << "the " << object_ << " is not within reach (it is " << place_phrase(place) << ", " << std::fixed << std::setprecision(1) << reach << " m away)";
+    return run.fail(why.str());
+  }
+
+  const Eigen::Isometry3d grasp = sim::top_down_grasp(object, pose, sim.state().base.theta);
+  const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, kApproachDistance) * grasp;
+  if (!run.reach(above, "cannot bring the gripper above the " + object_)) {
+    run.recover();
+    return run.outcome();
+  }
+  if (!run.straight(grasp, "cannot reach down to the " + object_)) {
+    run.recover();
+    return run.outcome();
+  }
+  if (kitchen.noise.enabled) {
+    const auto& n = kitchen.noise;
+    const double p = n.slip_base + n.slip_per_width * width + n.slip_per_reach * std::max(0.0, reach - 0.4);
+    if (std::uniform_real_distribution<double>(0.0, 1.0)(kitchen.rng()) < p) {
+      run.fail("the " + object_ + " slipped from the gripper");
+      run.straight(above, "cannot lift the gripper");
+      run.recover();
+      return run.outcome();
+    }
+  }
+  sim.grasp(object_);
+  if (!run.straight(above, "cannot lift the " + object_)) {
+    sim.release();
+    kitchen.settle(object_);
+    run.recover();
+    return run.outcome();
+  }
+  run.tuck("cannot carry the " + object_);
+  return run.outcome();
+}
+
+bool PickSkill::apply_ideal(sim::SymbolicState& state) const {
+  if (state.holding) return false;
+  const auto it = state.objects.find(object_);
+  if (it == state.objects.end()) return false;
+  const auto location = layout_.location_of(it->second);
+  if (!location || state.robot_at != *location) return false;
+  if (auto d = state.drawers_open.find(it->second); d != state.drawers_open.end() && !d->second) return false;
+  state.holding = object_;
+  it->second = "gripper";
+  return true;
+}
+
+}  // namespace saycan::skills

@@ -1,0 +1,134 @@
+#include "skills/put_down_skill.hpp"
+
+#include "sim/grasp_pose.hpp"
+#include "skills/execution.hpp"
+#include "skills/pick_skill.hpp"
+
+#include <cmath>
+
+namespace saycan::skills {
+namespace {
+
+constexpr int kSpotSamples = 200;      // candidate spots drawn on the surface
+constexpr int kSpotAttempts = 6;       // of those, how many are tried with the arm
+constexpr double kComfortReach = 0.62; // m from the arm's base: spots beyond are not tried
+constexpr double kNearestSpot = 0.3;   // m: nearer, the arm would fold onto the robot
+constexpr double kSpotClearance = 0.01;
+
+double footprint(const sim::SceneObject& o) {
+  const auto a = attributes_of(o);
+  return 0.5 * a.size.head<2>().norm();
+}
+
+}  // namespace
+
+PutDownSkill::PutDownSkill(const sim::SceneObject& object, KitchenLayout layout)
+    : Skill("put down the " + object.name, {"put down", attributes_of(object), std::nullopt}), object_(object.name), layout_(std::move(layout)) {}
+
+SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
+  Execution run(kitchen);
+  auto& sim = kitchen.sim();
+  const auto& held = sim.held();
+  if (!held) return run.fail("the gripper holds nothing");
+  if (*held != object_) return run.fail("the gripper holds the " + *held + ", not the " + object_);
+  const auto here = kitchen.robot_location();
+  if (!here) return run.fail("the robot is at no place where things can be put down");
+  const auto& location = kitchen.scene().location(*here);
+
+  if (const auto* drawer = kitchen.drawer_at(*here); drawer && kitchen.drawer_open(drawer->name)) {
+    sim::Surface inside = drawer->interior;
+    const Eigen::Vector3d slide = drawer->axis * kitchen.drawer_opening(drawer->name);
+    inside.min += slide.head<2>();
+    inside.max += slide.head<2>();
+    inside.height += slide.z();
+    return place_on(kitchen, run, inside, "the " + drawer->name);
+  }
+  if (location.surface) return place_on(kitchen, run, *location.surface, "the " + location.name);
+  if (!location.release) return run.fail("there is nowhere to put the " + object_ + " down at the " + location.name);
+
+  // Into a hand or a bin: the object is let go where the location says.
+  const Eigen::Isometry3d tool = sim.tip_pose();
+  const Eigen::Isometry3d held_pose = kitchen.world().held_pose(sim.state());
+  Eigen::Isometry3d target = held_pose;
+  target.translation() = *location.release;
+  if (!run.reach(target * held_pose.inverse() * tool, "cannot reach over the " + location.name)) {
+    run.recover();
+    return run.outcome();
+  }
+  sim.release();
+  kitchen.send_away(object_, location.name);
+  run.tuck("cannot tuck the arm");
+  return run.outcome();
+}
+
+SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const std::string& where) const {
+  auto& sim = kitchen.sim();
+  auto& world = kitchen.world();
+  const auto& object = kitchen.scene().object(object_);
+  const double radius = footprint(object);
+  const Eigen::Isometry3d tool = sim.tip_pose();
+  const Eigen::Isometry3d held_pose = world.held_pose(sim.state());
+  const Eigen::Isometry3d tool_from_object = held_pose.inverse() * tool;
+
+  // Spots on the surface, within comfortable reach, clear of what stands there already.
+  std::vector<std::pair<Eigen::Vector2d, double>> others;
+  for (const auto& o : kitchen.scene().objects()) {
+    if (o.name != object_ && world.has_obstacle(o.name)) others.emplace_back(world.obstacle_pose(o.name).translation().head<2>(), footprint(o));
+  }
+  world.pose(sim.state());
+  const Eigen::Vector2d shoulder = world.link_poses_world()[kitchen.robot().arm->base_link()].translation().head<2>();
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::string last_failure = "no free spot within reach";
+  int attempts = 0;
+  for (int sample = 0; sample < kSpotSamples && attempts < kSpotAttempts; ++sample) {
+    // Spots in the arm's comfortable ring ahead of the robot, kept if on the surface.
+    const double angle = sim.state().base.theta + (unit(kitchen.rng()) - 0.5) * 2.4;
+    const double distance = kNearestSpot + (kComfortReach - kNearestSpot) * std::sqrt(unit(kitchen.rng()));
+    const Eigen::Vector2d xy = shoulder + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    if (xy.x() < surface.min.x() + radius || xy.x() > surface.max.x() - radius || xy.y() < surface.min.y() + radius ||
+        xy.y() > surface.max.y() - radius) {
+      continue;
+    }
+    const Eigen::Vector3d spot(xy.x(), xy.y(), surface.height + 0.5 * object.height() + 2e-3);
+    bool clear = true;
+    for (const auto& [p, r] : others) clear = clear && (p - xy).norm() > r + radius + kSpotClearance;
+    if (!clear) continue;
+    ++attempts;
+
+    Eigen::Isometry3d target = held_pose;
+    target.translation() = spot;
+    const Eigen::Isometry3d place = target * tool_from_object;
+    const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, kApproachDistance) * place;
+    const auto there = sim.move_arm_to_pose(above);
+    if (!there.ok) {
+      last_failure = there.reason;
+      continue;
+    }
+    const auto down = sim.move_arm_straight(place);
+    if (!down.ok) {
+      last_failure = down.reason;
+      continue;
+    }
+    sim.release();
+    kitchen.settle(object_);
+    run.straight(above, "cannot lift the gripper off the " + object_);
+    run.tuck("cannot tuck the arm");
+    return run.outcome();
+  }
+  run.fail("cannot put the " + object_ + " down on " + where + ": " + last_failure);
+  run.recover();
+  return run.outcome();
+}
+
+bool PutDownSkill::apply_ideal(sim::SymbolicState& state) const {
+  if (state.holding != object_ || !state.robot_at) return false;
+  std::string destination = *state.robot_at;
+  if (auto d = layout_.location_drawer.find(*state.robot_at); d != layout_.location_drawer.end()) {
+    if (auto open = state.drawers_open.find(d->second); open != state.drawers_open.end() && open->second) destination = d->second;
+  }
+  state.objects[object_] = destination;
+  state.holding.reset();
+  return true;
+}
+
+}  // namespace saycan::skills

@@ -1,0 +1,30 @@
+#include "skills/skill_registry.hpp"
+
+#include <stdexcept>
+
+namespace saycan::skills {
+
+void SkillRegistry::add(std::shared_ptr<const Skill> skill, std::string origin) {
+  if (!skill || skill->text().empty()) throw std::invalid_argument("a skill needs a non-empty text");
+  for (const auto& e : entries_) {
+    if (e.skill->text() == skill->text()) {
+      throw std::invalid_argument("the skill '" + skill->text() + "' is already registered (" + e.origin + ")");
+    }
+  }
+  entries_.push_back({std::move(skill), std::move(origin)});
+}
+
+const Skill* SkillRegistry::find(std::string_view text) const {
+  for (const auto& e : entries_) {
+    if (e.skill->text() == text) return e.skill.get();
+  }
+  return nullptr;
+}
+
+const Skill& SkillRegistry::at(std::string_view text) const {
+  const Skill* s = find(text);
+  if (s == nullptr) throw std::out_of_range("unknown skill '" + std::string(text) + "'");
+  return *s;
+}
+
+}  // namespace saycan::skills
