@@ -264,15 +264,21 @@ void Kitchen::randomize() {
     if (!place_object(o, place)) place_object(o, o.place);
   }
 
-  // The robot at a random location, anywhere along its working line.
+  // The robot at a random location, anywhere along its working line; half the time in front
+  // of an object there, as a search for it would leave it.
   const auto& locations = scene().locations();
   for (int attempt = 0; attempt < 20; ++attempt) {
     const auto& loc = locations[std::uniform_int_distribution<std::size_t>(0, locations.size() - 1)(rng_)];
     RobotState s = sim_.state();
     s.base = loc.nav;
     if (loc.surface) {
-      const Eigen::Vector2d xy(loc.surface->min.x() + (loc.surface->max.x() - loc.surface->min.x()) * unit(rng_),
-                               loc.surface->min.y() + (loc.surface->max.y() - loc.surface->min.y()) * unit(rng_));
+      Eigen::Vector2d xy(loc.surface->min.x() + (loc.surface->max.x() - loc.surface->min.x()) * unit(rng_),
+                         loc.surface->min.y() + (loc.surface->max.y() - loc.surface->min.y()) * unit(rng_));
+      std::vector<Eigen::Vector2d> there;
+      for (const auto& o : scene().objects()) {
+        if (world().has_obstacle(o.name) && place_of(o.name) == loc.name) there.push_back(world().obstacle_pose(o.name).translation().head<2>());
+      }
+      if (!there.empty() && unit(rng_) < 0.5) xy = there[std::uniform_int_distribution<std::size_t>(0, there.size() - 1)(rng_)];
       s.base = scene().approach_pose(loc, xy);
     }
     if (!world().in_collision(s)) {
@@ -290,15 +296,26 @@ void Kitchen::randomize() {
     if (!candidates.empty()) {
       const auto& o = *candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng_)];
       const Eigen::Isometry3d before = world().obstacle_pose(o.name);
+      const RobotState empty_handed = sim_.state();
+      if (robot().profile.arm_poses.count("carry")) {
+        RobotState carrying = empty_handed;
+        robot().arm->insert(robot().arm_pose("carry"), carrying.q);
+        sim_.set_state(carrying);
+      }
       const Eigen::Isometry3d tool = sim_.tip_pose();
       // Where the object hangs when held the way a top-down grasp takes it.
+      // A box's narrow side lies across the fingers, which close along the tool's y axis.
       Eigen::Isometry3d held = Eigen::Isometry3d::Identity();
       held.translation() = tool.translation() + tool.linear().col(2) * (0.5 * o.height() - grasp_depth(o));
+      const Eigen::Vector3d x = tool.linear().col(0);
+      const double narrow_across = o.shape.dimensions.x() <= o.shape.dimensions.y() ? std::numbers::pi / 2 : 0.0;
+      held.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()) + (o.shape.kind == Shape::Kind::Box ? narrow_across : 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
       world().set_obstacle_pose(o.name, held);
       sim_.grasp(o.name);
       if (world().in_collision(sim_.state())) {
         sim_.release();
         world().set_obstacle_pose(o.name, before);
+        sim_.set_state(empty_handed);
       }
     }
   }

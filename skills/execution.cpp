@@ -22,8 +22,9 @@ bool Execution::navigate(const sim::BasePose& goal, const std::string& what) {
 }
 
 bool Execution::tuck(const std::string& what) {
+  // Something held hangs below the gripper: carried forward, it clears the robot's body.
   const auto& arm = *kitchen_.robot().arm;
-  const Eigen::VectorXd& tucked = kitchen_.robot().arm_pose("tucked");
+  const Eigen::VectorXd& tucked = kitchen_.robot().arm_pose(kitchen_.sim().held() ? "carry" : "tucked");
   if ((arm.extract(kitchen_.sim().state().q) - tucked).cwiseAbs().maxCoeff() < 1e-6) return true;
   return step(kitchen_.sim().move_arm(tucked), what);
 }

@@ -17,7 +17,7 @@ class Execution {
   // Each returns false after recording the failure as "WHAT: the motion's reason".
   bool step(const sim::MotionReport& report, const std::string& what);
   bool navigate(const sim::BasePose& goal, const std::string& what);  // the noise model applies
-  bool tuck(const std::string& what);                                 // arm to its tucked pose
+  bool tuck(const std::string& what);  // arm tucked, or in its carry pose when it holds something
   bool straight(const Eigen::Isometry3d& tool, const std::string& what);
   bool reach(const Eigen::Isometry3d& tool, const std::string& what);
 
