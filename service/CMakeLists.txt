@@ -5,5 +5,7 @@ add_executable(saycan
   world_loading.cpp
   motion_demo_command.cpp
   bench_motion_command.cpp
+  bench_skills_command.cpp
+  world_command.cpp
 )
-target_link_libraries(saycan PRIVATE saycan_sim saycan_bench)
+target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_bench)

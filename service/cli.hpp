@@ -52,5 +52,7 @@ inline constexpr const char* kWorldOptionsHelp =
 
 Command motion_demo_command();
 Command bench_motion_command();
+Command bench_skills_command();
+Command world_command();
 
 }  // namespace saycan::cli

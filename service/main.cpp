@@ -8,7 +8,8 @@
 namespace {
 
 std::vector<saycan::cli::Command> command_table() {
-  return {saycan::cli::motion_demo_command(), saycan::cli::bench_motion_command()};
+  return {saycan::cli::motion_demo_command(), saycan::cli::bench_motion_command(), saycan::cli::world_command(),
+          saycan::cli::bench_skills_command()};
 }
 
 void print_overview(const std::vector<saycan::cli::Command>& table) {

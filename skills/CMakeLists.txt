@@ -9,5 +9,6 @@ add_library(saycan_skills
   put_down_skill.cpp
   drawer_skill.cpp
   builtin_skills.cpp
+  skill_sampler.cpp
 )
 target_link_libraries(saycan_skills PUBLIC saycan_sim)

@@ -2,6 +2,7 @@
 // leaves is exactly what its ideal effect gives. This is what lets plan success (ideal
 // effects) and execution success (the simulation) be compared at all.
 #include "skills/builtin_skills.hpp"
+#include "skills/skill_sampler.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,24 +32,7 @@ TEST(SkillConsistency, ExecutionAgreesWithIdealEffectsOverRandomStates) {
     sim::Kitchen kitchen(robot, scene, static_cast<std::uint64_t>(i) + 1);
     kitchen.randomize();
     const auto before = kitchen.symbolic();
-    // Mostly skills the ideal model allows, a family drawn first so that rare ones (put
-    // down needs something held) are compared as often as common ones; the rest anything.
-    std::map<std::string, std::vector<const skills::Skill*>> possible;
-    std::vector<const skills::Skill*> any;
-    for (const auto& e : registry.entries()) {
-      any.push_back(e.skill.get());
-      auto probe = before;
-      if (e.skill->apply_ideal(probe)) possible[e.skill->family()].push_back(e.skill.get());
-    }
-    const skills::Skill* chosen = nullptr;
-    if (!possible.empty() && std::uniform_real_distribution<double>(0, 1)(rng) < 0.8) {
-      auto family = possible.begin();
-      std::advance(family, std::uniform_int_distribution<std::size_t>(0, possible.size() - 1)(rng));
-      chosen = family->second[std::uniform_int_distribution<std::size_t>(0, family->second.size() - 1)(rng)];
-    } else {
-      chosen = any[std::uniform_int_distribution<std::size_t>(0, any.size() - 1)(rng)];
-    }
-    const skills::Skill& skill = *chosen;
+    const skills::Skill& skill = skills::sample_skill(registry, before, rng);
 
     auto expected = before;
     const bool ideal = skill.apply_ideal(expected);
