@@ -130,3 +130,26 @@ TEST_F(SkillFamilies, DoneDoesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(SkillFamilies, WithNoiseAGraspSometimesSlips) {
+  int slipped = 0, held = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    sim::Kitchen k(*robot_, *scene_, seed);
+    k.noise.enabled = true;
+    k.noise.slip_base = 0.3;  // exaggerated, so that a few tries show both outcomes
+    ASSERT_TRUE(registry_->at("find a water bottle").execute(k).ok);
+    const auto o = registry_->at("pick up the water bottle").execute(k);
+    if (o.ok) ++held;
+    if (o.reason == "the water bottle slipped from the gripper") {
+      ++slipped;
+      EXPECT_FALSE(k.sim().held());
+      EXPECT_EQ(k.place_of("water bottle"), "far counter");
+    }
+  }
+  EXPECT_GT(slipped, 0);
+  EXPECT_GT(held, 0);
+}
+
+}  // namespace

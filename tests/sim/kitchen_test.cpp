@@ -1,0 +1,137 @@
+// The kitchen's state: the symbolic view derived from geometry, seeded randomisation that
+// yields valid and varied states, the drawer's slide carrying its contents, and noise.
+#include "sim/error.hpp"
+#include "sim/kitchen.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace saycan::sim;
+
+namespace {
+
+class KitchenTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    robot_ = new Robot(Robot::load(SAYCAN_MODELS_DIR "/robot/saycan_robot.json"));
+    scene_ = new Scene(Scene::load(SAYCAN_MODELS_DIR "/scenes/kitchen.json"));
+  }
+  static void TearDownTestSuite() {
+    delete scene_;
+    delete robot_;
+  }
+  static Robot* robot_;
+  static Scene* scene_;
+};
+
+Robot* KitchenTest::robot_ = nullptr;
+Scene* KitchenTest::scene_ = nullptr;
+
+TEST_F(KitchenTest, DefaultSymbolicStateIsTheScenesPlacement) {
+  Kitchen k(*robot_, *scene_);
+  const auto s = k.symbolic();
+  EXPECT_EQ(s.robot_at, "close counter");
+  EXPECT_FALSE(s.holding);
+  EXPECT_EQ(s.drawers_open.at("drawer"), false);
+  ASSERT_EQ(s.objects.size(), 15u);
+  for (const auto& o : scene_->objects()) EXPECT_EQ(s.objects.at(o.name), o.place) << o.name;
+}
+
+TEST_F(KitchenTest, RandomisationIsSeeded) {
+  Kitchen a(*robot_, *scene_, 5), b(*robot_, *scene_, 5), c(*robot_, *scene_, 6);
+  a.randomize();
+  b.randomize();
+  c.randomize();
+  EXPECT_EQ(a.symbolic(), b.symbolic());
+  EXPECT_EQ(a.sim().state().base.x, b.sim().state().base.x);
+  for (const auto& o : scene_->objects()) {
+    if (a.world().has_obstacle(o.name)) {
+      EXPECT_TRUE(a.object_pose(o.name).isApprox(b.object_pose(o.name))) << o.name;
+    }
+  }
+  bool differs = !(a.symbolic() == c.symbolic());
+  for (const auto& o : scene_->objects()) {
+    if (a.world().has_obstacle(o.name) && c.world().has_obstacle(o.name)) differs = differs || !a.object_pose(o.name).isApprox(c.object_pose(o.name));
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST_F(KitchenTest, RandomStatesAreValidAndVaried) {
+  std::set<std::string> places, robot_places;
+  int holding = 0, drawer_open = 0, near_back_edge = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    Kitchen k(*robot_, *scene_, seed);
+    k.randomize();
+    ASSERT_FALSE(k.world().in_collision(k.sim().state())) << "seed " << seed << ": " << k.world().check(k.sim().state()).first;
+    const auto s = k.symbolic();
+    ASSERT_TRUE(s.robot_at) << "seed " << seed;
+    robot_places.insert(*s.robot_at);
+    holding += s.holding ? 1 : 0;
+    drawer_open += s.drawers_open.at("drawer") ? 1 : 0;
+    for (const auto& [name, place] : s.objects) {
+      places.insert(place);
+      ASSERT_NE(place, "floor") << "seed " << seed << ": " << name;
+      if (place == "close counter" || place == "far counter") {
+        near_back_edge += k.object_pose(name).translation().y() > 4.8 ? 1 : 0;
+      }
+    }
+    // No two objects in the world touch.
+    for (const auto& a : scene_->objects()) {
+      if (!k.world().has_obstacle(a.name)) continue;
+      CollisionWorld probe(k.world());
+      const auto pose = probe.obstacle_pose(a.name);
+      probe.remove_obstacle(a.name);
+      for (const auto& b : scene_->objects()) {
+        if (b.name == a.name || !probe.has_obstacle(b.name)) continue;
+        const double gap = (probe.obstacle_pose(b.name).translation() - pose.translation()).head<2>().norm();
+        EXPECT_GT(gap, 0.02) << "seed " << seed << ": " << a.name << " on " << b.name;
+      }
+    }
+  }
+  EXPECT_EQ(robot_places.size(), scene_->locations().size());
+  for (const char* p : {"close counter", "far counter", "table", "drawer", "user", "trash can", "gripper"}) EXPECT_TRUE(places.count(p)) << p;
+  EXPECT_GT(holding, 20);
+  EXPECT_GT(drawer_open, 40);
+  EXPECT_GT(near_back_edge, 20);
+}
+
+TEST_F(KitchenTest, DrawerCarriesWhatLiesInIt) {
+  Kitchen k(*robot_, *scene_);
+  const auto& d = scene_->drawers().front();
+  Eigen::Isometry3d inside = Eigen::Isometry3d::Identity();
+  const auto& sponge = scene_->object("sponge");
+  inside.translation() = Eigen::Vector3d(1.6, 4.6, d.interior.height + 0.5 * sponge.height() + 1e-3);
+  k.world().set_obstacle_pose("sponge", inside);
+  EXPECT_EQ(k.place_of("sponge"), "drawer");
+  k.set_drawer_opening("drawer", d.travel);
+  EXPECT_TRUE(k.drawer_open("drawer"));
+  EXPECT_EQ(k.place_of("sponge"), "drawer");
+  EXPECT_NEAR(k.object_pose("sponge").translation().y(), 4.6 - d.travel, 1e-9);
+  EXPECT_TRUE(k.world().obstacle_pose("drawer").translation().isApprox(d.axis * d.travel));
+}
+
+TEST_F(KitchenTest, NoisePerturbsTheBaseButNeverIntoContact) {
+  Kitchen k(*robot_, *scene_, 3);
+  const auto before = k.sim().state().base;
+  k.perturb_base();
+  EXPECT_EQ(k.sim().state().base.x, before.x) << "noise is off by default";
+  k.noise.enabled = true;
+  double moved = 0.0;
+  for (int i = 0; i < 50; ++i) {
+    k.perturb_base();
+    ASSERT_FALSE(k.world().in_collision(k.sim().state()));
+    moved = std::max(moved, std::hypot(k.sim().state().base.x - before.x, k.sim().state().base.y - before.y));
+  }
+  EXPECT_GT(moved, 0.005);
+}
+
+TEST_F(KitchenTest, ObjectsSentAwayLeaveTheWorld) {
+  Kitchen k(*robot_, *scene_);
+  k.send_away("apple", "user");
+  EXPECT_FALSE(k.world().has_obstacle("apple"));
+  EXPECT_EQ(k.symbolic().objects.at("apple"), "user");
+  EXPECT_THROW(k.object_pose("apple"), SimError);
+}
+
+}  // namespace
