@@ -6,6 +6,7 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace saycan::sim {
@@ -45,11 +46,8 @@ struct CollisionWorld::Query {
   // Returns true when the pass may stop.
   bool test(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) {
     if (want_distance) {
-      fcl::DistanceResultd result;
-      fcl::distance(a, b, distance_request, result);
-      if (result.min_distance < nearest.distance) {
-        nearest = {result.min_distance, name(a), name(b)};
-      }
+      const double d = distance(a, b);
+      if (d < nearest.distance) nearest = {d, name(a), name(b)};
       return false;
     }
     if (!a->getAABB().overlap(b->getAABB())) return false;
@@ -60,6 +58,26 @@ struct CollisionWorld::Query {
   }
 
   static std::string name(const fcl::CollisionObjectd* o) { return static_cast<const Tag*>(o->getUserData())->name; }
+
+  // FCL 0.7's libccd GJK stops short on shapes with parallel faces or axes, the common case
+  // of boxes and cylinders standing upright (fcl issue #508): a box 0.5 m from the chassis
+  // came out at 0.66 m, in one argument order only, and aligned cylinders fare as badly. Each
+  // answer is the distance between two points of the shapes, so it is never too small: the
+  // least of both solvers in both orders is right wherever one of them is.
+  double distance(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const {
+    const auto once = [](const fcl::CollisionObjectd* x, const fcl::CollisionObjectd* y, const fcl::DistanceRequestd& request) {
+      fcl::DistanceResultd result;
+      fcl::distance(x, y, request, result);
+      return result.min_distance;
+    };
+    double d = once(a, b, distance_request);
+    if (d <= 0.0) return d;
+    if (a->getObjectType() == fcl::OT_BVH && b->getObjectType() == fcl::OT_BVH) return d;  // triangles only, no GJK
+    fcl::DistanceRequestd independent = distance_request;
+    independent.gjk_solver_type = fcl::GST_INDEP;
+    for (double other : {once(b, a, distance_request), once(a, b, independent), once(b, a, independent)}) d = std::min(d, other);
+    return d;
+  }
 };
 
 bool CollisionWorld::on_gather(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
@@ -131,6 +149,9 @@ CollisionWorld::~CollisionWorld() = default;
 void CollisionWorld::add_obstacle(const std::string& name, const std::vector<PlacedShape>& shapes, const Eigen::Isometry3d& pose) {
   if (has_obstacle(name) || held_name_ == name) throw SimError("the collision world already has an obstacle named '" + name + "'");
   if (shapes.empty()) throw SimError("obstacle '" + name + "' has no shapes");
+  for (const auto& s : shapes) {
+    if (!s.shape.geometry) throw SimError("obstacle '" + name + "' has a shape without geometry (build it with Shape::box and the like)");
+  }
   auto o = std::make_unique<Obstacle>();
   o->tag.name = name;
   o->shapes = shapes;
@@ -243,7 +264,7 @@ void CollisionWorld::run(const RobotState& state, Query& query) {
   } else {
     // One broadphase query for the whole robot instead of one per body: the environment
     // objects whose boxes meet the box around every body, which each body then tests.
-    fcl::AABBd around = bodies.front().object->getAABB();
+    fcl::AABBd around;  // starts empty: a robot may have no collision geometry at all
     for (const auto& b : bodies) around += b.object->getAABB();
     if (held_) {
       for (const auto& obj : held_->objects) around += obj->getAABB();

@@ -1,7 +1,12 @@
 #include "sim/ik_solver.hpp"
 
+#include "sim/error.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
 
 namespace saycan::sim {
 
@@ -62,6 +67,9 @@ bool IkSolver::descend(const Eigen::Isometry3d& target, Eigen::VectorXd& q, doub
 
 std::optional<IkSolution> IkSolver::solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
                                           std::mt19937_64& rng) const {
+  if (seed.size() != chain_.dof()) {
+    throw SimError("IK seed has " + std::to_string(seed.size()) + " joint values, the chain " + std::to_string(chain_.dof()));
+  }
   IkSolution s;
   for (int attempt = 0; attempt <= options_.restarts; ++attempt) {
     s.q = attempt == 0 ? seed : random_configuration(rng);

@@ -3,8 +3,19 @@
 #include "sim/error.hpp"
 
 #include <algorithm>
+#include <string>
 
 namespace saycan::sim {
+namespace {
+
+// Eigen does not check indices in a release build: a short vector would be read past its end.
+void require_size(const Eigen::VectorXd& q, Eigen::Index size, const char* what) {
+  if (q.size() != size) {
+    throw SimError(std::string(what) + " needs a vector of " + std::to_string(size) + " joint values, got " + std::to_string(q.size()));
+  }
+}
+
+}  // namespace
 
 KinematicChain::KinematicChain(std::shared_ptr<const RobotModel> model, std::string_view base_link,
                                std::string_view tip_link)
@@ -37,16 +48,20 @@ KinematicChain::KinematicChain(std::shared_ptr<const RobotModel> model, std::str
 }
 
 Eigen::VectorXd KinematicChain::extract(const Eigen::VectorXd& model_q) const {
+  require_size(model_q, model_->variable_count(), "KinematicChain::extract");
   Eigen::VectorXd q(dof());
   for (int i = 0; i < dof(); ++i) q[i] = model_q[model_->joints()[moving_[i]].variable];
   return q;
 }
 
 void KinematicChain::insert(const Eigen::VectorXd& chain_q, Eigen::VectorXd& model_q) const {
+  require_size(chain_q, dof(), "KinematicChain::insert");
+  require_size(model_q, model_->variable_count(), "KinematicChain::insert");
   for (int i = 0; i < dof(); ++i) model_q[model_->joints()[moving_[i]].variable] = chain_q[i];
 }
 
 Eigen::Isometry3d KinematicChain::tip_pose(const Eigen::VectorXd& q) const {
+  require_size(q, dof(), "KinematicChain::tip_pose");
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   int i = 0;
   for (int j : path_) {
@@ -58,6 +73,7 @@ Eigen::Isometry3d KinematicChain::tip_pose(const Eigen::VectorXd& q) const {
 }
 
 void KinematicChain::tip_pose_and_jacobian(const Eigen::VectorXd& q, Eigen::Isometry3d& pose, Jacobian& jacobian) const {
+  require_size(q, dof(), "KinematicChain::tip_pose_and_jacobian");
   // Forward pass keeps each moving joint's axis and origin in the base frame; a second pass
   // needs the tip position, known only at the end.
   Eigen::Matrix<double, 3, Eigen::Dynamic> axes(3, dof()), origins(3, dof());

@@ -17,7 +17,10 @@ namespace saycan::sim {
 namespace {
 
 // urdfdom reports what is wrong through console_bridge and returns null; this handler keeps
-// those messages so that the exception can carry them instead of stderr noise.
+// those messages so that the exception can carry them instead of stderr noise. It also keeps
+// whether any was an error: urdfdom ignores a link that fails to parse part way (a collision
+// with a malformed mesh scale, a broken visual before the collisions) and returns the model
+// with that link's collision geometry silently missing.
 class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
@@ -25,8 +28,20 @@ class CapturingHandler : public console_bridge::OutputHandler {
       if (!messages.empty()) messages += "; ";
       messages += text;
     }
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) saw_error = true;
   }
   std::string messages;
+  bool saw_error = false;
+};
+
+// Restores the previous handler however the parse ends, so that a throw from inside urdfdom
+// does not leave console_bridge pointing at a handler that no longer exists.
+class HandlerScope {
+ public:
+  explicit HandlerScope(console_bridge::OutputHandler* handler) { console_bridge::useOutputHandler(handler); }
+  ~HandlerScope() { console_bridge::restorePreviousOutputHandler(); }
+  HandlerScope(const HandlerScope&) = delete;
+  HandlerScope& operator=(const HandlerScope&) = delete;
 };
 
 Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
@@ -43,8 +58,9 @@ std::filesystem::path resolve_mesh(const std::string& uri, const std::filesystem
   const std::string package_scheme = "package://";
   if (uri.rfind(file_scheme, 0) == 0) return uri.substr(file_scheme.size());
   if (uri.rfind(package_scheme, 0) == 0) {
-    // package://NAME/rest: NAME is looked for in ROS_PACKAGE_PATH, then beside and above the
-    // URDF's folder, which is how a package's urdf/ and meshes/ folders usually sit.
+    // package://NAME/rest: NAME is the URDF's folder or one above it when so named (a package's
+    // urdf/ and meshes/ folders), else a folder NAME in an entry of ROS_PACKAGE_PATH, beside
+    // the URDF's folder or beside one of its ancestors.
     const std::string rest = uri.substr(package_scheme.size());
     const auto slash = rest.find('/');
     const std::string package = rest.substr(0, slash);
@@ -54,7 +70,14 @@ std::filesystem::path resolve_mesh(const std::string& uri, const std::filesystem
       std::stringstream paths(env);
       for (std::string p; std::getline(paths, p, ':');) roots.emplace_back(p);
     }
-    for (auto dir = std::filesystem::absolute(base_dir); !dir.empty(); dir = dir.parent_path()) {
+    // A URDF named without a folder ("robot.urdf") has an empty base_dir, which absolute()
+    // refuses with an exception; it means the working directory.
+    std::error_code absolute_error;
+    auto start = std::filesystem::absolute(base_dir.empty() ? std::filesystem::path(".") : base_dir, absolute_error);
+    if (absolute_error) start.clear();
+    start = start.lexically_normal();
+    if (!start.has_filename()) start = start.parent_path();  // "dir/." normalises to "dir/"
+    for (auto dir = start; !dir.empty(); dir = dir.parent_path()) {
       if (dir.filename() == package) return dir / inside;
       roots.push_back(dir);
       if (dir == dir.parent_path()) break;
@@ -93,7 +116,14 @@ PlacedShape convert_collision(const urdf::Collision& c, const std::string& link,
       }
       case urdf::Geometry::MESH: {
         const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
-        placed.shape = Shape::mesh(resolve_mesh(m.filename, base_dir).string(), {m.scale.x, m.scale.y, m.scale.z});
+        const std::string resolved = resolve_mesh(m.filename, base_dir).string();
+        try {
+          placed.shape = Shape::mesh(resolved, {m.scale.x, m.scale.y, m.scale.z});
+        } catch (const SimError& e) {
+          // A package:// URI that was not found resolves to a guess; the URI is what to fix.
+          if (resolved == m.filename) throw;
+          throw SimError("mesh '" + m.filename + "': " + e.what());
+        }
         break;
       }
       default:
@@ -108,6 +138,8 @@ PlacedShape convert_collision(const urdf::Collision& c, const std::string& link,
 }  // namespace
 
 RobotModel RobotModel::from_urdf_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SimError("URDF file '" + path.string() + "' is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SimError("URDF file '" + path.string() + "' cannot be opened");
   std::stringstream buffer;
@@ -120,15 +152,37 @@ RobotModel RobotModel::from_urdf_file(const std::filesystem::path& path) {
 }
 
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::filesystem::path& base_dir) {
+  // TinyXML calls text without any element "document empty", which reads as if the file were.
+  {
+    std::string_view text(xml);
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+    const auto first = text.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos) throw SimError("not a valid URDF: the document is empty");
+    if (text[first] != '<') throw SimError("not a valid URDF: the document is not XML (it does not begin with '<')");
+  }
   urdf::ModelInterfaceSharedPtr urdf_model;
+  // urdfdom's links own their children, so a loop of joints (refused below) is a loop of
+  // shared pointers that would outlive the model; nothing reads the links after this function.
+  struct LinkLoopBreaker {
+    urdf::ModelInterfaceSharedPtr& model;
+    ~LinkLoopBreaker() {
+      if (!model) return;
+      for (auto& [name, link] : model->links_) {
+        if (link) link->child_links.clear();
+      }
+    }
+  } loop_breaker{urdf_model};
   {
     static std::mutex parse_mutex;  // console_bridge's handler is process-wide
     std::lock_guard lock(parse_mutex);
     CapturingHandler handler;
-    console_bridge::useOutputHandler(&handler);
-    urdf_model = urdf::parseURDF(xml);
-    console_bridge::restorePreviousOutputHandler();
-    if (!urdf_model) {
+    try {
+      HandlerScope scope(&handler);
+      urdf_model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      throw SimError(std::string("not a valid URDF: ") + e.what());
+    }
+    if (!urdf_model || handler.saw_error) {
       throw SimError("not a valid URDF: " + (handler.messages.empty() ? std::string("parse failed") : handler.messages));
     }
   }
@@ -155,6 +209,12 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
     if (child == link_ids.end()) throw SimError("joint '" + name + "' names child link '" + j->child_link_name + "', which does not exist");
     joint.parent_link = parent->second;
     joint.child_link = child->second;
+    // urdfdom accepts a link that is the child of two joints (a loop closed under a root),
+    // and the walk from the root below would then go round that loop for ever.
+    if (joint.parent_link == joint.child_link) throw SimError("joint '" + name + "' connects link '" + j->child_link_name + "' to itself");
+    if (const int other = model.links_[joint.child_link].parent_joint; other >= 0) {
+      throw SimError("link '" + j->child_link_name + "' is the child of both joint '" + model.joints_[other].name + "' and joint '" + name + "'; the joints must form a tree");
+    }
     joint.origin = to_isometry(j->parent_to_joint_origin_transform);
     switch (j->type) {
       case urdf::Joint::FIXED: joint.type = JointType::Fixed; break;
@@ -184,16 +244,21 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
     model.joints_.push_back(std::move(joint));
   }
 
-  // urdfdom has already refused a tree without a root or with a link of two parents, so a
-  // walk from the root reaches every link exactly once.
+  // urdfdom has refused a tree without a root and the loop above a link of two parents, so a
+  // walk from the root reaches every link at most once; the visited marks make sure of it.
   model.root_ = link_ids.at(urdf_model->getRoot()->name);
+  std::vector<char> visited(model.links_.size(), 0);
   std::vector<int> stack{model.root_};
+  visited[model.root_] = 1;
   while (!stack.empty()) {
     const int l = stack.back();
     stack.pop_back();
     for (int j : model.links_[l].child_joints) {
+      const int child = model.joints_[j].child_link;
+      if (visited[child]) throw SimError("the joints do not form a tree: link '" + model.links_[child].name + "' is reached twice");
+      visited[child] = 1;
       model.fk_order_.push_back(j);
-      stack.push_back(model.joints_[j].child_link);
+      stack.push_back(child);
     }
   }
   if (model.fk_order_.size() != model.joints_.size()) throw SimError("the joints do not form a tree from the root link");
@@ -273,6 +338,10 @@ Eigen::Isometry3d RobotModel::joint_transform(int joint, double value) const {
 }
 
 void RobotModel::link_transforms(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& out) const {
+  // Eigen does not check indices in a release build: a short vector would be read past its end.
+  if (q.size() != variable_count()) {
+    throw SimError("robot '" + name_ + "' has " + std::to_string(variable_count()) + " joint variables, got a vector of " + std::to_string(q.size()));
+  }
   out.resize(links_.size());
   out[root_] = Eigen::Isometry3d::Identity();
   for (int j : fk_order_) {

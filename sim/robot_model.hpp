@@ -60,6 +60,8 @@ class RobotModel {
   int link_index(std::string_view name) const;  // throws SimError naming the link
   int joint_index(std::string_view name) const; // throws SimError naming the joint
 
+  // Variables come in the order of their joints' names, not along the tree: the arm's are not
+  // contiguous. Go through Joint::variable, or a KinematicChain's extract() and insert().
   int variable_count() const { return static_cast<int>(variable_joints_.size()); }
   // The joint index behind each entry of the joint-value vector.
   const std::vector<int>& variable_joints() const { return variable_joints_; }

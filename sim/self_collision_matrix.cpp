@@ -1,25 +1,38 @@
 #include "sim/self_collision_matrix.hpp"
 
+#include "sim/error.hpp"
 #include "sim/robot_bodies.hpp"
 
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <random>
+#include <string>
 
 namespace saycan::sim {
 namespace {
 
+// A pair counts as "never" only when no sample brings it within this distance (m).
+constexpr double kNeverMargin = 0.02;
+
 // Links joined by a joint are adjacent, and so are links joined through links that have no
-// geometry (a tool frame, a mount), because nothing between them could keep them apart.
+// geometry (a tool frame, a mount), because nothing between them could keep them apart: that
+// includes two children of one bare mount, so the walk goes both up and down the tree.
 bool adjacent(const RobotModel& model, int a, int b) {
-  for (int from : {a, b}) {
-    const int to = from == a ? b : a;
-    for (int l = from; l >= 0;) {
-      const int pj = model.links()[l].parent_joint;
-      if (pj < 0) break;
-      l = model.joints()[pj].parent_link;
-      if (l == to) return true;
-      if (!model.links()[l].collisions.empty()) break;
+  std::vector<char> seen(model.links().size(), 0);
+  std::vector<int> stack{a};
+  seen[a] = 1;
+  while (!stack.empty()) {
+    const Link& link = model.links()[stack.back()];
+    stack.pop_back();
+    std::vector<int> neighbours;
+    if (link.parent_joint >= 0) neighbours.push_back(model.joints()[link.parent_joint].parent_link);
+    for (int j : link.child_joints) neighbours.push_back(model.joints()[j].child_link);
+    for (int l : neighbours) {
+      if (l == b) return true;
+      if (seen[l]) continue;
+      seen[l] = 1;
+      if (model.links()[l].collisions.empty()) stack.push_back(l);
     }
   }
   return false;
@@ -49,13 +62,19 @@ SelfCollisionMatrix SelfCollisionMatrix::compute(const RobotModel& model, int sa
     }
   }
 
+  // A pair that touches only in a sliver of joint space (the gripper folded onto the
+  // shoulder) is easily missed by every sample; one that merely comes close in some sample is
+  // kept, because disabling a pair that can touch lets a planner pass through the robot.
   RobotBodies bodies(model);
   std::vector<Eigen::Isometry3d> poses;
   std::vector<int> hits(m.pairs_.size(), 0);
+  std::vector<char> came_close(m.pairs_.size(), 0);
   std::mt19937_64 rng(seed);
   const auto& vars = model.variable_joints();
   Eigen::VectorXd q = model.neutral_positions();
   fcl::CollisionRequestd request;
+  fcl::DistanceRequestd distance_request;
+  const fcl::Vector3d margin = fcl::Vector3d::Constant(kNeverMargin);
   for (int s = 0; s < samples; ++s) {
     for (int v = 0; v < model.variable_count(); ++v) {
       const Joint& j = model.joints()[vars[v]];
@@ -68,10 +87,18 @@ SelfCollisionMatrix SelfCollisionMatrix::compute(const RobotModel& model, int sa
       bool touching = false;
       for (const auto& ba : bodies.bodies()) {
         if (ba.link != m.pairs_[p].first) continue;
+        fcl::AABBd near_a = ba.object->getAABB();
+        near_a.expand(margin);
         for (const auto& bb : bodies.bodies()) {
           if (bb.link != m.pairs_[p].second || touching) continue;
+          if (!near_a.overlap(bb.object->getAABB())) continue;
           fcl::CollisionResultd result;
           touching = fcl::collide(ba.object.get(), bb.object.get(), request, result) > 0;
+          if (!touching && !came_close[p]) {
+            fcl::DistanceResultd distance;
+            fcl::distance(ba.object.get(), bb.object.get(), distance_request, distance);
+            came_close[p] = distance.min_distance < kNeverMargin ? 1 : 0;
+          }
         }
       }
       hits[p] += touching ? 1 : 0;
@@ -80,14 +107,22 @@ SelfCollisionMatrix SelfCollisionMatrix::compute(const RobotModel& model, int sa
   for (std::size_t p = 0; p < m.pairs_.size(); ++p) {
     auto& pair = m.pairs_[p];
     if (pair.reason != Reason::Enabled) continue;
-    if (hits[p] == 0) pair.reason = Reason::Never;
-    else if (hits[p] >= samples * 95 / 100) pair.reason = Reason::Always;
+    // Without samples there is no evidence to disable anything on.
+    if (samples > 0 && hits[p] == 0 && !came_close[p]) pair.reason = Reason::Never;
+    else if (samples > 0 && hits[p] >= samples * 95 / 100) pair.reason = Reason::Always;
     if (pair.reason == Reason::Enabled) m.enabled_[pair.first][pair.second] = m.enabled_[pair.second][pair.first] = 1;
   }
   return m;
 }
 
-bool SelfCollisionMatrix::enabled(int first, int second) const { return enabled_[first][second] != 0; }
+bool SelfCollisionMatrix::enabled(int first, int second) const {
+  // A matrix computed for another robot would otherwise be read out of bounds.
+  const int n = static_cast<int>(enabled_.size());
+  if (first < 0 || second < 0 || first >= n || second >= n) {
+    throw SimError("self-collision matrix of " + std::to_string(n) + " links asked about links " + std::to_string(first) + " and " + std::to_string(second));
+  }
+  return enabled_[first][second] != 0;
+}
 
 int SelfCollisionMatrix::enabled_count() const {
   int count = 0;

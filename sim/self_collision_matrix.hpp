@@ -1,6 +1,7 @@
 // Which pairs of a robot's links are checked against each other. Like MoveIt's setup
 // assistant, pairs are disabled when they are adjacent, collide in (nearly) every sampled
-// state, or never collide in any: computed once per robot and shared by all its worlds.
+// state, or never collide in any (nor come within 2 cm, so that a contact rare enough for
+// the samples to miss is still checked): computed once per robot and shared by all its worlds.
 #pragma once
 
 #include "sim/robot_model.hpp"
@@ -21,7 +22,7 @@ class SelfCollisionMatrix {
     Reason reason = Reason::Enabled;
   };
 
-  static SelfCollisionMatrix compute(const RobotModel& model, int samples = 4000, std::uint64_t seed = 1);
+  static SelfCollisionMatrix compute(const RobotModel& model, int samples = 10000, std::uint64_t seed = 1);
 
   const std::vector<Pair>& pairs() const { return pairs_; }  // every pair of links with geometry
   bool enabled(int first, int second) const;

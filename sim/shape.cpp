@@ -3,6 +3,7 @@
 #include "sim/error.hpp"
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -11,10 +12,15 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <tuple>
 
 namespace saycan::sim {
 namespace {
@@ -66,6 +72,9 @@ MeshBuild build_mesh(const std::string& path, const Eigen::Vector3d& scale) {
     throw SimError("mesh file '" + path + "' does not exist or is not a regular file");
   }
   Assimp::Importer importer;
+  // Assimp turns a COLLADA file marked Z_UP into its own Y-up convention; URDF meshes are
+  // authored Z-up and ROS tools show them as written, so a Z-up .dae would lie on its side.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
@@ -75,6 +84,11 @@ MeshBuild build_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   std::vector<fcl::Triangle> triangles;
   collect_triangles(*scene, *scene->mRootNode, aiMatrix4x4(), scale, vertices, triangles);
   if (triangles.empty()) throw SimError("mesh file '" + path + "' holds no triangles");
+  // A damaged binary STL reads as whatever floats its bytes make; NaN would poison the BVH
+  // and every distance computed against it.
+  for (const auto& v : vertices) {
+    if (!v.allFinite()) throw SimError("mesh file '" + path + "' has a vertex that is not a finite number");
+  }
 
   double radius = 0.0;
   for (const auto& v : vertices) radius = std::max(radius, v.norm());
@@ -121,10 +135,16 @@ Shape Shape::sphere(double radius) {
 
 Shape Shape::mesh(const std::string& path, const Eigen::Vector3d& scale) {
   for (int i = 0; i < 3; ++i) require_positive(scale[i], "mesh scale");
-  // The same file at the same scale is one BVH however many links or worlds use it.
+  // The same file at the same scale is one BVH however many links or worlds use it; its size
+  // and modification time are part of the key, so that a file rewritten in place is read again.
   static std::mutex cache_mutex;
-  static std::map<std::pair<std::string, std::array<double, 3>>, MeshBuild> cache;
-  const auto key = std::make_pair(path, std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+  static std::map<std::tuple<std::string, std::array<double, 3>, std::uintmax_t, std::int64_t>, MeshBuild> cache;
+  std::error_code size_error, time_error;
+  const std::uintmax_t size = std::filesystem::file_size(path, size_error);
+  const auto written = std::filesystem::last_write_time(path, time_error);
+  const auto key = std::make_tuple(path, std::array<double, 3>{scale.x(), scale.y(), scale.z()},
+                                   size_error ? std::uintmax_t{0} : size,
+                                   time_error ? std::int64_t{0} : static_cast<std::int64_t>(written.time_since_epoch().count()));
   MeshBuild build;
   {
     std::lock_guard lock(cache_mutex);
