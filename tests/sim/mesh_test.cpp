@@ -1,5 +1,6 @@
 // Mesh collision geometry as a third-party URDF would give it: STL and OBJ files found by a
 // relative path or a package:// URI, scaled per axis, and colliding where the scaled surface is.
+#include "sim/arm_planner.hpp"
 #include "sim/collision_world.hpp"
 #include "sim/error.hpp"
 #include "sim/robot_model.hpp"
@@ -280,6 +281,66 @@ TEST(Shape, PrimitivesKeepTheirSizeAndRefuseNonsense) {
   EXPECT_THROW(Shape::cylinder(0.1, 0.0), SimError);
   EXPECT_THROW(Shape::sphere(std::numeric_limits<double>::quiet_NaN()), SimError);
   EXPECT_THROW(Shape::sphere(std::numeric_limits<double>::infinity()), SimError);
+}
+
+}  // namespace
+
+namespace {
+
+// A third-party arm in its own package: every link a mesh, found by package:// URIs and
+// scaled, a shoulder yaw and two pitch joints. It must load, and plan around an obstacle.
+TEST(Mesh, AThirdPartyMeshArmLoadsAndPlansAroundAnObstacle) {
+  TempDir dir;
+  dir.write("acme_arm/meshes/link.stl", ascii_stl_cube());
+  const auto urdf = dir.write("acme_arm/urdf/acme.urdf", R"(<?xml version="1.0"?>
+<robot name="acme">
+  <link name="base"><collision><origin xyz="0 0 0.05"/><geometry><mesh filename="package://acme_arm/meshes/link.stl" scale="0.2 0.2 0.1"/></geometry></collision></link>
+  <joint name="yaw" type="revolute"><parent link="base"/><child link="turret"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <link name="turret"><collision><origin xyz="0 0 0.05"/><geometry><mesh filename="package://acme_arm/meshes/link.stl" scale="0.08 0.08 0.1"/></geometry></collision></link>
+  <joint name="shoulder" type="revolute"><parent link="turret"/><child link="upper"/><origin xyz="0 0 0.1"/><axis xyz="0 1 0"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <link name="upper"><collision><origin xyz="0 0 0.2"/><geometry><mesh filename="package://acme_arm/meshes/link.stl" scale="0.05 0.05 0.36"/></geometry></collision></link>
+  <joint name="elbow" type="revolute"><parent link="upper"/><child link="fore"/><origin xyz="0 0 0.4"/><axis xyz="0 1 0"/><limit lower="-2.5" upper="2.5" effort="1" velocity="1"/></joint>
+  <link name="fore"><collision><origin xyz="0 0 0.15"/><geometry><mesh filename="package://acme_arm/meshes/link.stl" scale="0.04 0.04 0.26"/></geometry></collision></link>
+  <joint name="tip_joint" type="fixed"><parent link="fore"/><child link="tip"/><origin xyz="0 0 0.3"/></joint>
+  <link name="tip"/>
+</robot>)");
+  auto model = std::make_shared<const RobotModel>(RobotModel::from_urdf_file(urdf));
+  ASSERT_EQ(model->variable_count(), 3);
+  for (const auto& link : model->links()) {
+    for (const auto& c : link.collisions) EXPECT_EQ(c.shape.kind, Shape::Kind::Mesh) << link.name;
+  }
+  const KinematicChain arm(model, "base", "tip");
+  auto matrix = std::make_shared<const SelfCollisionMatrix>(SelfCollisionMatrix::compute(*model));
+  CollisionWorld world(model, matrix);
+
+  RobotState start{BasePose{}, model->neutral_positions()};
+  Eigen::VectorXd from(3), to(3);
+  from << -1.2, 0.9, 0.6;
+  to << 1.2, 0.9, 0.6;
+  arm.insert(from, start.q);
+  // A post where the arm sweeps halfway, tall enough that only lifting the arm clears it.
+  RobotState mid = start;
+  arm.insert(Eigen::Vector3d(0.0, 0.9, 0.6), mid.q);
+  world.pose(mid);
+  const Eigen::Vector3d elbow = world.link_poses_world()[model->link_index("fore")].translation();
+  world.add_obstacle("post", {PlacedShape{Shape::box({0.1, 0.1, 2.0 * elbow.z() - 0.05}), Eigen::Isometry3d::Identity()}},
+                     Eigen::Isometry3d(Eigen::Translation3d(elbow.x(), elbow.y(), 0.0)));
+  ASSERT_TRUE(world.in_collision(mid));
+
+  ArmPlanner planner(world, arm);
+  const auto plan = planner.plan_to_joints(start, to, {});
+  ASSERT_TRUE(plan.ok()) << plan.reason;
+  EXPECT_GT(plan.waypoints.size(), 2u);
+  RobotState probe = start;
+  for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
+    const auto& a = plan.waypoints[i - 1];
+    const auto& b = plan.waypoints[i];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / 0.002)));
+    for (int k = 0; k <= n; ++k) {
+      arm.insert(a + (b - a) * (static_cast<double>(k) / n), probe.q);
+      ASSERT_FALSE(world.in_collision(probe)) << "segment " << i << " step " << k;
+    }
+  }
 }
 
 }  // namespace
