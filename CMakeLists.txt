@@ -35,6 +35,7 @@ add_subdirectory(sim)
 add_subdirectory(skills)
 add_subdirectory(bench)
 add_subdirectory(service)
+add_subdirectory(examples)
 
 if(SAYCAN_BUILD_TESTS)
   enable_testing()

@@ -4,8 +4,12 @@ add_executable(saycan
   cli.cpp
   world_loading.cpp
   motion_demo_command.cpp
+  skills_command.cpp
   bench_motion_command.cpp
   bench_skills_command.cpp
   world_command.cpp
 )
 target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_bench)
+
+# Skill plugins resolve the core's functions from this executable (see skills/skill_plugin.h).
+set_target_properties(saycan PROPERTIES ENABLE_EXPORTS ON)

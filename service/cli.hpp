@@ -52,6 +52,7 @@ inline constexpr const char* kWorldOptionsHelp =
 
 Command motion_demo_command();
 Command bench_motion_command();
+Command skills_command();
 Command bench_skills_command();
 Command world_command();
 

@@ -9,7 +9,7 @@ namespace {
 
 std::vector<saycan::cli::Command> command_table() {
   return {saycan::cli::motion_demo_command(), saycan::cli::bench_motion_command(), saycan::cli::world_command(),
-          saycan::cli::bench_skills_command()};
+          saycan::cli::skills_command(), saycan::cli::bench_skills_command()};
 }
 
 void print_overview(const std::vector<saycan::cli::Command>& table) {

@@ -9,6 +9,19 @@ add_library(saycan_skills
   put_down_skill.cpp
   drawer_skill.cpp
   builtin_skills.cpp
+  composite_skill.cpp
+  json_lines.cpp
+  skill_manifest.cpp
+  shared_library.cpp
+  plugin_loader.cpp
   skill_sampler.cpp
 )
-target_link_libraries(saycan_skills PUBLIC saycan_sim)
+target_link_libraries(saycan_skills PUBLIC saycan_sim PRIVATE ${CMAKE_DL_LIBS})
+
+# What a skill plugin (a MODULE library) compiles against: the headers of the skills and the
+# simulation, without their code, which the loading executable exports (see skill_plugin.h).
+add_library(saycan_skill_plugin_api INTERFACE)
+target_include_directories(saycan_skill_plugin_api INTERFACE
+  $<TARGET_PROPERTY:saycan_sim,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:fcl,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(saycan_skill_plugin_api INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -6,19 +6,22 @@ namespace saycan::skills {
 
 void SkillRegistry::add(std::shared_ptr<const Skill> skill, std::string origin) {
   if (!skill || skill->text().empty()) throw std::invalid_argument("a skill needs a non-empty text");
-  for (const auto& e : entries_) {
-    if (e.skill->text() == skill->text()) {
-      throw std::invalid_argument("the skill '" + skill->text() + "' is already registered (" + e.origin + ")");
-    }
+  if (const Entry* e = entry(skill->text())) {
+    throw std::invalid_argument("the skill '" + skill->text() + "' is already registered (" + e->origin + ")");
   }
   entries_.push_back({std::move(skill), std::move(origin)});
 }
 
-const Skill* SkillRegistry::find(std::string_view text) const {
+const SkillRegistry::Entry* SkillRegistry::entry(std::string_view text) const {
   for (const auto& e : entries_) {
-    if (e.skill->text() == text) return e.skill.get();
+    if (e.skill->text() == text) return &e;
   }
   return nullptr;
+}
+
+const Skill* SkillRegistry::find(std::string_view text) const {
+  const Entry* e = entry(text);
+  return e != nullptr ? e->skill.get() : nullptr;
 }
 
 const Skill& SkillRegistry::at(std::string_view text) const {

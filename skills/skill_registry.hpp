@@ -21,6 +21,8 @@ class SkillRegistry {
   // Throws std::invalid_argument when the text is empty or already registered.
   void add(std::shared_ptr<const Skill> skill, std::string origin);
   const Skill* find(std::string_view text) const;
+  // The whole entry, for a caller that must share the skill or name where it came from.
+  const Entry* entry(std::string_view text) const;
   // Throws std::out_of_range naming the text when there is no such skill.
   const Skill& at(std::string_view text) const;
   const std::vector<Entry>& entries() const { return entries_; }

@@ -9,7 +9,8 @@ target_compile_definitions(sim_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 # The saycan command line, run as a user would.
-add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test.sh $<TARGET_FILE:saycan>)
+add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test.sh $<TARGET_FILE:saycan>
+  $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_wrong_abi>)
 
 # The micro-benchmarks still run (briefly): a benchmark that no longer builds or crashes fails.
 add_test(NAME motion_micro_bench_runs COMMAND motion_micro_bench --benchmark_min_time=0.01)
@@ -18,4 +19,18 @@ file(GLOB SKILLS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/skil
 add_executable(skills_tests ${SKILLS_TEST_SOURCES})
 target_link_libraries(skills_tests PRIVATE saycan_skills GTest::gtest_main)
 target_compile_definitions(skills_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
+# Plugins that fail to load, each in its own way; the tests put them beside the good one.
+foreach(broken missing_entry wrong_abi throwing_entry failing_entry duplicate_text)
+  add_library(test_plugin_${broken} MODULE skills/plugins/${broken}.cpp)
+  target_link_libraries(test_plugin_${broken} PRIVATE saycan_skill_plugin_api)
+  set_target_properties(test_plugin_${broken} PROPERTIES PREFIX "" OUTPUT_NAME ${broken}
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/test_plugins")
+  add_dependencies(skills_tests test_plugin_${broken})
+endforeach()
+add_dependencies(skills_tests wipe_table)
+target_compile_definitions(skills_tests PRIVATE
+  SAYCAN_PLUGIN_DIR="$<TARGET_FILE_DIR:wipe_table>"
+  SAYCAN_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:test_plugin_wrong_abi>")
+# The plugins resolve the core's functions from the executable that loads them.
+set_target_properties(skills_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(skills_tests DISCOVERY_TIMEOUT 60)

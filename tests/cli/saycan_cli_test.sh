@@ -42,6 +42,43 @@ expect 0 '"ok": true' -- motion-demo --json --object "coke can"
 expect 0 "pre-grasp 10.0 cm above the lime" -- motion-demo --object lime
 expect 0 '"checks_per_second"' -- bench motion --json --quiet --queries 3
 
+# saycan skills: the 53 built-in skills, and with a plugin directory ($2: the build's) the
+# plugin's and the manifest's; a broken plugin is one line on stderr and changes nothing else.
+plugins="${2:-}"
+test_plugins="${3:-}"
+expect 0 "usage: saycan skills" -- skills --help
+expect 1 "plugin directory '$work/none' is not a directory" -- skills --plugins "$work/none"
+# count_skills ARGS...: how many skills `saycan skills --json ARGS` lists (one "origin" line each).
+count_skills() { "$saycan" skills --json "$@" 2>/dev/null | grep -c '"origin":'; }
+if [ "$(count_skills)" -ne 53 ]; then
+  echo "FAIL: saycan skills --json lists $(count_skills) skills, not the 53 built-in ones"
+  failures=$((failures + 1))
+fi
+if [ -n "$plugins" ]; then
+  expect 0 '"text": "wipe the table"' -- skills --json --plugins "$plugins"
+  expect 0 "origin\": \"$plugins/wipe_table.so\"" -- skills --json --plugins "$plugins"
+  expect 0 '"family": "composite"' -- skills --json --plugins "$plugins"
+  expect 0 "throw away the coke can +composite +coke can +trash can" -- skills --plugins "$plugins"
+  if [ "$(count_skills --plugins "$plugins")" -ne 55 ]; then
+    echo "FAIL: saycan skills --plugins $plugins lists $(count_skills --plugins "$plugins") skills, not 53 + 2"
+    failures=$((failures + 1))
+  fi
+fi
+if [ -n "$plugins" ] && [ -n "$test_plugins" ]; then
+  mkdir "$work/broken"
+  cp "$plugins/wipe_table.so" "$test_plugins/wrong_abi.so" "$work/broken/"
+  yes 'these bytes are not a shared library' | head -n 100 >"$work/broken/garbage.so"
+  "$saycan" skills --json --plugins "$work/broken" >"$work/out" 2>"$work/err"
+  got=$?
+  if [ "$got" -ne 0 ] || [ "$(grep -c '"origin":' "$work/out")" -ne 54 ] || [ "$(wc -l <"$work/err")" -ne 2 ] ||
+    ! grep -q "^saycan skills: skipped $work/broken/garbage.so: cannot be loaded" "$work/err" ||
+    ! grep -q "^saycan skills: skipped $work/broken/wrong_abi.so: was built for skill plugin ABI" "$work/err"; then
+    echo "FAIL: saycan skills --plugins (a broken plugin beside a good one) -> exit $got:"
+    sed 's/^/  | /' "$work/err"
+    failures=$((failures + 1))
+  fi
+fi
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures command-line check(s) failed"
   exit 1

@@ -1,0 +1,43 @@
+#include "skills/composite_skill.hpp"
+
+namespace saycan::skills {
+namespace {
+
+GoalDescriptor goal_of(const std::vector<std::shared_ptr<const Skill>>& steps) {
+  GoalDescriptor goal{"composite", std::nullopt, std::nullopt};
+  for (const auto& s : steps) {
+    if (!goal.object) goal.object = s->goal().object;
+    if (s->goal().location) goal.location = s->goal().location;
+  }
+  return goal;
+}
+
+}  // namespace
+
+CompositeSkill::CompositeSkill(std::string text, std::vector<std::shared_ptr<const Skill>> steps)
+    : Skill(std::move(text), goal_of(steps)), steps_(std::move(steps)) {}
+
+SkillOutcome CompositeSkill::execute(sim::Kitchen& kitchen) const {
+  SkillOutcome total{true, "", 0.0};
+  for (std::size_t i = 0; i < steps_.size(); ++i) {
+    const SkillOutcome step = steps_[i]->execute(kitchen);
+    total.duration += step.duration;
+    if (!step.ok) {
+      total.ok = false;
+      total.reason = "step " + std::to_string(i + 1) + " '" + steps_[i]->text() + "' failed: " + step.reason;
+      break;
+    }
+  }
+  return total;
+}
+
+bool CompositeSkill::apply_ideal(sim::SymbolicState& state) const {
+  sim::SymbolicState after = state;
+  for (const auto& s : steps_) {
+    if (!s->apply_ideal(after)) return false;
+  }
+  state = std::move(after);
+  return true;
+}
+
+}  // namespace saycan::skills

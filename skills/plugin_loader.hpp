@@ -1,0 +1,44 @@
+// Loads a plugin directory: every `*.so` in it as a skill plugin (see skill_plugin.h), then
+// every `*.json` as a skill manifest (see skill_manifest.hpp), each in the order of their
+// names, so that a manifest may compose the plugins' skills. A file that fails is skipped with
+// its reason and leaves none of its skills behind; the others load as if it were not there.
+#pragma once
+
+#include "skills/skill_registry.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace saycan::skills {
+
+// "FILE: what", e.g. "plugins/wipe.so: was built for skill plugin ABI 2, this saycan has ABI 1".
+class PluginError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PluginLoadReport {
+  struct Loaded {
+    std::filesystem::path file;
+    std::size_t skills = 0;
+  };
+  struct Skipped {
+    std::filesystem::path file;
+    std::string error;  // names the file itself, and for a manifest its line
+  };
+  std::vector<Loaded> loaded;
+  std::vector<Skipped> skipped;
+};
+
+// Adds the plugin's skills to `registry` with the file as their origin and returns how many;
+// throws PluginError, having added none, when it cannot be loaded, lacks an entry point, was
+// built for another ABI, or its entry point fails, throws or registers a text twice. Each skill
+// keeps the library loaded for as long as the skill itself exists.
+std::size_t load_plugin(const std::filesystem::path& file, SkillRegistry& registry, const sim::Scene& scene);
+
+// Throws std::runtime_error when `directory` is not a directory.
+PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry, const sim::Scene& scene);
+
+}  // namespace saycan::skills
