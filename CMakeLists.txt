@@ -33,6 +33,7 @@ set(SAYCAN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(sim)
 add_subdirectory(skills)
+add_subdirectory(affordance)
 add_subdirectory(bench)
 add_subdirectory(service)
 add_subdirectory(examples)

@@ -34,3 +34,9 @@ target_compile_definitions(skills_tests PRIVATE
 # The plugins resolve the core's functions from the executable that loads them.
 set_target_properties(skills_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(skills_tests DISCOVERY_TIMEOUT 60)
+
+file(GLOB AFFORDANCE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/affordance/*_test.cpp)
+add_executable(affordance_tests ${AFFORDANCE_TEST_SOURCES})
+target_link_libraries(affordance_tests PRIVATE saycan_affordance GTest::gtest_main)
+gtest_discover_tests(affordance_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "affordance.")
+add_test(NAME affordance_micro_bench_runs COMMAND affordance_micro_bench --benchmark_min_time=0.01)

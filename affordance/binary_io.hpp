@@ -1,0 +1,128 @@
+// The byte-level pieces both affordance file formats share: little-endian encoding that
+// does not depend on the host's byte order, a bounds-checked reader, FNV-1a 64 and an
+// atomic whole-file write. Internal to the library.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace saycan::affordance {
+
+// FNV-1a 64: no table, no dependency, and it catches the byte flips and cuts that a file
+// on disk actually suffers (it is not meant against deliberate tampering).
+inline std::uint64_t fnv1a64(std::span<const std::uint8_t> bytes, std::uint64_t hash = 0xCBF29CE484222325ull) {
+  for (std::uint8_t b : bytes) {
+    hash ^= b;
+    hash *= 0x100000001B3ull;
+  }
+  return hash;
+}
+
+class ByteWriter {
+ public:
+  void u8(std::uint8_t v) { bytes_.push_back(v); }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
+  void i64(std::int64_t v) { u64(static_cast<std::uint64_t>(v)); }
+  void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
+  void raw(std::string_view s) { bytes_.insert(bytes_.end(), s.begin(), s.end()); }
+  void string(std::string_view s) {  // u32 length, then the bytes
+    u32(static_cast<std::uint32_t>(s.size()));
+    raw(s);
+  }
+  void checksum() { u64(fnv1a64(bytes_)); }  // over everything written so far
+
+  std::vector<std::uint8_t>& bytes() { return bytes_; }
+  std::size_t size() const { return bytes_.size(); }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+};
+
+// Thrown by ByteReader when fewer bytes remain than a field needs; each format turns it into
+// its own error ("truncated at byte N while reading X").
+struct TruncatedRead {
+  std::size_t offset;
+  std::string what;
+};
+
+class ByteReader {
+ public:
+  explicit ByteReader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
+
+  std::size_t offset() const { return pos_; }
+  std::size_t remaining() const { return bytes_.size() - pos_; }
+  void need(std::size_t n, const std::string& what) const {
+    if (n > remaining()) throw TruncatedRead{bytes_.size(), what};
+  }
+
+  std::uint8_t u8(const std::string& what) {
+    need(1, what);
+    return bytes_[pos_++];
+  }
+  std::uint32_t u32(const std::string& what) {
+    need(4, what);
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(bytes_[pos_++]) << (8 * i);
+    return v;
+  }
+  std::uint64_t u64(const std::string& what) {
+    need(8, what);
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(bytes_[pos_++]) << (8 * i);
+    return v;
+  }
+  std::int32_t i32(const std::string& what) { return static_cast<std::int32_t>(u32(what)); }
+  std::int64_t i64(const std::string& what) { return static_cast<std::int64_t>(u64(what)); }
+  float f32(const std::string& what) { return std::bit_cast<float>(u32(what)); }
+  // `n` floats; the caller has checked need(4 n) (with a better name for the whole block).
+  void f32s(float* out, std::size_t n, const std::string& what) {
+    need(4 * n, what);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t v = 0;
+      for (int b = 0; b < 4; ++b) v |= static_cast<std::uint32_t>(bytes_[pos_++]) << (8 * b);
+      out[i] = std::bit_cast<float>(v);
+    }
+  }
+  std::string raw(std::size_t n, const std::string& what) {
+    need(n, what);
+    std::string s(reinterpret_cast<const char*>(bytes_.data() + pos_), n);
+    pos_ += n;
+    return s;
+  }
+  std::string string(const std::string& what) {
+    const std::uint32_t n = u32("the length of " + what);
+    return raw(n, what);
+  }
+  std::span<const std::uint8_t> consumed() const { return bytes_.first(pos_); }
+
+ private:
+  std::span<const std::uint8_t> bytes_;
+  std::size_t pos_ = 0;
+};
+
+// The whole file; throws std::runtime_error with the system's reason (no path: the caller
+// wraps it in its error type).
+std::vector<std::uint8_t> read_whole_file(const std::filesystem::path& path);
+
+// Writes a temporary file beside `path`, syncs it and renames it over `path`: a reader sees
+// the old file or the new one, never a part, and a failure (disk full, a kill) leaves the old
+// file as it was. Throws std::runtime_error with the reason.
+void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+
+// write(2) until done, retrying on EINTR and short writes. Throws std::runtime_error.
+void write_all(int fd, const std::uint8_t* data, std::size_t size);
+
+std::string errno_text(int error);
+
+}  // namespace saycan::affordance
