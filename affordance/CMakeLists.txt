@@ -13,10 +13,13 @@ set(SAYCAN_AFFORDANCE_SOURCES
   layout_compare.cpp
   model_file.cpp
   rollout_file.cpp
+  features.cpp
+  rollout_collector.cpp
+  affordance_scorer.cpp
 )
 add_library(saycan_affordance ${SAYCAN_AFFORDANCE_SOURCES})
 target_include_directories(saycan_affordance PUBLIC ${SAYCAN_SOURCE_ROOT})
-target_link_libraries(saycan_affordance PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(saycan_affordance PUBLIC Eigen3::Eigen saycan_skills PRIVATE nlohmann_json::nlohmann_json)
 
 # Micro-benchmarks of inference (Google Benchmark): scoring every skill at one state.
 find_package(benchmark REQUIRED)

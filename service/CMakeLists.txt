@@ -8,8 +8,11 @@ add_executable(saycan
   bench_motion_command.cpp
   bench_skills_command.cpp
   world_command.cpp
+  collect_command.cpp
+  train_affordance_command.cpp
+  eval_affordance_command.cpp
 )
-target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_bench)
+target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench)
 
 # Skill plugins resolve the core's functions from this executable (see skills/skill_plugin.h).
 set_target_properties(saycan PROPERTIES ENABLE_EXPORTS ON)

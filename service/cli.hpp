@@ -55,5 +55,8 @@ Command bench_motion_command();
 Command skills_command();
 Command bench_skills_command();
 Command world_command();
+Command collect_command();
+Command train_affordance_command();
+Command eval_affordance_command();
 
 }  // namespace saycan::cli

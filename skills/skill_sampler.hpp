@@ -5,11 +5,13 @@
 
 #include "skills/skill_registry.hpp"
 
+#include <functional>
 #include <random>
 
 namespace saycan::skills {
 
+// `allowed` narrows the skills drawn from (data collection holds some objects out).
 const Skill& sample_skill(const SkillRegistry& registry, const sim::SymbolicState& state, std::mt19937_64& rng,
-                          double feasible_share = 0.8);
+                          double feasible_share = 0.8, const std::function<bool(const Skill&)>& allowed = {});
 
 }  // namespace saycan::skills

@@ -79,6 +79,20 @@ if [ -n "$plugins" ] && [ -n "$test_plugins" ]; then
   fi
 fi
 
+# The affordance commands, and the model file's refusals as a user meets them.
+models="$(dirname "$0")/../../models"
+expect 0 'collected 40 rollouts' -- collect --rollouts 40 --out "$work/r.bin" --quiet
+expect 0 'trained \(bce\)' -- train-affordance --data "$work/r.bin" --out "$work/m.uvfa" --quiet --epochs 3
+expect 0 '"auc_seen"' -- eval-affordance --model "$models/affordance.uvfa" --rollouts 40 --json --quiet
+expect 2 '--out FILE is required' -- collect --rollouts 5
+expect 1 "no object 'unicorn'" -- collect --rollouts 5 --out "$work/x.bin" --exclude unicorn
+head -c 600 "$models/affordance.uvfa" >"$work/cut.uvfa"
+expect 1 'cut.uvfa.*truncated' -- eval-affordance --model "$work/cut.uvfa" --rollouts 10
+printf 'not a model at all' >"$work/junk.uvfa"
+expect 1 'junk.uvfa.*not a saycan affordance model' -- eval-affordance --model "$work/junk.uvfa" --rollouts 10
+sed 's/"category": "cleaning"/"category": "tool"/' "$models/scenes/kitchen.json" >"$work/other-kitchen.json"
+expect 1 'affordance.uvfa.*layout' -- eval-affordance --model "$models/affordance.uvfa" --scene "$work/other-kitchen.json" --rollouts 10
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures command-line check(s) failed"
   exit 1
