@@ -16,6 +16,7 @@ set(SAYCAN_AFFORDANCE_SOURCES
   features.cpp
   rollout_collector.cpp
   affordance_scorer.cpp
+  learned_skill.cpp
 )
 add_library(saycan_affordance ${SAYCAN_AFFORDANCE_SOURCES})
 target_include_directories(saycan_affordance PUBLIC ${SAYCAN_SOURCE_ROOT})

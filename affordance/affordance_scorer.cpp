@@ -6,7 +6,8 @@
 
 namespace saycan::affordance {
 
-AffordanceScorer::AffordanceScorer(UvfaModel model, FeatureLayout layout, const skills::SkillRegistry& registry)
+AffordanceScorer::AffordanceScorer(UvfaModel model, FeatureLayout layout, const skills::SkillRegistry& registry,
+                                   const std::map<std::string, Eigen::VectorXf>& learned)
     : model_(std::move(model)), layout_(std::move(layout)) {
   if (model_.state_dim() != layout_.state_size() || model_.goal_dim() != layout_.goal_size()) {
     throw std::invalid_argument("the affordance model reads " + std::to_string(model_.state_dim()) + " state and " +
@@ -20,6 +21,10 @@ AffordanceScorer::AffordanceScorer(UvfaModel model, FeatureLayout layout, const 
     const auto& goal = entries[i].skill->goal();
     const auto features = layout_.goal(goal);
     model_.embed_goal(features.data(), psi);
+    if (auto it = learned.find(entries[i].skill->text()); it != learned.end()) {
+      if (it->second.size() != psi.size()) throw std::invalid_argument("the learned embedding of '" + it->first + "' has the wrong size");
+      psi = it->second;
+    }
     goal_embeddings_.row(static_cast<Eigen::Index>(i)) = psi.transpose();
     const auto object = FeatureLayout::object_of(goal);
     auto it = std::find(slots_.begin(), slots_.end(), object);

@@ -18,7 +18,10 @@ namespace saycan::affordance {
 
 class AffordanceScorer {
  public:
-  AffordanceScorer(UvfaModel model, FeatureLayout layout, const skills::SkillRegistry& registry);
+  // `learned`: goal embeddings fitted for skills by text (learned_skill.hpp), used instead of
+  // what their features give; one of another size is refused.
+  AffordanceScorer(UvfaModel model, FeatureLayout layout, const skills::SkillRegistry& registry,
+                   const std::map<std::string, Eigen::VectorXf>& learned = {});
 
   // One value per registry entry, in the registry's order.
   const Eigen::VectorXf& score(sim::Kitchen& kitchen);

@@ -4,10 +4,14 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <thread>
 
 namespace saycan::affordance {
+namespace {
+constexpr std::uint64_t kFeasibleDraws = 2000;  // kitchens drawn at most to find one that suits
+}
 
 CollectReport collect_rollouts(const sim::Robot& robot, const sim::Scene& scene, const skills::SkillRegistry& registry,
                                const FeatureLayout& layout, const CollectOptions& options,
@@ -28,20 +32,30 @@ CollectReport collect_rollouts(const sim::Robot& robot, const sim::Scene& scene,
   auto worker = [&] {
     for (long long k = next_state++; k < states; k = next_state++) {
       // The kitchen and every draw from it depend on the seed and k alone.
-      sim::Kitchen base(robot, scene, options.seed * 1000003ULL + static_cast<std::uint64_t>(k));
-      base.randomize();
+      const std::uint64_t seed = options.seed * 1000003ULL + static_cast<std::uint64_t>(k);
+      auto drawn = std::make_unique<sim::Kitchen>(robot, scene, seed);
+      drawn->randomize();
+      if (options.only != nullptr && std::uniform_real_distribution<double>(0, 1)(drawn->rng()) < options.feasible_share) {
+        for (std::uint64_t attempt = 1; attempt <= kFeasibleDraws; ++attempt) {
+          auto probe = drawn->symbolic();
+          if (options.only->apply_ideal(probe)) break;
+          drawn = std::make_unique<sim::Kitchen>(robot, scene, seed + attempt * 0x9E3779B97F4A7C15ULL);
+          drawn->randomize();
+        }
+      }
+      sim::Kitchen& base = *drawn;
       base.noise.enabled = options.noise;
       const auto symbolic = base.symbolic();
       for (int j = 0; j < per_state && k * per_state + j < options.rollouts; ++j) {
         sim::Kitchen kitchen = base;
-        const auto& skill = skills::sample_skill(registry, symbolic, kitchen.rng(), 0.8, allowed);
+        const auto& skill = options.only != nullptr ? *options.only : skills::sample_skill(registry, symbolic, kitchen.rng(), 0.8, allowed);
         RolloutSample sample;
         sample.state = layout.state(kitchen, FeatureLayout::object_of(skill.goal()));
         sample.goal = layout.goal(skill.goal());
         const auto outcome = skill.execute(kitchen);
         sample.success = outcome.ok;
         sample.duration = outcome.duration;
-        sample.goal_id = ids.at(&skill);
+        sample.goal_id = ids.count(&skill) ? ids.at(&skill) : -1;
         sample.state_id = k;
         successes += outcome.ok ? 1 : 0;
         const long long finished = ++done;

@@ -30,6 +30,10 @@ struct CollectOptions {
   bool noise = true;
   int skills_per_state = 4;                // each tried on its own copy of the kitchen
   std::set<std::string> excluded_objects;  // skills on these objects are never tried
+  // Rollouts of this one skill only (learning a plugged-in skill), from kitchens where its
+  // ideal effect is possible this share of the time, found by drawing kitchens until one is.
+  const skills::Skill* only = nullptr;
+  double feasible_share = 0.5;
 };
 
 struct CollectReport {

@@ -11,6 +11,7 @@ add_executable(saycan
   collect_command.cpp
   train_affordance_command.cpp
   eval_affordance_command.cpp
+  learn_skill_command.cpp
 )
 target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench)
 

@@ -58,5 +58,6 @@ Command world_command();
 Command collect_command();
 Command train_affordance_command();
 Command eval_affordance_command();
+Command learn_skill_command();
 
 }  // namespace saycan::cli

@@ -1,5 +1,6 @@
 // saycan eval-affordance: the affordance model against fresh rollouts it never saw.
 #include "affordance/affordance_scorer.hpp"
+#include "affordance/learned_skill.hpp"
 #include "affordance/metrics.hpp"
 #include "affordance/model_file.hpp"
 #include "affordance/rollout_collector.hpp"
@@ -70,7 +71,7 @@ int run(const std::vector<std::string>& words) {
   if (!quiet) std::cerr << "\r\033[K";
 
   // Scoring every skill at one state, features included, over fresh random kitchens.
-  affordance::AffordanceScorer scorer(file.model, layout, registry);
+  affordance::AffordanceScorer scorer(file.model, layout, registry, affordance::learned_embeddings(file.metadata));
   std::vector<double> micros;
   for (int k = 0; k < 200; ++k) {
     sim::Kitchen kitchen(robot, scene, options.seed + 17 + static_cast<std::uint64_t>(k));

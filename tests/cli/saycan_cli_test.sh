@@ -86,6 +86,10 @@ expect 0 'trained \(bce\)' -- train-affordance --data "$work/r.bin" --out "$work
 expect 0 '"auc_seen"' -- eval-affordance --model "$models/affordance.uvfa" --rollouts 40 --json --quiet
 expect 2 '--out FILE is required' -- collect --rollouts 5
 expect 1 "no object 'unicorn'" -- collect --rollouts 5 --out "$work/x.bin" --exclude unicorn
+if [ -n "$plugins" ]; then
+  expect 0 "'wipe the table': AUC .* before .* after" -- learn-skill "wipe the table" --plugins "$plugins" --rollouts 40 --out "$work/learned.uvfa" --quiet
+fi
+expect 1 "unknown skill 'fly to the moon'" -- learn-skill "fly to the moon" --rollouts 40 --out "$work/learned.uvfa"
 head -c 600 "$models/affordance.uvfa" >"$work/cut.uvfa"
 expect 1 'cut.uvfa.*truncated' -- eval-affordance --model "$work/cut.uvfa" --rollouts 10
 printf 'not a model at all' >"$work/junk.uvfa"
