@@ -34,6 +34,12 @@ struct CollisionWorld::Obstacle {
   }
 };
 
+// FCL's AABB::overlap is an out-of-line call; this test runs for every pair on the hot path.
+inline bool boxes_overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
+  return a.min_[0] <= b.max_[0] && b.min_[0] <= a.max_[0] && a.min_[1] <= b.max_[1] && b.min_[1] <= a.max_[1] &&
+         a.min_[2] <= b.max_[2] && b.min_[2] <= a.max_[2];
+}
+
 // What one pass over the world looks for, and what it found.
 struct CollisionWorld::Query {
   bool want_distance = false;
@@ -50,7 +56,7 @@ struct CollisionWorld::Query {
       if (d < nearest.distance) nearest = {d, name(a), name(b)};
       return false;
     }
-    if (!a->getAABB().overlap(b->getAABB())) return false;
+    if (!boxes_overlap(a->getAABB(), b->getAABB())) return false;
     fcl::CollisionResultd result;
     if (fcl::collide(a, b, collision_request, result) == 0) return false;
     if (!contact.collision) contact = {true, name(a), name(b)};
@@ -100,7 +106,18 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot, std::sha
       environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()),
       probe_(std::make_unique<AabbProbe>()) {
   const auto& bodies = bodies_.bodies();
+  body_groups_.resize(2);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
+    // Bodies fixed to the root (the base) and bodies behind a moving joint (the arm); the
+    // held object joins the last group.
+    bool moves = false;
+    for (int l = bodies[i].link; l >= 0 && !moves;) {
+      const int pj = robot_->links()[l].parent_joint;
+      if (pj < 0) break;
+      moves = robot_->joints()[pj].moves();
+      l = robot_->joints()[pj].parent_link;
+    }
+    body_groups_[moves ? 1 : 0].push_back(static_cast<int>(i));
     body_tags_.push_back(std::make_unique<Tag>(Tag{"link " + robot_->links()[bodies[i].link].name}));
     bodies[i].object->setUserData(body_tags_.back().get());
     for (std::size_t k = i + 1; k < bodies.size(); ++k) {
@@ -117,6 +134,7 @@ CollisionWorld::CollisionWorld(const CollisionWorld& other)
       self_collision_(other.self_collision_),
       bodies_(other.bodies_),
       self_pairs_(other.self_pairs_),
+      body_groups_(other.body_groups_),
       environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()),
       probe_(std::make_unique<AabbProbe>()),
       held_name_(other.held_name_),
@@ -262,23 +280,28 @@ void CollisionWorld::run(const RobotState& state, Query& query) {
       for (auto& obj : held_->objects) environment_->distance(obj.get(), &query, on_distance);
     }
   } else {
-    // One broadphase query for the whole robot instead of one per body: the environment
-    // objects whose boxes meet the box around every body, which each body then tests.
-    fcl::AABBd around;  // starts empty: a robot may have no collision geometry at all
-    for (const auto& b : bodies) around += b.object->getAABB();
-    if (held_) {
-      for (const auto& obj : held_->objects) around += obj->getAABB();
-    }
-    probe_->set_aabb(around);
-    nearby_.clear();
-    environment_->collide(probe_.get(), &nearby_, on_gather);
-    for (auto* other : nearby_) {
-      for (auto& b : bodies) {
-        if (query.test(b.object.get(), other)) return;
+    // One broadphase query per group of bodies instead of one per body: the environment
+    // objects whose boxes meet the box around the group, which each of its bodies then tests.
+    // The base's group and the arm's are apart, so that the arm over a counter does not make
+    // the base test the counter's top, nor the base the arm the counter's plinth.
+    for (std::size_t g = 0; g < body_groups_.size(); ++g) {
+      const bool with_held = held_ && g + 1 == body_groups_.size();
+      fcl::AABBd around;  // starts empty: a group may have no collision geometry at all
+      for (int b : body_groups_[g]) around += bodies[b].object->getAABB();
+      if (with_held) {
+        for (const auto& obj : held_->objects) around += obj->getAABB();
       }
-      if (held_) {
-        for (auto& obj : held_->objects) {
-          if (query.test(obj.get(), other)) return;
+      probe_->set_aabb(around);
+      nearby_.clear();
+      environment_->collide(probe_.get(), &nearby_, on_gather);
+      for (auto* other : nearby_) {
+        for (int b : body_groups_[g]) {
+          if (query.test(bodies[b].object.get(), other)) return;
+        }
+        if (with_held) {
+          for (auto& obj : held_->objects) {
+            if (query.test(obj.get(), other)) return;
+          }
         }
       }
     }

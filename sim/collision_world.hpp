@@ -91,6 +91,7 @@ class CollisionWorld {
   RobotBodies bodies_;
   std::vector<std::unique_ptr<Tag>> body_tags_;
   std::vector<std::pair<int, int>> self_pairs_;  // body indices to check against each other
+  std::vector<std::vector<int>> body_groups_;    // bodies queried together against the environment
   std::map<std::string, std::unique_ptr<Obstacle>> obstacles_;
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> environment_;
   std::unique_ptr<AabbProbe> probe_;
