@@ -32,6 +32,7 @@ find_package(nlohmann_json 3 REQUIRED)
 set(SAYCAN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(sim)
+add_subdirectory(lm)
 add_subdirectory(skills)
 add_subdirectory(affordance)
 add_subdirectory(bench)

@@ -41,3 +41,12 @@ target_link_libraries(affordance_tests PRIVATE saycan_affordance GTest::gtest_ma
 target_compile_definitions(affordance_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
 gtest_discover_tests(affordance_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "affordance.")
 add_test(NAME affordance_micro_bench_runs COMMAND affordance_micro_bench --benchmark_min_time=0.01)
+
+# The GGUF reader; the vocab-file tests read ../shared beside the checkout (skipped if absent).
+file(GLOB LM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*_test.cpp)
+add_executable(lm_tests ${LM_TEST_SOURCES})
+target_link_libraries(lm_tests PRIVATE saycan_lm GTest::gmock GTest::gtest_main)
+cmake_path(GET SAYCAN_SOURCE_ROOT PARENT_PATH LM_CHECKOUT_PARENT)
+target_compile_definitions(lm_tests PRIVATE SAYCAN_SHARED_DIR="${LM_CHECKOUT_PARENT}/shared"
+  SAYCAN_LM_FUZZ_CORPUS_DIR="${SAYCAN_SOURCE_ROOT}/lm/fuzz/corpus")
+gtest_discover_tests(lm_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "lm.")
