@@ -1,11 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test binary per part; a test file is picked up by its name, *_test.cpp.
+# One test binary per part; a test file is picked up by its name, *_test.cpp. Every binary sees
+# tests/ so that the parts share the helpers in tests/support/.
 file(GLOB SIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp)
 add_executable(sim_tests ${SIM_TEST_SOURCES})
 target_link_libraries(sim_tests PRIVATE saycan_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 # The saycan command line, run as a user would.
@@ -19,6 +21,7 @@ file(GLOB SKILLS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/skil
 add_executable(skills_tests ${SKILLS_TEST_SOURCES})
 target_link_libraries(skills_tests PRIVATE saycan_skills GTest::gtest_main)
 target_compile_definitions(skills_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
+target_include_directories(skills_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Plugins that fail to load, each in its own way; the tests put them beside the good one.
 foreach(broken missing_entry wrong_abi throwing_entry failing_entry duplicate_text)
   add_library(test_plugin_${broken} MODULE skills/plugins/${broken}.cpp)
@@ -39,6 +42,7 @@ file(GLOB AFFORDANCE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(affordance_tests ${AFFORDANCE_TEST_SOURCES})
 target_link_libraries(affordance_tests PRIVATE saycan_affordance GTest::gtest_main)
 target_compile_definitions(affordance_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
+target_include_directories(affordance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(affordance_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "affordance.")
 add_test(NAME affordance_micro_bench_runs COMMAND affordance_micro_bench --benchmark_min_time=0.01)
 

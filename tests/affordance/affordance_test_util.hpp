@@ -1,9 +1,8 @@
-// Helpers of the affordance tests: a private temporary directory, files as bytes (the bad-file
-// tests damage files byte by byte), and an EXPECT for an exception and its message.
+// Helpers of the affordance tests: files as bytes (the bad-file tests damage files byte by
+// byte), and an EXPECT for an exception and its message.
 #pragma once
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -13,28 +12,6 @@
 #include <vector>
 
 namespace affordance_test {
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    // The process id too: another build's tests may run the same test at the same time.
-    path_ = std::filesystem::temp_directory_path() /
-            ("saycan_affordance_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" +
-             std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  std::filesystem::path path_;
-};
 
 inline std::vector<std::uint8_t> read_bytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

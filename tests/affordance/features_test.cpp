@@ -5,6 +5,7 @@
 #include "affordance/features.hpp"
 #include "affordance/rollout_collector.hpp"
 #include "skills/builtin_skills.hpp"
+#include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +17,8 @@ using namespace saycan;
 namespace {
 
 struct Shipped {
-  sim::Robot robot = sim::Robot::load(SAYCAN_MODELS_DIR "/robot/saycan_robot.json");
-  sim::Scene scene = sim::Scene::load(SAYCAN_MODELS_DIR "/scenes/kitchen.json");
+  const sim::Robot& robot = test::shipped_robot();
+  const sim::Scene& scene = test::shipped_scene();
   skills::SkillRegistry registry;
   Shipped() { skills::register_builtin_skills(registry, scene); }
 };

@@ -59,41 +59,29 @@ TEST(Mlp, GradientsMatchFiniteDifferences) {
   ASSERT_EQ(grads.layers.size(), 3u);
 
   const float h = 1e-3f;
+  Eigen::MatrixXf xp = x;
+  // The loss's slope along one weight, bias or input by central differences; `v` ends as it began.
+  const auto slope = [&](float& v) {
+    const float saved = v;
+    v = saved + h;
+    const double up = loss(mlp, xp, c);
+    v = saved - h;
+    const double down = loss(mlp, xp, c);
+    v = saved;
+    return (up - down) / (2 * h);
+  };
   for (std::size_t l = 0; l < mlp.layers().size(); ++l) {
     auto& layer = mlp.layers()[l];
     for (Eigen::Index i = 0; i < layer.weight.size(); ++i) {
-      float& w = layer.weight.data()[i];
-      const float saved = w;
-      w = saved + h;
-      const double up = loss(mlp, x, c);
-      w = saved - h;
-      const double down = loss(mlp, x, c);
-      w = saved;
-      expect_close(grads.layers[l].weight.data()[i], (up - down) / (2 * h),
+      expect_close(grads.layers[l].weight.data()[i], slope(layer.weight.data()[i]),
                    "weight " + std::to_string(i) + " of layer " + std::to_string(l));
     }
     for (Eigen::Index i = 0; i < layer.bias.size(); ++i) {
-      float& b = layer.bias(i);
-      const float saved = b;
-      b = saved + h;
-      const double up = loss(mlp, x, c);
-      b = saved - h;
-      const double down = loss(mlp, x, c);
-      b = saved;
-      expect_close(grads.layers[l].bias(i), (up - down) / (2 * h),
+      expect_close(grads.layers[l].bias(i), slope(layer.bias(i)),
                    "bias " + std::to_string(i) + " of layer " + std::to_string(l));
     }
   }
-  Eigen::MatrixXf xp = x;
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    const float saved = xp.data()[i];
-    xp.data()[i] = saved + h;
-    const double up = loss(mlp, xp, c);
-    xp.data()[i] = saved - h;
-    const double down = loss(mlp, xp, c);
-    xp.data()[i] = saved;
-    expect_close(dx.data()[i], (up - down) / (2 * h), "input " + std::to_string(i));
-  }
+  for (Eigen::Index i = 0; i < x.size(); ++i) expect_close(dx.data()[i], slope(xp.data()[i]), "input " + std::to_string(i));
 }
 
 TEST(Mlp, BackwardOverwritesGradients) {

@@ -4,6 +4,7 @@
 
 #include "affordance/binary_io.hpp"
 #include "affordance_test_util.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ namespace {
 using namespace saycan::affordance;
 using affordance_test::error_message;
 using affordance_test::read_bytes;
-using affordance_test::TempDir;
+using saycan::test::TempDir;
 using affordance_test::write_bytes;
 
 const std::string kLayout = R"({"state": {"robot": {"dim": 5}, "objects": {"count": 15, "dim": 12}},

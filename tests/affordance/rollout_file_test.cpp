@@ -4,6 +4,7 @@
 #include "affordance/rollout_file.hpp"
 
 #include "affordance_test_util.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ namespace {
 using namespace saycan::affordance;
 using affordance_test::error_message;
 using affordance_test::read_bytes;
-using affordance_test::TempDir;
+using saycan::test::TempDir;
 using affordance_test::write_bytes;
 
 const std::string kLayout = R"({"state": {"dim": 3}, "goal": {"dim": 2}})";

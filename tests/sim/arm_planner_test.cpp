@@ -9,40 +9,34 @@
 #include "sim/robot.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulated_robot.hpp"
+#include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace saycan::sim;
+using saycan::test::shipped_robot;
+using saycan::test::shipped_scene;
 
 namespace {
 
 class ArmPlannerTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    robot_ = new Robot(Robot::load(SAYCAN_MODELS_DIR "/robot/saycan_robot.json"));
-    scene_ = new Scene(Scene::load(SAYCAN_MODELS_DIR "/scenes/kitchen.json"));
-  }
-  static void TearDownTestSuite() {
-    delete robot_;
-    delete scene_;
-  }
-
   void SetUp() override {
-    sim_ = std::make_unique<SimulatedRobot>(*robot_, *scene_);
-    const auto& can = scene_->object("coke can");
+    sim_ = std::make_unique<SimulatedRobot>(shipped_robot(), shipped_scene());
+    const auto& can = shipped_scene().object("coke can");
     start_ = sim_->state();
-    start_.base = scene_->approach_pose(scene_->location(can.place), can.pose.translation().head<2>());
+    start_.base = shipped_scene().approach_pose(shipped_scene().location(can.place), can.pose.translation().head<2>());
   }
 
   Eigen::Isometry3d above(const std::string& object, double standoff = 0.1) const {
-    const auto& o = scene_->object(object);
+    const auto& o = shipped_scene().object(object);
     return top_down_pose(o.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * o.height() + standoff), start_.base.theta);
   }
 
   // Re-checks a path at 1 mrad joint steps, ten times finer than the planner's bound, and
   // checks that the planner's own subdivision keeps link origins within 1 cm per step.
   void expect_dense_valid(const ArmPlan& plan, const RobotState& start) {
-    const auto& arm = *robot_->arm;
+    const auto& arm = *shipped_robot().arm;
     auto& world = sim_->world();
     RobotState probe = start;
     const ArmMotionBound bound(arm, world.held_reach(arm.tip_link(), start));
@@ -58,9 +52,9 @@ class ArmPlannerTest : public ::testing::Test {
       std::vector<Eigen::Isometry3d> before, after;
       for (int k = 1; k <= coarse; ++k) {
         arm.insert(interpolate(a, b, static_cast<double>(k - 1) / coarse), probe.q);
-        robot_->model->link_transforms(probe.q, before);
+        shipped_robot().model->link_transforms(probe.q, before);
         arm.insert(interpolate(a, b, static_cast<double>(k) / coarse), probe.q);
-        robot_->model->link_transforms(probe.q, after);
+        shipped_robot().model->link_transforms(probe.q, after);
         for (std::size_t l = 0; l < before.size(); ++l) {
           EXPECT_LE((after[l].translation() - before[l].translation()).norm(), kMaxLinkMotion + 1e-9);
         }
@@ -73,7 +67,7 @@ class ArmPlannerTest : public ::testing::Test {
   // halfway along the straight joint-space line to it, so that the planner must go around.
   Eigen::VectorXd goal_behind_block() {
     auto& world = sim_->world();
-    ArmPlanner planner(world, *robot_->arm);
+    ArmPlanner planner(world, *shipped_robot().arm);
     PlanStatus status;
     std::string reason;
     const auto goals = planner.goal_configurations(start_, above("coke can"), 1, 7, status, reason);
@@ -81,14 +75,14 @@ class ArmPlannerTest : public ::testing::Test {
     if (goals.empty()) return {};
     // The first spot along the line (and link) where a block stops the line but neither end.
     RobotState goal = start_;
-    robot_->arm->insert(goals[0], goal.q);
+    shipped_robot().arm->insert(goals[0], goal.q);
     for (double t : {0.5, 0.4, 0.6, 0.3, 0.7}) {
       for (const char* link : {"wrist_link", "forearm_roll_link", "gripper_link"}) {
         RobotState mid = start_;
-        robot_->arm->insert(interpolate(robot_->arm->extract(start_.q), goals[0], t), mid.q);
+        shipped_robot().arm->insert(interpolate(shipped_robot().arm->extract(start_.q), goals[0], t), mid.q);
         world.pose(mid);
         Eigen::Isometry3d block = Eigen::Isometry3d::Identity();
-        block.translation() = world.link_poses_world()[robot_->model->link_index(link)].translation();
+        block.translation() = world.link_poses_world()[shipped_robot().model->link_index(link)].translation();
         world.add_obstacle("block", {PlacedShape{Shape::box({0.05, 0.05, 0.05}), Eigen::Isometry3d::Identity()}}, block);
         if (world.in_collision(mid) && !world.in_collision(goal) && !world.in_collision(start_)) return goals[0];
         world.remove_obstacle("block");
@@ -98,24 +92,19 @@ class ArmPlannerTest : public ::testing::Test {
     return {};
   }
 
-  static Robot* robot_;
-  static Scene* scene_;
   std::unique_ptr<SimulatedRobot> sim_;
   RobotState start_;
 };
 
-Robot* ArmPlannerTest::robot_ = nullptr;
-Scene* ArmPlannerTest::scene_ = nullptr;
-
 TEST_F(ArmPlannerTest, ReachesAPregraspPoseAlongACollisionFreePath) {
-  ArmPlanner planner(sim_->world(), *robot_->arm);
+  ArmPlanner planner(sim_->world(), *shipped_robot().arm);
   const auto target = above("coke can");
   const auto plan = planner.plan_to_pose(start_, target, {});
   ASSERT_TRUE(plan.ok()) << plan.reason;
   ASSERT_GE(plan.waypoints.size(), 2u);
-  EXPECT_TRUE(plan.waypoints.front().isApprox(robot_->arm->extract(start_.q)));
+  EXPECT_TRUE(plan.waypoints.front().isApprox(shipped_robot().arm->extract(start_.q)));
   sim_->world().pose(start_);
-  const Eigen::Isometry3d reached = sim_->world().link_poses_world()[robot_->arm->base_link()] * robot_->arm->tip_pose(plan.waypoints.back());
+  const Eigen::Isometry3d reached = sim_->world().link_poses_world()[shipped_robot().arm->base_link()] * shipped_robot().arm->tip_pose(plan.waypoints.back());
   EXPECT_LT((reached.translation() - target.translation()).norm(), 1e-3);
   expect_dense_valid(plan, start_);
 }
@@ -123,7 +112,7 @@ TEST_F(ArmPlannerTest, ReachesAPregraspPoseAlongACollisionFreePath) {
 TEST_F(ArmPlannerTest, GoesAroundAnObstacleOnTheStraightLine) {
   const Eigen::VectorXd goal = goal_behind_block();
   ASSERT_GT(goal.size(), 0);
-  ArmPlanner planner(sim_->world(), *robot_->arm);
+  ArmPlanner planner(sim_->world(), *shipped_robot().arm);
   const auto plan = planner.plan_to_joints(start_, goal, {});
   ASSERT_TRUE(plan.ok()) << plan.reason;
   EXPECT_GT(plan.waypoints.size(), 2u);
@@ -133,7 +122,7 @@ TEST_F(ArmPlannerTest, GoesAroundAnObstacleOnTheStraightLine) {
 TEST_F(ArmPlannerTest, SameSeedSamePath) {
   const Eigen::VectorXd goal = goal_behind_block();
   ASSERT_GT(goal.size(), 0);
-  ArmPlanner planner(sim_->world(), *robot_->arm);
+  ArmPlanner planner(sim_->world(), *shipped_robot().arm);
   MotionOptions options;
   options.seed = 42;
   const auto a = planner.plan_to_joints(start_, goal, options);
@@ -149,14 +138,14 @@ TEST_F(ArmPlannerTest, StartInCollisionNamesThePair) {
   auto& world = sim_->world();
   world.add_obstacle("crate", {PlacedShape{Shape::box({0.2, 0.2, 0.2}), Eigen::Isometry3d::Identity()}},
                      Eigen::Isometry3d(Eigen::Translation3d(start_.base.x, start_.base.y, 0.2)));
-  ArmPlanner planner(world, *robot_->arm);
+  ArmPlanner planner(world, *shipped_robot().arm);
   const auto plan = planner.plan_to_pose(start_, above("coke can"), {});
   EXPECT_EQ(plan.status, PlanStatus::StartInCollision);
   EXPECT_EQ(plan.reason, "start in collision (link base_link with crate)");
 }
 
 TEST_F(ArmPlannerTest, UnreachablePoseSaysIkFailed) {
-  ArmPlanner planner(sim_->world(), *robot_->arm);
+  ArmPlanner planner(sim_->world(), *shipped_robot().arm);
   Eigen::Isometry3d far = above("coke can");
   far.translation().y() -= 2.0;
   const auto plan = planner.plan_to_pose(start_, far, {});
@@ -165,8 +154,10 @@ TEST_F(ArmPlannerTest, UnreachablePoseSaysIkFailed) {
 }
 
 TEST_F(ArmPlannerTest, PoseInsideTheCounterIsAGoalInCollision) {
-  ArmPlanner planner(sim_->world(), *robot_->arm);
-  const auto& can = scene_->object("coke can");
+  // Only the counter there: which of several contacts a check names first is not fixed.
+  for (const auto& o : shipped_scene().objects()) sim_->world().remove_obstacle(o.name);
+  ArmPlanner planner(sim_->world(), *shipped_robot().arm);
+  const auto& can = shipped_scene().object("coke can");
   const auto inside = top_down_pose(Eigen::Vector3d(can.pose.translation().x() + 0.12, can.pose.translation().y(), 0.85), start_.base.theta);
   const auto plan = planner.plan_to_pose(start_, inside, {});
   EXPECT_EQ(plan.status, PlanStatus::GoalInCollision);
@@ -177,7 +168,7 @@ TEST_F(ArmPlannerTest, PoseInsideTheCounterIsAGoalInCollision) {
 TEST_F(ArmPlannerTest, ReportsATimeoutAsNoPlanWithinTheLimit) {
   const Eigen::VectorXd goal = goal_behind_block();
   ASSERT_GT(goal.size(), 0);
-  ArmPlanner planner(sim_->world(), *robot_->arm);
+  ArmPlanner planner(sim_->world(), *shipped_robot().arm);
   MotionOptions options;
   options.time_limit = 1e-6;
   const auto plan = planner.plan_to_joints(start_, goal, options);
@@ -187,9 +178,10 @@ TEST_F(ArmPlannerTest, ReportsATimeoutAsNoPlanWithinTheLimit) {
 
 TEST_F(ArmPlannerTest, EveryNamedPlannerSolvesAPregraspQuery) {
   for (const std::string name : {"RRTConnect", "RRTstar", "PRM", "BITstar", "KPIECE1"}) {
-    ArmPlanner planner(sim_->world(), *robot_->arm);
+    ArmPlanner planner(sim_->world(), *shipped_robot().arm);
     MotionOptions options;
     options.planner = name;
+    options.time_limit = 10.0;  // what is tested is that each planner works, not how fast (sanitizer builds are slow)
     const auto plan = planner.plan_to_pose(start_, above("pepsi can"), options);
     ASSERT_TRUE(plan.ok()) << name << ": " << plan.reason;
     expect_dense_valid(plan, start_);
@@ -197,7 +189,7 @@ TEST_F(ArmPlannerTest, EveryNamedPlannerSolvesAPregraspQuery) {
 }
 
 TEST_F(ArmPlannerTest, UnknownPlannerListsTheKnownOnes) {
-  ArmPlanner planner(sim_->world(), *robot_->arm);
+  ArmPlanner planner(sim_->world(), *shipped_robot().arm);
   MotionOptions options;
   options.planner = "Dijkstra";
   try {
@@ -210,8 +202,8 @@ TEST_F(ArmPlannerTest, UnknownPlannerListsTheKnownOnes) {
 }
 
 TEST_F(ArmPlannerTest, JointGoalBeyondLimitsIsUnreachable) {
-  ArmPlanner planner(sim_->world(), *robot_->arm);
-  Eigen::VectorXd goal = robot_->arm->extract(start_.q);
+  ArmPlanner planner(sim_->world(), *shipped_robot().arm);
+  Eigen::VectorXd goal = shipped_robot().arm->extract(start_.q);
   goal[1] = 3.5;
   const auto plan = planner.plan_to_joints(start_, goal, {});
   EXPECT_EQ(plan.status, PlanStatus::GoalUnreachable);

@@ -4,38 +4,28 @@
 #include "sim/robot.hpp"
 #include "sim/scene.hpp"
 #include "sim/simulated_robot.hpp"
+#include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace saycan::sim;
+using saycan::test::shipped_robot;
+using saycan::test::shipped_scene;
 
 namespace {
 
 class BasePlannerTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    robot_ = new Robot(Robot::load(SAYCAN_MODELS_DIR "/robot/saycan_robot.json"));
-    scene_ = new Scene(Scene::load(SAYCAN_MODELS_DIR "/scenes/kitchen.json"));
-  }
-  static void TearDownTestSuite() {
-    delete robot_;
-    delete scene_;
-  }
-  void SetUp() override { sim_ = std::make_unique<SimulatedRobot>(*robot_, *scene_); }
+  void SetUp() override { sim_ = std::make_unique<SimulatedRobot>(shipped_robot(), shipped_scene()); }
 
-  static Robot* robot_;
-  static Scene* scene_;
   std::unique_ptr<SimulatedRobot> sim_;
 };
 
-Robot* BasePlannerTest::robot_ = nullptr;
-Scene* BasePlannerTest::scene_ = nullptr;
-
 TEST_F(BasePlannerTest, PlansBetweenEveryPairOfLocationsWithoutTouchingAnything) {
   auto& world = sim_->world();
-  BasePlanner planner(world, scene_->floor_min(), scene_->floor_max());
-  for (const auto& from : scene_->locations()) {
-    for (const auto& to : scene_->locations()) {
+  BasePlanner planner(world, shipped_scene().floor_min(), shipped_scene().floor_max());
+  for (const auto& from : shipped_scene().locations()) {
+    for (const auto& to : shipped_scene().locations()) {
       if (&from == &to) continue;
       RobotState start = sim_->state();
       start.base = from.nav;
@@ -61,7 +51,7 @@ TEST_F(BasePlannerTest, PlansBetweenEveryPairOfLocationsWithoutTouchingAnything)
 }
 
 TEST_F(BasePlannerTest, GoalInsideTheTableIsAGoalInCollision) {
-  BasePlanner planner(sim_->world(), scene_->floor_min(), scene_->floor_max());
+  BasePlanner planner(sim_->world(), shipped_scene().floor_min(), shipped_scene().floor_max());
   const auto plan = planner.plan(sim_->state(), BasePose{3.2, 1.4, 0.0}, {});
   EXPECT_EQ(plan.status, PlanStatus::GoalInCollision);
   EXPECT_EQ(plan.reason.rfind("goal in collision (link", 0), 0u) << plan.reason;
@@ -69,23 +59,23 @@ TEST_F(BasePlannerTest, GoalInsideTheTableIsAGoalInCollision) {
 }
 
 TEST_F(BasePlannerTest, GoalOffTheFloorIsUnreachable) {
-  BasePlanner planner(sim_->world(), scene_->floor_min(), scene_->floor_max());
+  BasePlanner planner(sim_->world(), shipped_scene().floor_min(), shipped_scene().floor_max());
   const auto plan = planner.plan(sim_->state(), BasePose{9.0, 1.0, 0.0}, {});
   EXPECT_EQ(plan.status, PlanStatus::GoalUnreachable);
 }
 
 TEST_F(BasePlannerTest, StartInsideFurnitureNamesIt) {
-  BasePlanner planner(sim_->world(), scene_->floor_min(), scene_->floor_max());
+  BasePlanner planner(sim_->world(), shipped_scene().floor_min(), shipped_scene().floor_max());
   RobotState start = sim_->state();
   start.base = {5.4, 1.2, 0.0};  // in the trash can
-  const auto plan = planner.plan(start, scene_->location("table").nav, {});
+  const auto plan = planner.plan(start, shipped_scene().location("table").nav, {});
   EXPECT_EQ(plan.status, PlanStatus::StartInCollision);
   EXPECT_NE(plan.reason.find("trash can"), std::string::npos) << plan.reason;
 }
 
 TEST_F(BasePlannerTest, DrivesAroundTheTable) {
   // From one side of the table to the other: the straight line crosses it.
-  BasePlanner planner(sim_->world(), scene_->floor_min(), scene_->floor_max());
+  BasePlanner planner(sim_->world(), shipped_scene().floor_min(), shipped_scene().floor_max());
   RobotState start = sim_->state();
   start.base = {3.2, 2.25, -1.5708};
   const auto plan = planner.plan(start, BasePose{3.2, 0.45, 1.5708}, {});

@@ -2,56 +2,44 @@
 // yields valid and varied states, the drawer's slide carrying its contents, and noise.
 #include "sim/error.hpp"
 #include "sim/kitchen.hpp"
+#include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
 using namespace saycan::sim;
+using saycan::test::shipped_robot;
+using saycan::test::shipped_scene;
 
 namespace {
 
-class KitchenTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    robot_ = new Robot(Robot::load(SAYCAN_MODELS_DIR "/robot/saycan_robot.json"));
-    scene_ = new Scene(Scene::load(SAYCAN_MODELS_DIR "/scenes/kitchen.json"));
-  }
-  static void TearDownTestSuite() {
-    delete scene_;
-    delete robot_;
-  }
-  static Robot* robot_;
-  static Scene* scene_;
-};
-
-Robot* KitchenTest::robot_ = nullptr;
-Scene* KitchenTest::scene_ = nullptr;
+class KitchenTest : public ::testing::Test {};
 
 TEST_F(KitchenTest, DefaultSymbolicStateIsTheScenesPlacement) {
-  Kitchen k(*robot_, *scene_);
+  Kitchen k(shipped_robot(), shipped_scene());
   const auto s = k.symbolic();
   EXPECT_EQ(s.robot_at, "close counter");
   EXPECT_FALSE(s.holding);
   EXPECT_EQ(s.drawers_open.at("drawer"), false);
   ASSERT_EQ(s.objects.size(), 15u);
-  for (const auto& o : scene_->objects()) EXPECT_EQ(s.objects.at(o.name), o.place) << o.name;
+  for (const auto& o : shipped_scene().objects()) EXPECT_EQ(s.objects.at(o.name), o.place) << o.name;
 }
 
 TEST_F(KitchenTest, RandomisationIsSeeded) {
-  Kitchen a(*robot_, *scene_, 5), b(*robot_, *scene_, 5), c(*robot_, *scene_, 6);
+  Kitchen a(shipped_robot(), shipped_scene(), 5), b(shipped_robot(), shipped_scene(), 5), c(shipped_robot(), shipped_scene(), 6);
   a.randomize();
   b.randomize();
   c.randomize();
   EXPECT_EQ(a.symbolic(), b.symbolic());
   EXPECT_EQ(a.sim().state().base.x, b.sim().state().base.x);
-  for (const auto& o : scene_->objects()) {
+  for (const auto& o : shipped_scene().objects()) {
     if (a.world().has_obstacle(o.name)) {
       EXPECT_TRUE(a.object_pose(o.name).isApprox(b.object_pose(o.name))) << o.name;
     }
   }
   bool differs = !(a.symbolic() == c.symbolic());
-  for (const auto& o : scene_->objects()) {
+  for (const auto& o : shipped_scene().objects()) {
     if (a.world().has_obstacle(o.name) && c.world().has_obstacle(o.name)) differs = differs || !a.object_pose(o.name).isApprox(c.object_pose(o.name));
   }
   EXPECT_TRUE(differs);
@@ -61,7 +49,7 @@ TEST_F(KitchenTest, RandomStatesAreValidAndVaried) {
   std::set<std::string> places, robot_places;
   int holding = 0, drawer_open = 0, near_back_edge = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
-    Kitchen k(*robot_, *scene_, seed);
+    Kitchen k(shipped_robot(), shipped_scene(), seed);
     k.randomize();
     ASSERT_FALSE(k.world().in_collision(k.sim().state())) << "seed " << seed << ": " << k.world().check(k.sim().state()).first;
     const auto s = k.symbolic();
@@ -77,19 +65,19 @@ TEST_F(KitchenTest, RandomStatesAreValidAndVaried) {
       }
     }
     // No two objects in the world touch.
-    for (const auto& a : scene_->objects()) {
+    for (const auto& a : shipped_scene().objects()) {
       if (!k.world().has_obstacle(a.name)) continue;
       CollisionWorld probe(k.world());
       const auto pose = probe.obstacle_pose(a.name);
       probe.remove_obstacle(a.name);
-      for (const auto& b : scene_->objects()) {
+      for (const auto& b : shipped_scene().objects()) {
         if (b.name == a.name || !probe.has_obstacle(b.name)) continue;
         const double gap = (probe.obstacle_pose(b.name).translation() - pose.translation()).head<2>().norm();
         EXPECT_GT(gap, 0.02) << "seed " << seed << ": " << a.name << " on " << b.name;
       }
     }
   }
-  EXPECT_EQ(robot_places.size(), scene_->locations().size());
+  EXPECT_EQ(robot_places.size(), shipped_scene().locations().size());
   for (const char* p : {"close counter", "far counter", "table", "drawer", "user", "trash can", "gripper"}) EXPECT_TRUE(places.count(p)) << p;
   EXPECT_GT(holding, 20);
   EXPECT_GT(drawer_open, 40);
@@ -97,10 +85,10 @@ TEST_F(KitchenTest, RandomStatesAreValidAndVaried) {
 }
 
 TEST_F(KitchenTest, DrawerCarriesWhatLiesInIt) {
-  Kitchen k(*robot_, *scene_);
-  const auto& d = scene_->drawers().front();
+  Kitchen k(shipped_robot(), shipped_scene());
+  const auto& d = shipped_scene().drawers().front();
   Eigen::Isometry3d inside = Eigen::Isometry3d::Identity();
-  const auto& sponge = scene_->object("sponge");
+  const auto& sponge = shipped_scene().object("sponge");
   inside.translation() = Eigen::Vector3d(1.6, 4.6, d.interior.height + 0.5 * sponge.height() + 1e-3);
   k.world().set_obstacle_pose("sponge", inside);
   EXPECT_EQ(k.place_of("sponge"), "drawer");
@@ -112,7 +100,7 @@ TEST_F(KitchenTest, DrawerCarriesWhatLiesInIt) {
 }
 
 TEST_F(KitchenTest, NoisePerturbsTheBaseButNeverIntoContact) {
-  Kitchen k(*robot_, *scene_, 3);
+  Kitchen k(shipped_robot(), shipped_scene(), 3);
   const auto before = k.sim().state().base;
   k.perturb_base();
   EXPECT_EQ(k.sim().state().base.x, before.x) << "noise is off by default";
@@ -127,7 +115,7 @@ TEST_F(KitchenTest, NoisePerturbsTheBaseButNeverIntoContact) {
 }
 
 TEST_F(KitchenTest, ObjectsSentAwayLeaveTheWorld) {
-  Kitchen k(*robot_, *scene_);
+  Kitchen k(shipped_robot(), shipped_scene());
   k.send_away("apple", "user");
   EXPECT_FALSE(k.world().has_obstacle("apple"));
   EXPECT_EQ(k.symbolic().objects.at("apple"), "user");

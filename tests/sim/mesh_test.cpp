@@ -6,6 +6,7 @@
 #include "sim/robot_model.hpp"
 #include "sim/shape.hpp"
 #include "sim_test_util.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@
 #include <sstream>
 
 using namespace saycan::sim;
-using saycan::sim::test::TempDir;
+using saycan::test::TempDir;
 
 namespace {
 

@@ -1,6 +1,8 @@
 #include "sim/scene.hpp"
 
 #include "sim/error.hpp"
+#include "support/shipped_kitchen.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,7 +14,6 @@
 #include <map>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 using namespace saycan::sim;
 namespace fs = std::filesystem;
@@ -47,15 +48,7 @@ Box3 aabb(const Shape& shape, const Eigen::Vector3d& centre) {
 
 class SceneTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { scene_ = new Scene(Scene::load(kKitchen)); }
-  static void TearDownTestSuite() {
-    delete scene_;
-    scene_ = nullptr;
-  }
-  static const Scene& kitchen() { return *scene_; }
-
- private:
-  static inline Scene* scene_ = nullptr;
+  static const Scene& kitchen() { return saycan::test::shipped_scene(); }
 };
 
 TEST_F(SceneTest, KitchenHasTheFifteenObjectsByCategory) {
@@ -181,21 +174,12 @@ TEST_F(SceneTest, ApproachIsClampedToTheSurface) {
 class SceneValidationTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("saycan_scene_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::create_directories(dir_);
     std::ifstream in(kKitchen);
     kitchen_ = nlohmann::json::parse(in);
   }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
 
   fs::path write(const std::string& text, const std::string& name = "variant_kitchen.json") const {
-    const fs::path file = dir_ / name;
-    std::ofstream(file) << text;
-    return file;
+    return dir_.write(name, text);
   }
 
   // The message of the SimError loading `file` throws, after checking that it names the file.
@@ -219,7 +203,7 @@ class SceneValidationTest : public ::testing::Test {
     return load_error(write(j.dump(2)));
   }
 
-  fs::path dir_;
+  saycan::test::TempDir dir_;
   nlohmann::json kitchen_;
 };
 
@@ -367,7 +351,7 @@ TEST_F(SceneValidationTest, NumberTooLargeForADouble) {
 
 TEST_F(SceneValidationTest, MissingFile) {
   EXPECT_FALSE(load_error(dir_ / "no_such_kitchen.json").empty());
-  EXPECT_FALSE(load_error(dir_).empty());  // a folder is not a file either
+  EXPECT_FALSE(load_error(dir_.path()).empty());  // a folder is not a file either
 }
 
 }  // namespace

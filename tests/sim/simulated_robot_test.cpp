@@ -1,12 +1,11 @@
 #include "sim/simulated_robot.hpp"
 
 #include "sim/motion_bound.hpp"
+#include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <memory>
 #include <string>
 
 using namespace saycan::sim;
@@ -15,18 +14,8 @@ namespace {
 
 class SimulatedRobotTest : public ::testing::Test {
  protected:
-  // Loading the robot builds its self-collision matrix, which is too slow to repeat per test.
-  static void SetUpTestSuite() {
-    robot_ = std::make_unique<Robot>(Robot::load(std::filesystem::path(SAYCAN_MODELS_DIR) / "robot" / "saycan_robot.json"));
-    scene_ = std::make_unique<Scene>(Scene::load(std::filesystem::path(SAYCAN_MODELS_DIR) / "scenes" / "kitchen.json"));
-  }
-  static void TearDownTestSuite() {
-    robot_.reset();
-    scene_.reset();
-  }
-
-  static const Robot& robot() { return *robot_; }
-  static const Scene& scene() { return *scene_; }
+  static const Robot& robot() { return saycan::test::shipped_robot(); }
+  static const Scene& scene() { return saycan::test::shipped_scene(); }
 
   static void expect_same_state(const RobotState& a, const RobotState& b) {
     EXPECT_EQ(a.base.x, b.base.x);
@@ -34,10 +23,6 @@ class SimulatedRobotTest : public ::testing::Test {
     EXPECT_EQ(a.base.theta, b.base.theta);
     EXPECT_EQ(a.q, b.q);
   }
-
- private:
-  static inline std::unique_ptr<Robot> robot_;
-  static inline std::unique_ptr<Scene> scene_;
 };
 
 TEST_F(SimulatedRobotTest, StartsTuckedAtTheStartLocation) {

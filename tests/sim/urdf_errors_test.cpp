@@ -3,13 +3,14 @@
 #include "sim/error.hpp"
 #include "sim/robot_model.hpp"
 #include "sim_test_util.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 using namespace saycan::sim;
-using saycan::sim::test::TempDir;
+using saycan::test::TempDir;
 
 namespace {
 

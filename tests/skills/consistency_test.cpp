@@ -3,6 +3,7 @@
 // effects) and execution success (the simulation) be compared at all.
 #include "skills/builtin_skills.hpp"
 #include "skills/skill_sampler.hpp"
+#include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,8 +21,8 @@ int state_count() {
 }
 
 TEST(SkillConsistency, ExecutionAgreesWithIdealEffectsOverRandomStates) {
-  const auto robot = sim::Robot::load(SAYCAN_MODELS_DIR "/robot/saycan_robot.json");
-  const auto scene = sim::Scene::load(SAYCAN_MODELS_DIR "/scenes/kitchen.json");
+  const auto& robot = test::shipped_robot();
+  const auto& scene = test::shipped_scene();
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
 

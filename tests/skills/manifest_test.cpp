@@ -4,27 +4,23 @@
 #include "skills/builtin_skills.hpp"
 #include "skills/composite_skill.hpp"
 #include "skills/skill_manifest.hpp"
-#include "temp_dir.hpp"
+#include "support/shipped_kitchen.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace saycan;
+using saycan::test::shipped_robot;
+using saycan::test::shipped_scene;
+using saycan::test::TempDir;
 
 namespace {
 
 class Manifests : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    robot_ = new sim::Robot(sim::Robot::load(SAYCAN_MODELS_DIR "/robot/saycan_robot.json"));
-    scene_ = new sim::Scene(sim::Scene::load(SAYCAN_MODELS_DIR "/scenes/kitchen.json"));
-  }
-  static void TearDownTestSuite() {
-    delete scene_;
-    delete robot_;
-  }
   void SetUp() override {
-    skills::register_builtin_skills(registry_, *scene_);
-    kitchen_ = std::make_unique<sim::Kitchen>(*robot_, *scene_);
+    skills::register_builtin_skills(registry_, shipped_scene());
+    kitchen_ = std::make_unique<sim::Kitchen>(shipped_robot(), shipped_scene());
   }
 
   // The error loading `text` as the manifest `file_` gives, which must leave the registry as it was.
@@ -40,16 +36,11 @@ class Manifests : public ::testing::Test {
     return "";
   }
 
-  static sim::Robot* robot_;
-  static sim::Scene* scene_;
   TempDir dir_;
   const std::string file_ = (dir_.path() / "manifest.json").string();
   skills::SkillRegistry registry_;
   std::unique_ptr<sim::Kitchen> kitchen_;
 };
-
-sim::Robot* Manifests::robot_ = nullptr;
-sim::Scene* Manifests::scene_ = nullptr;
 
 TEST_F(Manifests, TheExampleThrowsAwayTheCokeCan) {
   const auto file = std::filesystem::path(SAYCAN_PLUGIN_DIR) / "throw_away.json";

@@ -3,13 +3,18 @@
 // names them, leave none of their skills behind, and do not keep the good one from loading.
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
-#include "temp_dir.hpp"
+#include "support/shipped_kitchen.hpp"
+#include "support/skill_run.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 using namespace saycan;
+using saycan::test::shipped_robot;
+using saycan::test::shipped_scene;
+using saycan::test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
@@ -26,42 +31,18 @@ void write_garbage(const TempDir& dir, const std::string& name) {
 
 class Plugins : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    robot_ = new sim::Robot(sim::Robot::load(SAYCAN_MODELS_DIR "/robot/saycan_robot.json"));
-    scene_ = new sim::Scene(sim::Scene::load(SAYCAN_MODELS_DIR "/scenes/kitchen.json"));
-  }
-  static void TearDownTestSuite() {
-    delete scene_;
-    delete robot_;
-  }
   void SetUp() override {
-    skills::register_builtin_skills(registry_, *scene_);
-    kitchen_ = std::make_unique<sim::Kitchen>(*robot_, *scene_);
+    skills::register_builtin_skills(registry_, shipped_scene());
+    kitchen_ = std::make_unique<sim::Kitchen>(shipped_robot(), shipped_scene());
   }
 
-  skills::PluginLoadReport load(const fs::path& dir) { return skills::load_plugin_directory(dir, registry_, *scene_); }
+  skills::PluginLoadReport load(const fs::path& dir) { return skills::load_plugin_directory(dir, registry_, shipped_scene()); }
 
-  // Runs a skill and checks that, when it succeeds, the state is what its ideal effect says.
-  skills::SkillOutcome run(const std::string& text) {
-    const auto& skill = registry_.at(text);
-    auto expected = kitchen_->symbolic();
-    const bool possible = skill.apply_ideal(expected);
-    const auto outcome = skill.execute(*kitchen_);
-    if (outcome.ok) {
-      EXPECT_TRUE(possible) << text << " succeeded where its ideal effect says it cannot";
-      EXPECT_EQ(kitchen_->symbolic().to_json(), expected.to_json()) << text;
-    }
-    return outcome;
-  }
+  skills::SkillOutcome run(const std::string& text) { return test::run_skill(registry_, *kitchen_, text); }
 
-  static sim::Robot* robot_;
-  static sim::Scene* scene_;
   skills::SkillRegistry registry_;
   std::unique_ptr<sim::Kitchen> kitchen_;
 };
-
-sim::Robot* Plugins::robot_ = nullptr;
-sim::Scene* Plugins::scene_ = nullptr;
 
 TEST_F(Plugins, TheBuildPluginDirectoryAddsWipeTheTableAndTheManifest) {
   const auto report = load(kPluginDir);
@@ -97,8 +78,8 @@ TEST_F(Plugins, WipesTheTableWithTheSpongeInHand) {
   EXPECT_DOUBLE_EQ(o.duration, kitchen_->sim().clock() - clock);
   EXPECT_EQ(kitchen_->symbolic(), before);
   // With the sponge still in hand, the arm ends in its carry pose, like after a pick.
-  const auto& arm = *robot_->arm;
-  EXPECT_LT((arm.extract(kitchen_->sim().state().q) - robot_->arm_pose("carry")).cwiseAbs().maxCoeff(), 1e-6);
+  const auto& arm = *shipped_robot().arm;
+  EXPECT_LT((arm.extract(kitchen_->sim().state().q) - shipped_robot().arm_pose("carry")).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 TEST_F(Plugins, WipeNeedsTheSpongeInTheGripper) {
@@ -144,7 +125,7 @@ TEST_F(Plugins, APluginSkillOutlivesTheRegistryThatLoadedIt) {
   std::shared_ptr<const skills::Skill> wipe;
   {
     skills::SkillRegistry registry;
-    skills::load_plugin(kPluginDir / "wipe_table.so", registry, *scene_);
+    skills::load_plugin(kPluginDir / "wipe_table.so", registry, shipped_scene());
     wipe = registry.entry("wipe the table")->skill;
   }
   EXPECT_EQ(wipe->text(), "wipe the table");
@@ -191,7 +172,7 @@ TEST_F(Plugins, ANonElfFileSaysWhyItCannotBeLoaded) {
   TempDir dir;
   write_garbage(dir, "notes.so");
   try {
-    skills::load_plugin(dir.path() / "notes.so", registry_, *scene_);
+    skills::load_plugin(dir.path() / "notes.so", registry_, shipped_scene());
     FAIL() << "a text file loaded as a plugin";
   } catch (const skills::PluginError& e) {
     const std::string what = e.what();

@@ -1,49 +1,32 @@
 // Every family succeeds from a suitable state, with the symbolic effect its text promises,
 // and fails from an unsuitable one with the physical reason.
 #include "skills/builtin_skills.hpp"
+#include "support/shipped_kitchen.hpp"
+#include "support/skill_run.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace saycan;
+using saycan::test::shipped_robot;
+using saycan::test::shipped_scene;
 
 namespace {
 
 class SkillFamilies : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    robot_ = new sim::Robot(sim::Robot::load(SAYCAN_MODELS_DIR "/robot/saycan_robot.json"));
-    scene_ = new sim::Scene(sim::Scene::load(SAYCAN_MODELS_DIR "/scenes/kitchen.json"));
     registry_ = new skills::SkillRegistry();
-    skills::register_builtin_skills(*registry_, *scene_);
+    skills::register_builtin_skills(*registry_, shipped_scene());
   }
-  static void TearDownTestSuite() {
-    delete registry_;
-    delete scene_;
-    delete robot_;
-  }
-  void SetUp() override { kitchen_ = std::make_unique<sim::Kitchen>(*robot_, *scene_); }
+  static void TearDownTestSuite() { delete registry_; }
+  void SetUp() override { kitchen_ = std::make_unique<sim::Kitchen>(shipped_robot(), shipped_scene()); }
 
-  // Runs a skill and checks that, when it succeeds, the state is what its ideal effect says.
-  skills::SkillOutcome run(const std::string& text) {
-    const auto& skill = registry_->at(text);
-    auto expected = kitchen_->symbolic();
-    const bool possible = skill.apply_ideal(expected);
-    const auto outcome = skill.execute(*kitchen_);
-    if (outcome.ok) {
-      EXPECT_TRUE(possible) << text << " succeeded where its ideal effect says it cannot";
-      EXPECT_EQ(kitchen_->symbolic().to_json(), expected.to_json()) << text;
-    }
-    return outcome;
-  }
+  skills::SkillOutcome run(const std::string& text) { return test::run_skill(*registry_, *kitchen_, text); }
 
-  static sim::Robot* robot_;
-  static sim::Scene* scene_;
   static skills::SkillRegistry* registry_;
   std::unique_ptr<sim::Kitchen> kitchen_;
 };
 
-sim::Robot* SkillFamilies::robot_ = nullptr;
-sim::Scene* SkillFamilies::scene_ = nullptr;
 skills::SkillRegistry* SkillFamilies::registry_ = nullptr;
 
 TEST_F(SkillFamilies, TheKitchenHasFiftyThreeSkills) {
@@ -136,7 +119,7 @@ namespace {
 TEST_F(SkillFamilies, WithNoiseAGraspSometimesSlips) {
   int slipped = 0, held = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    sim::Kitchen k(*robot_, *scene_, seed);
+    sim::Kitchen k(shipped_robot(), shipped_scene(), seed);
     k.noise.enabled = true;
     k.noise.slip_base = 0.3;  // exaggerated, so that a few tries show both outcomes
     ASSERT_TRUE(registry_->at("find a water bottle").execute(k).ok);
