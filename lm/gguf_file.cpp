@@ -325,18 +325,7 @@ const GgufTensor& GgufFile::tensor(std::string_view name) const {
   template T GgufFile::get<T>(std::string_view) const;                          \
   template std::optional<T> GgufFile::get_optional<T>(std::string_view) const;  \
   template std::vector<T> GgufFile::get_array<T>(std::string_view) const;
-SAYCAN_GGUF_INSTANTIATE(std::uint8_t)
-SAYCAN_GGUF_INSTANTIATE(std::int8_t)
-SAYCAN_GGUF_INSTANTIATE(std::uint16_t)
-SAYCAN_GGUF_INSTANTIATE(std::int16_t)
-SAYCAN_GGUF_INSTANTIATE(std::uint32_t)
-SAYCAN_GGUF_INSTANTIATE(std::int32_t)
-SAYCAN_GGUF_INSTANTIATE(float)
-SAYCAN_GGUF_INSTANTIATE(bool)
-SAYCAN_GGUF_INSTANTIATE(std::string_view)
-SAYCAN_GGUF_INSTANTIATE(std::uint64_t)
-SAYCAN_GGUF_INSTANTIATE(std::int64_t)
-SAYCAN_GGUF_INSTANTIATE(double)
+SAYCAN_GGUF_VALUE_TYPES(SAYCAN_GGUF_INSTANTIATE)
 #undef SAYCAN_GGUF_INSTANTIATE
 
 }  // namespace saycan::lm

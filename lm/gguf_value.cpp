@@ -168,18 +168,7 @@ GgufValue GgufValue::array(GgufArray array) {
 #define SAYCAN_GGUF_INSTANTIATE(T)                          \
   template T GgufValue::as<T>() const;                      \
   template std::vector<T> GgufValue::as_array<T>() const;
-SAYCAN_GGUF_INSTANTIATE(std::uint8_t)
-SAYCAN_GGUF_INSTANTIATE(std::int8_t)
-SAYCAN_GGUF_INSTANTIATE(std::uint16_t)
-SAYCAN_GGUF_INSTANTIATE(std::int16_t)
-SAYCAN_GGUF_INSTANTIATE(std::uint32_t)
-SAYCAN_GGUF_INSTANTIATE(std::int32_t)
-SAYCAN_GGUF_INSTANTIATE(float)
-SAYCAN_GGUF_INSTANTIATE(bool)
-SAYCAN_GGUF_INSTANTIATE(std::string_view)
-SAYCAN_GGUF_INSTANTIATE(std::uint64_t)
-SAYCAN_GGUF_INSTANTIATE(std::int64_t)
-SAYCAN_GGUF_INSTANTIATE(double)
+SAYCAN_GGUF_VALUE_TYPES(SAYCAN_GGUF_INSTANTIATE)
 #undef SAYCAN_GGUF_INSTANTIATE
 
 }  // namespace saycan::lm

@@ -8,6 +8,12 @@
 #include <string_view>
 #include <vector>
 
+// Every C++ type a metadata value can be read as, for the explicit instantiations of the
+// typed accessors (they live in the .cpp files, so that the header stays light).
+#define SAYCAN_GGUF_VALUE_TYPES(X)                                                               \
+  X(std::uint8_t) X(std::int8_t) X(std::uint16_t) X(std::int16_t) X(std::uint32_t) X(std::int32_t) \
+  X(float) X(bool) X(std::string_view) X(std::uint64_t) X(std::int64_t) X(double)
+
 namespace saycan::lm {
 
 // Values are the ids GGUF stores (gguf_type in ggml).
