@@ -5,6 +5,8 @@
 #include "service/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -24,7 +26,7 @@ std::set<std::string> split_names(const std::string& list) {
 }
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"quiet", "no-noise", "resume"}, {"robot", "scene", "rollouts", "out", "seed", "threads", "exclude", "skills-per-state"});
+  const Args args(words, {"json", "quiet", "no-noise", "resume"}, {"robot", "scene", "rollouts", "out", "seed", "threads", "exclude", "skills-per-state"});
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE is required");
   affordance::CollectOptions options;
@@ -64,6 +66,14 @@ int run(const std::vector<std::string>& words) {
       });
   writer.close();
   if (!quiet) std::cerr << "\r\033[K";
+  if (args.flag("json")) {
+    std::cout << nlohmann::json{{"rollouts", report.rollouts}, {"successes", report.successes}, {"seconds", report.seconds},
+                                {"rollouts_per_second", report.rollouts / std::max(report.seconds, 1e-9)}, {"threads", options.threads},
+                                {"records", writer.records()}, {"out", *out}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
   std::cout << std::fixed << std::setprecision(1) << "collected " << report.rollouts << " rollouts in " << report.seconds << " s ("
             << report.rollouts / std::max(report.seconds, 1e-9) << " rollouts/s on " << options.threads << " threads), "
             << std::setprecision(0) << 100.0 * report.successes / std::max(1LL, report.rollouts) << "% succeeded; " << writer.records()
@@ -91,6 +101,7 @@ Command collect_command() {
           "  --exclude OBJECTS     comma-separated objects whose skills are never tried (held out)\n"
           "  --no-noise            exact execution\n"
           "  --resume              append to FILE after what it holds\n"
+          "  --json                the summary as one JSON object\n"
           "  --quiet               no progress on stderr\n" +
               std::string(kWorldOptionsHelp),
           run};

@@ -8,6 +8,8 @@
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <iomanip>
 #include <iostream>
 #include <thread>
@@ -16,7 +18,7 @@ namespace saycan::cli {
 namespace {
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"quiet"}, {"robot", "scene", "model", "out", "plugins", "rollouts", "seed", "threads"});
+  const Args args(words, {"json", "quiet"}, {"robot", "scene", "model", "out", "plugins", "rollouts", "seed", "threads"});
   if (args.positional().size() != 1) throw UsageError("give the skill's text, quoted, e.g. \"wipe the table\"");
   const std::string text = args.positional().front();
   const auto robot = load_robot(args);
@@ -78,6 +80,13 @@ int run(const std::vector<std::string>& words) {
 
   const std::string out = args.value_or("out", model_path);
   affordance::save_model(out, file.model, file.layout, affordance::with_learned_embedding(file.metadata, text, learned));
+  if (args.flag("json")) {
+    std::cout << nlohmann::json{{"skill", text}, {"auc_before", before}, {"auc_after", after}, {"held_out_rollouts", judge.size()},
+                                {"success_rate", successes / static_cast<double>(samples.size())}, {"out", out}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
   std::cout << std::fixed << std::setprecision(3) << "'" << text << "': AUC " << before << " before (zero-shot from its features), " << after
             << " after, on " << judge.size() << " held-out rollouts (" << std::setprecision(0) << 100.0 * successes / samples.size()
             << "% of all succeeded); wrote " << out << "\n";
@@ -101,6 +110,7 @@ Command learn_skill_command() {
           "  --out MODEL     where to write it (default: MODEL itself, replaced atomically)\n"
           "  --seed S        seed of the kitchens (default 1)\n"
           "  --threads T     worker threads (default: one per core)\n"
+          "  --json          the result as one JSON object\n"
           "  --quiet         no progress on stderr\n" +
               std::string(kWorldOptionsHelp),
           run};

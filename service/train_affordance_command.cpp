@@ -19,7 +19,7 @@ namespace saycan::cli {
 namespace {
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"quiet"}, {"robot", "scene", "data", "out", "seed", "epochs", "recipe", "validation"});
+  const Args args(words, {"json", "quiet"}, {"robot", "scene", "data", "out", "seed", "epochs", "recipe", "validation"});
   const auto data_path = args.value("data");
   const auto out = args.value("out");
   if (!data_path || !out) throw UsageError("--data FILE and --out MODEL are required");
@@ -89,6 +89,13 @@ int run(const std::vector<std::string>& words) {
   const nlohmann::json metadata = {{"recipe", recipe}, {"seed", seed}, {"train_samples", train.size()},
                                    {"validation_samples", validation.size()}, {"validation_auc", e.auc}};
   affordance::save_model(*out, model, layout.describe(), metadata.dump());
+  if (args.flag("json")) {
+    std::cout << nlohmann::json{{"recipe", recipe}, {"train_samples", train.size()}, {"validation_samples", validation.size()}, {"seconds", seconds},
+                                {"validation", {{"auc", e.auc}, {"ece", e.ece}, {"brier", e.brier}, {"bce", e.bce}}}, {"out", *out}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
   std::cout << std::fixed << std::setprecision(3) << "trained (" << recipe << ") on " << train.size() << " rollouts in " << std::setprecision(1)
             << seconds << " s; held-out " << validation.size() << ": AUC " << std::setprecision(3) << e.auc << ", ECE " << e.ece
             << ", Brier " << e.brier << "; wrote " << *out << "\n";
@@ -112,6 +119,7 @@ Command train_affordance_command() {
           "                    state x goal matrix, regress the streams onto it, then fine-tune\n"
           "  --epochs N        at most (default 200)\n"
           "  --validation F    share of start states held out (default 0.15)\n"
+          "  --json            the summary as one JSON object\n"
           "  --quiet           no progress on stderr\n" +
               std::string(kWorldOptionsHelp),
           run};
