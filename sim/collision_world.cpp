@@ -34,11 +34,15 @@ struct CollisionWorld::Obstacle {
   }
 };
 
+namespace {
+
 // FCL's AABB::overlap is an out-of-line call; this test runs for every pair on the hot path.
-inline bool boxes_overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
+bool boxes_overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
   return a.min_[0] <= b.max_[0] && b.min_[0] <= a.max_[0] && a.min_[1] <= b.max_[1] && b.min_[1] <= a.max_[1] &&
          a.min_[2] <= b.max_[2] && b.min_[2] <= a.max_[2];
 }
+
+}  // namespace
 
 // What one pass over the world looks for, and what it found.
 struct CollisionWorld::Query {

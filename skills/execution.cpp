@@ -2,6 +2,7 @@
 
 #include "sim/motion_bound.hpp"
 
+#include <cctype>
 #include <cmath>
 
 namespace saycan::skills {
