@@ -17,7 +17,7 @@ void print_overview(const std::vector<saycan::cli::Command>& table) {
   std::cout << "usage: saycan COMMAND [OPTIONS]\n\n"
                "A SayCan-style task planner for a simulated mobile manipulator.\n\ncommands:\n";
   for (const auto& c : table) {
-    std::cout << "  " << c.name << std::string(c.name.size() < 16 ? 16 - c.name.size() : 1, ' ') << c.summary << "\n";
+    std::cout << "  " << c.name << std::string(c.name.size() < 18 ? 18 - c.name.size() : 1, ' ') << c.summary << "\n";
   }
   std::cout << "\nRun 'saycan COMMAND --help' for a command's options.\n";
 }
