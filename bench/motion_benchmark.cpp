@@ -53,16 +53,15 @@ MotionBenchmarkResult run_motion_benchmark(const sim::Robot& robot, const sim::S
       }
     }
     sim::CollisionWorld& world = home.world();
-    std::size_t collisions = 0;
-    for (const auto& s : states) collisions += world.in_collision(s) ? 1 : 0;
-    r.check_collision_share = static_cast<double>(collisions) / static_cast<double>(states.size());
-    std::size_t checks = 0;
+    std::size_t checks = 0, collisions = 0;
     const auto began = Clock::now();
     double elapsed = 0.0;
     while (elapsed < options.check_seconds) {
-      for (const auto& s : states) checks += world.in_collision(s) ? 1 : 1;
+      for (const auto& s : states) collisions += world.in_collision(s) ? 1 : 0;
+      checks += states.size();
       elapsed = seconds_since(began);
     }
+    r.check_collision_share = static_cast<double>(collisions) / static_cast<double>(checks);
     r.checks_per_second = static_cast<double>(checks) / elapsed;
   }
 
