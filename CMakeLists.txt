@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(saycan VERSION 0.1.0 LANGUAGES CXX)
+project(saycan VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -8,10 +8,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SAYCAN_BUILD_TESTS "Build the tests" ON)
 option(SAYCAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The folder scripts/peer-llama prints: builds the llama.cpp peer program and the peer tests.
+set(SAYCAN_PEER_DIR "" CACHE PATH "llama.cpp peer build from scripts/peer-llama (empty: no peer)")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
 add_compile_options(-Wall -Wextra)
@@ -27,10 +30,12 @@ find_package(ccd REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(CycloneDDS REQUIRED)
 
 # Every part includes headers by their folder: "sim/robot_model.hpp".
 set(SAYCAN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
+add_subdirectory(idl)
 add_subdirectory(sim)
 add_subdirectory(lm)
 add_subdirectory(skills)

@@ -6,3 +6,8 @@ target_link_libraries(saycan_bench PUBLIC saycan_sim saycan_skills)
 find_package(benchmark REQUIRED)
 add_executable(motion_micro_bench micro/motion_micro_bench.cpp)
 target_link_libraries(motion_micro_bench PRIVATE saycan_sim benchmark::benchmark)
+
+# The llama.cpp peer program, when a peer build is given (see bench/peer/CMakeLists.txt).
+if(SAYCAN_PEER_DIR)
+  add_subdirectory(peer)
+endif()
