@@ -1,4 +1,12 @@
-# The saycan command line (and, later, the DDS service it runs).
+# saycan_service: the DDS service and its clients, over a small RAII layer on the Cyclone DDS C
+# API (dds/). The only part that knows DDS.
+add_library(saycan_service
+  topics.cpp
+)
+target_include_directories(saycan_service PUBLIC ${SAYCAN_SOURCE_ROOT})
+target_link_libraries(saycan_service PUBLIC saycan_idl)
+
+# The saycan command line.
 add_executable(saycan
   main.cpp
   cli.cpp

@@ -54,3 +54,11 @@ cmake_path(GET SAYCAN_SOURCE_ROOT PARENT_PATH LM_CHECKOUT_PARENT)
 target_compile_definitions(lm_tests PRIVATE SAYCAN_SHARED_DIR="${LM_CHECKOUT_PARENT}/shared"
   SAYCAN_LM_FUZZ_CORPUS_DIR="${SAYCAN_SOURCE_ROOT}/lm/fuzz/corpus")
 gtest_discover_tests(lm_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "lm.")
+
+# The DDS service over real DDS, on a private loopback domain (each test on a domain of its own).
+file(GLOB SERVICE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/service/*_test.cpp)
+add_executable(service_tests ${SERVICE_TEST_SOURCES})
+target_link_libraries(service_tests PRIVATE saycan_service GTest::gtest_main)
+target_include_directories(service_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(service_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "service."
+  PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
