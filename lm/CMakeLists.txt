@@ -7,7 +7,20 @@ set(SAYCAN_LM_SOURCES
   gguf_file.cpp
   dequantize.cpp
 )
-add_library(saycan_lm ${SAYCAN_LM_SOURCES})
+# Tokenizers: SentencePiece-style and byte-level BPE from the GGUF metadata, as llama.cpp.
+set(SAYCAN_LM_TOKENIZER_SOURCES
+  utf8.cpp
+  unicode_data.cpp
+  byte_level.cpp
+  pre_tokenizer.cpp
+  vocabulary.cpp
+  special_tokens.cpp
+  spm_encoder.cpp
+  bpe_encoder.cpp
+  detokenize.cpp
+  tokenizer.cpp
+)
+add_library(saycan_lm ${SAYCAN_LM_SOURCES} ${SAYCAN_LM_TOKENIZER_SOURCES})
 target_include_directories(saycan_lm PUBLIC ${SAYCAN_SOURCE_ROOT})
 target_link_libraries(saycan_lm PUBLIC Eigen3::Eigen)
 
