@@ -13,6 +13,7 @@ namespace {
 constexpr double kAtLocationDistance = 0.45;  // m from a location's working line
 constexpr double kAtLocationHeading = 0.6;    // rad from its heading
 constexpr double kOnSurfaceTolerance = 0.03;  // m between an object's bottom and a surface
+constexpr double kEasyReach = 0.65;           // m ahead of the base; the scene's objects lie 0.5-0.6 m ahead
 
 double footprint_radius(const SceneObject& o) {
   const auto& d = o.shape.dimensions;
@@ -190,13 +191,19 @@ void Kitchen::perturb_base() {
   if (!world().in_collision(s)) sim_.set_state(s);
 }
 
-bool Kitchen::place_object(const SceneObject& object, const std::string& place) {
+bool Kitchen::place_object(const SceneObject& object, const std::string& place, bool within_easy_reach) {
   // Candidate spots over the whole surface, including its back edge; one time in three next
   // to an object already there, so that clutter is common.
   const Surface* surface = nullptr;
+  const Location* location = nullptr;
   double lift = 0.0;
   Eigen::Vector2d shift = Eigen::Vector2d::Zero();
-  for (const auto& loc : scene().locations()) surface = loc.name == place && loc.surface ? &*loc.surface : surface;
+  for (const auto& loc : scene().locations()) {
+    if (loc.name == place && loc.surface) {
+      surface = &*loc.surface;
+      location = &loc;
+    }
+  }
   for (const auto& d : scene().drawers()) {
     if (d.name != place) continue;
     surface = &d.interior;
@@ -225,6 +232,10 @@ bool Kitchen::place_object(const SceneObject& object, const std::string& place) 
     shifted.min += shift + Eigen::Vector2d::Constant(r);
     shifted.max += shift - Eigen::Vector2d::Constant(r);
     if (!shifted.contains(xy)) continue;
+    if (within_easy_reach && location) {
+      const BasePose base = scene().approach_pose(*location, xy);
+      if ((xy - Eigen::Vector2d(base.x, base.y)).norm() > kEasyReach) continue;
+    }
     bool free = true;
     for (const auto& n : neighbours) {
       const double gap = (world().obstacle_pose(n).translation().head<2>() - xy).norm() - r - footprint_radius(scene().object(n));
@@ -293,32 +304,68 @@ void Kitchen::randomize() {
     for (const auto& o : scene().objects()) {
       if (world().has_obstacle(o.name) && grasp_width(o) <= robot().profile.gripper_max_opening) candidates.push_back(&o);
     }
-    if (!candidates.empty()) {
-      const auto& o = *candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng_)];
-      const Eigen::Isometry3d before = world().obstacle_pose(o.name);
-      const RobotState empty_handed = sim_.state();
-      if (robot().profile.arm_poses.count("carry")) {
-        RobotState carrying = empty_handed;
-        robot().arm->insert(robot().arm_pose("carry"), carrying.q);
-        sim_.set_state(carrying);
-      }
-      const Eigen::Isometry3d tool = sim_.tip_pose();
-      // Where the object hangs when held the way a top-down grasp takes it.
-      // A box's narrow side lies across the fingers, which close along the tool's y axis.
-      Eigen::Isometry3d held = Eigen::Isometry3d::Identity();
-      held.translation() = tool.translation() + tool.linear().col(2) * (0.5 * o.height() - grasp_depth(o));
-      const Eigen::Vector3d x = tool.linear().col(0);
-      const double narrow_across = o.shape.dimensions.x() <= o.shape.dimensions.y() ? std::numbers::pi / 2 : 0.0;
-      held.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()) + (o.shape.kind == Shape::Kind::Box ? narrow_across : 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      world().set_obstacle_pose(o.name, held);
-      sim_.grasp(o.name);
-      if (world().in_collision(sim_.state())) {
-        sim_.release();
-        world().set_obstacle_pose(o.name, before);
-        sim_.set_state(empty_handed);
-      }
-    }
+    if (!candidates.empty()) hold(candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng_)]->name);
   }
+}
+
+void Kitchen::place(const std::string& object, const std::string& place) {
+  const auto& o = scene().object(object);
+  if (world().held() == object) throw SimError("the " + object + " is in the gripper and cannot be placed at the " + place);
+  const Location* location = nullptr;
+  bool drawer = false;
+  for (const auto& loc : scene().locations()) location = loc.name == place ? &loc : location;
+  for (const auto& d : scene().drawers()) drawer = drawer || d.name == place;
+  if (!location && !drawer) throw SimError("'" + place + "' is no place an object can be at");
+  if (location && !location->surface) {
+    if (!location->release) throw SimError("nothing can be placed at the " + place);
+    if (world().has_obstacle(object)) world().remove_obstacle(object);
+    away_[object] = place;
+    return;
+  }
+  // An object that left the world comes back into it for the spot search.
+  const bool was_away = !world().has_obstacle(object);
+  if (was_away) world().add_obstacle(object, {PlacedShape{o.shape, Eigen::Isometry3d::Identity()}}, o.pose);
+  if (!place_object(o, place, true)) {
+    if (was_away) world().remove_obstacle(object);
+    throw SimError("no free spot for the " + object + " at the " + place);
+  }
+  away_.erase(object);
+}
+
+void Kitchen::stand_at(const std::string& location) {
+  RobotState s = sim_.state();
+  s.base = scene().location(location).nav;
+  if (world().in_collision(s)) throw SimError("the robot cannot stand at the " + location + ": it would collide");
+  sim_.set_state(s);
+}
+
+bool Kitchen::hold(const std::string& object) {
+  const auto& o = scene().object(object);
+  if (world().held() || !world().has_obstacle(object) || grasp_width(o) > robot().profile.gripper_max_opening) return false;
+  const Eigen::Isometry3d before = world().obstacle_pose(object);
+  const RobotState empty_handed = sim_.state();
+  if (robot().profile.arm_poses.count("carry")) {
+    RobotState carrying = empty_handed;
+    robot().arm->insert(robot().arm_pose("carry"), carrying.q);
+    sim_.set_state(carrying);
+  }
+  const Eigen::Isometry3d tool = sim_.tip_pose();
+  // Where the object hangs when held the way a top-down grasp takes it.
+  // A box's narrow side lies across the fingers, which close along the tool's y axis.
+  Eigen::Isometry3d held = Eigen::Isometry3d::Identity();
+  held.translation() = tool.translation() + tool.linear().col(2) * (0.5 * o.height() - grasp_depth(o));
+  const Eigen::Vector3d x = tool.linear().col(0);
+  const double narrow_across = o.shape.dimensions.x() <= o.shape.dimensions.y() ? std::numbers::pi / 2 : 0.0;
+  held.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()) + (o.shape.kind == Shape::Kind::Box ? narrow_across : 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  world().set_obstacle_pose(object, held);
+  sim_.grasp(object);
+  if (world().in_collision(sim_.state())) {
+    sim_.release();
+    world().set_obstacle_pose(object, before);
+    sim_.set_state(empty_handed);
+    return false;
+  }
+  return true;
 }
 
 }  // namespace saycan::sim

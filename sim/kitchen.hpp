@@ -71,8 +71,22 @@ class Kitchen {
   // Perturbs the base after a navigation when the noise model is on (never into contact).
   void perturb_base();
 
+  // Setting up a given state (benchmark instructions, tests). Puts an object where a person
+  // setting the scene would: at a free spot of a surface or a drawer within easy reach of
+  // where the robot works there, or in the user's hand or the trash can. Throws SimError,
+  // changing nothing, when the object is held or there is no free spot.
+  void place(const std::string& object, const std::string& place);
+  // Stands the robot at a location's navigation pose; throws SimError when it would collide.
+  void stand_at(const std::string& location);
+  // Puts an object that is in the world into the empty gripper, hanging as a top-down grasp
+  // holds it, the arm in its carry pose. Returns false, changing nothing, when the gripper is
+  // full, the object is not in the world or too wide, or holding it would collide.
+  bool hold(const std::string& object);
+
  private:
-  bool place_object(const SceneObject& object, const std::string& place);
+  // Anywhere on the surface, or with `within_easy_reach` only where the arm reaches it
+  // comfortably from the location's working line.
+  bool place_object(const SceneObject& object, const std::string& place, bool within_easy_reach = false);
 
   SimulatedRobot sim_;
   std::map<std::string, double> drawer_openings_;

@@ -123,3 +123,44 @@ TEST_F(KitchenTest, ObjectsSentAwayLeaveTheWorld) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(KitchenTest, PlacesObjectsWhereTheyAreAsked) {
+  Kitchen k(shipped_robot(), shipped_scene(), 4);
+  k.place("apple", "far counter");
+  k.place("lime", "drawer");
+  k.place("coke can", "trash can");
+  k.place("coke can", "table");  // back into the world from the trash can
+  k.place("orange", "user");
+  const auto s = k.symbolic();
+  EXPECT_EQ(s.objects.at("apple"), "far counter");
+  EXPECT_EQ(s.objects.at("lime"), "drawer");
+  EXPECT_EQ(s.objects.at("coke can"), "table");
+  EXPECT_EQ(s.objects.at("orange"), "user");
+  EXPECT_FALSE(k.world().has_obstacle("orange"));
+  // Within easy reach of where the robot stands at the table, not at its far edge.
+  const auto& table = shipped_scene().location("table");
+  const Eigen::Vector2d at = k.object_pose("coke can").translation().head<2>();
+  const BasePose base = shipped_scene().approach_pose(table, at);
+  EXPECT_LE((at - Eigen::Vector2d(base.x, base.y)).norm(), 0.65);
+  EXPECT_THROW(k.place("apple", "sink"), SimError);
+}
+
+TEST_F(KitchenTest, StandsAndHolds) {
+  Kitchen k(shipped_robot(), shipped_scene());
+  k.stand_at("table");
+  EXPECT_EQ(k.robot_location(), "table");
+  EXPECT_TRUE(k.hold("lime"));
+  EXPECT_FALSE(k.world().in_collision(k.sim().state()));
+  EXPECT_FALSE(k.hold("orange")) << "the gripper is full";
+  const auto s = k.symbolic();
+  EXPECT_EQ(s.holding, "lime");
+  EXPECT_EQ(s.objects.at("lime"), "gripper");
+  EXPECT_THROW(k.place("lime", "table"), SimError);
+  Kitchen empty(shipped_robot(), shipped_scene());
+  empty.send_away("apple", "trash can");
+  EXPECT_FALSE(empty.hold("apple")) << "not in the world";
+}
+
+}  // namespace
