@@ -62,3 +62,12 @@ target_link_libraries(service_tests PRIVATE saycan_service GTest::gtest_main)
 target_include_directories(service_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(service_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "service."
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
+
+# The planner and the instruction benchmark; the benchmark tests read the shipped bench/ files.
+file(GLOB PLANNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_test.cpp)
+add_executable(planner_tests ${PLANNER_TEST_SOURCES})
+target_link_libraries(planner_tests PRIVATE saycan_planner GTest::gtest_main)
+target_compile_definitions(planner_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models"
+  SAYCAN_BENCH_DIR="${SAYCAN_SOURCE_ROOT}/bench")
+target_include_directories(planner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "planner.")

@@ -1,0 +1,11 @@
+# saycan_planner: the SayCan loop over the language model, the affordance model and the
+# skills, and the instruction benchmark: its files, success predicates and the symbolic oracle
+# that finds the correct plans.
+add_library(saycan_planner
+  scene_names.cpp
+  success_predicate.cpp
+  benchmark_file.cpp
+  oracle.cpp
+)
+target_include_directories(saycan_planner PUBLIC ${SAYCAN_SOURCE_ROOT})
+target_link_libraries(saycan_planner PUBLIC saycan_skills saycan_affordance saycan_lm nlohmann_json::nlohmann_json)
