@@ -1,5 +1,5 @@
-# saycan_lm: the embedded language model. So far: the GGUF reader (mapped file, metadata,
-# tensor infos, dequantisation). Knows nothing of robots.
+# saycan_lm: the embedded language model: the GGUF reader (mapped file, metadata, tensor
+# infos, dequantisation) and transformer inference. Knows nothing of robots.
 set(SAYCAN_LM_SOURCES
   mapped_file.cpp
   ggml_type.cpp
@@ -20,9 +20,35 @@ set(SAYCAN_LM_TOKENIZER_SOURCES
   detokenize.cpp
   tokenizer.cpp
 )
-add_library(saycan_lm ${SAYCAN_LM_SOURCES} ${SAYCAN_LM_TOKENIZER_SOURCES})
+# Transformer inference: hyperparameters, weights, the forward pass over a KV cache, sessions
+# and prefix-shared candidate scoring.
+set(SAYCAN_LM_INFERENCE_SOURCES
+  model_config.cpp
+  weight_matrix.cpp
+  model_weights.cpp
+  transformer.cpp
+  thread_pool.cpp
+  forward_pass.cpp
+  token_trie.cpp
+  session.cpp
+  language_model.cpp
+  text_scorer.cpp
+)
+add_library(saycan_lm ${SAYCAN_LM_SOURCES} ${SAYCAN_LM_TOKENIZER_SOURCES} ${SAYCAN_LM_INFERENCE_SOURCES})
 target_include_directories(saycan_lm PUBLIC ${SAYCAN_SOURCE_ROOT})
-target_link_libraries(saycan_lm PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(saycan_lm PUBLIC Eigen3::Eigen Threads::Threads)
+# Inference is compiled for the building machine's vector instructions (AVX2, AVX-512), as
+# llama.cpp is by default; lm/eigen.hpp keeps Eigen's kernels apart from the other parts'.
+# Turn it off for a binary that must run on other x86-64 machines.
+option(SAYCAN_LM_NATIVE "Compile lm/ for the building machine's CPU (-march=native)" ON)
+if(SAYCAN_LM_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native SAYCAN_LM_HAS_MARCH_NATIVE)
+  if(SAYCAN_LM_HAS_MARCH_NATIVE)
+    target_compile_options(saycan_lm PRIVATE -march=native)
+  endif()
+endif()
 
 # libFuzzer target for the GGUF reader. It compiles the reader's sources itself so they get
 # the fuzzer's coverage instrumentation; it needs clang (and libclang-rt-<version>-dev).

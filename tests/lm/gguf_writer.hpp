@@ -89,6 +89,12 @@ class GgufWriter {
     for (const auto& inner : values) put_string_array_body(inner);
     ++kv_count_;
   }
+  // A copy of a value read from another file (any type, arrays nested or not).
+  void add_value(std::string_view key, const GgufValue& value) {
+    kv_.put_string(key);
+    put_value(value);
+    ++kv_count_;
+  }
   // A key whose value bytes (after the type id) the test writes itself.
   void add_raw(std::string_view key, std::uint32_t type_id, const std::vector<std::uint8_t>& value_bytes) {
     kv_.put_string(key);
@@ -113,6 +119,9 @@ class GgufWriter {
 
   std::vector<std::uint8_t> bytes() const {
     ByteSink out;
+    std::size_t size = 64 + kv_.bytes.size() + alignment_;
+    for (const Tensor& t : tensors_) size += 96 + t.name.size() + t.data.size() + alignment_;
+    out.bytes.reserve(size);  // one allocation, for models of many megabytes
     out.bytes = {'G', 'G', 'U', 'F'};
     out.put<std::uint32_t>(version_);
     out.put<std::uint64_t>(tensors_.size());
@@ -138,6 +147,36 @@ class GgufWriter {
   }
 
  private:
+  void put_value(const GgufValue& value) {
+    kv_.put<std::uint32_t>(static_cast<std::uint32_t>(value.type()));
+    switch (value.type()) {
+      case GgufValueType::Uint8: kv_.put(value.as<std::uint8_t>()); break;
+      case GgufValueType::Int8: kv_.put(value.as<std::int8_t>()); break;
+      case GgufValueType::Uint16: kv_.put(value.as<std::uint16_t>()); break;
+      case GgufValueType::Int16: kv_.put(value.as<std::int16_t>()); break;
+      case GgufValueType::Uint32: kv_.put(value.as<std::uint32_t>()); break;
+      case GgufValueType::Int32: kv_.put(value.as<std::int32_t>()); break;
+      case GgufValueType::Float32: kv_.put(value.as<float>()); break;
+      case GgufValueType::Bool: kv_.put<std::uint8_t>(value.as<bool>() ? 1 : 0); break;
+      case GgufValueType::String: kv_.put_string(value.as<std::string_view>()); break;
+      case GgufValueType::Array: put_array_body(value.array()); break;
+      case GgufValueType::Uint64: kv_.put(value.as<std::uint64_t>()); break;
+      case GgufValueType::Int64: kv_.put(value.as<std::int64_t>()); break;
+      case GgufValueType::Float64: kv_.put(value.as<double>()); break;
+    }
+  }
+  void put_array_body(const GgufArray& array) {
+    kv_.put<std::uint32_t>(static_cast<std::uint32_t>(array.element_type));
+    kv_.put<std::uint64_t>(array.size);
+    if (array.element_type == GgufValueType::String) {
+      for (std::string_view s : array.strings) kv_.put_string(s);
+    } else if (array.element_type == GgufValueType::Array) {
+      for (const GgufArray& inner : array.arrays) put_array_body(inner);
+    } else {
+      const auto* p = reinterpret_cast<const std::uint8_t*>(array.scalars.data());
+      kv_.bytes.insert(kv_.bytes.end(), p, p + array.scalars.size());
+    }
+  }
   void put_string_array_body(const std::vector<std::string>& values) {
     kv_.put<std::uint32_t>(static_cast<std::uint32_t>(GgufValueType::String));
     kv_.put<std::uint64_t>(values.size());

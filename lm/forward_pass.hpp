@@ -1,0 +1,53 @@
+#pragma once
+// The transformer's forward pass over a batch of new tokens that follow what a KV cache
+// holds. A batch is a tree rather than a sequence: each token follows either the cached
+// tokens directly or an earlier token of the batch, and it attends to the cached tokens, its
+// ancestors in the batch and itself. A prompt is the tree that is one chain; candidate
+// continuations sharing prefixes are a token trie.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lm/kv_cache.hpp"
+#include "lm/thread_pool.hpp"
+#include "lm/tokenizer.hpp"
+#include "lm/transformer.hpp"
+
+namespace saycan::lm {
+
+struct Batch {
+  std::vector<Token> tokens;
+  std::vector<std::size_t> positions;  // RoPE positions
+  // parents[i]: the index in the batch of the token that token i follows, always < i, or -1
+  // when it follows the cached tokens directly.
+  std::vector<std::int32_t> parents;
+  // Batch indices whose logits are wanted, increasing; the result has their rows in this order.
+  std::vector<std::size_t> logit_rows;
+
+  // A chain of tokens at positions first_position, first_position + 1, ...; logits for the
+  // last token only, or for every token.
+  static Batch sequence(std::span<const Token> tokens, std::size_t first_position, bool all_logits);
+};
+
+class ForwardPass {
+ public:
+  // The model and the pool must outlive the pass, which keeps its work buffers between runs.
+  ForwardPass(const Transformer& model, ThreadPool& pool);
+
+  // Evaluates the batch in the slots after cache.size(), which grows by the batch's size,
+  // and returns the logits of batch.logit_rows (logit_rows.size() × n_vocab, row-major).
+  // Tokens must be < n_vocab and parents well formed (the caller's checks).
+  std::vector<float> run(const Batch& batch, KvCache& cache);
+
+ private:
+  void run_chunk(const Batch& batch, std::size_t begin, std::size_t end, std::size_t prefix, KvCache& cache,
+                 float* hidden_out);
+
+  const Transformer& model_;
+  ThreadPool& pool_;
+  // Work buffers, row-major, one row per token of the chunk (shapes in forward_pass.cpp).
+  std::vector<float> x_, xb_, q_, att_, hb_, hb2_, rope_, mask_;
+};
+
+}  // namespace saycan::lm

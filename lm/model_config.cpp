@@ -1,0 +1,121 @@
+#include "lm/model_config.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+#include "lm/lm_error.hpp"
+
+namespace saycan::lm {
+
+std::string_view architecture_name(Architecture architecture) {
+  return architecture == Architecture::llama ? "llama" : "qwen2";
+}
+
+std::string supported_architecture_names() { return "llama, qwen2"; }
+
+namespace {
+
+class ConfigReader {
+ public:
+  ConfigReader(const GgufFile& file, std::string_view architecture)
+      : file_(file), prefix_(std::string(architecture) + ".") {}
+
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const {
+    throw LmError(file_.source() + ": " + prefix_ + std::string(key) + ": " + message);
+  }
+
+  bool has(std::string_view key) const { return file_.has(prefix_ + std::string(key)); }
+
+  std::size_t count(std::string_view key) const {
+    const std::int64_t value = file_.get_integer(prefix_ + std::string(key));
+    if (value <= 0) fail(key, "must be positive, is " + std::to_string(value));
+    return static_cast<std::size_t>(value);
+  }
+  std::size_t count_or(std::string_view key, std::size_t fallback) const { return has(key) ? count(key) : fallback; }
+
+  float number(std::string_view key) const { return finite(key, file_.get<float>(prefix_ + std::string(key))); }
+  float number_or(std::string_view key, float fallback) const { return has(key) ? number(key) : fallback; }
+
+  float finite(std::string_view key, float value) const {
+    if (!std::isfinite(value)) fail(key, "must be finite, is " + std::to_string(value));
+    return value;
+  }
+
+  std::string_view text_or(std::string_view key, std::string_view fallback) const {
+    return file_.get_optional<std::string_view>(prefix_ + std::string(key)).value_or(fallback);
+  }
+
+ private:
+  const GgufFile& file_;
+  std::string prefix_;
+};
+
+}  // namespace
+
+ModelConfig ModelConfig::from_gguf(const GgufFile& file) {
+  const std::string_view arch = file.get<std::string_view>("general.architecture");
+  ModelConfig c;
+  if (arch == "llama") {
+    c.architecture = Architecture::llama;
+    c.rope_layout = RopeLayout::normal;
+  } else if (arch == "qwen2") {
+    c.architecture = Architecture::qwen2;
+    c.rope_layout = RopeLayout::neox;
+  } else {
+    throw LmError(file.source() + ": general.architecture: '" + std::string(arch) +
+                  "' is not supported (supported: " + supported_architecture_names() + ")");
+  }
+  const ConfigReader r(file, arch);
+
+  c.n_ctx = r.count("context_length");
+  c.n_embd = r.count("embedding_length");
+  c.n_layer = r.count("block_count");
+  c.n_ff = r.count("feed_forward_length");
+  c.n_head = r.count("attention.head_count");
+  c.n_head_kv = r.count_or("attention.head_count_kv", c.n_head);
+  if (c.n_head % c.n_head_kv != 0) {
+    r.fail("attention.head_count_kv", std::to_string(c.n_head_kv) + " does not divide the " +
+                                          std::to_string(c.n_head) + " query heads");
+  }
+  if (!r.has("attention.key_length") && c.n_embd % c.n_head != 0) {
+    r.fail("attention.head_count", std::to_string(c.n_head) + " heads do not divide embedding_length " +
+                                       std::to_string(c.n_embd));
+  }
+  c.head_dim = r.count_or("attention.key_length", c.n_embd / c.n_head);
+  if (r.count_or("attention.value_length", c.head_dim) != c.head_dim) {
+    r.fail("attention.value_length", "differs from the key length " + std::to_string(c.head_dim));
+  }
+  if (c.head_dim % 2 != 0) r.fail("attention.key_length", "head size " + std::to_string(c.head_dim) + " is odd");
+  // llama.cpp rotates whole heads for both architectures.
+  if (r.count_or("rope.dimension_count", c.head_dim) != c.head_dim) {
+    r.fail("rope.dimension_count", "differs from the head size " + std::to_string(c.head_dim) +
+                                       " (partial rotary embeddings are not supported)");
+  }
+
+  c.rms_norm_eps = r.number("attention.layer_norm_rms_epsilon");
+  if (c.rms_norm_eps < 0.0f) r.fail("attention.layer_norm_rms_epsilon", "is negative");
+
+  c.rope_freq_base = r.number_or("rope.freq_base", 10000.0f);
+  if (c.rope_freq_base <= 0.0f) r.fail("rope.freq_base", "must be positive");
+  const std::string_view scaling = r.text_or("rope.scaling.type", "linear");
+  if (scaling != "none" && scaling != "linear") {
+    r.fail("rope.scaling.type", std::string(scaling) + " is not supported (supported: none, linear)");
+  }
+  const char* factor_key = r.has("rope.scaling.factor") ? "rope.scaling.factor" : "rope.scale_linear";
+  const float factor = r.number_or(factor_key, 0.0f);
+  if (factor < 0.0f) r.fail(factor_key, "is negative");
+  c.rope_freq_scale = scaling == "none" || factor == 0.0f ? 1.0f : 1.0f / factor;
+  c.rope_attn_factor = r.number_or("rope.scaling.attn_factor", 1.0f);
+
+  if (r.has("vocab_size")) {
+    c.n_vocab = r.count("vocab_size");
+  } else if (file.has("tokenizer.ggml.tokens")) {
+    c.n_vocab = file.get_raw_array("tokenizer.ggml.tokens").size;
+  } else {
+    r.fail("vocab_size", "missing, and so is tokenizer.ggml.tokens");
+  }
+  if (c.n_vocab == 0) r.fail("vocab_size", "the vocabulary is empty");
+  return c;
+}
+
+}  // namespace saycan::lm

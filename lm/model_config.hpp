@@ -1,0 +1,47 @@
+#pragma once
+// A transformer's hyperparameters as its GGUF file states them, under the architecture's own
+// prefix ("llama.embedding_length", "qwen2.rope.freq_base", ...), with llama.cpp's defaults
+// for the optional ones and its consistency rules.
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "lm/gguf_file.hpp"
+
+namespace saycan::lm {
+
+enum class Architecture { llama, qwen2 };
+
+// Which elements of a head RoPE rotates together: (2i, 2i+1) in the normal layout,
+// (i, i + head_dim/2) in the NeoX one. llama.cpp uses the normal layout for llama, whose
+// GGUF Q and K weights are stored permuted to suit it, and NeoX for qwen2.
+enum class RopeLayout { normal, neox };
+
+std::string_view architecture_name(Architecture architecture);
+std::string supported_architecture_names();  // "llama, qwen2"
+
+struct ModelConfig {
+  Architecture architecture = Architecture::llama;
+  std::size_t n_vocab = 0;
+  std::size_t n_ctx = 0;  // the context length it was trained for
+  std::size_t n_embd = 0;
+  std::size_t n_layer = 0;
+  std::size_t n_head = 0;
+  std::size_t n_head_kv = 0;
+  std::size_t head_dim = 0;  // n_embd / n_head unless attention.key_length says otherwise
+  std::size_t n_ff = 0;
+  float rms_norm_eps = 0.0f;
+  RopeLayout rope_layout = RopeLayout::normal;
+  float rope_freq_base = 10000.0f;
+  float rope_freq_scale = 1.0f;   // 1 / rope.scaling.factor (linear scaling), 1 without scaling
+  float rope_attn_factor = 1.0f;  // rope.scaling.attn_factor: scales cos and sin
+
+  std::size_t n_embd_q() const { return n_head * head_dim; }
+  std::size_t n_embd_kv() const { return n_head_kv * head_dim; }
+
+  // Throws LmError naming the file and the key for an unsupported architecture or an
+  // inconsistent value, GgufError for a missing required key or one of the wrong type.
+  static ModelConfig from_gguf(const GgufFile& file);
+};
+
+}  // namespace saycan::lm

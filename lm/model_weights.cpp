@@ -1,0 +1,103 @@
+#include "lm/model_weights.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "lm/dequantize.hpp"
+#include "lm/gguf_error.hpp"
+#include "lm/lm_error.hpp"
+
+namespace saycan::lm {
+
+void Linear::apply(const float* x, std::size_t n, float* y, ThreadPool& pool) const {
+  weight.multiply(x, n, y, pool);
+  if (bias.empty()) return;
+  for (std::size_t t = 0; t < n; ++t) {
+    float* row = y + t * bias.size();
+    for (std::size_t i = 0; i < bias.size(); ++i) row[i] += bias[i];
+  }
+}
+
+namespace {
+
+std::string shape_text(const std::vector<std::uint64_t>& dims) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < dims.size(); ++i) text += (i == 0 ? "" : ", ") + std::to_string(dims[i]);
+  return text + "]";
+}
+
+class TensorReader {
+ public:
+  explicit TensorReader(const GgufFile& file) : file_(file) {}
+
+  // `dims` in ggml order: a matrix of r rows of c weights is [c, r].
+  const GgufTensor* find(const std::string& name, const std::vector<std::uint64_t>& dims) const {
+    const GgufTensor* t = file_.find_tensor(name);
+    if (t == nullptr) return nullptr;
+    const std::vector<std::uint64_t> actual(t->dims.begin(), t->dims.begin() + t->n_dims);
+    if (actual != dims) fail(*t, "has shape " + shape_text(actual) + ", expected " + shape_text(dims));
+    return t;
+  }
+  const GgufTensor& get(const std::string& name, const std::vector<std::uint64_t>& dims) const {
+    const GgufTensor* t = find(name, dims);
+    if (t == nullptr) throw LmError(file_.source() + ": tensor '" + name + "' not found");
+    return *t;
+  }
+
+  WeightMatrix matrix(const GgufTensor& t) const { return WeightMatrix::view(t, file_.source()); }
+  WeightMatrix matrix(const std::string& name, std::size_t rows, std::size_t cols) const {
+    return matrix(get(name, {cols, rows}));
+  }
+  std::vector<float> floats(const GgufTensor& t) const {
+    try {
+      return dequantize(t);
+    } catch (const GgufError& error) {
+      throw LmError(file_.source() + ": " + error.what());
+    }
+  }
+  std::vector<float> vector(const std::string& name, std::size_t n) const { return floats(get(name, {n})); }
+  std::vector<float> optional_vector(const std::string& name, std::size_t n) const {
+    const GgufTensor* t = find(name, {n});
+    return t == nullptr ? std::vector<float>{} : floats(*t);
+  }
+  // blk.N.attn_q.weight with its optional blk.N.attn_q.bias.
+  Linear linear(const std::string& name, std::size_t n_in, std::size_t n_out) const {
+    return {matrix(name + ".weight", n_out, n_in), optional_vector(name + ".bias", n_out)};
+  }
+
+ private:
+  [[noreturn]] void fail(const GgufTensor& t, const std::string& message) const {
+    throw LmError(file_.source() + ": tensor '" + std::string(t.name) + "' " + message);
+  }
+  const GgufFile& file_;
+};
+
+}  // namespace
+
+ModelWeights ModelWeights::from_gguf(const GgufFile& file, const ModelConfig& c) {
+  const TensorReader r(file);
+  ModelWeights w;
+  w.token_embd = r.matrix("token_embd.weight", c.n_vocab, c.n_embd);
+  w.layers.resize(c.n_layer);
+  for (std::size_t il = 0; il < c.n_layer; ++il) {
+    const std::string blk = "blk." + std::to_string(il) + ".";
+    LayerWeights& l = w.layers[il];
+    l.attn_norm = r.vector(blk + "attn_norm.weight", c.n_embd);
+    l.q = r.linear(blk + "attn_q", c.n_embd, c.n_embd_q());
+    l.k = r.linear(blk + "attn_k", c.n_embd, c.n_embd_kv());
+    l.v = r.linear(blk + "attn_v", c.n_embd, c.n_embd_kv());
+    l.o = r.linear(blk + "attn_output", c.n_embd_q(), c.n_embd);
+    l.ffn_norm = r.vector(blk + "ffn_norm.weight", c.n_embd);
+    l.gate = r.linear(blk + "ffn_gate", c.n_embd, c.n_ff);
+    l.up = r.linear(blk + "ffn_up", c.n_embd, c.n_ff);
+    l.down = r.linear(blk + "ffn_down", c.n_ff, c.n_embd);
+  }
+  w.output_norm = r.vector("output_norm.weight", c.n_embd);
+  const GgufTensor* output = r.find("output.weight", {c.n_embd, c.n_vocab});
+  w.output_tied = output == nullptr;
+  w.output = {w.output_tied ? w.token_embd : r.matrix(*output), r.optional_vector("output.bias", c.n_vocab)};
+  w.rope_freqs = r.optional_vector("rope_freqs.weight", c.head_dim / 2);
+  return w;
+}
+
+}  // namespace saycan::lm

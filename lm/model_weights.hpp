@@ -1,0 +1,48 @@
+#pragma once
+// A Llama/Qwen2 transformer's weights, found by llama.cpp's standard GGUF tensor names and
+// checked against the hyperparameters. Matrices view the mapped file; norms and biases are
+// small and held as floats.
+#include <cstddef>
+#include <vector>
+
+#include "lm/gguf_file.hpp"
+#include "lm/model_config.hpp"
+#include "lm/thread_pool.hpp"
+#include "lm/weight_matrix.hpp"
+
+namespace saycan::lm {
+
+// y = x·Wᵀ + b, for n row-major rows of x at once.
+struct Linear {
+  WeightMatrix weight;
+  std::vector<float> bias;  // empty when the file has none
+
+  void apply(const float* x, std::size_t n, float* y, ThreadPool& pool) const;
+};
+
+struct LayerWeights {
+  std::vector<float> attn_norm;  // blk.N.attn_norm     [n_embd]
+  Linear q;                      // blk.N.attn_q        n_embd → n_embd_q   (+ .bias, Qwen2)
+  Linear k;                      // blk.N.attn_k        n_embd → n_embd_kv  (+ .bias, Qwen2)
+  Linear v;                      // blk.N.attn_v        n_embd → n_embd_kv  (+ .bias, Qwen2)
+  Linear o;                      // blk.N.attn_output   n_embd_q → n_embd
+  std::vector<float> ffn_norm;   // blk.N.ffn_norm      [n_embd]
+  Linear gate;                   // blk.N.ffn_gate      n_embd → n_ff
+  Linear up;                     // blk.N.ffn_up        n_embd → n_ff
+  Linear down;                   // blk.N.ffn_down      n_ff → n_embd
+};
+
+struct ModelWeights {
+  WeightMatrix token_embd;         // token_embd        n_vocab × n_embd
+  std::vector<LayerWeights> layers;
+  std::vector<float> output_norm;  // output_norm       [n_embd]
+  Linear output;                   // output            n_embd → n_vocab; token_embd when absent (tied)
+  bool output_tied = false;
+  std::vector<float> rope_freqs;   // rope_freqs        [head_dim/2] frequency divisors (Llama 3), or empty
+
+  // Throws LmError naming the file and tensor for a missing tensor, a shape that does not
+  // match `config`, or a type that cannot be dequantised.
+  static ModelWeights from_gguf(const GgufFile& file, const ModelConfig& config);
+};
+
+}  // namespace saycan::lm

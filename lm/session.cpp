@@ -1,0 +1,162 @@
+#include "lm/session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "lm/eigen.hpp"
+#include "lm/language_model.hpp"
+#include "lm/lm_error.hpp"
+#include "lm/token_trie.hpp"
+
+namespace saycan::lm {
+
+namespace {
+
+// log Σ exp(logits), shifted by the maximum (Eigen's vectorised exp).
+double log_sum_exp(const float* logits, std::size_t n) {
+  const Eigen::Map<const Eigen::ArrayXf> l(logits, static_cast<Eigen::Index>(n));
+  const float max = l.maxCoeff();
+  return static_cast<double>(max) + std::log(static_cast<double>((l - max).exp().sum()));
+}
+
+}  // namespace
+
+Session::Session(const Transformer& model, SessionOptions options)
+    : model_(&model),
+      n_ctx_(options.n_ctx == 0 ? model.config().n_ctx : options.n_ctx),
+      pool_(std::make_unique<ThreadPool>(options.threads)),
+      pass_(std::make_unique<ForwardPass>(model, *pool_)),
+      cache_(model.config().n_layer, model.config().n_embd_kv()) {}
+
+Session::Session(const LanguageModel& model, SessionOptions options) : Session(model.transformer(), options) {}
+
+void Session::check_tokens(std::span<const Token> tokens, const char* what) const {
+  const std::size_t n_vocab = model_->config().n_vocab;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i] < 0 || static_cast<std::size_t>(tokens[i]) >= n_vocab) {
+      throw LmError(std::string(what) + ": token " + std::to_string(i) + " is id " + std::to_string(tokens[i]) +
+                    ", outside the vocabulary of " + std::to_string(n_vocab));
+    }
+  }
+}
+
+void Session::clear() {
+  cache_.resize(0);
+  tokens_.clear();
+  last_logits_.clear();
+}
+
+void Session::set_prompt(std::span<const Token> tokens) {
+  check_tokens(tokens, "prompt");
+  if (tokens.size() > n_ctx_) {
+    throw LmError("prompt of " + std::to_string(tokens.size()) + " tokens does not fit the context of " +
+                  std::to_string(n_ctx_));
+  }
+  const std::size_t common = static_cast<std::size_t>(
+      std::mismatch(tokens_.begin(), tokens_.end(), tokens.begin(), tokens.end()).first - tokens_.begin());
+  if (common == tokens.size() && common == tokens_.size()) return;
+  if (tokens.empty()) {
+    clear();
+    return;
+  }
+  // The last token is evaluated again when the new prompt is a prefix of the cached one:
+  // its logits are needed and only the last position's are kept.
+  const std::size_t keep = std::min(common, tokens.size() - 1);
+  cache_.resize(keep);
+  tokens_.resize(keep);
+  try {
+    last_logits_ = pass_->run(Batch::sequence(tokens.subspan(keep), keep, false), cache_);
+  } catch (...) {
+    clear();
+    throw;
+  }
+  tokens_.assign(tokens.begin(), tokens.end());
+  tokens_evaluated_ += tokens.size() - keep;
+}
+
+std::vector<float> Session::logits_all(std::span<const Token> tokens) {
+  check_tokens(tokens, "logits_all");
+  if (tokens.size() > n_ctx_) {
+    throw LmError(std::to_string(tokens.size()) + " tokens do not fit the context of " + std::to_string(n_ctx_));
+  }
+  clear();
+  if (tokens.empty()) return {};
+  std::vector<float> logits;
+  try {
+    logits = pass_->run(Batch::sequence(tokens, 0, true), cache_);
+  } catch (...) {
+    clear();
+    throw;
+  }
+  const std::size_t n_vocab = model_->config().n_vocab;
+  tokens_.assign(tokens.begin(), tokens.end());
+  last_logits_.assign(logits.end() - static_cast<std::ptrdiff_t>(n_vocab), logits.end());
+  tokens_evaluated_ += tokens.size();
+  return logits;
+}
+
+std::vector<CandidateScore> Session::score(std::span<const std::vector<Token>> candidates) {
+  if (tokens_.empty()) throw LmError("score: no prompt to score candidates after (set_prompt first)");
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const std::string what = "candidate " + std::to_string(c);
+    if (candidates[c].empty()) throw LmError(what + " has no tokens");
+    check_tokens(candidates[c], what.c_str());
+  }
+  const TokenTrie trie(candidates);
+  const std::size_t n_prompt = tokens_.size();
+  if (n_prompt + trie.depth() > n_ctx_) {
+    throw LmError("score: a candidate of " + std::to_string(trie.depth()) + " tokens after the prompt of " +
+                  std::to_string(n_prompt) + " does not fit the context of " + std::to_string(n_ctx_));
+  }
+
+  // The trie as one batch after the prompt; logits are needed where a node has children.
+  Batch batch;
+  std::vector<std::int32_t> logit_row(trie.nodes().size(), -1);  // node -> row of its logits
+  for (std::size_t i = 0; i < trie.nodes().size(); ++i) {
+    const TokenTrie::Node& node = trie.nodes()[i];
+    batch.tokens.push_back(node.token);
+    batch.positions.push_back(n_prompt + node.depth);
+    batch.parents.push_back(node.parent);
+    if (node.has_children) {
+      logit_row[i] = static_cast<std::int32_t>(batch.logit_rows.size());
+      batch.logit_rows.push_back(i);
+    }
+  }
+  std::vector<float> logits;
+  try {
+    logits = pass_->run(batch, cache_);
+  } catch (...) {
+    cache_.resize(n_prompt);
+    throw;
+  }
+  cache_.resize(n_prompt);  // the candidates' keys and values are not part of the prompt
+  tokens_evaluated_ += batch.tokens.size();
+
+  // log p(token | parent) = logits_parent[token] - log Σ exp(logits_parent)
+  const std::size_t n_vocab = model_->config().n_vocab;
+  std::vector<double> log_norm(batch.logit_rows.size());
+  for (std::size_t r = 0; r < log_norm.size(); ++r) log_norm[r] = log_sum_exp(&logits[r * n_vocab], n_vocab);
+  const double prompt_log_norm = log_sum_exp(last_logits_.data(), n_vocab);
+  std::vector<double> logprob(trie.nodes().size());
+  for (std::size_t i = 0; i < trie.nodes().size(); ++i) {
+    const TokenTrie::Node& node = trie.nodes()[i];
+    const auto token = static_cast<std::size_t>(node.token);
+    if (node.parent < 0) {
+      logprob[i] = last_logits_[token] - prompt_log_norm;
+    } else {
+      const auto row = static_cast<std::size_t>(logit_row[static_cast<std::size_t>(node.parent)]);
+      logprob[i] = logits[row * n_vocab + token] - log_norm[row];
+    }
+  }
+
+  std::vector<CandidateScore> scores(candidates.size());
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    for (std::size_t node : trie.path(c)) scores[c].sum_logprob += logprob[node];
+    scores[c].tokens = candidates[c].size();
+    scores[c].mean_logprob = scores[c].sum_logprob / static_cast<double>(scores[c].tokens);
+  }
+  return scores;
+}
+
+}  // namespace saycan::lm

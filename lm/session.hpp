@@ -1,0 +1,81 @@
+#pragma once
+// One KV cache over a model: a prompt evaluated once and kept, extended rather than
+// recomputed when it grows, and any number of candidate continuations scored after it.
+//
+//   saycan::lm::Session session(model);
+//   session.set_prompt(prompt_tokens);                   // evaluates what is not cached yet
+//   auto scores = session.score(candidate_tokens);       // log p of each candidate after it
+//
+// Not thread-safe; one session per thread (sessions over one model may run in parallel).
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "lm/forward_pass.hpp"
+#include "lm/kv_cache.hpp"
+#include "lm/thread_pool.hpp"
+#include "lm/tokenizer.hpp"
+#include "lm/transformer.hpp"
+
+namespace saycan::lm {
+
+class LanguageModel;
+
+struct SessionOptions {
+  std::size_t n_ctx = 0;    // positions the session may use; 0: the model's context length
+  std::size_t threads = 0;  // threads of the forward pass, the caller's included; 0: one per core
+};
+
+struct CandidateScore {
+  double sum_logprob = 0.0;   // Σ log p(token | prompt, earlier tokens)
+  double mean_logprob = 0.0;  // sum_logprob / tokens
+  std::size_t tokens = 0;
+};
+
+class Session {
+ public:
+  // The model must outlive the session. Cache memory grows with use, not with n_ctx.
+  explicit Session(const Transformer& model, SessionOptions options = {});
+  explicit Session(const LanguageModel& model, SessionOptions options = {});
+
+  // Makes the cached sequence equal `tokens`: keeps the longest common prefix with what is
+  // cached and evaluates only the rest (a growing prompt is extended, not recomputed).
+  // Throws LmError for a token outside the vocabulary or a prompt longer than n_ctx.
+  void set_prompt(std::span<const Token> tokens);
+  std::span<const Token> prompt() const { return tokens_; }
+  // Logits after the prompt's last token (n_vocab); empty for an empty prompt.
+  std::span<const float> last_logits() const { return last_logits_; }
+
+  // Logits of every position of `tokens` (tokens.size() × n_vocab, row-major), evaluated from
+  // an empty cache; the session's prompt is then `tokens`.
+  std::vector<float> logits_all(std::span<const Token> tokens);
+
+  // For each candidate: the sum and mean of log p(token) after the prompt, each token
+  // conditioned on the prompt and the candidate's tokens before it. The candidates' tokens
+  // form a prefix trie evaluated in one batch after the cached prompt, each node once, each
+  // seeing only the prompt and its own ancestors. Results in the order of `candidates`.
+  // Throws LmError without a prompt, for an empty candidate, a token outside the vocabulary,
+  // or a candidate reaching past n_ctx.
+  std::vector<CandidateScore> score(std::span<const std::vector<Token>> candidates);
+
+  std::size_t n_ctx() const { return n_ctx_; }
+  // Tokens run through the network so far (prompt tokens and trie nodes), for tests and
+  // benchmarks of what the cache saves.
+  std::size_t tokens_evaluated() const { return tokens_evaluated_; }
+
+ private:
+  void check_tokens(std::span<const Token> tokens, const char* what) const;
+  void clear();
+
+  const Transformer* model_;
+  std::size_t n_ctx_;
+  std::unique_ptr<ThreadPool> pool_;
+  std::unique_ptr<ForwardPass> pass_;
+  KvCache cache_;
+  std::vector<Token> tokens_;  // what the cache holds
+  std::vector<float> last_logits_;
+  std::size_t tokens_evaluated_ = 0;
+};
+
+}  // namespace saycan::lm

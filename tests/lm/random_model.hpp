@@ -1,0 +1,218 @@
+#pragma once
+// Small Llama- and Qwen2-layout GGUF models with random weights, written as llama.cpp's
+// convert_hf_to_gguf.py writes a Hugging Face checkpoint of that shape: the standard tensor
+// names, llama's Q and K rows permuted for its interleaved RoPE, every key llama.cpp needs to
+// load the file. With a vocabulary file the model gets its tokenizer (every tokenizer.* key
+// copied), so that llama.cpp and our engine can be run on it side by side; without one only
+// <arch>.vocab_size says how many tokens there are.
+//
+// Nothing here uses the inference code: the weights are also returned as floats in the
+// Hugging Face layout, for reference implementations to compute with.
+//
+//   RandomModelSpec spec;
+//   spec.architecture = "qwen2";
+//   spec.type = GgmlType::Q8_0;
+//   RandomModel model = make_random_model(spec);
+//   write model.bytes to a file; model.weights.at("blk.0.attn_q.weight") is [n_embd_q][n_embd]
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gguf_writer.hpp"
+#include "lm/ggml_type.hpp"
+#include "lm/gguf_file.hpp"
+#include "lm/half_float.hpp"
+
+namespace saycan::lm::test {
+
+struct RandomModelSpec {
+  std::string architecture = "llama";  // "llama" (normal RoPE) or "qwen2" (NeoX RoPE, QKV biases)
+  GgmlType type = GgmlType::F32;       // of the matrices: F32 or Q8_0; norms and biases are f32
+  std::size_t n_vocab = 256;           // unless a vocabulary file gives it
+  std::size_t n_ctx = 1024;
+  std::size_t n_embd = 64;
+  std::size_t n_layer = 2;
+  std::size_t n_head = 4;
+  std::size_t n_head_kv = 2;
+  std::size_t n_ff = 96;
+  float rms_norm_eps = 1e-5f;
+  float rope_freq_base = 10000.0f;
+  float rope_scaling_factor = 0.0f;  // linear RoPE scaling; 0 writes no scaling keys
+  bool tied_output = true;           // no output.weight: the output is token_embd
+  bool qkv_bias = false;             // attn_q/k/v biases also for llama (qwen2 always has them)
+  bool rope_freqs = false;           // a rope_freqs.weight tensor of frequency factors (Llama 3)
+  std::uint64_t seed = 1;
+  const GgufFile* vocabulary = nullptr;  // its tokenizer.* metadata is copied
+};
+
+struct RandomModel {
+  RandomModelSpec spec;  // n_vocab as written
+  std::vector<std::uint8_t> bytes;  // the GGUF file
+  // Every tensor by its GGUF name, as the floats the file holds (after quantisation), in the
+  // Hugging Face layout: row-major [out][in] matrices, Q and K (weights and biases) not
+  // permuted.
+  std::map<std::string, std::vector<float>> weights;
+};
+
+namespace random_model_detail {
+
+// splitmix64: the same weights from the same seed on every platform.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : state_(seed) {}
+  float uniform() {  // in [-1, 1)
+    state_ += 0x9e3779b97f4a7c15ull;
+    std::uint64_t z = state_;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    z ^= z >> 31;
+    return static_cast<float>(z >> 40) * 0x1p-23f - 1.0f;
+  }
+  std::vector<float> values(std::size_t n, float offset, float scale) {
+    std::vector<float> v(n);
+    for (float& x : v) x = offset + scale * uniform();
+    return v;
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+inline std::vector<std::uint8_t> f32_bytes(const std::vector<float>& values) {
+  const auto* p = reinterpret_cast<const std::uint8_t*>(values.data());
+  return {p, p + values.size() * sizeof(float)};
+}
+
+// ggml's reference Q8_0 quantisation (quantize_row_q8_0_ref); returns the bytes and leaves
+// in `values` what they dequantise to.
+inline std::vector<std::uint8_t> q8_0_bytes(std::vector<float>& values) {
+  std::vector<std::uint8_t> bytes;
+  for (std::size_t b = 0; b < values.size(); b += kQK8_0) {
+    float amax = 0.0f;
+    for (std::size_t j = 0; j < kQK8_0; ++j) amax = std::max(amax, std::fabs(values[b + j]));
+    const float d = amax / 127.0f;
+    const float id = d != 0.0f ? 1.0f / d : 0.0f;
+    const std::uint16_t d16 = float_to_fp16(d);
+    bytes.push_back(static_cast<std::uint8_t>(d16 & 0xff));
+    bytes.push_back(static_cast<std::uint8_t>(d16 >> 8));
+    const float stored_d = fp16_to_float(d16);
+    for (std::size_t j = 0; j < kQK8_0; ++j) {
+      const auto q = static_cast<std::int8_t>(std::round(values[b + j] * id));
+      bytes.push_back(static_cast<std::uint8_t>(q));
+      values[b + j] = static_cast<float>(q) * stored_d;
+    }
+  }
+  return bytes;
+}
+
+// convert_hf_to_gguf.py's LlamaModel.permute: within each head, HF's rows (i, i + head_dim/2)
+// become the adjacent rows (2i, 2i + 1) that llama.cpp's normal RoPE rotates together.
+inline std::vector<float> permute_for_llama_rope(const std::vector<float>& hf, std::size_t n_head, std::size_t row) {
+  const std::size_t head_dim = hf.size() / row / n_head;
+  std::vector<float> gguf(hf.size());
+  for (std::size_t h = 0; h < n_head; ++h) {
+    for (std::size_t half = 0; half < 2; ++half) {
+      for (std::size_t i = 0; i < head_dim / 2; ++i) {
+        const std::size_t from = h * head_dim + half * (head_dim / 2) + i;
+        const std::size_t to = h * head_dim + 2 * i + half;
+        std::memcpy(&gguf[to * row], &hf[from * row], row * sizeof(float));
+      }
+    }
+  }
+  return gguf;
+}
+
+}  // namespace random_model_detail
+
+inline RandomModel make_random_model(RandomModelSpec spec) {
+  using namespace random_model_detail;
+  if (spec.architecture != "llama" && spec.architecture != "qwen2") {
+    throw std::invalid_argument("random model: architecture '" + spec.architecture + "' (llama or qwen2)");
+  }
+  if (spec.type != GgmlType::F32 && spec.type != GgmlType::Q8_0) {
+    throw std::invalid_argument("random model: matrices are f32 or q8_0");
+  }
+  const bool llama = spec.architecture == "llama";
+  if (spec.vocabulary != nullptr) spec.n_vocab = spec.vocabulary->get_raw_array("tokenizer.ggml.tokens").size;
+  const std::size_t head_dim = spec.n_embd / spec.n_head;
+  const std::size_t n_embd_kv = head_dim * spec.n_head_kv;
+
+  RandomModel model;
+  GgufWriter w;
+  const std::string arch = spec.architecture;
+  w.add_string("general.architecture", arch);
+  w.add_string("general.name", "random " + arch);
+  w.set_alignment(32);
+  w.add<std::uint32_t>(arch + ".context_length", static_cast<std::uint32_t>(spec.n_ctx));
+  w.add<std::uint32_t>(arch + ".embedding_length", static_cast<std::uint32_t>(spec.n_embd));
+  w.add<std::uint32_t>(arch + ".block_count", static_cast<std::uint32_t>(spec.n_layer));
+  w.add<std::uint32_t>(arch + ".feed_forward_length", static_cast<std::uint32_t>(spec.n_ff));
+  w.add<std::uint32_t>(arch + ".attention.head_count", static_cast<std::uint32_t>(spec.n_head));
+  w.add<std::uint32_t>(arch + ".attention.head_count_kv", static_cast<std::uint32_t>(spec.n_head_kv));
+  w.add<float>(arch + ".attention.layer_norm_rms_epsilon", spec.rms_norm_eps);
+  w.add<float>(arch + ".rope.freq_base", spec.rope_freq_base);
+  w.add<std::uint32_t>(arch + ".rope.dimension_count", static_cast<std::uint32_t>(head_dim));
+  if (spec.rope_scaling_factor != 0.0f) {
+    w.add_string(arch + ".rope.scaling.type", "linear");
+    w.add<float>(arch + ".rope.scaling.factor", spec.rope_scaling_factor);
+  }
+  w.add<std::uint32_t>(arch + ".vocab_size", static_cast<std::uint32_t>(spec.n_vocab));
+  w.add<std::uint32_t>("general.file_type", spec.type == GgmlType::F32 ? 0 : 7);  // llama_ftype ALL_F32 / MOSTLY_Q8_0
+  if (spec.vocabulary != nullptr) {
+    for (const GgufFile::Entry& entry : spec.vocabulary->metadata()) {
+      if (entry.key.starts_with("tokenizer.")) w.add_value(entry.key, entry.value);
+    }
+  }
+
+  Random random(spec.seed);
+  // A matrix of `rows` outputs by `cols` inputs, scaled so activations keep their size.
+  const auto matrix = [&](const std::string& name, std::size_t rows, std::size_t cols, float scale,
+                          std::size_t permute_heads) {
+    std::vector<float> hf = random.values(rows * cols, 0.0f, scale);
+    std::vector<float> stored = permute_heads != 0 ? permute_for_llama_rope(hf, permute_heads, cols) : hf;
+    const bool q8 = spec.type == GgmlType::Q8_0;
+    w.add_tensor(name, {cols, rows}, spec.type, q8 ? q8_0_bytes(stored) : f32_bytes(stored));
+    stored = {};
+    if (q8) q8_0_bytes(hf);  // each row quantises alike in either order: hf now holds the file's values
+    model.weights[name] = std::move(hf);
+  };
+  const auto vector = [&](const std::string& name, std::size_t n, float offset, float scale,
+                          std::size_t permute_heads = 0) {
+    std::vector<float> hf = random.values(n, offset, scale);
+    w.add_tensor(name, {n}, GgmlType::F32, f32_bytes(permute_heads != 0 ? permute_for_llama_rope(hf, permute_heads, 1) : hf));
+    model.weights[name] = std::move(hf);
+  };
+  const auto fan_in = [](std::size_t n) { return std::sqrt(3.0f / static_cast<float>(n)); };
+
+  matrix("token_embd.weight", spec.n_vocab, spec.n_embd, 1.0f, 0);
+  for (std::size_t il = 0; il < spec.n_layer; ++il) {
+    const std::string blk = "blk." + std::to_string(il) + ".";
+    vector(blk + "attn_norm.weight", spec.n_embd, 1.0f, 0.2f);
+    matrix(blk + "attn_q.weight", spec.n_embd, spec.n_embd, fan_in(spec.n_embd), llama ? spec.n_head : 0);
+    matrix(blk + "attn_k.weight", n_embd_kv, spec.n_embd, fan_in(spec.n_embd), llama ? spec.n_head_kv : 0);
+    matrix(blk + "attn_v.weight", n_embd_kv, spec.n_embd, fan_in(spec.n_embd), 0);
+    if (!llama || spec.qkv_bias) {
+      vector(blk + "attn_q.bias", spec.n_embd, 0.0f, 0.2f, llama ? spec.n_head : 0);
+      vector(blk + "attn_k.bias", n_embd_kv, 0.0f, 0.2f, llama ? spec.n_head_kv : 0);
+      vector(blk + "attn_v.bias", n_embd_kv, 0.0f, 0.2f);
+    }
+    matrix(blk + "attn_output.weight", spec.n_embd, spec.n_embd, fan_in(spec.n_embd), 0);
+    vector(blk + "ffn_norm.weight", spec.n_embd, 1.0f, 0.2f);
+    matrix(blk + "ffn_gate.weight", spec.n_ff, spec.n_embd, fan_in(spec.n_embd), 0);
+    matrix(blk + "ffn_up.weight", spec.n_ff, spec.n_embd, fan_in(spec.n_embd), 0);
+    matrix(blk + "ffn_down.weight", spec.n_embd, spec.n_ff, fan_in(spec.n_ff), 0);
+  }
+  vector("output_norm.weight", spec.n_embd, 1.0f, 0.2f);
+  if (!spec.tied_output) matrix("output.weight", spec.n_vocab, spec.n_embd, fan_in(spec.n_embd), 0);
+  if (spec.rope_freqs) vector("rope_freqs.weight", head_dim / 2, 2.5f, 1.5f);
+
+  model.spec = spec;
+  model.bytes = w.bytes();
+  return model;
+}
+
+}  // namespace saycan::lm::test

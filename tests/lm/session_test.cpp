@@ -1,0 +1,256 @@
+// Sessions: the KV cache extended equals recomputing, the longest common prefix is reused,
+// candidates scored together through the token trie equal candidates scored alone, and the
+// refusals (tokens outside the vocabulary, the context exceeded, nothing to score after).
+#include "lm/session.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "lm/lm_error.hpp"
+#include "random_model.hpp"
+
+namespace saycan::lm {
+namespace {
+
+using test::as_span;
+using test::make_random_model;
+using test::RandomModel;
+using test::RandomModelSpec;
+using ::testing::HasSubstr;
+
+class SessionTest : public ::testing::TestWithParam<const char*> {
+ protected:
+  SessionTest()
+      : model_(make_random_model(spec(GetParam()))),
+        net_(Transformer::from_gguf(GgufFile::from_bytes(as_span(model_.bytes), "random.gguf"))) {}
+
+  static RandomModelSpec spec(const std::string& arch) {
+    RandomModelSpec s;
+    s.architecture = arch;
+    s.type = arch == "llama" ? GgmlType::F32 : GgmlType::Q8_0;
+    s.n_ctx = 256;
+    s.seed = 5;
+    return s;
+  }
+
+  std::size_t n_vocab() const { return net_.config().n_vocab; }
+
+  static std::vector<Token> concat(std::vector<Token> a, const std::vector<Token>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  }
+
+  // max |a - b| relative to max |b|.
+  static double relative_error(std::span<const float> a, std::span<const float> b) {
+    double worst = 0.0, largest = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      worst = std::max(worst, static_cast<double>(std::fabs(a[i] - b[i])));
+      largest = std::max(largest, static_cast<double>(std::fabs(b[i])));
+    }
+    return worst / largest;
+  }
+
+  // The last row of logits_all(tokens) in a fresh session.
+  std::vector<float> recomputed_last_logits(const std::vector<Token>& tokens) const {
+    Session fresh(net_);
+    const std::vector<float> all = fresh.logits_all(tokens);
+    return {all.end() - static_cast<std::ptrdiff_t>(n_vocab()), all.end()};
+  }
+
+  // Σ log p of `candidate` after `prompt`, from logits_all over prompt + candidate.
+  double logprob_alone(const std::vector<Token>& prompt, const std::vector<Token>& candidate) const {
+    Session fresh(net_);
+    const std::vector<float> all = fresh.logits_all(concat(prompt, candidate));
+    double sum = 0.0;
+    for (std::size_t i = 0; i < candidate.size(); ++i) {
+      const float* row = &all[(prompt.size() - 1 + i) * n_vocab()];
+      double z = 0.0;
+      const float max = *std::max_element(row, row + n_vocab());
+      for (std::size_t v = 0; v < n_vocab(); ++v) z += std::exp(static_cast<double>(row[v] - max));
+      sum += row[candidate[i]] - (max + std::log(z));
+    }
+    return sum;
+  }
+
+  RandomModel model_;
+  Transformer net_;
+};
+
+const std::vector<Token> kPrompt = {1, 17, 45, 3, 99, 120, 7, 7, 201, 33, 64, 2};
+
+TEST_P(SessionTest, ExtendingThePromptEqualsRecomputingIt) {
+  Session session(net_);
+  session.set_prompt(kPrompt);
+  EXPECT_EQ(session.tokens_evaluated(), kPrompt.size());
+  const std::vector<Token> longer = concat(kPrompt, {5, 80, 81, 250});
+  session.set_prompt(longer);
+  EXPECT_EQ(session.tokens_evaluated(), longer.size());  // only the 4 new tokens were run
+  EXPECT_LT(relative_error(session.last_logits(), recomputed_last_logits(longer)), 1e-5);
+  EXPECT_THAT(session.prompt(), ::testing::ElementsAreArray(longer));
+  // One token at a time, too.
+  Session stepwise(net_);
+  for (std::size_t n = 1; n <= longer.size(); ++n) stepwise.set_prompt(std::span(longer).first(n));
+  EXPECT_EQ(stepwise.tokens_evaluated(), longer.size());
+  EXPECT_LT(relative_error(stepwise.last_logits(), recomputed_last_logits(longer)), 1e-5);
+}
+
+TEST_P(SessionTest, SetPromptKeepsTheLongestCommonPrefix) {
+  Session session(net_);
+  session.set_prompt(concat(kPrompt, {10, 11, 12}));
+  const std::size_t before = session.tokens_evaluated();
+  // A different ending: only the tokens after the common prefix are evaluated.
+  const std::vector<Token> other = concat(kPrompt, {20, 21});
+  session.set_prompt(other);
+  EXPECT_EQ(session.tokens_evaluated() - before, 2u);
+  EXPECT_LT(relative_error(session.last_logits(), recomputed_last_logits(other)), 1e-5);
+  // The same prompt again: nothing.
+  session.set_prompt(other);
+  EXPECT_EQ(session.tokens_evaluated() - before, 2u);
+  // A prefix of the cached prompt: its last token is evaluated again for its logits.
+  session.set_prompt(kPrompt);
+  EXPECT_EQ(session.tokens_evaluated() - before, 3u);
+  EXPECT_LT(relative_error(session.last_logits(), recomputed_last_logits(kPrompt)), 1e-5);
+  // Nothing in common: all of it.
+  const std::vector<Token> fresh = {9, 8, 7};
+  session.set_prompt(fresh);
+  EXPECT_EQ(session.tokens_evaluated() - before, 6u);
+  EXPECT_LT(relative_error(session.last_logits(), recomputed_last_logits(fresh)), 1e-5);
+  session.set_prompt({});
+  EXPECT_TRUE(session.last_logits().empty());
+  EXPECT_TRUE(session.prompt().empty());
+}
+
+TEST_P(SessionTest, LogitsAllRowsAreEachPrefixsLastLogits) {
+  Session session(net_);
+  const std::vector<float> all = session.logits_all(kPrompt);
+  ASSERT_EQ(all.size(), kPrompt.size() * n_vocab());
+  for (std::size_t n : {1u, 5u, 12u}) {
+    const std::vector<float> last = recomputed_last_logits({kPrompt.begin(), kPrompt.begin() + static_cast<long>(n)});
+    EXPECT_LT(relative_error(std::span(all).subspan((n - 1) * n_vocab(), n_vocab()), last), 1e-5) << n;
+  }
+  // The session now holds those tokens as its prompt.
+  EXPECT_THAT(session.prompt(), ::testing::ElementsAreArray(kPrompt));
+  EXPECT_LT(relative_error(session.last_logits(), recomputed_last_logits(kPrompt)), 1e-6);
+}
+
+// Candidates sharing prefixes, one a prefix of another, a duplicate, a single token.
+const std::vector<std::vector<Token>> kCandidates = {
+    {40, 41, 42, 43}, {40, 41, 42, 50}, {40, 41, 60}, {40, 41, 42}, {70}, {71, 72, 73, 74, 75, 76},
+    {40, 41, 42, 43}, {70, 3},          {40, 90},
+};
+
+TEST_P(SessionTest, ScoringTheTrieEqualsScoringEachCandidateAlone) {
+  Session session(net_);
+  session.set_prompt(kPrompt);
+  const std::size_t before = session.tokens_evaluated();
+  const std::vector<CandidateScore> scores = session.score(kCandidates);
+  // 40 41 42 43 50 60 70 71..76 3 90: each distinct prefix once.
+  EXPECT_EQ(session.tokens_evaluated() - before, 15u);
+  ASSERT_EQ(scores.size(), kCandidates.size());
+  for (std::size_t c = 0; c < kCandidates.size(); ++c) {
+    const double alone = logprob_alone(kPrompt, kCandidates[c]);
+    EXPECT_NEAR(scores[c].sum_logprob, alone, 1e-4) << "candidate " << c;
+    EXPECT_EQ(scores[c].tokens, kCandidates[c].size());
+    EXPECT_NEAR(scores[c].mean_logprob, alone / static_cast<double>(kCandidates[c].size()), 1e-4);
+    EXPECT_LT(scores[c].sum_logprob, 0.0);
+    // And scored alone through the session.
+    const std::vector<std::vector<Token>> one = {kCandidates[c]};
+    EXPECT_NEAR(session.score(one)[0].sum_logprob, alone, 1e-4) << "candidate " << c;
+  }
+  EXPECT_DOUBLE_EQ(scores[0].sum_logprob, scores[6].sum_logprob);
+}
+
+TEST_P(SessionTest, ScoringLeavesThePromptAsItWas) {
+  Session session(net_);
+  session.set_prompt(kPrompt);
+  const std::vector<float> logits(session.last_logits().begin(), session.last_logits().end());
+  const std::vector<CandidateScore> first = session.score(kCandidates);
+  const std::vector<CandidateScore> second = session.score(kCandidates);
+  for (std::size_t c = 0; c < first.size(); ++c) EXPECT_DOUBLE_EQ(first[c].sum_logprob, second[c].sum_logprob);
+  EXPECT_THAT(session.prompt(), ::testing::ElementsAreArray(kPrompt));
+  EXPECT_THAT(session.last_logits(), ::testing::ElementsAreArray(logits));
+  // Extending the prompt after scoring sees no trace of the candidates.
+  const std::vector<Token> longer = concat(kPrompt, {40, 41});
+  session.set_prompt(longer);
+  EXPECT_LT(relative_error(session.last_logits(), recomputed_last_logits(longer)), 1e-5);
+}
+
+TEST_P(SessionTest, RefusesTokensOutsideTheVocabulary) {
+  Session session(net_);
+  try {
+    session.set_prompt(std::vector<Token>{1, 2, static_cast<Token>(n_vocab())});
+    FAIL() << "accepted";
+  } catch (const LmError& e) {
+    EXPECT_STREQ(e.what(), "prompt: token 2 is id 256, outside the vocabulary of 256");
+  }
+  EXPECT_THROW(session.logits_all(std::vector<Token>{-1}), LmError);
+  session.set_prompt(kPrompt);
+  const std::vector<std::vector<Token>> bad = {{1}, {2, 999}};
+  try {
+    session.score(bad);
+    FAIL() << "accepted";
+  } catch (const LmError& e) {
+    EXPECT_STREQ(e.what(), "candidate 1: token 1 is id 999, outside the vocabulary of 256");
+  }
+  const std::vector<std::vector<Token>> empty = {{1}, {}};
+  EXPECT_THROW(session.score(empty), LmError);
+}
+
+TEST_P(SessionTest, RefusesToScoreWithoutAPrompt) {
+  Session session(net_);
+  try {
+    session.score(kCandidates);
+    FAIL() << "accepted";
+  } catch (const LmError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no prompt"));
+  }
+}
+
+TEST_P(SessionTest, RefusesToExceedTheContext) {
+  Session session(net_, {.n_ctx = 16, .threads = 0});
+  EXPECT_EQ(session.n_ctx(), 16u);
+  EXPECT_EQ(Session(net_).n_ctx(), 256u);  // the model's own context length
+  const std::vector<Token> seventeen(17, 5);
+  try {
+    session.set_prompt(seventeen);
+    FAIL() << "accepted";
+  } catch (const LmError& e) {
+    EXPECT_STREQ(e.what(), "prompt of 17 tokens does not fit the context of 16");
+  }
+  EXPECT_THROW(session.logits_all(seventeen), LmError);
+  session.set_prompt(kPrompt);  // 12 tokens: candidates of up to 4 fit
+  const std::vector<std::vector<Token>> fits = {{1, 2, 3, 4}};
+  EXPECT_EQ(session.score(fits).size(), 1u);
+  const std::vector<std::vector<Token>> too_long = {{1}, {1, 2, 3, 4, 5}};
+  try {
+    session.score(too_long);
+    FAIL() << "accepted";
+  } catch (const LmError& e) {
+    EXPECT_STREQ(e.what(), "score: a candidate of 5 tokens after the prompt of 12 does not fit the context of 16");
+  }
+  // The refusal left the session usable.
+  EXPECT_NEAR(session.score(fits)[0].sum_logprob, logprob_alone(kPrompt, fits[0]), 1e-4);
+}
+
+TEST_P(SessionTest, ManyCandidatesAfterALongPrompt) {
+  std::vector<Token> prompt;
+  for (std::size_t i = 0; i < 150; ++i) prompt.push_back(static_cast<Token>((i * 37 + 11) % n_vocab()));
+  std::vector<std::vector<Token>> candidates;
+  for (Token a = 0; a < 6; ++a) {
+    for (Token b = 0; b < 9; ++b) candidates.push_back({static_cast<Token>(10 + a), static_cast<Token>(30 + b), 5});
+  }
+  Session session(net_);
+  session.set_prompt(prompt);
+  const std::vector<CandidateScore> scores = session.score(candidates);
+  for (std::size_t c : {0u, 13u, 53u}) {
+    EXPECT_NEAR(scores[c].sum_logprob, logprob_alone(prompt, candidates[c]), 1e-4) << c;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Session, SessionTest, ::testing::Values("llama", "qwen2"));
+
+}  // namespace
+}  // namespace saycan::lm

@@ -1,0 +1,297 @@
+// The forward pass against the plain Hugging Face-style reference, on random models of both
+// architectures, both matrix types, tied and separate outputs, MHA, GQA and MQA, with and
+// without RoPE scaling; and the refusals of models the engine cannot run.
+#include "lm/transformer.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lm/gguf_error.hpp"
+#include "lm/lm_error.hpp"
+#include "lm/session.hpp"
+#include "random_model.hpp"
+#include "reference_transformer.hpp"
+
+namespace saycan::lm {
+namespace {
+
+using test::as_span;
+using test::make_random_model;
+using test::RandomModel;
+using test::RandomModelSpec;
+using ::testing::HasSubstr;
+
+Transformer load(const RandomModel& model) {
+  return Transformer::from_gguf(GgufFile::from_bytes(as_span(model.bytes), "random.gguf"));
+}
+
+std::vector<Token> some_tokens(std::size_t n, std::size_t n_vocab, std::uint64_t seed) {
+  std::vector<Token> tokens;
+  for (std::size_t i = 0; i < n; ++i) tokens.push_back(static_cast<Token>((seed * 7919 + i * i * 31 + i * 17) % n_vocab));
+  return tokens;
+}
+
+// Every position's logits agree with the reference to 1e-4 of that position's largest logit,
+// with the same argmax.
+void expect_matches_reference(const RandomModel& model, const std::vector<Token>& tokens, std::size_t threads = 0) {
+  const Transformer net = load(model);
+  Session session(net, {.n_ctx = 0, .threads = threads});
+  const std::vector<float> ours = session.logits_all(tokens);
+  const auto expected = test::ReferenceTransformer(model).logits(tokens);
+  const std::size_t n_vocab = net.config().n_vocab;
+  ASSERT_EQ(ours.size(), tokens.size() * n_vocab);
+  for (std::size_t t = 0; t < tokens.size(); ++t) {
+    double largest = 0.0, worst = 0.0;
+    std::size_t ours_argmax = 0, ref_argmax = 0;
+    for (std::size_t v = 0; v < n_vocab; ++v) {
+      largest = std::max(largest, std::fabs(expected[t][v]));
+      worst = std::max(worst, std::fabs(ours[t * n_vocab + v] - expected[t][v]));
+      if (ours[t * n_vocab + v] > ours[t * n_vocab + ours_argmax]) ours_argmax = v;
+      if (expected[t][v] > expected[t][ref_argmax]) ref_argmax = v;
+    }
+    EXPECT_LE(worst, 1e-4 * largest) << "position " << t;
+    EXPECT_EQ(ours_argmax, ref_argmax) << "position " << t;
+  }
+}
+
+struct Variant {
+  const char* name;
+  RandomModelSpec spec;
+};
+void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
+
+RandomModelSpec spec_of(const char* arch, GgmlType type, bool tied, std::size_t n_head_kv) {
+  RandomModelSpec s;
+  s.architecture = arch;
+  s.type = type;
+  s.tied_output = tied;
+  s.n_head_kv = n_head_kv;
+  return s;
+}
+
+std::vector<Variant> variants() {
+  std::vector<Variant> v{
+      {"llama_f32_tied_gqa", spec_of("llama", GgmlType::F32, true, 2)},
+      {"llama_f32_untied_mha", spec_of("llama", GgmlType::F32, false, 4)},
+      {"llama_q8_0_untied_gqa", spec_of("llama", GgmlType::Q8_0, false, 2)},
+      {"llama_q8_0_tied_mqa", spec_of("llama", GgmlType::Q8_0, true, 1)},
+      {"qwen2_f32_untied_gqa", spec_of("qwen2", GgmlType::F32, false, 2)},
+      {"qwen2_f32_tied_mha", spec_of("qwen2", GgmlType::F32, true, 4)},
+      {"qwen2_q8_0_tied_gqa", spec_of("qwen2", GgmlType::Q8_0, true, 2)},
+      {"qwen2_q8_0_untied_mqa", spec_of("qwen2", GgmlType::Q8_0, false, 1)},
+  };
+  // Llama with what some checkpoints add: Q/K/V biases, linear RoPE scaling, another base and
+  // Llama 3's frequency factors; three layers, 8 heads of 16.
+  RandomModelSpec extras = spec_of("llama", GgmlType::F32, false, 2);
+  extras.qkv_bias = true;
+  extras.rope_scaling_factor = 4.0f;
+  extras.rope_freq_base = 500000.0f;
+  extras.rope_freqs = true;
+  extras.n_layer = 3;
+  extras.n_embd = 128;
+  extras.n_head = 8;
+  extras.n_ff = 160;
+  v.push_back({"llama_bias_rope_scaling_freqs", extras});
+  RandomModelSpec qwen_scaled = spec_of("qwen2", GgmlType::Q8_0, true, 2);
+  qwen_scaled.rope_scaling_factor = 2.0f;
+  qwen_scaled.rope_freq_base = 1000000.0f;
+  v.push_back({"qwen2_rope_scaling", qwen_scaled});
+  return v;
+}
+
+class ForwardPassVariant : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(ForwardPassVariant, LogitsMatchTheReference) {
+  RandomModelSpec spec = GetParam().spec;
+  spec.seed = 11;
+  const RandomModel model = make_random_model(spec);
+  expect_matches_reference(model, some_tokens(40, spec.n_vocab, 3));
+}
+
+INSTANTIATE_TEST_SUITE_P(Transformer, ForwardPassVariant, ::testing::ValuesIn(variants()),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Transformer, OneThreadAgreesWithTwo) {
+  const RandomModel model = make_random_model(spec_of("qwen2", GgmlType::Q8_0, false, 2));
+  expect_matches_reference(model, some_tokens(30, model.spec.n_vocab, 5), 1);
+  expect_matches_reference(model, some_tokens(30, model.spec.n_vocab, 5), 2);
+}
+
+// Over 512 tokens the batch is processed in chunks; the later chunk attends to the earlier.
+TEST(Transformer, LongBatchInChunksMatchesTheReference) {
+  RandomModelSpec spec = spec_of("llama", GgmlType::F32, true, 2);
+  spec.n_layer = 1;
+  const RandomModel model = make_random_model(spec);
+  expect_matches_reference(model, some_tokens(600, spec.n_vocab, 9));
+}
+
+TEST(Transformer, ReadsTheHyperparameters) {
+  RandomModelSpec spec = spec_of("qwen2", GgmlType::Q8_0, false, 2);
+  spec.n_layer = 3;
+  spec.rope_scaling_factor = 8.0f;
+  const RandomModel model = make_random_model(spec);
+  const Transformer net = load(model);
+  const ModelConfig& c = net.config();
+  EXPECT_EQ(c.architecture, Architecture::qwen2);
+  EXPECT_EQ(c.rope_layout, RopeLayout::neox);
+  EXPECT_EQ(c.n_vocab, 256u);
+  EXPECT_EQ(c.n_ctx, 1024u);
+  EXPECT_EQ(c.n_embd, 64u);
+  EXPECT_EQ(c.n_layer, 3u);
+  EXPECT_EQ(c.n_head, 4u);
+  EXPECT_EQ(c.n_head_kv, 2u);
+  EXPECT_EQ(c.head_dim, 16u);
+  EXPECT_EQ(c.n_ff, 96u);
+  EXPECT_FLOAT_EQ(c.rms_norm_eps, 1e-5f);
+  EXPECT_FLOAT_EQ(c.rope_freq_base, 10000.0f);
+  EXPECT_FLOAT_EQ(c.rope_freq_scale, 0.125f);
+  EXPECT_FALSE(net.weights().output_tied);
+  EXPECT_EQ(net.weights().layers[0].q.weight.type(), GgmlType::Q8_0);
+  EXPECT_EQ(net.weights().layers[0].q.bias.size(), 64u);
+  EXPECT_EQ(load(make_random_model(spec_of("llama", GgmlType::F32, true, 2))).config().rope_layout, RopeLayout::normal);
+}
+
+// --- refusals ---
+
+using KeyEdit = std::function<bool(test::GgufWriter&, const GgufFile::Entry&)>;
+using TensorEdit = std::function<bool(test::GgufWriter&, const GgufTensor&)>;
+
+// The random model's file rewritten entry by entry; an edit returns true when it has written
+// (or dropped) the entry itself. What loading it throws, or "loaded".
+std::string load_error(const KeyEdit& key_edit, const TensorEdit& tensor_edit, const RandomModelSpec& spec = {}) {
+  const RandomModel model = make_random_model(spec);
+  const GgufFile original = GgufFile::from_bytes(as_span(model.bytes), "random.gguf");
+  test::GgufWriter w;
+  for (const GgufFile::Entry& e : original.metadata()) {
+    if (!key_edit(w, e)) w.add_value(e.key, e.value);
+  }
+  for (const GgufTensor& t : original.tensors()) {
+    if (tensor_edit(w, t)) continue;
+    const auto* p = reinterpret_cast<const std::uint8_t*>(t.data.data());
+    w.add_tensor(std::string(t.name), std::vector<std::uint64_t>(t.dims.begin(), t.dims.begin() + t.n_dims), t.type,
+                 std::vector<std::uint8_t>(p, p + t.n_bytes));
+  }
+  const std::vector<std::uint8_t> bytes = w.bytes();
+  try {
+    Transformer::from_gguf(GgufFile::from_bytes(as_span(bytes), "edited.gguf"));
+  } catch (const LmError& e) {
+    return e.what();
+  } catch (const GgufError& e) {
+    return std::string("GgufError: ") + e.what();
+  }
+  return "loaded";
+}
+
+const KeyEdit kKeepKeys = [](test::GgufWriter&, const GgufFile::Entry&) { return false; };
+const TensorEdit kKeepTensors = [](test::GgufWriter&, const GgufTensor&) { return false; };
+
+// Replaces metadata `key` by a value `put` writes (or drops it when `put` writes nothing).
+KeyEdit replace_key(std::string key, std::function<void(test::GgufWriter&)> put) {
+  return [key = std::move(key), put = std::move(put)](test::GgufWriter& w, const GgufFile::Entry& e) {
+    if (e.key != key) return false;
+    put(w);
+    return true;
+  };
+}
+
+TensorEdit replace_tensor(std::string name, std::function<void(test::GgufWriter&)> put) {
+  return [name = std::move(name), put = std::move(put)](test::GgufWriter& w, const GgufTensor& t) {
+    if (t.name != name) return false;
+    put(w);
+    return true;
+  };
+}
+
+TEST(TransformerRefuses, TheUnmodifiedFileLoads) { EXPECT_EQ(load_error(kKeepKeys, kKeepTensors), "loaded"); }
+
+TEST(TransformerRefuses, AnUnsupportedArchitectureListingTheSupported) {
+  const std::string error = load_error(
+      replace_key("general.architecture", [](test::GgufWriter& w) { w.add_string("general.architecture", "gemma"); }),
+      kKeepTensors);
+  EXPECT_EQ(error, "edited.gguf: general.architecture: 'gemma' is not supported (supported: llama, qwen2)");
+}
+
+TEST(TransformerRefuses, AMissingTensor) {
+  const std::string error =
+      load_error(kKeepKeys, replace_tensor("blk.1.ffn_up.weight", [](test::GgufWriter&) {}));
+  EXPECT_EQ(error, "edited.gguf: tensor 'blk.1.ffn_up.weight' not found");
+}
+
+TEST(TransformerRefuses, AMissingNorm) {
+  const std::string error = load_error(kKeepKeys, replace_tensor("output_norm.weight", [](test::GgufWriter&) {}));
+  EXPECT_EQ(error, "edited.gguf: tensor 'output_norm.weight' not found");
+}
+
+TEST(TransformerRefuses, ATensorOfTheWrongShape) {
+  const std::string error = load_error(kKeepKeys, replace_tensor("blk.0.attn_q.weight", [](test::GgufWriter& w) {
+    w.add_tensor("blk.0.attn_q.weight", {64, 32}, GgmlType::F32, std::vector<std::uint8_t>(64 * 32 * 4));
+  }));
+  EXPECT_EQ(error, "edited.gguf: tensor 'blk.0.attn_q.weight' has shape [64, 32], expected [64, 64]");
+}
+
+TEST(TransformerRefuses, ABiasOfTheWrongShape) {
+  RandomModelSpec spec;
+  spec.architecture = "qwen2";
+  const std::string error = load_error(kKeepKeys, replace_tensor("blk.1.attn_k.bias", [](test::GgufWriter& w) {
+    w.add_tensor("blk.1.attn_k.bias", {64}, GgmlType::F32, std::vector<std::uint8_t>(64 * 4));
+  }), spec);
+  EXPECT_EQ(error, "edited.gguf: tensor 'blk.1.attn_k.bias' has shape [64], expected [32]");
+}
+
+TEST(TransformerRefuses, ATensorTypeItCannotDequantiseListingTheSupported) {
+  const std::string matrix = load_error(kKeepKeys, replace_tensor("blk.0.ffn_gate.weight", [](test::GgufWriter& w) {
+    w.add_tensor("blk.0.ffn_gate.weight", {64, 96}, GgmlType::F64, std::vector<std::uint8_t>(64 * 96 * 8));
+  }));
+  EXPECT_EQ(matrix, "edited.gguf: tensor 'blk.0.ffn_gate.weight': type f64 is not supported (supported: f32, f16, "
+                    "bf16, q8_0, q4_0, q4_K)");
+  const std::string norm = load_error(kKeepKeys, replace_tensor("blk.0.ffn_norm.weight", [](test::GgufWriter& w) {
+    w.add_tensor("blk.0.ffn_norm.weight", {64}, GgmlType::I32, std::vector<std::uint8_t>(64 * 4));
+  }));
+  EXPECT_THAT(norm, HasSubstr("edited.gguf: "));
+  EXPECT_THAT(norm, HasSubstr("'blk.0.ffn_norm.weight'"));
+  EXPECT_THAT(norm, HasSubstr("(supported: f32, f16, bf16, q8_0, q4_0, q4_K)"));
+}
+
+TEST(TransformerRefuses, AMissingHyperparameter) {
+  const std::string error = load_error(replace_key("llama.block_count", [](test::GgufWriter&) {}), kKeepTensors);
+  EXPECT_EQ(error, "GgufError: edited.gguf: llama.block_count: missing metadata key");
+}
+
+TEST(TransformerRefuses, InconsistentHyperparameters) {
+  const auto with_u32 = [](const std::string& key, std::uint32_t value) {
+    return load_error(replace_key(key, [=](test::GgufWriter& w) { w.add<std::uint32_t>(key, value); }), kKeepTensors);
+  };
+  EXPECT_EQ(with_u32("llama.attention.head_count_kv", 3),
+            "edited.gguf: llama.attention.head_count_kv: 3 does not divide the 4 query heads");
+  EXPECT_EQ(with_u32("llama.attention.head_count", 6),
+            "edited.gguf: llama.attention.head_count: 6 heads do not divide embedding_length 64");
+  EXPECT_EQ(with_u32("llama.rope.dimension_count", 8),
+            "edited.gguf: llama.rope.dimension_count: differs from the head size 16 (partial rotary embeddings "
+            "are not supported)");
+  EXPECT_EQ(with_u32("llama.block_count", 0), "edited.gguf: llama.block_count: must be positive, is 0");
+  EXPECT_EQ(with_u32("llama.block_count", 3), "edited.gguf: tensor 'blk.2.attn_norm.weight' not found");
+  EXPECT_EQ(with_u32("llama.vocab_size", 300),
+            "edited.gguf: tensor 'token_embd.weight' has shape [64, 256], expected [64, 300]");
+}
+
+TEST(TransformerRefuses, AnUnsupportedRopeScaling) {
+  const std::string error = load_error(replace_key("llama.rope.freq_base", [](test::GgufWriter& w) {
+    w.add_string("llama.rope.scaling.type", "yarn");
+  }), kKeepTensors);
+  EXPECT_EQ(error, "edited.gguf: llama.rope.scaling.type: yarn is not supported (supported: none, linear)");
+}
+
+TEST(TransformerRefuses, AWronglyTypedHyperparameter) {
+  const std::string error = load_error(replace_key("llama.attention.layer_norm_rms_epsilon", [](test::GgufWriter& w) {
+    w.add_string("llama.attention.layer_norm_rms_epsilon", "small");
+  }), kKeepTensors);
+  EXPECT_THAT(error, HasSubstr("llama.attention.layer_norm_rms_epsilon: expected float32, found string"));
+}
+
+}  // namespace
+}  // namespace saycan::lm
