@@ -17,6 +17,12 @@ add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test
 # The micro-benchmarks still run (briefly): a benchmark that no longer builds or crashes fails.
 add_test(NAME motion_micro_bench_runs COMMAND motion_micro_bench --benchmark_min_time=0.01)
 
+# The LM's training dialogues hold no benchmark instruction, word for word or as a template
+# instance (skipped while there is no benchmark file).
+add_test(NAME lm_training_data_excludes_benchmark
+  COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_contamination.py)
+set_tests_properties(lm_training_data_excludes_benchmark PROPERTIES SKIP_RETURN_CODE 77)
+
 file(GLOB SKILLS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/skills/*_test.cpp)
 add_executable(skills_tests ${SKILLS_TEST_SOURCES})
 target_link_libraries(skills_tests PRIVATE saycan_skills GTest::gtest_main)
