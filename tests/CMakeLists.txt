@@ -60,6 +60,10 @@ cmake_path(GET SAYCAN_SOURCE_ROOT PARENT_PATH LM_CHECKOUT_PARENT)
 target_compile_definitions(lm_tests PRIVATE SAYCAN_SHARED_DIR="${LM_CHECKOUT_PARENT}/shared"
   SAYCAN_LM_FUZZ_CORPUS_DIR="${SAYCAN_SOURCE_ROOT}/lm/fuzz/corpus")
 gtest_discover_tests(lm_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "lm.")
+# Random-weight Llama/Qwen2 GGUF files with a real vocabulary, for runs against llama.cpp.
+add_executable(make_random_gguf lm/make_random_gguf.cpp ${SAYCAN_SOURCE_ROOT}/service/cli.cpp)
+target_link_libraries(make_random_gguf PRIVATE saycan_lm)
+set_target_properties(make_random_gguf PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/lm")
 
 # The DDS service over real DDS, on a private loopback domain (each test on a domain of its own).
 file(GLOB SERVICE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/service/*_test.cpp)

@@ -1,0 +1,105 @@
+// make_random_gguf: writes a small Llama- or Qwen2-layout GGUF model with random weights (see
+// random_model.hpp), for holding our engine against llama.cpp on the same file.
+//
+//   make_random_gguf --arch llama --type q8_0 --vocab ggml-vocab-llama-spm.gguf --out m.gguf
+//
+// Exits 0 on success, 2 on a usage error, 1 on any other failure, with one line on stderr.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "random_model.hpp"
+#include "service/cli.hpp"
+
+namespace {
+
+constexpr const char* kHelp =
+    "usage: make_random_gguf --arch llama|qwen2 --type f32|q8_0 --out FILE [options]\n"
+    "  --vocab FILE      copy the tokenizer (every tokenizer.* key) of this GGUF file; without it\n"
+    "                    the model has --vocab-size tokens and no tokenizer\n"
+    "  --vocab-size N    tokens without --vocab (default 256)\n"
+    "  --embd N          embedding length (default 64)\n"
+    "  --layers N        blocks (default 2)\n"
+    "  --heads N         attention heads (default 4)\n"
+    "  --kv-heads N      key/value heads (default 2)\n"
+    "  --ff N            feed-forward length (default 96)\n"
+    "  --ctx N           context length (default 1024)\n"
+    "  --rope-base B     RoPE frequency base (default 10000)\n"
+    "  --rope-scale F    linear RoPE scaling factor (default none)\n"
+    "  --untied          a separate output matrix (default: tied to token_embd)\n"
+    "  --qkv-bias        Q/K/V biases for llama too (qwen2 always has them)\n"
+    "  --seed S          random seed (default 1)\n"
+    "Matrices are f32 or q8_0 (rows of --embd and --ff must then be multiples of 32).\n";
+
+int run(const std::vector<std::string>& words) {
+  using saycan::cli::UsageError;
+  const saycan::cli::Args args(words, {"untied", "qkv-bias", "help"},
+                               {"arch", "type", "out", "vocab", "vocab-size", "embd", "layers", "heads", "kv-heads",
+                                "ff", "ctx", "rope-base", "rope-scale", "seed"});
+  if (args.flag("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  saycan::lm::test::RandomModelSpec spec;
+  spec.architecture = args.value_or("arch", "");
+  if (spec.architecture != "llama" && spec.architecture != "qwen2") throw UsageError("--arch must be llama or qwen2");
+  const std::string type = args.value_or("type", "");
+  if (type != "f32" && type != "q8_0") throw UsageError("--type must be f32 or q8_0");
+  spec.type = type == "f32" ? saycan::lm::GgmlType::F32 : saycan::lm::GgmlType::Q8_0;
+  const std::optional<std::string> out = args.value("out");
+  if (!out) throw UsageError("--out FILE is required");
+  constexpr long long kMax = 1 << 20;
+  spec.n_vocab = static_cast<std::size_t>(args.integer_or("vocab-size", 256, 1, kMax));
+  spec.n_embd = static_cast<std::size_t>(args.integer_or("embd", 64, 2, kMax));
+  spec.n_layer = static_cast<std::size_t>(args.integer_or("layers", 2, 1, 1024));
+  spec.n_head = static_cast<std::size_t>(args.integer_or("heads", 4, 1, 1024));
+  spec.n_head_kv = static_cast<std::size_t>(args.integer_or("kv-heads", 2, 1, 1024));
+  spec.n_ff = static_cast<std::size_t>(args.integer_or("ff", 96, 1, kMax));
+  spec.n_ctx = static_cast<std::size_t>(args.integer_or("ctx", 1024, 1, kMax));
+  spec.rope_freq_base = static_cast<float>(args.number_or("rope-base", 10000.0, 1.0, 1e9));
+  spec.rope_scaling_factor = static_cast<float>(args.number_or("rope-scale", 0.0, 0.0, 1e6));
+  spec.tied_output = !args.flag("untied");
+  spec.qkv_bias = args.flag("qkv-bias");
+  spec.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, (1ll << 62)));
+  if (spec.n_embd % spec.n_head != 0 || (spec.n_embd / spec.n_head) % 2 != 0) {
+    throw UsageError("--heads must divide --embd into heads of an even size");
+  }
+  if (spec.n_head % spec.n_head_kv != 0) throw UsageError("--kv-heads must divide --heads");
+  if (spec.type == saycan::lm::GgmlType::Q8_0 && (spec.n_embd % 32 != 0 || spec.n_ff % 32 != 0)) {
+    throw UsageError("q8_0 needs --embd and --ff to be multiples of 32");
+  }
+
+  std::optional<saycan::lm::GgufFile> vocab;
+  if (const auto path = args.value("vocab")) {
+    vocab.emplace(saycan::lm::GgufFile::open(*path));
+    spec.vocabulary = &*vocab;
+  }
+  const saycan::lm::test::RandomModel model = saycan::lm::test::make_random_model(spec);
+  std::ofstream file(*out, std::ios::binary);
+  file.write(reinterpret_cast<const char*>(model.bytes.data()), static_cast<std::streamsize>(model.bytes.size()));
+  if (!file.flush()) throw std::runtime_error("cannot write " + *out);
+  std::size_t parameters = 0;
+  for (const auto& [name, values] : model.weights) parameters += values.size();
+  std::cout << "wrote " << *out << ": " << spec.architecture << " " << type << ", " << parameters
+            << " parameters, " << model.spec.n_vocab << " tokens" << (vocab ? " with the tokenizer of the vocabulary file" : "")
+            << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const saycan::cli::UsageError& e) {
+    std::cerr << "make_random_gguf: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "make_random_gguf: " << e.what() << "\n";
+    return 1;
+  }
+}
