@@ -16,6 +16,7 @@ namespace {
 class StateCodec {
  public:
   explicit StateCodec(const sim::SymbolicState& start) : start_(start) {
+    if (start.objects.size() >= kNowhere) throw std::length_error("the oracle cannot tell more than 254 objects apart");
     for (const auto& entry : start.objects) {
       object_index_[entry.first] = static_cast<std::uint8_t>(objects_.size());
       objects_.push_back(entry.first);
@@ -44,7 +45,10 @@ class StateCodec {
     s.robot_at = byte(0) ? std::optional(places_[byte(0) - 1]) : std::nullopt;
     s.holding = byte(1) ? std::optional(objects_[byte(1) - 1]) : std::nullopt;
     std::size_t i = 2;
-    for (auto& entry : s.objects) entry.second = byte(i) == kNowhere ? "" : places_[byte(i)], ++i;
+    for (auto& entry : s.objects) {
+      entry.second = byte(i) == kNowhere ? "" : places_[byte(i)];
+      ++i;
+    }
     for (auto& entry : s.drawers_open) entry.second = byte(i++) != 0;
   }
 
