@@ -1,5 +1,5 @@
 # saycan_bench: the benchmarks behind `saycan bench ...`.
-add_library(saycan_bench motion_benchmark.cpp skill_benchmark.cpp)
+add_library(saycan_bench motion_benchmark.cpp skill_benchmark.cpp subprocess.cpp)
 target_link_libraries(saycan_bench PUBLIC saycan_sim saycan_skills)
 
 # Micro-benchmarks of the inner loops, with Google Benchmark.

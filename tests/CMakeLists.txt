@@ -81,3 +81,8 @@ target_compile_definitions(planner_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOU
   SAYCAN_BENCH_DIR="${SAYCAN_SOURCE_ROOT}/bench")
 target_include_directories(planner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "planner.")
+
+# Held against llama.cpp (label peer), when the build has the llama_peer program.
+if(TARGET llama_peer)
+  add_subdirectory(peer)
+endif()
