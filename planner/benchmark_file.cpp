@@ -43,13 +43,11 @@ InitialState read_initial(const sim::JsonReader& j, const SceneNames& names) {
 
 BenchmarkInstruction read_instruction(const sim::JsonReader& j, const sim::Scene& scene, const SceneNames& names) {
   j.require_object({"id", "family", "instruction", "initial", "success"});
-  BenchmarkInstruction b;
-  b.id = non_empty(j.at("id"));
-  b.family = non_empty(j.at("family"));
-  b.instruction = non_empty(j.at("instruction"));
-  if (j.has("initial")) b.initial = read_initial(j.at("initial"), names);
-  b.success = SuccessPredicate::parse(j.at("success"), scene);
-  return b;
+  std::string id = non_empty(j.at("id"));
+  std::string family = non_empty(j.at("family"));
+  std::string instruction = non_empty(j.at("instruction"));
+  InitialState initial = j.has("initial") ? read_initial(j.at("initial"), names) : InitialState{};
+  return {std::move(id), std::move(family), std::move(instruction), std::move(initial), SuccessPredicate::parse(j.at("success"), scene), j.path()};
 }
 
 // nlohmann's message, without its "[json.exception...] parse error at line 1, column C: "
@@ -102,7 +100,6 @@ std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& fi
       if (const auto [it, fresh] = first_line.emplace(b.id, line); !fresh) {
         throw BenchmarkError(where + ": id: '" + b.id + "' is already the id of line " + std::to_string(it->second));
       }
-      b.where = where;
       instructions.push_back(std::move(b));
     } catch (const sim::SimError& e) {
       throw BenchmarkError(e.what());

@@ -36,6 +36,8 @@ class SuccessPredicate {
   struct Node;
 
  private:
+  SuccessPredicate() = default;  // only parse() makes one
+
   std::shared_ptr<const Node> root_;
   std::set<std::string> objects_;
 };
