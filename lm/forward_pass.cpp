@@ -71,9 +71,11 @@ void softmax_rows(RowMatrix& s) {
   }
 }
 
-// h = silu(g) ⊙ u, silu(g) = g / (1 + e^-g).
+// h = silu(g) ⊙ u, silu(g) = g / (1 + e^-g), with Eigen's vectorised exp.
 void swiglu(float* g, const float* u, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) g[i] = g[i] / (1.0f + std::exp(-g[i])) * u[i];
+  Eigen::Map<Eigen::ArrayXf> gate(g, ix(n));
+  const Eigen::Map<const Eigen::ArrayXf> up(u, ix(n));
+  gate = gate / (1.0f + (-gate).exp()) * up;
 }
 
 // Moves rows[r] to row r (rows increasing), for the rows that go on past the last layer's
@@ -99,13 +101,13 @@ Batch Batch::sequence(std::span<const Token> tokens, std::size_t first_position,
 
 ForwardPass::ForwardPass(const Transformer& model, ThreadPool& pool) : model_(model), pool_(pool) {}
 
-std::vector<float> ForwardPass::run(const Batch& batch, KvCache& cache) {
+FloatBuffer ForwardPass::run(const Batch& batch, KvCache& cache) {
   const ModelConfig& c = model_.config();
   const std::size_t prefix = cache.size();
   const std::size_t n_tokens = batch.tokens.size();
   cache.resize(prefix + n_tokens);
 
-  std::vector<float> hidden(batch.logit_rows.size() * c.n_embd);  // n_out × n_embd
+  FloatBuffer hidden(batch.logit_rows.size() * c.n_embd);  // n_out × n_embd
   for (std::size_t begin = 0; begin < n_tokens; begin += kChunkTokens) {
     const std::size_t end = std::min(n_tokens, begin + kChunkTokens);
     const auto out_begin = std::lower_bound(batch.logit_rows.begin(), batch.logit_rows.end(), begin);
@@ -114,7 +116,7 @@ std::vector<float> ForwardPass::run(const Batch& batch, KvCache& cache) {
   }
 
   // logits = hidden · W_outᵀ (+ b)                 n_out × n_vocab
-  std::vector<float> logits(batch.logit_rows.size() * c.n_vocab);
+  FloatBuffer logits(batch.logit_rows.size() * c.n_vocab);
   model_.weights().output.apply(hidden.data(), batch.logit_rows.size(), logits.data(), pool_);
   return logits;
 }

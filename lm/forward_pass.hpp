@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "lm/aligned_buffer.hpp"
 #include "lm/kv_cache.hpp"
 #include "lm/thread_pool.hpp"
 #include "lm/tokenizer.hpp"
@@ -38,7 +39,7 @@ class ForwardPass {
   // Evaluates the batch in the slots after cache.size(), which grows by the batch's size,
   // and returns the logits of batch.logit_rows (logit_rows.size() × n_vocab, row-major).
   // Tokens must be < n_vocab and parents well formed (the caller's checks).
-  std::vector<float> run(const Batch& batch, KvCache& cache);
+  FloatBuffer run(const Batch& batch, KvCache& cache);
 
  private:
   void run_chunk(const Batch& batch, std::size_t begin, std::size_t end, std::size_t prefix, KvCache& cache,
@@ -47,7 +48,7 @@ class ForwardPass {
   const Transformer& model_;
   ThreadPool& pool_;
   // Work buffers, row-major, one row per token of the chunk (shapes in forward_pass.cpp).
-  std::vector<float> x_, xb_, q_, att_, hb_, hb2_, rope_, mask_;
+  FloatBuffer x_, xb_, q_, att_, hb_, hb2_, rope_, mask_;
 };
 
 }  // namespace saycan::lm

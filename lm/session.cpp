@@ -82,7 +82,7 @@ std::vector<float> Session::logits_all(std::span<const Token> tokens) {
   }
   clear();
   if (tokens.empty()) return {};
-  std::vector<float> logits;
+  FloatBuffer logits;
   try {
     logits = pass_->run(Batch::sequence(tokens, 0, true), cache_);
   } catch (...) {
@@ -93,7 +93,7 @@ std::vector<float> Session::logits_all(std::span<const Token> tokens) {
   tokens_.assign(tokens.begin(), tokens.end());
   last_logits_.assign(logits.end() - static_cast<std::ptrdiff_t>(n_vocab), logits.end());
   tokens_evaluated_ += tokens.size();
-  return logits;
+  return {logits.begin(), logits.end()};
 }
 
 std::vector<CandidateScore> Session::score(std::span<const std::vector<Token>> candidates) {
@@ -123,7 +123,7 @@ std::vector<CandidateScore> Session::score(std::span<const std::vector<Token>> c
       batch.logit_rows.push_back(i);
     }
   }
-  std::vector<float> logits;
+  FloatBuffer logits;
   try {
     logits = pass_->run(batch, cache_);
   } catch (...) {

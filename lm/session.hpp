@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "lm/aligned_buffer.hpp"
 #include "lm/forward_pass.hpp"
 #include "lm/kv_cache.hpp"
 #include "lm/thread_pool.hpp"
@@ -74,7 +75,7 @@ class Session {
   std::unique_ptr<ForwardPass> pass_;
   KvCache cache_;
   std::vector<Token> tokens_;  // what the cache holds
-  std::vector<float> last_logits_;
+  FloatBuffer last_logits_;
   std::size_t tokens_evaluated_ = 0;
 };
 

@@ -142,6 +142,18 @@ const std::vector<std::vector<Token>> kCandidates = {
     {40, 41, 42, 43}, {70, 3},          {40, 90},
 };
 
+TEST_P(SessionTest, TheSameInputGivesTheSameBitsInEverySession) {
+  Session a(net_);
+  a.set_prompt(kPrompt);
+  Session b(net_);
+  b.set_prompt(std::vector<Token>{3, 1, 4, 1, 5, 9, 2, 6, 5, 3, 5, 8, 9, 7, 9, 3, 2, 3, 8, 4, 6});
+  b.score(std::vector<std::vector<Token>>{{1, 2, 3}});
+  b.set_prompt(kPrompt);
+  EXPECT_THAT(a.last_logits(), ::testing::ElementsAreArray(b.last_logits()));
+  const std::vector<CandidateScore> sa = a.score(kCandidates), sb = b.score(kCandidates);
+  for (std::size_t c = 0; c < sa.size(); ++c) EXPECT_EQ(sa[c].sum_logprob, sb[c].sum_logprob) << c;
+}
+
 TEST_P(SessionTest, ScoringTheTrieEqualsScoringEachCandidateAlone) {
   Session session(net_);
   session.set_prompt(kPrompt);
