@@ -6,6 +6,14 @@ add_library(saycan_planner
   success_predicate.cpp
   benchmark_file.cpp
   oracle.cpp
+  mode.cpp
+  instruction.cpp
+  prompt.cpp
+  score_table.cpp
+  run_result.cpp
+  run_json.cpp
+  step_text.cpp
+  run_html.cpp
 )
 target_include_directories(saycan_planner PUBLIC ${SAYCAN_SOURCE_ROOT})
 target_link_libraries(saycan_planner PUBLIC saycan_skills saycan_affordance saycan_lm nlohmann_json::nlohmann_json)
