@@ -20,8 +20,9 @@ add_executable(saycan
   train_affordance_command.cpp
   eval_affordance_command.cpp
   learn_skill_command.cpp
+  tokenize_command.cpp
 )
-target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench)
+target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench saycan_lm)
 
 # Skill plugins resolve the core's functions from this executable (see skills/skill_plugin.h).
 set_target_properties(saycan PROPERTIES ENABLE_EXPORTS ON)

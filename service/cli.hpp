@@ -59,5 +59,6 @@ Command collect_command();
 Command train_affordance_command();
 Command eval_affordance_command();
 Command learn_skill_command();
+Command tokenize_command();
 
 }  // namespace saycan::cli

@@ -97,6 +97,19 @@ expect 1 'junk.uvfa.*not a saycan affordance model' -- eval-affordance --model "
 sed 's/"category": "cleaning"/"category": "tool"/' "$models/scenes/kitchen.json" >"$work/other-kitchen.json"
 expect 1 'affordance.uvfa.*layout' -- eval-affordance --model "$models/affordance.uvfa" --scene "$work/other-kitchen.json" --rollouts 10
 
+# saycan tokenize; on llama.cpp's vocabulary files where ../shared is beside the checkout.
+expect 0 "usage: saycan tokenize" -- tokenize --help
+expect 2 "needs --model GGUF" -- tokenize hello
+expect 2 "expects one TEXT, got 2" -- tokenize --model "$work/none.gguf" hello world
+expect 1 "none.gguf: cannot open" -- tokenize --model "$work/none.gguf" hello
+vocab="$(dirname "$0")/../../../shared/peer/llama.cpp-vocab"
+if [ -d "$vocab" ]; then
+  expect 0 '^15043 3186$' -- tokenize --model "$vocab/ggml-vocab-llama-spm.gguf" "Hello world"
+  expect 0 '"tokens": \[' -- tokenize --json --model "$vocab/ggml-vocab-qwen2.gguf" -- "-Hello"
+else
+  echo "skipped saycan tokenize on vocabulary files: $vocab is absent"
+fi
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures command-line check(s) failed"
   exit 1
