@@ -15,6 +15,7 @@ add_executable(saycan
   skills_command.cpp
   bench_motion_command.cpp
   bench_skills_command.cpp
+  bench_lm_command.cpp
   world_command.cpp
   collect_command.cpp
   train_affordance_command.cpp

@@ -54,6 +54,7 @@ Command motion_demo_command();
 Command bench_motion_command();
 Command skills_command();
 Command bench_skills_command();
+Command bench_lm_command();
 Command world_command();
 Command collect_command();
 Command train_affordance_command();
