@@ -97,6 +97,11 @@ expect 1 'junk.uvfa.*not a saycan affordance model' -- eval-affordance --model "
 sed 's/"category": "cleaning"/"category": "tool"/' "$models/scenes/kitchen.json" >"$work/other-kitchen.json"
 expect 1 'affordance.uvfa.*layout' -- eval-affordance --model "$models/affordance.uvfa" --scene "$work/other-kitchen.json" --rollouts 10
 
+# saycan bench lm: errors only here; scripts/peer-check runs it on a model, against llama.cpp.
+expect 0 "usage: saycan bench lm" -- bench lm --help
+expect 1 "none.gguf: cannot open" -- bench lm --no-peer --model "$work/none.gguf"
+expect 1 "peer program '$work/none' is not there" -- bench lm --peer "$work/none" --model "$work/none.gguf"
+
 # saycan tokenize; on llama.cpp's vocabulary files where ../shared is beside the checkout.
 expect 0 "usage: saycan tokenize" -- tokenize --help
 expect 2 "needs --model GGUF" -- tokenize hello
