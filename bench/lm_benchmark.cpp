@@ -97,13 +97,37 @@ std::size_t LmBenchmarkInput::candidate_tokens() const {
 }
 
 LmBenchmarkInput planner_step_input(const lm::Tokenizer& tokenizer, std::span<const std::string> skills) {
-  // Step 2 of a two-part errand; with the few-shot header about 300 tokens in the tokenizers
-  // of Llama, GPT-2 and Qwen2.
+  // Worked dialogues of the planner's form that lengthen its few-shot header, as many as bring
+  // the prompt nearest kPromptTokens in this model's tokenizer: tokenizers differ by half on
+  // these texts (a SentencePiece vocabulary trained on them against LLaMA's, say).
+  static const std::vector<planner::Dialogue> more_dialogues = {
+      {"Scene: at the close counter, holding nothing, drawer closed.", "leave the rice chips over at the far counter",
+       {{"find a rice chips"}, {"pick up the rice chips"}, {"go to the far counter"}, {"put down the rice chips"}}},
+      {"Scene: at the table, holding the pepsi can, drawer closed.", "this one goes in the trash can",
+       {{"go to the trash can"}, {"put down the pepsi can"}}},
+      {"Scene: at the far counter, holding nothing, drawer closed.", "I spilled my drink, can you help",
+       {{"find a sponge"}, {"pick up the sponge"}, {"go to the user"}, {"put down the sponge"}}},
+      {"Scene: at the trash can, holding nothing, drawer open.", "close the drawer and bring me a water bottle",
+       {{"go to the close counter"}, {"close the drawer"}, {"find a water bottle"}, {"pick up the water bottle"}, {"go to the user"},
+        {"put down the water bottle"}}},
+      {"Scene: at the user, holding the orange, drawer closed.", "put the orange on the table and hand me the tea bottle",
+       {{"go to the table"}, {"put down the orange"}, {"find a tea bottle"}, {"pick up the tea bottle"}, {"go to the user"},
+        {"put down the tea bottle"}}},
+  };
+  constexpr std::size_t kPromptTokens = 300;
+  // Step 2 of a two-part errand.
   const planner::Dialogue so_far = {
       "Scene: at the table, holding nothing, drawer closed.", "bring me an energy bar and throw away the coke can", {{"find an energy bar"}}};
-  const std::string prompt = planner::step_prompt(planner::few_shot_header(), so_far);
   LmBenchmarkInput input;
-  input.prompt = tokenizer.encode(prompt, true);  // BOS where the vocabulary asks for it
+  std::string header = planner::few_shot_header();
+  for (std::size_t more = 0;; ++more) {
+    auto tokens = tokenizer.encode(planner::step_prompt(header, so_far), true);  // BOS where the vocabulary asks for it
+    const auto distance = [](std::size_t n) { return n > kPromptTokens ? n - kPromptTokens : kPromptTokens - n; };
+    if (!input.prompt.empty() && distance(tokens.size()) >= distance(input.prompt.size())) break;
+    input.prompt = std::move(tokens);
+    if (more == more_dialogues.size()) break;
+    header += planner::dialogue_text(more_dialogues[more]) + "\n";
+  }
   for (const auto& skill : skills) input.candidates.push_back(tokenizer.encode_continuation(planner::candidate_text(skill)));
   return input;
 }

@@ -19,8 +19,9 @@ struct LmBenchmarkInput {
   std::size_t candidate_tokens() const;
 };
 
-// A step of the planner as it scores: the few-shot header, a scene line, an instruction and
-// a step done, and " " + each skill text as the candidates, tokenized the way the planner does.
+// A step of the planner as it scores, about 300 tokens long: the planner's few-shot header
+// with as many more worked dialogues as it takes, a scene line, an instruction and a step
+// done; and " " + each skill text as the candidates, tokenized the way the planner does.
 LmBenchmarkInput planner_step_input(const lm::Tokenizer& tokenizer, std::span<const std::string> skills);
 
 struct LmBenchmarkOptions {

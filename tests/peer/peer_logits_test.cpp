@@ -106,6 +106,9 @@ struct RandomCase {
   bool llama3_extras = false;
 };
 
+// Test names and failure messages show the case by its name.
+void PrintTo(const RandomCase& c, std::ostream* os) { *os << c.name; }
+
 class PeerLogits : public ::testing::TestWithParam<RandomCase> {
  protected:
   void SetUp() override {
