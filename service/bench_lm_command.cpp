@@ -161,8 +161,8 @@ Command bench_lm_command() {
           "  --threads T         threads, for ours and llama.cpp (default 2)\n"
           "  --json              {\"prompt_tokens_per_s\", \"score_step_ms\", \"rss_mb\", \"peer\", \"peer_prompt_tokens_per_s\",\n"
           "                      \"peer_score_step_ms_batched\", \"peer_score_step_ms_naive\", \"prompt_ratio_vs_peer\",\n"
-          "                      \"ratio_vs_peer_batched\", \"ratio_vs_peer_naive\", ...}; \"peer\": null and\n"
-          "                      \"peer_absent\" (why) without llama.cpp\n" +
+          "                      \"ratio_vs_peer_batched\", \"ratio_vs_peer_naive\", \"load_average\", ...};\n"
+          "                      \"peer\": null and \"peer_absent\" (why) without llama.cpp\n" +
               std::string(kWorldOptionsHelp),
           run};
 }
