@@ -47,7 +47,7 @@ Tokenizer Tokenizer::from_gguf(const GgufFile& file) {
     }
     t.model_ = Model::bpe;
     t.vocabulary_ = Vocabulary::from_gguf(file, {});
-    t.merges_ = BpeMerges::from_gguf(file);
+    t.merges_ = BpeMerges::from_gguf(file, t.vocabulary_);
     t.pre_tokenizer_ = preset->pre_tokenizer;
     t.ignore_merges_ = preset->ignore_merges;
     t.add_bos_ = preset->add_bos;

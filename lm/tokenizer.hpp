@@ -53,6 +53,8 @@ class Tokenizer {
  private:
   enum class Model { spm, bpe };
 
+  Tokenizer() = default;
+
   std::vector<Token> encode(std::string_view text, bool add_special, bool parse_special, bool space_prefix) const;
   void encode_fragment(std::string_view text, bool after_special, std::vector<Token>& out) const;
 

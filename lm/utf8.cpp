@@ -40,8 +40,8 @@ char32_t decode_utf8(std::string_view text, std::size_t& offset) {
     complete = is_continuation(text, offset + i);
     if (complete) cpt = (cpt << 6) | (byte(i) & 0x3F);
   }
-  // F5..F7 leads decode past U+10FFFF, which llama.cpp cannot encode again (it throws out of
-  // llama_tokenize there); such a lead is one invalid byte here.
+  // Four bytes can spell more than U+10FFFF (F4 90 80 80 on), which llama.cpp cannot encode
+  // again: it throws out of llama_tokenize there. Such a lead is one invalid byte here.
   if (!complete || cpt > kMaxCodepoint) {
     offset += 1;
     return kReplacementCharacter;

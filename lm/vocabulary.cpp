@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <functional>
 
 #include "lm/gguf_error.hpp"
 #include "lm/gguf_file.hpp"
@@ -93,17 +94,17 @@ Vocabulary Vocabulary::from_gguf(const GgufFile& file, SpecialTokenIds defaults)
 
   v.texts_.reserve(n);
   v.attributes_.reserve(n);
-  v.ids_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const auto id = static_cast<Token>(i);
     // An empty token could never be matched; llama.cpp names it so that it stays unique.
-    std::string text = tokens[i].empty() ? "[EMPTY_" + std::to_string(i) + "]" : std::string(tokens[i]);
-    if (const auto [at, fresh] = v.ids_.emplace(text, id); !fresh) {
-      throw GgufError(file.source() + ": tokenizer.ggml.tokens: token " + std::to_string(i) + " '" + text +
-                      "' repeats token " + std::to_string(at->second));
-    }
-    v.texts_.push_back(std::move(text));
+    v.texts_.push_back(tokens[i].empty() ? "[EMPTY_" + std::to_string(i) + "]" : std::string(tokens[i]));
     v.attributes_.push_back(types.empty() ? kAttrNormal : attributes_of_type(types[i]));
+  }
+  v.index();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (const Token first = *v.find(v.texts_[i]); first != static_cast<Token>(i)) {
+      throw GgufError(file.source() + ": tokenizer.ggml.tokens: token " + std::to_string(i) + " '" + v.texts_[i] +
+                      "' repeats token " + std::to_string(first));
+    }
   }
 
   v.special_ids_.bos = read_special_id(file, "tokenizer.ggml.bos_token_id", defaults.bos, n);
@@ -132,10 +133,31 @@ Vocabulary Vocabulary::from_gguf(const GgufFile& file, SpecialTokenIds defaults)
   return v;
 }
 
+void Vocabulary::index() {
+  std::size_t size = 16;
+  while (size < 2 * texts_.size()) size *= 2;
+  slots_.assign(size, -1);
+  for (std::size_t i = 0; i < texts_.size(); ++i) {
+    // The first of equal texts keeps the slot; from_gguf refuses the file then.
+    std::size_t slot = first_slot(texts_[i]);
+    while (slots_[slot] >= 0 && texts_[static_cast<std::size_t>(slots_[slot])] != texts_[i]) {
+      slot = (slot + 1) & (slots_.size() - 1);
+    }
+    if (slots_[slot] < 0) slots_[slot] = static_cast<Token>(i);
+  }
+}
+
+std::size_t Vocabulary::first_slot(std::string_view text) const {
+  return std::hash<std::string_view>{}(text) & (slots_.size() - 1);
+}
+
 std::optional<Token> Vocabulary::find(std::string_view text) const {
-  const auto it = ids_.find(text);
-  if (it == ids_.end()) return std::nullopt;
-  return it->second;
+  if (slots_.empty()) return std::nullopt;
+  for (std::size_t slot = first_slot(text);; slot = (slot + 1) & (slots_.size() - 1)) {
+    const Token id = slots_[slot];
+    if (id < 0) return std::nullopt;
+    if (texts_[static_cast<std::size_t>(id)] == text) return id;
+  }
 }
 
 }  // namespace saycan::lm

@@ -9,8 +9,6 @@
 #include <string_view>
 #include <vector>
 
-#include "lm/string_map.hpp"
-
 namespace saycan::lm {
 
 class GgufFile;
@@ -56,10 +54,15 @@ class Vocabulary {
   const std::vector<Token>& special_tokens() const { return special_tokens_; }
 
  private:
+  // Open addressing over token ids, hashed by their texts: a lookup needs no allocation, and
+  // the table holds no pointers, so a copy of the vocabulary is a plain copy.
+  void index();
+  std::size_t first_slot(std::string_view text) const;
+
   std::vector<std::string> texts_;
   std::vector<float> scores_;
   std::vector<std::uint32_t> attributes_;
-  StringMap<Token> ids_;
+  std::vector<Token> slots_;  // a token id, or -1 for an empty slot; a power of two in size
   SpecialTokenIds special_ids_;
   std::vector<Token> special_tokens_;
 };

@@ -200,8 +200,9 @@ TEST(BpeTokenizer, InvalidUtf8IsTheReplacementCharacter) {
   // U+FFFD is EF BF BD; each byte is one character of the byte alphabet.
   EXPECT_THAT(t.encode("\xff"), ElementsAre(0xEF, 0xBF, 0xBD));
   EXPECT_THAT(t.encode("a\xc3"), ElementsAre('a', 0xEF, 0xBF, 0xBD));
-  // A lead byte that would decode past U+10FFFF is one invalid byte; so is each byte after it.
+  // Four bytes that would decode past U+10FFFF (where llama.cpp throws) are four invalid ones.
   EXPECT_EQ(t.encode("\xf7\xbf\xbf\xbf").size(), 12u);
+  EXPECT_EQ(t.encode("\xf4\x90\x80\x80").size(), 12u);
   EXPECT_EQ(t.decode(t.encode("a\xff")), "a\xef\xbf\xbd");
 }
 
