@@ -14,6 +14,9 @@ add_library(saycan_planner
   run_json.cpp
   step_text.cpp
   run_html.cpp
+  relevance.cpp
+  planner.cpp
+  benchmark_run.cpp
 )
 target_include_directories(saycan_planner PUBLIC ${SAYCAN_SOURCE_ROOT})
 target_link_libraries(saycan_planner PUBLIC saycan_skills saycan_affordance saycan_lm nlohmann_json::nlohmann_json)

@@ -33,21 +33,17 @@ std::string dialogue_text(const Dialogue& dialogue) {
 }
 
 const std::vector<Dialogue>& few_shot_dialogues() {
-  // One of each shape a plan takes: carrying to a place, something already in hand, a failed
-  // grasp tried again, the drawer. Kept apart from the benchmark's instructions (a test checks).
+  // The header the shipped model was trained with (tools/lm/header.txt, which a test holds this
+  // to): something in hand that the request is not about, the drawer, a failed grasp tried again.
+  // Short, because the model's context is: the header and a long run's history must fit in it.
   static const std::vector<Dialogue> dialogues = {
+      {"Scene: at the table, holding the rice chips, drawer closed.",
+       "stash it in the drawer",
+       {{"put down the rice chips"}, {"go to the close counter"}, {"open the drawer"}, {"find a rice chips"}, {"pick up the rice chips"},
+        {"go to the close counter"}, {"put down the rice chips"}}},
       {"Scene: at the close counter, holding nothing, drawer closed.",
-       "leave the rice chips over at the far counter",
-       {{"find a rice chips"}, {"pick up the rice chips"}, {"go to the far counter"}, {"put down the rice chips"}}},
-      {"Scene: at the table, holding the pepsi can, drawer closed.",
-       "this one goes in the trash can",
-       {{"go to the trash can"}, {"put down the pepsi can"}}},
-      {"", "my lime, please",
+       "fetch me the lime, thanks",
        {{"find a lime"}, {"pick up the lime", true}, {"pick up the lime"}, {"go to the user"}, {"put down the lime"}}},
-      {"Scene: at the table, holding nothing, drawer closed, the 7up can in the drawer.",
-       "the 7up can is in the drawer, set it on the table",
-       {{"go to the close counter"}, {"open the drawer"}, {"find a 7up can"}, {"pick up the 7up can"}, {"go to the table"},
-        {"put down the 7up can"}}},
   };
   return dialogues;
 }

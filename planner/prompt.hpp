@@ -38,7 +38,8 @@ std::string scene_line(const sim::SymbolicState& state);
 // "[Scene: ...\n]Human: <instruction>\nRobot: 1. <step>, ..., <n>. done.\n"
 std::string dialogue_text(const Dialogue& dialogue);
 
-// The worked examples, written with the canonical skill texts of the default kitchen.
+// The worked examples, written with the canonical skill texts of the default kitchen: the
+// header of the shipped model's training (tools/lm/header.txt).
 const std::vector<Dialogue>& few_shot_dialogues();
 // Their dialogues, each followed by a blank line.
 const std::string& few_shot_header();
@@ -47,6 +48,6 @@ const std::string& few_shot_header();
 std::string step_prompt(std::string_view header, const Dialogue& so_far);
 
 // What follows the prompt when the model chooses `skill`.
-inline std::string candidate_text(std::string_view skill) { return " " + std::string(skill); }
+inline std::string candidate_text(std::string_view skill) { return std::string(" ").append(skill); }
 
 }  // namespace saycan::planner

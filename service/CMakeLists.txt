@@ -22,8 +22,12 @@ add_executable(saycan
   eval_affordance_command.cpp
   learn_skill_command.cpp
   tokenize_command.cpp
+  planner_loading.cpp
+  run_command.cpp
+  eval_command.cpp
+  eval_lm_command.cpp
 )
-target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench saycan_lm)
+target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench saycan_lm saycan_planner)
 
 # Skill plugins resolve the core's functions from this executable (see skills/skill_plugin.h).
 set_target_properties(saycan PROPERTIES ENABLE_EXPORTS ON)

@@ -61,5 +61,8 @@ Command train_affordance_command();
 Command eval_affordance_command();
 Command learn_skill_command();
 Command tokenize_command();
+Command run_command();
+Command eval_command();
+Command eval_lm_command();
 
 }  // namespace saycan::cli

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <iterator>
 
 namespace saycan::planner {
 namespace {
@@ -48,10 +49,17 @@ TEST(Prompt, HeaderIsDialoguesEachFollowedByABlankLine) {
   std::string expected;
   for (const auto& d : few_shot_dialogues()) expected += dialogue_text(d) + "\n";
   EXPECT_EQ(header, expected);
-  EXPECT_GE(few_shot_dialogues().size(), 3u);
+  EXPECT_GE(few_shot_dialogues().size(), 2u);
   EXPECT_EQ(header.substr(header.size() - 3), ".\n\n");
   // A prompt continues the header as one more dialogue of the same form.
   EXPECT_EQ(step_prompt(header, {"", "x", {}}).substr(header.size()), "Human: x\nRobot: 1.");
+}
+
+TEST(Prompt, HeaderIsTheOneTheShippedModelWasTrainedWith) {
+  std::ifstream in(SAYCAN_MODELS_DIR "/../tools/lm/header.txt", std::ios::binary);
+  ASSERT_TRUE(in) << "tools/lm/header.txt";
+  const std::string trained((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(few_shot_header(), trained);
 }
 
 TEST(Prompt, HeaderUsesOnlyTheKitchensSkillTexts) {

@@ -1,0 +1,30 @@
+// One benchmark instruction run by the planner as ARCHITECTURE.md defines its success: in a
+// kitchen set up as the instruction says, with the noise model on, and then judged twice.
+// Plan success: the chosen skills, applied with their ideal effects to the initial state,
+// satisfy the predicate, and the planner chose "done". Execution success: the state the real
+// run ended in satisfies it.
+#pragma once
+
+#include "planner/benchmark_file.hpp"
+#include "planner/planner.hpp"
+
+#include <cstdint>
+
+namespace saycan::planner {
+
+struct BenchmarkOutcome {
+  RunResult run;
+  bool plan_success = false;
+  bool exec_success = false;
+};
+
+// Whether `steps`' skills, applied with ideal effects from `initial` (an impossible one
+// changes nothing), end where `goal` holds.
+bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial, const skills::SkillRegistry& registry,
+                         const SuccessPredicate& goal);
+
+// `seed` draws the kitchen's noise and the free spots its objects are set at.
+BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::SkillRegistry& registry, const sim::Robot& robot,
+                                           const sim::Scene& scene, const BenchmarkInstruction& instruction, std::uint64_t seed);
+
+}  // namespace saycan::planner

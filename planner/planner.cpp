@@ -1,0 +1,106 @@
+#include "planner/planner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+namespace saycan::planner {
+namespace {
+
+std::vector<std::string> texts_of(const skills::SkillRegistry& registry) {
+  std::vector<std::string> out;
+  for (const auto& e : registry.entries()) out.push_back(e.skill->text());
+  return out;
+}
+
+// The skills chosen `max_repeats` times in a row up to now may not be chosen again.
+std::vector<bool> excluded_after(const std::vector<StepRecord>& steps, const std::vector<std::string>& skills, int max_repeats) {
+  std::vector<bool> out(skills.size(), false);
+  if (max_repeats < 1 || steps.size() < static_cast<std::size_t>(max_repeats)) return out;
+  const std::string& last = steps.back().chosen;
+  for (std::size_t k = steps.size() - static_cast<std::size_t>(max_repeats); k < steps.size(); ++k) {
+    if (steps[k].chosen != last) return out;
+  }
+  for (std::size_t i = 0; i < skills.size(); ++i) out[i] = skills[i] == last;
+  return out;
+}
+
+std::string best_candidates(const std::vector<ScoreRow>& rows, std::size_t count) {
+  std::string out;
+  const auto ranked = by_rank(rows);
+  for (std::size_t k = 0; k < std::min(count, ranked.size()); ++k) {
+    char numbers[96];
+    std::snprintf(numbers, sizeof numbers, " (p_LM %.3g, V %.3g, combined %.3g)", ranked[k]->lm, ranked[k]->affordance, ranked[k]->combined);
+    out += (k == 0 ? "" : ", ") + ranked[k]->skill + numbers;
+  }
+  return out;
+}
+
+}  // namespace
+
+Planner::Planner(const lm::LanguageModel& lm, const affordance::AffordanceScorer& affordance, const skills::SkillRegistry& registry,
+                 PlannerOptions options)
+    : registry_(registry),
+      options_(options),
+      skills_(texts_of(registry)),
+      relevance_(lm, skills_, options.length_normalised),
+      affordance_(affordance) {
+  if (options_.step_limit < 1) throw std::invalid_argument("the step limit must be at least 1, not " + std::to_string(options_.step_limit));
+}
+
+RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, const std::function<void(const StepRecord&)>& on_step,
+                       const std::atomic<bool>* cancel) {
+  RunResult result;
+  result.instruction = checked_instruction(instruction);
+  result.mode = options_.mode;
+  result.start = kitchen.sim().state().base;
+  result.end = RunEnd::step_limit;
+  Dialogue dialogue{options_.scene_line ? scene_line(kitchen.symbolic()) : "", result.instruction, {}};
+  for (int k = 1;; ++k) {
+    if (cancel != nullptr && cancel->load()) {
+      result.end = RunEnd::canceled;
+      result.message = "canceled after " + std::to_string(k - 1) + " steps";
+      break;
+    }
+    if (k > options_.step_limit) {
+      result.message = "no 'done' within the step limit of " + std::to_string(options_.step_limit);
+      break;
+    }
+    const auto began = std::chrono::steady_clock::now();
+    const std::vector<double> lm = relevance_.score(dialogue);
+    const Eigen::VectorXf& values = affordance_.score(kitchen);
+    const std::vector<double> affordance(values.data(), values.data() + values.size());
+    StepRecord step;
+    step.index = k;
+    step.rows = score_table(skills_, lm, affordance, options_.mode, excluded_after(result.steps, skills_, options_.max_repeats));
+    const ScoreRow& best = *by_rank(step.rows).front();
+    step.decision_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+    if (!(best.combined > options_.floor)) {
+      result.end = RunEnd::infeasible;
+      char floor[32];
+      std::snprintf(floor, sizeof floor, "%g", options_.floor);
+      result.message = "cannot do this here: no skill scores above " + std::string(floor) + " at step " + std::to_string(k) +
+                       "; the best were " + best_candidates(step.rows, 3);
+      break;
+    }
+    const skills::Skill& skill = registry_.at(best.skill);
+    const skills::SkillOutcome outcome = skill.execute(kitchen);
+    step.chosen = best.skill;
+    step.ok = outcome.ok;
+    step.reason = outcome.reason;
+    step.duration_s = outcome.duration;
+    step.base = kitchen.sim().state().base;
+    dialogue.steps.push_back({step.chosen, !step.ok});
+    result.steps.push_back(std::move(step));
+    if (on_step) on_step(result.steps.back());
+    if (skill.family() == "done") {
+      result.end = RunEnd::done;
+      result.message = "done after " + std::to_string(k) + " steps";
+      break;
+    }
+  }
+  result.final_state = kitchen.symbolic();
+  return result;
+}
+
+}  // namespace saycan::planner

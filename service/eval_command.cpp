@@ -1,0 +1,134 @@
+// saycan eval: the planner over an instruction benchmark, plan and execution success per family.
+#include "bench/motion_benchmark.hpp"
+#include "planner/benchmark_file.hpp"
+#include "planner/benchmark_run.hpp"
+#include "service/cli.hpp"
+#include "service/planner_loading.hpp"
+#include "service/world_loading.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+namespace saycan::cli {
+namespace {
+
+struct Tally {
+  int n = 0, plan = 0, exec = 0, steps = 0;
+  void add(const planner::BenchmarkOutcome& o) {
+    ++n;
+    plan += o.plan_success;
+    exec += o.exec_success;
+    steps += static_cast<int>(o.run.steps.size());
+  }
+  double share(int count) const { return n == 0 ? 0.0 : static_cast<double>(count) / n; }
+  nlohmann::json json() const {
+    return {{"n", n}, {"plan_success", share(plan)}, {"exec_success", share(exec)}, {"mean_steps", share(steps)}};
+  }
+};
+
+std::string plan_text(const planner::RunResult& run) {
+  std::string out;
+  for (const auto& s : run.steps) out += (out.empty() ? "" : ", ") + s.chosen + (s.ok ? "" : " (failed)");
+  return out;
+}
+
+int run(const std::vector<std::string>& words) {
+  std::set<std::string> flags = {"json", "quiet"}, options = {"robot", "scene", "seeds"};
+  flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
+  options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
+  const Args args(words, flags, options);
+  if (args.positional().size() != 1) throw UsageError("give the benchmark file, e.g. bench/instructions.jsonl");
+  const auto plan_options = planner_options(args);
+  const int seeds = static_cast<int>(args.integer_or("seeds", 1, 1, 1000));
+  const auto robot = load_robot(args);
+  const auto scene = load_scene(args);
+  const auto instructions = planner::read_benchmark(args.positional().front(), scene);
+  const auto registry = load_skills(args, scene, "eval");
+  const auto model = load_language_model(args);
+  planner::Planner planner(model, load_affordance(args, scene, registry), registry, plan_options);
+
+  const auto began = std::chrono::steady_clock::now();
+  std::map<std::string, Tally> families;
+  Tally all;
+  std::vector<double> decisions;
+  nlohmann::json failures = nlohmann::json::array();
+  const std::size_t total = instructions.size() * static_cast<std::size_t>(seeds);
+  std::size_t done = 0;
+  for (const auto& instruction : instructions) {
+    for (int seed = 1; seed <= seeds; ++seed) {
+      if (!args.flag("quiet")) {
+        std::cerr << "\r\033[Keval " << done << "/" << total << " " << instruction.id << " (seed " << seed << ")" << std::flush;
+      }
+      const auto outcome = planner::run_benchmark_instruction(planner, registry, robot, scene, instruction, static_cast<std::uint64_t>(seed));
+      families[instruction.family].add(outcome);
+      all.add(outcome);
+      for (const auto& s : outcome.run.steps) decisions.push_back(s.decision_ms);
+      if (!outcome.plan_success || !outcome.exec_success) {
+        failures.push_back({{"id", instruction.id}, {"seed", seed}, {"instruction", instruction.instruction},
+                            {"plan_success", outcome.plan_success}, {"exec_success", outcome.exec_success},
+                            {"end", planner::end_name(outcome.run.end)}, {"steps", plan_text(outcome.run)}});
+      }
+      ++done;
+    }
+  }
+  if (!args.flag("quiet")) std::cerr << "\r\033[K";
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+
+  if (args.flag("json")) {
+    nlohmann::json out = all.json();
+    out["families"] = nlohmann::json::object();
+    for (const auto& [name, tally] : families) out["families"][name] = tally.json();
+    out["mode"] = planner::mode_name(plan_options.mode);
+    out["seeds"] = seeds;
+    out["decision_ms_median"] = bench::median(decisions);
+    out["seconds"] = seconds;
+    out["failures"] = failures;
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::size_t width = 6;
+  for (const auto& [name, tally] : families) width = std::max(width, name.size());
+  const auto row = [&](const std::string& name, const Tally& t) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%-*s %5d %6.2f %6.2f %6.1f\n", static_cast<int>(width), name.c_str(), t.n, t.share(t.plan), t.share(t.exec),
+                  t.share(t.steps));
+    std::cout << line;
+  };
+  char heading[160];
+  std::snprintf(heading, sizeof heading, "%-*s %5s %6s %6s %6s\n", static_cast<int>(width), "family", "n", "plan", "exec", "steps");
+  std::cout << heading;
+  for (const auto& [name, tally] : families) row(name, tally);
+  row("all", all);
+  char summary[160];
+  std::snprintf(summary, sizeof summary, "mode %s, %d seed%s, decision median %.1f ms, %.0f s\n", planner::mode_name(plan_options.mode).c_str(),
+                seeds, seeds == 1 ? "" : "s", bench::median(decisions), seconds);
+  std::cout << summary;
+  return 0;
+}
+
+}  // namespace
+
+Command eval_command() {
+  return {"eval", "run an instruction benchmark: plan and execution success per family",
+          "usage: saycan eval FILE.jsonl [--mode M] [--seeds K] [--json]\n"
+          "\n"
+          "Runs the planner on every instruction of FILE (bench/instructions.jsonl, or any file of that\n"
+          "form), each in a kitchen set up as its \"initial\" says, with the noise model on (grasps may\n"
+          "slip, the base stops a little off), once per seed. A run is a plan success when the skills\n"
+          "it chose, applied with their ideal effects, satisfy the instruction's \"success\" and it chose\n"
+          "\"done\"; an execution success when the state the simulation really ended in satisfies it.\n"
+          "Prints per family the runs, both success rates and the mean number of steps.\n"
+          "\n"
+          "  --seeds K            runs per instruction, seeds 1..K (default 1)\n"
+          "  --json               {\"families\": {name: {\"n\", \"plan_success\", \"exec_success\", \"mean_steps\"}},\n"
+          "                       \"n\", \"plan_success\", \"exec_success\", \"mean_steps\", \"failures\": [...], ...}\n"
+          "  --quiet              no progress on stderr\n" +
+              std::string(kPlannerOptionsHelp) + kWorldOptionsHelp,
+          run};
+}
+
+}  // namespace saycan::cli

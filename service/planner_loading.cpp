@@ -1,0 +1,46 @@
+#include "service/planner_loading.hpp"
+
+#include "affordance/learned_skill.hpp"
+#include "affordance/model_file.hpp"
+#include "skills/builtin_skills.hpp"
+#include "skills/plugin_loader.hpp"
+#include "sim/robot.hpp"
+
+#include <iostream>
+
+namespace saycan::cli {
+
+skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, const std::string& command) {
+  skills::SkillRegistry registry;
+  skills::register_builtin_skills(registry, scene);
+  if (const auto dir = args.value("plugins")) {
+    for (const auto& s : skills::load_plugin_directory(*dir, registry, scene).skipped) std::cerr << "saycan " << command << ": skipped " << s.error << "\n";
+  }
+  return registry;
+}
+
+affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene, const skills::SkillRegistry& registry) {
+  const affordance::FeatureLayout layout(scene);
+  auto file = affordance::load_model(args.value_or("affordance", (sim::models_dir() / "affordance.uvfa").string()), layout.describe());
+  return affordance::AffordanceScorer(std::move(file.model), layout, registry, affordance::learned_embeddings(file.metadata));
+}
+
+lm::LanguageModel load_language_model(const Args& args) {
+  return lm::LanguageModel::load(args.value_or("model", (sim::models_dir() / "saycan-lm.gguf").string()));
+}
+
+planner::PlannerOptions planner_options(const Args& args) {
+  planner::PlannerOptions options;
+  if (const auto mode = args.value("mode")) {
+    try {
+      options.mode = planner::parse_mode(*mode);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
+  options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, 1000));
+  options.length_normalised = args.flag("length-normalised");
+  return options;
+}
+
+}  // namespace saycan::cli

@@ -1,0 +1,34 @@
+// What the commands that plan (run, eval, eval-lm) load, from their options or the shipped
+// defaults under models/: the skills (built in, and --plugins), the affordance model over
+// them, the language model, and the planner's options.
+#pragma once
+
+#include "affordance/affordance_scorer.hpp"
+#include "lm/language_model.hpp"
+#include "planner/planner.hpp"
+#include "service/cli.hpp"
+#include "skills/skill_registry.hpp"
+
+#include <set>
+#include <string>
+
+namespace saycan::cli {
+
+inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "plugins", "mode", "step-limit"};
+inline const std::set<std::string> kPlannerFlags = {"length-normalised"};
+inline constexpr const char* kPlannerOptionsHelp =
+    "  --mode M             saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)\n"
+    "  --model GGUF         the language model (default models/saycan-lm.gguf)\n"
+    "  --affordance MODEL   the affordance model (default models/affordance.uvfa)\n"
+    "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
+    "  --step-limit N       steps at most before giving up (default 12)\n"
+    "  --length-normalised  rank skills by the mean log-probability of their tokens, not the sum\n";
+
+// The built-in skills and those of --plugins DIR (a file that cannot be loaded is skipped
+// with its reason on stderr).
+skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, const std::string& command);
+affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene, const skills::SkillRegistry& registry);
+lm::LanguageModel load_language_model(const Args& args);
+planner::PlannerOptions planner_options(const Args& args);
+
+}  // namespace saycan::cli

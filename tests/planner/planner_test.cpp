@@ -1,0 +1,205 @@
+#include "planner/planner.hpp"
+#include "planner/run_json.hpp"
+#include "planner_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+namespace saycan::planner {
+namespace {
+
+using saycan::test::shipped_robot;
+using saycan::test::shipped_scene;
+using test::kitchen_skills;
+using test::random_language_model;
+using test::shipped_affordance;
+using test::some_skills;
+
+struct Loop {
+  explicit Loop(skills::SkillRegistry r, PlannerOptions options = {})
+      : registry(std::move(r)), planner(random_language_model(), shipped_affordance(registry), registry, options) {}
+  skills::SkillRegistry registry;
+  Planner planner;
+};
+
+PlannerOptions with(int step_limit, int max_repeats, double floor) {
+  PlannerOptions o;
+  // The random model's summed log-probs favour the shortest text, "done", above all; by the
+  // mean per token its choices spread over the skills.
+  o.length_normalised = true;
+  o.step_limit = step_limit;
+  o.max_repeats = max_repeats;
+  o.floor = floor;
+  return o;
+}
+
+TEST(Planner, RefusesABadInstructionBeforeAnyStep) {
+  Loop loop(kitchen_skills());
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto before = kitchen.symbolic();
+  int steps = 0;
+  const auto count = [&](const StepRecord&) { ++steps; };
+  EXPECT_THROW(loop.planner.run("", kitchen, count), InstructionError);
+  EXPECT_THROW(loop.planner.run("   \n", kitchen, count), InstructionError);
+  EXPECT_THROW(loop.planner.run(std::string(1001, 'x'), kitchen, count), InstructionError);
+  EXPECT_THROW(loop.planner.run("bring me a \xFF snack", kitchen, count), InstructionError);
+  EXPECT_EQ(steps, 0);
+  EXPECT_EQ(kitchen.symbolic(), before);
+  EXPECT_EQ(kitchen.sim().clock(), 0.0);
+}
+
+TEST(Planner, EveryStepHasTheWholeTableAndItsTiming) {
+  Loop loop(kitchen_skills(), with(3, 2, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  std::vector<int> seen;
+  const auto result = loop.planner.run("bring me a snack", kitchen, [&](const StepRecord& s) { seen.push_back(s.index); });
+  ASSERT_FALSE(result.steps.empty());
+  EXPECT_EQ(result.instruction, "bring me a snack");
+  for (std::size_t k = 0; k < result.steps.size(); ++k) {
+    const auto& step = result.steps[k];
+    EXPECT_EQ(step.index, static_cast<int>(k) + 1);
+    ASSERT_EQ(step.rows.size(), kitchen_skills().size());
+    double total = 0.0;
+    for (std::size_t i = 0; i < step.rows.size(); ++i) {
+      EXPECT_EQ(step.rows[i].skill, kitchen_skills().entries()[i].skill->text());
+      EXPECT_NEAR(step.rows[i].combined, step.rows[i].excluded ? 0.0 : step.rows[i].lm * step.rows[i].affordance, 1e-12);
+      total += step.rows[i].lm;
+    }
+    EXPECT_NEAR(total, 1.0, 1e-9);
+    EXPECT_EQ(by_rank(step.rows).front()->skill, step.chosen);
+    EXPECT_GT(step.decision_ms, 0.0);
+  }
+  EXPECT_EQ(seen.size(), result.steps.size());
+  EXPECT_EQ(result.final_state, kitchen.symbolic());
+}
+
+TEST(Planner, SameInputsChooseTheSameSkills) {
+  Loop loop(kitchen_skills(), with(4, 2, 0.0));
+  std::vector<std::string> first, second;
+  for (auto* out : {&first, &second}) {
+    sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+    for (const auto& s : loop.planner.run("put the apple on the table", kitchen).steps) out->push_back(s.chosen);
+  }
+  EXPECT_EQ(first, second);
+}
+
+TEST(Planner, StopsAtTheStepLimit) {
+  // Without "done" among the skills only the limit ends it.
+  Loop loop(some_skills({"go to the table", "go to the user", "go to the far counter"}), with(3, 2, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("walk around", kitchen);
+  EXPECT_EQ(result.end, RunEnd::step_limit);
+  EXPECT_EQ(result.steps.size(), 3u);
+  EXPECT_NE(result.message.find("step limit of 3"), std::string::npos) << result.message;
+}
+
+TEST(Planner, EndsWhenItChoosesDone) {
+  Loop loop(some_skills({"done"}));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("nothing to do", kitchen);
+  EXPECT_EQ(result.end, RunEnd::done);
+  ASSERT_EQ(result.steps.size(), 1u);
+  EXPECT_EQ(result.steps[0].chosen, "done");
+  EXPECT_TRUE(result.steps[0].ok);
+}
+
+TEST(Planner, ARepeatedFailureIsWrittenAndThenExcluded) {
+  // Nothing is held, so putting down always fails; with only that skill it is tried
+  // max_repeats times, then nothing is left to choose.
+  Loop loop(some_skills({"put down the apple"}), with(12, 2, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("put the apple down", kitchen);
+  ASSERT_EQ(result.steps.size(), 2u);
+  for (const auto& s : result.steps) {
+    EXPECT_EQ(s.chosen, "put down the apple");
+    EXPECT_FALSE(s.ok);
+    EXPECT_FALSE(s.reason.empty());
+    EXPECT_FALSE(s.rows[0].excluded);
+  }
+  EXPECT_EQ(result.end, RunEnd::infeasible);
+  EXPECT_NE(result.message.find("put down the apple"), std::string::npos) << result.message;
+}
+
+TEST(Planner, NoSkillIsChosenMoreThanMaxRepeatsInARow) {
+  Loop loop(some_skills({"put down the apple", "put down the lime"}), with(6, 1, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("put something down", kitchen);
+  ASSERT_EQ(result.steps.size(), 6u);
+  EXPECT_EQ(result.end, RunEnd::step_limit);
+  for (std::size_t k = 1; k < result.steps.size(); ++k) {
+    EXPECT_NE(result.steps[k].chosen, result.steps[k - 1].chosen) << "step " << k + 1;
+    const auto& excluded = result.steps[k].rows[result.steps[k - 1].chosen == "put down the apple" ? 0 : 1];
+    EXPECT_TRUE(excluded.excluded);
+    EXPECT_EQ(excluded.combined, 0.0);
+  }
+}
+
+TEST(Planner, ReportsInfeasibleWithTheBestCandidatesWhenNothingScoresAboveTheFloor) {
+  Loop loop(kitchen_skills(), with(12, 2, 1.0));  // nothing is above 1
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("bring me a snack", kitchen);
+  EXPECT_EQ(result.end, RunEnd::infeasible);
+  EXPECT_TRUE(result.steps.empty());
+  EXPECT_NE(result.message.find("above 1 at step 1"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("p_LM"), std::string::npos) << result.message;
+  EXPECT_EQ(kitchen.sim().clock(), 0.0) << "nothing ran";
+}
+
+TEST(Planner, CancelStopsBetweenSteps) {
+  Loop loop(some_skills({"go to the table", "go to the user", "go to the far counter"}), with(10, 2, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  std::atomic<bool> cancel{false};
+  const auto result = loop.planner.run("walk around", kitchen, [&](const StepRecord& s) { cancel = s.index == 2; }, &cancel);
+  EXPECT_EQ(result.end, RunEnd::canceled);
+  EXPECT_EQ(result.steps.size(), 2u);
+
+  sim::Kitchen fresh(shipped_robot(), shipped_scene());
+  const auto none = loop.planner.run("walk around", fresh, {}, &cancel);
+  EXPECT_EQ(none.end, RunEnd::canceled);
+  EXPECT_TRUE(none.steps.empty());
+}
+
+TEST(Planner, AffordanceOnlyModeChoosesWhatCanSucceed) {
+  PlannerOptions options = with(1, 2, 0.0);
+  options.mode = Mode::affordance_only;
+  Loop loop(some_skills({"put down the apple", "go to the table"}), options);
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("anything", kitchen);
+  ASSERT_EQ(result.steps.size(), 1u);
+  EXPECT_EQ(result.steps[0].chosen, "go to the table");
+  EXPECT_EQ(result.steps[0].rows[1].combined, result.steps[0].rows[1].affordance);
+}
+
+TEST(Planner, RunJsonHoldsEveryStepAndTheFinalState) {
+  Loop loop(some_skills({"go to the table", "go to the user"}), with(2, 2, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto j = to_json(loop.planner.run("walk around", kitchen));
+  EXPECT_EQ(j.at("instruction"), "walk around");
+  EXPECT_EQ(j.at("mode"), "saycan");
+  EXPECT_EQ(j.at("done"), false);
+  ASSERT_EQ(j.at("steps").size(), 2u);
+  for (const auto& step : j.at("steps")) {
+    for (const char* key : {"skill", "ok", "reason", "decision_ms", "duration_s", "scores"}) EXPECT_TRUE(step.contains(key)) << key;
+    ASSERT_EQ(step.at("scores").size(), 2u);
+    for (const char* key : {"skill", "lm", "affordance", "combined"}) EXPECT_TRUE(step.at("scores").at(0).contains(key)) << key;
+  }
+  const auto& state = j.at("final_state");
+  for (const char* key : {"robot_at", "holding", "drawer", "objects"}) EXPECT_TRUE(state.contains(key)) << key;
+  EXPECT_EQ(state.at("objects").size(), shipped_scene().objects().size());
+}
+
+TEST(Planner, ShippedModelBringsASnack) {
+  const auto* model = test::shipped_language_model();
+  if (model == nullptr) GTEST_SKIP() << "models/saycan-lm.gguf is not there yet";
+  Planner planner(*model, shipped_affordance(kitchen_skills()), kitchen_skills());
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = planner.run("bring me a snack", kitchen);
+  EXPECT_EQ(result.end, RunEnd::done) << result.message;
+  bool snack_at_user = false;
+  for (const auto& o : shipped_scene().objects()) snack_at_user = snack_at_user || (o.category == "snack" && result.final_state.objects.at(o.name) == "user");
+  EXPECT_TRUE(snack_at_user) << to_json(result).dump(1);
+}
+
+}  // namespace
+}  // namespace saycan::planner
