@@ -1,104 +1,12 @@
 #include "lm/bpe_encoder.hpp"
 
 #include <algorithm>
-#include <queue>
+#include <optional>
 
 #include "lm/gguf_file.hpp"
-#include "lm/utf8.hpp"
+#include "lm/pair_merges.hpp"
 
 namespace saycan::lm {
-
-namespace {
-
-struct Symbol {
-  int prev;
-  int next;
-  std::size_t begin;
-  std::size_t length;  // 0 once merged into its left neighbour
-  Token id;            // of its text, or -1
-};
-
-struct Bigram {
-  int left;
-  int right;
-  int rank;
-  std::size_t length;  // of both symbols when it was found; a later change makes it stale
-};
-
-struct LowerPriority {
-  bool operator()(const Bigram& a, const Bigram& b) const {
-    return a.rank > b.rank || (a.rank == b.rank && a.left > b.left);
-  }
-};
-
-class Merger {
- public:
-  Merger(std::string_view word, const Vocabulary& vocabulary, const BpeMerges& merges)
-      : word_(word), vocabulary_(vocabulary), merges_(merges) {}
-
-  // Appends the tokens of the pieces the merges leave, in order; a piece that is no token
-  // byte by byte, dropping bytes that are no token either.
-  void run(std::vector<Token>& out) {
-    for (std::size_t at = 0; at < word_.size();) {
-      const std::size_t length = std::min(utf8_sequence_length(word_[at]), word_.size() - at);
-      const int index = static_cast<int>(symbols_.size());
-      symbols_.push_back({index - 1, at + length == word_.size() ? -1 : index + 1, at, length,
-                          id_of(word_.substr(at, length))});
-      at += length;
-    }
-    for (int i = 1; i < static_cast<int>(symbols_.size()); ++i) try_bigram(i - 1, i);
-    while (!queue_.empty()) {
-      const Bigram b = queue_.top();
-      queue_.pop();
-      Symbol& left = symbols_[static_cast<std::size_t>(b.left)];
-      Symbol& right = symbols_[static_cast<std::size_t>(b.right)];
-      if (left.length == 0 || right.length == 0 || left.length + right.length != b.length) continue;
-      left.length += right.length;
-      left.id = id_of(text(b.left));
-      right.length = 0;
-      left.next = right.next;
-      if (right.next >= 0) symbols_[static_cast<std::size_t>(right.next)].prev = b.left;
-      try_bigram(left.prev, b.left);
-      try_bigram(b.left, left.next);
-    }
-    for (const Symbol& s : symbols_) {
-      if (s.length == 0) continue;
-      if (s.id >= 0) {
-        out.push_back(s.id);
-        continue;
-      }
-      for (std::size_t i = 0; i < s.length; ++i) {
-        if (const Token byte = id_of(word_.substr(s.begin + i, 1)); byte >= 0) out.push_back(byte);
-      }
-    }
-  }
-
- private:
-  Token id_of(std::string_view text) const { return vocabulary_.find(text).value_or(-1); }
-
-  std::string_view text(int index) const {
-    const Symbol& s = symbols_[static_cast<std::size_t>(index)];
-    return word_.substr(s.begin, s.length);
-  }
-
-  void try_bigram(int left, int right) {
-    if (left < 0 || right < 0) return;
-    const Symbol& l = symbols_[static_cast<std::size_t>(left)];
-    const Symbol& r = symbols_[static_cast<std::size_t>(right)];
-    const int rank = merges_.rank(l.id, text(left), r.id, text(right), scratch_);
-    if (rank < 0) return;
-    queue_.push({left, right, rank, l.length + r.length});
-  }
-
-  std::string_view word_;
-  const Vocabulary& vocabulary_;
-  const BpeMerges& merges_;
-  std::string scratch_;
-  std::vector<Symbol> symbols_;
-  std::priority_queue<Bigram, std::vector<Bigram>, LowerPriority> queue_;
-};
-
-}  // namespace
 
 BpeMerges BpeMerges::from_gguf(const GgufFile& file, const Vocabulary& vocabulary) {
   BpeMerges merges;
@@ -153,7 +61,23 @@ void bpe_encode_word(std::string_view word, const Vocabulary& vocabulary, const 
       return;
     }
   }
-  Merger(word, vocabulary, merges).run(out);
+  std::string scratch;
+  const auto rank = [&](const MergedPiece& left, const MergedPiece& right,
+                        std::string_view pair) -> std::optional<double> {
+    const int r = merges.rank(left.token.value_or(-1), pair.substr(0, left.length), right.token.value_or(-1),
+                              pair.substr(left.length), scratch);
+    if (r < 0) return std::nullopt;
+    return -static_cast<double>(r);  // the lowest rank merges first
+  };
+  for (const MergedPiece& piece : merge_pairs(word, vocabulary, rank)) {
+    if (piece.token) {
+      out.push_back(*piece.token);
+      continue;
+    }
+    for (std::size_t i = 0; i < piece.length; ++i) {
+      if (const auto byte = vocabulary.find(word.substr(piece.begin + i, 1))) out.push_back(*byte);
+    }
+  }
 }
 
 }  // namespace saycan::lm
