@@ -67,12 +67,18 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
       break;
     }
     const auto began = std::chrono::steady_clock::now();
-    const std::vector<double> lm = relevance_.score(dialogue);
+    const auto lm = relevance_.score(dialogue);
+    if (!lm) {
+      const std::string context = "the language model's context of " + std::to_string(relevance_.context_tokens()) + " tokens";
+      if (k == 1) throw InstructionError("the instruction does not fit " + context);
+      result.message = "after " + std::to_string(k - 1) + " steps the dialogue no longer fits " + context;
+      break;
+    }
     const Eigen::VectorXf& values = affordance_.score(kitchen);
     const std::vector<double> affordance(values.data(), values.data() + values.size());
     StepRecord step;
     step.index = k;
-    step.rows = score_table(skills_, lm, affordance, options_.mode, excluded_after(result.steps, skills_, options_.max_repeats));
+    step.rows = score_table(skills_, *lm, affordance, options_.mode, excluded_after(result.steps, skills_, options_.max_repeats));
     const ScoreRow& best = *by_rank(step.rows).front();
     step.decision_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     if (!(best.combined > options_.floor)) {

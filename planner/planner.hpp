@@ -34,7 +34,7 @@ class Planner {
           PlannerOptions options = {});
 
   // Validates the instruction (see instruction.hpp) and throws InstructionError before any
-  // step otherwise. Calls on_step after every step; checks `cancel` before each.
+  // step otherwise, also when it is too long for the language model's context. Calls on_step after every step; checks `cancel` before each.
   RunResult run(std::string_view instruction, sim::Kitchen& kitchen, const std::function<void(const StepRecord&)>& on_step = {},
                 const std::atomic<bool>* cancel = nullptr);
 

@@ -31,12 +31,22 @@ namespace saycan::planner {
 
 RelevanceScorer::RelevanceScorer(const lm::LanguageModel& model, std::span<const std::string> skills, bool length_normalised,
                                  std::string header, lm::SessionOptions options)
-    : scorer_(model, options), length_normalised_(length_normalised), header_(std::move(header)) {
-  for (const auto& s : skills) candidates_.push_back(candidate_text(s));
+    : model_(model), scorer_(model, options), length_normalised_(length_normalised), header_(std::move(header)) {
+  for (const auto& s : skills) {
+    candidates_.push_back(candidate_text(s));
+    longest_candidate_ = std::max(longest_candidate_, model.tokenizer().encode_continuation(candidates_.back()).size());
+  }
 }
 
-std::vector<double> RelevanceScorer::score(const Dialogue& so_far) {
-  const auto scores = scorer_.score(step_prompt(header_, so_far), candidates_);
+bool RelevanceScorer::fits(const std::string& prompt) const {
+  return model_.tokenizer().encode(prompt, /*add_bos=*/true).size() + longest_candidate_ <= context_tokens();
+}
+
+std::optional<std::vector<double>> RelevanceScorer::score(const Dialogue& so_far) {
+  std::string prompt = step_prompt(header_, so_far);
+  if (!fits(prompt)) prompt = step_prompt("", so_far);
+  if (!fits(prompt)) return std::nullopt;
+  const auto scores = scorer_.score(prompt, candidates_);
   std::vector<double> log_likelihoods;
   log_likelihoods.reserve(scores.size());
   for (const auto& s : scores) log_likelihoods.push_back(length_normalised_ ? s.mean_logprob : s.sum_logprob);

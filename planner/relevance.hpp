@@ -8,6 +8,8 @@
 #include "lm/text_scorer.hpp"
 #include "planner/prompt.hpp"
 
+#include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,18 +21,26 @@ namespace saycan::planner {
 std::vector<double> softmax(std::span<const double> log_likelihoods);
 
 // p_LM over the candidate skills, the few-shot header's tokens evaluated once and the prompt
-// extended step by step (the scorer's cache keeps the common prefix).
+// extended step by step (the scorer's cache keeps the common prefix). A prompt that leaves no
+// room for the longest candidate in the model's context goes without the header (a model
+// trained with it was trained without it too).
 class RelevanceScorer {
  public:
   RelevanceScorer(const lm::LanguageModel& model, std::span<const std::string> skills, bool length_normalised,
                   std::string header = few_shot_header(), lm::SessionOptions options = {});
 
   // One probability per skill, in the order given to the constructor, as the next step of
-  // the dialogue so far.
-  std::vector<double> score(const Dialogue& so_far);
+  // the dialogue so far; none when the dialogue does not fit the context even without the header.
+  std::optional<std::vector<double>> score(const Dialogue& so_far);
+
+  std::size_t context_tokens() const { return scorer_.session().n_ctx(); }
 
  private:
+  bool fits(const std::string& prompt) const;
+
+  const lm::LanguageModel& model_;
   lm::TextScorer scorer_;
+  std::size_t longest_candidate_ = 0;  // tokens
   std::vector<std::string> candidates_;  // " " + skill
   bool length_normalised_;
   std::string header_;

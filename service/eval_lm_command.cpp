@@ -51,8 +51,9 @@ class Forcer {
       const auto began = std::chrono::steady_clock::now();
       const auto p = relevance_.score(so_far);
       step_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count());
-      // The first of equal probabilities, in registry order, as the planner breaks ties.
-      const std::string& chosen = skills_[static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin())];
+      // The first of equal probabilities, in registry order, as the planner breaks ties; a
+      // dialogue too long for the context is a miss.
+      const std::string chosen = p ? skills_[static_cast<std::size_t>(std::max_element(p->begin(), p->end()) - p->begin())] : "(no room in the context)";
       const bool right = d.accept[i].count(chosen) != 0;
       ++out.steps;
       out.top1 += right;

@@ -65,22 +65,21 @@ inline std::vector<std::uint8_t> byte_vocabulary() {
   return w.bytes();
 }
 
+inline lm::LanguageModel make_random_language_model(std::size_t n_ctx) {
+  const saycan::test::TempDir dir;
+  const auto vocabulary_bytes = byte_vocabulary();
+  const auto vocabulary = lm::GgufFile::open(dir.write("vocabulary.gguf", std::string(vocabulary_bytes.begin(), vocabulary_bytes.end())));
+  lm::test::RandomModelSpec spec;
+  spec.vocabulary = &vocabulary;
+  spec.n_ctx = n_ctx;
+  spec.seed = 7;
+  const auto random = lm::test::make_random_model(spec);
+  return lm::LanguageModel::load(dir.write("random.gguf", std::string(random.bytes.begin(), random.bytes.end())));
+}
+
+// Byte tokens: the header alone is some 600 of its 4096.
 inline const lm::LanguageModel& random_language_model() {
-  static const lm::LanguageModel model = [] {
-    const saycan::test::TempDir dir;
-    const auto vocabulary_file = dir.path() / "vocabulary.gguf";
-    {
-      const auto bytes = byte_vocabulary();
-      dir.write("vocabulary.gguf", std::string(bytes.begin(), bytes.end()));
-    }
-    const auto vocabulary = lm::GgufFile::open(vocabulary_file);
-    lm::test::RandomModelSpec spec;
-    spec.vocabulary = &vocabulary;
-    spec.n_ctx = 4096;  // byte tokens: the header alone is some 900
-    spec.seed = 7;
-    const auto random = lm::test::make_random_model(spec);
-    return lm::LanguageModel::load(dir.write("random.gguf", std::string(random.bytes.begin(), random.bytes.end())));
-  }();
+  static const lm::LanguageModel model = make_random_language_model(4096);
   return model;
 }
 

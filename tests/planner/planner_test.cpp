@@ -189,6 +189,25 @@ TEST(Planner, RunJsonHoldsEveryStepAndTheFinalState) {
   EXPECT_EQ(state.at("objects").size(), shipped_scene().objects().size());
 }
 
+TEST(Planner, ADialogueThatOutgrowsTheContextEndsTheRun) {
+  const auto model = test::make_random_language_model(1024);
+  const auto registry = some_skills({"go to the table", "go to the user"});
+  Planner planner(model, shipped_affordance(registry), registry, with(100, 1, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  try {
+    planner.run(std::string(990, 'a'), kitchen);
+    FAIL() << "a 990-token instruction fit a context of 1024";
+  } catch (const InstructionError& e) {
+    EXPECT_NE(std::string(e.what()).find("context of 1024 tokens"), std::string::npos) << e.what();
+  }
+  // The header goes first, then the run ends when even the dialogue alone is too long.
+  const auto result = planner.run("walk back and forth", kitchen);
+  EXPECT_EQ(result.end, RunEnd::step_limit);
+  EXPECT_GT(result.steps.size(), 20u);
+  EXPECT_LT(result.steps.size(), 100u);
+  EXPECT_NE(result.message.find("no longer fits"), std::string::npos) << result.message;
+}
+
 TEST(Planner, ShippedModelBringsASnack) {
   const auto* model = test::shipped_language_model();
   if (model == nullptr) GTEST_SKIP() << "models/saycan-lm.gguf is not there yet";
