@@ -115,6 +115,20 @@ else
   echo "skipped saycan tokenize on vocabulary files: $vocab is absent"
 fi
 
+# The planner's commands: what they refuse before loading any model, and a model that is not there.
+expect 0 "usage: saycan run" -- run --help
+expect 0 "usage: saycan eval FILE" -- eval --help
+expect 0 "usage: saycan eval-lm" -- eval-lm --help
+expect 2 "the instruction is empty" -- run "  "
+expect 2 "not valid UTF-8 \(byte 9\)" -- run $'bring me \xff'
+expect 2 "1001 bytes long; at most 1000" -- run "$(head -c 1001 /dev/zero | tr '\0' a)"
+expect 2 "unknown mode 'fast'" -- run "bring me a snack" --mode fast
+expect 2 "give one instruction" -- run bring me a snack
+expect 1 "none.gguf: cannot open" -- run "bring me a snack" --model "$work/none.gguf"
+expect 2 "give the benchmark file" -- eval
+expect 1 "none.jsonl: cannot be opened" -- eval "$work/none.jsonl"
+expect 1 "none.gguf: cannot open" -- eval-lm --model "$work/none.gguf"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures command-line check(s) failed"
   exit 1
