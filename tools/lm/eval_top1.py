@@ -35,7 +35,7 @@ def main():
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
-    torch.set_num_threads(2)
+    torch.set_num_threads(1)
     model = load_checkpoint(args.checkpoint)
     sp = spm.SentencePieceProcessor(model_file=args.tokenizer)
     with open(args.skills) as f:

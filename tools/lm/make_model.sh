@@ -11,7 +11,7 @@ cd "$(dirname "$0")/../.."
 python=/usr/bin/python3
 saycan="${SAYCAN:-build/default/service/saycan}"
 work=build/lm
-steps="${SAYCAN_LM_STEPS:-1000}"
+steps="${SAYCAN_LM_STEPS:-400}"
 [ -x "$saycan" ] || { echo "make_model: build first (scripts/setup)" >&2; exit 1; }
 missing=()
 for p in python3-torch python3-numpy python3-sentencepiece python3-matplotlib wordnet-base libopenblas0-pthread; do

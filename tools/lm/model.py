@@ -117,6 +117,13 @@ class LlamaModel(nn.Module):
     def embedding(self):
         return self.glove @ self.proj + self.own                      # [V, d]
 
+    @torch.no_grad()
+    def embedding_table(self):
+        """embedding(), computed once for inference."""
+        if getattr(self, "_table", None) is None:
+            self._table = self.embedding()
+        return self._table
+
     def hidden(self, tokens):
         T = tokens.shape[1]
         x = F.embedding(tokens, self.embedding())                      # [B, T, d]
@@ -178,7 +185,7 @@ def _mask(P, C):
 @torch.no_grad()
 def prefix_cache(model, tokens):
     """Keys and values of a prompt prefix (e.g. BOS + the few-shot header), to share."""
-    x = F.embedding(torch.tensor([tokens]), model.embedding())
+    x = F.embedding(torch.tensor([tokens]), model.embedding_table())
     _, past = _run(model, x, 0, None, _mask(0, len(tokens)))
     return len(tokens), past
 
@@ -188,7 +195,7 @@ def score_candidates(model, prompt, candidates, cache=None):
     """Sum of log p of each candidate's tokens after the prompt (lists of token ids). `cache`
     from prefix_cache() covers the prompt's first tokens."""
     c = model.c
-    emb = model.embedding()
+    emb = model.embedding_table()
     start, past = cache if cache else (0, None)
     rest = prompt[start:]
     x = F.embedding(torch.tensor([rest]), emb)

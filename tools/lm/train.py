@@ -138,13 +138,14 @@ def main():
     no_decay = [p for n, p in model.named_parameters() if p.dim() < 2 or n == "own"]
     opt = torch.optim.AdamW([{"params": decay, "weight_decay": 0.05},
                              {"params": no_decay, "weight_decay": 0.0}], lr=args.lr, betas=(0.9, 0.95))
-    warmup = max(1, args.steps // 20)
+    warmup = 50
 
     def lr_at(step):
+        # Linear warm-up, then 1/sqrt decay: the rate never depends on the number of steps,
+        # so the checkpoint after k steps of a longer run is the model of a k-step run.
         if step < warmup:
             return args.lr * (step + 1) / warmup
-        progress = (step - warmup) / max(1, args.steps - warmup)
-        return args.lr * (0.1 + 0.9 * 0.5 * (1 + math.cos(math.pi * progress)))
+        return args.lr * math.sqrt(warmup / (step + 1))
 
     robot_vocab = torch.from_numpy(np.unique(tokens[:, 1:][masks[:, 1:].astype(bool)])).long()
     print(f"train: the Robot lines use {len(robot_vocab)} distinct tokens", flush=True)
