@@ -44,7 +44,7 @@ void print_text(const std::filesystem::path& model, const bench::LmBenchmarkOpti
                 const std::string& absent) {
   std::cout << "model      " << model.string() << "\n"
             << "prompt     " << r.prompt_tokens << " tokens; " << r.candidates << " candidates, " << r.candidate_tokens << " tokens; "
-            << options.threads << " threads; medians of " << options.repeats << " runs\n\n";
+            << options.threads << (options.threads == 1 ? " thread" : " threads") << "; medians of " << options.repeats << " runs\n\n";
   std::cout << std::fixed << std::left << std::setw(26) << "" << std::right << std::setw(10) << "ours";
   if (r.peer) std::cout << std::setw(12) << "llama.cpp" << std::setw(9) << "ratio" << std::setw(10) << "target";
   std::cout << "\n";
