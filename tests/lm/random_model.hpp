@@ -188,7 +188,9 @@ inline RandomModel make_random_model(RandomModelSpec spec) {
   };
   const auto fan_in = [](std::size_t n) { return std::sqrt(3.0f / static_cast<float>(n)); };
 
-  matrix("token_embd.weight", spec.n_vocab, spec.n_embd, 1.0f, 0);
+  // The embedding scaled as the output matrix is, so that a tied model's logits spread as an
+  // untied one's do (a unit or so) rather than peak on one token.
+  matrix("token_embd.weight", spec.n_vocab, spec.n_embd, fan_in(spec.n_embd), 0);
   for (std::size_t il = 0; il < spec.n_layer; ++il) {
     const std::string blk = "blk." + std::to_string(il) + ".";
     vector(blk + "attn_norm.weight", spec.n_embd, 1.0f, 0.2f);
