@@ -208,15 +208,12 @@ TEST(Planner, ADialogueThatOutgrowsTheContextEndsTheRun) {
   EXPECT_NE(result.message.find("no longer fits"), std::string::npos) << result.message;
 }
 
-// The headline "bring me a snack" is not held here: the shipped model is an early one that
-// brings the lime for it (README: "The default planning model"). This holds the whole loop,
-// shipped models included, to a snack request that model does carry out.
-TEST(Planner, ShippedModelFetchesASaltySnack) {
+TEST(Planner, ShippedModelBringsASnack) {
   const auto* model = test::shipped_language_model();
   if (model == nullptr) GTEST_SKIP() << "models/saycan-lm.gguf is not there yet";
   Planner planner(*model, shipped_affordance(kitchen_skills()), kitchen_skills());
   sim::Kitchen kitchen(shipped_robot(), shipped_scene());
-  const auto result = planner.run("fetch me a salty snack", kitchen);
+  const auto result = planner.run("bring me a snack", kitchen);
   EXPECT_EQ(result.end, RunEnd::done) << result.message;
   bool snack_at_user = false;
   for (const auto& o : shipped_scene().objects()) snack_at_user = snack_at_user || (o.category == "snack" && result.final_state.objects.at(o.name) == "user");
