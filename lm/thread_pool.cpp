@@ -25,47 +25,63 @@ void ThreadPool::for_each(std::size_t n, const Task& task) {
     for (std::size_t i = 0; i < n; ++i) task(i, 0);
     return;
   }
+  Job job;
   {
     const std::lock_guard lock(mutex_);
-    task_ = &task;
-    n_ = n;
-    next_.store(0);
+    job = {&task, n, job_.generation + 1};
+    job_ = job;
+    completed_ = 0;
     error_ = nullptr;
-    busy_ = workers_.size();
-    ++generation_;
+    failed_.store(false);
+    next_.store(std::uint64_t{job.generation} << 32);
   }
   wake_.notify_all();
-  work(0);
+  work(0, job);
   std::unique_lock lock(mutex_);
-  done_.wait(lock, [this] { return busy_ == 0; });
-  task_ = nullptr;
+  done_.wait(lock, [&] { return completed_ == job.n; });
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
-void ThreadPool::work(std::size_t thread) {
-  for (std::size_t item = next_.fetch_add(1); item < n_; item = next_.fetch_add(1)) {
-    try {
-      (*task_)(item, thread);
-    } catch (...) {
+void ThreadPool::work(std::size_t thread, Job job) {
+  for (;;) {
+    const std::uint64_t claim = next_.fetch_add(1);
+    const auto generation = static_cast<std::uint32_t>(claim >> 32);
+    const std::size_t item = claim & 0xffffffffu;
+    if (generation != job.generation) {
+      // A later call began since this thread looked. If the item is one of its items that call
+      // is still the latest (it cannot finish before the item does); otherwise it is past the
+      // end of a call that has already finished.
       const std::lock_guard lock(mutex_);
-      if (!error_) error_ = std::current_exception();
-      next_.store(n_);
+      if (job_.generation != generation) return;
+      job = job_;
     }
+    if (item >= job.n) return;
+    if (!failed_.load()) {
+      try {
+        (*job.task)(item, thread);
+      } catch (...) {
+        const std::lock_guard lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+        failed_.store(true);
+      }
+    }
+    const std::lock_guard lock(mutex_);
+    if (++completed_ == job.n) done_.notify_all();
   }
 }
 
 void ThreadPool::worker_loop(std::size_t thread) {
-  std::uint64_t seen = 0;
+  std::uint32_t seen = 0;
   for (;;) {
+    Job job;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      wake_.wait(lock, [&] { return stop_ || job_.generation != seen; });
       if (stop_) return;
-      seen = generation_;
+      job = job_;
+      seen = job.generation;
     }
-    work(thread);
-    const std::lock_guard lock(mutex_);
-    if (--busy_ == 0) done_.notify_one();
+    work(thread, job);
   }
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // A fixed set of threads for the forward pass's parallel loops (matrix panels, attention
 // heads). Work is handed out one item at a time, so a core busy with something else simply
-// takes fewer items.
+// takes fewer items, and a call waits only for the items that were taken, never for a thread
+// that has not woken up yet: on a loaded machine the caller then does the work itself rather
+// than stall at a barrier.
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
@@ -32,20 +34,27 @@ class ThreadPool {
   void for_each(std::size_t n, const Task& task);
 
  private:
-  void work(std::size_t thread);
+  struct Job {
+    const Task* task = nullptr;
+    std::size_t n = 0;
+    std::uint32_t generation = 0;  // counts the calls of for_each
+  };
+
+  void work(std::size_t thread, Job job);
   void worker_loop(std::size_t thread);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable done_;
-  std::uint64_t generation_ = 0;
-  std::size_t busy_ = 0;
   bool stop_ = false;
-  const Task* task_ = nullptr;
-  std::size_t n_ = 0;
-  std::atomic<std::size_t> next_{0};
+  Job job_;                    // the latest for_each's
+  std::size_t completed_ = 0;  // of its items
   std::exception_ptr error_;
+  std::atomic<bool> failed_{false};
+  // generation << 32 | next item: taking an item and learning which call it belongs to is one
+  // atomic step, so a thread that woke up late cannot take an item of a call it has not seen.
+  std::atomic<std::uint64_t> next_{0};
 };
 
 }  // namespace saycan::lm

@@ -29,6 +29,20 @@ TEST(ThreadPool, RunsEveryItemOnceOnEveryPoolSize) {
   EXPECT_GE(ThreadPool().size(), 1u);
 }
 
+// Calls follow each other faster than the workers wake: a late worker must neither take an
+// item of a call twice nor miss one.
+TEST(ThreadPool, BackToBackCallsRunEveryItemOnce) {
+  ThreadPool pool(3);
+  std::vector<std::atomic<int>> runs(16);
+  for (int call = 1; call <= 20000; ++call) {
+    const std::size_t n = 2 + static_cast<std::size_t>(call % 14);
+    for (std::size_t i = 0; i < n; ++i) runs[i] = 0;
+    // Each call's task adds its own number, so an item run by an earlier call's task shows.
+    pool.for_each(n, [&runs, call](std::size_t item, std::size_t) { runs[item] += call; });
+    for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(runs[i], call) << "item " << i;
+  }
+}
+
 TEST(ThreadPool, RethrowsATasksExceptionAndStaysUsable) {
   ThreadPool pool(2);
   EXPECT_THROW(pool.for_each(50, [](std::size_t item, std::size_t) {
