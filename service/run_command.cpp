@@ -86,7 +86,7 @@ int run(const std::vector<std::string>& words) {
     char timing[160];
     std::snprintf(timing, sizeof timing, "%zu steps, %.2f s planning and execution (%.2f s with loading), decision median %.1f ms",
                   result.steps.size(), planning_s, total_s, bench::median(decisions));
-    std::cout << end_name(result.end) << ": " << result.message << "\n"
+    std::cout << result.message << "\n"
               << timing << "\n"
               << "final state: " << state_summary(result.final_state) << "; " << moved_objects(initial, result.final_state) << "\n";
   }
