@@ -101,24 +101,25 @@ Batch Batch::sequence(std::span<const Token> tokens, std::size_t first_position,
 
 ForwardPass::ForwardPass(const Transformer& model, ThreadPool& pool) : model_(model), pool_(pool) {}
 
-FloatBuffer ForwardPass::run(const Batch& batch, KvCache& cache) {
+std::span<const float> ForwardPass::run(const Batch& batch, KvCache& cache) {
   const ModelConfig& c = model_.config();
   const std::size_t prefix = cache.size();
   const std::size_t n_tokens = batch.tokens.size();
   cache.resize(prefix + n_tokens);
 
-  FloatBuffer hidden(batch.logit_rows.size() * c.n_embd);  // n_out × n_embd
+  const std::size_t n_out = batch.logit_rows.size();
+  hidden_.resize(n_out * c.n_embd);  // n_out × n_embd
   for (std::size_t begin = 0; begin < n_tokens; begin += kChunkTokens) {
     const std::size_t end = std::min(n_tokens, begin + kChunkTokens);
     const auto out_begin = std::lower_bound(batch.logit_rows.begin(), batch.logit_rows.end(), begin);
     run_chunk(batch, begin, end, prefix, cache,
-              hidden.data() + static_cast<std::size_t>(out_begin - batch.logit_rows.begin()) * c.n_embd);
+              hidden_.data() + static_cast<std::size_t>(out_begin - batch.logit_rows.begin()) * c.n_embd);
   }
 
   // logits = hidden · W_outᵀ (+ b)                 n_out × n_vocab
-  FloatBuffer logits(batch.logit_rows.size() * c.n_vocab);
-  model_.weights().output.apply(hidden.data(), batch.logit_rows.size(), logits.data(), pool_);
-  return logits;
+  logits_.resize(n_out * c.n_vocab);
+  model_.weights().output.apply(hidden_.data(), n_out, logits_.data(), pool_);
+  return {logits_.data(), n_out * c.n_vocab};
 }
 
 // Tokens [begin, end) of the batch, in cache slots prefix + begin ..; the final hidden states

@@ -37,9 +37,10 @@ class ForwardPass {
   ForwardPass(const Transformer& model, ThreadPool& pool);
 
   // Evaluates the batch in the slots after cache.size(), which grows by the batch's size,
-  // and returns the logits of batch.logit_rows (logit_rows.size() × n_vocab, row-major).
-  // Tokens must be < n_vocab and parents well formed (the caller's checks).
-  FloatBuffer run(const Batch& batch, KvCache& cache);
+  // and returns the logits of batch.logit_rows (logit_rows.size() × n_vocab, row-major),
+  // valid until the next run. Tokens must be < n_vocab and parents well formed (the caller's
+  // checks).
+  std::span<const float> run(const Batch& batch, KvCache& cache);
 
  private:
   void run_chunk(const Batch& batch, std::size_t begin, std::size_t end, std::size_t prefix, KvCache& cache,
@@ -48,7 +49,7 @@ class ForwardPass {
   const Transformer& model_;
   ThreadPool& pool_;
   // Work buffers, row-major, one row per token of the chunk (shapes in forward_pass.cpp).
-  FloatBuffer x_, xb_, q_, att_, hb_, hb2_, rope_, mask_;
+  FloatBuffer x_, xb_, q_, att_, hb_, hb2_, rope_, mask_, hidden_, logits_;
 };
 
 }  // namespace saycan::lm

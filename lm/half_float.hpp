@@ -6,17 +6,18 @@
 
 namespace saycan::lm {
 
+// Branch-free (the FP16 library's method, ggml's scalar path), so that a loop over a tensor's
+// halves compiles to vector code: normal numbers by rebiasing the exponent with one float
+// product, subnormals by a magic-number subtraction.
 inline float fp16_to_float(std::uint16_t h) {
-  const std::uint32_t sign = static_cast<std::uint32_t>(h & 0x8000u) << 16;
-  const std::uint32_t exponent = (h >> 10) & 0x1fu;
-  const std::uint32_t mantissa = h & 0x3ffu;
-  if (exponent == 0) {
-    // Zero and subnormals: mantissa × 2^-24 is exact in float.
-    const float magnitude = static_cast<float>(mantissa) * 0x1p-24f;
-    return sign != 0 ? -magnitude : magnitude;
-  }
-  if (exponent == 31) return std::bit_cast<float>(sign | 0x7f800000u | (mantissa << 13));
-  return std::bit_cast<float>(sign | ((exponent + 112) << 23) | (mantissa << 13));
+  const std::uint32_t w = static_cast<std::uint32_t>(h) << 16;
+  const std::uint32_t sign = w & 0x80000000u;
+  const std::uint32_t two_w = w + w;
+  const float normalized = std::bit_cast<float>((two_w >> 4) + (0xE0u << 23)) * 0x1.0p-112f;
+  const float denormalized = std::bit_cast<float>((two_w >> 17) | (126u << 23)) - 0.5f;
+  const std::uint32_t magnitude =
+      two_w < (1u << 27) ? std::bit_cast<std::uint32_t>(denormalized) : std::bit_cast<std::uint32_t>(normalized);
+  return std::bit_cast<float>(sign | magnitude);
 }
 
 // Round to nearest even, overflow to infinity, NaN stays NaN (the FP16 library's method,

@@ -66,7 +66,8 @@ void Session::set_prompt(std::span<const Token> tokens) {
   cache_.resize(keep);
   tokens_.resize(keep);
   try {
-    last_logits_ = pass_->run(Batch::sequence(tokens.subspan(keep), keep, false), cache_);
+    const std::span<const float> logits = pass_->run(Batch::sequence(tokens.subspan(keep), keep, false), cache_);
+    last_logits_.assign(logits.begin(), logits.end());
   } catch (...) {
     clear();
     throw;
@@ -82,7 +83,7 @@ std::vector<float> Session::logits_all(std::span<const Token> tokens) {
   }
   clear();
   if (tokens.empty()) return {};
-  FloatBuffer logits;
+  std::span<const float> logits;
   try {
     logits = pass_->run(Batch::sequence(tokens, 0, true), cache_);
   } catch (...) {
@@ -123,7 +124,7 @@ std::vector<CandidateScore> Session::score(std::span<const std::vector<Token>> c
       batch.logit_rows.push_back(i);
     }
   }
-  FloatBuffer logits;
+  std::span<const float> logits;
   try {
     logits = pass_->run(batch, cache_);
   } catch (...) {
