@@ -2,8 +2,9 @@
 // The weight matrix of a linear layer as GGUF stores it: rows() rows of cols() weights (ggml
 // dims [cols, rows]), each row a whole number of blocks of its type. Products dequantise it a
 // panel of rows at a time into a per-thread buffer, so quantised weights stay quantised in
-// memory (on the models measured this costs no time against f32: the panel is dequantised
-// once per product and reused by every token of the batch); f32 weights are used in place.
+// memory (a panel is dequantised once per product and used by every token of the batch: on
+// the models measured that is 5% of a scoring step for q8_0, 12% for f16); f32 weights are
+// used in place.
 #include <cstddef>
 #include <span>
 #include <string_view>
