@@ -2,9 +2,20 @@
 # API (dds/). The only part that knows DDS.
 add_library(saycan_service
   topics.cpp
+  messages.cpp
+  wire.cpp
+  message_json.cpp
+  request_id.cpp
+  service_client.cpp
+  send_instruction.cpp
+  request_queue.cpp
+  run_log.cpp
+  planning_service.cpp
+  serve_process.cpp
+  service_benchmark.cpp
 )
 target_include_directories(saycan_service PUBLIC ${SAYCAN_SOURCE_ROOT})
-target_link_libraries(saycan_service PUBLIC saycan_idl)
+target_link_libraries(saycan_service PUBLIC saycan_idl saycan_planner saycan_bench)
 
 # The saycan command line.
 add_executable(saycan
@@ -21,13 +32,20 @@ add_executable(saycan
   train_affordance_command.cpp
   eval_affordance_command.cpp
   learn_skill_command.cpp
+  text_table.cpp
+  serve_command.cpp
+  send_command.cpp
+  scores_command.cpp
+  status_command.cpp
+  cancel_command.cpp
+  bench_service_command.cpp
   tokenize_command.cpp
   planner_loading.cpp
   run_command.cpp
   eval_command.cpp
   eval_lm_command.cpp
 )
-target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench saycan_lm saycan_planner)
+target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench saycan_lm saycan_planner saycan_service)
 
 # Skill plugins resolve the core's functions from this executable (see skills/skill_plugin.h).
 set_target_properties(saycan PROPERTIES ENABLE_EXPORTS ON)

@@ -1,14 +1,18 @@
 // saycan skills: every skill the robot has in this scene, with what the affordance model
 // reads of it and where it came from: built in, a plugin, or a manifest.
 #include "service/cli.hpp"
+#include "service/domain_options.hpp"
+#include "service/message_json.hpp"
+#include "service/service_client.hpp"
+#include "service/text_table.hpp"
 #include "service/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <iostream>
+#include <map>
 
 namespace saycan::cli {
 namespace {
@@ -19,32 +23,49 @@ nlohmann::json params_json(const skills::GoalDescriptor& goal) {
 }
 
 void print_table(const skills::SkillRegistry& registry) {
-  const std::vector<std::string> headings = {"SKILL", "FAMILY", "OBJECT", "LOCATION", "ORIGIN"};
   std::vector<std::vector<std::string>> rows;
   for (const auto& e : registry.entries()) {
     const auto& goal = e.skill->goal();
     rows.push_back({e.skill->text(), e.skill->family(), goal.object ? goal.object->name : "-", goal.location ? goal.location->name : "-", e.origin});
   }
-  std::vector<std::size_t> widths;
-  for (const auto& h : headings) widths.push_back(h.size());
-  for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());
-  }
-  const auto print_row = [&](const std::vector<std::string>& row) {
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      std::cout << row[c];
-      if (c + 1 < row.size()) std::cout << std::string(widths[c] - row[c].size() + 2, ' ');
-    }
-    std::cout << "\n";
+  std::cout << aligned_columns({"SKILL", "FAMILY", "OBJECT", "LOCATION", "ORIGIN"}, rows);
+}
+
+// The skills the running services publish.
+int run_service(const Args& args) {
+  const auto robot = args.value("robot-id");
+  std::map<std::string, service::SkillList> lists;
+  service::ServiceClient::Handlers handlers;
+  handlers.skills = [&](const service::SkillList& l) {
+    if (!robot || l.robot_id == *robot) lists[l.robot_id] = l;
   };
-  print_row(headings);
-  for (const auto& row : rows) print_row(row);
+  service::ServiceClient client(domain_of(args));
+  using Clock = service::ServiceClient::Clock;
+  if (!client.poll_until([&] { return !lists.empty(); }, Clock::now() + timeout_of(args), handlers)) {
+    throw std::runtime_error(robot ? "no service for robot '" + *robot + "' found" : "no service found on the domain");
+  }
+  client.poll_quiet(std::chrono::milliseconds(300), Clock::now() + std::chrono::seconds(2), handlers);
+  if (args.flag("json")) {
+    nlohmann::json services = nlohmann::json::array();
+    for (const auto& [id, l] : lists) services.push_back(service::to_json(l));
+    std::cout << service::dumped(robot ? services.front() : nlohmann::json{{"services", services}}) << "\n";
+    return 0;
+  }
+  for (const auto& [id, l] : lists) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& k : l.skills) rows.push_back({k.text, k.family, k.origin});
+    std::cout << "robot " << id << ": " << l.skills.size() << " skills\n" << aligned_columns({"SKILL", "FAMILY", "ORIGIN"}, rows);
+  }
+  return 0;
 }
 
 int run(const std::vector<std::string>& words) {
   // --robot is taken as by every command of the world, so that a script passes all of them the
   // same world; listing the skills needs the scene alone.
-  const Args args(words, {"json"}, {"robot", "scene", "plugins"});
+  std::set<std::string> options = {"robot", "scene", "plugins"};
+  options.insert(kServiceQueryOptions.begin(), kServiceQueryOptions.end());
+  const Args args(words, {"json", "service"}, options);
+  if (asks_service(args)) return run_service(args);
   const auto scene = load_scene(args);
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
@@ -76,15 +97,19 @@ int run(const std::vector<std::string>& words) {
 Command skills_command() {
   return {"skills", "list every skill: family, parameters and origin (built-in, plugin, manifest)",
           "usage: saycan skills [--plugins DIR] [--json]\n"
+          "       saycan skills --service [--robot-id ID] [--domain N] [--json]\n"
           "\n"
           "Lists the built-in skills of the scene and those that the plugin directory adds: each\n"
           "*.so in it is a skill plugin, each *.json a manifest composing skills from others.\n"
           "A plugin or manifest that fails to load is skipped with one line on stderr,\n"
-          "'saycan skills: skipped FILE: reason', and the others are still listed.\n"
+          "'saycan skills: skipped FILE: reason', and the others are still listed. With --service,\n"
+          "the skills each running service publishes.\n"
           "\n"
           "  --plugins DIR   load skill plugins and manifests from DIR (e.g. build/default/plugins)\n"
-          "  --json          {\"skills\": [{\"text\", \"family\", \"params\": {\"object\", \"location\"}, \"origin\"}]}\n" +
-              std::string(kWorldOptionsHelp),
+          "  --json          {\"skills\": [{\"text\", \"family\", \"params\": {\"object\", \"location\"}, \"origin\"}]};\n"
+          "                  with --service {\"services\": [{\"robot_id\", \"skills\": [{\"text\", \"family\", \"origin\"}]}]},\n"
+          "                  or that one service's object with --robot-id\n" +
+              std::string(kWorldOptionsHelp) + kServiceQueryHelp,
           run};
 }
 

@@ -1,5 +1,8 @@
 // saycan world: the kitchen's symbolic state, as the skills and the planner see it.
 #include "service/cli.hpp"
+#include "service/domain_options.hpp"
+#include "service/message_json.hpp"
+#include "service/service_client.hpp"
 #include "service/world_loading.hpp"
 #include "sim/kitchen.hpp"
 
@@ -7,12 +10,53 @@
 
 #include <iomanip>
 #include <iostream>
+#include <map>
 
 namespace saycan::cli {
 namespace {
 
+void print_world(const sim::SymbolicState& state, const sim::BasePose& base) {
+  std::cout << std::fixed << std::setprecision(2);
+  std::cout << "robot    " << state.robot_at.value_or("between locations") << " (" << base.x << ", " << base.y << ", "
+            << std::setprecision(0) << base.theta * 180.0 / M_PI << " deg)\n";
+  std::cout << "holding  " << state.holding.value_or("nothing") << "\n";
+  for (const auto& [name, open] : state.drawers_open) std::cout << std::left << std::setw(9) << name << (open ? "open" : "closed") << "\n";
+  std::cout << "objects\n";
+  for (const auto& [name, place] : state.objects) std::cout << "  " << std::left << std::setw(17) << name << place << "\n";
+}
+
+// The worlds the running services publish: each robot's kitchen as its last step left it.
+int run_service(const Args& args) {
+  const auto robot = args.value("robot-id");
+  std::map<std::string, service::World> worlds;
+  service::ServiceClient::Handlers handlers;
+  handlers.world = [&](const service::World& w) {
+    if (!robot || w.robot_id == *robot) worlds[w.robot_id] = w;
+  };
+  service::ServiceClient client(domain_of(args));
+  using Clock = service::ServiceClient::Clock;
+  if (!client.poll_until([&] { return !worlds.empty(); }, Clock::now() + timeout_of(args), handlers)) {
+    throw std::runtime_error(robot ? "no service for robot '" + *robot + "' found" : "no service found on the domain");
+  }
+  client.poll_quiet(std::chrono::milliseconds(300), Clock::now() + std::chrono::seconds(2), handlers);
+  if (args.flag("json")) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& [id, w] : worlds) list.push_back(service::to_json(w));
+    std::cout << service::dumped(robot ? list.front() : nlohmann::json{{"services", list}}) << "\n";
+    return 0;
+  }
+  for (const auto& [id, w] : worlds) {
+    if (worlds.size() > 1 || !robot) std::cout << "robot id " << id << "\n";
+    print_world(w.state, w.base);
+  }
+  return 0;
+}
+
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, {"robot", "scene", "seed"});
+  std::set<std::string> options = {"robot", "scene", "seed"};
+  options.insert(kServiceQueryOptions.begin(), kServiceQueryOptions.end());
+  const Args args(words, {"json", "service"}, options);
+  if (asks_service(args)) return run_service(args);
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
   const auto seed = args.value("seed");
@@ -26,13 +70,7 @@ int run(const std::vector<std::string>& words) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << std::fixed << std::setprecision(2);
-  std::cout << "robot    " << state.robot_at.value_or("between locations") << " (" << base.x << ", " << base.y << ", "
-            << std::setprecision(0) << base.theta * 180.0 / M_PI << " deg)\n";
-  std::cout << "holding  " << state.holding.value_or("nothing") << "\n";
-  for (const auto& [name, open] : state.drawers_open) std::cout << std::left << std::setw(9) << name << (open ? "open" : "closed") << "\n";
-  std::cout << "objects\n";
-  for (const auto& [name, place] : state.objects) std::cout << "  " << std::left << std::setw(17) << name << place << "\n";
+  print_world(state, base);
   return 0;
 }
 
@@ -41,14 +79,17 @@ int run(const std::vector<std::string>& words) {
 Command world_command() {
   return {"world", "print the kitchen's symbolic state (default or randomised)",
           "usage: saycan world [--seed S] [--json]\n"
+          "       saycan world --service [--robot-id ID] [--domain N] [--json]\n"
           "\n"
           "Prints where the robot is, what it holds, the drawer's state and where every object is,\n"
           "all derived from the simulated geometry. Without --seed it is the scene as loaded; with\n"
-          "--seed S it is the seeded random kitchen that data collection draws.\n"
+          "--seed S it is the seeded random kitchen that data collection draws. With --service it is the\n"
+          "world of each running service, as its robot's last step left it.\n"
           "\n"
           "  --seed S   randomise the kitchen with this seed\n"
-          "  --json     {\"robot_at\", \"holding\", \"drawer\", \"objects\": {NAME: PLACE}, \"base\": [x, y, theta]}\n" +
-              std::string(kWorldOptionsHelp),
+          "  --json     {\"robot_at\", \"holding\", \"drawer\", \"objects\": {NAME: PLACE}, \"base\": [x, y, theta]};\n"
+          "             with --service each with its \"robot_id\", in {\"services\": [...]} unless --robot-id\n" +
+              std::string(kWorldOptionsHelp) + kServiceQueryHelp,
           run};
 }
 

@@ -2,8 +2,8 @@
 
 namespace saycan::cli {
 
-sim::Robot load_robot(const Args& args) {
-  return sim::Robot::load(args.value_or("robot", (sim::models_dir() / "robot" / "saycan_robot.json").string()));
+sim::Robot load_robot(const Args& args, const std::string& option) {
+  return sim::Robot::load(args.value_or(option, (sim::models_dir() / "robot" / "saycan_robot.json").string()));
 }
 
 sim::Scene load_scene(const Args& args) {

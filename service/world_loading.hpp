@@ -8,7 +8,8 @@
 
 namespace saycan::cli {
 
-sim::Robot load_robot(const Args& args);
+// `option` names the robot profile's option: "robot", or "robot-profile" where --robot is an id.
+sim::Robot load_robot(const Args& args, const std::string& option = "robot");
 sim::Scene load_scene(const Args& args);
 
 }  // namespace saycan::cli

@@ -65,13 +65,17 @@ add_executable(make_random_gguf lm/make_random_gguf.cpp ${SAYCAN_SOURCE_ROOT}/se
 target_link_libraries(make_random_gguf PRIVATE saycan_lm)
 set_target_properties(make_random_gguf PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/lm")
 
-# The DDS service over real DDS, on a private loopback domain (each test on a domain of its own).
+# The DDS service over real DDS, on a private loopback domain (each test on a domain of its own):
+# `saycan serve` processes, the client commands and the example C client.
 file(GLOB SERVICE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/service/*_test.cpp)
 add_executable(service_tests ${SERVICE_TEST_SOURCES})
 target_link_libraries(service_tests PRIVATE saycan_service GTest::gtest_main)
 target_include_directories(service_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(service_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models"
+  SAYCAN_BINARY="$<TARGET_FILE:saycan>" SAYCAN_C_CLIENT="$<TARGET_FILE:saycan_client>")
+add_dependencies(service_tests saycan saycan_client)
 gtest_discover_tests(service_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "service."
-  PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
+  PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml" TIMEOUT 120)
 
 # The planner and the instruction benchmark; the benchmark tests read the shipped bench/ files.
 file(GLOB PLANNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_test.cpp)

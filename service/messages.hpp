@@ -1,0 +1,73 @@
+// What travels on the service's topics, as C++ values. service/wire.hpp converts them to and
+// from the C types idlc generates from idl/saycan.idl; nothing else touches those.
+#pragma once
+
+#include "planner/run_result.hpp"
+#include "sim/robot_state.hpp"
+#include "sim/symbolic_state.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace saycan::service {
+
+// ACCEPTED (queued), RUNNING, then exactly one of the final four.
+enum class RequestState { accepted, running, succeeded, failed, rejected, canceled };
+
+// "ACCEPTED", "RUNNING", "SUCCEEDED", "FAILED", "REJECTED", "CANCELED": the names on the wire.
+std::string state_name(RequestState state);
+std::optional<RequestState> parse_state(std::string_view name);
+bool is_final(RequestState state);
+
+struct Instruction {
+  std::string request_id;
+  std::string robot_id;
+  std::string text;
+  std::string mode;    // "" for the default
+  int step_limit = 0;  // 0 for the service's default
+};
+
+struct CancelRequest {
+  std::string request_id;
+  std::string robot_id;
+};
+
+struct Status {
+  std::string request_id;
+  std::string robot_id;
+  RequestState state = RequestState::accepted;
+  int step = 0;  // steps executed so far
+  std::string message;
+  std::string instruction;
+};
+
+struct ScoreTable {
+  std::string request_id;
+  std::string robot_id;
+  planner::Mode mode = planner::Mode::saycan;
+  planner::StepRecord step;  // its base pose is not on the wire (World carries the robot's)
+};
+
+struct SkillInfo {
+  std::string text;
+  std::string family;
+  std::string origin;
+};
+
+struct SkillList {
+  std::string robot_id;
+  std::vector<SkillInfo> skills;
+};
+
+struct World {
+  std::string robot_id;
+  sim::SymbolicState state;
+  sim::BasePose base;
+};
+
+// "SUCCEEDED: done after 5 steps", "REJECTED: the instruction is empty": for a person.
+std::string status_text(const Status& status);
+
+}  // namespace saycan::service

@@ -1,0 +1,257 @@
+#include "service/planning_service.hpp"
+
+#include "planner/instruction.hpp"
+#include "service/wire.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace saycan::service {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Final statuses handed to late joiners; older ones are forgotten (the log keeps them all).
+constexpr std::size_t kRetainedStatuses = 100;
+constexpr std::size_t kRememberedRequests = 100000;
+constexpr std::size_t kMaxRequestIdBytes = 64;
+constexpr std::size_t kMaxPlanners = 8;
+
+constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3;
+
+// Why a request id cannot be used, or "" when it can: it keys the request's status.
+std::string request_id_problem(const std::string& id) {
+  if (id.size() > kMaxRequestIdBytes) return "the request id is " + std::to_string(id.size()) + " bytes long; at most 64 are accepted";
+  for (const char c : id) {
+    if (c <= ' ' || c > '~') return "the request id '" + id + "' holds a character other than printable ASCII";
+  }
+  return "";
+}
+
+std::string steps_text(std::size_t n) { return std::to_string(n) + (n == 1 ? " step" : " steps"); }
+
+}  // namespace
+
+PlanningService::PlanningService(ServiceOptions options, const lm::LanguageModel& lm, const affordance::AffordanceScorer& affordance,
+                                 const skills::SkillRegistry& registry, sim::Kitchen& kitchen)
+    : options_(std::move(options)),
+      lm_(lm),
+      affordance_(affordance),
+      registry_(registry),
+      kitchen_(kitchen),
+      participant_(options_.domain),
+      topics_(participant_),
+      instruction_reader_(participant_, topics_.instruction, command_qos()),
+      cancel_reader_(participant_, topics_.cancel, command_qos()),
+      status_writer_(participant_, topics_.status, state_qos(kStatusDepth)),
+      score_table_writer_(participant_, topics_.score_table, state_qos(kScoreTableDepth)),
+      skills_writer_(participant_, topics_.skills, state_qos(1)),
+      world_writer_(participant_, topics_.world, state_qos(1)),
+      instruction_ready_(instruction_reader_),
+      cancel_ready_(cancel_reader_),
+      stop_(participant_),
+      waitset_(participant_),
+      queue_(options_.queue_limit) {
+  waitset_.attach(instruction_ready_, kInstructionToken);
+  waitset_.attach(cancel_ready_, kCancelToken);
+  waitset_.attach(stop_, kStopToken);
+
+  if (options_.log_dir) {
+    log_.emplace(*options_.log_dir, options_.robot_id);
+    const auto& past = log_->past();
+    for (const auto& line : past.skipped) {
+      if (options_.on_note) options_.on_note("skipped " + line);
+    }
+    for (const auto& id : past.request_ids) remember(id);
+    const std::size_t from = past.finished.size() > kRetainedStatuses ? past.finished.size() - kRetainedStatuses : 0;
+    for (std::size_t i = from; i < past.finished.size(); ++i) {
+      auto s = past.finished[i];
+      s.robot_id = options_.robot_id;
+      publish(s, false);
+    }
+    // Nobody is running these any more: a client waiting for them hears it.
+    for (auto s : past.unfinished) {
+      s.robot_id = options_.robot_id;
+      s.message = s.state == RequestState::running ? "service restarted during execution" : "service restarted before it ran";
+      s.state = RequestState::failed;
+      publish(s);
+    }
+  }
+
+  SkillList list{options_.robot_id, {}};
+  for (const auto& e : registry_.entries()) list.skills.push_back({e.skill->text(), e.skill->family(), e.origin});
+  write(skills_writer_, list);
+  publish_world();
+
+  receiver_ = std::thread([this] { receive(); });
+  worker_ = std::thread([this] { work(); });
+}
+
+PlanningService::~PlanningService() { stop(); }
+
+std::optional<std::filesystem::path> PlanningService::log_path() const {
+  if (!log_) return std::nullopt;
+  return log_->path();
+}
+
+void PlanningService::stop() {
+  if (stopped_.exchange(true)) return;
+  stop_.trigger();
+  receiver_.join();
+  for (const auto& r : queue_.close()) publish({r.id, options_.robot_id, RequestState::canceled, 0, "the service stopped before it ran", r.text});
+  worker_.join();
+  status_writer_.wait_for_acks(1s);
+}
+
+void PlanningService::receive() {
+  for (;;) {
+    for (const auto token : waitset_.wait(std::chrono::hours(1))) {
+      if (token == kStopToken) return;
+    }
+    // Each sample on its own: one that cannot be handled is reported, the rest still are.
+    instruction_reader_.take([&](const saycan_msg_dds__Instruction_& s) {
+      try {
+        on_instruction(from_sample(s));
+      } catch (const std::exception& e) {
+        if (options_.on_note) options_.on_note(std::string("cannot answer an instruction: ") + e.what());
+      }
+    });
+    cancel_reader_.take([&](const saycan_msg_dds__Cancel_& s) {
+      try {
+        on_cancel(from_sample(s));
+      } catch (const std::exception& e) {
+        if (options_.on_note) options_.on_note(std::string("cannot answer a cancel: ") + e.what());
+      }
+    });
+  }
+}
+
+void PlanningService::on_instruction(const Instruction& in) {
+  if (in.robot_id != options_.robot_id) return;  // another robot's service answers it
+  if (in.request_id.empty()) {
+    if (options_.on_note) options_.on_note("ignored an instruction without a request id");
+    return;
+  }
+  if (seen_.count(in.request_id)) return;  // a resend: it runs once
+  remember(in.request_id);
+
+  // The text goes back in the status only if it is one a client can print.
+  const bool printable = in.text.size() <= planner::kMaxInstructionBytes && planner::invalid_utf8_at(in.text) == std::string::npos;
+  Status status{in.request_id, options_.robot_id, RequestState::rejected, 0, "", printable ? in.text : ""};
+  if (log_) log_->request(in);
+  Request request{in.request_id, "", options_.planner.mode, in.step_limit == 0 ? options_.planner.step_limit : in.step_limit};
+  try {
+    if (const auto problem = request_id_problem(in.request_id); !problem.empty()) throw std::invalid_argument(problem);
+    request.text = planner::checked_instruction(in.text);
+    if (!in.mode.empty()) request.mode = planner::parse_mode(in.mode);
+    if (in.step_limit < 0 || in.step_limit > kMaxStepLimit) {
+      throw std::invalid_argument("the step limit " + std::to_string(in.step_limit) + " is out of range (1 to " +
+                                  std::to_string(kMaxStepLimit) + ", or 0 for the default)");
+    }
+    if (queue_.full()) {
+      throw std::invalid_argument("the queue is full: " + std::to_string(queue_.limit()) + " requests are waiting");
+    }
+  } catch (const std::invalid_argument& e) {
+    status.message = e.what();
+    publish(status);
+    return;
+  }
+  status.state = RequestState::accepted;
+  status.instruction = request.text;
+  publish(status);
+  // Only this thread adds requests, so there is still room.
+  queue_.push(std::move(request));
+}
+
+void PlanningService::on_cancel(const CancelRequest& cancel) {
+  if (cancel.robot_id != options_.robot_id) return;
+  // A running request answers for itself when its planner stops; an unknown or finished one
+  // has nothing to cancel.
+  if (queue_.cancel(cancel.request_id) == RequestQueue::Canceled::waiting) {
+    publish({cancel.request_id, options_.robot_id, RequestState::canceled, 0, "canceled before it ran", ""});
+  }
+}
+
+void PlanningService::remember(const std::string& request_id) {
+  if (!seen_.insert(request_id).second) return;
+  seen_order_.push_back(request_id);
+  if (seen_order_.size() > kRememberedRequests) {
+    seen_.erase(seen_order_.front());
+    seen_order_.pop_front();
+  }
+}
+
+void PlanningService::work() {
+  while (const auto request = queue_.pop()) {
+    try {
+      execute(*request);
+    } catch (const std::exception& e) {
+      if (options_.on_note) options_.on_note("cannot publish the end of request " + request->id + ": " + e.what());
+    }
+    queue_.finish();
+  }
+}
+
+planner::Planner& PlanningService::planner_for(const Request& request) {
+  const auto key = std::make_pair(request.mode, request.step_limit);
+  if (auto it = planners_.find(key); it != planners_.end()) return it->second;
+  if (planners_.size() >= kMaxPlanners) planners_.clear();
+  auto options = options_.planner;
+  options.mode = request.mode;
+  options.step_limit = request.step_limit;
+  return planners_.try_emplace(key, lm_, affordance_, registry_, options).first->second;
+}
+
+void PlanningService::execute(const Request& request) {
+  Status status{request.id, options_.robot_id, RequestState::running, 0, "", request.text};
+  publish(status);
+  const auto on_step = [&](const planner::StepRecord& step) {
+    if (log_) log_->step(request.id, step);
+    write(score_table_writer_, ScoreTable{request.id, options_.robot_id, request.mode, step});
+    publish_world();
+    status.step = step.index;
+    status.message = step.chosen + (step.ok ? ": ok" : ": failed: " + step.reason);
+    publish(status);
+    if (options_.step_pause.count() > 0) queue_.sleep_unless_canceled(options_.step_pause);
+  };
+  try {
+    const auto result = planner_for(request).run(request.text, kitchen_, on_step, &queue_.cancel_flag());
+    status.step = static_cast<int>(result.steps.size());
+    switch (result.end) {
+      case planner::RunEnd::done: status.state = RequestState::succeeded; break;
+      case planner::RunEnd::canceled: status.state = RequestState::canceled; break;
+      case planner::RunEnd::refused: status.state = RequestState::rejected; break;
+      case planner::RunEnd::step_limit:
+      case planner::RunEnd::infeasible: status.state = RequestState::failed; break;
+    }
+    status.message = result.message;
+    if (result.end == planner::RunEnd::canceled && stopped_) status.message = "the service stopped after " + steps_text(result.steps.size());
+  } catch (const planner::InstructionError& e) {
+    status.state = RequestState::rejected;
+    status.message = e.what();
+  } catch (const std::exception& e) {
+    status.state = RequestState::failed;
+    status.message = std::string("planning failed: ") + e.what();
+  }
+  publish(status);
+}
+
+void PlanningService::publish(const Status& status, bool logged) {
+  std::lock_guard lock(status_mutex_);
+  // Logged before it is published: what a client heard of, a restarted service knows of.
+  if (logged && log_) log_->status(status);
+  write(status_writer_, status);
+  if (!is_final(status.state)) return;
+  if (logged && options_.on_final) options_.on_final(status);
+  retained_.push_back(status);
+  if (retained_.size() > kRetainedStatuses) {
+    unregister(status_writer_, retained_.front());
+    retained_.pop_front();
+  }
+}
+
+void PlanningService::publish_world() {
+  write(world_writer_, World{options_.robot_id, kitchen_.symbolic(), kitchen_.sim().state().base});
+}
+
+}  // namespace saycan::service

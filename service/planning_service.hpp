@@ -1,0 +1,126 @@
+// The core of `saycan serve`: one robot's planning service on a DDS domain.
+//
+// A thread receives: an instruction for this robot is checked (request id, text, mode, step
+// limit) and answered at once, ACCEPTED into the queue or REJECTED with the reason; a request
+// id seen before is ignored, so a client may resend until it hears an answer and the request
+// still runs once. A cancel removes a waiting request at once and stops the running one
+// between steps. Another thread executes the requests one at a time with the planner, on one
+// kitchen that stays as each run leaves it, publishing every step's score table, the world and
+// the status. Every request ends in exactly one final status: SUCCEEDED, FAILED, REJECTED or
+// CANCELED.
+//
+// Nothing a client sends stops the service: a bad sample is answered or, without a request
+// id to answer, reported through on_note.
+#pragma once
+
+#include "affordance/affordance_scorer.hpp"
+#include "lm/language_model.hpp"
+#include "planner/planner.hpp"
+#include "service/dds/guard_condition.hpp"
+#include "service/dds/participant.hpp"
+#include "service/dds/read_condition.hpp"
+#include "service/dds/reader.hpp"
+#include "service/dds/waitset.hpp"
+#include "service/dds/writer.hpp"
+#include "service/messages.hpp"
+#include "service/request_queue.hpp"
+#include "service/run_log.hpp"
+#include "service/topics.hpp"
+#include "sim/kitchen.hpp"
+#include "skills/skill_registry.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <unordered_set>
+
+namespace saycan::service {
+
+inline constexpr std::size_t kDefaultQueueLimit = 16;
+inline constexpr int kMaxStepLimit = 100;
+
+struct ServiceOptions {
+  std::string robot_id = "robot";
+  dds_domainid_t domain = DDS_DOMAIN_DEFAULT;
+  std::size_t queue_limit = kDefaultQueueLimit;
+  // For requests that name no mode (mode "") or no step limit (0).
+  planner::PlannerOptions planner;
+  // A wait after each step before the next, to watch a run step by step (a cancel cuts it
+  // short); none by default.
+  std::chrono::milliseconds step_pause{0};
+  std::optional<std::filesystem::path> log_dir;
+  // Every final status, and one line for what could not be answered.
+  std::function<void(const Status&)> on_final;
+  std::function<void(const std::string&)> on_note;
+};
+
+class PlanningService {
+ public:
+  // Joins the domain, answers for what a previous run left unfinished in the log (FAILED,
+  // "service restarted during execution"), publishes the skills, the world and the past
+  // statuses, and starts serving.
+  PlanningService(ServiceOptions options, const lm::LanguageModel& lm, const affordance::AffordanceScorer& affordance,
+                  const skills::SkillRegistry& registry, sim::Kitchen& kitchen);
+  ~PlanningService();
+  PlanningService(const PlanningService&) = delete;
+  PlanningService& operator=(const PlanningService&) = delete;
+
+  // Stops serving: the running request ends CANCELED after its current step, the waiting ones
+  // CANCELED at once; returns when their statuses have been acknowledged (or a second passed).
+  void stop();
+
+  const ServiceOptions& options() const { return options_; }
+  // Where the run log is, when there is one.
+  std::optional<std::filesystem::path> log_path() const;
+
+ private:
+  void receive();
+  void work();
+  void on_instruction(const Instruction& instruction);
+  void on_cancel(const CancelRequest& cancel);
+  void execute(const Request& request);
+  void remember(const std::string& request_id);
+  planner::Planner& planner_for(const Request& request);
+  void publish(const Status& status, bool logged = true);
+  void publish_world();
+
+  ServiceOptions options_;
+  const lm::LanguageModel& lm_;
+  const affordance::AffordanceScorer& affordance_;
+  const skills::SkillRegistry& registry_;
+  sim::Kitchen& kitchen_;
+  std::optional<RunLog> log_;
+
+  dds::Participant participant_;
+  Topics topics_;
+  dds::Reader<saycan_msg_dds__Instruction_> instruction_reader_;
+  dds::Reader<saycan_msg_dds__Cancel_> cancel_reader_;
+  dds::Writer<saycan_msg_dds__Status_> status_writer_;
+  dds::Writer<saycan_msg_dds__ScoreTable_> score_table_writer_;
+  dds::Writer<saycan_msg_dds__Skills_> skills_writer_;
+  dds::Writer<saycan_msg_dds__World_> world_writer_;
+  dds::ReadCondition instruction_ready_, cancel_ready_;
+  dds::GuardCondition stop_;
+  dds::WaitSet waitset_;
+
+  RequestQueue queue_;
+  // Request ids answered (the log's included), the most recent ones, oldest first.
+  std::unordered_set<std::string> seen_;
+  std::deque<std::string> seen_order_;
+  // One planner per mode and step limit asked for, kept so that its language model session
+  // keeps the prompt's common beginning evaluated from one request to the next.
+  std::map<std::pair<planner::Mode, int>, planner::Planner> planners_;
+  std::mutex status_mutex_;
+  std::deque<Status> retained_;           // final statuses still handed to late joiners
+  std::atomic<bool> stopped_{false};
+  std::thread receiver_, worker_;
+};
+
+}  // namespace saycan::service

@@ -1,0 +1,85 @@
+// saycan scores: the score tables a robot's service published, the recent ones or, with
+// --follow, each as it comes.
+#include "planner/step_text.hpp"
+#include "service/cli.hpp"
+#include "service/domain_options.hpp"
+#include "service/message_json.hpp"
+#include "service/service_client.hpp"
+
+#include <iostream>
+
+namespace saycan::cli {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = service::ServiceClient::Clock;
+
+constexpr std::size_t kTopRows = 5;
+
+int run(const std::vector<std::string>& words) {
+  std::set<std::string> options = {"request"};
+  options.insert(kDomainOptions.begin(), kDomainOptions.end());
+  const Args args(words, {"json", "follow", "all"}, options);
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
+  const auto robot = args.value("robot");
+  const auto request = args.value("request");
+  const bool json = args.flag("json"), follow = args.flag("follow");
+  const std::size_t top = args.flag("all") ? 0 : kTopRows;
+
+  std::vector<service::ScoreTable> tables;
+  std::string last_request;
+  const auto print = [&](const service::ScoreTable& t) {
+    if (json) {
+      std::cout << service::dumped(service::to_json(t), -1) << "\n";
+    } else {
+      if (t.request_id != last_request) std::cout << "request " << t.request_id << ", robot " << t.robot_id << "\n";
+      std::cout << planner::step_text(t.step, t.mode, top) << "\n";
+    }
+    last_request = t.request_id;
+    std::cout << std::flush;
+  };
+  service::ServiceClient::Handlers handlers;
+  handlers.score_table = [&](const service::ScoreTable& t) {
+    if ((robot && t.robot_id != *robot) || (request && t.request_id != *request)) return;
+    if (follow) print(t);
+    else tables.push_back(t);
+  };
+  service::ServiceClient client(domain_of(args));
+  const bool found = client.poll_until([&] { return robot ? client.has_service(*robot) : !client.services().empty(); },
+                                       Clock::now() + timeout_of(args), handlers);
+  if (!found) throw std::runtime_error(robot ? "no service for robot '" + *robot + "' found" : "no service found on the domain");
+  if (follow) {
+    for (;;) client.poll(Clock::now() + 1h, handlers);
+  }
+  client.poll_quiet(300ms, Clock::now() + 2s, handlers);
+  if (json) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& t : tables) list.push_back(service::to_json(t));
+    std::cout << service::dumped({{"tables", list}}) << "\n";
+  } else {
+    for (const auto& t : tables) print(t);
+    if (tables.empty()) std::cout << "no score tables yet\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command scores_command() {
+  return {"scores", "the score tables a robot's service published over DDS (--follow: as they come)",
+          std::string("usage: saycan scores [--follow] [--robot ID] [--request ID] [--all] [--domain N] [--json]\n"
+                      "\n"
+                      "Prints the score tables the services on the domain still hold (the last 64 steps per robot),\n"
+                      "each with its step's chosen skill and outcome; with --follow, every new one as it arrives,\n"
+                      "until interrupted. Without --robot, every robot's.\n"
+                      "\n"
+                      "  --follow       keep printing tables as they arrive\n"
+                      "  --request ID   only this request's tables\n"
+                      "  --all          every row of each table, not the best five\n"
+                      "  --json         {\"tables\": [{\"request_id\", \"robot_id\", \"mode\", \"step\": {\"index\", \"skill\", \"ok\",\n"
+                      "                 \"reason\", \"scores\", ...}}]}; with --follow one such table object per line\n") +
+              kDomainOptionsHelp,
+          run};
+}
+
+}  // namespace saycan::cli

@@ -1,0 +1,125 @@
+// saycan serve: the planning service of one robot on a DDS domain, until SIGINT or SIGTERM.
+#include "service/cli.hpp"
+#include "service/domain_options.hpp"
+#include "service/planner_loading.hpp"
+#include "service/planning_service.hpp"
+#include "service/world_loading.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <csignal>
+#include <iostream>
+#include <mutex>
+#include <pthread.h>
+
+namespace saycan::cli {
+namespace {
+
+// The robot id names the run log's file, so it is kept to what any file system takes.
+std::string checked_robot_id(const std::string& id) {
+  const bool ok = !id.empty() && id.size() <= 64 && id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.") == std::string::npos &&
+                  id.front() != '.';
+  if (!ok) throw UsageError("--robot expects 1 to 64 letters, digits, '-', '_' or '.' (not first), got '" + id + "'");
+  return id;
+}
+
+std::string json_line(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
+int run(const std::vector<std::string>& words) {
+  std::set<std::string> flags = {"json"}, options = {"domain", "robot", "robot-profile", "scene", "log", "queue", "step-pause"};
+  flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
+  options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
+  const Args args(words, flags, options);
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
+  const bool json = args.flag("json");
+
+  service::ServiceOptions service_options;
+  service_options.robot_id = checked_robot_id(args.value_or("robot", kDefaultRobotId));
+  service_options.domain = domain_of(args);
+  service_options.queue_limit = static_cast<std::size_t>(args.integer_or("queue", service::kDefaultQueueLimit, 1, 10000));
+  service_options.step_pause = std::chrono::milliseconds(static_cast<long long>(args.number_or("step-pause", 0.0, 0.0, 3600.0) * 1000.0));
+  service_options.planner = planner_options(args);
+  if (const auto dir = args.value("log")) service_options.log_dir = *dir;
+
+  // SIGINT and SIGTERM are taken by this thread alone (sigwait below): blocked before any
+  // other thread, DDS's included, exists, so that none of them is interrupted instead.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  const auto robot = load_robot(args, "robot-profile");
+  const auto scene = load_scene(args);
+  const auto registry = load_skills(args, scene, "serve");
+  const auto affordance = load_affordance(args, scene, registry);
+  const auto model = load_language_model(args);
+  sim::Kitchen kitchen(robot, scene);
+
+  std::mutex out_mutex;
+  service_options.on_final = [&](const service::Status& s) {
+    std::lock_guard lock(out_mutex);
+    if (json) {
+      std::cout << json_line({{"event", "final"}, {"request_id", s.request_id}, {"state", service::state_name(s.state)}, {"step", s.step},
+                              {"message", s.message}})
+                << std::endl;
+    } else {
+      std::cout << s.request_id << " " << service::status_text(s) << std::endl;
+    }
+  };
+  service_options.on_note = [&](const std::string& note) {
+    std::lock_guard lock(out_mutex);
+    std::cerr << "saycan serve: " << note << std::endl;
+  };
+
+  service::PlanningService service(service_options, model, affordance, registry, kitchen);
+  const auto log = service.log_path();
+  {
+    std::lock_guard lock(out_mutex);
+    const std::string domain = args.value("domain") ? *args.value("domain") : "default";
+    if (json) {
+      std::cout << json_line({{"event", "ready"}, {"robot_id", service_options.robot_id}, {"domain", domain}, {"skills", registry.size()},
+                              {"queue", service_options.queue_limit}, {"log", log ? nlohmann::json(log->string()) : nlohmann::json()}})
+                << std::endl;
+    } else {
+      std::cout << "saycan serve: robot " << service_options.robot_id << " ready on DDS domain " << domain << ", " << registry.size()
+                << " skills, queue of " << service_options.queue_limit << (log ? ", log " + log->string() : "") << std::endl;
+    }
+  }
+
+  int signal = 0;
+  sigwait(&stop_signals, &signal);
+  service.stop();
+  std::lock_guard lock(out_mutex);
+  if (!json) std::cout << "saycan serve: stopped (" << (signal == SIGINT ? "SIGINT" : "SIGTERM") << ")" << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+Command serve_command() {
+  return {"serve", "run the planning service of one robot on a DDS domain",
+          std::string("usage: saycan serve [--robot ID] [--domain N] [--log DIR] [OPTIONS]\n"
+                      "\n"
+                      "Serves instructions for one robot over DDS (topics rt/saycan/instruction, cancel, status,\n"
+                      "score_table, skills, world; see idl/saycan.idl) until SIGINT or SIGTERM. Prints one line\n"
+                      "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
+                      "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
+                      "running request ends CANCELED after its current step, the waiting ones at once.\n"
+                      "\n"
+                      "  --robot ID           the robot id this service answers for (default robot)\n"
+                      "  --domain N           DDS domain id, 0 to 232 (default: CYCLONEDDS_URI's, else 0)\n"
+                      "  --log DIR            append every request, step and status to DIR/ID.jsonl; a service\n"
+                      "                       started again on it answers FAILED for what was left running\n"
+                      "  --queue N            requests that may wait (default 16)\n"
+                      "  --step-pause S       wait S seconds after each step, to watch a run step by step\n"
+                      "  --robot-profile FILE robot profile (default models/robot/saycan_robot.json)\n"
+                      "  --scene FILE         scene (default models/scenes/kitchen.json)\n"
+                      "  --json               the ready line and each finished request as JSON lines\n"
+                      "\n"
+                      "Defaults for requests that name no mode or step limit:\n") +
+              kPlannerOptionsHelp,
+          run};
+}
+
+}  // namespace saycan::cli

@@ -1,0 +1,168 @@
+#include "service/wire.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace saycan::service {
+namespace {
+
+// The C types hold non-const char*; a write only reads them.
+char* c_str(const std::string& s) { return const_cast<char*>(s.c_str()); }
+
+// A received string: DDS gives "" for an empty one, but a sample built by other code might
+// leave a null.
+std::string text(const char* s) { return s != nullptr ? std::string(s) : std::string(); }
+
+template <class Sequence, class Element>
+Sequence sequence_of(std::vector<Element>& elements) {
+  Sequence seq{};
+  seq._maximum = seq._length = static_cast<std::uint32_t>(elements.size());
+  seq._buffer = elements.data();
+  seq._release = false;
+  return seq;
+}
+
+saycan_msg_dds__Status_ status_sample(const Status& m, const std::string& state) {
+  saycan_msg_dds__Status_ s{};
+  s.request_id = c_str(m.request_id);
+  s.robot_id = c_str(m.robot_id);
+  s.state = c_str(state);
+  s.step = m.step;
+  s.message = c_str(m.message);
+  s.instruction = c_str(m.instruction);
+  return s;
+}
+
+}  // namespace
+
+void write(const dds::Writer<saycan_msg_dds__Instruction_>& writer, const Instruction& m) {
+  saycan_msg_dds__Instruction_ s{};
+  s.request_id = c_str(m.request_id);
+  s.robot_id = c_str(m.robot_id);
+  s.text = c_str(m.text);
+  s.mode = c_str(m.mode);
+  s.step_limit = m.step_limit;
+  writer.write(s);
+}
+
+void write(const dds::Writer<saycan_msg_dds__Cancel_>& writer, const CancelRequest& m) {
+  saycan_msg_dds__Cancel_ s{};
+  s.request_id = c_str(m.request_id);
+  s.robot_id = c_str(m.robot_id);
+  writer.write(s);
+}
+
+void write(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status& m) {
+  const std::string state = state_name(m.state);
+  writer.write(status_sample(m, state));
+}
+
+void unregister(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status& m) {
+  const std::string state = state_name(m.state);
+  writer.unregister(status_sample(m, state));
+}
+
+void write(const dds::Writer<saycan_msg_dds__ScoreTable_>& writer, const ScoreTable& m) {
+  std::vector<saycan_msg_dds__ScoreRow_> rows;
+  rows.reserve(m.step.rows.size());
+  for (const auto& r : m.step.rows) rows.push_back({c_str(r.skill), r.lm, r.affordance, r.combined, r.rank, r.excluded});
+  const std::string mode = planner::mode_name(m.mode);
+  saycan_msg_dds__ScoreTable_ s{};
+  s.request_id = c_str(m.request_id);
+  s.robot_id = c_str(m.robot_id);
+  s.step = m.step.index;
+  s.mode = c_str(mode);
+  s.rows = sequence_of<dds_sequence_saycan_msg_dds__ScoreRow_>(rows);
+  s.chosen = c_str(m.step.chosen);
+  s.ok = m.step.ok;
+  s.reason = c_str(m.step.reason);
+  s.decision_ms = m.step.decision_ms;
+  s.duration_s = m.step.duration_s;
+  writer.write(s);
+}
+
+void write(const dds::Writer<saycan_msg_dds__Skills_>& writer, const SkillList& m) {
+  std::vector<saycan_msg_dds__Skill_> skills;
+  skills.reserve(m.skills.size());
+  for (const auto& k : m.skills) skills.push_back({c_str(k.text), c_str(k.family), c_str(k.origin)});
+  saycan_msg_dds__Skills_ s{};
+  s.robot_id = c_str(m.robot_id);
+  s.skills = sequence_of<dds_sequence_saycan_msg_dds__Skill_>(skills);
+  writer.write(s);
+}
+
+void write(const dds::Writer<saycan_msg_dds__World_>& writer, const World& m) {
+  std::vector<saycan_msg_dds__DrawerState_> drawers;
+  for (const auto& [name, open] : m.state.drawers_open) drawers.push_back({c_str(name), open});
+  std::vector<saycan_msg_dds__ObjectPlace_> objects;
+  for (const auto& [object, place] : m.state.objects) objects.push_back({c_str(object), c_str(place)});
+  const std::string robot_at = m.state.robot_at.value_or("");
+  const std::string holding = m.state.holding.value_or("");
+  saycan_msg_dds__World_ s{};
+  s.robot_id = c_str(m.robot_id);
+  s.robot_at = c_str(robot_at);
+  s.holding = c_str(holding);
+  s.base_x = m.base.x;
+  s.base_y = m.base.y;
+  s.base_theta = m.base.theta;
+  s.drawers = sequence_of<dds_sequence_saycan_msg_dds__DrawerState_>(drawers);
+  s.objects = sequence_of<dds_sequence_saycan_msg_dds__ObjectPlace_>(objects);
+  writer.write(s);
+}
+
+Instruction from_sample(const saycan_msg_dds__Instruction_& s) {
+  return {text(s.request_id), text(s.robot_id), text(s.text), text(s.mode), s.step_limit};
+}
+
+CancelRequest from_sample(const saycan_msg_dds__Cancel_& s) { return {text(s.request_id), text(s.robot_id)}; }
+
+std::optional<Status> from_sample(const saycan_msg_dds__Status_& s) {
+  const auto state = parse_state(text(s.state));
+  if (!state) return std::nullopt;
+  return Status{text(s.request_id), text(s.robot_id), *state, s.step, text(s.message), text(s.instruction)};
+}
+
+ScoreTable from_sample(const saycan_msg_dds__ScoreTable_& s) {
+  ScoreTable m;
+  m.request_id = text(s.request_id);
+  m.robot_id = text(s.robot_id);
+  // A table from another implementation may name no mode: the usual one is meant.
+  try {
+    m.mode = planner::parse_mode(text(s.mode));
+  } catch (const std::invalid_argument&) {
+  }
+  m.step.index = s.step;
+  for (std::uint32_t i = 0; i < s.rows._length; ++i) {
+    const auto& r = s.rows._buffer[i];
+    m.step.rows.push_back({text(r.skill), r.lm, r.affordance, r.combined, r.rank, r.excluded});
+  }
+  m.step.chosen = text(s.chosen);
+  m.step.ok = s.ok;
+  m.step.reason = text(s.reason);
+  m.step.decision_ms = s.decision_ms;
+  m.step.duration_s = s.duration_s;
+  return m;
+}
+
+SkillList from_sample(const saycan_msg_dds__Skills_& s) {
+  SkillList m{text(s.robot_id), {}};
+  for (std::uint32_t i = 0; i < s.skills._length; ++i) {
+    const auto& k = s.skills._buffer[i];
+    m.skills.push_back({text(k.text), text(k.family), text(k.origin)});
+  }
+  return m;
+}
+
+World from_sample(const saycan_msg_dds__World_& s) {
+  World m;
+  m.robot_id = text(s.robot_id);
+  if (const auto at = text(s.robot_at); !at.empty()) m.state.robot_at = at;
+  if (const auto held = text(s.holding); !held.empty()) m.state.holding = held;
+  for (std::uint32_t i = 0; i < s.drawers._length; ++i) m.state.drawers_open[text(s.drawers._buffer[i].drawer)] = s.drawers._buffer[i].open;
+  for (std::uint32_t i = 0; i < s.objects._length; ++i) m.state.objects[text(s.objects._buffer[i].object)] = text(s.objects._buffer[i].place);
+  m.base = {s.base_x, s.base_y, s.base_theta};
+  return m;
+}
+
+}  // namespace saycan::service

@@ -1,0 +1,287 @@
+// The planning service over real DDS on loopback: `saycan serve` processes, each test on a DDS
+// domain of its own, and clients in this process.
+#include "service_fixture.hpp"
+
+#include "support/temp_dir.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <csignal>
+#include <fstream>
+#include <set>
+
+namespace saycan::service::test {
+namespace {
+
+std::vector<RequestState> states_of(const std::vector<Status>& statuses) {
+  std::vector<RequestState> out;
+  for (const auto& s : statuses) out.push_back(s.state);
+  return out;
+}
+
+TEST(Service, AnInstructionRunsToOneFinalStatusWithAScoreTablePerStep) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("round-trip");
+  auto service = serve(70, robot);
+  Recorder r(70);
+  ASSERT_TRUE(r.find(robot));
+  const auto id = r.send(robot, "bring me a snack");
+  const auto final = r.wait_final(id);
+  r.listen(300ms);  // anything after the final status would be a mistake
+
+  const auto states = states_of(r.statuses(id));
+  ASSERT_GE(states.size(), 3u);
+  EXPECT_EQ(states[0], RequestState::accepted);
+  EXPECT_EQ(states[1], RequestState::running);
+  EXPECT_EQ(r.finals(id), 1);
+  EXPECT_TRUE(is_final(states.back()));
+  EXPECT_TRUE(final.state == RequestState::succeeded || final.state == RequestState::failed) << final.message;
+  EXPECT_EQ(final.instruction, "bring me a snack");
+
+  const auto tables = r.tables(id);
+  ASSERT_EQ(static_cast<int>(tables.size()), final.step);
+  const std::size_t skills = r.skills().at(robot).skills.size();
+  EXPECT_EQ(skills, 53u);
+  for (std::size_t k = 0; k < tables.size(); ++k) {
+    const auto& t = tables[k];
+    EXPECT_EQ(t.step.index, static_cast<int>(k) + 1);
+    EXPECT_EQ(t.robot_id, robot);
+    ASSERT_EQ(t.step.rows.size(), skills);
+    int chosen_rank = 0;
+    for (const auto& row : t.step.rows) {
+      if (row.skill == t.step.chosen) chosen_rank = row.rank;
+      EXPECT_GE(row.lm, 0.0);
+      EXPECT_LE(row.lm, 1.0);
+    }
+    EXPECT_EQ(chosen_rank, 1) << "step " << t.step.index << " chose " << t.step.chosen;
+  }
+  // The world as the run left it.
+  ASSERT_TRUE(r.worlds().count(robot));
+  EXPECT_EQ(r.worlds().at(robot).state.objects.size(), 15u);
+  if (!std::getenv("SAYCAN_TEST_MODEL")) {
+    // The shipped model brings a snack.
+    EXPECT_EQ(final.state, RequestState::succeeded) << final.message;
+    EXPECT_EQ(tables.back().step.chosen, "done");
+  }
+}
+
+TEST(Service, CancelStopsARunningRequestBetweenStepsAndAWaitingOneAtOnce) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("cancel");
+  auto service = serve(71, robot, {"--step-pause", "0.5"});
+  Recorder r(71);
+  ASSERT_TRUE(r.find(robot));
+  const auto running = r.send(robot, "bring me a snack", 12, "affordance-only");
+  ASSERT_TRUE(r.until([&] { return !r.tables(running).empty(); }));
+  const auto waiting = r.send(robot, "bring me a fruit", 12, "affordance-only");
+  ASSERT_TRUE(r.until([&] { return r.has_state(waiting, RequestState::accepted); }));
+
+  r.cancel(waiting, robot);
+  const auto w = r.wait_final(waiting, 5s);
+  EXPECT_EQ(w.state, RequestState::canceled);
+  EXPECT_EQ(w.step, 0);
+  EXPECT_EQ(states_of(r.statuses(waiting)), (std::vector<RequestState>{RequestState::accepted, RequestState::canceled}));
+
+  const auto began = Clock::now();
+  r.cancel(running, robot);
+  const auto f = r.wait_final(running, 5s);
+  EXPECT_EQ(f.state, RequestState::canceled) << f.message;
+  EXPECT_LT(Clock::now() - began, 1500ms) << "the pause after a step is cut short";
+  EXPECT_GE(f.step, 1);
+  EXPECT_LT(f.step, 12);
+  EXPECT_EQ(static_cast<int>(r.tables(running).size()), f.step);
+  r.listen(300ms);
+  EXPECT_EQ(r.finals(running), 1);
+  EXPECT_EQ(r.finals(waiting), 1);
+}
+
+TEST(Service, AFullQueueRejectsAndStoppingCancelsEverything) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("queue");
+  auto service = serve(72, robot, {"--queue", "2", "--step-pause", "1"});
+  Recorder r(72);
+  ASSERT_TRUE(r.find(robot));
+  const auto running = r.send(robot, "bring me a snack", 12, "affordance-only");
+  ASSERT_TRUE(r.until([&] { return r.has_state(running, RequestState::running); }));
+  std::vector<std::string> more;
+  for (int i = 0; i < 4; ++i) more.push_back(r.send(robot, "bring me a drink", 12, "affordance-only"));
+  ASSERT_TRUE(r.until([&] {
+    for (const auto& id : more) {
+      if (r.statuses(id).empty()) return false;
+    }
+    return true;
+  }));
+  EXPECT_EQ(r.statuses(more[0]).front().state, RequestState::accepted);
+  EXPECT_EQ(r.statuses(more[1]).front().state, RequestState::accepted);
+  for (int i = 2; i < 4; ++i) {
+    const auto f = r.final(more[static_cast<std::size_t>(i)]);
+    ASSERT_TRUE(f);
+    EXPECT_EQ(f->state, RequestState::rejected);
+    EXPECT_NE(f->message.find("the queue is full: 2 requests are waiting"), std::string::npos) << f->message;
+  }
+
+  EXPECT_EQ(service.stop(), 0) << service.output();
+  r.listen(500ms);
+  for (const auto& id : {running, more[0], more[1]}) {
+    const auto f = r.final(id);
+    ASSERT_TRUE(f) << id;
+    EXPECT_EQ(f->state, RequestState::canceled);
+    EXPECT_NE(f->message.find("the service stopped"), std::string::npos) << f->message;
+    EXPECT_EQ(r.finals(id), 1);
+  }
+  EXPECT_NE(service.output().find("stopped (SIGTERM)"), std::string::npos) << service.output();
+}
+
+TEST(Service, ARequestIdSentAgainRunsOnce) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("duplicate");
+  saycan::test::TempDir dir;
+  auto service = serve(73, robot, {"--log", dir.path().string()});
+  Recorder r(73);
+  ASSERT_TRUE(r.find(robot));
+  const Instruction i{new_request_id(), robot, "bring me a snack", "", 3};
+  r.submit(i);
+  for (int k = 0; k < 3; ++k) r.client().send(i);
+  const auto f = r.wait_final(i.request_id);
+  r.client().send(i);
+  r.listen(500ms);
+  const auto states = states_of(r.statuses(i.request_id));
+  EXPECT_EQ(std::count(states.begin(), states.end(), RequestState::accepted), 1);
+  EXPECT_EQ(r.finals(i.request_id), 1);
+  EXPECT_EQ(static_cast<int>(r.tables(i.request_id).size()), f.step);
+
+  std::ifstream log(dir / (robot + ".jsonl"));
+  int requests = 0, lines = 0;
+  for (std::string line; std::getline(log, line); ++lines) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j.at("request_id"), i.request_id);
+    requests += j.at("event") == "request" ? 1 : 0;
+  }
+  EXPECT_EQ(requests, 1);
+  EXPECT_EQ(lines, 4 + 2 * f.step) << "request, ACCEPTED, RUNNING, a step and a RUNNING per step, the final";
+}
+
+TEST(Service, BadInputIsAnsweredAndNeverStopsTheService) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("bad-input");
+  auto service = serve(74, robot);
+  Recorder r(74);
+  ASSERT_TRUE(r.find(robot));
+  struct Case {
+    Instruction instruction;
+    std::string says;
+  };
+  std::vector<Case> cases = {
+      {{new_request_id(), robot, "", "", 0}, "the instruction is empty"},
+      {{new_request_id(), robot, "   \n\t ", "", 0}, "the instruction is empty"},
+      {{new_request_id(), robot, std::string(1001, 'a'), "", 0}, "1001 bytes long"},
+      {{new_request_id(), robot, "bring me a \xff\xfe snack", "", 0}, "not valid UTF-8"},
+      {{new_request_id(), robot, "bring me a snack", "fastest", 0}, "unknown mode 'fastest'"},
+      {{new_request_id(), robot, "bring me a snack", "", 500}, "the step limit 500 is out of range"},
+      {{new_request_id(), robot, "bring me a snack", "", -1}, "the step limit -1 is out of range"},
+      {{"not a uuid", robot, "bring me a snack", "", 0}, "other than printable ASCII"},
+      {{std::string(65, 'x'), robot, "bring me a snack", "", 0}, "65 bytes long"},
+  };
+  for (const auto& c : cases) r.submit(c.instruction);
+  // Unanswerable: no request id; not for this robot (another service's).
+  r.client().send({"", robot, "bring me a snack", "", 0});
+  const auto others = new_request_id();
+  r.client().send({others, robot + "-other", "bring me a snack", "", 0});
+
+  for (const auto& c : cases) {
+    const auto f = r.wait_final(c.instruction.request_id, 5s);
+    EXPECT_EQ(f.state, RequestState::rejected) << c.says;
+    EXPECT_NE(f.message.find(c.says), std::string::npos) << f.message;
+    EXPECT_EQ(r.statuses(c.instruction.request_id).size(), 1u);
+  }
+  EXPECT_TRUE(service.wait_for_output("ignored an instruction without a request id", 5s)) << service.output();
+
+  const auto good = r.send(robot, "bring me a snack", 2);
+  EXPECT_TRUE(is_final(r.wait_final(good).state));
+  EXPECT_TRUE(r.statuses(others).empty());
+  EXPECT_EQ(service.stop(), 0) << service.output();
+}
+
+TEST(Service, ALateJoinerSeesTheSkillsTheWorldAndPastStatuses) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("late");
+  auto service = serve(75, robot);
+  std::string id;
+  Status final;
+  {
+    Recorder early(75);
+    ASSERT_TRUE(early.find(robot));
+    id = early.send(robot, "bring me a snack", 3);
+    final = early.wait_final(id);
+  }
+  Recorder late(75);
+  ASSERT_TRUE(late.until([&] { return late.final(id).has_value() && late.skills().count(robot) && late.worlds().count(robot); }));
+  EXPECT_EQ(late.final(id)->state, final.state);
+  EXPECT_EQ(late.final(id)->message, final.message);
+  EXPECT_EQ(late.skills().at(robot).skills.size(), 53u);
+  EXPECT_EQ(late.skills().at(robot).skills.front().origin, "built-in");
+  // The score tables of the run are still there (the last 64 steps per robot).
+  ASSERT_TRUE(late.until([&] { return static_cast<int>(late.tables(id).size()) == final.step; }));
+}
+
+TEST(Service, TwoServicesShareADomainEachAnsweringForItsRobot) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto a = robot_id("robot-a"), b = robot_id("robot-b");
+  auto service_a = serve(76, a);
+  auto service_b = serve(76, b);
+  Recorder r(76);
+  ASSERT_TRUE(r.until([&] { return r.client().has_service(a) && r.client().has_service(b) && r.client().services_matched() == 2; }));
+  const auto to_a = r.send(a, "bring me a snack", 3);
+  const auto to_b = r.send(b, "bring me a drink", 3);
+  const auto fa = r.wait_final(to_a), fb = r.wait_final(to_b);
+  EXPECT_EQ(fa.robot_id, a);
+  EXPECT_EQ(fb.robot_id, b);
+  for (const auto& s : r.statuses(to_a)) EXPECT_EQ(s.robot_id, a);
+  for (const auto& s : r.statuses(to_b)) EXPECT_EQ(s.robot_id, b);
+  for (const auto& t : r.tables(to_a)) EXPECT_EQ(t.robot_id, a);
+  for (const auto& t : r.tables(to_b)) EXPECT_EQ(t.robot_id, b);
+  EXPECT_EQ(r.finals(to_a), 1);
+  EXPECT_EQ(r.finals(to_b), 1);
+  EXPECT_TRUE(r.skills().count(a) && r.skills().count(b));
+  EXPECT_TRUE(r.worlds().count(a) && r.worlds().count(b));
+}
+
+TEST(Service, ARestartedServiceAnswersForWhatItsKilledPredecessorLeft) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("restart");
+  saycan::test::TempDir dir;
+  const std::vector<std::string> options = {"--log", dir.path().string(), "--step-pause", "2"};
+  std::optional<ServeProcess> service;
+  service.emplace(SAYCAN_BINARY, serve_options(77, robot, options));
+  Recorder r(77);
+  ASSERT_TRUE(r.find(robot));
+  const auto finished = r.send(robot, "go to the table", 1);
+  const auto past = r.wait_final(finished);
+  const auto running = r.send(robot, "bring me a snack", 12, "affordance-only");
+  ASSERT_TRUE(r.until([&] { return !r.tables(running).empty(); }));
+  const auto waiting = r.send(robot, "bring me a fruit", 12, "affordance-only");
+  ASSERT_TRUE(r.until([&] { return r.has_state(waiting, RequestState::accepted); }));
+  service->kill();
+
+  service.emplace(SAYCAN_BINARY, serve_options(77, robot, options));
+  const auto f = r.wait_final(running, 10s);
+  EXPECT_EQ(f.state, RequestState::failed);
+  EXPECT_EQ(f.message, "service restarted during execution");
+  EXPECT_EQ(f.step, 1);
+  const auto w = r.wait_final(waiting, 10s);
+  EXPECT_EQ(w.state, RequestState::failed);
+  EXPECT_EQ(w.message, "service restarted before it ran");
+
+  // A client that joins now still sees the past runs, and a resent request does not run again.
+  Recorder late(77);
+  ASSERT_TRUE(late.until([&] { return late.final(finished) && late.final(running) && late.final(waiting); }));
+  EXPECT_EQ(late.final(finished)->state, past.state);
+  EXPECT_EQ(late.final(running)->message, "service restarted during execution");
+  late.client().send({running, robot, "bring me a snack", "affordance-only", 12});
+  late.listen(500ms);
+  EXPECT_EQ(late.finals(running), 1);
+  EXPECT_FALSE(late.has_state(running, RequestState::running));
+}
+
+}  // namespace
+}  // namespace saycan::service::test
