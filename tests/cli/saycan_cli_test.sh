@@ -128,6 +128,14 @@ expect 1 "none.gguf: cannot open" -- run "bring me a snack" --model "$work/none.
 expect 2 "give the benchmark file" -- eval
 expect 1 "none.jsonl: cannot be opened" -- eval "$work/none.jsonl"
 expect 1 "none.gguf: cannot open" -- eval-lm --model "$work/none.gguf"
+if [ -f "$models/saycan-lm.gguf" ]; then
+  expect 0 "done after [0-9]+ steps" -- run "bring me a snack" --html "$work/run.html"
+  grep -q "<svg" "$work/run.html" || { echo "FAIL: saycan run --html wrote no drawing"; failures=$((failures + 1)); }
+  expect 0 '"done": true' -- run "bring me a snack" --json
+  expect 1 "no 'done' within the step limit of 1" -- run "bring me a snack" --step-limit 1
+  echo '{"id": "x-1", "family": "nl_single", "instruction": "go to the table", "success": {"robot_at": "table"}}' >"$work/one.jsonl"
+  expect 0 '"families": \{' -- eval "$work/one.jsonl" --json --quiet
+fi
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures command-line check(s) failed"
