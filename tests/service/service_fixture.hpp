@@ -105,8 +105,9 @@ class Recorder {
     }
     return std::nullopt;
   }
-  // Waits for the request's final status.
-  Status wait_final(const std::string& id, std::chrono::milliseconds timeout = 30s) {
+  // Waits for the request's final status: a run under the sanitizers on a loaded machine can take
+  // tens of seconds.
+  Status wait_final(const std::string& id, std::chrono::milliseconds timeout = 90s) {
     until([&] { return final(id).has_value(); }, timeout);
     const auto f = final(id);
     if (!f) throw std::runtime_error("no final status for " + id);
