@@ -31,7 +31,7 @@ Run run(const std::vector<std::string>& argv) {
     }
     command += quoted + "' ";
   }
-  command += ">" + (dir / "out").string() + " 2>" + (dir / "err").string();
+  command.append(">").append((dir / "out").string()).append(" 2>").append((dir / "err").string());
   const int status = std::system(command.c_str());
   const auto slurp = [](const std::filesystem::path& p) {
     std::ifstream in(p);
