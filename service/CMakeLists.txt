@@ -37,6 +37,7 @@ add_executable(saycan
   send_command.cpp
   scores_command.cpp
   status_command.cpp
+  service_query.cpp
   cancel_command.cpp
   bench_service_command.cpp
   tokenize_command.cpp

@@ -5,6 +5,7 @@
 #include "service/domain_options.hpp"
 #include "service/message_json.hpp"
 #include "service/service_client.hpp"
+#include "service/service_query.hpp"
 
 #include <iostream>
 
@@ -45,13 +46,11 @@ int run(const std::vector<std::string>& words) {
     else tables.push_back(t);
   };
   service::ServiceClient client(domain_of(args));
-  const bool found = client.poll_until([&] { return robot ? client.has_service(*robot) : !client.services().empty(); },
-                                       Clock::now() + timeout_of(args), handlers);
-  if (!found) throw std::runtime_error(robot ? "no service for robot '" + *robot + "' found" : "no service found on the domain");
+  await_service(client, robot, Clock::now() + timeout_of(args), handlers);
   if (follow) {
     for (;;) client.poll(Clock::now() + 1h, handlers);
   }
-  client.poll_quiet(300ms, Clock::now() + 2s, handlers);
+  settle(client, handlers);
   if (json) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& t : tables) list.push_back(service::to_json(t));

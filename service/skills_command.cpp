@@ -4,6 +4,7 @@
 #include "service/domain_options.hpp"
 #include "service/message_json.hpp"
 #include "service/service_client.hpp"
+#include "service/service_query.hpp"
 #include "service/text_table.hpp"
 #include "service/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
@@ -40,11 +41,8 @@ int run_service(const Args& args) {
     if (!robot || l.robot_id == *robot) lists[l.robot_id] = l;
   };
   service::ServiceClient client(domain_of(args));
-  using Clock = service::ServiceClient::Clock;
-  if (!client.poll_until([&] { return !lists.empty(); }, Clock::now() + timeout_of(args), handlers)) {
-    throw std::runtime_error(robot ? "no service for robot '" + *robot + "' found" : "no service found on the domain");
-  }
-  client.poll_quiet(std::chrono::milliseconds(300), Clock::now() + std::chrono::seconds(2), handlers);
+  await_service(client, [&] { return !lists.empty(); }, robot, service::ServiceClient::Clock::now() + timeout_of(args), handlers);
+  settle(client, handlers);
   if (args.flag("json")) {
     nlohmann::json services = nlohmann::json::array();
     for (const auto& [id, l] : lists) services.push_back(service::to_json(l));

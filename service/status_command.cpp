@@ -3,6 +3,7 @@
 #include "service/domain_options.hpp"
 #include "service/message_json.hpp"
 #include "service/service_client.hpp"
+#include "service/service_query.hpp"
 #include "service/text_table.hpp"
 
 #include <iostream>
@@ -32,10 +33,9 @@ int run(const std::vector<std::string>& words) {
   };
   service::ServiceClient client(domain_of(args));
   const auto deadline = Clock::now() + timeout_of(args);
-  const bool found = client.poll_until([&] { return robot ? client.has_service(*robot) : !client.services().empty(); }, deadline, handlers);
-  if (!found) throw std::runtime_error(robot ? "no service for robot '" + *robot + "' found" : "no service found on the domain");
+  await_service(client, robot, deadline, handlers);
   if (id) client.poll_until([&] { return latest.count(*id) != 0; }, std::min(deadline, Clock::now() + 2s), handlers);
-  client.poll_quiet(300ms, Clock::now() + 2s, handlers);
+  settle(client, handlers);
   if (id && !latest.count(*id)) throw std::runtime_error("no request " + *id + " is known to the services found");
 
   if (json) {

@@ -3,6 +3,7 @@
 #include "service/domain_options.hpp"
 #include "service/message_json.hpp"
 #include "service/service_client.hpp"
+#include "service/service_query.hpp"
 #include "service/world_loading.hpp"
 #include "sim/kitchen.hpp"
 
@@ -34,11 +35,8 @@ int run_service(const Args& args) {
     if (!robot || w.robot_id == *robot) worlds[w.robot_id] = w;
   };
   service::ServiceClient client(domain_of(args));
-  using Clock = service::ServiceClient::Clock;
-  if (!client.poll_until([&] { return !worlds.empty(); }, Clock::now() + timeout_of(args), handlers)) {
-    throw std::runtime_error(robot ? "no service for robot '" + *robot + "' found" : "no service found on the domain");
-  }
-  client.poll_quiet(std::chrono::milliseconds(300), Clock::now() + std::chrono::seconds(2), handlers);
+  await_service(client, [&] { return !worlds.empty(); }, robot, service::ServiceClient::Clock::now() + timeout_of(args), handlers);
+  settle(client, handlers);
   if (args.flag("json")) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& [id, w] : worlds) list.push_back(service::to_json(w));
