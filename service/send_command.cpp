@@ -52,11 +52,7 @@ int run(const std::vector<std::string>& words) {
   service::ServiceClient client(domain_of(args));
   service::SendWatch watch;
   if (!json) {
-    // The status topic keeps the last state of each request, so a run that starts at once may
-    // show RUNNING, or even its end, as the first state this client sees.
-    watch.status = [&, announced = false](const service::Status& s) mutable {
-      if (announced || s.state == service::RequestState::rejected) return;
-      announced = true;
+    watch.accepted = [](const service::Status& s) {
       std::cout << "request " << s.request_id << " accepted by robot " << s.robot_id << "\n" << std::flush;
     };
     watch.table = [&](const service::ScoreTable& t) { std::cout << planner::step_text(t.step, t.mode, top) << "\n" << std::flush; };

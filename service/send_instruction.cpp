@@ -32,8 +32,8 @@ SendResult send_instruction(ServiceClient& client, const Instruction& instructio
   ServiceClient::Handlers handlers;
   handlers.status = [&](const Status& s) {
     if (s.request_id != instruction.request_id || s.robot_id != instruction.robot_id || result.final) return;
+    if (!answered && s.state != RequestState::rejected && watch.accepted) watch.accepted(s);
     answered = true;
-    if (watch.status) watch.status(s);
     if (is_final(s.state)) result.final = s;
   };
   handlers.score_table = [&](const ScoreTable& t) {

@@ -28,7 +28,9 @@ struct SendResult {
 };
 
 struct SendWatch {
-  std::function<void(const Status&)> status;     // every status of the request, in order
+  // Once, at the first status that shows the request taken. The status topic keeps only the
+  // last state of a request, so that may be RUNNING, or even its end, rather than ACCEPTED.
+  std::function<void(const Status&)> accepted;
   std::function<void(const ScoreTable&)> table;  // every step's table, once each
 };
 

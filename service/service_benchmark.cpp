@@ -57,9 +57,7 @@ ServiceBenchmarkResult run_service_benchmark(dds_domainid_t domain, const std::s
                                 options.step_limit};
         std::optional<Clock::time_point> accepted;
         SendWatch watch;
-        watch.status = [&](const Status& s) {
-          if (!accepted && s.state == RequestState::accepted) accepted = Clock::now();
-        };
+        watch.accepted = [&](const Status&) { accepted = Clock::now(); };
         const auto r = send_instruction(client, instruction, options.timeout, watch);
         const auto end = Clock::now();
         std::lock_guard lock(mutex);
