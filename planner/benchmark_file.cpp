@@ -17,30 +17,6 @@ std::string non_empty(const sim::JsonReader& j) {
   return s;
 }
 
-InitialState read_initial(const sim::JsonReader& j, const SceneNames& names) {
-  j.require_object({"robot_at", "holding", "objects", "drawer"});
-  InitialState initial;
-  if (j.has("robot_at")) initial.robot_at = names.location(j.at("robot_at"));
-  if (j.has("holding") && !j.at("holding").value().is_null()) initial.holding = names.object(j.at("holding"));
-  if (j.has("objects")) {
-    const sim::JsonReader objects = j.at("objects");
-    if (!objects.value().is_object()) objects.fail("expected an object {\"object\": \"place\", ...}");
-    for (const auto& item : objects.value().items()) {
-      const sim::JsonReader entry = objects.at(item.key());
-      const std::string object = names.object(sim::JsonReader(nlohmann::json(item.key()), entry.path()));
-      const std::string place = names.place(entry);
-      if (place == "gripper") entry.fail("an object is put in the gripper with \"holding\"");
-      if (initial.holding == object) entry.fail("the " + object + " is held (initial.holding)");
-      initial.objects[object] = place;
-    }
-  }
-  if (j.has("drawer")) {
-    names.drawer(j.at("drawer"));
-    initial.drawer_open = SceneNames::drawer_open(j.at("drawer"));
-  }
-  return initial;
-}
-
 BenchmarkInstruction read_instruction(const sim::JsonReader& j, const sim::Scene& scene, const SceneNames& names) {
   j.require_object({"id", "family", "instruction", "initial", "success"});
   std::string id = non_empty(j.at("id"));
@@ -75,6 +51,30 @@ std::string where_not(const sim::SymbolicState& got, const sim::SymbolicState& w
 }
 
 }  // namespace
+
+InitialState read_initial(const sim::JsonReader& j, const SceneNames& names) {
+  j.require_object({"robot_at", "holding", "objects", "drawer"});
+  InitialState initial;
+  if (j.has("robot_at")) initial.robot_at = names.location(j.at("robot_at"));
+  if (j.has("holding") && !j.at("holding").value().is_null()) initial.holding = names.object(j.at("holding"));
+  if (j.has("objects")) {
+    const sim::JsonReader objects = j.at("objects");
+    if (!objects.value().is_object()) objects.fail("expected an object {\"object\": \"place\", ...}");
+    for (const auto& item : objects.value().items()) {
+      const sim::JsonReader entry = objects.at(item.key());
+      const std::string object = names.object(sim::JsonReader(nlohmann::json(item.key()), entry.path()));
+      const std::string place = names.place(entry);
+      if (place == "gripper") entry.fail("an object is put in the gripper with \"holding\"");
+      if (initial.holding == object) entry.fail("the " + object + " is held (initial.holding)");
+      initial.objects[object] = place;
+    }
+  }
+  if (j.has("drawer")) {
+    names.drawer(j.at("drawer"));
+    initial.drawer_open = SceneNames::drawer_open(j.at("drawer"));
+  }
+  return initial;
+}
 
 std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& file, const sim::Scene& scene) {
   const std::string name = file.string();
@@ -118,8 +118,7 @@ sim::SymbolicState scene_state(const sim::Scene& scene) {
   return s;
 }
 
-sim::SymbolicState initial_state(const BenchmarkInstruction& instruction, sim::SymbolicState state) {
-  const InitialState& initial = instruction.initial;
+sim::SymbolicState initial_state(const InitialState& initial, sim::SymbolicState state) {
   if (initial.drawer_open) state.drawers_open.begin()->second = *initial.drawer_open;
   for (const auto& [object, place] : initial.objects) state.objects[object] = place;
   if (initial.robot_at) state.robot_at = initial.robot_at;

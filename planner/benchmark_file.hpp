@@ -8,6 +8,7 @@
 // allowed. `initial` is optional and what it names overrides the scene's own state.
 #pragma once
 
+#include "planner/scene_names.hpp"
 #include "planner/success_predicate.hpp"
 #include "sim/kitchen.hpp"
 #include "sim/scene.hpp"
@@ -45,8 +46,15 @@ std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& fi
 // location, the gripper empty, every object at its place, the drawers closed.
 sim::SymbolicState scene_state(const sim::Scene& scene);
 
-// `state` with what the instruction's initial state names overridden.
-sim::SymbolicState initial_state(const BenchmarkInstruction& instruction, sim::SymbolicState state);
+// An "initial" object, its names checked against the scene's; throws BenchmarkError naming the
+// field at fault.
+InitialState read_initial(const sim::JsonReader& j, const SceneNames& names);
+
+// `state` with what the initial state names overridden.
+sim::SymbolicState initial_state(const InitialState& initial, sim::SymbolicState state);
+inline sim::SymbolicState initial_state(const BenchmarkInstruction& instruction, sim::SymbolicState state) {
+  return initial_state(instruction.initial, std::move(state));
+}
 
 // Sets a kitchen up as the instruction's initial state says: the drawer, the objects (at free
 // spots within easy reach), where the robot stands, what it holds. Afterwards the kitchen's

@@ -88,6 +88,7 @@ class Forcer {
 std::vector<ForcedDialogue> read_heldout(const std::filesystem::path& file, const sim::Scene& scene) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
+  const planner::SceneNames names(scene);
   std::vector<ForcedDialogue> out;
   int number = 0;
   for (std::string line; std::getline(in, line);) {
@@ -120,16 +121,7 @@ std::vector<ForcedDialogue> read_heldout(const std::filesystem::path& file, cons
     }
     if (d.taken.empty() || d.taken.back() != "done") plan.fail("must end in \"done\"");
     if (r.has("initial")) {
-      const auto initial = r.at("initial");
-      sim::SymbolicState state;
-      if (initial.has("robot_at") && !initial.at("robot_at").value().is_null()) state.robot_at = initial.at("robot_at").string();
-      if (initial.has("holding") && !initial.at("holding").value().is_null()) state.holding = initial.at("holding").string();
-      const bool open = initial.has("drawer") && initial.at("drawer").string() == "open";
-      for (const auto& drawer : scene.drawers()) state.drawers_open[drawer.name] = open;
-      if (initial.has("objects")) {
-        for (const auto& [object, place] : initial.at("objects").value().items()) state.objects[object] = place.get<std::string>();
-      }
-      d.dialogue.scene = planner::scene_line(state);
+      d.dialogue.scene = planner::scene_line(planner::initial_state(planner::read_initial(r.at("initial"), names), planner::scene_state(scene)));
     }
     out.push_back(std::move(d));
   }

@@ -132,6 +132,8 @@ if [ -f "$models/saycan-lm.gguf" ]; then
   expect 0 "done after [0-9]+ steps" -- run "bring me a snack" --html "$work/run.html"
   grep -q "<svg" "$work/run.html" || { echo "FAIL: saycan run --html wrote no drawing"; failures=$((failures + 1)); }
   expect 0 '"done": true' -- run "bring me a snack" --json
+  echo '{"family": "nl_single", "instruction": "x", "plan": ["done"], "accept": [["done"]], "initial": {"robot_at": "moon"}}' >"$work/heldout.jsonl"
+  expect 1 "heldout.jsonl:1: initial.robot_at: unknown location 'moon'" -- eval-lm --heldout "$work/heldout.jsonl" --quiet
   expect 1 "no 'done' within the step limit of 1" -- run "bring me a snack" --step-limit 1
   echo '{"id": "x-1", "family": "nl_single", "instruction": "go to the table", "success": {"robot_at": "table"}}' >"$work/one.jsonl"
   expect 0 '"families": \{' -- eval "$work/one.jsonl" --json --quiet
