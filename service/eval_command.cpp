@@ -36,6 +36,15 @@ std::string plan_text(const planner::RunResult& run) {
   return out;
 }
 
+// Why each failed step failed, so that a failure list tells a skill's fault from the plan's.
+nlohmann::json failed_steps(const planner::RunResult& run) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& s : run.steps) {
+    if (!s.ok) out.push_back({{"skill", s.chosen}, {"reason", s.reason}});
+  }
+  return out;
+}
+
 int run(const std::vector<std::string>& words) {
   std::set<std::string> flags = {"json", "quiet"}, options = {"robot", "scene", "seeds"};
   flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
@@ -70,7 +79,8 @@ int run(const std::vector<std::string>& words) {
       if (!outcome.plan_success || !outcome.exec_success) {
         failures.push_back({{"id", instruction.id}, {"seed", seed}, {"instruction", instruction.instruction},
                             {"plan_success", outcome.plan_success}, {"exec_success", outcome.exec_success},
-                            {"end", planner::end_name(outcome.run.end)}, {"steps", plan_text(outcome.run)}});
+                            {"end", planner::end_name(outcome.run.end)}, {"steps", plan_text(outcome.run)},
+                            {"failed_steps", failed_steps(outcome.run)}});
       }
       ++done;
     }

@@ -18,7 +18,7 @@ import re
 import sys
 
 from dialogues import FAMILIES, RESERVED_FILE, Phrases, load_reserved
-from grammar import normalise, parses
+from grammar import node_sizes, normalise, parses
 from lexicon import Lexicon
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -39,8 +39,9 @@ def benchmark_instructions(paths):
 
 def update(lexicon, instructions):
     """Reserves template phrases until no benchmark instruction is an instance of the grammar:
-    each round takes out the phrase used by the most parses of the instructions still
-    matched (never the last phrase of its node). Writes RESERVED_FILE; prints only counts."""
+    each round takes out, of the phrases the parses of the instructions still matched use,
+    one from the node written with the most phrases, the most used first (never the last
+    phrase of its node). Writes RESERVED_FILE; prints only counts."""
     reserved = set(load_reserved())
     while True:
         phrases = Phrases(lexicon, sorted(reserved))
@@ -54,7 +55,7 @@ def update(lexicon, instructions):
                     counts[leaf] = counts.get(leaf, 0) + 1
         if not matched:
             break
-        for leaf, _ in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])):
+        for leaf, _ in sorted(counts.items(), key=lambda kv: (-node_sizes.get(kv[0][0], 0), -kv[1], kv[0])):
             try:
                 Phrases(lexicon, sorted(reserved | {leaf}))
             except ValueError:

@@ -226,12 +226,78 @@ class Phrases:
             Seq(words("put it in the drawer", "store it in the drawer", "stash it in the drawer"),
                 build=lambda m: [("held_to", "drawer")]),
         )
-        held_named = Seq(self.v_putdown, obj_the, build=lambda m: [("held_named", m[1]), ("held_to", None)])
+        held_named = Alt(
+            Seq(self.v_putdown, obj_the, build=lambda m: [("held_named", m[1]), ("held_to", None)]),
+            Seq(words("put", "set", "lay", "place"), obj_the, words("down"),
+                build=lambda m: [("held_named", m[1]), ("held_to", None)]),
+        )
+
+        # What the robot holds, named by a pronoun: after a request that picked it up, or in a
+        # scene where it holds it.
+        it = Alt((words("it", "them"), 2.0), words("this", "that"))
+        held_it = Alt(
+            Seq(self.v_move, it, words("to", "over to", "onto"), self.surface, build=lambda m: [("held_to", m[3])]),
+            Seq(self.v_put, it, words("on", "onto", "on top of", "down on"), self.surface,
+                build=lambda m: [("held_to", m[3])]),
+            Seq(words("put", "set", "lay", "place"), it, words("down"), build=lambda m: [("held_to", None)]),
+            Seq(words("give", "hand", "pass", "bring", "carry", "take"), it,
+                words("to me", "over to me", "to the user", "to the person", "here", "over here", "over"),
+                build=lambda m: [("held_to", "user")]),
+            Seq(self.v_discard, it, optional(words("away", "out")), build=lambda m: [("held_to", "trash can")]),
+            Seq(words("put", "throw", "toss", "drop"), it, words("in", "into"), self.trash,
+                build=lambda m: [("held_to", "trash can")]),
+            Seq(self.v_store, it, words("in the drawer", "into the drawer", "inside the drawer"),
+                build=lambda m: [("held_to", "drawer")]),
+        )
+        pick_it = Seq(words("pick", "grab", "take", "lift", "grasp", "get", "collect"), it,
+                      optional(words("up")), build=lambda m: [("pick_found",)])
+        and_ = words("and", "and then", ", then", "then", ",", ", and", "and also")
+        # One object, then what to do with it: "lift the apple and put it on the table".
+        self.then_it = Alt(
+            (Seq(Alt(pick, drawer_take), and_, held_it, build=_concat), 3.0),
+            Seq(find, and_, pick_it, build=_concat),
+            Seq(find, and_, pick_it, and_, held_it, build=_concat),
+        )
+
+        self.drawer_then = Seq(drawer_take, and_, held_it, build=_concat)
+        self.open_and_put = Seq(drawer_open, and_, self.v_store, obj_ref,
+                                words("in it", "inside it", "inside", "in there", "into it"),
+                                build=lambda m: m[0] + [("bring", m[3], "drawer", 1)])
+
+        # Two objects at once: "chuck out the apple and the lime".
+        pair = Seq(obj_the, words("and", "and also", "as well as", "along with", "plus"), obj_the,
+                   build=lambda m: (m[0], m[2]))
+        things = Seq(thing, words("and", "and also", "as well as", "plus"), thing, build=lambda m: (m[0], m[2]))
+
+        def both(dest_at):
+            return lambda m: [("distinct", *m[1]), ("bring", m[1][0], dest_at(m), 1), ("bring", m[1][1], dest_at(m), 1)]
+        self.pairs = Alt(
+            Seq(self.v_discard_away, pair, build=both(lambda m: "trash can")),
+            Seq(self.v_put, pair, words("on", "onto", "on top of"), self.surface, build=both(lambda m: m[3])),
+            Seq(self.v_move, pair, words("to", "over to", "onto"), self.surface, build=both(lambda m: m[3])),
+            Seq(self.v_store, pair, words("in the drawer", "into the drawer", "inside the drawer"),
+                build=both(lambda m: "drawer")),
+            Seq(self.v_give, things, build=both(lambda m: "user")),
+            Seq(self.v_move, obj_the, words("to", "over to", "onto"), self.surface, words("and", "and then"),
+                obj_the, words("to", "over to", "onto"), self.surface,
+                build=lambda m: [("distinct", m[1], m[5]), ("bring", m[1], m[3], 1), ("bring", m[5], m[7], 1)]),
+        )
+
+        # Where the object is, said on the way: "move the apple from the table to the counter".
+        src = words("from", "off", "off of", "sitting on", "that is on", "lying on")
+        self.move_from = Alt(
+            Seq(self.v_move, obj_the, src, self.place, words("to", "over to", "onto"), self.surface,
+                build=lambda m: [("at_place", m[1], m[3]), ("bring", m[1], m[5], 1)]),
+            Seq(self.v_discard_away, obj_the, src, self.place,
+                build=lambda m: [("at_place", m[1], m[3]), ("bring", m[1], "trash can", 1)]),
+            Seq(self.v_give, obj_the, src, self.place,
+                build=lambda m: [("at_place", m[1], m[3]), ("bring", m[1], "user", 1)]),
+        )
 
         self.clause = {
             "give": give, "give_imp": give_imp, "give_ask": give_ask, "pick": pick, "find": find, "go": go, "move": move, "throw": throw,
             "drawer_put": drawer_put, "drawer_take": drawer_take, "open": drawer_open,
-            "close": drawer_close, "held": held, "held_named": held_named,
+            "close": drawer_close, "held": Alt((held, 2.0), held_it), "held_named": held_named,
         }
 
         # Needs stated the way people say them.
@@ -304,13 +370,14 @@ class Phrases:
             "nl_single": wrapped(Alt(c["pick"], c["find"], c["go"], c["open"], c["close"], (c["held_named"], 0.5))),
             "nl_nouns": wrapped(Alt((Seq(self.v_give, self.desc, build=_goal("bring", 1, extra=("user", 1))), 3.0),
                                     c["give_imp"]), nouns_ask),
-            "nl_verbs": wrapped(Alt(c["throw"], c["move"], c["give_imp"]), c["give_ask"]),
-            "structured": wrapped(self._sequence(2)),
-            "long_horizon": wrapped(Alt((self._sequence(3), 2.0), self._sequence(4), self._counted())),
+            "nl_verbs": wrapped(Alt(c["throw"], c["move"], c["give_imp"], self.move_from), c["give_ask"]),
+            "structured": wrapped(Alt((self._sequence(2), 2.0), self.then_it)),
+            "long_horizon": wrapped(Alt((self._sequence(3), 2.0), self._sequence(4), self._counted(), self.pairs)),
             "embodiment": wrapped(Alt((c["held"], 3.0), c["give_imp"], c["throw"], c["move"], c["drawer_put"]),
                                   c["give_ask"]),
             "crowd": self.crowd,
-            "drawer": wrapped(Alt(c["drawer_put"], c["drawer_take"], c["open"], c["close"], drawer_and_close)),
+            "drawer": wrapped(Alt(c["drawer_put"], c["drawer_take"], c["open"], c["close"], drawer_and_close,
+                                  self.drawer_then, self.open_and_put)),
         }
 
     def instruction(self, family, rng):
@@ -321,7 +388,8 @@ class Phrases:
 
     def _sequence(self, n):
         c = self.clause
-        parts = [c["give"], c["pick"], c["go"], c["move"], c["throw"], c["drawer_put"], c["find"]]
+        parts = [c["give"], c["pick"], c["go"], c["move"], c["throw"], c["drawer_put"], c["find"],
+                 (self.then_it, 2.0), self.move_from, c["open"], c["close"]]
         first = Alt(*parts)
         join = words("and then", "then", ", then", "and", ", and after that", ". after that,",
                      ", next", ". then", "and afterwards", ", followed by")
@@ -400,6 +468,8 @@ class Planner:
         if self.holding:
             self.known[self.holding] = "gripper"
         self.steps = []  # (text, accept set)
+        self.found = None      # what the last find found, for "pick it up"
+        self.delivered = set()  # brought where a request wanted it: not to be moved again
         for g in goals:
             getattr(self, "_" + g[0])(*g[1:])
         self._emit(self.sk.done)
@@ -438,8 +508,29 @@ class Planner:
         for o in objects:
             self.known[o] = "drawer"
 
+    def _distinct(self, a, b):
+        if a == b:
+            raise PlanError("the same object twice")
+
+    def _at_place(self, objects, place):
+        for o in objects:
+            if self.known.get(o) in ("gripper", "drawer"):
+                raise PlanError("said to be elsewhere")
+            self.known[o] = place
+
+    def _pick_found(self):
+        obj = self.found
+        if obj is None or (self.holding and self.holding != obj):
+            raise PlanError("nothing found to pick, or the hand is full")
+        if self.holding == obj:
+            return
+        self._emit(self.sk.pick[obj])
+        self.holding = obj
+        self.known[obj] = "gripper"
+
     def _find(self, objects):
         chosen = self._choose(objects)
+        self.found = chosen
         self._emit(self.sk.find[chosen], [self.sk.find[o] for o in objects])
         self.at = self._location_of(self.known.get(chosen)) if self.known.get(chosen) != "gripper" else self.at
 
@@ -472,16 +563,18 @@ class Planner:
     def _bring(self, objects, dest, n):
         used = []
         for _ in range(n):
-            pool = set(objects) - set(used)
-            if self.holding in pool:
-                obj = self.holding
-            else:
-                obj = self._choose(pool)
-                if dest == "drawer" and not self.drawer_open:
-                    self._open()
-                self._acquire(obj, pool)
+            pool = set(objects) - set(used) - self.delivered
+            if not pool:
+                raise PlanError("nothing left to bring")
+            obj = self.holding if self.holding in pool else self._choose(pool)
+            if self.known.get(obj) == dest:
+                raise PlanError("already there")
+            if dest == "drawer" and not self.drawer_open:
+                self._open()
+            self._acquire(obj, pool)
             self._deliver(dest)
             used.append(obj)
+            self.delivered.add(obj)
 
     def _held_named(self, objects):
         if self.holding is None:
@@ -642,7 +735,7 @@ class Generator:
                 continue
             if len(steps) > MAX_STEPS:
                 continue
-            executed = with_failures(steps, rng, self.sk) if rng.random() < 0.3 else []
+            executed = with_failures(steps, rng, self.sk) if rng.random() < 0.45 else []
             if not executed or len(executed) > MAX_STEPS:
                 executed = [(t, a, False) for t, a in steps]
             return {"family": fam, "instruction": surface(text, rng), "scene": scene if show_scene else None,

@@ -37,6 +37,9 @@ class Lit(Node):
 
 # Phrases taken out of the grammar: {(node key, normalised phrase)}; see reserve().
 _reserved = set()
+# How many phrases each template node was written with, by key: taking a phrase out of a node
+# of many costs the generator less variety than out of a node of few.
+node_sizes = {}
 
 
 def reserve(pairs):
@@ -57,6 +60,7 @@ class Words(Node):
         self.slot = slot
         self.key = hashlib.sha1("|".join(sorted(normalise(t) for t, _ in leaves)).encode()).hexdigest()[:10]
         if not slot:
+            node_sizes[self.key] = len(leaves)
             leaves = [(t, m) for t, m in leaves if (self.key, normalise(t).strip()) not in _reserved]
         if not leaves:
             raise ValueError("Words needs at least one phrase")
