@@ -40,6 +40,7 @@ planner::PlannerOptions planner_options(const Args& args) {
   }
   options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, 1000));
   options.length_normalised = args.flag("length-normalised");
+  options.scene_line = !args.flag("no-scene");
   return options;
 }
 

@@ -15,14 +15,16 @@
 namespace saycan::cli {
 
 inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "plugins", "mode", "step-limit"};
-inline const std::set<std::string> kPlannerFlags = {"length-normalised"};
+inline const std::set<std::string> kPlannerFlags = {"length-normalised", "no-scene"};
 inline constexpr const char* kPlannerOptionsHelp =
     "  --mode M             saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)\n"
     "  --model GGUF         the language model (default models/saycan-lm.gguf)\n"
     "  --affordance MODEL   the affordance model (default models/affordance.uvfa)\n"
     "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
     "  --step-limit N       steps at most before giving up (default 12)\n"
-    "  --length-normalised  rank skills by the mean log-probability of their tokens, not the sum\n";
+    "  --length-normalised  rank skills by the mean log-probability of their tokens, not the sum\n"
+    "  --no-scene           leave the Scene line out of the prompt: the model is not told where the robot\n"
+    "                       is, what it holds or the drawer, as in SayCan; only the affordance knows\n";
 
 // The built-in skills and those of --plugins DIR (a file that cannot be loaded is skipped
 // with its reason on stderr).

@@ -204,9 +204,11 @@ bool Kitchen::place_object(const SceneObject& object, const std::string& place, 
       location = &loc;
     }
   }
+  Surface drawer_front;
   for (const auto& d : scene().drawers()) {
     if (d.name != place) continue;
-    surface = &d.interior;
+    drawer_front = d.front();
+    surface = &drawer_front;
     const Eigen::Vector3d slide = d.axis * drawer_opening(d.name);
     shift = slide.head<2>();
     lift = slide.z();

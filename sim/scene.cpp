@@ -69,6 +69,16 @@ Eigen::Vector3d half_extents(const Shape& s) {
 
 }  // namespace
 
+Surface Drawer::front() const {
+  constexpr double kHandMargin = 0.04;  // m of the travel the hand needs in front of the counter top
+  Surface out = interior;
+  const double depth = std::max(0.0, travel - kHandMargin);
+  const int along = std::abs(axis.y()) >= std::abs(axis.x()) ? 1 : 0;
+  if (axis[along] < 0) out.max[along] = std::min(out.max[along], out.min[along] + depth);
+  else out.min[along] = std::max(out.min[along], out.max[along] - depth);
+  return out;
+}
+
 double SceneObject::height() const { return 2.0 * half_extents(shape).z(); }
 
 Scene Scene::load(const std::filesystem::path& file) {

@@ -36,14 +36,14 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   const auto& location = kitchen.scene().location(*here);
 
   if (const auto* drawer = kitchen.drawer_at(*here); drawer && kitchen.drawer_open(drawer->name)) {
-    sim::Surface inside = drawer->interior;
+    sim::Surface inside = drawer->front();
     const Eigen::Vector3d slide = drawer->axis * kitchen.drawer_opening(drawer->name);
     inside.min += slide.head<2>();
     inside.max += slide.head<2>();
     inside.height += slide.z();
-    return place_on(kitchen, run, inside, "the " + drawer->name);
+    return place_on(kitchen, run, inside, "the " + drawer->name, nullptr);
   }
-  if (location.surface) return place_on(kitchen, run, *location.surface, "the " + location.name);
+  if (location.surface) return place_on(kitchen, run, *location.surface, "the " + location.name, &location);
   if (!location.release) return run.fail("there is nowhere to put the " + object_ + " down at the " + location.name);
 
   // Into a hand or a bin: the object is let go where the location says.
@@ -61,7 +61,61 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   return run.outcome();
 }
 
-SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const std::string& where) const {
+SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const std::string& where,
+                                    const sim::Location* location) const {
+  std::string last_failure = "no free spot within reach";
+  const auto placed = place_within_reach(kitchen, run, surface, last_failure);
+  if (placed) return *placed;
+  // Nothing free within reach where the robot stands (a cluttered front row): it slides along
+  // the surface to stand before a free spot, and tries once more.
+  if (location && last_failure == "no free spot within reach") {
+    if (const auto spot = free_spot(kitchen, surface)) {
+      if (!run.navigate(kitchen.scene().approach_pose(*location, *spot), "cannot move along the " + location->name)) {
+        run.recover();
+        return run.outcome();
+      }
+      if (const auto again = place_within_reach(kitchen, run, surface, last_failure)) return *again;
+    }
+  }
+  run.fail("cannot put the " + object_ + " down on " + where + ": " + last_failure);
+  run.recover();
+  return run.outcome();
+}
+
+std::vector<std::pair<Eigen::Vector2d, double>> PutDownSkill::others_on(sim::Kitchen& kitchen) const {
+  std::vector<std::pair<Eigen::Vector2d, double>> others;
+  for (const auto& o : kitchen.scene().objects()) {
+    if (o.name != object_ && kitchen.world().has_obstacle(o.name)) others.emplace_back(kitchen.world().obstacle_pose(o.name).translation().head<2>(), footprint(o));
+  }
+  return others;
+}
+
+bool PutDownSkill::clear_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others, const sim::Surface& surface,
+                            const Eigen::Vector2d& xy, double radius) {
+  if (xy.x() < surface.min.x() + radius || xy.x() > surface.max.x() - radius || xy.y() < surface.min.y() + radius ||
+      xy.y() > surface.max.y() - radius) {
+    return false;
+  }
+  for (const auto& [p, r] : others) {
+    if ((p - xy).norm() <= r + radius + kSpotClearance) return false;
+  }
+  return true;
+}
+
+std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, const sim::Surface& surface) const {
+  const double radius = footprint(kitchen.scene().object(object_));
+  const auto others = others_on(kitchen);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int sample = 0; sample < kSpotSamples; ++sample) {
+    const Eigen::Vector2d xy(surface.min.x() + (surface.max.x() - surface.min.x()) * unit(kitchen.rng()),
+                             surface.min.y() + (surface.max.y() - surface.min.y()) * unit(kitchen.rng()));
+    if (clear_at(others, surface, xy, radius)) return xy;
+  }
+  return std::nullopt;
+}
+
+std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
+                                                             std::string& last_failure) const {
   auto& sim = kitchen.sim();
   auto& world = kitchen.world();
   const auto& object = kitchen.scene().object(object_);
@@ -70,31 +124,21 @@ SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const
   const Eigen::Isometry3d held_pose = world.held_pose(sim.state());
   const Eigen::Isometry3d tool_from_object = held_pose.inverse() * tool;
 
-  // Spots on the surface, within comfortable reach, clear of what stands there already.
-  std::vector<std::pair<Eigen::Vector2d, double>> others;
-  for (const auto& o : kitchen.scene().objects()) {
-    if (o.name != object_ && world.has_obstacle(o.name)) others.emplace_back(world.obstacle_pose(o.name).translation().head<2>(), footprint(o));
-  }
+  // Spots in the arm's comfortable ring ahead of the robot, on the surface, clear of what
+  // stands there already.
+  const auto others = others_on(kitchen);
   world.pose(sim.state());
   const Eigen::Vector2d shoulder = world.link_poses_world()[kitchen.robot().arm->base_link()].translation().head<2>();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::string last_failure = "no free spot within reach";
   int attempts = 0;
   for (int sample = 0; sample < kSpotSamples && attempts < kSpotAttempts; ++sample) {
-    // Spots in the arm's comfortable ring ahead of the robot, kept if on the surface.
     const double angle = sim.state().base.theta + (unit(kitchen.rng()) - 0.5) * 2.4;
     const double distance = kNearestSpot + (kComfortReach - kNearestSpot) * std::sqrt(unit(kitchen.rng()));
     const Eigen::Vector2d xy = shoulder + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-    if (xy.x() < surface.min.x() + radius || xy.x() > surface.max.x() - radius || xy.y() < surface.min.y() + radius ||
-        xy.y() > surface.max.y() - radius) {
-      continue;
-    }
-    const Eigen::Vector3d spot(xy.x(), xy.y(), surface.height + 0.5 * object.height() + 2e-3);
-    bool clear = true;
-    for (const auto& [p, r] : others) clear = clear && (p - xy).norm() > r + radius + kSpotClearance;
-    if (!clear) continue;
+    if (!clear_at(others, surface, xy, radius)) continue;
     ++attempts;
 
+    const Eigen::Vector3d spot(xy.x(), xy.y(), surface.height + 0.5 * object.height() + 2e-3);
     Eigen::Isometry3d target = held_pose;
     target.translation() = spot;
     const Eigen::Isometry3d place = target * tool_from_object;
@@ -115,9 +159,7 @@ SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const
     run.tuck("cannot tuck the arm");
     return run.outcome();
   }
-  run.fail("cannot put the " + object_ + " down on " + where + ": " + last_failure);
-  run.recover();
-  return run.outcome();
+  return std::nullopt;
 }
 
 bool PutDownSkill::apply_ideal(sim::SymbolicState& state) const {

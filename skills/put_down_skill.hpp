@@ -6,6 +6,10 @@
 #include "skills/kitchen_layout.hpp"
 #include "skills/skill.hpp"
 
+#include <optional>
+#include <utility>
+#include <vector>
+
 namespace saycan::skills {
 
 class Execution;
@@ -17,7 +21,19 @@ class PutDownSkill : public Skill {
   bool apply_ideal(sim::SymbolicState& state) const override;
 
  private:
-  SkillOutcome place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const std::string& where) const;
+  // On `surface`, from where the robot stands; at a location's surface (not in a drawer), when
+  // nothing is free within reach, from before a free spot further along.
+  SkillOutcome place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const std::string& where,
+                        const sim::Location* location) const;
+  // The outcome once the object is down; nothing when no spot in reach took it (last_failure
+  // says why the last try failed).
+  std::optional<SkillOutcome> place_within_reach(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
+                                                 std::string& last_failure) const;
+  std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface) const;
+  // Where the other objects stand, with their footprint radii.
+  std::vector<std::pair<Eigen::Vector2d, double>> others_on(sim::Kitchen& kitchen) const;
+  static bool clear_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others, const sim::Surface& surface,
+                       const Eigen::Vector2d& xy, double radius);
 
   std::string object_;
   KitchenLayout layout_;

@@ -1,10 +1,13 @@
 // Every family succeeds from a suitable state, with the symbolic effect its text promises,
 // and fails from an unsuitable one with the physical reason.
 #include "skills/builtin_skills.hpp"
+#include "skills/execution.hpp"
 #include "support/shipped_kitchen.hpp"
 #include "support/skill_run.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace saycan;
 using saycan::test::shipped_robot;
@@ -69,6 +72,31 @@ TEST_F(SkillFamilies, OpensTheDrawerPutsSomethingInAndClosesIt) {
   }
   EXPECT_EQ(kitchen_->place_of("sponge"), "drawer");
   EXPECT_FALSE(kitchen_->drawer_open("drawer"));
+}
+
+TEST_F(SkillFamilies, PutDownSlidesAlongACrowdedCounterToAFreeSpot) {
+  // At the start, before the close counter's front row: the spot the sponge leaves is out of
+  // reach from there.
+  ASSERT_TRUE(kitchen_->hold("sponge"));
+  const double x_before = kitchen_->sim().state().base.x;
+  const auto o = run("put down the sponge");
+  ASSERT_TRUE(o.ok) << o.reason;
+  EXPECT_EQ(kitchen_->place_of("sponge"), "close counter");
+  EXPECT_GT(std::abs(kitchen_->sim().state().base.x - x_before), 0.05);
+}
+
+TEST_F(SkillFamilies, WhatIsPlacedInTheDrawerCanBeTakenOutWhenItIsOpen) {
+  for (const char* object : {"rice chips", "energy bar", "apple"}) {
+    SCOPED_TRACE(object);
+    SetUp();
+    kitchen_->set_drawer_opening("drawer", shipped_scene().drawers().front().travel);
+    kitchen_->place(object, "drawer");
+    kitchen_->stand_at("table");
+    for (const std::string step : {"find " + skills::with_article(object), "pick up the " + std::string(object)}) {
+      const auto r = run(step);
+      ASSERT_TRUE(r.ok) << step << ": " << r.reason;
+    }
+  }
 }
 
 TEST_F(SkillFamilies, PickFailsWithTheHandFull) {
