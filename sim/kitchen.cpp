@@ -207,7 +207,7 @@ bool Kitchen::place_object(const SceneObject& object, const std::string& place, 
   Surface drawer_front;
   for (const auto& d : scene().drawers()) {
     if (d.name != place) continue;
-    drawer_front = d.front();
+    drawer_front = d.front(footprint_radius(object));
     surface = &drawer_front;
     const Eigen::Vector3d slide = d.axis * drawer_opening(d.name);
     shift = slide.head<2>();

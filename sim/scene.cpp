@@ -69,10 +69,10 @@ Eigen::Vector3d half_extents(const Shape& s) {
 
 }  // namespace
 
-Surface Drawer::front() const {
-  constexpr double kHandMargin = 0.04;  // m of the travel the hand needs in front of the counter top
+Surface Drawer::front(double radius) const {
+  constexpr double kHandMargin = 0.06;  // m of the travel the hand needs in front of the counter top
   Surface out = interior;
-  const double depth = std::max(0.0, travel - kHandMargin);
+  const double depth = std::max(0.0, travel - kHandMargin) + radius;
   const int along = std::abs(axis.y()) >= std::abs(axis.x()) ? 1 : 0;
   if (axis[along] < 0) out.max[along] = std::min(out.max[along], out.min[along] + depth);
   else out.min[along] = std::max(out.min[along], out.max[along] - depth);

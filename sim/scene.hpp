@@ -52,10 +52,10 @@ struct Drawer {
   Surface interior;      // its floor, closed
 
   Eigen::Isometry3d pose(double opening) const { return Eigen::Isometry3d(Eigen::Translation3d(axis * opening)); }
-  // The part of the floor that opening brings out from under the counter top, less a margin
-  // for the hand: what is put in the drawer lies there, since from the back no top-down grasp
-  // could take it. Closed coordinates.
-  Surface front() const;
+  // Where an object of footprint `radius` may lie in the drawer (closed coordinates): its
+  // centre in the part of the floor that opening brings out from under the counter top, less
+  // a margin for the hand, since from the back no top-down grasp could take it.
+  Surface front(double radius) const;
 };
 
 struct SceneObject {

@@ -36,7 +36,7 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   const auto& location = kitchen.scene().location(*here);
 
   if (const auto* drawer = kitchen.drawer_at(*here); drawer && kitchen.drawer_open(drawer->name)) {
-    sim::Surface inside = drawer->front();
+    sim::Surface inside = drawer->front(footprint(kitchen.scene().object(object_)));
     const Eigen::Vector3d slide = drawer->axis * kitchen.drawer_opening(drawer->name);
     inside.min += slide.head<2>();
     inside.max += slide.head<2>();
