@@ -4,6 +4,8 @@
 #include "skills/execution.hpp"
 
 #include <iomanip>
+#include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace saycan::skills {
@@ -50,16 +52,33 @@ SkillOutcome PickSkill::execute(sim::Kitchen& kitchen) const {
     return run.fail(why.str());
   }
 
-  const Eigen::Isometry3d grasp = sim::top_down_grasp(object, pose, sim.state().base.theta);
-  const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, kApproachDistance) * grasp;
-  if (!run.reach(above, "cannot bring the gripper above the " + object_)) {
+  // The fingers are symmetric: the grasp turned half a turn about the vertical is the same
+  // grasp from another arm configuration, which may go straight down where the first cannot.
+  const Eigen::Isometry3d first = sim::top_down_grasp(object, pose, sim.state().base.theta);
+  const Eigen::Vector3d centre = first.translation();
+  std::string failure;
+  std::optional<Eigen::Isometry3d> grasp;
+  for (const double turn : {0.0, std::numbers::pi}) {
+    const Eigen::Isometry3d g = Eigen::Translation3d(centre) * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(-centre) * first;
+    const auto there = sim.move_arm_to_pose(Eigen::Translation3d(0, 0, kApproachDistance) * g);
+    if (!there.ok) {
+      if (failure.empty()) failure = "cannot bring the gripper above the " + object_ + ": " + there.reason;
+      continue;
+    }
+    const auto down = sim.move_arm_straight(g);
+    if (!down.ok) {
+      if (failure.empty()) failure = "cannot reach down to the " + object_ + ": " + down.reason;
+      continue;
+    }
+    grasp = g;
+    break;
+  }
+  if (!grasp) {
+    run.fail(failure);
     run.recover();
     return run.outcome();
   }
-  if (!run.straight(grasp, "cannot reach down to the " + object_)) {
-    run.recover();
-    return run.outcome();
-  }
+  const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, kApproachDistance) * *grasp;
   if (kitchen.noise.enabled) {
     const auto& n = kitchen.noise;
     const double p = n.slip_base + n.slip_per_width * width + n.slip_per_reach * std::max(0.0, reach - 0.4);
