@@ -92,7 +92,7 @@ TEST_F(SkillFamilies, WhatIsPlacedInTheDrawerCanBeTakenOutWhenItIsOpen) {
     kitchen_->set_drawer_opening("drawer", shipped_scene().drawers().front().travel);
     kitchen_->place(object, "drawer");
     kitchen_->stand_at("table");
-    for (const std::string step : {"find " + skills::with_article(object), "pick up the " + std::string(object)}) {
+    for (const std::string& step : {"find " + skills::with_article(object), "pick up the " + std::string(object)}) {
       const auto r = run(step);
       ASSERT_TRUE(r.ok) << step << ": " << r.reason;
     }
