@@ -63,12 +63,12 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
 
 SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const std::string& where,
                                     const sim::Location* location) const {
-  std::string last_failure = "no free spot within reach";
+  std::string last_failure;
   const auto placed = place_within_reach(kitchen, run, surface, last_failure);
   if (placed) return *placed;
   // Nothing free within reach where the robot stands (a cluttered front row): it slides along
   // the surface to stand before a free spot, and tries once more.
-  if (location && last_failure == "no free spot within reach") {
+  if (location && last_failure.empty()) {
     if (const auto spot = free_spot(kitchen, surface)) {
       if (!run.navigate(kitchen.scene().approach_pose(*location, *spot), "cannot move along the " + location->name)) {
         run.recover();
@@ -77,7 +77,7 @@ SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const
       if (const auto again = place_within_reach(kitchen, run, surface, last_failure)) return *again;
     }
   }
-  run.fail("cannot put the " + object_ + " down on " + where + ": " + last_failure);
+  run.fail("cannot put the " + object_ + " down on " + where + ": " + (last_failure.empty() ? "no free spot within reach" : last_failure));
   run.recover();
   return run.outcome();
 }

@@ -25,8 +25,8 @@ class PutDownSkill : public Skill {
   // nothing is free within reach, from before a free spot further along.
   SkillOutcome place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const std::string& where,
                         const sim::Location* location) const;
-  // The outcome once the object is down; nothing when no spot in reach took it (last_failure
-  // says why the last try failed).
+  // The outcome once the object is down; nothing when no spot in reach took it. last_failure
+  // then says why the last try with the arm failed, or stays empty when no spot was free.
   std::optional<SkillOutcome> place_within_reach(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
                                                  std::string& last_failure) const;
   std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface) const;
