@@ -22,8 +22,6 @@
 namespace saycan::cli {
 namespace {
 
-constexpr std::size_t kMissesKept = 40;
-
 // One dialogue to force through: each step's correct answers, and the step the dialogue took.
 struct ForcedDialogue {
   std::string family;
@@ -60,7 +58,7 @@ class Forcer {
       auto& [family_steps, family_top1] = out.by_family[d.family];
       ++family_steps;
       family_top1 += right;
-      if (!right && out.misses.size() < kMissesKept) {
+      if (!right) {
         out.misses.push_back({{"instruction", d.dialogue.instruction}, {"scene", d.dialogue.scene}, {"step", i + 1}, {"chose", chosen},
                               {"expected", std::vector<std::string>(d.accept[i].begin(), d.accept[i].end())}});
       }

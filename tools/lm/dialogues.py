@@ -13,6 +13,7 @@ say (where the objects are is for the value function and the executed steps to f
 import json
 import os
 import random
+from types import SimpleNamespace
 
 import grammar
 from grammar import Alt, Lit, Seq, Words, optional, words
@@ -118,7 +119,7 @@ class Phrases:
         ]
         d += [(f"something {a}", fizzy) for a in fizzy_adj] + [(f"a {a} drink", fizzy) for a in fizzy_adj]
         d += [(f"something {a}", o["lime"]) for a in sour_adj]
-        self.desc = Words(d)
+        self.desc = Words(d, slot=True)  # words for things, as object names are: never reserved
         self.thing = Alt((self.obj_ref, 3.0), (self.desc, 2.0))
 
         # Places.
@@ -136,27 +137,6 @@ class Phrases:
         self.place = Words([(t, name) for name in lx.surfaces + ["trash can"] for t in self.loc[name]], slot=True)
         self.trash = Words([(t, "trash can") for t in self.loc["trash can"]], slot=True)
 
-        # Verbs.
-        self.v_bring = words(*lx.lemmas("fetch", "v"), "grab", "carry", "deliver")
-        self.v_give = words("give me", "hand me", "pass me", "bring me", "get me", "fetch me",
-                            "grab me", "find me", "pass over")
-        self.v_pick = words("pick up", "grab", "take", "lift", "lift up", "grasp", "get hold of",
-                            "pick", "hold", "collect")
-        self.v_find = words(*lx.lemmas("locate", "v"), "find", "look for", "search for", "go find",
-                            "spot", "track down", "seek out")
-        self.v_go = words("go to", "move to", "drive to", "head to", "head over to", "navigate to",
-                          "roll over to", "travel to", "make your way to", "go over to")
-        self.v_put = words(*lx.lemmas("put", "v"), "leave", "drop", "stand")
-        self.v_move = words("move", "take", "carry", "bring", "shift", "transfer", "relocate")
-        self.v_discard = words(*lx.lemmas("discard", "v"), "throw", "get rid of", "dump", "chuck",
-                               "bin", "trash", "junk", "dispose of")
-        self.v_discard_away = words(*[v for v in lx.lemmas("discard", "v") if " " in v],
-                                    "get rid of", "dispose of", "discard", "bin", "trash", "dump")
-        self.v_putdown = words("put down", "set down", "place down", "drop", "let go of", "release", "lay down")
-        self.v_open = words("open", "pull open", "slide open")
-        self.v_close = words(*lx.lemmas("close", "v"), "push closed", "slide shut", "push in")
-        self.v_store = words("put", "place", "store", "stash", "keep", "tuck", "stow", "set")
-
         polite_pre = words("please", "could you", "can you", "would you", "robot,", "hey robot,",
                            "could you please", "would you please", "i'd like you to", "i want you to",
                            "kindly", "go ahead and", "hi,", "okay robot,")
@@ -165,56 +145,88 @@ class Phrases:
         self.pre = optional(polite_pre, 0.35)
         self.post = optional(polite_post, 0.3)
 
-        self._build_families()
+        # A lone request and a clause of a multi-step request are written by separate nodes.
+        self.one = self._clauses(self._verbs())
+        with grammar.written_for("sequence"):
+            self.many = self._clauses(self._verbs())
+        self._build_crowd()
         self._build_top()
 
+    def _verbs(self):
+        lx = self.lx
+        v = SimpleNamespace()
+        v.bring = words(*lx.lemmas("fetch", "v"), "grab", "carry", "deliver")
+        v.fetch = words("fetch", "bring", "retrieve", "go get", "go and get", "go fetch")
+        v.give = words("give me", "hand me", "pass me", "bring me", "get me", "fetch me",
+                       "grab me", "find me", "pass over")
+        v.pick = words("pick up", "grab", "take", "lift", "lift up", "grasp", "get hold of",
+                       "pick", "hold", "collect")
+        v.find = words(*lx.lemmas("locate", "v"), "find", "look for", "search for", "go find",
+                       "spot", "track down", "seek out")
+        v.go = words("go to", "move to", "drive to", "head to", "head over to", "navigate to",
+                     "roll over to", "travel to", "make your way to", "go over to")
+        v.put = words(*lx.lemmas("put", "v"), "leave", "drop", "stand")
+        v.move = words("move", "take", "carry", "bring", "shift", "transfer", "relocate")
+        v.discard = words(*lx.lemmas("discard", "v"), "throw", "get rid of", "dump", "chuck",
+                          "bin", "trash", "junk", "dispose of")
+        v.discard_away = words(*[w for w in lx.lemmas("discard", "v") if " " in w],
+                               "get rid of", "dispose of", "discard", "bin", "trash", "dump")
+        v.putdown = words("put down", "set down", "place down", "drop", "let go of", "release", "lay down")
+        v.open = words("open", "pull open", "slide open")
+        v.close = words(*lx.lemmas("close", "v"), "push closed", "slide shut", "push in")
+        v.store = words("put", "place", "store", "stash", "keep", "tuck", "stow", "set")
+        return v
+
     # ----- clauses: one request each ---------------------------------------------------------
-    def _build_families(self):
+    def _clauses(self, v):
+        """The clauses, each one request, and the requests made of a few, written with the
+        verbs `v`."""
         thing, obj_ref, obj_the = self.thing, self.obj_ref, self.obj_the
         me = words("to me", "over to me", "over here", "here", "to me here", "my way")
 
         give_imp = Alt(
-            (Seq(self.v_give, thing, build=_goal("bring", 1, extra=("user", 1))), 4.0),
-            Seq(self.v_bring, thing, me, build=_goal("bring", 1, extra=("user", 1))),
+            (Seq(v.give, thing, build=_goal("bring", 1, extra=("user", 1))), 4.0),
+            Seq(v.bring, thing, me, build=_goal("bring", 1, extra=("user", 1))),
+            Seq(v.fetch, thing, build=_goal("bring", 1, extra=("user", 1))),
         )
         give_ask = Seq(words("can i have", "could i have", "can i get", "could i get", "may i have",
                              "i would like", "i'd like", "i want", "i need", "let me have", "i'll have"),
                        thing, build=_goal("bring", 1, extra=("user", 1)))
         give = Alt((give_imp, 2.0), give_ask)
-        pick = Seq(self.v_pick, obj_ref, build=_goal("hold", 1))
-        find = Seq(self.v_find, obj_ref, build=_goal("find", 1))
+        pick = Seq(v.pick, obj_ref, build=_goal("hold", 1))
+        find = Seq(v.find, obj_ref, build=_goal("find", 1))
         go_loc = Words([(t, name) for name in self.lx.surfaces + ["trash can"] for t in self.loc[name]]
                        + [("the user", "user"), ("the person", "user"), ("me", "user")], slot=True)
-        go = Alt(Seq(self.v_go, go_loc, build=_goal("goto", 1)),
+        go = Alt(Seq(v.go, go_loc, build=_goal("goto", 1)),
                  Words([("come here", [("goto", "user")]), ("come over here", [("goto", "user")]),
                         ("come to me", [("goto", "user")])]))
         move = Alt(
-            Seq(self.v_move, obj_ref, words("to", "over to", "onto"), self.surface,
+            Seq(v.move, obj_ref, words("to", "over to", "onto"), self.surface,
                 build=lambda m: [("bring", m[1], m[3], 1)]),
-            Seq(self.v_put, obj_ref, words("on", "onto", "on top of"), self.surface,
+            Seq(v.put, obj_ref, words("on", "onto", "on top of"), self.surface,
                 build=lambda m: [("bring", m[1], m[3], 1)]),
         )
         throw = Alt(
-            (Seq(self.v_discard_away, obj_ref, build=lambda m: [("bring", m[1], "trash can", 1)]), 2.0),
+            (Seq(v.discard_away, obj_ref, build=lambda m: [("bring", m[1], "trash can", 1)]), 2.0),
             Seq(words("throw", "toss", "chuck"), obj_ref, words("away", "out"),
                 build=lambda m: [("bring", m[1], "trash can", 1)]),
             Seq(words("put", "throw", "toss", "drop", "place"), obj_ref, words("in", "into"), self.trash,
                 build=lambda m: [("bring", m[1], "trash can", 1)]),
         )
-        drawer_put = Seq(self.v_store, obj_ref, words("in the drawer", "into the drawer", "inside the drawer",
+        drawer_put = Seq(v.store, obj_ref, words("in the drawer", "into the drawer", "inside the drawer",
                                                       "away in the drawer"),
                          build=lambda m: [("bring", m[1], "drawer", 1)])
         from_drawer = words("from the drawer", "out of the drawer", "from inside the drawer")
         drawer_take = Alt(
             Seq(words("take", "get", "pull", "grab"), obj_the, from_drawer, build=lambda m: [("in_drawer", m[1]), ("hold", m[1])]),
-            Seq(self.v_give, obj_the, from_drawer, build=lambda m: [("in_drawer", m[1]), ("bring", m[1], "user", 1)]),
+            Seq(v.give, obj_the, from_drawer, build=lambda m: [("in_drawer", m[1]), ("bring", m[1], "user", 1)]),
             Seq(words("take", "get", "bring"), obj_the, from_drawer, words("to", "over to"), self.place,
                 build=lambda m: [("in_drawer", m[1]), ("bring", m[1], m[4], 1)]),
         )
-        drawer_open = Seq(self.v_open, words("the drawer"), build=lambda m: [("open",)])
-        drawer_close = Seq(self.v_close, words("the drawer"), build=lambda m: [("close",)])
+        drawer_open = Seq(v.open, words("the drawer"), build=lambda m: [("open",)])
+        drawer_close = Seq(v.close, words("the drawer"), build=lambda m: [("close",)])
         held = Alt(
-            Seq(self.v_putdown, Lit("it"), build=lambda m: [("held_to", None)]),
+            Seq(v.putdown, Lit("it"), build=lambda m: [("held_to", None)]),
             Seq(words("put it down", "set it down", "drop it", "let go of it", "let it go"),
                 build=lambda m: [("held_to", None)]),
             Seq(words("put it", "place it", "set it", "leave it"), words("on", "onto"), self.surface,
@@ -227,7 +239,7 @@ class Phrases:
                 build=lambda m: [("held_to", "drawer")]),
         )
         held_named = Alt(
-            Seq(self.v_putdown, obj_the, build=lambda m: [("held_named", m[1]), ("held_to", None)]),
+            Seq(v.putdown, obj_the, build=lambda m: [("held_named", m[1]), ("held_to", None)]),
             Seq(words("put", "set", "lay", "place"), obj_the, words("down"),
                 build=lambda m: [("held_named", m[1]), ("held_to", None)]),
         )
@@ -236,33 +248,37 @@ class Phrases:
         # scene where it holds it.
         it = Alt((words("it", "them"), 2.0), words("this", "that"))
         held_it = Alt(
-            Seq(self.v_move, it, words("to", "over to", "onto"), self.surface, build=lambda m: [("held_to", m[3])]),
-            Seq(self.v_put, it, words("on", "onto", "on top of", "down on"), self.surface,
+            Seq(v.move, it, words("to", "over to", "onto"), self.surface, build=lambda m: [("held_to", m[3])]),
+            Seq(v.put, it, words("on", "onto", "on top of", "down on"), self.surface,
                 build=lambda m: [("held_to", m[3])]),
             Seq(words("put", "set", "lay", "place"), it, words("down"), build=lambda m: [("held_to", None)]),
             Seq(words("give", "hand", "pass", "bring", "carry", "take"), it,
                 words("to me", "over to me", "to the user", "to the person", "here", "over here", "over"),
                 build=lambda m: [("held_to", "user")]),
-            Seq(self.v_discard, it, optional(words("away", "out")), build=lambda m: [("held_to", "trash can")]),
+            Seq(v.discard, it, optional(words("away", "out")), build=lambda m: [("held_to", "trash can")]),
             Seq(words("put", "throw", "toss", "drop"), it, words("in", "into"), self.trash,
                 build=lambda m: [("held_to", "trash can")]),
-            Seq(self.v_store, it, words("in the drawer", "into the drawer", "inside the drawer"),
+            Seq(v.store, it, words("in the drawer", "into the drawer", "inside the drawer"),
                 build=lambda m: [("held_to", "drawer")]),
         )
         pick_it = Seq(words("pick", "grab", "take", "lift", "grasp", "get", "collect"), it,
                       optional(words("up")), build=lambda m: [("pick_found",)])
         and_ = words("and", "and then", ", then", "then", ",", ", and", "and also")
         # One object, then what to do with it: "lift the apple and put it on the table".
-        self.then_it = Alt(
-            (Seq(Alt(pick, drawer_take), and_, held_it, build=_concat), 3.0),
+        # Where the object is, said on the way: "take the apple off the table".
+        src = words("from", "off", "off of", "sitting on", "that is on", "lying on")
+        pick_from = Seq(v.pick, obj_the, src, self.place, build=lambda m: [("at_place", m[1], m[3]), ("hold", m[1])])
+        then_it = Alt(
+            (Seq(Alt(pick, drawer_take, pick_from), and_, held_it, build=_concat), 3.0),
             Seq(find, and_, pick_it, build=_concat),
             Seq(find, and_, pick_it, and_, held_it, build=_concat),
+            Seq(find, and_, held_it, build=lambda m: m[0] + [("pick_found",)] + m[2]),
         )
 
-        self.drawer_then = Seq(drawer_take, and_, held_it, build=_concat)
-        self.open_and_put = Seq(drawer_open, and_, self.v_store, obj_ref,
-                                words("in it", "inside it", "inside", "in there", "into it"),
-                                build=lambda m: m[0] + [("bring", m[3], "drawer", 1)])
+        drawer_then = Seq(drawer_take, and_, held_it, build=_concat)
+        open_and_put = Seq(drawer_open, and_, v.store, obj_ref,
+                           words("in it", "inside it", "inside", "in there", "into it"),
+                           build=lambda m: m[0] + [("bring", m[3], "drawer", 1)])
 
         # Two objects at once: "chuck out the apple and the lime".
         pair = Seq(obj_the, words("and", "and also", "as well as", "along with", "plus"), obj_the,
@@ -271,34 +287,38 @@ class Phrases:
 
         def both(dest_at):
             return lambda m: [("distinct", *m[1]), ("bring", m[1][0], dest_at(m), 1), ("bring", m[1][1], dest_at(m), 1)]
-        self.pairs = Alt(
-            Seq(self.v_discard_away, pair, build=both(lambda m: "trash can")),
-            Seq(self.v_put, pair, words("on", "onto", "on top of"), self.surface, build=both(lambda m: m[3])),
-            Seq(self.v_move, pair, words("to", "over to", "onto"), self.surface, build=both(lambda m: m[3])),
-            Seq(self.v_store, pair, words("in the drawer", "into the drawer", "inside the drawer"),
+        pairs = Alt(
+            Seq(v.discard_away, pair, build=both(lambda m: "trash can")),
+            Seq(v.put, pair, words("on", "onto", "on top of"), self.surface, build=both(lambda m: m[3])),
+            Seq(v.move, pair, words("to", "over to", "onto"), self.surface, build=both(lambda m: m[3])),
+            Seq(v.store, pair, words("in the drawer", "into the drawer", "inside the drawer"),
                 build=both(lambda m: "drawer")),
-            Seq(self.v_give, things, build=both(lambda m: "user")),
-            Seq(self.v_move, obj_the, words("to", "over to", "onto"), self.surface, words("and", "and then"),
+            Seq(v.give, things, build=both(lambda m: "user")),
+            Seq(v.move, obj_the, words("to", "over to", "onto"), self.surface, words("and", "and then"),
                 obj_the, words("to", "over to", "onto"), self.surface,
                 build=lambda m: [("distinct", m[1], m[5]), ("bring", m[1], m[3], 1), ("bring", m[5], m[7], 1)]),
         )
 
-        # Where the object is, said on the way: "move the apple from the table to the counter".
-        src = words("from", "off", "off of", "sitting on", "that is on", "lying on")
-        self.move_from = Alt(
-            Seq(self.v_move, obj_the, src, self.place, words("to", "over to", "onto"), self.surface,
+        # The same, then where it goes: "move the apple from the table to the counter".
+        move_from = Alt(
+            Seq(v.move, obj_the, src, self.place, words("to", "over to", "onto"), self.surface,
                 build=lambda m: [("at_place", m[1], m[3]), ("bring", m[1], m[5], 1)]),
-            Seq(self.v_discard_away, obj_the, src, self.place,
+            Seq(v.discard_away, obj_the, src, self.place,
                 build=lambda m: [("at_place", m[1], m[3]), ("bring", m[1], "trash can", 1)]),
-            Seq(self.v_give, obj_the, src, self.place,
+            Seq(v.give, obj_the, src, self.place,
                 build=lambda m: [("at_place", m[1], m[3]), ("bring", m[1], "user", 1)]),
         )
 
-        self.clause = {
+        clause = {
             "give": give, "give_imp": give_imp, "give_ask": give_ask, "pick": pick, "find": find, "go": go, "move": move, "throw": throw,
             "drawer_put": drawer_put, "drawer_take": drawer_take, "open": drawer_open,
             "close": drawer_close, "held": Alt((held, 2.0), held_it), "held_named": held_named,
         }
+        return SimpleNamespace(clause=clause, then_it=then_it, drawer_then=drawer_then, open_and_put=open_and_put,
+                               pairs=pairs, move_from=move_from, v=v)
+
+    def _build_crowd(self):
+        obj_the = self.obj_the
 
         # Needs stated the way people say them.
         hungry = self.lx.similar_adjectives("hungry")
@@ -356,7 +376,8 @@ class Phrases:
     def _build_top(self):
         """The whole grammar of each family's instructions. Polite wrappers go around
         imperative requests only ("could you ..."); requests phrased as asks stand alone."""
-        c = self.clause
+        one, many = self.one, self.many
+        c = one.clause
 
         def wrapped(node, ask=None):
             top = Seq(self.pre, node, self.post)
@@ -368,16 +389,16 @@ class Phrases:
                                build=lambda m: m[0] + [("close",)])
         self.top = {
             "nl_single": wrapped(Alt(c["pick"], c["find"], c["go"], c["open"], c["close"], (c["held_named"], 0.5))),
-            "nl_nouns": wrapped(Alt((Seq(self.v_give, self.desc, build=_goal("bring", 1, extra=("user", 1))), 3.0),
+            "nl_nouns": wrapped(Alt((Seq(one.v.give, self.desc, build=_goal("bring", 1, extra=("user", 1))), 3.0),
                                     c["give_imp"]), nouns_ask),
-            "nl_verbs": wrapped(Alt(c["throw"], c["move"], c["give_imp"], self.move_from), c["give_ask"]),
-            "structured": wrapped(Alt((self._sequence(2), 2.0), self.then_it)),
-            "long_horizon": wrapped(Alt((self._sequence(3), 2.0), self._sequence(4), self._counted(), self.pairs)),
+            "nl_verbs": wrapped(Alt(c["throw"], c["move"], c["give_imp"], one.move_from), c["give_ask"]),
+            "structured": wrapped(Alt((self._sequence(2), 2.0), many.then_it)),
+            "long_horizon": wrapped(Alt((self._sequence(3), 2.0), self._sequence(4), self._counted(), many.pairs)),
             "embodiment": wrapped(Alt((c["held"], 3.0), c["give_imp"], c["throw"], c["move"], c["drawer_put"]),
                                   c["give_ask"]),
             "crowd": self.crowd,
             "drawer": wrapped(Alt(c["drawer_put"], c["drawer_take"], c["open"], c["close"], drawer_and_close,
-                                  self.drawer_then, self.open_and_put)),
+                                  one.drawer_then, one.open_and_put)),
         }
 
     def instruction(self, family, rng):
@@ -387,9 +408,9 @@ class Phrases:
         return self.top[family].sample(rng)
 
     def _sequence(self, n):
-        c = self.clause
+        c = self.many.clause
         parts = [c["give"], c["pick"], c["go"], c["move"], c["throw"], c["drawer_put"], c["find"],
-                 (self.then_it, 2.0), self.move_from, c["open"], c["close"]]
+                 (self.many.then_it, 2.0), self.many.move_from, c["open"], c["close"]]
         first = Alt(*parts)
         join = words("and then", "then", ", then", "and", ", and after that", ". after that,",
                      ", next", ". then", "and afterwards", ", followed by")
@@ -690,7 +711,7 @@ class Generator:
 
     def _scene(self, family, goals):
         rng = self.rng
-        needs_held = any(g[0] in ("held_to", "held_named") for g in goals)
+        needs_held = goals[0][0] in ("held_to", "held_named")
         scene = {"robot_at": rng.choice(self.lx.locations), "holding": None,
                  "drawer": "open" if rng.random() < 0.25 else "closed", "objects": {}}
         named = [g[1] for g in goals if g[0] == "held_named"]
@@ -717,7 +738,9 @@ class Generator:
         while True:
             fam = family or rng.choices(list(self.FAMILY_WEIGHTS), list(self.FAMILY_WEIGHTS.values()))[0]
             text, goals = self.phrases.instruction(fam, rng)
-            needs_held = any(g[0] in ("held_to",) for g in goals) and not any(g[0] == "held_named" for g in goals)
+            # Only a request that starts with what the robot already holds needs something held:
+            # in "lift the apple and put it down" the apple is what "it" names.
+            needs_held = goals[0][0] == "held_to"
             show_scene = needs_held or fam == "embodiment" or rng.random() < 0.7
             if needs_held and rng.random() < 0.15:
                 show_scene = False  # the planner may not say what is held: any object can be meant

@@ -4,6 +4,7 @@ decide whether any given sentence is an instance of a template (see check_contam
 
 A node samples (text, meaning); Seq combines the meanings of its parts with a function.
 """
+import contextlib
 import hashlib
 import re
 
@@ -42,6 +43,22 @@ _reserved = set()
 node_sizes = {}
 
 
+# The context the nodes built now are written for (see written_for).
+_context = [""]
+
+
+@contextlib.contextmanager
+def written_for(name):
+    """Nodes built inside are keyed apart from nodes of the same phrases built elsewhere, so
+    that a phrase reserved in one context (a lone request) stays in another (a clause of a
+    multi-step request) unless that context needs it reserved too."""
+    _context.append(name)
+    try:
+        yield
+    finally:
+        _context.pop()
+
+
 def reserve(pairs):
     """Takes these (node key, phrase) leaves out of every Words node built from now on."""
     _reserved.clear()
@@ -58,7 +75,8 @@ class Words(Node):
     def __init__(self, leaves, slot=False):
         leaves = list(leaves)
         self.slot = slot
-        self.key = hashlib.sha1("|".join(sorted(normalise(t) for t, _ in leaves)).encode()).hexdigest()[:10]
+        salt = _context[-1] + "#" if _context[-1] else ""
+        self.key = hashlib.sha1((salt + "|".join(sorted(normalise(t) for t, _ in leaves))).encode()).hexdigest()[:10]
         if not slot:
             node_sizes[self.key] = len(leaves)
             leaves = [(t, m) for t, m in leaves if (self.key, normalise(t).strip()) not in _reserved]

@@ -140,12 +140,15 @@ def main():
                              {"params": no_decay, "weight_decay": 0.0}], lr=args.lr, betas=(0.9, 0.95))
     warmup = 50
 
+    cool = int(args.steps * 0.8)
+
     def lr_at(step):
-        # Linear warm-up, then 1/sqrt decay: the rate never depends on the number of steps,
-        # so the checkpoint after k steps of a longer run is the model of a k-step run.
+        # Linear warm-up, 1/sqrt decay, then down to zero over the last fifth of the steps:
+        # the cool-down settles the weights that the large steps before leave noisy.
         if step < warmup:
             return args.lr * (step + 1) / warmup
-        return args.lr * math.sqrt(warmup / (step + 1))
+        rate = args.lr * math.sqrt(warmup / (min(step, cool) + 1))
+        return rate * (args.steps - step) / (args.steps - cool) if step >= cool else rate
 
     robot_vocab = torch.from_numpy(np.unique(tokens[:, 1:][masks[:, 1:].astype(bool)])).long()
     print(f"train: the Robot lines use {len(robot_vocab)} distinct tokens", flush=True)
