@@ -99,6 +99,20 @@ TEST_F(SkillFamilies, WhatIsPlacedInTheDrawerCanBeTakenOutWhenItIsOpen) {
   }
 }
 
+TEST_F(SkillFamilies, ARoundObjectAmongOthersOnTheFarCounterIsPickedUp) {
+  // Wherever the lime is set down among the cans and bags, one of the ways a hand can close
+  // on a sphere goes straight down clear of them.
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    kitchen_ = std::make_unique<sim::Kitchen>(shipped_robot(), shipped_scene(), seed);
+    kitchen_->place("lime", "far counter");
+    for (const std::string step : {"find a lime", "pick up the lime"}) {
+      const auto r = run(step);
+      ASSERT_TRUE(r.ok) << step << ": " << r.reason;
+    }
+  }
+}
+
 TEST_F(SkillFamilies, PickFailsWithTheHandFull) {
   ASSERT_TRUE(run("find a coke can").ok);
   ASSERT_TRUE(run("pick up the coke can").ok);
