@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include <vector>
+
 namespace saycan::sim {
 
 Eigen::Isometry3d top_down_pose(const Eigen::Vector3d& point, double yaw);
@@ -19,5 +21,11 @@ double grasp_depth(const SceneObject& object);
 // The grasp of `object` standing at `pose` whose yaw is nearest `heading` (the robot's, so
 // that the wrist does not twist more than it must).
 Eigen::Isometry3d top_down_grasp(const SceneObject& object, const Eigen::Isometry3d& pose, double heading);
+
+// Every top-down grasp that holds `object` as top_down_grasp's does, that one first: the
+// grasp turned half a turn about the vertical (the fingers are symmetric, the arm
+// configuration is not), and for a round shape, as wide every way, the quarter turns too,
+// which close the fingers along the other axis, clear of a neighbour beside it.
+std::vector<Eigen::Isometry3d> top_down_grasps(const SceneObject& object, const Eigen::Isometry3d& pose, double heading);
 
 }  // namespace saycan::sim

@@ -4,10 +4,8 @@
 #include "skills/execution.hpp"
 
 #include <iomanip>
-#include <numbers>
 #include <optional>
 #include <sstream>
-#include <vector>
 
 namespace saycan::skills {
 namespace {
@@ -53,19 +51,11 @@ SkillOutcome PickSkill::execute(sim::Kitchen& kitchen) const {
     return run.fail(why.str());
   }
 
-  // The fingers are symmetric: the grasp turned half a turn about the vertical is the same
-  // grasp from another arm configuration, which may go straight down where the first cannot.
-  // An upright cylinder or a sphere is as wide every way, so a quarter turn, closing the
-  // fingers along the other axis, is a grasp too: the one clear of a neighbour beside it.
-  const Eigen::Isometry3d first = sim::top_down_grasp(object, pose, sim.state().base.theta);
-  const Eigen::Vector3d centre = first.translation();
-  const bool round = object.shape.kind == sim::Shape::Kind::Cylinder || object.shape.kind == sim::Shape::Kind::Sphere;
-  std::vector<double> turns{0.0, std::numbers::pi};
-  if (round) turns.insert(turns.end(), {std::numbers::pi / 2, -std::numbers::pi / 2});
+  // Another arm configuration, or the fingers along the other axis, may go straight down
+  // where the first grasp cannot.
   std::string failure;
   std::optional<Eigen::Isometry3d> grasp;
-  for (const double turn : turns) {
-    const Eigen::Isometry3d g = Eigen::Translation3d(centre) * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(-centre) * first;
+  for (const Eigen::Isometry3d& g : sim::top_down_grasps(object, pose, sim.state().base.theta)) {
     const auto there = sim.move_arm_to_pose(Eigen::Translation3d(0, 0, kApproachDistance) * g);
     if (!there.ok) {
       if (failure.empty()) failure = "cannot bring the gripper above the " + object_ + ": " + there.reason;
