@@ -712,8 +712,12 @@ class Generator:
     def _scene(self, family, goals):
         rng = self.rng
         needs_held = goals[0][0] in ("held_to", "held_named")
-        scene = {"robot_at": rng.choice(self.lx.locations), "holding": None,
-                 "drawer": "open" if rng.random() < 0.25 else "closed", "objects": {}}
+        # The robot is often where the kitchen starts it, and a drawer is asked closed when it is
+        # open: both as a user meets them, so the model learns to read the Scene line there too.
+        at = self.lx.start if rng.random() < 0.4 else rng.choice(self.lx.locations)
+        p_open = 0.8 if goals[0][0] == "close" else 0.25
+        scene = {"robot_at": at, "holding": None,
+                 "drawer": "open" if rng.random() < p_open else "closed", "objects": {}}
         named = [g[1] for g in goals if g[0] == "held_named"]
         if needs_held:
             scene["holding"] = next(iter(named[0])) if named else rng.choice(self.lx.objects)

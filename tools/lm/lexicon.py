@@ -52,6 +52,7 @@ class Lexicon:
         self.locations = [l["name"] for l in scene["locations"]]
         self.surfaces = [l["name"] for l in scene["locations"] if "surface" in l]
         self.drawer_location = scene["drawers"][0]["location"] if scene.get("drawers") else None
+        self.start = scene.get("start", self.locations[0])
         self.wn = wordnet or WordNet()
         self._check()
 
