@@ -204,18 +204,24 @@ bool Kitchen::place_object(const SceneObject& object, const std::string& place, 
       location = &loc;
     }
   }
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const bool box = object.shape.kind == Shape::Kind::Box;
+  const double r = footprint_radius(object);
+  // On a surface a box stands at any heading, and only its footprint's circle is known clear.
+  double heading = 2.0 * std::numbers::pi * unit(rng_);
+  Eigen::Vector2d half = Eigen::Vector2d::Constant(r);
   Surface drawer_front;
   for (const auto& d : scene().drawers()) {
     if (d.name != place) continue;
-    drawer_front = d.front(footprint_radius(object));
+    if (box) heading = d.lying_heading(object.shape);
+    half = object.footprint(heading);
+    drawer_front = d.front(half);
     surface = &drawer_front;
     const Eigen::Vector3d slide = d.axis * drawer_opening(d.name);
     shift = slide.head<2>();
     lift = slide.z();
   }
   if (surface == nullptr) return false;
-  const double r = footprint_radius(object);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<std::string> neighbours;
   for (const auto& o : scene().objects()) {
     if (o.name != object.name && world().has_obstacle(o.name) && place_of(o.name) == place) neighbours.push_back(o.name);
@@ -227,12 +233,12 @@ bool Kitchen::place_object(const SceneObject& object, const std::string& place, 
       const double angle = 2.0 * std::numbers::pi * unit(rng_);
       xy = world().obstacle_pose(n).translation().head<2>() + (r + footprint_radius(scene().object(n)) + 0.01 + 0.04 * unit(rng_)) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
     } else {
-      xy = Eigen::Vector2d(surface->min.x() + r + (surface->max.x() - surface->min.x() - 2 * r) * unit(rng_),
-                           surface->min.y() + r + (surface->max.y() - surface->min.y() - 2 * r) * unit(rng_)) + shift;
+      xy = Eigen::Vector2d(surface->min.x() + half.x() + (surface->max.x() - surface->min.x() - 2 * half.x()) * unit(rng_),
+                           surface->min.y() + half.y() + (surface->max.y() - surface->min.y() - 2 * half.y()) * unit(rng_)) + shift;
     }
     Surface shifted = *surface;
-    shifted.min += shift + Eigen::Vector2d::Constant(r);
-    shifted.max += shift - Eigen::Vector2d::Constant(r);
+    shifted.min += shift + half;
+    shifted.max += shift - half;
     if (!shifted.contains(xy)) continue;
     if (within_easy_reach && location) {
       const BasePose base = scene().approach_pose(*location, xy);
@@ -246,7 +252,7 @@ bool Kitchen::place_object(const SceneObject& object, const std::string& place, 
     if (!free) continue;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), surface->height + lift + 0.5 * object.height() + 1e-3);
-    if (object.shape.kind == Shape::Kind::Box) pose.linear() = Eigen::AngleAxisd(2.0 * std::numbers::pi * unit(rng_), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (box) pose.linear() = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     world().set_obstacle_pose(object.name, pose);
     return true;
   }

@@ -5,6 +5,7 @@
 #include "skills/pick_skill.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace saycan::skills {
 namespace {
@@ -35,15 +36,29 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   if (!here) return run.fail("the robot is at no place where things can be put down");
   const auto& location = kitchen.scene().location(*here);
 
+  const auto& object = kitchen.scene().object(object_);
+  const Eigen::Matrix3d held_orientation = kitchen.world().held_pose(sim.state()).linear();
   if (const auto* drawer = kitchen.drawer_at(*here); drawer && kitchen.drawer_open(drawer->name)) {
-    sim::Surface inside = drawer->front(footprint(kitchen.scene().object(object_)));
+    // A box goes in as the kitchen lays one there, turned about the vertical by the wrist.
+    Placement placement{held_orientation, Eigen::Vector2d::Constant(footprint(object))};
+    if (object.shape.kind == sim::Shape::Kind::Box) {
+      const double heading = std::atan2(held_orientation(1, 0), held_orientation(0, 0));
+      const double lying = drawer->lying_heading(object.shape);
+      const double turn = std::remainder(lying - heading, std::numbers::pi);
+      placement.orientation = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * held_orientation;
+      placement.half = object.footprint(lying);
+    }
+    sim::Surface inside = drawer->front(placement.half);
     const Eigen::Vector3d slide = drawer->axis * kitchen.drawer_opening(drawer->name);
     inside.min += slide.head<2>();
     inside.max += slide.head<2>();
     inside.height += slide.z();
-    return place_on(kitchen, run, inside, "the " + drawer->name, nullptr);
+    return place_on(kitchen, run, inside, placement, "the " + drawer->name, nullptr);
   }
-  if (location.surface) return place_on(kitchen, run, *location.surface, "the " + location.name, &location);
+  if (location.surface) {
+    const Placement placement{held_orientation, Eigen::Vector2d::Constant(footprint(object))};
+    return place_on(kitchen, run, *location.surface, placement, "the " + location.name, &location);
+  }
   if (!location.release) return run.fail("there is nowhere to put the " + object_ + " down at the " + location.name);
 
   // Into a hand or a bin: the object is let go where the location says.
@@ -61,20 +76,20 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   return run.outcome();
 }
 
-SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const std::string& where,
-                                    const sim::Location* location) const {
+SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const Placement& placement,
+                                    const std::string& where, const sim::Location* location) const {
   std::string last_failure;
-  const auto placed = place_within_reach(kitchen, run, surface, last_failure);
+  const auto placed = place_within_reach(kitchen, run, surface, placement, last_failure);
   if (placed) return *placed;
   // Nothing free within reach where the robot stands (a cluttered front row): it slides along
   // the surface to stand before a free spot, and tries once more.
   if (location && last_failure.empty()) {
-    if (const auto spot = free_spot(kitchen, surface)) {
+    if (const auto spot = free_spot(kitchen, surface, placement)) {
       if (!run.navigate(kitchen.scene().approach_pose(*location, *spot), "cannot move along the " + location->name)) {
         run.recover();
         return run.outcome();
       }
-      if (const auto again = place_within_reach(kitchen, run, surface, last_failure)) return *again;
+      if (const auto again = place_within_reach(kitchen, run, surface, placement, last_failure)) return *again;
     }
   }
   run.fail("cannot put the " + object_ + " down on " + where + ": " + (last_failure.empty() ? "no free spot within reach" : last_failure));
@@ -91,31 +106,28 @@ std::vector<std::pair<Eigen::Vector2d, double>> PutDownSkill::others_on(sim::Kit
 }
 
 bool PutDownSkill::clear_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others, const sim::Surface& surface,
-                            const Eigen::Vector2d& xy, double radius) {
-  if (xy.x() < surface.min.x() + radius || xy.x() > surface.max.x() - radius || xy.y() < surface.min.y() + radius ||
-      xy.y() > surface.max.y() - radius) {
-    return false;
-  }
+                            const Eigen::Vector2d& xy, const Eigen::Vector2d& half, double radius) {
+  if ((xy.array() < surface.min.array() + half.array()).any() || (xy.array() > surface.max.array() - half.array()).any()) return false;
   for (const auto& [p, r] : others) {
     if ((p - xy).norm() <= r + radius + kSpotClearance) return false;
   }
   return true;
 }
 
-std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, const sim::Surface& surface) const {
+std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, const sim::Surface& surface, const Placement& placement) const {
   const double radius = footprint(kitchen.scene().object(object_));
   const auto others = others_on(kitchen);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int sample = 0; sample < kSpotSamples; ++sample) {
     const Eigen::Vector2d xy(surface.min.x() + (surface.max.x() - surface.min.x()) * unit(kitchen.rng()),
                              surface.min.y() + (surface.max.y() - surface.min.y()) * unit(kitchen.rng()));
-    if (clear_at(others, surface, xy, radius)) return xy;
+    if (clear_at(others, surface, xy, placement.half, radius)) return xy;
   }
   return std::nullopt;
 }
 
 std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
-                                                             std::string& last_failure) const {
+                                                             const Placement& placement, std::string& last_failure) const {
   auto& sim = kitchen.sim();
   auto& world = kitchen.world();
   const auto& object = kitchen.scene().object(object_);
@@ -135,11 +147,12 @@ std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitch
     const double angle = sim.state().base.theta + (unit(kitchen.rng()) - 0.5) * 2.4;
     const double distance = kNearestSpot + (kComfortReach - kNearestSpot) * std::sqrt(unit(kitchen.rng()));
     const Eigen::Vector2d xy = shoulder + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-    if (!clear_at(others, surface, xy, radius)) continue;
+    if (!clear_at(others, surface, xy, placement.half, radius)) continue;
     ++attempts;
 
     const Eigen::Vector3d spot(xy.x(), xy.y(), surface.height + 0.5 * object.height() + 2e-3);
-    Eigen::Isometry3d target = held_pose;
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    target.linear() = placement.orientation;
     target.translation() = spot;
     const Eigen::Isometry3d place = target * tool_from_object;
     const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, kApproachDistance) * place;

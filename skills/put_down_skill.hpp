@@ -21,19 +21,25 @@ class PutDownSkill : public Skill {
   bool apply_ideal(sim::SymbolicState& state) const override;
 
  private:
+  // How the object is set down: its orientation in the world, and the half-extents of its
+  // footprint along the world's x and y that must stay on the surface.
+  struct Placement {
+    Eigen::Matrix3d orientation;
+    Eigen::Vector2d half;
+  };
   // On `surface`, from where the robot stands; at a location's surface (not in a drawer), when
   // nothing is free within reach, from before a free spot further along.
-  SkillOutcome place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const std::string& where,
-                        const sim::Location* location) const;
+  SkillOutcome place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const Placement& placement,
+                        const std::string& where, const sim::Location* location) const;
   // The outcome once the object is down; nothing when no spot in reach took it. last_failure
   // then says why the last try with the arm failed, or stays empty when no spot was free.
   std::optional<SkillOutcome> place_within_reach(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
-                                                 std::string& last_failure) const;
-  std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface) const;
+                                                 const Placement& placement, std::string& last_failure) const;
+  std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface, const Placement& placement) const;
   // Where the other objects stand, with their footprint radii.
   std::vector<std::pair<Eigen::Vector2d, double>> others_on(sim::Kitchen& kitchen) const;
   static bool clear_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others, const sim::Surface& surface,
-                       const Eigen::Vector2d& xy, double radius);
+                       const Eigen::Vector2d& xy, const Eigen::Vector2d& half, double radius);
 
   std::string object_;
   KitchenLayout layout_;

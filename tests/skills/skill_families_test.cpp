@@ -86,7 +86,7 @@ TEST_F(SkillFamilies, PutDownSlidesAlongACrowdedCounterToAFreeSpot) {
 }
 
 TEST_F(SkillFamilies, WhatIsPlacedInTheDrawerCanBeTakenOutWhenItIsOpen) {
-  for (const char* object : {"rice chips", "energy bar", "apple"}) {
+  for (const char* object : {"rice chips", "energy bar", "apple", "jalapeno chips", "kettle chips", "water bottle"}) {
     SCOPED_TRACE(object);
     SetUp();
     kitchen_->set_drawer_opening("drawer", shipped_scene().drawers().front().travel);
@@ -95,6 +95,26 @@ TEST_F(SkillFamilies, WhatIsPlacedInTheDrawerCanBeTakenOutWhenItIsOpen) {
     for (const std::string& step : {"find " + skills::with_article(object), "pick up the " + std::string(object)}) {
       const auto r = run(step);
       ASSERT_TRUE(r.ok) << step << ": " << r.reason;
+    }
+  }
+}
+
+TEST_F(SkillFamilies, ATallThingGoesIntoTheDrawerAndComesBackOut) {
+  // The bags and the bottle stand nearly as tall as the space under the counter top: the hand
+  // must stay in front of it, going in as coming out, from any kitchen.
+  for (const char* object : {"jalapeno chips", "kettle chips", "water bottle"}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      SCOPED_TRACE(std::string(object) + ", seed " + std::to_string(seed));
+      kitchen_ = std::make_unique<sim::Kitchen>(shipped_robot(), shipped_scene(), seed);
+      const std::string found = "find " + skills::with_article(object), pick = "pick up the " + std::string(object);
+      for (const std::string& step : {std::string("open the drawer"), found, pick, std::string("go to the close counter"),
+                                      "put down the " + std::string(object), std::string("go to the table"), found, pick}) {
+        const auto r = run(step);
+        ASSERT_TRUE(r.ok) << step << ": " << r.reason;
+        if (step.starts_with("put down")) {
+          EXPECT_EQ(kitchen_->place_of(object), "drawer");
+        }
+      }
     }
   }
 }
