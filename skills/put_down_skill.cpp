@@ -37,15 +37,14 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   const auto& location = kitchen.scene().location(*here);
 
   const auto& object = kitchen.scene().object(object_);
-  const Eigen::Matrix3d held_orientation = kitchen.world().held_pose(sim.state()).linear();
+  Placement placement{kitchen.world().held_pose(sim.state()).linear(), Eigen::Vector2d::Constant(footprint(object))};
   if (const auto* drawer = kitchen.drawer_at(*here); drawer && kitchen.drawer_open(drawer->name)) {
     // A box goes in as the kitchen lays one there, turned about the vertical by the wrist.
-    Placement placement{held_orientation, Eigen::Vector2d::Constant(footprint(object))};
     if (object.shape.kind == sim::Shape::Kind::Box) {
-      const double heading = std::atan2(held_orientation(1, 0), held_orientation(0, 0));
+      const Eigen::Matrix3d held = placement.orientation;
       const double lying = drawer->lying_heading(object.shape);
-      const double turn = std::remainder(lying - heading, std::numbers::pi);
-      placement.orientation = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * held_orientation;
+      const double turn = std::remainder(lying - std::atan2(held(1, 0), held(0, 0)), std::numbers::pi);
+      placement.orientation = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * held;
       placement.half = object.footprint(lying);
     }
     sim::Surface inside = drawer->front(placement.half);
@@ -55,10 +54,7 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
     inside.height += slide.z();
     return place_on(kitchen, run, inside, placement, "the " + drawer->name, nullptr);
   }
-  if (location.surface) {
-    const Placement placement{held_orientation, Eigen::Vector2d::Constant(footprint(object))};
-    return place_on(kitchen, run, *location.surface, placement, "the " + location.name, &location);
-  }
+  if (location.surface) return place_on(kitchen, run, *location.surface, placement, "the " + location.name, &location);
   if (!location.release) return run.fail("there is nowhere to put the " + object_ + " down at the " + location.name);
 
   // Into a hand or a bin: the object is let go where the location says.
