@@ -9,6 +9,7 @@
 #include "planner/planner.hpp"
 
 #include <cstdint>
+#include <functional>
 
 namespace saycan::planner {
 
@@ -23,8 +24,10 @@ struct BenchmarkOutcome {
 bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial, const skills::SkillRegistry& registry,
                          const SuccessPredicate& goal);
 
-// `seed` draws the kitchen's noise and the free spots its objects are set at.
+// `seed` draws the kitchen's noise and the free spots its objects are set at; on_step is the
+// planner's, called after every step.
 BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::SkillRegistry& registry, const sim::Robot& robot,
-                                           const sim::Scene& scene, const BenchmarkInstruction& instruction, std::uint64_t seed);
+                                           const sim::Scene& scene, const BenchmarkInstruction& instruction, std::uint64_t seed,
+                                           const std::function<void(const StepRecord&)>& on_step = {});
 
 }  // namespace saycan::planner

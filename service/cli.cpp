@@ -1,6 +1,7 @@
 #include "service/cli.hpp"
 
 #include <charconv>
+#include <sstream>
 
 namespace saycan::cli {
 
@@ -61,6 +62,15 @@ double Args::number_or(const std::string& name, double fallback, double min, dou
   const auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
   if (ec != std::errc() || end != v->data() + v->size() || !(out >= min && out <= max)) {
     throw UsageError("option --" + name + " expects a number from " + std::to_string(min) + " to " + std::to_string(max) + ", got '" + *v + "'");
+  }
+  return out;
+}
+
+std::set<std::string> Args::names(const std::string& name) const {
+  std::set<std::string> out;
+  std::stringstream in(value_or(name, ""));
+  for (std::string item; std::getline(in, item, ',');) {
+    if (!item.empty()) out.insert(item);
   }
   return out;
 }

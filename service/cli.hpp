@@ -2,6 +2,7 @@
 // value is a usage error naming it), and the table of subcommands.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -29,6 +30,8 @@ class Args {
   std::string value_or(const std::string& name, const std::string& fallback) const;
   long long integer_or(const std::string& name, long long fallback, long long min, long long max) const;
   double number_or(const std::string& name, double fallback, double min, double max) const;
+  // The comma-separated names an option gives (--exclude lime,apple); none when it is absent.
+  std::set<std::string> names(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }
 
  private:
@@ -43,6 +46,9 @@ struct Command {
   std::string help;     // the whole text of `saycan NAME --help`
   std::function<int(const std::vector<std::string>& words)> run;
 };
+
+// Rows of a step's score table that the commands print unless --all asks for every one.
+inline constexpr std::size_t kTableRows = 5;
 
 // Options every command that loads the robot and its scene takes.
 inline const std::set<std::string> kWorldOptions = {"robot", "scene"};

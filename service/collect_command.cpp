@@ -10,20 +10,10 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <thread>
 
 namespace saycan::cli {
 namespace {
-
-std::set<std::string> split_names(const std::string& list) {
-  std::set<std::string> names;
-  std::stringstream in(list);
-  for (std::string name; std::getline(in, name, ',');) {
-    if (!name.empty()) names.insert(name);
-  }
-  return names;
-}
 
 int run(const std::vector<std::string>& words) {
   const Args args(words, {"json", "quiet", "no-noise", "resume"}, {"robot", "scene", "rollouts", "out", "seed", "threads", "exclude", "skills-per-state"});
@@ -35,7 +25,7 @@ int run(const std::vector<std::string>& words) {
   options.threads = static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
   options.skills_per_state = static_cast<int>(args.integer_or("skills-per-state", options.skills_per_state, 1, 53));
   options.noise = !args.flag("no-noise");
-  options.excluded_objects = split_names(args.value_or("exclude", ""));
+  options.excluded_objects = args.names("exclude");
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
   for (const auto& name : options.excluded_objects) scene.object(name);  // a typo is an error, not a silent no-op

@@ -2,12 +2,14 @@
 #include "bench/motion_benchmark.hpp"
 #include "planner/benchmark_file.hpp"
 #include "planner/benchmark_run.hpp"
+#include "planner/step_text.hpp"
 #include "service/cli.hpp"
 #include "service/planner_loading.hpp"
 #include "service/world_loading.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -46,7 +48,7 @@ nlohmann::json failed_steps(const planner::RunResult& run) {
 }
 
 int run(const std::vector<std::string>& words) {
-  std::set<std::string> flags = {"json", "quiet"}, options = {"robot", "scene", "seeds"};
+  std::set<std::string> flags = {"json", "quiet", "tables", "all"}, options = {"robot", "scene", "seeds", "only"};
   flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
   options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
   const Args args(words, flags, options);
@@ -55,7 +57,18 @@ int run(const std::vector<std::string>& words) {
   const int seeds = static_cast<int>(args.integer_or("seeds", 1, 1, 1000));
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
-  const auto instructions = planner::read_benchmark(args.positional().front(), scene);
+  const bool tables = args.flag("tables");
+  const std::size_t top = args.flag("all") ? 0 : kTableRows;
+  if (tables && args.flag("json")) throw UsageError("--tables prints the score tables as text: leave out --json");
+  auto instructions = planner::read_benchmark(args.positional().front(), scene);
+  if (const auto only = args.names("only"); !only.empty()) {
+    for (const auto& id : only) {
+      if (std::none_of(instructions.begin(), instructions.end(), [&](const auto& i) { return i.id == id; })) {
+        throw UsageError("no instruction with id '" + id + "' in " + args.positional().front());
+      }
+    }
+    std::erase_if(instructions, [&](const auto& i) { return only.count(i.id) == 0; });
+  }
   const auto registry = load_skills(args, scene, "eval");
   const auto model = load_language_model(args);
   planner::Planner planner(model, load_affordance(args, scene, registry), registry, plan_options);
@@ -69,10 +82,19 @@ int run(const std::vector<std::string>& words) {
   std::size_t done = 0;
   for (const auto& instruction : instructions) {
     for (int seed = 1; seed <= seeds; ++seed) {
-      if (!args.flag("quiet")) {
+      if (tables) {
+        std::cout << "== " << instruction.id << " (seed " << seed << "): " << instruction.instruction << "\n";
+      } else if (!args.flag("quiet")) {
         std::cerr << "\r\033[Keval " << done << "/" << total << " " << instruction.id << " (seed " << seed << ")" << std::flush;
       }
-      const auto outcome = planner::run_benchmark_instruction(planner, registry, robot, scene, instruction, static_cast<std::uint64_t>(seed));
+      const auto outcome = planner::run_benchmark_instruction(planner, registry, robot, scene, instruction, static_cast<std::uint64_t>(seed),
+                                                              [&](const planner::StepRecord& step) {
+                                                                if (tables) std::cout << planner::step_text(step, plan_options.mode, top) << "\n";
+                                                              });
+      if (tables) {
+        std::cout << outcome.run.message << "; plan " << (outcome.plan_success ? "succeeded" : "failed") << ", execution "
+                  << (outcome.exec_success ? "succeeded" : "failed") << "\n\n";
+      }
       families[instruction.family].add(outcome);
       all.add(outcome);
       for (const auto& s : outcome.run.steps) decisions.push_back(s.decision_ms);
@@ -85,7 +107,7 @@ int run(const std::vector<std::string>& words) {
       ++done;
     }
   }
-  if (!args.flag("quiet")) std::cerr << "\r\033[K";
+  if (!args.flag("quiet") && !tables) std::cerr << "\r\033[K";
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
   if (args.flag("json")) {
@@ -124,7 +146,7 @@ int run(const std::vector<std::string>& words) {
 
 Command eval_command() {
   return {"eval", "run an instruction benchmark: plan and execution success per family",
-          "usage: saycan eval FILE.jsonl [--mode M] [--seeds K] [--json]\n"
+          "usage: saycan eval FILE.jsonl [--mode M] [--seeds K] [--only IDS] [--tables] [--json]\n"
           "\n"
           "Runs the planner on every instruction of FILE (bench/instructions.jsonl, or any file of that\n"
           "form), each in a kitchen set up as its \"initial\" says, with the noise model on (grasps may\n"
@@ -134,6 +156,9 @@ Command eval_command() {
           "Prints per family the runs, both success rates and the mean number of steps.\n"
           "\n"
           "  --seeds K            runs per instruction, seeds 1..K (default 1)\n"
+          "  --only IDS           only the instructions of these comma-separated ids (e.g. long-05,emb-08)\n"
+          "  --tables             print each step's best rows as `saycan run` does, and each run's outcome\n"
+          "  --all                with --tables, every skill's row\n"
           "  --json               {\"families\": {name: {\"n\", \"plan_success\", \"exec_success\", \"mean_steps\"}},\n"
           "                       \"n\", \"plan_success\", \"exec_success\", \"mean_steps\", \"failures\": [...], ...}\n"
           "  --quiet              no progress on stderr\n" +

@@ -16,8 +16,6 @@
 namespace saycan::cli {
 namespace {
 
-constexpr std::size_t kTopRows = 5;
-
 std::string state_summary(const sim::SymbolicState& state) {
   std::string out = "robot at " + state.robot_at.value_or("no location") + ", holding " + state.holding.value_or("nothing");
   for (const auto& [drawer, open] : state.drawers_open) out += ", " + drawer + " " + (open ? "open" : "closed");
@@ -60,7 +58,7 @@ int run(const std::vector<std::string>& words) {
   sim::Kitchen start = kitchen;
   const auto initial = kitchen.symbolic();
   const bool json = args.flag("json");
-  const std::size_t top = args.flag("all") ? 0 : kTopRows;
+  const std::size_t top = args.flag("all") ? 0 : kTableRows;
   const auto planning_began = std::chrono::steady_clock::now();
   const auto result = planner.run(args.positional().front(), kitchen, [&](const planner::StepRecord& step) {
     if (!json) std::cout << planner::step_text(step, plan_options.mode, top) << "\n" << std::flush;

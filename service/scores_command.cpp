@@ -15,8 +15,6 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = service::ServiceClient::Clock;
 
-constexpr std::size_t kTopRows = 5;
-
 int run(const std::vector<std::string>& words) {
   std::set<std::string> options = {"request"};
   options.insert(kDomainOptions.begin(), kDomainOptions.end());
@@ -25,7 +23,7 @@ int run(const std::vector<std::string>& words) {
   const auto robot = args.value("robot");
   const auto request = args.value("request");
   const bool json = args.flag("json"), follow = args.flag("follow");
-  const std::size_t top = args.flag("all") ? 0 : kTopRows;
+  const std::size_t top = args.flag("all") ? 0 : kTableRows;
 
   std::vector<service::ScoreTable> tables;
   std::string last_request;

@@ -14,8 +14,6 @@
 namespace saycan::cli {
 namespace {
 
-constexpr std::size_t kTopRows = 5;
-
 // Set by the first SIGINT, which then cancels the request instead of ending the program.
 std::atomic<bool> interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free);
@@ -35,7 +33,7 @@ int run(const std::vector<std::string>& words) {
   const Args args(words, {"json", "all"}, options);
   if (args.positional().size() != 1) throw UsageError("give one instruction, quoted, e.g. \"bring me a snack\"");
   const bool json = args.flag("json");
-  const std::size_t top = args.flag("all") ? 0 : kTopRows;
+  const std::size_t top = args.flag("all") ? 0 : kTableRows;
 
   service::Instruction instruction;
   instruction.request_id = service::new_request_id();

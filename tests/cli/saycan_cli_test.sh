@@ -137,6 +137,9 @@ if [ -f "$models/saycan-lm.gguf" ]; then
   expect 1 "no 'done' within the step limit of 1" -- run "bring me a snack" --step-limit 1
   echo '{"id": "x-1", "family": "nl_single", "instruction": "go to the table", "success": {"robot_at": "table"}}' >"$work/one.jsonl"
   expect 0 '"families": \{' -- eval "$work/one.jsonl" --json --quiet
+  expect 0 "plan (succeeded|failed), execution (succeeded|failed)" -- eval "$work/one.jsonl" --only x-1 --tables
+  expect 2 "no instruction with id 'x-2' in" -- eval "$work/one.jsonl" --only x-1,x-2
+  expect 2 "leave out --json" -- eval "$work/one.jsonl" --tables --json
 fi
 
 if [ "$failures" -ne 0 ]; then
