@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -55,11 +56,13 @@ int run(const std::vector<std::string>& words) {
   if (args.positional().size() != 1) throw UsageError("give the benchmark file, e.g. bench/instructions.jsonl");
   const auto plan_options = planner_options(args);
   const int seeds = static_cast<int>(args.integer_or("seeds", 1, 1, 1000));
+  const bool tables = args.flag("tables");
+  if (tables && args.flag("json")) throw UsageError("--tables prints the score tables as text: leave out --json");
+  const std::size_t top = args.flag("all") ? 0 : kTableRows;
+  std::function<void(const planner::StepRecord&)> print_step;
+  if (tables) print_step = [&](const planner::StepRecord& step) { std::cout << planner::step_text(step, plan_options.mode, top) << "\n"; };
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
-  const bool tables = args.flag("tables");
-  const std::size_t top = args.flag("all") ? 0 : kTableRows;
-  if (tables && args.flag("json")) throw UsageError("--tables prints the score tables as text: leave out --json");
   auto instructions = planner::read_benchmark(args.positional().front(), scene);
   if (const auto only = args.names("only"); !only.empty()) {
     for (const auto& id : only) {
@@ -87,10 +90,8 @@ int run(const std::vector<std::string>& words) {
       } else if (!args.flag("quiet")) {
         std::cerr << "\r\033[Keval " << done << "/" << total << " " << instruction.id << " (seed " << seed << ")" << std::flush;
       }
-      const auto outcome = planner::run_benchmark_instruction(planner, registry, robot, scene, instruction, static_cast<std::uint64_t>(seed),
-                                                              [&](const planner::StepRecord& step) {
-                                                                if (tables) std::cout << planner::step_text(step, plan_options.mode, top) << "\n";
-                                                              });
+      const auto outcome =
+          planner::run_benchmark_instruction(planner, registry, robot, scene, instruction, static_cast<std::uint64_t>(seed), print_step);
       if (tables) {
         std::cout << outcome.run.message << "; plan " << (outcome.plan_success ? "succeeded" : "failed") << ", execution "
                   << (outcome.exec_success ? "succeeded" : "failed") << "\n\n";
