@@ -38,12 +38,12 @@ std::string best_candidates(const std::vector<ScoreRow>& rows, std::size_t count
 
 }  // namespace
 
-Planner::Planner(const lm::LanguageModel& lm, const affordance::AffordanceScorer& affordance, const skills::SkillRegistry& registry,
+Planner::Planner(std::span<const lm::LanguageModel> lms, const affordance::AffordanceScorer& affordance, const skills::SkillRegistry& registry,
                  PlannerOptions options)
     : registry_(registry),
       options_(options),
       skills_(texts_of(registry)),
-      relevance_(lm, skills_, options.length_normalised),
+      relevance_(lms, skills_, options.length_normalised),
       affordance_(affordance) {
   if (options_.step_limit < 1) throw std::invalid_argument("the step limit must be at least 1, not " + std::to_string(options_.step_limit));
 }

@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <functional>
+#include <span>
 #include <string_view>
 
 namespace saycan::planner {
@@ -29,8 +30,9 @@ struct PlannerOptions {
 
 class Planner {
  public:
-  // The registry must be the one `affordance` was built over (same skills, same order).
-  Planner(const lm::LanguageModel& lm, const affordance::AffordanceScorer& affordance, const skills::SkillRegistry& registry,
+  // The registry must be the one `affordance` was built over (same skills, same order). With
+  // more than one language model, p_LM is the mean of their distributions (see relevance.hpp).
+  Planner(std::span<const lm::LanguageModel> lms, const affordance::AffordanceScorer& affordance, const skills::SkillRegistry& registry,
           PlannerOptions options = {});
 
   // Validates the instruction (see instruction.hpp) and throws InstructionError before any

@@ -29,28 +29,47 @@ std::vector<double> softmax(std::span<const double> log_likelihoods) {
 
 namespace saycan::planner {
 
-RelevanceScorer::RelevanceScorer(const lm::LanguageModel& model, std::span<const std::string> skills, bool length_normalised,
+RelevanceScorer::RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, bool length_normalised,
                                  std::string header, lm::SessionOptions options)
-    : model_(model), scorer_(model, options), length_normalised_(length_normalised), header_(std::move(header)) {
-  for (const auto& s : skills) {
-    candidates_.push_back(candidate_text(s));
-    longest_candidate_ = std::max(longest_candidate_, model.tokenizer().encode_continuation(candidates_.back()).size());
+    : length_normalised_(length_normalised), header_(std::move(header)) {
+  if (models.empty()) throw std::invalid_argument("the relevance of skills needs at least one language model");
+  for (const auto& s : skills) candidates_.push_back(candidate_text(s));
+  members_.reserve(models.size());
+  for (const auto& model : models) {
+    Member& m = members_.emplace_back(Member{model, lm::TextScorer(model, options)});
+    for (const auto& c : candidates_) m.longest_candidate = std::max(m.longest_candidate, model.tokenizer().encode_continuation(c).size());
   }
 }
 
-bool RelevanceScorer::fits(const std::string& prompt) const {
-  return model_.tokenizer().encode(prompt, /*add_bos=*/true).size() + longest_candidate_ <= context_tokens();
+std::size_t RelevanceScorer::context_tokens() const {
+  std::size_t out = members_.front().scorer.session().n_ctx();
+  for (const auto& m : members_) out = std::min(out, m.scorer.session().n_ctx());
+  return out;
 }
 
-std::optional<std::vector<double>> RelevanceScorer::score(const Dialogue& so_far) {
+bool RelevanceScorer::Member::fits(const std::string& prompt) const {
+  return model.tokenizer().encode(prompt, /*add_bos=*/true).size() + longest_candidate <= scorer.session().n_ctx();
+}
+
+std::optional<std::vector<double>> RelevanceScorer::score(Member& member, const Dialogue& so_far) {
   std::string prompt = step_prompt(header_, so_far);
-  if (!fits(prompt)) prompt = step_prompt("", so_far);
-  if (!fits(prompt)) return std::nullopt;
-  const auto scores = scorer_.score(prompt, candidates_);
+  if (!member.fits(prompt)) prompt = step_prompt("", so_far);
+  if (!member.fits(prompt)) return std::nullopt;
+  const auto scores = member.scorer.score(prompt, candidates_);
   std::vector<double> log_likelihoods;
   log_likelihoods.reserve(scores.size());
   for (const auto& s : scores) log_likelihoods.push_back(length_normalised_ ? s.mean_logprob : s.sum_logprob);
   return softmax(log_likelihoods);
+}
+
+std::optional<std::vector<double>> RelevanceScorer::score(const Dialogue& so_far) {
+  std::vector<double> mean(candidates_.size(), 0.0);
+  for (auto& member : members_) {
+    const auto p = score(member, so_far);
+    if (!p) return std::nullopt;
+    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += (*p)[i] / static_cast<double>(members_.size());
+  }
+  return mean;
 }
 
 }  // namespace saycan::planner

@@ -22,25 +22,35 @@ std::vector<double> softmax(std::span<const double> log_likelihoods);
 
 // p_LM over the candidate skills, the few-shot header's tokens evaluated once and the prompt
 // extended step by step (the scorer's cache keeps the common prefix). A prompt that leaves no
-// room for the longest candidate in the model's context goes without the header (a model
-// trained with it was trained without it too).
+// room for the longest candidate in a model's context goes without the header (a model
+// trained with it was trained without it too). Given several models, an ensemble, p_LM is
+// the mean of their distributions: each reads the prompt with its own tokenizer, and the
+// mean tempers what one training run learnt by chance from what all of them learnt.
 class RelevanceScorer {
  public:
-  RelevanceScorer(const lm::LanguageModel& model, std::span<const std::string> skills, bool length_normalised,
+  // The models must outlive the scorer; there must be at least one.
+  RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, bool length_normalised,
                   std::string header = few_shot_header(), lm::SessionOptions options = {});
 
   // One probability per skill, in the order given to the constructor, as the next step of
-  // the dialogue so far; none when the dialogue does not fit the context even without the header.
+  // the dialogue so far; none when the dialogue does not fit a model's context even without the header.
   std::optional<std::vector<double>> score(const Dialogue& so_far);
 
-  std::size_t context_tokens() const { return scorer_.session().n_ctx(); }
+  // The smallest context of the models.
+  std::size_t context_tokens() const;
 
  private:
-  bool fits(const std::string& prompt) const;
+  struct Member {
+    const lm::LanguageModel& model;
+    lm::TextScorer scorer;
+    std::size_t longest_candidate = 0;  // tokens
 
-  const lm::LanguageModel& model_;
-  lm::TextScorer scorer_;
-  std::size_t longest_candidate_ = 0;  // tokens
+    bool fits(const std::string& prompt) const;
+  };
+
+  std::optional<std::vector<double>> score(Member& member, const Dialogue& so_far);
+
+  std::vector<Member> members_;
   std::vector<std::string> candidates_;  // " " + skill
   bool length_normalised_;
   std::string header_;

@@ -73,8 +73,8 @@ int run(const std::vector<std::string>& words) {
     std::erase_if(instructions, [&](const auto& i) { return only.count(i.id) == 0; });
   }
   const auto registry = load_skills(args, scene, "eval");
-  const auto model = load_language_model(args);
-  planner::Planner planner(model, load_affordance(args, scene, registry), registry, plan_options);
+  const auto models = load_language_models(args);
+  planner::Planner planner(models, load_affordance(args, scene, registry), registry, plan_options);
 
   const auto began = std::chrono::steady_clock::now();
   std::map<std::string, Tally> families;

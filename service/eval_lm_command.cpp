@@ -40,8 +40,8 @@ struct SetResult {
 
 class Forcer {
  public:
-  Forcer(const lm::LanguageModel& model, const skills::SkillRegistry& registry, bool length_normalised)
-      : skills_(texts(registry)), relevance_(model, skills_, length_normalised) {}
+  Forcer(std::span<const lm::LanguageModel> models, const skills::SkillRegistry& registry, bool length_normalised)
+      : skills_(texts(registry)), relevance_(models, skills_, length_normalised) {}
 
   void force(const ForcedDialogue& d, SetResult& out) {
     planner::Dialogue so_far{d.dialogue.scene, d.dialogue.instruction, {}};
@@ -167,8 +167,8 @@ int run(const std::vector<std::string>& words) {
   const auto bench_dir = sim::models_dir().parent_path() / "bench";
   const auto scene = load_scene(args);
   const auto registry = load_skills(args, scene, "eval-lm");
-  const auto model = load_language_model(args);
-  Forcer forcer(model, registry, args.flag("length-normalised"));
+  const auto models = load_language_models(args);
+  Forcer forcer(models, registry, args.flag("length-normalised"));
 
   struct Set {
     std::string key;  // top1_<key>
@@ -200,7 +200,7 @@ int run(const std::vector<std::string>& words) {
   }
   out["score_step_ms"] = bench::median(forcer.step_ms());
   out["skills"] = registry.size();
-  out["model"] = args.value_or("model", (sim::models_dir() / "saycan-lm.gguf").string());
+  out["models"] = language_model_files(args);
   if (args.flag("json")) {
     std::cout << out.dump(2) << "\n";
     return 0;
@@ -241,7 +241,8 @@ Command eval_lm_command() {
           "paraphrases (the symbolic oracle's plans, and at each step every skill that starts a\n"
           "shortest plan from there). Also the median time to score every skill for one step.\n"
           "\n"
-          "  --model GGUF         the language model (default models/saycan-lm.gguf)\n"
+          "  --model GGUF[,GGUF]  the language model (default models/saycan-lm.gguf), or several, an\n"
+          "                       ensemble: p_LM is then the mean of their distributions\n"
           "  --heldout FILE       held-out dialogues (default bench/lm_heldout.jsonl)\n"
           "  --bench FILE         benchmark instructions (default bench/instructions.jsonl)\n"
           "  --paraphrases FILE   paraphrased instructions (default bench/paraphrases.jsonl)\n"

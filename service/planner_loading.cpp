@@ -25,8 +25,17 @@ affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene&
   return affordance::AffordanceScorer(std::move(file.model), layout, registry, affordance::learned_embeddings(file.metadata));
 }
 
-lm::LanguageModel load_language_model(const Args& args) {
-  return lm::LanguageModel::load(args.value_or("model", (sim::models_dir() / "saycan-lm.gguf").string()));
+std::vector<std::string> language_model_files(const Args& args) {
+  if (!args.value("model")) return {(sim::models_dir() / "saycan-lm.gguf").string()};
+  const auto named = args.names("model");
+  if (named.empty()) throw UsageError("option --model names no file");
+  return {named.begin(), named.end()};
+}
+
+std::vector<lm::LanguageModel> load_language_models(const Args& args) {
+  std::vector<lm::LanguageModel> out;
+  for (const auto& file : language_model_files(args)) out.push_back(lm::LanguageModel::load(file));
+  return out;
 }
 
 planner::PlannerOptions planner_options(const Args& args) {

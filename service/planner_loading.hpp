@@ -11,6 +11,7 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 namespace saycan::cli {
 
@@ -18,7 +19,8 @@ inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "pl
 inline const std::set<std::string> kPlannerFlags = {"length-normalised", "no-scene"};
 inline constexpr const char* kPlannerOptionsHelp =
     "  --mode M             saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)\n"
-    "  --model GGUF         the language model (default models/saycan-lm.gguf)\n"
+    "  --model GGUF[,GGUF]  the language model (default models/saycan-lm.gguf), or several, an\n"
+    "                       ensemble: p_LM is then the mean of their distributions\n"
     "  --affordance MODEL   the affordance model (default models/affordance.uvfa)\n"
     "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
     "  --step-limit N       steps at most before giving up (default 12)\n"
@@ -30,7 +32,10 @@ inline constexpr const char* kPlannerOptionsHelp =
 // with its reason on stderr).
 skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, const std::string& command);
 affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene, const skills::SkillRegistry& registry);
-lm::LanguageModel load_language_model(const Args& args);
+// The files of --model A.gguf[,B.gguf...] (several make an ensemble), or the shipped model's;
+// and those models loaded.
+std::vector<std::string> language_model_files(const Args& args);
+std::vector<lm::LanguageModel> load_language_models(const Args& args);
 planner::PlannerOptions planner_options(const Args& args);
 
 }  // namespace saycan::cli

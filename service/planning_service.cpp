@@ -32,10 +32,10 @@ std::string steps_text(std::size_t n) { return std::to_string(n) + (n == 1 ? " s
 
 }  // namespace
 
-PlanningService::PlanningService(ServiceOptions options, const lm::LanguageModel& lm, const affordance::AffordanceScorer& affordance,
+PlanningService::PlanningService(ServiceOptions options, std::span<const lm::LanguageModel> lms, const affordance::AffordanceScorer& affordance,
                                  const skills::SkillRegistry& registry, sim::Kitchen& kitchen)
     : options_(std::move(options)),
-      lm_(lm),
+      lms_(lms),
       affordance_(affordance),
       registry_(registry),
       kitchen_(kitchen),
@@ -199,7 +199,7 @@ planner::Planner& PlanningService::planner_for(const Request& request) {
   auto options = options_.planner;
   options.mode = request.mode;
   options.step_limit = request.step_limit;
-  return planners_.try_emplace(key, lm_, affordance_, registry_, options).first->second;
+  return planners_.try_emplace(key, lms_, affordance_, registry_, options).first->second;
 }
 
 void PlanningService::execute(const Request& request) {

@@ -34,6 +34,7 @@
 #include <deque>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -66,7 +67,7 @@ class PlanningService {
   // Joins the domain, answers for what a previous run left unfinished in the log (FAILED,
   // "service restarted during execution"), publishes the skills, the world and the past
   // statuses, and starts serving.
-  PlanningService(ServiceOptions options, const lm::LanguageModel& lm, const affordance::AffordanceScorer& affordance,
+  PlanningService(ServiceOptions options, std::span<const lm::LanguageModel> lms, const affordance::AffordanceScorer& affordance,
                   const skills::SkillRegistry& registry, sim::Kitchen& kitchen);
   ~PlanningService();
   PlanningService(const PlanningService&) = delete;
@@ -92,7 +93,7 @@ class PlanningService {
   void publish_world();
 
   ServiceOptions options_;
-  const lm::LanguageModel& lm_;
+  std::span<const lm::LanguageModel> lms_;
   const affordance::AffordanceScorer& affordance_;
   const skills::SkillRegistry& registry_;
   sim::Kitchen& kitchen_;

@@ -49,8 +49,8 @@ int run(const std::vector<std::string>& words) {
   const auto scene = load_scene(args);
   const auto registry = load_skills(args, scene, "run");
   const auto affordance = load_affordance(args, scene, registry);
-  const auto model = load_language_model(args);
-  planner::Planner planner(model, affordance, registry, plan_options);
+  const auto models = load_language_models(args);
+  planner::Planner planner(models, affordance, registry, plan_options);
 
   sim::Kitchen kitchen(robot, scene, static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 62)));
   if (args.value("seed")) kitchen.randomize();

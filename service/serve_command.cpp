@@ -53,7 +53,7 @@ int run(const std::vector<std::string>& words) {
   const auto scene = load_scene(args);
   const auto registry = load_skills(args, scene, "serve");
   const auto affordance = load_affordance(args, scene, registry);
-  const auto model = load_language_model(args);
+  const auto models = load_language_models(args);
   sim::Kitchen kitchen(robot, scene);
 
   std::mutex out_mutex;
@@ -72,7 +72,7 @@ int run(const std::vector<std::string>& words) {
     std::cerr << "saycan serve: " << note << std::endl;
   };
 
-  service::PlanningService service(service_options, model, affordance, registry, kitchen);
+  service::PlanningService service(service_options, models, affordance, registry, kitchen);
   const auto log = service.log_path();
   {
     std::lock_guard lock(out_mutex);

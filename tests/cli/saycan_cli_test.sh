@@ -128,7 +128,11 @@ expect 1 "none.gguf: cannot open" -- run "bring me a snack" --model "$work/none.
 expect 2 "give the benchmark file" -- eval
 expect 1 "none.jsonl: cannot be opened" -- eval "$work/none.jsonl"
 expect 1 "none.gguf: cannot open" -- eval-lm --model "$work/none.gguf"
+expect 2 "option --model names no file" -- run "bring me a snack" --model ,
 if [ -f "$models/saycan-lm.gguf" ]; then
+  expect 1 "none.gguf: cannot open" -- run "bring me a snack" --model "$models/saycan-lm.gguf,$work/none.gguf"
+  cp "$models/saycan-lm.gguf" "$work/copy.gguf"
+  expect 0 "done after [0-9]+ steps" -- run "bring me a snack" --model "$models/saycan-lm.gguf,$work/copy.gguf"
   expect 0 "done after [0-9]+ steps" -- run "bring me a snack" --html "$work/run.html"
   grep -q "<svg" "$work/run.html" || { echo "FAIL: saycan run --html wrote no drawing"; failures=$((failures + 1)); }
   expect 0 '"done": true' -- run "bring me a snack" --json

@@ -46,7 +46,7 @@ TEST(BenchmarkRun, SetsUpTheInitialStateAndJudgesTheRealEnd) {
   ASSERT_NE(held, instructions.end());
   PlannerOptions options;
   options.step_limit = 2;
-  Planner planner(test::random_language_model(), test::shipped_affordance(kitchen_skills()), kitchen_skills(), options);
+  Planner planner({&test::random_language_model(), 1}, test::shipped_affordance(kitchen_skills()), kitchen_skills(), options);
   const auto outcome = run_benchmark_instruction(planner, kitchen_skills(), shipped_robot(), shipped_scene(), *held, 3);
   ASSERT_FALSE(outcome.run.steps.empty());
   EXPECT_EQ(outcome.exec_success, held->success.holds(outcome.run.final_state));

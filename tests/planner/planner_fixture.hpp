@@ -65,14 +65,14 @@ inline std::vector<std::uint8_t> byte_vocabulary() {
   return w.bytes();
 }
 
-inline lm::LanguageModel make_random_language_model(std::size_t n_ctx) {
+inline lm::LanguageModel make_random_language_model(std::size_t n_ctx, std::uint64_t seed = 7) {
   const saycan::test::TempDir dir;
   const auto vocabulary_bytes = byte_vocabulary();
   const auto vocabulary = lm::GgufFile::open(dir.write("vocabulary.gguf", std::string(vocabulary_bytes.begin(), vocabulary_bytes.end())));
   lm::test::RandomModelSpec spec;
   spec.vocabulary = &vocabulary;
   spec.n_ctx = n_ctx;
-  spec.seed = 7;
+  spec.seed = seed;
   const auto random = lm::test::make_random_model(spec);
   return lm::LanguageModel::load(dir.write("random.gguf", std::string(random.bytes.begin(), random.bytes.end())));
 }

@@ -18,7 +18,7 @@ using test::some_skills;
 
 struct Loop {
   explicit Loop(skills::SkillRegistry r, PlannerOptions options = {})
-      : registry(std::move(r)), planner(random_language_model(), shipped_affordance(registry), registry, options) {}
+      : registry(std::move(r)), planner({&random_language_model(), 1}, shipped_affordance(registry), registry, options) {}
   skills::SkillRegistry registry;
   Planner planner;
 };
@@ -192,7 +192,7 @@ TEST(Planner, RunJsonHoldsEveryStepAndTheFinalState) {
 TEST(Planner, ADialogueThatOutgrowsTheContextEndsTheRun) {
   const auto model = test::make_random_language_model(1024);
   const auto registry = some_skills({"go to the table", "go to the user"});
-  Planner planner(model, shipped_affordance(registry), registry, with(100, 1, 0.0));
+  Planner planner({&model, 1}, shipped_affordance(registry), registry, with(100, 1, 0.0));
   sim::Kitchen kitchen(shipped_robot(), shipped_scene());
   try {
     planner.run(std::string(990, 'a'), kitchen);
@@ -211,7 +211,7 @@ TEST(Planner, ADialogueThatOutgrowsTheContextEndsTheRun) {
 TEST(Planner, ShippedModelBringsASnack) {
   const auto* model = test::shipped_language_model();
   if (model == nullptr) GTEST_SKIP() << "models/saycan-lm.gguf is not there yet";
-  Planner planner(*model, shipped_affordance(kitchen_skills()), kitchen_skills());
+  Planner planner({model, 1}, shipped_affordance(kitchen_skills()), kitchen_skills());
   sim::Kitchen kitchen(shipped_robot(), shipped_scene());
   const auto result = planner.run("bring me a snack", kitchen);
   EXPECT_EQ(result.end, RunEnd::done) << result.message;
