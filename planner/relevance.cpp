@@ -51,11 +51,15 @@ bool RelevanceScorer::Member::fits(const std::string& prompt) const {
   return model.tokenizer().encode(prompt, /*add_bos=*/true).size() + longest_candidate <= scorer.session().n_ctx();
 }
 
-std::optional<std::vector<double>> RelevanceScorer::score(Member& member, const Dialogue& so_far) {
-  std::string prompt = step_prompt(header_, so_far);
-  if (!member.fits(prompt)) prompt = step_prompt("", so_far);
-  if (!member.fits(prompt)) return std::nullopt;
-  const auto scores = member.scorer.score(prompt, candidates_);
+std::optional<std::vector<double>> RelevanceScorer::score(Member& member, const std::string& prompt, const Dialogue& so_far) {
+  const std::string* text = &prompt;
+  std::string without_header;
+  if (!member.fits(prompt)) {
+    without_header = step_prompt("", so_far);
+    if (!member.fits(without_header)) return std::nullopt;
+    text = &without_header;
+  }
+  const auto scores = member.scorer.score(*text, candidates_);
   std::vector<double> log_likelihoods;
   log_likelihoods.reserve(scores.size());
   for (const auto& s : scores) log_likelihoods.push_back(length_normalised_ ? s.mean_logprob : s.sum_logprob);
@@ -63,9 +67,10 @@ std::optional<std::vector<double>> RelevanceScorer::score(Member& member, const 
 }
 
 std::optional<std::vector<double>> RelevanceScorer::score(const Dialogue& so_far) {
+  const std::string prompt = step_prompt(header_, so_far);
   std::vector<double> mean(candidates_.size(), 0.0);
   for (auto& member : members_) {
-    const auto p = score(member, so_far);
+    const auto p = score(member, prompt, so_far);
     if (!p) return std::nullopt;
     for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += (*p)[i] / static_cast<double>(members_.size());
   }

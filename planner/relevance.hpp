@@ -48,7 +48,8 @@ class RelevanceScorer {
     bool fits(const std::string& prompt) const;
   };
 
-  std::optional<std::vector<double>> score(Member& member, const Dialogue& so_far);
+  // `prompt` is the dialogue with the header; without it when that does not fit the member.
+  std::optional<std::vector<double>> score(Member& member, const std::string& prompt, const Dialogue& so_far);
 
   std::vector<Member> members_;
   std::vector<std::string> candidates_;  // " " + skill

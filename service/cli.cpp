@@ -66,13 +66,18 @@ double Args::number_or(const std::string& name, double fallback, double min, dou
   return out;
 }
 
-std::set<std::string> Args::names(const std::string& name) const {
-  std::set<std::string> out;
+std::vector<std::string> Args::list(const std::string& name) const {
+  std::vector<std::string> out;
   std::stringstream in(value_or(name, ""));
   for (std::string item; std::getline(in, item, ',');) {
-    if (!item.empty()) out.insert(item);
+    if (!item.empty()) out.push_back(item);
   }
   return out;
+}
+
+std::set<std::string> Args::names(const std::string& name) const {
+  const auto items = list(name);
+  return {items.begin(), items.end()};
 }
 
 }  // namespace saycan::cli

@@ -30,7 +30,9 @@ class Args {
   std::string value_or(const std::string& name, const std::string& fallback) const;
   long long integer_or(const std::string& name, long long fallback, long long min, long long max) const;
   double number_or(const std::string& name, double fallback, double min, double max) const;
-  // The comma-separated names an option gives (--exclude lime,apple); none when it is absent.
+  // The comma-separated items an option gives (--model a.gguf,b.gguf), in their order, empty
+  // ones left out; none when it is absent. names() is the same as a set (--exclude lime,apple).
+  std::vector<std::string> list(const std::string& name) const;
   std::set<std::string> names(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }
 

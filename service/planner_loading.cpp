@@ -27,9 +27,9 @@ affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene&
 
 std::vector<std::string> language_model_files(const Args& args) {
   if (!args.value("model")) return {(sim::models_dir() / "saycan-lm.gguf").string()};
-  const auto named = args.names("model");
-  if (named.empty()) throw UsageError("option --model names no file");
-  return {named.begin(), named.end()};
+  auto files = args.list("model");
+  if (files.empty()) throw UsageError("option --model names no file");
+  return files;
 }
 
 std::vector<lm::LanguageModel> load_language_models(const Args& args) {

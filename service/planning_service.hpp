@@ -34,10 +34,10 @@
 #include <deque>
 #include <filesystem>
 #include <functional>
-#include <span>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <thread>
 #include <unordered_set>
