@@ -3,7 +3,7 @@
 // tokenizer its vocabulary defines.
 //
 //   auto model = saycan::lm::LanguageModel::load("models/lm.gguf");
-//   saycan::lm::TextScorer scorer(model);
+//   saycan::lm::TextScorer scorer(model, candidate_texts);
 #include <filesystem>
 
 #include "lm/model_config.hpp"

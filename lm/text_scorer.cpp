@@ -1,16 +1,29 @@
 #include "lm/text_scorer.hpp"
 
+#include <algorithm>
+#include <string>
+
+#include "lm/lm_error.hpp"
+
 namespace saycan::lm {
 
-TextScorer::TextScorer(const LanguageModel& model, SessionOptions options) : model_(model), session_(model, options) {}
+TextScorer::TextScorer(const LanguageModel& model, std::span<const std::string> candidates, SessionOptions options)
+    : model_(model), session_(model, options) {
+  candidates_.reserve(candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    candidates_.push_back(model.tokenizer().encode_continuation(candidates[i]));
+    if (candidates_.back().empty()) throw LmError("candidate " + std::to_string(i) + " ('" + candidates[i] + "') encodes to no tokens");
+    longest_candidate_ = std::max(longest_candidate_, candidates_.back().size());
+  }
+}
 
-std::vector<CandidateScore> TextScorer::score(std::string_view prompt, std::span<const std::string> candidates) {
-  const Tokenizer& tokenizer = model_.tokenizer();
-  session_.set_prompt(tokenizer.encode(prompt, /*add_bos=*/true));
-  std::vector<std::vector<Token>> tokens;
-  tokens.reserve(candidates.size());
-  for (const std::string& candidate : candidates) tokens.push_back(tokenizer.encode_continuation(candidate));
-  return session_.score(tokens);
+std::vector<Token> TextScorer::encode(std::string_view prompt) const { return model_.tokenizer().encode(prompt, /*add_bos=*/true); }
+
+bool TextScorer::fits(std::span<const Token> prompt) const { return prompt.size() + longest_candidate_ <= session_.n_ctx(); }
+
+std::vector<CandidateScore> TextScorer::score(std::span<const Token> prompt) {
+  session_.set_prompt(prompt);
+  return session_.score(candidates_);
 }
 
 }  // namespace saycan::lm

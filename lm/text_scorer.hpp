@@ -1,10 +1,12 @@
 #pragma once
-// The text-level scoring call the planner makes: candidate continuations of a prompt, as
-// texts. The prompt's tokens stay cached between calls, so a prompt that grows by a line per
-// step costs only the new line.
+// The text-level scoring call the planner makes: a fixed set of candidate continuations, as
+// texts, scored after prompt after prompt. The candidates are encoded once; the prompt's
+// tokens stay cached between calls, so a prompt that grows by a line per step costs only the
+// new line.
 //
-//   saycan::lm::TextScorer scorer(model);
-//   auto scores = scorer.score("Human: bring me a snack\nRobot: 1.", skill_texts_with_leading_space);
+//   saycan::lm::TextScorer scorer(model, skill_texts_with_leading_space);
+//   auto scores = scorer.score("Human: bring me a snack\nRobot: 1.");
+#include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
@@ -17,20 +19,29 @@ namespace saycan::lm {
 
 class TextScorer {
  public:
-  // The model must outlive the scorer.
-  explicit TextScorer(const LanguageModel& model, SessionOptions options = {});
+  // Each candidate is encoded with encode_continuation (as it tokenizes right after the
+  // prompt). The model must outlive the scorer. Throws LmError for a candidate that encodes
+  // to no tokens.
+  TextScorer(const LanguageModel& model, std::span<const std::string> candidates, SessionOptions options = {});
 
-  // The prompt is encoded with BOS where the vocabulary asks for it, each candidate with
-  // encode_continuation (as it tokenizes right after the prompt). Results in the order of
-  // `candidates`. Throws LmError as Session::score does (an empty candidate, a prompt that
-  // encodes to no tokens, the context exceeded).
-  std::vector<CandidateScore> score(std::string_view prompt, std::span<const std::string> candidates);
+  // The prompt's tokens, with BOS where the vocabulary asks for it.
+  std::vector<Token> encode(std::string_view prompt) const;
+  // Whether the prompt leaves room in the context for the longest candidate after it.
+  bool fits(std::span<const Token> prompt) const;
 
+  // Results in the order of the candidates. Throws LmError as Session::score does (a prompt
+  // that encodes to no tokens, the context exceeded).
+  std::vector<CandidateScore> score(std::span<const Token> prompt);
+  std::vector<CandidateScore> score(std::string_view prompt) { return score(encode(prompt)); }
+
+  std::size_t candidates() const { return candidates_.size(); }
   const Session& session() const { return session_; }
 
  private:
   const LanguageModel& model_;
   Session session_;
+  std::vector<std::vector<Token>> candidates_;
+  std::size_t longest_candidate_ = 0;  // tokens
 };
 
 }  // namespace saycan::lm

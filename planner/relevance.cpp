@@ -33,33 +33,25 @@ RelevanceScorer::RelevanceScorer(std::span<const lm::LanguageModel> models, std:
                                  std::string header, lm::SessionOptions options)
     : length_normalised_(length_normalised), header_(std::move(header)) {
   if (models.empty()) throw std::invalid_argument("the relevance of skills needs at least one language model");
-  for (const auto& s : skills) candidates_.push_back(candidate_text(s));
+  std::vector<std::string> candidates;
+  for (const auto& s : skills) candidates.push_back(candidate_text(s));
   members_.reserve(models.size());
-  for (const auto& model : models) {
-    Member& m = members_.emplace_back(Member{model, lm::TextScorer(model, options)});
-    for (const auto& c : candidates_) m.longest_candidate = std::max(m.longest_candidate, model.tokenizer().encode_continuation(c).size());
-  }
+  for (const auto& model : models) members_.emplace_back(model, candidates, options);
 }
 
 std::size_t RelevanceScorer::context_tokens() const {
-  std::size_t out = members_.front().scorer.session().n_ctx();
-  for (const auto& m : members_) out = std::min(out, m.scorer.session().n_ctx());
+  std::size_t out = members_.front().session().n_ctx();
+  for (const auto& m : members_) out = std::min(out, m.session().n_ctx());
   return out;
 }
 
-bool RelevanceScorer::Member::fits(const std::string& prompt) const {
-  return model.tokenizer().encode(prompt, /*add_bos=*/true).size() + longest_candidate <= scorer.session().n_ctx();
-}
-
-std::optional<std::vector<double>> RelevanceScorer::score(Member& member, const std::string& prompt, const Dialogue& so_far) {
-  const std::string* text = &prompt;
-  std::string without_header;
-  if (!member.fits(prompt)) {
-    without_header = step_prompt("", so_far);
-    if (!member.fits(without_header)) return std::nullopt;
-    text = &without_header;
+std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member, const std::string& prompt, const Dialogue& so_far) {
+  std::vector<lm::Token> tokens = member.encode(prompt);
+  if (!member.fits(tokens)) {
+    tokens = member.encode(step_prompt("", so_far));
+    if (!member.fits(tokens)) return std::nullopt;
   }
-  const auto scores = member.scorer.score(*text, candidates_);
+  const auto scores = member.score(tokens);
   std::vector<double> log_likelihoods;
   log_likelihoods.reserve(scores.size());
   for (const auto& s : scores) log_likelihoods.push_back(length_normalised_ ? s.mean_logprob : s.sum_logprob);
@@ -68,7 +60,7 @@ std::optional<std::vector<double>> RelevanceScorer::score(Member& member, const 
 
 std::optional<std::vector<double>> RelevanceScorer::score(const Dialogue& so_far) {
   const std::string prompt = step_prompt(header_, so_far);
-  std::vector<double> mean(candidates_.size(), 0.0);
+  std::vector<double> mean(members_.front().candidates(), 0.0);
   for (auto& member : members_) {
     const auto p = score(member, prompt, so_far);
     if (!p) return std::nullopt;

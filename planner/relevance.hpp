@@ -40,19 +40,10 @@ class RelevanceScorer {
   std::size_t context_tokens() const;
 
  private:
-  struct Member {
-    const lm::LanguageModel& model;
-    lm::TextScorer scorer;
-    std::size_t longest_candidate = 0;  // tokens
+  // `prompt` is the dialogue with the header; without it when that does not fit the model.
+  std::optional<std::vector<double>> score(lm::TextScorer& member, const std::string& prompt, const Dialogue& so_far);
 
-    bool fits(const std::string& prompt) const;
-  };
-
-  // `prompt` is the dialogue with the header; without it when that does not fit the member.
-  std::optional<std::vector<double>> score(Member& member, const std::string& prompt, const Dialogue& so_far);
-
-  std::vector<Member> members_;
-  std::vector<std::string> candidates_;  // " " + skill
+  std::vector<lm::TextScorer> members_;  // one per model, over the candidates " " + skill
   bool length_normalised_;
   std::string header_;
 };

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -55,8 +56,9 @@ TEST_P(TextScorerTest, ScoresTextsAsTheSessionScoresTheirTokens) {
   EXPECT_EQ(model.config().n_vocab, reference.size());
   EXPECT_EQ(tokenizer.encode(kPrompt, true), reference.encode(kPrompt, true));
 
-  TextScorer scorer(model);
-  const std::vector<CandidateScore> scores = scorer.score(kPrompt, kSkills);
+  TextScorer scorer(model, kSkills);
+  ASSERT_EQ(scorer.candidates(), kSkills.size());
+  const std::vector<CandidateScore> scores = scorer.score(kPrompt);
   Session session(model);
   session.set_prompt(tokenizer.encode(kPrompt, true));
   std::vector<std::vector<Token>> tokens;
@@ -74,11 +76,18 @@ TEST_P(TextScorerTest, ScoresTextsAsTheSessionScoresTheirTokens) {
   const std::size_t first = scorer.session().tokens_evaluated();
   const std::size_t trie = first - prompt_tokens;
   const std::string next = kPrompt + " find an apple, 2.";
-  scorer.score(next, kSkills);
+  scorer.score(next);
   const std::size_t next_tokens = tokenizer.encode(next, true).size();
   EXPECT_LE(scorer.session().tokens_evaluated() - first, next_tokens - prompt_tokens + 1 + trie);
 
-  EXPECT_THROW(scorer.score(kPrompt, std::vector<std::string>{" done", ""}), LmError);
+  // Room in the context is counted in tokens, the longest candidate's after the prompt.
+  std::size_t longest = 0;
+  for (const auto& t : tokens) longest = std::max(longest, t.size());
+  const std::vector<Token> fill(scorer.session().n_ctx() - longest, tokens.front().front());
+  EXPECT_TRUE(scorer.fits(fill));
+  EXPECT_FALSE(scorer.fits(std::vector<Token>(fill.size() + 1, fill.front())));
+
+  EXPECT_THROW(TextScorer(model, std::vector<std::string>{" done", ""}), LmError);
 }
 
 INSTANTIATE_TEST_SUITE_P(TextScorer, TextScorerTest, ::testing::Values("llama", "qwen2"));
