@@ -112,6 +112,9 @@ def main():
     ap.add_argument("--full-positions", type=int, default=256)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--bf16", action="store_true",
+                    help="matrix products in bfloat16 (weights, the residual stream and losses stay float32); "
+                         "several times faster on CPUs with AVX512-BF16")
     ap.add_argument("--bench", type=int, default=0, help="time this many steps and stop")
     ap.add_argument("--save-every", type=int, default=0, help="also save the checkpoint every N steps")
     args = ap.parse_args()
@@ -170,7 +173,8 @@ def main():
         inputs, targets, m = inputs[:, :used], targets[:, :used], m[:, :used]
         for g in opt.param_groups:
             g["lr"] = lr_at(step)
-        h = model.hidden(inputs)[m]                      # [N, d], only where the loss is
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=args.bf16):
+            h = model.hidden(inputs)[m].float()          # [N, d], only where the loss is
         y = targets[m]
         # Most of the loss over the tokens the Robot lines use plus sampled others, the
         # rest over the full vocabulary at a sample of positions (it keeps every other
