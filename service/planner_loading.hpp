@@ -19,8 +19,9 @@ inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "pl
 inline const std::set<std::string> kPlannerFlags = {"length-normalised", "no-scene"};
 inline constexpr const char* kPlannerOptionsHelp =
     "  --mode M             saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)\n"
-    "  --model GGUF[,GGUF]  the language model (default models/saycan-lm.gguf), or several, an\n"
-    "                       ensemble: p_LM is then the mean of their distributions\n"
+    "  --model GGUF[,GGUF]  the language model, or several, an ensemble: p_LM is then\n"
+    "                       the mean of their distributions (default models/saycan-lm.gguf,\n"
+    "                       models/saycan-lm-wide.gguf)\n"
     "  --affordance MODEL   the affordance model (default models/affordance.uvfa)\n"
     "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
     "  --step-limit N       steps at most before giving up (default 12)\n"

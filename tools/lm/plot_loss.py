@@ -12,6 +12,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--log", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--name", default="saycan-lm", help="the model's name, for the title")
     args = ap.parse_args()
     with open(args.log) as f:
         rows = [json.loads(l) for l in f if l.strip()]
@@ -25,7 +26,7 @@ def main():
     ax.set_yscale("log")
     ax.set_xlabel("step")
     ax.set_ylabel("cross-entropy of the Robot tokens (nats)")
-    ax.set_title(f"saycan-lm training loss ({rows[-1]['tokens'] / 1e6:.1f} M tokens, {rows[-1]['seconds'] / 60:.0f} min)")
+    ax.set_title(f"{args.name} training loss ({rows[-1]['tokens'] / 1e6:.1f} M tokens, {rows[-1]['seconds'] / 60:.0f} min)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
