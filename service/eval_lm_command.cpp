@@ -241,9 +241,7 @@ Command eval_lm_command() {
           "paraphrases (the symbolic oracle's plans, and at each step every skill that starts a\n"
           "shortest plan from there). Also the median time to score every skill for one step.\n"
           "\n"
-          "  --model GGUF[,GGUF]  the language model, or several, an ensemble: p_LM is then\n"
-          "                       the mean of their distributions (default models/saycan-lm.gguf,\n"
-          "                       models/saycan-lm-wide.gguf)\n"
+          SAYCAN_MODEL_OPTION_HELP
           "  --heldout FILE       held-out dialogues (default bench/lm_heldout.jsonl)\n"
           "  --bench FILE         benchmark instructions (default bench/instructions.jsonl)\n"
           "  --paraphrases FILE   paraphrased instructions (default bench/paraphrases.jsonl)\n"

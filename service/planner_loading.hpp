@@ -17,11 +17,14 @@ namespace saycan::cli {
 
 inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "plugins", "mode", "step-limit"};
 inline const std::set<std::string> kPlannerFlags = {"length-normalised", "no-scene"};
+// The --model line of every command that reads language models.
+#define SAYCAN_MODEL_OPTION_HELP                                                         \
+  "  --model GGUF[,GGUF]  the language model, or several, an ensemble: p_LM is then\n"    \
+  "                       the mean of their distributions (default models/saycan-lm.gguf,\n" \
+  "                       models/saycan-lm-wide.gguf)\n"
 inline constexpr const char* kPlannerOptionsHelp =
     "  --mode M             saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)\n"
-    "  --model GGUF[,GGUF]  the language model, or several, an ensemble: p_LM is then\n"
-    "                       the mean of their distributions (default models/saycan-lm.gguf,\n"
-    "                       models/saycan-lm-wide.gguf)\n"
+    SAYCAN_MODEL_OPTION_HELP
     "  --affordance MODEL   the affordance model (default models/affordance.uvfa)\n"
     "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
     "  --step-limit N       steps at most before giving up (default 12)\n"
