@@ -1,9 +1,9 @@
 #pragma once
-// A fixed set of threads for the forward pass's parallel loops (matrix panels, attention
-// heads). Work is handed out one item at a time, so a core busy with something else simply
-// takes fewer items, and a call waits only for the items that were taken, never for a thread
-// that has not woken up yet: on a loaded machine the caller then does the work itself rather
-// than stall at a barrier.
+// A fixed set of threads for parallel loops (the forward pass's matrix panels and attention
+// heads, the models of an ensemble). Work is handed out one item at a time, so a core busy
+// with something else simply takes fewer items, and a call waits only for the items that were
+// taken, never for a thread that has not woken up yet: on a loaded machine the caller then
+// does the work itself rather than stall at a barrier.
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>

@@ -37,6 +37,7 @@ RelevanceScorer::RelevanceScorer(std::span<const lm::LanguageModel> models, std:
   for (const auto& s : skills) candidates.push_back(candidate_text(s));
   members_.reserve(models.size());
   for (const auto& model : models) members_.emplace_back(model, candidates, options);
+  if (members_.size() > 1) member_threads_ = std::make_unique<lm::ThreadPool>(members_.size());
 }
 
 std::size_t RelevanceScorer::context_tokens() const {
@@ -60,11 +61,13 @@ std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member
 
 std::optional<std::vector<double>> RelevanceScorer::score(const Dialogue& so_far) {
   const std::string prompt = step_prompt(header_, so_far);
+  if (members_.size() == 1) return score(members_.front(), prompt, so_far);
+  std::vector<std::optional<std::vector<double>>> p(members_.size());
+  member_threads_->for_each(members_.size(), [&](std::size_t m, std::size_t) { p[m] = score(members_[m], prompt, so_far); });
   std::vector<double> mean(members_.front().candidates(), 0.0);
-  for (auto& member : members_) {
-    const auto p = score(member, prompt, so_far);
-    if (!p) return std::nullopt;
-    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += (*p)[i] / static_cast<double>(members_.size());
+  for (const auto& member : p) {
+    if (!member) return std::nullopt;
+    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += (*member)[i] / static_cast<double>(members_.size());
   }
   return mean;
 }
