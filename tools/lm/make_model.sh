@@ -15,10 +15,15 @@ cd "$(dirname "$0")/../.."
 python=/usr/bin/python3
 saycan="${SAYCAN:-build/default/service/saycan}"
 work=build/lm
+# Each model the planner averages: its file name, then its shape and schedule for train.py.
+declare -A models=(
+  [base]="saycan-lm --steps 4000 --n-embd 192 --n-layer 4 --n-head 3 --n-ff 512 --lr 3e-3"
+  [wide]="saycan-lm-wide --steps 5000 --n-embd 256 --n-layer 6 --n-head 4 --n-ff 768 --lr 2e-3 --bf16"
+)
 members=("$@")
 (($#)) || members=(base wide)
 for m in "${members[@]}"; do
-  [[ "$m" == base || "$m" == wide ]] || { echo "make_model: unknown model '$m' (base or wide)" >&2; exit 2; }
+  [[ -v "models[$m]" ]] || { echo "make_model: unknown model '$m' (base or wide)" >&2; exit 2; }
 done
 [ -x "$saycan" ] || { echo "make_model: build first (scripts/setup)" >&2; exit 1; }
 missing=()
@@ -42,10 +47,9 @@ $python tools/lm/make_corpus.py --skills "$work/skills.json" --out "$work/corpus
 stage "tokenizer"
 $python tools/lm/tokenizer.py --corpus "$work/corpus.txt" --out "$work/tokenizer" --vocab 16000
 for m in "${members[@]}"; do
-  case "$m" in
-    base) name=saycan-lm; shape=(--steps 4000 --n-embd 192 --n-layer 4 --n-head 3 --n-ff 512 --lr 3e-3) ;;
-    wide) name=saycan-lm-wide; shape=(--steps 5000 --n-embd 256 --n-layer 6 --n-head 4 --n-ff 768 --lr 2e-3 --bf16) ;;
-  esac
+  read -ra shape <<<"${models[$m]}"
+  name=${shape[0]}
+  shape=("${shape[@]:1}")
   stage "training $name (${shape[*]})"
   $python tools/lm/train.py --corpus "$work/corpus.txt" --header tools/lm/header.txt \
     --tokenizer "$work/tokenizer.model" --out "$work/$name.pt" --log "$work/$name.loss.jsonl" \
