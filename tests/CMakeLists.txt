@@ -23,6 +23,10 @@ add_test(NAME lm_training_data_excludes_benchmark
   COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_contamination.py)
 set_tests_properties(lm_training_data_excludes_benchmark PROPERTIES SKIP_RETURN_CODE 77)
 
+# The training dialogues' variant where the robot holds something unsaid plans as it should.
+add_test(NAME lm_dialogues_unsaid_holds
+  COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_unsaid_holds.py --saycan $<TARGET_FILE:saycan>)
+
 file(GLOB SKILLS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/skills/*_test.cpp)
 add_executable(skills_tests ${SKILLS_TEST_SOURCES})
 target_link_libraries(skills_tests PRIVATE saycan_skills GTest::gtest_main)

@@ -480,15 +480,19 @@ class Planner:
     def __init__(self, lexicon, skills, rng):
         self.lx, self.sk, self.rng = lexicon, skills, rng
 
-    def plan(self, goals, scene):
+    def plan(self, goals, scene, unsaid_hold=None):
+        """The steps [(text, accept, failed)]. `unsaid_hold`: an object the robot holds that the
+        dialogue does not say (no Scene line); it is put down only where the hand must be
+        empty, and any put down is right there, since only the value function can tell which."""
         # What the dialogue tells: robot_at / drawer None when the dialogue does not say.
         self.at = scene.get("robot_at") if scene else None
-        self.holding = scene.get("holding") if scene else None
+        self.holding = scene.get("holding") if scene else unsaid_hold
+        self.unsaid = unsaid_hold is not None
         self.drawer_open = (scene.get("drawer") == "open") if scene else None
         self.known = dict((scene or {}).get("objects", {}))
         if self.holding:
             self.known[self.holding] = "gripper"
-        self.steps = []  # (text, accept set)
+        self.steps = []  # (text, accept set, failed)
         self.found = None      # what the last find found, for "pick it up"
         self.delivered = set()  # brought where a request wanted it: not to be moved again
         for g in goals:
@@ -496,8 +500,8 @@ class Planner:
         self._emit(self.sk.done)
         return self.steps
 
-    def _emit(self, text, accept=None):
-        self.steps.append((text, frozenset(accept or [text])))
+    def _emit(self, text, accept=None, failed=False):
+        self.steps.append((text, frozenset(accept or [text]), failed))
 
     # places
     def _goto(self, loc):
@@ -511,10 +515,21 @@ class Planner:
         return place if place in self.lx.locations else None
 
     def _empty_hand(self):
-        if self.holding:
+        if self.holding and not self.unsaid:
             self._emit(self.sk.put[self.holding])
             self.known[self.holding] = self._drawer_or(self.at)
             self.holding = None
+
+    def _free_hand_for(self, action):
+        """Before `action`, which needs an empty hand, puts down an unsaid held object: at
+        once, or after `action` failed on the full hand, as a planner that is not told learns."""
+        if not (self.holding and self.unsaid):
+            return
+        if self.rng.random() < 0.5:
+            self._emit(action, failed=True)
+        self._emit(self.sk.put[self.holding], self.sk.put.values())
+        self.known[self.holding] = self._drawer_or(self.at)
+        self.holding, self.unsaid = None, False
 
     def _drawer_or(self, loc):
         if loc == self.lx.drawer_location and self.drawer_open:
@@ -541,10 +556,11 @@ class Planner:
 
     def _pick_found(self):
         obj = self.found
-        if obj is None or (self.holding and self.holding != obj):
+        if obj is None or (self.holding and not self.unsaid and self.holding != obj):
             raise PlanError("nothing found to pick, or the hand is full")
         if self.holding == obj:
             return
+        self._free_hand_for(self.sk.pick[obj])
         self._emit(self.sk.pick[obj])
         self.holding = obj
         self.known[obj] = "gripper"
@@ -568,10 +584,12 @@ class Planner:
         self._empty_hand()
         if self.known.get(obj) == "drawer" and not self.drawer_open:
             self._goto(self.lx.drawer_location)
+            self._free_hand_for(self.sk.open)
             self._emit(self.sk.open)
             self.drawer_open = True
         self._emit(self.sk.find[obj], [self.sk.find[o] for o in accept])
         self.at = self._location_of(self.known.get(obj))
+        self._free_hand_for(self.sk.pick[obj])
         self._emit(self.sk.pick[obj])
         self.holding = obj
         self.known[obj] = "gripper"
@@ -633,6 +651,7 @@ class Planner:
             return
         self._empty_hand()
         self._goto(self.lx.drawer_location)
+        self._free_hand_for(self.sk.open)
         self._emit(self.sk.open)
         self.drawer_open = True
 
@@ -641,6 +660,7 @@ class Planner:
             return
         self._empty_hand()
         self._goto(self.lx.drawer_location)
+        self._free_hand_for(self.sk.close)
         self._emit(self.sk.close)
         self.drawer_open = False
 
@@ -649,7 +669,10 @@ def with_failures(steps, rng, skills):
     """Steps as executed with some failing: a failed step is retried; a pick that fails twice
     is followed by finding the object again. Returns [(text, accept, failed)]."""
     out = []
-    for text, accept in steps:
+    for text, accept, failed in steps:
+        if failed:
+            out.append((text, accept, True))
+            continue
         if text != skills.done and rng.random() < 0.12:
             out.append((text, accept, True))
             is_pick = text in skills.pick.values()
@@ -703,8 +726,11 @@ class Generator:
     FAMILY_WEIGHTS = {"nl_single": 1.0, "nl_nouns": 1.2, "nl_verbs": 1.2, "structured": 1.3,
                       "embodiment": 1.4, "crowd": 1.2, "long_horizon": 1.3, "drawer": 1.2}
 
-    def __init__(self, lexicon, skills, seed):
+    def __init__(self, lexicon, skills, seed, unsaid_holds=False):
+        """`unsaid_holds`: more dialogues go without a Scene line, and then may hold an object
+        they do not say (see tools/lm/README.md; not in the shipped models' corpus)."""
         self.lx, self.sk = lexicon, skills
+        self.unsaid_holds = unsaid_holds
         self.rng = random.Random(seed)
         self.phrases = Phrases(lexicon)
         self.planner = Planner(lexicon, skills, self.rng)
@@ -736,6 +762,12 @@ class Generator:
             scene["robot_at"] = rng.choice(self.lx.surfaces)
         return scene
 
+    def _unused_object(self, goals):
+        used = set()
+        for g in goals:
+            used.update(o for x in g[1:] if isinstance(x, frozenset) for o in x)
+        return self.rng.choice([o for o in self.lx.objects if o not in used])
+
     def sample(self, family=None):
         """One dialogue: {family, instruction, scene or None, steps [(text, accept, failed)]}."""
         rng = self.rng
@@ -746,25 +778,33 @@ class Generator:
             # in "lift the apple and put it down" the apple is what "it" names.
             needs_held = goals[0][0] == "held_to"
             show_scene = needs_held or fam == "embodiment" or rng.random() < 0.7
-            if needs_held and rng.random() < 0.15:
+            if needs_held and rng.random() < (0.3 if self.unsaid_holds else 0.15):
                 show_scene = False  # the planner may not say what is held: any object can be meant
+            # As SayCan's prompt, the planner may say nothing of the state: the robot then may
+            # hold something the request does not use.
+            unsaid = None
+            if self.unsaid_holds and not needs_held and goals[0][0] != "held_named":
+                if fam == "embodiment" and rng.random() < 0.25:
+                    show_scene = False
+                if not show_scene and (fam == "embodiment" or rng.random() < 0.2):
+                    unsaid = self._unused_object(goals)
             scene = self._scene(fam, goals)
             try:
                 if show_scene:
                     steps = self.planner.plan(goals, scene)
                 else:
-                    steps = self.planner.plan(goals, {"holding": scene["holding"]} if needs_held else None)
+                    steps = self.planner.plan(goals, {"holding": scene["holding"]} if needs_held else None, unsaid)
                     if needs_held:
                         # Unsaid, so any object may be the one held: every put down is right.
-                        first = next(i for i, (t, _) in enumerate(steps) if t in self.sk.put.values())
-                        steps[first] = (steps[first][0], frozenset(self.sk.put.values()))
+                        first = next(i for i, (t, _, _) in enumerate(steps) if t in self.sk.put.values())
+                        steps[first] = (steps[first][0], frozenset(self.sk.put.values()), steps[first][2])
             except PlanError:
                 continue
             if len(steps) > MAX_STEPS:
                 continue
             executed = with_failures(steps, rng, self.sk) if rng.random() < 0.45 else []
             if not executed or len(executed) > MAX_STEPS:
-                executed = [(t, a, False) for t, a in steps]
+                executed = steps
             return {"family": fam, "instruction": surface(text, rng), "scene": scene if show_scene else None,
                     "steps": executed}
 

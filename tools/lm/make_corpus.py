@@ -44,13 +44,15 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--dialogues", type=int, default=150000)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--unsaid-holds", action="store_true",
+                    help="dialogues without a Scene line may hold an object they do not say")
     ap.add_argument("--heldout")
     ap.add_argument("--heldout-seed", type=int, default=1001)
     ap.add_argument("--heldout-per-family", type=int, default=60)
     args = ap.parse_args()
 
     lexicon, skills = load(args.scene, args.skills)
-    gen = Generator(lexicon, skills, args.seed)
+    gen = Generator(lexicon, skills, args.seed, args.unsaid_holds)
     seen = set()
     with open(args.out, "w") as f:
         for _ in range(args.dialogues):
