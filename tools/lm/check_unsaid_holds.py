@@ -15,7 +15,6 @@ import subprocess
 import sys
 
 from dialogues import Generator, Planner, Skills
-
 from lexicon import Lexicon
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
