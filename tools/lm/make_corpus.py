@@ -1,6 +1,6 @@
 """Writes the training dialogues and the held-out evaluation set.
 
-    make_corpus.py --skills skills.json --out corpus.txt --dialogues N --seed S
+    make_corpus.py --skills skills.json --out corpus.txt --dialogues N --seed S [--unsaid-holds]
                    [--heldout bench/lm_heldout.jsonl --heldout-seed S2 --heldout-per-family K]
 
 corpus.txt holds the dialogues in the prompt's format, one blank line after each. The held-out
@@ -8,7 +8,8 @@ set is drawn from another seed, without any instruction the corpus holds; one JS
 line: {"family", "instruction", "plan": [skill texts, "done" last], "failed": [indices of
 steps shown as failed], "accept": [for each step, every skill that is as right there],
 "initial": {"robot_at", "holding", "drawer", "objects"}} ("initial" only where the dialogue
-has a Scene line).
+has a Scene line). --unsaid-holds writes the training dialogues of the variant where the robot
+may hold something unsaid (tools/lm/README.md); the held-out set is the same either way.
 """
 import argparse
 import json
