@@ -727,8 +727,8 @@ class Generator:
                       "embodiment": 1.4, "crowd": 1.2, "long_horizon": 1.3, "drawer": 1.2}
 
     def __init__(self, lexicon, skills, seed, unsaid_holds=False):
-        """`unsaid_holds`: more dialogues go without a Scene line, and then may hold an object
-        they do not say (see tools/lm/README.md; not in the shipped models' corpus)."""
+        """`unsaid_holds`: a dialogue without a Scene line may hold an object it does not say
+        (see tools/lm/README.md; not in the shipped models' corpus)."""
         self.lx, self.sk = lexicon, skills
         self.unsaid_holds = unsaid_holds
         self.rng = random.Random(seed)
@@ -778,15 +778,13 @@ class Generator:
             # in "lift the apple and put it down" the apple is what "it" names.
             needs_held = goals[0][0] == "held_to"
             show_scene = needs_held or fam == "embodiment" or rng.random() < 0.7
-            if needs_held and rng.random() < (0.3 if self.unsaid_holds else 0.15):
+            if needs_held and rng.random() < 0.15:
                 show_scene = False  # the planner may not say what is held: any object can be meant
             # As SayCan's prompt, the planner may say nothing of the state: the robot then may
             # hold something the request does not use.
             unsaid = None
             if self.unsaid_holds and not needs_held and goals[0][0] != "held_named":
-                if fam == "embodiment" and rng.random() < 0.25:
-                    show_scene = False
-                if not show_scene and (fam == "embodiment" or rng.random() < 0.2):
+                if not show_scene and rng.random() < 0.2:
                     unsaid = self._unused_object(goals)
             scene = self._scene(fam, goals)
             try:
