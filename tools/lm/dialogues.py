@@ -783,9 +783,9 @@ class Generator:
             # As SayCan's prompt, the planner may say nothing of the state: the robot then may
             # hold something the request does not use.
             unsaid = None
-            if self.unsaid_holds and not needs_held and goals[0][0] != "held_named":
-                if not show_scene and rng.random() < 0.2:
-                    unsaid = self._unused_object(goals)
+            if (self.unsaid_holds and not show_scene and goals[0][0] not in ("held_to", "held_named")
+                    and rng.random() < 0.2):
+                unsaid = self._unused_object(goals)
             scene = self._scene(fam, goals)
             try:
                 if show_scene:
