@@ -10,6 +10,11 @@
 #   tools/lm/make_model.sh wide        one of them (base: 4 layers of 192, float32, 4,000 steps,
 #                                      about 80 minutes; wide: 6 layers of 256, bfloat16
 #                                      products, 5,000 steps, about 75 minutes)
+#   tools/lm/make_model.sh --resume    continues a run that was stopped (Ctrl-C, a kill, the
+#                                      machine going down): keeps build/lm's dialogues and
+#                                      tokenizer, continues each training from its last
+#                                      checkpoint (saved every 100 steps and when stopped), and
+#                                      only exports a model whose training had finished
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 python=/usr/bin/python3
@@ -20,6 +25,11 @@ declare -A models=(
   [base]="saycan-lm --steps 4000 --n-embd 192 --n-layer 4 --n-head 3 --n-ff 512 --lr 3e-3"
   [wide]="saycan-lm-wide --steps 5000 --n-embd 256 --n-layer 6 --n-head 4 --n-ff 768 --lr 2e-3 --bf16"
 )
+resume=()
+if [[ ${1:-} == --resume ]]; then
+  resume=(--resume)
+  shift
+fi
 members=("$@")
 (($#)) || members=(base wide)
 for m in "${members[@]}"; do
@@ -39,21 +49,27 @@ mkdir -p "$work"
 started=$(date +%s)
 stage() { echo "make_model: $* ($(( $(date +%s) - started )) s)"; }
 
-stage "skills"
-"$saycan" skills --json >"$work/skills.json"
-stage "dialogues"
-$python tools/lm/make_corpus.py --skills "$work/skills.json" --out "$work/corpus.txt" \
-  --seed 1 --dialogues 150000 --heldout bench/lm_heldout.jsonl --heldout-seed 1001
-stage "tokenizer"
-$python tools/lm/tokenizer.py --corpus "$work/corpus.txt" --out "$work/tokenizer" --vocab 16000
+if ((${#resume[@]})) && [ -s "$work/corpus.txt" ] && [ -s "$work/tokenizer.model" ]; then
+  stage "resuming with the dialogues and tokenizer in $work"
+else
+  stage "skills"
+  "$saycan" skills --json >"$work/skills.json"
+  stage "dialogues"
+  $python tools/lm/make_corpus.py --skills "$work/skills.json" --out "$work/corpus.txt" \
+    --seed 1 --dialogues 150000 --heldout bench/lm_heldout.jsonl --heldout-seed 1001
+  stage "tokenizer"
+  $python tools/lm/tokenizer.py --corpus "$work/corpus.txt" --out "$work/tokenizer" --vocab 16000
+fi
 for m in "${members[@]}"; do
   read -ra shape <<<"${models[$m]}"
   name=${shape[0]}
   shape=("${shape[@]:1}")
   stage "training $name (${shape[*]})"
+  continuing=()
+  ((${#resume[@]})) && [ -e "$work/$name.pt" ] && continuing=(--resume)
   $python tools/lm/train.py --corpus "$work/corpus.txt" --header tools/lm/header.txt \
     --tokenizer "$work/tokenizer.model" --out "$work/$name.pt" --log "$work/$name.loss.jsonl" \
-    "${shape[@]}" --batch 8 --n-ctx 384 --seed 1 --threads 2 --save-every 100
+    "${shape[@]}" --batch 8 --n-ctx 384 --seed 1 --threads 2 --save-every 100 "${continuing[@]}"
   stage "export $name"
   $python tools/lm/export_gguf.py --checkpoint "$work/$name.pt" --tokenizer "$work/tokenizer.model" \
     --out "models/$name.gguf"

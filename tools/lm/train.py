@@ -6,10 +6,13 @@ planner's prompt. The loss is on the Robot part of the dialogues that are not th
 numbered steps, the "(failed)" marks and "done.".
 """
 import argparse
+import hashlib
 import json
 import math
 import os
 import random
+import signal
+import sys
 import time
 
 import numpy as np
@@ -92,6 +95,53 @@ def glove_rows(sp):
     return torch.from_numpy(rows)
 
 
+def file_digest(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def run_identity(args):
+    """What makes two runs the same training: the inputs' contents and every setting but where
+    files go, the thread count and how often it saves."""
+    settings = {k: v for k, v in vars(args).items()
+                if k not in ("corpus", "header", "tokenizer", "out", "log", "threads", "save_every", "resume", "bench")}
+    settings.update({k: file_digest(getattr(args, k)) for k in ("corpus", "header", "tokenizer")})
+    return settings
+
+
+def resume(args, run, model, opt, gen):
+    """Restores the training saved at args.out; returns (steps done, tokens seen, seconds spent),
+    or None when that training has already finished."""
+    if not os.path.exists(args.out):
+        sys.exit(f"train: --resume: no checkpoint at {args.out}")
+    ckpt = torch.load(args.out, map_location="cpu")
+    if "run" not in ckpt:
+        sys.exit(f"train: --resume: {args.out} does not say how it was trained")
+    differ = sorted(k for k in run.keys() | ckpt["run"].keys() if run.get(k) != ckpt["run"].get(k))
+    if differ:
+        sys.exit(f"train: --resume: {args.out} was trained with other {', '.join(differ)}")
+    if "resume" not in ckpt:
+        return None
+    saved = ckpt["resume"]
+    model.load_state_dict(ckpt["state"])
+    opt.load_state_dict(saved["optimizer"])
+    gen.set_state(saved["generator"])
+    return ckpt["steps"], saved["tokens"], saved["seconds"]
+
+
+def open_log(path, first):
+    """The loss log, keeping the lines of the steps before `first` when resuming."""
+    kept = []
+    if first:
+        with open(path) as f:
+            kept = [line for line in f if json.loads(line)["step"] < first]
+        if len(kept) != first:
+            sys.exit(f"train: --resume: {path} has {len(kept)} of the {first} steps done")
+    log = open(path, "w")
+    log.writelines(kept)
+    return log
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--corpus", required=True)
@@ -117,7 +167,12 @@ def main():
                          "several times faster on CPUs with AVX512-BF16")
     ap.add_argument("--bench", type=int, default=0, help="time this many steps and stop")
     ap.add_argument("--save-every", type=int, default=0, help="also save the checkpoint every N steps")
+    ap.add_argument("--resume", action="store_true",
+                    help="continue the training whose checkpoint --out holds, saved by --save-every or "
+                         "on SIGINT/SIGTERM, with the same corpus and settings")
     args = ap.parse_args()
+    if args.resume and args.bench:
+        sys.exit("train: --resume and --bench exclude each other")
 
     torch.manual_seed(args.seed)
     torch.set_num_threads(args.threads)
@@ -157,14 +212,32 @@ def main():
     print(f"train: the Robot lines use {len(robot_vocab)} distinct tokens", flush=True)
     gen = torch.Generator().manual_seed(args.seed)
     steps = args.bench or args.steps
+    run = run_identity(args)
 
-    def save(done):
-        torch.save({"config": config.dict(), "state": model.state_dict(), "steps": done}, args.out)
+    def save(done, resumable):
+        ckpt = {"config": config.dict(), "state": model.state_dict(), "steps": done, "run": run}
+        if resumable:
+            ckpt["resume"] = {"run": run, "optimizer": opt.state_dict(), "generator": gen.get_state(),
+                              "tokens": seen_tokens, "seconds": time.time() - started}
+        # Written beside and renamed, so that a kill while saving leaves the last checkpoint whole.
+        torch.save(ckpt, args.out + ".part")
+        os.replace(args.out + ".part", args.out)
 
-    log = open(args.log, "w")
-    started = time.time()
-    seen_tokens = 0
-    for step in range(steps):
+    first, seen_tokens, before = 0, 0, 0.0
+    if args.resume:
+        saved = resume(args, run, model, opt, gen)
+        if saved is None:
+            print(f"train: {args.out} has finished its {steps} steps already", flush=True)
+            return
+        first, seen_tokens, before = saved
+        print(f"train: resuming {args.out} at step {first + 1}/{steps}", flush=True)
+    log = open_log(args.log, first)
+    stop = []
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda number, frame: stop.append(number))
+    resumed = time.time()
+    started = resumed - before
+    for step in range(first, steps):
         idx = torch.randint(0, len(tokens), (args.batch,), generator=gen)
         batch = torch.from_numpy(tokens[idx.numpy()]).long()
         mask = torch.from_numpy(masks[idx.numpy()]).bool()
@@ -196,16 +269,22 @@ def main():
         elapsed = time.time() - started
         log.write(json.dumps({"step": step, "loss": round(loss.item(), 5), "lr": lr_at(step),
                               "tokens": seen_tokens, "seconds": round(elapsed, 1)}) + "\n")
-        if args.save_every and step % args.save_every == args.save_every - 1 and step != steps - 1:
-            save(step + 1)
-        if step % 25 == 0 or step == steps - 1:
+        last = step == steps - 1
+        if not args.bench and not last and (stop or (args.save_every and step % args.save_every == args.save_every - 1)):
+            log.flush()
+            save(step + 1, resumable=True)
+        if stop and not last:
+            log.close()
+            sys.exit(f"train: stopped by signal {stop[0]} after step {step + 1}/{steps}; "
+                     f"{'continue with --resume' if not args.bench else 'nothing saved (--bench)'}")
+        if step % 25 == 0 or last:
             rate = seen_tokens / max(elapsed, 1e-9)
-            eta = (steps - step - 1) * elapsed / (step + 1)
+            eta = (steps - step - 1) * (time.time() - resumed) / (step + 1 - first)
             print(f"train: step {step + 1}/{steps} loss {loss.item():.4f} lr {lr_at(step):.2e} "
                   f"{rate:.0f} tokens/s, {elapsed / 60:.1f} min, ~{eta / 60:.1f} min left", flush=True)
     log.close()
     if not args.bench:
-        save(steps)
+        save(steps, resumable=False)
         print(f"train: saved {args.out}", flush=True)
 
 

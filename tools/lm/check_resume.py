@@ -1,0 +1,113 @@
+"""Checks that train.py resumes: a tiny training stopped by SIGTERM and continued with --resume
+ends with the same weights and the same loss log as one run straight through, and a resume with
+other settings or of no checkpoint is refused by name, and one of a finished training leaves it.
+
+    check_resume.py
+
+Exits 0 when all hold, 1 naming the first that does not, 77 (skipped) where the recipe's Debian
+packages or its cached GloVe vectors (tools/lm/README.md) are missing.
+"""
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def check(ok, what):
+    if not ok:
+        print(f"check_resume: {what}", file=sys.stderr)
+        sys.exit(1)
+
+
+def corpus():
+    """A few hundred dialogues of the corpus's form."""
+    objects = ["apple", "orange", "lime", "sponge", "coke can", "pepsi can", "energy bar", "rice chips"]
+    places = ["table", "far counter", "close counter", "trash can"]
+    out = []
+    for o in objects:
+        for p in places:
+            out.append(f"Human: put the {o} on the {p}\nRobot: 1. find a {o}, 2. pick up the {o}, "
+                       f"3. go to the {p}, 4. put down the {o}, 5. done.\n")
+            out.append(f"Scene: at the {p}, holding the {o}, drawer closed.\nHuman: give it to me\n"
+                       f"Robot: 1. go to the user, 2. put down the {o}, 3. done.\n")
+    return "\n".join(out * 4)
+
+
+def main():
+    try:
+        import sentencepiece as spm
+        import torch
+        import material
+    except ImportError as e:
+        print(f"check_resume: skipped, {e.name} is not installed", file=sys.stderr)
+        sys.exit(77)
+    if not os.path.exists(os.path.join(material.CACHE, "glove-100d.npy")):
+        print(f"check_resume: skipped, no GloVe vectors in {material.CACHE}", file=sys.stderr)
+        sys.exit(77)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = lambda name: os.path.join(tmp, name)
+        with open(path("corpus.txt"), "w") as f:
+            f.write(corpus())
+        spm.SentencePieceTrainer.train(input=path("corpus.txt"), model_prefix=path("tok"), vocab_size=400,
+                                       model_type="bpe", byte_fallback=True, minloglevel=2)
+
+        def train(name, *extra, steps=600):
+            return [sys.executable, os.path.join(HERE, "train.py"), "--corpus", path("corpus.txt"),
+                    "--header", os.path.join(HERE, "header.txt"), "--tokenizer", path("tok.model"),
+                    "--out", path(name + ".pt"), "--log", path(name + ".jsonl"), "--steps", str(steps),
+                    "--n-embd", "32", "--n-layer", "1", "--n-head", "2", "--n-ff", "64", "--batch", "2",
+                    "--n-ctx", "128", "--negatives", "32", "--full-positions", "16", "--threads", "1",
+                    "--save-every", "100", *extra]
+
+        def run(cmd):
+            return subprocess.run(cmd, capture_output=True, text=True)
+
+        straight = run(train("straight"))
+        check(straight.returncode == 0, f"the straight training failed: {straight.stderr}")
+
+        stopped = subprocess.Popen(train("stopped"), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        while not (os.path.exists(path("stopped.jsonl")) and os.path.getsize(path("stopped.jsonl")) > 0):
+            check(stopped.poll() is None, "the training to stop ended before its first step")
+            time.sleep(0.01)
+        stopped.send_signal(signal.SIGTERM)
+        _, err = stopped.communicate()
+        check(stopped.returncode == 1 and "continue with --resume" in err,
+              f"SIGTERM did not stop the training with a checkpoint (exit {stopped.returncode}): {err}")
+        done = torch.load(path("stopped.pt"))["steps"]
+        check(0 < done < 600, f"the stopped checkpoint holds {done} steps")
+        resumed = run(train("stopped", "--resume"))
+        check(resumed.returncode == 0 and f"resuming {path('stopped.pt')} at step {done + 1}/" in resumed.stdout,
+              f"--resume failed: {resumed.stdout}{resumed.stderr}")
+
+        a, b = torch.load(path("straight.pt")), torch.load(path("stopped.pt"))
+        check(b["steps"] == 600 and "resume" not in b, "the resumed training did not finish")
+        check(all(torch.equal(a["state"][k], b["state"][k]) for k in a["state"]),
+              f"stopped at step {done} and resumed, the weights differ from the straight run's")
+        strip = lambda name: [line.split('"seconds"')[0] for line in open(path(name + ".jsonl"))]
+        check(strip("straight") == strip("stopped"), "the resumed loss log differs from the straight run's")
+
+        r = run(train("straight", "--resume"))
+        check(r.returncode == 0 and "has finished its 600 steps already" in r.stdout,
+              f"a resume of a finished training did not say so: {r.stdout}{r.stderr}")
+        check(torch.equal(torch.load(path("straight.pt"))["state"]["output.weight"], a["state"]["output.weight"]),
+              "a resume of a finished training changed it")
+        r = run(train("nothing", "--resume"))
+        check(r.returncode != 0 and "no checkpoint at" in r.stderr, f"a resume of no checkpoint: {r.stderr}")
+        stopped = subprocess.Popen(train("other", steps=600), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        while not (os.path.exists(path("other.jsonl")) and os.path.getsize(path("other.jsonl")) > 0):
+            time.sleep(0.01)
+        stopped.send_signal(signal.SIGTERM)
+        stopped.wait()
+        r = run(train("other", "--resume", "--lr", "1e-3"))
+        check(r.returncode != 0 and "was trained with other lr" in r.stderr,
+              f"a resume with another learning rate was not refused: {r.stderr}")
+    print(f"check_resume: stopped after step {done} and resumed, the same weights and loss log as straight through")
+
+
+if __name__ == "__main__":
+    main()
