@@ -9,7 +9,8 @@ line: {"family", "instruction", "plan": [skill texts, "done" last], "failed": [i
 steps shown as failed], "accept": [for each step, every skill that is as right there],
 "initial": {"robot_at", "holding", "drawer", "objects"}} ("initial" only where the dialogue
 has a Scene line). --unsaid-holds writes the training dialogues of the variant where the robot
-may hold something unsaid (tools/lm/README.md); the held-out set is the same either way.
+may hold something unsaid (tools/lm/README.md); the held-out set is drawn without it, leaving
+out the instructions of the corpus written.
 """
 import argparse
 import json
