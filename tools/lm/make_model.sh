@@ -25,9 +25,9 @@ declare -A models=(
   [base]="saycan-lm --steps 4000 --n-embd 192 --n-layer 4 --n-head 3 --n-ff 512 --lr 3e-3"
   [wide]="saycan-lm-wide --steps 5000 --n-embd 256 --n-layer 6 --n-head 4 --n-ff 768 --lr 2e-3 --bf16"
 )
-resume=()
+resume=false
 if [[ ${1:-} == --resume ]]; then
-  resume=(--resume)
+  resume=true
   shift
 fi
 members=("$@")
@@ -49,7 +49,7 @@ mkdir -p "$work"
 started=$(date +%s)
 stage() { echo "make_model: $* ($(( $(date +%s) - started )) s)"; }
 
-if ((${#resume[@]})) && [ -s "$work/corpus.txt" ] && [ -s "$work/tokenizer.model" ]; then
+if $resume && [ -s "$work/corpus.txt" ] && [ -s "$work/tokenizer.model" ]; then
   stage "resuming with the dialogues and tokenizer in $work"
 else
   stage "skills"
@@ -66,7 +66,7 @@ for m in "${members[@]}"; do
   shape=("${shape[@]:1}")
   stage "training $name (${shape[*]})"
   continuing=()
-  ((${#resume[@]})) && [ -e "$work/$name.pt" ] && continuing=(--resume)
+  $resume && [ -e "$work/$name.pt" ] && continuing=(--resume)
   $python tools/lm/train.py --corpus "$work/corpus.txt" --header tools/lm/header.txt \
     --tokenizer "$work/tokenizer.model" --out "$work/$name.pt" --log "$work/$name.loss.jsonl" \
     "${shape[@]}" --batch 8 --n-ctx 384 --seed 1 --threads 2 --save-every 100 "${continuing[@]}"

@@ -112,8 +112,6 @@ def run_identity(args):
 def resume(args, run, model, opt, gen):
     """Restores the training saved at args.out; returns (steps done, tokens seen, seconds spent),
     or None when that training has already finished."""
-    if not os.path.exists(args.out):
-        sys.exit(f"train: --resume: no checkpoint at {args.out}")
     ckpt = torch.load(args.out, map_location="cpu")
     if "run" not in ckpt:
         sys.exit(f"train: --resume: {args.out} does not say how it was trained")
@@ -173,6 +171,8 @@ def main():
     args = ap.parse_args()
     if args.resume and args.bench:
         sys.exit("train: --resume and --bench exclude each other")
+    if args.resume and not os.path.exists(args.out):
+        sys.exit(f"train: --resume: no checkpoint at {args.out}")
 
     torch.manual_seed(args.seed)
     torch.set_num_threads(args.threads)
