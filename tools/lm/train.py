@@ -6,6 +6,7 @@ planner's prompt. The loss is on the Robot part of the dialogues that are not th
 numbered steps, the "(failed)" marks and "done.".
 """
 import argparse
+import ctypes
 import hashlib
 import json
 import math
@@ -140,6 +141,18 @@ def open_log(path, first):
     return log
 
 
+def limit_blas_threads(n):
+    """torch.set_num_threads does not reach the OpenBLAS that Debian's torch calls through the
+    system's BLAS: its own pool would run beside torch's threads, and two trainings on one thread
+    each would spin on each other's cores (at about 60% of their speed, measured)."""
+    with open("/proc/self/maps") as f:
+        libs = {line.split()[-1] for line in f if "openblas" in line and line.split()[-1].startswith("/")}
+    for lib in sorted(libs):
+        blas = ctypes.CDLL(lib)
+        if hasattr(blas, "openblas_set_num_threads"):
+            blas.openblas_set_num_threads(n)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--corpus", required=True)
@@ -176,6 +189,7 @@ def main():
 
     torch.manual_seed(args.seed)
     torch.set_num_threads(args.threads)
+    limit_blas_threads(args.threads)
     sp = spm.SentencePieceProcessor(model_file=args.tokenizer)
     with open(args.corpus) as f:
         dialogues = split_dialogues(f.read())
