@@ -22,7 +22,7 @@ saycan="${SAYCAN:-build/default/service/saycan}"
 work=build/lm
 # Each model the planner averages: its file name, then its shape and schedule for train.py.
 declare -A models=(
-  [base]="saycan-lm --steps 4000 --n-embd 192 --n-layer 4 --n-head 3 --n-ff 512 --lr 3e-3"
+  [base]="saycan-lm --steps 8000 --n-embd 192 --n-layer 4 --n-head 3 --n-ff 512 --lr 3e-3"
   [wide]="saycan-lm-wide --steps 5000 --n-embd 256 --n-layer 6 --n-head 4 --n-ff 768 --lr 2e-3 --bf16"
 )
 resume=false
