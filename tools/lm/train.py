@@ -146,7 +146,7 @@ def limit_blas_threads(n):
     system's BLAS: its own pool would run beside torch's threads, and two trainings on one thread
     each would spin on each other's cores (at about 60% of their speed, measured)."""
     with open("/proc/self/maps") as f:
-        libs = {line.split()[-1] for line in f if "openblas" in line and line.split()[-1].startswith("/")}
+        libs = {path for path in (line.split()[-1] for line in f) if path.startswith("/") and "openblas" in path}
     for lib in sorted(libs):
         blas = ctypes.CDLL(lib)
         if hasattr(blas, "openblas_set_num_threads"):
