@@ -51,7 +51,15 @@ SkillOutcome DrawerSkill::execute(sim::Kitchen& kitchen) const {
   }
   run.step(kitchen.slide_drawer(drawer_, target), open_ ? "cannot pull the " + drawer_ + " open" : "cannot push the " + drawer_ + " closed");
   const Eigen::Isometry3d away = Eigen::Translation3d(drawer->axis * kApproachDistance) * handle_grip(*drawer, kitchen.drawer_opening(drawer_));
-  run.straight(away, "cannot let go of the " + drawer_ + " handle");
+  // Where the base stopped a little off, the arm may not follow the straight line back off the
+  // handle; the base then backs away along the slide, carrying the open gripper off the handle
+  // as that line would have, and the drawer stays worked.
+  if (!sim.move_arm_straight(away).ok) {
+    sim::BasePose back = sim.state().base;
+    back.x += drawer->axis.x() * kApproachDistance;
+    back.y += drawer->axis.y() * kApproachDistance;
+    run.step(sim.move_base(back), "cannot let go of the " + drawer_ + " handle");
+  }
   run.tuck("cannot tuck the arm");
   return run.outcome();
 }

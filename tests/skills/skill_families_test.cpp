@@ -2,6 +2,7 @@
 // and fails from an unsuitable one with the physical reason.
 #include "skills/builtin_skills.hpp"
 #include "skills/execution.hpp"
+#include "skills/pick_skill.hpp"
 #include "support/shipped_kitchen.hpp"
 #include "support/skill_run.hpp"
 
@@ -195,6 +196,37 @@ TEST_F(SkillFamilies, WithNoiseAGraspSometimesSlips) {
   }
   EXPECT_GT(slipped, 0);
   EXPECT_GT(held, 0);
+}
+
+}  // namespace
+
+namespace {
+
+// The base stops a little off, and from some of those poses the arm cannot back straight
+// off the handle it has just pulled or pushed; the base then backs away along the slide. The
+// skill must let go of the handle either way, and report the drawer as worked exactly when it
+// was.
+TEST_F(SkillFamilies, WithNoiseADrawerSkillSaysWhetherItWorkedTheDrawer) {
+  const Eigen::VectorXd& tucked = shipped_robot().arm_pose("tucked");
+  const auto& approach = shipped_scene().drawers().front().approach;
+  int worked = 0, backed_away = 0;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    sim::Kitchen k(shipped_robot(), shipped_scene(), seed);
+    k.noise.enabled = true;
+    for (const bool open : {true, false}) {
+      const auto o = registry_->at(open ? "open the drawer" : "close the drawer").execute(k);
+      EXPECT_EQ(o.ok, k.drawer_open("drawer") == open) << "seed " << seed << ": " << o.reason;
+      if (o.ok) {
+        ++worked;
+        EXPECT_LT((shipped_robot().arm->extract(k.sim().state().q) - tucked).cwiseAbs().maxCoeff(), 1e-6) << "seed " << seed;
+        const auto& base = k.sim().state().base;
+        if (std::hypot(base.x - approach.x, base.y - approach.y) > 0.7 * skills::kApproachDistance) ++backed_away;
+      }
+      if (!k.drawer_open("drawer")) break;
+    }
+  }
+  EXPECT_GT(worked, 75);
+  EXPECT_GT(backed_away, 0);  // the test saw the base back away
 }
 
 }  // namespace
