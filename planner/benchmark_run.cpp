@@ -1,6 +1,22 @@
 #include "planner/benchmark_run.hpp"
 
+#include <array>
+#include <random>
+#include <vector>
+
 namespace saycan::planner {
+
+std::uint64_t run_seed(std::string_view instruction_id, std::uint64_t seed) {
+  // std::seed_seq's mixing is specified by the standard, so the figures are the same everywhere.
+  std::vector<std::uint32_t> words;
+  for (const char c : instruction_id) words.push_back(static_cast<unsigned char>(c));
+  words.push_back(static_cast<std::uint32_t>(seed));
+  words.push_back(static_cast<std::uint32_t>(seed >> 32));
+  std::seed_seq mixed(words.begin(), words.end());
+  std::array<std::uint32_t, 2> out{};
+  mixed.generate(out.begin(), out.end());
+  return (static_cast<std::uint64_t>(out[0]) << 32) | out[1];
+}
 
 bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial, const skills::SkillRegistry& registry,
                          const SuccessPredicate& goal) {
@@ -11,7 +27,7 @@ bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicStat
 BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::SkillRegistry& registry, const sim::Robot& robot,
                                            const sim::Scene& scene, const BenchmarkInstruction& instruction, std::uint64_t seed,
                                            const std::function<void(const StepRecord&)>& on_step) {
-  sim::Kitchen kitchen(robot, scene, seed);
+  sim::Kitchen kitchen(robot, scene, run_seed(instruction.id, seed));
   set_up(kitchen, instruction);
   kitchen.noise.enabled = true;
   const sim::SymbolicState initial = kitchen.symbolic();

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string_view>
 
 namespace saycan::planner {
 
@@ -24,8 +25,14 @@ struct BenchmarkOutcome {
 bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial, const skills::SkillRegistry& registry,
                          const SuccessPredicate& goal);
 
-// `seed` draws the kitchen's noise and the free spots its objects are set at; on_step is the
-// planner's, called after every step.
+// The kitchen seed of run `seed` of the instruction `instruction_id`. With the run number
+// alone as the seed, every instruction drew the same noise in run k (in one of five runs the
+// first grasp of every instruction slipped three times), so K runs were one draw shared by all
+// instructions, not K each. Mixing in the id keeps `--only` repeating a run exactly.
+std::uint64_t run_seed(std::string_view instruction_id, std::uint64_t seed);
+
+// Run `seed` of `instruction`: the kitchen's noise and the free spots its objects are set at
+// come from run_seed; on_step is the planner's, called after every step.
 BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::SkillRegistry& registry, const sim::Robot& robot,
                                            const sim::Scene& scene, const BenchmarkInstruction& instruction, std::uint64_t seed,
                                            const std::function<void(const StepRecord&)>& on_step = {});

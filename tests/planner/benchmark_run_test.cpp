@@ -40,6 +40,15 @@ TEST(BenchmarkRun, IdealEffectsFollowTheChosenSkillsWhateverTheirOutcome) {
   EXPECT_FALSE(ideal_effects_reach(steps_of({{"go to the user", true}, {"put down the kettle chips", true}}), start, kitchen_skills(), goal));
 }
 
+TEST(BenchmarkRun, EachInstructionDrawsItsOwnNoiseInEveryRun) {
+  EXPECT_EQ(run_seed("long-01", 5), run_seed("long-01", 5));
+  EXPECT_NE(run_seed("long-01", 5), run_seed("long-02", 5));
+  EXPECT_NE(run_seed("long-01", 5), run_seed("long-01", 6));
+  EXPECT_NE(run_seed("long-01", 1), run_seed("long-01", 1 + (1ULL << 32)));
+  // Pinned: the published benchmark figures depend on it.
+  EXPECT_EQ(run_seed("long-01", 1), 12125909176338177532ull);
+}
+
 TEST(BenchmarkRun, SetsUpTheInitialStateAndJudgesTheRealEnd) {
   const auto instructions = read_benchmark(SAYCAN_BENCH_DIR "/instructions.jsonl", shipped_scene());
   const auto held = std::find_if(instructions.begin(), instructions.end(), [](const BenchmarkInstruction& b) { return b.initial.holding.has_value(); });
