@@ -27,8 +27,8 @@ bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicStat
 
 // The kitchen seed of run `seed` of the instruction `instruction_id`. With the run number
 // alone as the seed, every instruction drew the same noise in run k (in one of five runs the
-// first grasp of every instruction slipped three times), so K runs were one draw shared by all
-// instructions, not K each. Mixing in the id keeps `--only` repeating a run exactly.
+// first grasp of nearly every instruction slipped three times), so K runs were one draw shared
+// by all instructions, not K each. Mixing in the id keeps `--only` repeating a run exactly.
 std::uint64_t run_seed(std::string_view instruction_id, std::uint64_t seed);
 
 // Run `seed` of `instruction`: the kitchen's noise and the free spots its objects are set at
