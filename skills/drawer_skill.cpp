@@ -43,21 +43,22 @@ SkillOutcome DrawerSkill::execute(sim::Kitchen& kitchen) const {
     return run.fail("the " + drawer_ + " is out of reach from here (it is at the " + location_ + ")");
   }
   if (!run.navigate(drawer->approach, "cannot stand in front of the " + drawer_)) return run.outcome();
+  const Eigen::Translation3d clear_of_handle(drawer->axis * kApproachDistance);
   const Eigen::Isometry3d grip = handle_grip(*drawer, opening);
-  const Eigen::Isometry3d before = Eigen::Translation3d(drawer->axis * kApproachDistance) * grip;
+  const Eigen::Isometry3d before = clear_of_handle * grip;
   if (!run.reach(before, "cannot reach the " + drawer_ + " handle") || !run.straight(grip, "cannot take the " + drawer_ + " handle")) {
     run.recover();
     return run.outcome();
   }
   run.step(kitchen.slide_drawer(drawer_, target), open_ ? "cannot pull the " + drawer_ + " open" : "cannot push the " + drawer_ + " closed");
-  const Eigen::Isometry3d away = Eigen::Translation3d(drawer->axis * kApproachDistance) * handle_grip(*drawer, kitchen.drawer_opening(drawer_));
+  const Eigen::Isometry3d away = clear_of_handle * handle_grip(*drawer, kitchen.drawer_opening(drawer_));
   // Where the base stopped a little off, the arm may not follow the straight line back off the
   // handle; the base then backs away along the slide, carrying the open gripper off the handle
   // as that line would have, and the drawer stays worked.
   if (!sim.move_arm_straight(away).ok) {
     sim::BasePose back = sim.state().base;
-    back.x += drawer->axis.x() * kApproachDistance;
-    back.y += drawer->axis.y() * kApproachDistance;
+    back.x += clear_of_handle.x();
+    back.y += clear_of_handle.y();
     run.step(sim.move_base(back), "cannot let go of the " + drawer_ + " handle");
   }
   run.tuck("cannot tuck the arm");
