@@ -48,7 +48,7 @@ CollectReport collect_rollouts(const sim::Robot& robot, const sim::Scene& scene,
       const auto symbolic = base.symbolic();
       for (int j = 0; j < per_state && k * per_state + j < options.rollouts; ++j) {
         sim::Kitchen kitchen = base;
-        const auto& skill = options.only != nullptr ? *options.only : skills::sample_skill(registry, symbolic, kitchen.rng(), 0.8, allowed);
+        const auto& skill = options.only != nullptr ? *options.only : skills::sample_skill(registry, symbolic, kitchen.rng(), options.possible_share, allowed);
         RolloutSample sample;
         sample.state = layout.state(kitchen, FeatureLayout::object_of(skill.goal()));
         sample.goal = layout.goal(skill.goal());

@@ -29,6 +29,9 @@ struct CollectOptions {
   int threads = 2;
   bool noise = true;
   int skills_per_state = 4;                // each tried on its own copy of the kitchen
+  // The share of attempts drawn among the skills whose ideal effect is possible; the others are
+  // drawn among all, so that the model also learns what cannot work.
+  double possible_share = 0.8;
   std::set<std::string> excluded_objects;  // skills on these objects are never tried
   // Rollouts of this one skill only (learning a plugged-in skill), from kitchens where its
   // ideal effect is possible this share of the time, found by drawing kitchens until one is.

@@ -16,7 +16,7 @@ namespace saycan::cli {
 namespace {
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet", "no-noise", "resume"}, {"robot", "scene", "rollouts", "out", "seed", "threads", "exclude", "skills-per-state"});
+  const Args args(words, {"json", "quiet", "no-noise", "resume"}, {"robot", "scene", "rollouts", "out", "seed", "threads", "exclude", "skills-per-state", "possible-share"});
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE is required");
   affordance::CollectOptions options;
@@ -24,6 +24,7 @@ int run(const std::vector<std::string>& words) {
   options.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 40));
   options.threads = static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
   options.skills_per_state = static_cast<int>(args.integer_or("skills-per-state", options.skills_per_state, 1, 53));
+  options.possible_share = args.number_or("possible-share", options.possible_share, 0.0, 1.0);
   options.noise = !args.flag("no-noise");
   options.excluded_objects = args.names("exclude");
   const auto robot = load_robot(args);
@@ -88,6 +89,8 @@ Command collect_command() {
           "  --seed S              seed of the kitchens and the skills drawn (default 1)\n"
           "  --threads T           worker threads (default: one per core)\n"
           "  --skills-per-state K  attempts from each random kitchen (default 4)\n"
+          "  --possible-share F    the share of attempts drawn among the skills whose ideal effect is\n"
+          "                        possible in the kitchen; the others among all (default 0.8)\n"
           "  --exclude OBJECTS     comma-separated objects whose skills are never tried (held out)\n"
           "  --no-noise            exact execution\n"
           "  --resume              append to FILE after what it holds\n"

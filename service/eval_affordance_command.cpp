@@ -11,8 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <numeric>
+#include <optional>
 #include <iomanip>
 #include <map>
 #include <iostream>
@@ -24,6 +26,25 @@ namespace {
 
 // Far from the seeds training recipes use, so that no evaluation kitchen was trained on.
 constexpr long long kEvaluationSeed = 7000001;
+constexpr int kScoredStates = 400;
+constexpr float kNotRuledOut = 0.05f;  // a V above it can beat a skill the LM gives twenty times the mass
+
+// The skills whose executors fail at once on what the gripper holds: a pick or a drawer with a
+// full hand, a put down of what it does not hold.
+bool ruled_out_by_the_hand(const skills::GoalDescriptor& goal, const std::optional<std::string>& held) {
+  if (goal.family == "pick" || goal.family == "open drawer" || goal.family == "close drawer") return held.has_value();
+  if (goal.family == "put down") return !goal.object || held != goal.object->name;
+  return false;
+}
+
+// Of the values of skills that cannot succeed: the share above kNotRuledOut and the 99th percentile.
+nlohmann::json ruled_out_summary(std::vector<float> values) {
+  std::sort(values.begin(), values.end());
+  const auto over = std::count_if(values.begin(), values.end(), [](float v) { return v > kNotRuledOut; });
+  return {{"n", values.size()},
+          {"share_above", values.empty() ? 0.0 : static_cast<double>(over) / static_cast<double>(values.size())},
+          {"p99", values.empty() ? 0.0 : values[std::min(values.size() - 1, values.size() * 99 / 100)]}};
+}
 
 int run(const std::vector<std::string>& words) {
   const Args args(words, {"json", "quiet"}, {"robot", "scene", "model", "rollouts", "seed", "threads", "unseen"});
@@ -70,16 +91,23 @@ int run(const std::vector<std::string>& words) {
       });
   if (!quiet) std::cerr << "\r\033[K";
 
-  // Scoring every skill at one state, features included, over fresh random kitchens.
+  // Scoring every skill at one state, features included, over fresh random kitchens, as the
+  // planner does. At every step it also scores the skills the gripper rules out, which the
+  // rollouts above seldom try; without a Scene line only V keeps it from choosing them.
   affordance::AffordanceScorer scorer(file.model, layout, registry, affordance::learned_embeddings(file.metadata));
   std::vector<double> micros;
-  for (int k = 0; k < 200; ++k) {
+  std::map<std::string, std::vector<float>> ruled_out;  // by family
+  for (int k = 0; k < kScoredStates; ++k) {
     sim::Kitchen kitchen(robot, scene, options.seed + 17 + static_cast<std::uint64_t>(k));
     kitchen.randomize();
     const auto t0 = std::chrono::steady_clock::now();
     const auto& values = scorer.score(kitchen);
     micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     if (values.size() != static_cast<Eigen::Index>(registry.size())) throw std::logic_error("scorer returned the wrong number of values");
+    for (std::size_t i = 0; i < registry.size(); ++i) {
+      const auto& goal = registry.entries()[i].skill->goal();
+      if (ruled_out_by_the_hand(goal, kitchen.sim().held())) ruled_out[goal.family].push_back(values[static_cast<Eigen::Index>(i)]);
+    }
   }
 
   nlohmann::json out = {
@@ -98,6 +126,12 @@ int run(const std::vector<std::string>& words) {
     const double positives = std::accumulate(labels.begin(), labels.end(), 0.0);
     if (positives > 0 && positives < static_cast<double>(labels.size())) out["auc_by_family"][family] = affordance::roc_auc(scores, labels);
   }
+  std::vector<float> all_ruled_out;
+  for (const auto& [family, values] : ruled_out) {
+    out["ruled_out_by_family"][family] = ruled_out_summary(values);
+    all_ruled_out.insert(all_ruled_out.end(), values.begin(), values.end());
+  }
+  out["ruled_out"] = ruled_out_summary(all_ruled_out);
   if (!unseen.empty()) {
     out["auc_unseen_goals"] = affordance::roc_auc(unseen_scores, unseen_labels);
     out["rollouts_unseen"] = unseen_scores.size();
@@ -116,6 +150,11 @@ int run(const std::vector<std::string>& words) {
     for (const auto& [family, auc] : out["auc_by_family"].items()) std::cout << " " << family << " " << auc.get<double>();
     std::cout << "\n";
   }
+  const auto share = [](const nlohmann::json& j) { return j["share_above"].get<double>(); };
+  std::cout << "ruled out by hand   " << share(out["ruled_out"]) << " of " << out["ruled_out"]["n"].get<std::size_t>() << " above V "
+            << std::setprecision(2) << kNotRuledOut << std::setprecision(3) << ", p99 " << out["ruled_out"]["p99"].get<double>() << "; by family";
+  for (const auto& [family, j] : out["ruled_out_by_family"].items()) std::cout << " " << family << " " << share(j);
+  std::cout << "\n";
   return 0;
 }
 
@@ -127,7 +166,9 @@ Command eval_affordance_command() {
           "\n"
           "Rolls out skills in fresh random kitchens (a seed no training recipe uses) and compares\n"
           "the model's values with what happened: ROC AUC, expected calibration error (10 bins),\n"
-          "Brier score, and the median time to score every skill at one state.\n"
+          "Brier score, and the median time to score every skill at one state. Also, at 400 fresh\n"
+          "states, the values of the skills the gripper rules out (a pick or a drawer with a full\n"
+          "hand, a put down of what it does not hold): the share above 0.05 and the 99th percentile.\n"
           "\n"
           "  --model MODEL     the .uvfa file\n"
           "  --rollouts N      evaluation rollouts (default 4000)\n"
@@ -135,7 +176,8 @@ Command eval_affordance_command() {
           "  --unseen OBJECTS  comma-separated objects the model was trained without: their skills\n"
           "                    are scored apart, as auc_unseen_goals\n"
           "  --threads T       worker threads (default: one per core)\n"
-          "  --json            {\"auc_seen\", \"auc_unseen_goals\", \"ece\", \"brier\", \"infer_us_all_skills\", ...}\n" +
+          "  --json            {\"auc_seen\", \"auc_unseen_goals\", \"ece\", \"brier\", \"infer_us_all_skills\",\n"
+          "                    \"ruled_out\": {\"n\", \"share_above\", \"p99\"}, \"ruled_out_by_family\", ...}\n" +
               std::string(kWorldOptionsHelp),
           run};
 }

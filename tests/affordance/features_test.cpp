@@ -103,6 +103,23 @@ TEST(Features, CollectorRecordsWhatItWasAskedAndHoldsObjectsOut) {
   EXPECT_LT(successes, 60);
 }
 
+TEST(Features, CollectorDrawsPossibleSkillsTheShareItIsAsked) {
+  auto& s = shipped();
+  const affordance::FeatureLayout layout(s.scene);
+  const auto successes = [&](double possible_share) {
+    affordance::CollectOptions options;
+    options.rollouts = 80;
+    options.possible_share = possible_share;
+    return affordance::collect_rollouts(s.robot, s.scene, s.registry, layout, options, [](const affordance::RolloutSample&) {}, [](long long) {})
+        .successes;
+  };
+  // Drawn among all 53 skills, most cannot work where the kitchen stands; drawn among the
+  // possible ones, most do.
+  const auto any = successes(0.0), possible = successes(1.0);
+  EXPECT_LT(any, 40);
+  EXPECT_GT(possible, 50);
+}
+
 TEST(Features, ScorerGivesEverySkillItsModelValue) {
   auto& s = shipped();
   const affordance::FeatureLayout layout(s.scene);
