@@ -61,7 +61,9 @@ double Args::number_or(const std::string& name, double fallback, double min, dou
   double out = 0.0;
   const auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
   if (ec != std::errc() || end != v->data() + v->size() || !(out >= min && out <= max)) {
-    throw UsageError("option --" + name + " expects a number from " + std::to_string(min) + " to " + std::to_string(max) + ", got '" + *v + "'");
+    std::ostringstream range;
+    range << min << " to " << max;  // 0.01, not std::to_string's 0.010000
+    throw UsageError("option --" + name + " expects a number from " + range.str() + ", got '" + *v + "'");
   }
   return out;
 }

@@ -84,6 +84,9 @@ models="$(dirname "$0")/../../models"
 expect 0 'collected 40 rollouts' -- collect --rollouts 40 --out "$work/r.bin" --quiet
 expect 0 'trained \(bce\)' -- train-affordance --data "$work/r.bin" --out "$work/m.uvfa" --quiet --epochs 3
 expect 0 '"auc_seen"' -- eval-affordance --model "$models/affordance.uvfa" --rollouts 40 --json --quiet
+# The shipped model gives fewer than 1 % of the skills a full or empty hand rules out a V above 0.05.
+expect 0 'ruled out by hand   0\.00[0-9] ' -- eval-affordance --model "$models/affordance.uvfa" --rollouts 40 --quiet
+expect 2 'possible-share expects a number from 0 to 1, got .2.' -- collect --rollouts 5 --out "$work/x.bin" --possible-share 2
 expect 2 '--out FILE is required' -- collect --rollouts 5
 expect 1 "no object 'unicorn'" -- collect --rollouts 5 --out "$work/x.bin" --exclude unicorn
 if [ -n "$plugins" ]; then
