@@ -23,6 +23,15 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 namespace {
 
+// AddressSanitizer makes every state check about ten times dearer: there the planners get ten
+// times the wall-clock time asked, so that the build that looks for memory errors plans what
+// the release build plans, on a loaded machine too.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kInstrumentedSlowdown = 10.0;
+#else
+constexpr double kInstrumentedSlowdown = 1.0;
+#endif
+
 // Checks a motion at the resolution `segments` asks for, midpoints first: a collision in the
 // middle of a long step is found after a few checks instead of after half of them.
 class DenseMotionValidator : public ob::MotionValidator {
@@ -172,11 +181,12 @@ Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vect
   planner->setProblemDefinition(pdef);
   planner->setup();
 
-  const auto status = planner->solve(ob::timedPlannerTerminationCondition(options.time_limit));
+  const double budget = options.time_limit * kInstrumentedSlowdown;
+  const auto status = planner->solve(ob::timedPlannerTerminationCondition(budget));
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - began).count(); };
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     std::ostringstream reason;
-    reason << "no plan within " << options.time_limit << " s (" << options.planner << ")";
+    reason << "no plan within " << budget << " s (" << options.planner << ")";
     plan.status = PlanStatus::Timeout;
     plan.reason = reason.str();
     plan.planning_seconds = seconds();

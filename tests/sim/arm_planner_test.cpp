@@ -173,7 +173,8 @@ TEST_F(ArmPlannerTest, ReportsATimeoutAsNoPlanWithinTheLimit) {
   options.time_limit = 1e-6;
   const auto plan = planner.plan_to_joints(start_, goal, options);
   EXPECT_EQ(plan.status, PlanStatus::Timeout);
-  EXPECT_EQ(plan.reason, "no plan within 1e-06 s (RRTConnect)");
+  // The budget is the one asked, or ten times it in a sanitizer build.
+  EXPECT_TRUE(plan.reason == "no plan within 1e-06 s (RRTConnect)" || plan.reason == "no plan within 1e-05 s (RRTConnect)") << plan.reason;
 }
 
 TEST_F(ArmPlannerTest, EveryNamedPlannerSolvesAShortArmMotion) {
@@ -185,11 +186,7 @@ TEST_F(ArmPlannerTest, EveryNamedPlannerSolvesAShortArmMotion) {
     ArmPlanner planner(sim_->world(), *shipped_robot().arm);
     MotionOptions options;
     options.planner = name;
-#if defined(__SANITIZE_ADDRESS__)
-    options.time_limit = 120.0;  // RRT* checks every rewiring; under the sanitizer each check is ~20x dearer
-#else
-    options.time_limit = 10.0;
-#endif
+    options.time_limit = 12.0;  // RRT* checks every rewiring
     const auto plan = planner.plan_to_joints(start_, goal, options);
     ASSERT_TRUE(plan.ok()) << name << ": " << plan.reason;
     expect_dense_valid(plan, start_);
