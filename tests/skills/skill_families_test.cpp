@@ -175,10 +175,6 @@ TEST_F(SkillFamilies, DoneDoesNothing) {
   EXPECT_EQ(kitchen_->symbolic(), before);
 }
 
-}  // namespace
-
-namespace {
-
 TEST_F(SkillFamilies, WithNoiseAGraspSometimesSlips) {
   int slipped = 0, held = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
@@ -197,10 +193,6 @@ TEST_F(SkillFamilies, WithNoiseAGraspSometimesSlips) {
   EXPECT_GT(slipped, 0);
   EXPECT_GT(held, 0);
 }
-
-}  // namespace
-
-namespace {
 
 // The base stops a little off, and from some of those poses the arm cannot back straight
 // off the handle it has just pulled or pushed; the base then backs away along the slide. The
