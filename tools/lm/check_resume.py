@@ -1,6 +1,7 @@
 """Checks that train.py resumes: a tiny training stopped by SIGTERM and continued with --resume
 ends with the same weights and the same loss log as one run straight through, and a resume with
 other settings or of no checkpoint is refused by name, and one of a finished training says so.
+A fine-tuning (--init) starts from the checkpoint's weights and refuses one of another shape.
 
     check_resume.py
 
@@ -99,6 +100,15 @@ def main():
               f"a resume of a finished training did not say so: {r.stdout}{r.stderr}")
         r = run(train("nothing", "--resume"))
         check(r.returncode != 0 and "no checkpoint at" in r.stderr, f"a resume of no checkpoint: {r.stderr}")
+
+        tuned = run(train("tuned", "--init", path("straight.pt"), "--steps", "20"))
+        check(tuned.returncode == 0, f"the fine-tuning failed: {tuned.stderr}")
+        first_loss = lambda name: float(open(path(name + ".jsonl")).readline().split('"loss": ')[1].split(",")[0])
+        check(first_loss("tuned") < first_loss("straight") / 10,
+              f"the fine-tuning did not start from the trained weights: first loss {first_loss('tuned')}, "
+              f"{first_loss('straight')} from random ones")
+        r = run(train("wide", "--init", path("straight.pt"), "--n-embd", "48"))
+        check(r.returncode != 0 and "has the shape" in r.stderr, f"an --init of another shape: {r.stderr}")
     print(f"check_resume: stopped after step {done} and resumed, the same weights and loss log as straight through")
 
 

@@ -1,7 +1,8 @@
-"""Checks the plans of `make_corpus.py --unsaid-holds`: an object held but unsaid is put down
-just before the step that needs the empty hand, or after that step failed on it, with every
-put down accepted there; a request that never needs the hand keeps it; and without the option
-no dialogue holds anything unsaid.
+"""Checks the plans of the dialogues with unsaid holds (`make_corpus.py --unsaid-holds-out`), which
+the models are fine-tuned on: an object held but unsaid is put down just before the step that
+needs the empty hand, or after that step failed on it, with every put down accepted there; a
+request that never needs the hand keeps it; and the dialogues they are first trained on hold
+nothing unsaid.
 
     check_unsaid_holds.py --saycan build/default/service/saycan
 

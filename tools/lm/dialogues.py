@@ -728,7 +728,7 @@ class Generator:
 
     def __init__(self, lexicon, skills, seed, unsaid_holds=False):
         """`unsaid_holds`: a dialogue without a Scene line may hold an object it does not say
-        (see tools/lm/README.md; not in the shipped models' corpus)."""
+        (the dialogues the models are fine-tuned on, tools/lm/README.md)."""
         self.lx, self.sk = lexicon, skills
         self.unsaid_holds = unsaid_holds
         self.rng = random.Random(seed)

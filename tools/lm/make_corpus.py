@@ -1,6 +1,7 @@
 """Writes the training dialogues and the held-out evaluation set.
 
-    make_corpus.py --skills skills.json --out corpus.txt --dialogues N --seed S [--unsaid-holds]
+    make_corpus.py --skills skills.json --out corpus.txt --dialogues N --seed S
+                   [--unsaid-holds-out corpus-unsaid.txt]
                    [--heldout bench/lm_heldout.jsonl --heldout-seed S2 --heldout-per-family K]
 
 corpus.txt holds the dialogues in the prompt's format, one blank line after each. The held-out
@@ -8,9 +9,9 @@ set is drawn from another seed, without any instruction the corpus holds; one JS
 line: {"family", "instruction", "plan": [skill texts, "done" last], "failed": [indices of
 steps shown as failed], "accept": [for each step, every skill that is as right there],
 "initial": {"robot_at", "holding", "drawer", "objects"}} ("initial" only where the dialogue
-has a Scene line). --unsaid-holds writes the training dialogues of the variant where the robot
-may hold something unsaid (tools/lm/README.md); the held-out set is drawn without it, leaving
-out the instructions of the corpus written.
+has a Scene line). --unsaid-holds-out also writes, from the same seed, the dialogues of the variant
+where the robot may hold something unsaid (tools/lm/README.md), which the models are fine-tuned
+on; the held-out set then leaves out the instructions of both corpora.
 """
 import argparse
 import json
@@ -46,22 +47,27 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--dialogues", type=int, default=150000)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--unsaid-holds", action="store_true",
-                    help="dialogues without a Scene line may hold an object they do not say")
+    ap.add_argument("--unsaid-holds-out",
+                    help="also write the dialogues where one without a Scene line may hold an object it "
+                         "does not say")
     ap.add_argument("--heldout")
     ap.add_argument("--heldout-seed", type=int, default=1001)
     ap.add_argument("--heldout-per-family", type=int, default=60)
     args = ap.parse_args()
 
     lexicon, skills = load(args.scene, args.skills)
-    gen = Generator(lexicon, skills, args.seed, args.unsaid_holds)
+    corpora = [(args.out, False)] + ([(args.unsaid_holds_out, True)] if args.unsaid_holds_out else [])
     seen = set()
-    with open(args.out, "w") as f:
-        for _ in range(args.dialogues):
-            d = gen.sample()
-            seen.add(d["instruction"].lower())
-            f.write(render(d) + "\n")
-    print(f"corpus: {args.dialogues} dialogues, {len(seen)} distinct instructions -> {args.out}", flush=True)
+    for path, unsaid_holds in corpora:
+        gen = Generator(lexicon, skills, args.seed, unsaid_holds)
+        distinct = set()
+        with open(path, "w") as f:
+            for _ in range(args.dialogues):
+                d = gen.sample()
+                distinct.add(d["instruction"].lower())
+                f.write(render(d) + "\n")
+        seen |= distinct
+        print(f"corpus: {args.dialogues} dialogues, {len(distinct)} distinct instructions -> {path}", flush=True)
 
     if args.heldout:
         held = Generator(lexicon, skills, args.heldout_seed)

@@ -106,7 +106,8 @@ def run_identity(args):
     files go, the thread count and how often it saves."""
     settings = {k: v for k, v in vars(args).items()
                 if k not in ("corpus", "header", "tokenizer", "out", "log", "threads", "save_every", "resume", "bench")}
-    settings.update({k: file_digest(getattr(args, k)) for k in ("corpus", "header", "tokenizer")})
+    settings.update({k: file_digest(getattr(args, k)) for k in ("corpus", "header", "tokenizer", "init")
+                     if getattr(args, k)})
     return settings
 
 
@@ -178,12 +179,18 @@ def main():
                          "several times faster on CPUs with AVX512-BF16")
     ap.add_argument("--bench", type=int, default=0, help="time this many steps and stop")
     ap.add_argument("--save-every", type=int, default=0, help="also save the checkpoint every N steps")
+    ap.add_argument("--init", default="",
+                    help="start from the weights of this checkpoint (of the same shape) instead of random "
+                         "ones, with a fresh optimizer and a short warm-up: fine-tuning on another corpus (with "
+                         "--resume, the checkpoint at --out is continued instead)")
     ap.add_argument("--resume", action="store_true",
                     help="continue the training whose checkpoint --out holds, saved by --save-every or "
                          "on SIGINT/SIGTERM, with the same corpus and settings")
     args = ap.parse_args()
     if args.resume and args.bench:
         sys.exit("train: --resume and --bench exclude each other")
+    if args.init and not os.path.exists(args.init):
+        sys.exit(f"train: --init: no checkpoint at {args.init}")
     if args.resume and not os.path.exists(args.out):
         sys.exit(f"train: --resume: no checkpoint at {args.out}")
 
@@ -203,6 +210,13 @@ def main():
     config = Config(n_vocab=sp.get_piece_size(), n_ctx=args.n_ctx, n_embd=args.n_embd,
                     n_layer=args.n_layer, n_head=args.n_head, n_head_kv=args.n_head, n_ff=args.n_ff)
     model = LlamaModel(config, glove_rows(sp))
+    if args.init:
+        init = torch.load(args.init, map_location="cpu")
+        if init.get("config") != config.dict():
+            sys.exit(f"train: --init: {args.init} has the shape {json.dumps(init.get('config'))}, "
+                     f"not {json.dumps(config.dict())}")
+        model.load_state_dict(init["state"])
+        print(f"train: starting from the weights of {args.init} ({init.get('steps')} steps)", flush=True)
     n_params = sum(p.numel() for p in model.parameters())
     print(f"train: model {json.dumps(config.dict())}, {n_params / 1e6:.2f} M parameters", flush=True)
 
@@ -210,7 +224,8 @@ def main():
     no_decay = [p for n, p in model.named_parameters() if p.dim() < 2 or n == "own"]
     opt = torch.optim.AdamW([{"params": decay, "weight_decay": 0.05},
                              {"params": no_decay, "weight_decay": 0.0}], lr=args.lr, betas=(0.9, 0.95))
-    warmup = 50
+    # Trained weights need no long warm-up, only enough for AdamW's moments to settle.
+    warmup = 20 if args.init else 50
 
     cool = int(args.steps * 0.8)
 
