@@ -8,6 +8,7 @@ A fine-tuning (--init) starts from the checkpoint's weights and refuses one of a
 Exits 0 when all hold, 1 naming the first that does not, 77 (skipped) where the recipe's Debian
 packages or its cached GloVe vectors (tools/lm/README.md) are missing.
 """
+import json
 import os
 import signal
 import subprocess
@@ -103,7 +104,7 @@ def main():
 
         tuned = run(train("tuned", "--init", path("straight.pt"), "--steps", "20"))
         check(tuned.returncode == 0, f"the fine-tuning failed: {tuned.stderr}")
-        first_loss = lambda name: float(open(path(name + ".jsonl")).readline().split('"loss": ')[1].split(",")[0])
+        first_loss = lambda name: json.loads(open(path(name + ".jsonl")).readline())["loss"]
         check(first_loss("tuned") < first_loss("straight") / 10,
               f"the fine-tuning did not start from the trained weights: first loss {first_loss('tuned')}, "
               f"{first_loss('straight')} from random ones")

@@ -105,7 +105,9 @@ def run_identity(args):
     """What makes two runs the same training: the inputs' contents and every setting but where
     files go, the thread count and how often it saves."""
     settings = {k: v for k, v in vars(args).items()
-                if k not in ("corpus", "header", "tokenizer", "out", "log", "threads", "save_every", "resume", "bench")}
+                if k not in ("corpus", "header", "tokenizer", "init", "out", "log", "threads", "save_every", "resume",
+                             "bench")}
+    # A training from random weights keeps the identity it had before --init existed.
     settings.update({k: file_digest(getattr(args, k)) for k in ("corpus", "header", "tokenizer", "init")
                      if getattr(args, k)})
     return settings
