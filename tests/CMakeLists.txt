@@ -27,6 +27,10 @@ set_tests_properties(lm_training_data_excludes_benchmark PROPERTIES SKIP_RETURN_
 add_test(NAME lm_dialogues_unsaid_holds
   COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_unsaid_holds.py --saycan $<TARGET_FILE:saycan>)
 
+# The dialogues of people's requests mean what their requests say.
+add_test(NAME lm_dialogues_people
+  COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_people.py --saycan $<TARGET_FILE:saycan>)
+
 # A training stopped and resumed ends as one run straight through (skipped without torch).
 add_test(NAME lm_training_resumes COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_resume.py)
 set_tests_properties(lm_training_resumes PROPERTIES SKIP_RETURN_CODE 77)

@@ -8,34 +8,15 @@ nothing unsaid.
 
 Exits 0 when all hold, 1 naming the first that does not.
 """
-import argparse
-import json
-import os
 import random
-import subprocess
-import sys
+from dialogues import Generator, Planner
+from check_support import checker, kitchen
 
-from dialogues import Generator, Planner, Skills
-from lexicon import Lexicon
-
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-
-
-def check(ok, what):
-    if not ok:
-        print(f"check_unsaid_holds: {what}", file=sys.stderr)
-        sys.exit(1)
+check = checker("check_unsaid_holds")
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--saycan", required=True)
-    ap.add_argument("--scene", default=os.path.join(ROOT, "models/scenes/kitchen.json"))
-    args = ap.parse_args()
-    lexicon = Lexicon(args.scene)
-    entries = json.loads(subprocess.run([args.saycan, "skills", "--json"], check=True, capture_output=True,
-                                        text=True).stdout)["skills"]
-    sk = Skills(entries, lexicon)
+    lexicon, sk = kitchen(__doc__)
     every_put = frozenset(sk.put.values())
 
     bring_apple = [("bring", frozenset(["apple"]), "user", 1)]

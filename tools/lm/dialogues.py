@@ -18,9 +18,12 @@ from types import SimpleNamespace
 import grammar
 from grammar import Alt, Lit, Seq, Words, optional, words
 from lexicon import Lexicon, OBJECT_NOUNS, article
+from people import People, frame, misspell
 
-# The planner's default step limit: a longer plan could never finish.
+# The planner's step limit: a longer plan could never finish (12 before requests for every
+# member of a set, which the corpus of people's requests holds, raised it to 16).
 MAX_STEPS = 12
+MAX_STEPS_PEOPLE = 16
 
 FAMILIES = ("nl_single", "nl_nouns", "nl_verbs", "structured", "embodiment", "crowd",
             "long_horizon", "drawer")
@@ -646,6 +649,41 @@ class Planner:
         self.known[obj] = self._drawer_or(loc)
         self.holding = None
 
+    def _take_from(self, objects, place, dest):
+        """The object of the set that stands at `place`: the plan goes there and picks it, and
+        any pick of the set is right there, since only the value function sees which stands."""
+        self._empty_hand()
+        obj = self._choose(set(objects) - self.delivered)
+        if self.known.get(obj) in ("gripper", "drawer") or self.known.get(obj, place) != place:
+            raise PlanError("said to be elsewhere")
+        self._pick_at(place, obj, objects, dest)
+
+    def _pick_at(self, place, obj, accept, dest):
+        """Goes to `place`, picks `obj` (any pick of `accept` as right) and takes it to `dest`."""
+        self._goto(place)
+        self._emit(self.sk.pick[obj], [self.sk.pick[o] for o in accept])
+        self.holding = obj
+        self.known[obj] = "gripper"
+        self._deliver(dest)
+        self.delivered.add(obj)
+
+    def _clear(self, place, objects, dest, n):
+        """Whatever stands at `place`, `n` objects the dialogue cannot name beforehand: each is
+        picked there (any pick is right), taken to `dest`, and the plan returns for the next."""
+        self._empty_hand()
+        for _ in range(n):
+            pool = [o for o in objects if self.known.get(o, place) == place and o not in self.delivered]
+            if not pool:
+                raise PlanError("nothing left to clear")
+            self._pick_at(place, self._choose(pool), pool, dest)
+        self._goto(place)
+
+    def _skill(self, text, location):
+        """A skill the kitchen's list lacks (a plugged-in one): its text, where it acts."""
+        if location is not None and self.rng.random() < 0.5:
+            self._goto(location)
+        self._emit(text)
+
     def _open(self):
         if self.drawer_open:
             return
@@ -726,11 +764,16 @@ class Generator:
     FAMILY_WEIGHTS = {"nl_single": 1.0, "nl_nouns": 1.2, "nl_verbs": 1.2, "structured": 1.3,
                       "embodiment": 1.4, "crowd": 1.2, "long_horizon": 1.3, "drawer": 1.2}
 
-    def __init__(self, lexicon, skills, seed, unsaid_holds=False):
+    def __init__(self, lexicon, skills, seed, unsaid_holds=False, people=False):
         """`unsaid_holds`: a dialogue without a Scene line may hold an object it does not say
-        (the dialogues the models are fine-tuned on, tools/lm/README.md)."""
+        (the dialogues the models are fine-tuned on, tools/lm/README.md). `people`: requests
+        as people make them as well (people.py), framed, mistyped, from any start; without it
+        the dialogues are drawn exactly as before it existed."""
         self.lx, self.sk = lexicon, skills
         self.unsaid_holds = unsaid_holds
+        self.people = People(lexicon) if people else None
+        self.weights = dict(self.FAMILY_WEIGHTS, **({"people": 7.0} if people else {}))
+        self.max_steps = MAX_STEPS_PEOPLE if people else MAX_STEPS
         self.rng = random.Random(seed)
         self.phrases = Phrases(lexicon)
         self.planner = Planner(lexicon, skills, self.rng)
@@ -740,7 +783,7 @@ class Generator:
         needs_held = goals[0][0] in ("held_to", "held_named")
         # The robot is often where the kitchen starts it, and a drawer is asked closed when it is
         # open: both as a user meets them, so the model learns to read the Scene line there too.
-        at = self.lx.start if rng.random() < 0.4 else rng.choice(self.lx.locations)
+        at = self.lx.start if rng.random() < (0.2 if self.people else 0.4) else rng.choice(self.lx.locations)
         p_open = 0.8 if goals[0][0] == "close" else 0.25
         scene = {"robot_at": at, "holding": None,
                  "drawer": "open" if rng.random() < p_open else "closed", "objects": {}}
@@ -766,14 +809,24 @@ class Generator:
         used = set()
         for g in goals:
             used.update(o for x in g[1:] if isinstance(x, frozenset) for o in x)
-        return self.rng.choice([o for o in self.lx.objects if o not in used])
+        unused = [o for o in self.lx.objects if o not in used]
+        return self.rng.choice(unused) if unused else None
 
     def sample(self, family=None):
         """One dialogue: {family, instruction, scene or None, steps [(text, accept, failed)]}."""
         rng = self.rng
         while True:
-            fam = family or rng.choices(list(self.FAMILY_WEIGHTS), list(self.FAMILY_WEIGHTS.values()))[0]
-            text, goals = self.phrases.instruction(fam, rng)
+            fam = family or rng.choices(list(self.weights), list(self.weights.values()))[0]
+            if fam == "people":
+                text, goals, imperative = self.people.sample(rng)
+            else:
+                text, goals = self.phrases.instruction(fam, rng)
+                imperative = fam != "crowd"
+            if self.people:
+                if rng.random() < (0.4 if fam == "people" else 0.2):
+                    text = frame(text, imperative, rng)
+                if rng.random() < 0.12:
+                    text = misspell(text, rng)
             # Only a request that starts with what the robot already holds needs something held:
             # in "lift the apple and put it down" the apple is what "it" names.
             needs_held = goals[0][0] == "held_to"
@@ -798,10 +851,10 @@ class Generator:
                         steps[first] = (steps[first][0], frozenset(self.sk.put.values()), steps[first][2])
             except PlanError:
                 continue
-            if len(steps) > MAX_STEPS:
+            if len(steps) > self.max_steps:
                 continue
             executed = with_failures(steps, rng, self.sk) if rng.random() < 0.45 else []
-            if not executed or len(executed) > MAX_STEPS:
+            if not executed or len(executed) > self.max_steps:
                 executed = steps
             return {"family": fam, "instruction": surface(text, rng), "scene": scene if show_scene else None,
                     "steps": executed}

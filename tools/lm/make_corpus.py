@@ -1,7 +1,7 @@
 """Writes the training dialogues and the held-out evaluation set.
 
     make_corpus.py --skills skills.json --out corpus.txt --dialogues N --seed S
-                   [--unsaid-holds-out corpus-unsaid.txt]
+                   [--unsaid-holds-out corpus-unsaid.txt] [--people-out corpus-people.txt]
                    [--heldout bench/lm_heldout.jsonl --heldout-seed S2 --heldout-per-family K]
 
 corpus.txt holds the dialogues in the prompt's format, one blank line after each. The held-out
@@ -11,11 +11,16 @@ steps shown as failed], "accept": [for each step, every skill that is as right t
 "initial": {"robot_at", "holding", "drawer", "objects"}} ("initial" only where the dialogue
 has a Scene line). --unsaid-holds-out also writes, from the same seed, the dialogues of the variant
 where the robot may hold something unsaid (tools/lm/README.md), which the models are fine-tuned
-on; the held-out set then leaves out the instructions of both corpora.
+on. --people-out writes, from the same seed, the dialogues of people's requests (people.py)
+beside those of the grammar, with unsaid holds: the corpus the model is fine-tuned on last. The
+held-out set leaves out the instructions of every corpus written, and no corpus holds an
+instruction of a benchmark file (bench/*.jsonl); both compared as normalised text (case,
+punctuation and white space folded).
 """
 import argparse
 import json
 import os
+import re
 
 from dialogues import FAMILIES, Generator, Skills, render
 from lexicon import Lexicon
@@ -28,6 +33,25 @@ def load(scene, skills_path):
     with open(skills_path) as f:
         skills = Skills(json.load(f)["skills"], lexicon)
     return lexicon, skills
+
+
+def normalised(text):
+    """Text as compared for sameness: lower case, no punctuation, single spaces."""
+    return " ".join(re.sub(r"[^\w\s'-]|(?<!\w)['-]|['-](?!\w)", " ", text.lower()).split())
+
+
+# The benchmark files no dialogue may hold an instruction of. Named, not globbed, so that the
+# corpus behind a shipped model stays the same when a benchmark file is added; a later file is
+# kept out of it by the check that reads the corpus (check_corpus_excludes.py).
+EXCLUDED = ("bench/instructions.jsonl", "bench/paraphrases.jsonl")
+
+
+def benchmark_instructions(paths):
+    out = set()
+    for path in paths:
+        with open(os.path.join(ROOT, path)) as f:
+            out.update(normalised(json.loads(line)["instruction"]) for line in f if line.strip())
+    return out
 
 
 def heldout_entry(d):
@@ -50,34 +74,45 @@ def main():
     ap.add_argument("--unsaid-holds-out",
                     help="also write the dialogues where one without a Scene line may hold an object it "
                          "does not say")
+    ap.add_argument("--people-out",
+                    help="also write the dialogues of people's requests beside the grammar's, with unsaid holds")
+    ap.add_argument("--exclude", nargs="*", default=list(EXCLUDED),
+                    help="benchmark files whose instructions no dialogue may be (relative to the repository)")
     ap.add_argument("--heldout")
     ap.add_argument("--heldout-seed", type=int, default=1001)
     ap.add_argument("--heldout-per-family", type=int, default=60)
     args = ap.parse_args()
 
     lexicon, skills = load(args.scene, args.skills)
-    corpora = [(args.out, False)] + ([(args.unsaid_holds_out, True)] if args.unsaid_holds_out else [])
+    corpora = [(args.out, False, False)] + ([(args.unsaid_holds_out, True, False)] if args.unsaid_holds_out else []) \
+        + ([(args.people_out, True, True)] if args.people_out else [])
+    benchmark = benchmark_instructions(args.exclude)
     seen = set()
-    for path, unsaid_holds in corpora:
-        gen = Generator(lexicon, skills, args.seed, unsaid_holds)
-        distinct = set()
+    for path, unsaid_holds, people in corpora:
+        gen = Generator(lexicon, skills, args.seed, unsaid_holds, people)
+        distinct, dropped = set(), 0
         with open(path, "w") as f:
             for _ in range(args.dialogues):
                 d = gen.sample()
-                distinct.add(d["instruction"].lower())
+                key = normalised(d["instruction"])
+                if key in benchmark:
+                    dropped += 1
+                    continue
+                distinct.add(key)
                 f.write(render(d) + "\n")
         seen |= distinct
-        print(f"corpus: {args.dialogues} dialogues, {len(distinct)} distinct instructions -> {path}", flush=True)
+        print(f"corpus: {args.dialogues - dropped} dialogues, {len(distinct)} distinct instructions -> {path} "
+              f"({dropped} dropped: a benchmark instruction)", flush=True)
 
     if args.heldout:
-        held = Generator(lexicon, skills, args.heldout_seed)
+        held = Generator(lexicon, skills, args.heldout_seed, people=bool(args.people_out))
         rows = []
-        for family in FAMILIES:
+        for family in FAMILIES + (("people",) if args.people_out else ()):
             taken = set()
             while len(taken) < args.heldout_per_family:
                 d = held.sample(family)
-                key = d["instruction"].lower()
-                if key in seen or key in taken:
+                key = normalised(d["instruction"])
+                if key in seen or key in taken or key in benchmark:
                     continue
                 taken.add(key)
                 rows.append(heldout_entry(d))

@@ -16,16 +16,18 @@ def read(path):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--log", required=True)
-    ap.add_argument("--then", help="the loss log of the fine-tuning that followed, drawn after it")
+    ap.add_argument("--then", action="append", default=[],
+                    help="the loss log of a fine-tuning that followed, drawn after it (repeatable)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--name", default="saycan-lm", help="the model's name, for the title")
     args = ap.parse_args()
     parts = [("", read(args.log))]
-    if args.then:
-        parts.append(("fine-tuning: ", read(args.then)))
+    parts += [(f"fine-tuning {i}: " if len(args.then) > 1 else "fine-tuning: ", read(p))
+              for i, p in enumerate(args.then, 1)]
     fig, ax = plt.subplots(figsize=(7, 4), dpi=110)
     window, offset, tokens, seconds = 25, 0, 0, 0.0
-    for (label, rows), (raw, mean) in zip(parts, (("#9ab", "#124"), ("#e9b", "#812"))):
+    colours = (("#9ab", "#124"), ("#e9b", "#812"), ("#bd9", "#361"))
+    for (label, rows), (raw, mean) in zip(parts, colours * len(parts)):
         steps = [offset + r["step"] + 1 for r in rows]
         loss = [r["loss"] for r in rows]
         smooth = [sum(loss[max(0, i - window + 1):i + 1]) / len(loss[max(0, i - window + 1):i + 1])
