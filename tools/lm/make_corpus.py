@@ -112,7 +112,9 @@ def main():
             while len(taken) < args.heldout_per_family:
                 d = held.sample(family)
                 key = normalised(d["instruction"])
-                if key in seen or key in taken or key in benchmark:
+                # A skill the list lacks is no candidate there, so no model could rank it first.
+                invented = any(t not in skills.texts for t, _, _ in d["steps"])
+                if key in seen or key in taken or key in benchmark or invented:
                     continue
                 taken.add(key)
                 rows.append(heldout_entry(d))
