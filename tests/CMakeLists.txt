@@ -27,9 +27,13 @@ set_tests_properties(lm_training_data_excludes_benchmark PROPERTIES SKIP_RETURN_
 add_test(NAME lm_dialogues_unsaid_holds
   COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_unsaid_holds.py --saycan $<TARGET_FILE:saycan>)
 
-# A training stopped and resumed ends as one run straight through (skipped without torch).
+# A training stopped and resumed ends as one run straight through: without GloVe vectors, so
+# that it needs only the Debian packages scripts/test installs, and with them as the recipe
+# trains (each skipped without what it needs).
 add_test(NAME lm_training_resumes COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_resume.py)
-set_tests_properties(lm_training_resumes PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME lm_training_resumes_with_glove
+  COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_resume.py --glove)
+set_tests_properties(lm_training_resumes lm_training_resumes_with_glove PROPERTIES SKIP_RETURN_CODE 77)
 
 file(GLOB SKILLS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/skills/*_test.cpp)
 add_executable(skills_tests ${SKILLS_TEST_SOURCES})

@@ -3,11 +3,14 @@ ends with the same weights and the same loss log as one run straight through, an
 other settings or of no checkpoint is refused by name, and one of a finished training says so.
 A fine-tuning (--init) starts from the checkpoint's weights and refuses one of another shape.
 
-    check_resume.py
+    check_resume.py            without GloVe vectors (train.py --no-glove): needs only the Debian
+                               packages python3-torch, python3-numpy, python3-sentencepiece
+    check_resume.py --glove    with the recipe's cached GloVe vectors, as make_model.sh trains
 
-Exits 0 when all hold, 1 naming the first that does not, 77 (skipped) where the recipe's Debian
-packages or its cached GloVe vectors (tools/lm/README.md) are missing.
+Exits 0 when all hold, 1 naming the first that does not, 77 (skipped) where the Debian packages
+or, with --glove, the cached GloVe vectors (tools/lm/README.md) are missing.
 """
+import argparse
 import json
 import os
 import signal
@@ -40,6 +43,9 @@ def corpus():
 
 
 def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--glove", action="store_true", help="train with the cached GloVe vectors")
+    args = ap.parse_args()
     try:
         import sentencepiece as spm
         import torch
@@ -47,9 +53,10 @@ def main():
     except ImportError as e:
         print(f"check_resume: skipped, {e.name} is not installed", file=sys.stderr)
         sys.exit(77)
-    if not os.path.exists(os.path.join(material.CACHE, "glove-100d.npy")):
+    if args.glove and not os.path.exists(os.path.join(material.CACHE, "glove-100d.npy")):
         print(f"check_resume: skipped, no GloVe vectors in {material.CACHE}", file=sys.stderr)
         sys.exit(77)
+    glove = [] if args.glove else ["--no-glove"]
 
     with tempfile.TemporaryDirectory() as tmp:
         path = lambda name: os.path.join(tmp, name)
@@ -64,7 +71,7 @@ def main():
                     "--out", path(name + ".pt"), "--log", path(name + ".jsonl"), "--steps", "600",
                     "--n-embd", "32", "--n-layer", "1", "--n-head", "2", "--n-ff", "64", "--batch", "2",
                     "--n-ctx", "128", "--negatives", "32", "--full-positions", "16", "--threads", "1",
-                    "--save-every", "100", *extra]
+                    "--save-every", "100", *glove, *extra]
 
         def run(cmd):
             return subprocess.run(cmd, capture_output=True, text=True)

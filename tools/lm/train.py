@@ -80,11 +80,16 @@ def build_windows(dialogues, header, sp, n_ctx, seed, header_share=0.3):
     return np.array(windows_t, dtype=np.int32), np.array(windows_m, dtype=np.uint8)
 
 
-def glove_rows(sp):
-    """[vocab, 100] unit GloVe vectors for tokens that are a whole word ("▁word"), else 0."""
+def glove_rows(sp, dim, use_glove=True):
+    """[vocab, dim] unit GloVe vectors for tokens that are a whole word ("▁word"), else 0; all 0
+    without use_glove, every token then as a word GloVe does not know."""
+    rows = np.zeros((sp.get_piece_size(), dim), dtype=np.float32)
+    if not use_glove:
+        return torch.from_numpy(rows)
     words, vectors = material.glove()
+    if vectors.shape[1] != dim:
+        sys.exit(f"train: the GloVe vectors in {material.CACHE} have {vectors.shape[1]} dimensions, not {dim}")
     index = {w: i for i, w in enumerate(words)}
-    rows = np.zeros((sp.get_piece_size(), vectors.shape[1]), dtype=np.float32)
     for t in range(sp.get_piece_size()):
         piece = sp.id_to_piece(t)
         if not piece.startswith("\u2581") or len(piece) < 2:
@@ -106,10 +111,13 @@ def run_identity(args):
     files go, the thread count and how often it saves."""
     settings = {k: v for k, v in vars(args).items()
                 if k not in ("corpus", "header", "tokenizer", "init", "out", "log", "threads", "save_every", "resume",
-                             "bench")}
-    # A training from random weights keeps the identity it had before --init existed.
+                             "bench", "no_glove")}
+    # A training from random weights with GloVe vectors keeps the identity it had before --init
+    # and --no-glove existed.
     settings.update({k: file_digest(getattr(args, k)) for k in ("corpus", "header", "tokenizer", "init")
                      if getattr(args, k)})
+    if args.no_glove:
+        settings["no_glove"] = True
     return settings
 
 
@@ -179,6 +187,9 @@ def main():
     ap.add_argument("--bf16", action="store_true",
                     help="matrix products in bfloat16 (weights, the residual stream and losses stay float32); "
                          "several times faster on CPUs with AVX512-BF16")
+    ap.add_argument("--no-glove", action="store_true",
+                    help="no GloVe vectors (nothing fetched): every token's embedding is its learned part "
+                         "alone, as for a word GloVe does not know; for tests of the training")
     ap.add_argument("--bench", type=int, default=0, help="time this many steps and stop")
     ap.add_argument("--save-every", type=int, default=0, help="also save the checkpoint every N steps")
     ap.add_argument("--init", default="",
@@ -211,7 +222,7 @@ def main():
 
     config = Config(n_vocab=sp.get_piece_size(), n_ctx=args.n_ctx, n_embd=args.n_embd,
                     n_layer=args.n_layer, n_head=args.n_head, n_head_kv=args.n_head, n_ff=args.n_ff)
-    model = LlamaModel(config, glove_rows(sp))
+    model = LlamaModel(config, glove_rows(sp, config.glove_dim, not args.no_glove))
     if args.init:
         init = torch.load(args.init, map_location="cpu")
         if init.get("config") != config.dict():
