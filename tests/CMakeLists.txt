@@ -35,6 +35,17 @@ add_test(NAME lm_training_resumes_with_glove
   COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_resume.py --glove)
 set_tests_properties(lm_training_resumes lm_training_resumes_with_glove PROPERTIES SKIP_RETURN_CODE 77)
 
+# What a model file records of how it was made, and the checks that read it (skipped without torch).
+add_test(NAME lm_model_provenance COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_provenance.py)
+set_tests_properties(lm_model_provenance PROPERTIES SKIP_RETURN_CODE 77)
+
+# The default models were made by today's dialogue generator: fails when a model's recorded
+# generator digest differs, skips a model that records none (made before models recorded it).
+add_test(NAME lm_model_matches_generator
+  COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_generator_digest.py
+    ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf ${SAYCAN_SOURCE_ROOT}/models/saycan-lm-wide.gguf)
+set_tests_properties(lm_model_matches_generator PROPERTIES SKIP_RETURN_CODE 77)
+
 file(GLOB SKILLS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/skills/*_test.cpp)
 add_executable(skills_tests ${SKILLS_TEST_SOURCES})
 target_link_libraries(skills_tests PRIVATE saycan_skills GTest::gtest_main)

@@ -1,13 +1,19 @@
 """Exports a trained checkpoint and its SentencePiece tokenizer as a llama GGUF file (F16
-matrices, F32 norms), readable by our engine and by llama.cpp."""
+matrices, F32 norms), readable by our engine and by llama.cpp. It also records what made the
+model: saycan.generator_digest, the digest of the dialogue generator at export time
+(generator_digest.py), and with --corpus, saycan.corpus_digest, the SHA-256 of the corpus the
+checkpoint was trained on (last, for a fine-tuning). Readers skip keys they do not know."""
 import argparse
 import os
+import sys
 
 import sentencepiece as spm
 import torch
 
 import gguf_writer as g
+from generator_digest import generator_digest
 from model import Config, LlamaModel
+from train import file_digest
 
 # llama.cpp token types
 NORMAL, UNKNOWN, CONTROL, UNUSED, BYTE = 1, 2, 3, 5, 6
@@ -43,7 +49,10 @@ def tokenizer_metadata(sp):
 
 
 def load_checkpoint(path):
-    ckpt = torch.load(path, map_location="cpu")
+    return model_of(torch.load(path, map_location="cpu"))
+
+
+def model_of(ckpt):
     c = Config(**ckpt["config"])
     model = LlamaModel(c, torch.zeros(c.n_vocab, c.glove_dim))
     model.load_state_dict(ckpt["state"])
@@ -51,7 +60,18 @@ def load_checkpoint(path):
     return model
 
 
-def export(model, sp, path):
+def corpus_digest(ckpt, corpus):
+    """The corpus file's SHA-256; refuses a corpus the checkpoint says it was not trained on."""
+    digest = file_digest(corpus)
+    trained_on = ckpt.get("run", {}).get("corpus")
+    if trained_on is not None and trained_on != digest:
+        sys.exit(f"export: --corpus {corpus} is not the corpus the checkpoint was trained on "
+                 f"(its SHA-256 {digest}, the checkpoint's {trained_on})")
+    return digest
+
+
+def export(model, sp, path, corpus=None):
+    """corpus: the SHA-256 of the training corpus, recorded when given."""
     c = model.c
     meta = {
         "general.architecture": g.Value(g.STRING, "llama"),
@@ -69,6 +89,9 @@ def export(model, sp, path):
         "llama.vocab_size": g.Value(g.UINT32, c.n_vocab),
     }
     meta.update(tokenizer_metadata(sp))
+    meta["saycan.generator_digest"] = g.Value(g.STRING, generator_digest())
+    if corpus:
+        meta["saycan.corpus_digest"] = g.Value(g.STRING, corpus)
     with torch.no_grad():
         t = [("token_embd.weight", model.embedding().numpy(), g.F16)]
         for i, b in enumerate(model.blocks):
@@ -93,11 +116,14 @@ def main():
     ap.add_argument("--checkpoint", required=True)
     ap.add_argument("--tokenizer", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--corpus", help="the corpus the checkpoint was trained on: its SHA-256 is recorded")
     args = ap.parse_args()
-    model = load_checkpoint(args.checkpoint)
+    ckpt = torch.load(args.checkpoint, map_location="cpu")
+    corpus = corpus_digest(ckpt, args.corpus) if args.corpus else None
+    model = model_of(ckpt)
     sp = spm.SentencePieceProcessor(model_file=args.tokenizer)
     tmp = args.out + ".tmp"
-    export(model, sp, tmp)
+    export(model, sp, tmp, corpus)
     os.replace(tmp, args.out)
     n = sum(p.numel() for p in model.parameters()) - model.own.numel() - model.proj.numel() + model.c.n_vocab * model.c.n_embd
     print(f"export: {args.out}, {os.path.getsize(args.out) / 1e6:.1f} MB, {n / 1e6:.2f} M parameters", flush=True)

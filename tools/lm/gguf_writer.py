@@ -4,12 +4,11 @@ import struct
 
 import numpy as np
 
-ALIGNMENT = 32
+# The types are part of the writer's interface: g.Value(g.UINT32, 512).
+from gguf_types import (ARRAY, BOOL, F16, F32, FLOAT32, FLOAT64, INT8, INT16, INT32, INT64,  # noqa: F401
+                        SCALAR, STRING, UINT8, UINT16, UINT32, UINT64)
 
-# gguf metadata value types
-UINT8, INT8, UINT16, INT16, UINT32, INT32, FLOAT32, BOOL, STRING, ARRAY, UINT64, INT64, FLOAT64 = range(13)
-# ggml tensor types
-F32, F16 = 0, 1
+ALIGNMENT = 32
 _NUMPY = {F32: np.float32, F16: np.float16}
 
 
@@ -25,20 +24,16 @@ def _string(s):
     return struct.pack("<Q", len(b)) + b
 
 
-_SCALAR = {UINT8: "<B", INT8: "<b", UINT16: "<H", INT16: "<h", UINT32: "<I", INT32: "<i",
-           FLOAT32: "<f", BOOL: "<?", UINT64: "<Q", INT64: "<q", FLOAT64: "<d"}
-
-
 def _payload(kind, value, element=None):
     if kind == STRING:
         return _string(value)
     if kind == ARRAY:
-        if element in _SCALAR:
-            body = np.asarray(value, dtype=np.dtype(_SCALAR[element][1:]).newbyteorder("<")).tobytes()
+        if element in SCALAR:
+            body = np.asarray(value, dtype=np.dtype(SCALAR[element][1:]).newbyteorder("<")).tobytes()
         else:
             body = b"".join(_payload(element, v) for v in value)
         return struct.pack("<IQ", element, len(value)) + body
-    return struct.pack(_SCALAR[kind], value)
+    return struct.pack(SCALAR[kind], value)
 
 
 def _pad(n):
