@@ -161,10 +161,9 @@ TEST(Transformer, ReadsTheHyperparameters) {
 using KeyEdit = std::function<bool(test::GgufWriter&, const GgufFile::Entry&)>;
 using TensorEdit = std::function<bool(test::GgufWriter&, const GgufTensor&)>;
 
-// The random model's file rewritten entry by entry; an edit returns true when it has written
-// (or dropped) the entry itself. What loading it throws, or "loaded".
-std::string load_error(const KeyEdit& key_edit, const TensorEdit& tensor_edit, const RandomModelSpec& spec = {}) {
-  const RandomModel model = make_random_model(spec);
+// The model's file rewritten entry by entry; an edit returns true when it has written (or
+// dropped) the entry itself.
+std::vector<std::uint8_t> rewritten(const RandomModel& model, const KeyEdit& key_edit, const TensorEdit& tensor_edit) {
   const GgufFile original = GgufFile::from_bytes(as_span(model.bytes), "random.gguf");
   test::GgufWriter w;
   for (const GgufFile::Entry& e : original.metadata()) {
@@ -176,7 +175,12 @@ std::string load_error(const KeyEdit& key_edit, const TensorEdit& tensor_edit, c
     w.add_tensor(std::string(t.name), std::vector<std::uint64_t>(t.dims.begin(), t.dims.begin() + t.n_dims), t.type,
                  std::vector<std::uint8_t>(p, p + t.n_bytes));
   }
-  const std::vector<std::uint8_t> bytes = w.bytes();
+  return w.bytes();
+}
+
+// What loading the random model's file, rewritten, throws, or "loaded".
+std::string load_error(const KeyEdit& key_edit, const TensorEdit& tensor_edit, const RandomModelSpec& spec = {}) {
+  const std::vector<std::uint8_t> bytes = rewritten(make_random_model(spec), key_edit, tensor_edit);
   try {
     Transformer::from_gguf(GgufFile::from_bytes(as_span(bytes), "edited.gguf"));
   } catch (const LmError& e) {
@@ -208,6 +212,27 @@ TensorEdit replace_tensor(std::string name, std::function<void(test::GgufWriter&
 }
 
 TEST(TransformerRefuses, TheUnmodifiedFileLoads) { EXPECT_EQ(load_error(kKeepKeys, kKeepTensors), "loaded"); }
+
+// Keys of other namespaces, such as the provenance tools/lm/export_gguf.py records
+// (saycan.generator_digest, saycan.corpus_digest), are kept readable and change nothing.
+TEST(Transformer, MetadataItDoesNotKnowChangesNothing) {
+  const RandomModel model = make_random_model(spec_of("llama", GgmlType::F32, false, 2));
+  const KeyEdit add_keys = [](test::GgufWriter& w, const GgufFile::Entry& e) {
+    if (e.key != "general.name") return false;
+    w.add_string("saycan.generator_digest", std::string(64, 'a'));
+    w.add_value(e.key, e.value);
+    w.add_string("saycan.corpus_digest", std::string(64, 'b'));
+    w.add_array<std::int32_t>("another.tool.list", {1, 2, 3});
+    return true;
+  };
+  const std::vector<std::uint8_t> bytes = rewritten(model, add_keys, kKeepTensors);
+  GgufFile file = GgufFile::from_bytes(as_span(bytes), "with-provenance.gguf");
+  EXPECT_EQ(file.get<std::string_view>("saycan.generator_digest"), std::string(64, 'a'));
+  const Transformer with_keys = Transformer::from_gguf(std::move(file));
+  const Transformer without = load(model);
+  const std::vector<Token> tokens = some_tokens(20, model.spec.n_vocab, 4);
+  EXPECT_EQ(Session(with_keys).logits_all(tokens), Session(without).logits_all(tokens));
+}
 
 TEST(TransformerRefuses, AnUnsupportedArchitectureListingTheSupported) {
   const std::string error = load_error(
