@@ -1,109 +1,161 @@
-"""Reads a GGUF v3 file: its metadata and, on request, its F32 / F16 tensors, bounds-checked.
+"""A small reader of a GGUF file (versions 2 and 3), for the recipe: its metadata for the
+checks, and its F32 and F16 tensors for a fine-tuning that starts from a model file. Every
+length and count is checked against the bytes left, so a truncated or corrupt file is refused
+with GgufError naming the byte offset and what was being read, never by reading past the end or
+allocating what the file cannot hold.
 
-Only what the recipe needs: a trained model's weights and tokenizer come back from the shipped
-file, so a fine-tuning can start from it without the checkpoint it was exported from.
+    metadata = read_metadata("models/saycan-lm.gguf")   # {key: value}
+    model = read_model("models/saycan-lm.gguf")         # .metadata, .tensor(name) -> float32 array
 """
-import mmap
+import os
 import struct
 
-import numpy as np
+import gguf_types as g
 
-MAGIC = b"GGUF"
-MAX_STRING = 1 << 20
-MAX_ARRAY = 1 << 24
-MAX_ITEMS = 1 << 16
-MAX_DIMS = 4
-
-# metadata value types
-_SCALARS = {0: "<B", 1: "<b", 2: "<H", 3: "<h", 4: "<I", 5: "<i", 6: "<f", 7: "<?", 10: "<Q", 11: "<q", 12: "<d"}
-STRING, ARRAY = 8, 9
-# tensor types read here
-F32, F16 = 0, 1
-_DTYPES = {F32: np.float32, F16: np.float16}
+# The fewest bytes a value of each type takes: a count is bounded by the bytes left.
+_MIN_BYTES = {**{k: struct.calcsize(f) for k, f in g.SCALAR.items()}, g.STRING: 8, g.ARRAY: 12}
+_MIN_ENTRY_BYTES = 8 + 4 + 1  # the key's length, the value's type, the smallest value
+_MAX_DEPTH = 4
 
 
-class GGUFError(ValueError):
+class GgufError(Exception):
     pass
 
 
-class _Cursor:
-    def __init__(self, data, path):
-        self.data, self.path, self.pos = data, path, 0
+class _Reader:
+    def __init__(self, f, size, source):
+        self.f, self.size, self.source, self.at = f, size, source, 0
 
-    def take(self, n):
-        if n < 0 or self.pos + n > len(self.data):
-            raise GGUFError(f"{self.path}: truncated at byte {self.pos} (wanted {n} more)")
-        b = self.data[self.pos:self.pos + n]
-        self.pos += n
-        return b
+    def left(self):
+        return self.size - self.at
 
-    def scalar(self, fmt):
-        return struct.unpack(fmt, self.take(struct.calcsize(fmt)))[0]
+    def fail(self, at, message):
+        raise GgufError(f"{self.source}: byte {at}: {message}")
 
-    def string(self):
-        n = self.scalar("<Q")
-        if n > MAX_STRING:
-            raise GGUFError(f"{self.path}: a string of {n} bytes at byte {self.pos} (at most {MAX_STRING})")
-        return self.take(n).decode("utf-8", errors="strict")
+    def take(self, n, what):
+        if n > self.left():
+            self.fail(self.at, f"{what} needs {n} bytes, {self.left()} left")
+        data = self.f.read(n)
+        if len(data) != n:
+            self.fail(self.at, f"{what}: the file ended while it was read")
+        self.at += n
+        return data
 
-    def value(self, kind, depth=0):
-        if kind in _SCALARS:
-            return self.scalar(_SCALARS[kind])
-        if kind == STRING:
-            return self.string()
-        if kind == ARRAY:
-            if depth > 0:
-                raise GGUFError(f"{self.path}: nested array at byte {self.pos}")
-            inner, n = self.scalar("<I"), self.scalar("<Q")
-            if n > MAX_ARRAY:
-                raise GGUFError(f"{self.path}: an array of {n} items (at most {MAX_ARRAY})")
-            return [self.value(inner, depth + 1) for _ in range(n)]
-        raise GGUFError(f"{self.path}: unknown metadata type {kind} at byte {self.pos}")
+    def scalar(self, kind, what):
+        return struct.unpack(g.SCALAR[kind], self.take(struct.calcsize(g.SCALAR[kind]), what))[0]
+
+    def string(self, what):
+        at = self.at
+        raw = self.take(self.scalar(g.UINT64, f"{what}'s length"), what)
+        try:
+            return raw.decode("utf-8")
+        except UnicodeDecodeError as e:
+            self.fail(at, f"{what} is not UTF-8 ({e.reason} at its byte {e.start})")
+
+    def kind(self, what):
+        at = self.at
+        kind = self.scalar(g.UINT32, what)
+        if kind not in _MIN_BYTES:
+            self.fail(at, f"unknown value type {kind} ({what})")
+        return kind
+
+    def value(self, kind, what, depth=0):
+        if kind == g.STRING:
+            return self.string(what)
+        if kind != g.ARRAY:
+            return self.scalar(kind, what)
+        if depth == _MAX_DEPTH:
+            self.fail(self.at, f"{what}: arrays nested deeper than {_MAX_DEPTH}")
+        element = self.kind(f"{what}'s element type")
+        at = self.at
+        count = self.scalar(g.UINT64, f"{what}'s length")
+        if count > self.left() // _MIN_BYTES[element]:
+            self.fail(at, f"{what}: {count} elements cannot fit in the {self.left()} bytes left")
+        return [self.value(element, f"{what}[{i}]", depth + 1) for i in range(count)]
 
 
-class GGUF:
-    """metadata: {key: value}; tensors: {name: (type, shape outermost first, absolute offset)}."""
+def read_metadata(path):
+    """{key: value} of the file's metadata: strings as str, arrays as lists, numbers as int,
+    float or bool. Raises GgufError, or OSError when the file cannot be read."""
+    with open(path, "rb") as f:
+        return _header(_Reader(f, os.fstat(f.fileno()).st_size, path))[0]
 
-    def __init__(self, path):
-        with open(path, "rb") as f:
-            self._map = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
-        c = _Cursor(self._map, path)
-        if c.take(4) != MAGIC:
-            raise GGUFError(f"{path}: not a GGUF file (bad magic)")
-        version = c.scalar("<I")
-        if version != 3:
-            raise GGUFError(f"{path}: GGUF version {version} (this reader reads 3)")
-        n_tensors, n_kv = c.scalar("<Q"), c.scalar("<Q")
-        if n_tensors > MAX_ITEMS or n_kv > MAX_ITEMS:
-            raise GGUFError(f"{path}: {n_tensors} tensors and {n_kv} metadata keys (at most {MAX_ITEMS} each)")
-        self.metadata = {}
-        for _ in range(n_kv):
-            key = c.string()
-            self.metadata[key] = c.value(c.scalar("<I"))
-        infos = []
-        for _ in range(n_tensors):
-            name, n_dims = c.string(), c.scalar("<I")
-            if n_dims > MAX_DIMS:
-                raise GGUFError(f"{path}: tensor '{name}' has {n_dims} dimensions")
-            dims = [c.scalar("<Q") for _ in range(n_dims)]
-            infos.append((name, dims, c.scalar("<I"), c.scalar("<Q")))
-        align = self.metadata.get("general.alignment", 32)
-        start = (c.pos + align - 1) // align * align
-        self.tensors = {}
-        for name, dims, kind, offset in infos:
-            shape = tuple(reversed(dims))
-            size = int(np.prod(shape)) * (np.dtype(_DTYPES[kind]).itemsize if kind in _DTYPES else 0)
-            if start + offset + size > len(self._map):
-                raise GGUFError(f"{path}: tensor '{name}' runs past the end of the file")
-            self.tensors[name] = (kind, shape, start + offset)
+
+_MAX_DIMS = 4
+_ITEM_BYTES = {g.F32: 4, g.F16: 2}
+
+
+class Model:
+    """A model file's metadata and tensors: {name: (type, shape outermost first, offset)}."""
+
+    def __init__(self, path, metadata, tensors):
+        self.path, self.metadata, self.tensors = path, metadata, tensors
 
     def tensor(self, name):
-        """The tensor as float32, outermost dimension first (a GGUF [n_in, n_out] matrix is
-        [n_out, n_in] here, as torch's Linear weights are)."""
+        """The tensor as float32, outermost dimension first (a GGUF [n_in, n_out] matrix comes
+        as [n_out, n_in], as torch's Linear weights are)."""
+        import numpy as np
         if name not in self.tensors:
-            raise GGUFError(f"no tensor '{name}'")
+            raise GgufError(f"{self.path}: no tensor '{name}'")
         kind, shape, offset = self.tensors[name]
-        if kind not in _DTYPES:
-            raise GGUFError(f"tensor '{name}': type {kind} is not read here (F32 and F16 are)")
-        count = int(np.prod(shape))
-        return np.frombuffer(self._map, dtype=_DTYPES[kind], count=count, offset=offset).astype(np.float32).reshape(shape)
+        if kind not in _ITEM_BYTES:
+            raise GgufError(f"{self.path}: tensor '{name}' has type {kind}; only F32 and F16 are read")
+        dtype = np.float32 if kind == g.F32 else np.float16
+        count = 1
+        for n in shape:
+            count *= n
+        return np.fromfile(self.path, dtype=dtype, count=count, offset=offset).astype(np.float32).reshape(shape)
+
+
+def read_model(path):
+    """The metadata and the table of tensors, each checked to lie within the file."""
+    with open(path, "rb") as f:
+        r = _Reader(f, os.fstat(f.fileno()).st_size, path)
+        metadata, n_tensors = _header(r)
+        if n_tensors > r.left() // (8 + 4 + 4 + 8):
+            r.fail(r.at, f"{n_tensors} tensors cannot fit in the {r.left()} bytes left")
+        infos = []
+        for i in range(n_tensors):
+            name = r.string(f"tensor {i}'s name")
+            at = r.at
+            n_dims = r.scalar(g.UINT32, f"'{name}''s dimension count")
+            if not 1 <= n_dims <= _MAX_DIMS:
+                r.fail(at, f"tensor '{name}' has {n_dims} dimensions (1 to {_MAX_DIMS})")
+            dims = [r.scalar(g.UINT64, f"'{name}''s dimension") for _ in range(n_dims)]
+            infos.append((name, dims, r.scalar(g.UINT32, f"'{name}''s type"), r.scalar(g.UINT64, f"'{name}''s offset")))
+        align = metadata.get("general.alignment", 32)
+        if not isinstance(align, int) or align <= 0:
+            r.fail(0, f"general.alignment is {align!r}")
+        data = (r.at + align - 1) // align * align
+        tensors = {}
+        for name, dims, kind, offset in infos:
+            size = _ITEM_BYTES.get(kind, 0)
+            for n in dims:
+                size *= n
+            if data + offset + size > r.size:
+                r.fail(data + offset, f"tensor '{name}' runs past the end of the file")
+            tensors[name] = (kind, tuple(reversed(dims)), data + offset)
+        return Model(path, metadata, tensors)
+
+
+def _header(r):
+    """(metadata, tensor count) after the magic and version."""
+    magic = r.take(4, "the magic")
+    if magic != b"GGUF":
+        r.fail(0, f"not a GGUF file (magic {magic!r})")
+    version = r.scalar(g.UINT32, "the version")
+    if version not in (2, 3):
+        r.fail(4, f"unsupported GGUF version {version} (2 or 3)")
+    n_tensors = r.scalar(g.UINT64, "the tensor count")
+    at = r.at
+    n_kv = r.scalar(g.UINT64, "the metadata count")
+    if n_kv > r.left() // _MIN_ENTRY_BYTES:
+        r.fail(at, f"{n_kv} metadata entries cannot fit in the {r.left()} bytes left")
+    metadata = {}
+    for i in range(n_kv):
+        at = r.at
+        key = r.string(f"metadata key {i}")
+        if key in metadata:
+            r.fail(at, f"metadata key '{key}' twice")
+        metadata[key] = r.value(r.kind(f"the type of '{key}'"), f"'{key}'")
+    return metadata, n_tensors

@@ -17,7 +17,7 @@ import sentencepiece as spm
 import torch
 from sentencepiece import sentencepiece_model_pb2 as pb
 
-from gguf_reader import GGUF
+from gguf_reader import read_model
 from model import Config, LlamaModel
 from train import glove_rows
 
@@ -57,7 +57,7 @@ def checkpoint(g, sp):
                n_embd=meta["llama.embedding_length"], n_layer=meta["llama.block_count"],
                n_head=meta["llama.attention.head_count"], n_head_kv=meta["llama.attention.head_count_kv"],
                n_ff=meta["llama.feed_forward_length"])
-    model = LlamaModel(c, glove_rows(sp))
+    model = LlamaModel(c, glove_rows(sp, c.glove_dim))
     state = model.state_dict()
 
     def put(key, name):
@@ -90,7 +90,7 @@ def main():
     ap.add_argument("--tokenizer-out", required=True)
     ap.add_argument("--out", required=True, help="checkpoint (.pt) for train.py --init")
     args = ap.parse_args()
-    g = GGUF(args.model)
+    g = read_model(args.model)
     with open(args.tokenizer_out, "wb") as f:
         f.write(tokenizer_proto(g.metadata).SerializeToString())
     sp = spm.SentencePieceProcessor(model_file=args.tokenizer_out)
