@@ -34,6 +34,7 @@ find_package(CycloneDDS REQUIRED)
 
 # Every part includes headers by their folder: "sim/robot_model.hpp".
 set(SAYCAN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
+include(GNUInstallDirs)
 
 add_subdirectory(idl)
 add_subdirectory(sim)
@@ -44,6 +45,7 @@ add_subdirectory(planner)
 add_subdirectory(bench)
 add_subdirectory(service)
 add_subdirectory(examples)
+include(cmake/sdk.cmake)
 
 if(SAYCAN_BUILD_TESTS)
   enable_testing()

@@ -20,8 +20,13 @@ target_link_libraries(saycan_skills PUBLIC saycan_sim PRIVATE ${CMAKE_DL_LIBS})
 
 # What a skill plugin (a MODULE library) compiles against: the headers of the skills and the
 # simulation, without their code, which the loading executable exports (see skill_plugin.h).
+# Plugins link it as saycan::skills, in this tree and from the installed package alike.
 add_library(saycan_skill_plugin_api INTERFACE)
+add_library(saycan::skills ALIAS saycan_skill_plugin_api)
+set_target_properties(saycan_skill_plugin_api PROPERTIES EXPORT_NAME skills)
 target_include_directories(saycan_skill_plugin_api INTERFACE
-  $<TARGET_PROPERTY:saycan_sim,INTERFACE_INCLUDE_DIRECTORIES>
+  $<BUILD_INTERFACE:${SAYCAN_SOURCE_ROOT}> "$<BUILD_INTERFACE:${OMPL_INCLUDE_DIRS}>"
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/saycan>
   $<TARGET_PROPERTY:fcl,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(saycan_skill_plugin_api INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_features(saycan_skill_plugin_api INTERFACE cxx_std_20)

@@ -5,6 +5,12 @@
 //   extern "C" const int saycan_skill_plugin_abi = SAYCAN_SKILL_PLUGIN_ABI;
 //   extern "C" int saycan_register_skills(saycan::skills::PluginContext* context);
 //
+// SAYCAN_SKILL_PLUGIN writes both; the plugin gives only the body that registers its skills:
+//
+//   SAYCAN_SKILL_PLUGIN(context) {
+//     context.add(std::make_shared<MySkill>(context.scene()));
+//   }
+//
 // The ABI version is a data symbol, not a function, so that the loader can refuse a plugin
 // built against other headers without running any of its code. The entry point adds the
 // plugin's skills through `context` and returns 0; any other value, an exception, or a skill
@@ -26,6 +32,18 @@
 #define SAYCAN_SKILL_PLUGIN_ABI 1
 
 #define SAYCAN_SKILL_PLUGIN_EXPORT __attribute__((visibility("default")))
+
+// The two entry points around a registration body that takes `PluginContext& context_name`
+// (as BehaviorTree.CPP's BT_REGISTER_NODES does for node plugins). The body returns nothing:
+// an exception it lets out rejects the plugin, as a non-zero return would.
+#define SAYCAN_SKILL_PLUGIN(context_name)                                                           \
+  static void saycan_plugin_register_skills(saycan::skills::PluginContext& context_name);          \
+  extern "C" const int saycan_skill_plugin_abi = SAYCAN_SKILL_PLUGIN_ABI;                          \
+  extern "C" int saycan_register_skills(saycan::skills::PluginContext* saycan_context) {           \
+    saycan_plugin_register_skills(*saycan_context);                                                \
+    return 0;                                                                                      \
+  }                                                                                                \
+  static void saycan_plugin_register_skills(saycan::skills::PluginContext& context_name)
 
 namespace saycan::skills {
 

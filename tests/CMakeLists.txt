@@ -14,6 +14,13 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test.sh $<TARGET_FILE:saycan>
   $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_wrong_abi>)
 
+# The installed SDK: a plugin built outside the tree with find_package(saycan), loaded into the
+# installed `saycan serve` on a private loopback domain.
+add_test(NAME installed_sdk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/installed_sdk_test.sh ${PROJECT_BINARY_DIR}
+  ${SAYCAN_SOURCE_ROOT} ${CMAKE_CXX_COMPILER} "${CMAKE_BUILD_TYPE}" 120)
+set_tests_properties(installed_sdk PROPERTIES TIMEOUT 300
+  ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
+
 # The micro-benchmarks still run (briefly): a benchmark that no longer builds or crashes fails.
 add_test(NAME motion_micro_bench_runs COMMAND motion_micro_bench --benchmark_min_time=0.01)
 
@@ -39,7 +46,7 @@ target_include_directories(skills_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Plugins that fail to load, each in its own way; the tests put them beside the good one.
 foreach(broken missing_entry wrong_abi throwing_entry failing_entry duplicate_text)
   add_library(test_plugin_${broken} MODULE skills/plugins/${broken}.cpp)
-  target_link_libraries(test_plugin_${broken} PRIVATE saycan_skill_plugin_api)
+  target_link_libraries(test_plugin_${broken} PRIVATE saycan::skills)
   set_target_properties(test_plugin_${broken} PROPERTIES PREFIX "" OUTPUT_NAME ${broken}
     LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/test_plugins")
   add_dependencies(skills_tests test_plugin_${broken})

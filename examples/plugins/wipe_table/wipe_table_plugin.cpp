@@ -21,11 +21,8 @@ const saycan::sim::SceneObject* sponge_of(const saycan::sim::Scene& scene) {
 
 }  // namespace
 
-extern "C" const int saycan_skill_plugin_abi = SAYCAN_SKILL_PLUGIN_ABI;
-
-extern "C" int saycan_register_skills(saycan::skills::PluginContext* context) {
-  const auto* table = table_of(context->scene());
-  const auto* sponge = sponge_of(context->scene());
-  if (table != nullptr && sponge != nullptr) context->add(std::make_shared<saycan::examples::WipeTableSkill>(*table, *sponge));
-  return 0;
+SAYCAN_SKILL_PLUGIN(context) {
+  const auto* table = table_of(context.scene());
+  const auto* sponge = sponge_of(context.scene());
+  if (table != nullptr && sponge != nullptr) context.add(std::make_shared<saycan::examples::WipeTableSkill>(*table, *sponge));
 }
