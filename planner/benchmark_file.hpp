@@ -1,4 +1,4 @@
-// Instruction benchmark files (ARCHITECTURE.md): one JSON object per line,
+// Instruction benchmark files (docs/architecture.md): one JSON object per line,
 //
 //   {"id": "nouns-03", "family": "nl_nouns", "instruction": "bring me a fruit",
 //    "initial": {"robot_at": "table", "holding": null, "objects": {"apple": "far counter"}, "drawer": "closed"},

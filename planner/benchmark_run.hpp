@@ -1,4 +1,4 @@
-// One benchmark instruction run by the planner as ARCHITECTURE.md defines its success: in a
+// One benchmark instruction run by the planner as docs/architecture.md defines its success: in a
 // kitchen set up as the instruction says, with the noise model on, and then judged twice.
 // Plan success: the chosen skills, applied with their ideal effects to the initial state,
 // satisfy the predicate, and the planner chose "done". Execution success: the state the real

@@ -1,5 +1,5 @@
 // What must hold of the final symbolic state for a benchmark instruction to count as done, in
-// the form of ARCHITECTURE.md:
+// the form of docs/architecture.md:
 //
 //   {"at": ["apple", "user"]}   {"robot_at": "table"}   {"holding": "apple"}   {"holding": null}
 //   {"drawer": "open"}   {"some": {"category": "snack", "at": "user"}}

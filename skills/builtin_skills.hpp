@@ -1,4 +1,4 @@
-// The built-in skill families of ARCHITECTURE.md for a scene: find and pick up and put down
+// The built-in skill families (docs/architecture.md) for a scene: find and pick up and put down
 // per object, go to per location, open and close per drawer, and done; 53 in the kitchen.
 #pragma once
 

@@ -14,6 +14,10 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test.sh $<TARGET_FILE:saycan>
   $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_wrong_abi>)
 
+# The parts include one another only as the table of docs/architecture.md says.
+add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_include_layers.py
+  ${SAYCAN_SOURCE_ROOT})
+
 # The installed SDK: a plugin built outside the tree with find_package(saycan), loaded into the
 # installed `saycan serve` on a private loopback domain.
 add_test(NAME installed_sdk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/installed_sdk_test.sh ${PROJECT_BINARY_DIR}

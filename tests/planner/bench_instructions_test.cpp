@@ -72,7 +72,7 @@ TEST(BenchFamilies, EveryFamilyHasFifteenInstructionsOrMore) {
     EXPECT_GE(n.count(f) ? n.at(f) : 0, 15) << f;
   }
   for (const auto& [family, count] : n) total += count;
-  EXPECT_EQ(n.size(), 8u) << "a family outside ARCHITECTURE.md's eight";
+  EXPECT_EQ(n.size(), 8u) << "a family outside docs/architecture.md's eight";
   EXPECT_GE(total, 120);
 }
 

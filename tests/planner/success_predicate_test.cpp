@@ -1,4 +1,4 @@
-// Success predicates: every form of ARCHITECTURE.md read and evaluated, the objects each one
+// Success predicates: every form of docs/architecture.md read and evaluated, the objects each one
 // is about, and errors that name the field at fault.
 #include "planner/benchmark_error.hpp"
 #include "planner/benchmark_file.hpp"
