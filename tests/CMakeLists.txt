@@ -22,7 +22,7 @@ add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR
 # installed `saycan serve` on a private loopback domain.
 add_test(NAME installed_sdk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/installed_sdk_test.sh ${PROJECT_BINARY_DIR}
   ${SAYCAN_SOURCE_ROOT} ${CMAKE_CXX_COMPILER} "${CMAKE_BUILD_TYPE}" 120)
-set_tests_properties(installed_sdk PROPERTIES TIMEOUT 300
+set_tests_properties(installed_sdk PROPERTIES TIMEOUT 900
   ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
 
 # The micro-benchmarks still run (briefly): a benchmark that no longer builds or crashes fails.

@@ -31,7 +31,7 @@ cmake -S "$source_dir/examples/plugins/wipe_table" -B "$work/plugin" -DCMAKE_PRE
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE="$build_type" >"$work/configure.log" 2>&1 ||
   fail "configuring the example plugin against the installed package"
 grep -q "saycan_DIR:PATH=$prefix/" "$work/plugin/CMakeCache.txt" || fail "find_package(saycan) did not find the installed prefix"
-if grep -rqF -- "$source_dir/" "$work/plugin" --include=flags.make; then fail "the plugin compiles with the saycan tree's headers"; fi
+if grep -rqF --include=flags.make -e "$source_dir/" "$work/plugin"; then fail "the plugin compiles with the saycan tree's headers"; fi
 cmake --build "$work/plugin" -j2 >"$work/build.log" 2>&1 || fail "building the example plugin"
 [ -f "$work/plugin/plugins/wipe_table.so" ] || fail "the build made no plugins/wipe_table.so"
 
