@@ -11,11 +11,16 @@
 namespace saycan::cli {
 
 skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, const std::string& command) {
+  std::vector<skills::PluginLoadReport::Skipped> skipped;
+  auto registry = load_skills(args, scene, skipped);
+  for (const auto& s : skipped) std::cerr << "saycan " << command << ": skipped " << s.error << "\n";
+  return registry;
+}
+
+skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, std::vector<skills::PluginLoadReport::Skipped>& skipped) {
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
-  if (const auto dir = args.value("plugins")) {
-    for (const auto& s : skills::load_plugin_directory(*dir, registry, scene).skipped) std::cerr << "saycan " << command << ": skipped " << s.error << "\n";
-  }
+  if (const auto dir = args.value("plugins")) skipped = skills::load_plugin_directory(*dir, registry, scene).skipped;
   return registry;
 }
 

@@ -7,6 +7,7 @@
 #include "lm/language_model.hpp"
 #include "planner/planner.hpp"
 #include "service/cli.hpp"
+#include "skills/plugin_loader.hpp"
 #include "skills/skill_registry.hpp"
 
 #include <set>
@@ -35,6 +36,8 @@ inline constexpr const char* kPlannerOptionsHelp =
 // The built-in skills and those of --plugins DIR (a file that cannot be loaded is skipped
 // with its reason on stderr).
 skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, const std::string& command);
+// The same, with what was skipped in `skipped` instead of on stderr.
+skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, std::vector<skills::PluginLoadReport::Skipped>& skipped);
 affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene, const skills::SkillRegistry& registry);
 // The files of --model A.gguf[,B.gguf...] (several make an ensemble), or the shipped model's;
 // and those models loaded.

@@ -32,12 +32,11 @@ std::string steps_text(std::size_t n) { return std::to_string(n) + (n == 1 ? " s
 
 }  // namespace
 
-PlanningService::PlanningService(ServiceOptions options, std::span<const lm::LanguageModel> lms, const affordance::AffordanceScorer& affordance,
-                                 const skills::SkillRegistry& registry, sim::Kitchen& kitchen)
+PlanningService::PlanningService(ServiceOptions options, std::span<const lm::LanguageModel> lms, std::shared_ptr<const SkillSet> skills,
+                                 sim::Kitchen& kitchen)
     : options_(std::move(options)),
       lms_(lms),
-      affordance_(affordance),
-      registry_(registry),
+      skills_(std::move(skills)),
       kitchen_(kitchen),
       participant_(options_.domain),
       topics_(participant_),
@@ -78,9 +77,7 @@ PlanningService::PlanningService(ServiceOptions options, std::span<const lm::Lan
     }
   }
 
-  SkillList list{options_.robot_id, {}};
-  for (const auto& e : registry_.entries()) list.skills.push_back({e.skill->text(), e.skill->family(), e.origin});
-  write(skills_writer_, list);
+  publish_skills();
   publish_world();
 
   receiver_ = std::thread([this] { receive(); });
@@ -183,13 +180,42 @@ void PlanningService::remember(const std::string& request_id) {
 
 void PlanningService::work() {
   while (const auto request = queue_.pop()) {
+    {
+      std::lock_guard lock(skills_mutex_);
+      executing_ = true;
+    }
     try {
       execute(*request);
     } catch (const std::exception& e) {
       if (options_.on_note) options_.on_note("cannot publish the end of request " + request->id + ": " + e.what());
     }
+    {
+      std::lock_guard lock(skills_mutex_);
+      executing_ = false;
+      adopt_pending_skills();
+    }
     queue_.finish();
   }
+}
+
+void PlanningService::replace_skills(std::shared_ptr<const SkillSet> skills) {
+  std::lock_guard lock(skills_mutex_);
+  pending_skills_ = std::move(skills);
+  if (!executing_) adopt_pending_skills();
+}
+
+void PlanningService::adopt_pending_skills() {
+  if (!pending_skills_) return;
+  // The planners hold the old set's registry and value function.
+  planners_.clear();
+  skills_ = std::move(pending_skills_);
+  publish_skills();
+}
+
+void PlanningService::publish_skills() {
+  SkillList list{options_.robot_id, {}};
+  for (const auto& e : skills_->registry.entries()) list.skills.push_back({e.skill->text(), e.skill->family(), e.origin});
+  write(skills_writer_, list);
 }
 
 planner::Planner& PlanningService::planner_for(const Request& request) {
@@ -199,7 +225,7 @@ planner::Planner& PlanningService::planner_for(const Request& request) {
   auto options = options_.planner;
   options.mode = request.mode;
   options.step_limit = request.step_limit;
-  return planners_.try_emplace(key, lms_, affordance_, registry_, options).first->second;
+  return planners_.try_emplace(key, lms_, skills_->affordance, skills_->registry, options).first->second;
 }
 
 void PlanningService::execute(const Request& request) {

@@ -11,6 +11,10 @@
 //
 // Nothing a client sends stops the service: a bad sample is answered or, without a request
 // id to answer, reported through on_note.
+//
+// The skills and the value function can be replaced while it serves (saycan serve does on
+// SIGHUP): between two requests, so that a run plans with one set from its first step to its
+// last, and without touching the queue.
 #pragma once
 
 #include "affordance/affordance_scorer.hpp"
@@ -35,6 +39,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <span>
@@ -62,13 +67,20 @@ struct ServiceOptions {
   std::function<void(const std::string&)> on_note;
 };
 
+// The skills a service plans with and the value function built over that registry (same
+// skills, same order): they are replaced together.
+struct SkillSet {
+  skills::SkillRegistry registry;
+  affordance::AffordanceScorer affordance;
+};
+
 class PlanningService {
  public:
   // Joins the domain, answers for what a previous run left unfinished in the log (FAILED,
   // "service restarted during execution"), publishes the skills, the world and the past
   // statuses, and starts serving.
-  PlanningService(ServiceOptions options, std::span<const lm::LanguageModel> lms, const affordance::AffordanceScorer& affordance,
-                  const skills::SkillRegistry& registry, sim::Kitchen& kitchen);
+  PlanningService(ServiceOptions options, std::span<const lm::LanguageModel> lms, std::shared_ptr<const SkillSet> skills,
+                  sim::Kitchen& kitchen);
   ~PlanningService();
   PlanningService(const PlanningService&) = delete;
   PlanningService& operator=(const PlanningService&) = delete;
@@ -76,6 +88,10 @@ class PlanningService {
   // Stops serving: the running request ends CANCELED after its current step, the waiting ones
   // CANCELED at once; returns when their statuses have been acknowledged (or a second passed).
   void stop();
+
+  // Plans with `skills` from the next request on: at once when none is running, else as soon
+  // as the running one ends; the waiting requests stay queued. Publishes the new skills.
+  void replace_skills(std::shared_ptr<const SkillSet> skills);
 
   const ServiceOptions& options() const { return options_; }
   // Where the run log is, when there is one.
@@ -91,11 +107,16 @@ class PlanningService {
   planner::Planner& planner_for(const Request& request);
   void publish(const Status& status, bool logged = true);
   void publish_world();
+  void publish_skills();
+  void adopt_pending_skills();  // with skills_mutex_ held
 
   ServiceOptions options_;
   std::span<const lm::LanguageModel> lms_;
-  const affordance::AffordanceScorer& affordance_;
-  const skills::SkillRegistry& registry_;
+  // The set the worker plans with; a replacement waits in pending_skills_ while a request
+  // runs (executing_), all three guarded by skills_mutex_.
+  std::shared_ptr<const SkillSet> skills_, pending_skills_;
+  bool executing_ = false;
+  std::mutex skills_mutex_;
   sim::Kitchen& kitchen_;
   std::optional<RunLog> log_;
 

@@ -1,4 +1,5 @@
-// saycan serve: the planning service of one robot on a DDS domain, until SIGINT or SIGTERM.
+// saycan serve: the planning service of one robot on a DDS domain, until SIGINT or SIGTERM;
+// SIGHUP reads the plugins, the manifests and the affordance model again.
 #include "service/cli.hpp"
 #include "service/domain_options.hpp"
 #include "service/planner_loading.hpp"
@@ -9,7 +10,9 @@
 
 #include <csignal>
 #include <iostream>
+#include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <pthread.h>
 
 namespace saycan::cli {
@@ -24,6 +27,18 @@ std::string checked_robot_id(const std::string& id) {
 }
 
 std::string json_line(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
+// The skills of --plugins DIR and the affordance model over them, read now. At the start a
+// plugin or manifest that is skipped is reported and the rest served; a reload takes the whole
+// directory or nothing, so there it throws, naming the file.
+std::shared_ptr<const service::SkillSet> load_skill_set(const Args& args, const sim::Scene& scene, bool reloading) {
+  std::vector<skills::PluginLoadReport::Skipped> skipped;
+  auto registry = load_skills(args, scene, skipped);
+  if (reloading && !skipped.empty()) throw std::runtime_error(skipped.front().error);
+  for (const auto& s : skipped) std::cerr << "saycan serve: skipped " << s.error << "\n";
+  auto affordance = load_affordance(args, scene, registry);
+  return std::make_shared<const service::SkillSet>(service::SkillSet{std::move(registry), std::move(affordance)});
+}
 
 int run(const std::vector<std::string>& words) {
   std::set<std::string> flags = {"json"}, options = {"domain", "robot", "robot-profile", "scene", "log", "queue", "step-pause"};
@@ -41,18 +56,18 @@ int run(const std::vector<std::string>& words) {
   service_options.planner = planner_options(args);
   if (const auto dir = args.value("log")) service_options.log_dir = *dir;
 
-  // SIGINT and SIGTERM are taken by this thread alone (sigwait below): blocked before any
-  // other thread, DDS's included, exists, so that none of them is interrupted instead.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  // SIGINT, SIGTERM and SIGHUP are taken by this thread alone (sigwait below): blocked before
+  // any other thread, DDS's included, exists, so that none of them is interrupted instead.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
   const auto robot = load_robot(args, "robot-profile");
   const auto scene = load_scene(args);
-  const auto registry = load_skills(args, scene, "serve");
-  const auto affordance = load_affordance(args, scene, registry);
+  auto skill_set = load_skill_set(args, scene, false);
   const auto models = load_language_models(args);
   sim::Kitchen kitchen(robot, scene);
 
@@ -72,23 +87,42 @@ int run(const std::vector<std::string>& words) {
     std::cerr << "saycan serve: " << note << std::endl;
   };
 
-  service::PlanningService service(service_options, models, affordance, registry, kitchen);
+  const std::size_t skill_count = skill_set->registry.size();
+  service::PlanningService service(service_options, models, std::move(skill_set), kitchen);
   const auto log = service.log_path();
   {
     std::lock_guard lock(out_mutex);
     const std::string domain = args.value("domain") ? *args.value("domain") : "default";
     if (json) {
-      std::cout << json_line({{"event", "ready"}, {"robot_id", service_options.robot_id}, {"domain", domain}, {"skills", registry.size()},
+      std::cout << json_line({{"event", "ready"}, {"robot_id", service_options.robot_id}, {"domain", domain}, {"skills", skill_count},
                               {"queue", service_options.queue_limit}, {"log", log ? nlohmann::json(log->string()) : nlohmann::json()}})
                 << std::endl;
     } else {
-      std::cout << "saycan serve: robot " << service_options.robot_id << " ready on DDS domain " << domain << ", " << registry.size()
+      std::cout << "saycan serve: robot " << service_options.robot_id << " ready on DDS domain " << domain << ", " << skill_count
                 << " skills, queue of " << service_options.queue_limit << (log ? ", log " + log->string() : "") << std::endl;
     }
   }
 
   int signal = 0;
-  sigwait(&stop_signals, &signal);
+  for (;;) {
+    sigwait(&signals, &signal);
+    if (signal != SIGHUP) break;
+    // Read while the service keeps serving; it changes over between requests.
+    try {
+      auto reloaded = load_skill_set(args, scene, true);
+      const std::size_t n = reloaded->registry.size();
+      service.replace_skills(std::move(reloaded));
+      std::lock_guard lock(out_mutex);
+      if (json) {
+        std::cout << json_line({{"event", "reloaded"}, {"skills", n}}) << std::endl;
+      } else {
+        std::cout << "saycan serve: reloaded, " << n << " skills from the next request on" << std::endl;
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard lock(out_mutex);
+      std::cerr << "saycan serve: reload failed, the skills in use stay: " << e.what() << std::endl;
+    }
+  }
   service.stop();
   std::lock_guard lock(out_mutex);
   if (!json) std::cout << "saycan serve: stopped (" << (signal == SIGINT ? "SIGINT" : "SIGTERM") << ")" << std::endl;
@@ -105,7 +139,10 @@ Command serve_command() {
                       "score_table, skills, world; see idl/saycan.idl) until SIGINT or SIGTERM. Prints one line\n"
                       "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
                       "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
-                      "running request ends CANCELED after its current step, the waiting ones at once.\n"
+                      "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP\n"
+                      "it reads --plugins DIR and the affordance model again and plans with them from the next\n"
+                      "request on, keeping the queue, and publishes the new skills; when a plugin or manifest\n"
+                      "fails to load, the skills in use stay and the reason goes to stderr.\n"
                       "\n"
                       "  --robot ID           the robot id this service answers for (default robot)\n"
                       "  --domain N           DDS domain id, 0 to 232 (default: CYCLONEDDS_URI's, else 0)\n"

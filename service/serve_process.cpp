@@ -80,6 +80,10 @@ int ServeProcess::stop() { return signal_and_reap(SIGTERM); }
 
 void ServeProcess::kill() { signal_and_reap(SIGKILL); }
 
+void ServeProcess::send_signal(int signal) const {
+  if (pid_ > 0) ::kill(pid_, signal);
+}
+
 int ServeProcess::signal_and_reap(int signal) {
   if (pid_ > 0) {
     ::kill(pid_, signal);

@@ -28,6 +28,8 @@ class ServeProcess {
   int stop();
   // SIGKILL: dies at once, as in a crash.
   void kill();
+  // Sends `signal` (SIGHUP: read the plugins again) and returns at once.
+  void send_signal(int signal) const;
 
   // Everything printed so far.
   std::string output() const;

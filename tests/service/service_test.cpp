@@ -95,6 +95,57 @@ TEST(Service, CancelStopsARunningRequestBetweenStepsAndAWaitingOneAtOnce) {
   EXPECT_EQ(r.finals(waiting), 1);
 }
 
+// The skills the service last published for `robot`, by text.
+std::set<std::string> published_skills(const Recorder& r, const std::string& robot) {
+  std::set<std::string> texts;
+  if (r.skills().count(robot)) {
+    for (const auto& s : r.skills().at(robot).skills) texts.insert(s.text);
+  }
+  return texts;
+}
+
+TEST(Service, SighupReloadsThePluginsBetweenRequestsAndKeepsThemWhenOneFailsToLoad) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("reload");
+  saycan::test::TempDir plugins;
+  std::filesystem::copy_file(std::filesystem::path(SAYCAN_PLUGIN_DIR) / "throw_away.json", plugins / "throw_away.json");
+  auto service = serve(81, robot, {"--plugins", plugins.path().string(), "--step-pause", "1"});
+  Recorder r(81);
+  ASSERT_TRUE(r.find(robot));
+  ASSERT_TRUE(r.until([&] { return published_skills(r, robot).size() == 54; }));
+
+  // A plugin added while a request runs and another waits: the running one ends with the old
+  // skills, the waiting one stays queued and runs with the new.
+  const auto running = r.send(robot, "bring me a snack", 3);
+  ASSERT_TRUE(r.until([&] { return !r.tables(running).empty(); }));
+  const auto waiting = r.send(robot, "bring me a fruit", 2);
+  ASSERT_TRUE(r.until([&] { return r.has_state(waiting, RequestState::accepted); }));
+  std::filesystem::copy_file(std::filesystem::path(SAYCAN_PLUGIN_DIR) / "wipe_table.so", plugins / "wipe_table.so");
+  service.send_signal(SIGHUP);
+  ASSERT_TRUE(service.wait_for_output("reloaded, 55 skills", 30s)) << service.output();
+
+  r.wait_final(running);
+  const auto w = r.wait_final(waiting);
+  EXPECT_NE(w.state, RequestState::canceled) << w.message;
+  for (const auto& t : r.tables(running)) EXPECT_EQ(t.step.rows.size(), 54u) << "a run changed its skills midway";
+  ASSERT_FALSE(r.tables(waiting).empty());
+  for (const auto& t : r.tables(waiting)) EXPECT_EQ(t.step.rows.size(), 55u);
+  ASSERT_TRUE(r.until([&] { return published_skills(r, robot).count("wipe the table") == 1; }));
+
+  // A plugin that cannot be loaded: the reload is refused whole, naming it, and the skills in
+  // use stay.
+  std::filesystem::copy_file(std::filesystem::path(SAYCAN_TEST_PLUGIN_DIR) / "wrong_abi.so", plugins / "wrong_abi.so");
+  service.send_signal(SIGHUP);
+  ASSERT_TRUE(service.wait_for_output("reload failed, the skills in use stay: ", 30s)) << service.output();
+  EXPECT_NE(service.output().find("wrong_abi.so"), std::string::npos) << service.output();
+  r.listen(300ms);
+  EXPECT_EQ(published_skills(r, robot).size(), 55u);
+  const auto after = r.send(robot, "wipe the table", 1, "affordance-only");
+  r.wait_final(after);
+  ASSERT_FALSE(r.tables(after).empty());
+  for (const auto& t : r.tables(after)) EXPECT_EQ(t.step.rows.size(), 55u);
+}
+
 TEST(Service, AFullQueueRejectsAndStoppingCancelsEverything) {
   SAYCAN_REQUIRE_MODEL();
   const auto robot = robot_id("queue");
