@@ -31,11 +31,7 @@ affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene&
 }
 
 std::vector<std::string> language_model_files(const Args& args) {
-  if (!args.value("model")) {
-    // Two architectures trained on the same dialogues err in different places: their mean
-    // plans better than either (0.902 against 0.889 and 0.829 over five noise seeds).
-    return {(sim::models_dir() / "saycan-lm.gguf").string(), (sim::models_dir() / "saycan-lm-wide.gguf").string()};
-  }
+  if (!args.value("model")) return {(sim::models_dir() / "saycan-lm.gguf").string()};
   auto files = args.list("model");
   if (files.empty()) throw UsageError("option --model names no file");
   return files;

@@ -21,8 +21,7 @@ inline const std::set<std::string> kPlannerFlags = {"length-normalised", "no-sce
 // The --model line of every command that reads language models.
 #define SAYCAN_MODEL_OPTION_HELP                                                         \
   "  --model GGUF[,GGUF]  the language model, or several, an ensemble: p_LM is then\n"    \
-  "                       the mean of their distributions (default models/saycan-lm.gguf,\n" \
-  "                       models/saycan-lm-wide.gguf)\n"
+  "                       the mean of their distributions (default models/saycan-lm.gguf)\n"
 inline constexpr const char* kPlannerOptionsHelp =
     "  --mode M             saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)\n"
     SAYCAN_MODEL_OPTION_HELP

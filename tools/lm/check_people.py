@@ -5,11 +5,11 @@ kind of request means is what its plan does, and what must stay out of the words
 
 - an exclusion never brings what it excludes; a request for every member of a set brings each
   once; a request that says where a thing stands goes there and picks it with every pick of the
-  set accepted; clearing a place does not go back to it before "done";
+  set accepted; clearing a place returns to it before "done";
 - a skill the kitchen lacks is the only step of its request, its text never shares a verb with
   the skills plugged in to measure the model (people.HELD_OUT_SKILL_VERBS);
 - no reserved word appears, every step is a skill of the list or an invented one, no plan is
-  longer than the step limit, and mistyping changes at most three words of a request, nearly
+  longer than the step limit, and mistyping changes at most two words of a request, nearly
   always one.
 
 Exits 0 when all hold, 1 naming the first that does not.
@@ -70,19 +70,13 @@ def main():
     check(steps[1][1] == frozenset(sk.pick[o] for o in drinks), "the pick there does not accept every drink")
     steps = planner.plan([("clear", "table", people.k.all, "trash can", 2)], None)
     texts = [t for t, _, _ in steps]
-    check(texts.count(sk.go["table"]) == 2 and texts.count(sk.go["trash can"]) == 2 and texts[-2] in sk.put.values(),
+    check(texts[-2:] == [sk.go["table"], sk.done] and texts.count(sk.go["trash can"]) == 2,
           f"clearing the table: {texts}")
-    # After going to a place a plan picks something up there: clearing does not go back to look.
-    for d in (gen.sample("people") for _ in range(3000)):
-        texts = [t for t, _, failed in d["steps"] if not failed]
-        for a, b in zip(texts, texts[1:]):
-            check(not (a in sk.go.values() and b == sk.done and "clear" in d["instruction"]),
-                  f"'{d['instruction']}' ends by going to look: {texts}")
 
     text = "please bring the orange juice over to the kitchen table"
     changed = [sum(a != b for a, b in zip(text.split(), misspell(text, random.Random(seed)).split()))
                for seed in range(200)]
-    check(max(changed) <= 3 and sum(c > 0 for c in changed) >= 180, f"mistyping changed {changed} words")
+    check(max(changed) <= 2 and sum(c > 0 for c in changed) >= 180, f"mistyping changed {changed} words")
     print(f"check_people: ok ({counts['invented']} invented steps, {counts['picks accepting a set']} picks of a set)")
 
 

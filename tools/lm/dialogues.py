@@ -21,9 +21,9 @@ from lexicon import Lexicon, OBJECT_NOUNS, article
 from people import People, frame, misspell
 
 # The planner's step limit: a longer plan could never finish (12 before requests for every
-# member of a set, which the corpus of people's requests holds, raised it to 20).
+# member of a set, which the corpus of people's requests holds, raised it to 16).
 MAX_STEPS = 12
-MAX_STEPS_PEOPLE = 20
+MAX_STEPS_PEOPLE = 16
 
 FAMILIES = ("nl_single", "nl_nouns", "nl_verbs", "structured", "embodiment", "crowd",
             "long_horizon", "drawer")
@@ -669,14 +669,14 @@ class Planner:
 
     def _clear(self, place, objects, dest, n):
         """Whatever stands at `place`, `n` objects the dialogue cannot name beforehand: each is
-        picked there (any pick is right) and taken to `dest`. It does not go back to look when
-        the last is gone: after "go to <place>" a plan always picks something up."""
+        picked there (any pick is right), taken to `dest`, and the plan returns for the next."""
         self._empty_hand()
         for _ in range(n):
             pool = [o for o in objects if self.known.get(o, place) == place and o not in self.delivered]
             if not pool:
                 raise PlanError("nothing left to clear")
             self._pick_at(place, self._choose(pool), pool, dest)
+        self._goto(place)
 
     def _skill(self, text, location):
         """A skill the kitchen's list lacks (a plugged-in one): its text, where it acts."""
@@ -825,8 +825,8 @@ class Generator:
             if self.people:
                 if rng.random() < (0.4 if fam == "people" else 0.2):
                     text = frame(text, imperative, rng)
-                if rng.random() < 0.3:
-                    text = misspell(text, rng, self.people.object_words)
+                if rng.random() < 0.12:
+                    text = misspell(text, rng)
             # Only a request that starts with what the robot already holds needs something held:
             # in "lift the apple and put it down" the apple is what "it" names.
             needs_held = goals[0][0] == "held_to"

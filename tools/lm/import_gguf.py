@@ -2,7 +2,7 @@
 SentencePiece tokenizer (rebuilt from the file's tokenizer metadata) and a checkpoint for
 train.py --init. A fine-tuning then continues the shipped model itself, not a retraining of it.
 
-    import_gguf.py --model models/saycan-lm-wide.gguf --tokenizer-out T.model --out C.pt
+    import_gguf.py --model models/saycan-lm.gguf --tokenizer-out T.model --out C.pt
 
 The exported token embedding is the sum GloVe part × projection + own part (model.py); the
 projection is recovered by least squares over the whole-word tokens, and the own part is what

@@ -43,7 +43,7 @@ def normalised(text):
 # The benchmark files no dialogue may hold an instruction of. Named, not globbed, so that the
 # corpus behind a shipped model stays the same when a benchmark file is added; a later file is
 # kept out of it by the check that reads the corpus (check_corpus_excludes.py).
-EXCLUDED = ("bench/instructions.jsonl", "bench/paraphrases.jsonl", "bench/people_dev.jsonl")
+EXCLUDED = ("bench/instructions.jsonl", "bench/paraphrases.jsonl")
 
 
 def benchmark_instructions(paths):

@@ -179,11 +179,6 @@ def typo(word, rng):
         return word
     i = rng.randrange(1, len(word) - 1)
     r = rng.random()
-    if r < 0.12:
-        vowels = [j for j in range(1, len(word)) if word[j] in "aeiou"]
-        if vowels:                                               # a vowel left out: "chps"
-            j = rng.choice(vowels)
-            return word[:j] + word[j + 1:]
     if r < 0.25:
         return word[:i] + word[i + 1:]                           # a letter dropped
     if r < 0.45:
@@ -203,19 +198,13 @@ def typo(word, rng):
     return word[:i] + word[i + 1:]
 
 
-def misspell(text, rng, names=()):
-    """The text with one to three words mistyped, as people type on a phone; a word of `names`
-    (what the request is about) is mistyped more often than the others."""
+def misspell(text, rng):
+    """The text with one or two words mistyped, as people type on a phone."""
     words = text.split(" ")
     spots = [i for i, w in enumerate(words) if len(w) >= 4 and w.isalpha()]
     if not spots:
         return text
-    named = [i for i in spots if words[i] in names]
-    n = rng.choices((1, 2, 3), (0.6, 0.3, 0.1))[0]
-    chosen = set(rng.sample(spots, min(len(spots), n)))
-    if named and rng.random() < 0.6:
-        chosen = (chosen - {rng.choice(sorted(chosen))}) | {rng.choice(named)}
-    for i in sorted(chosen):
+    for i in rng.sample(spots, min(len(spots), 1 if rng.random() < 0.7 else 2)):
         words[i] = typo(words[i], rng)
     return " ".join(words)
 
@@ -273,10 +262,6 @@ class People:
                        "trash can": ["the trash can", "the bin", "the garbage can", "the waste basket",
                                      "the trash", "the garbage"]}
         self.surfaces = lexicon.surfaces
-        # The words that name things and places, mistyped more often than the rest.
-        self.object_words = {w for o in lexicon.objects for n in self.k.names(o) for w in n.split()} | {
-            w for p in self.places.values() for t in p for w in t.split()[1:]} | {
-            w for phrase, _ in self.desc for w in phrase.split()}
 
     # -- naming ------------------------------------------------------------------------------
     def name(self, o, rng):
@@ -364,9 +349,7 @@ class People:
             base, base_text = food, rng.choice(["anything", "something", "whatever you have", "any snack or drink"])
             text = rng.choice([f"{base_text} but {word}", f"{base_text} except {word}",
                                f"{base_text} that isn't {word}", f"no {word}, {base_text} else",
-                               f"{base_text} other than {word}", f"not {word}, {base_text} else",
-                               f"i don't want {word}, something else", f"no {word} for me, {base_text} else",
-                               f"{base_text}, just no {word}", f"{base_text} as long as it's not {word}"])
+                               f"{base_text} other than {word}"])
             members = base - excluded
         else:
             cat_name, base = rng.choice(cats)
@@ -382,21 +365,12 @@ class People:
             members = base - other
             if not members:
                 return self._described(rng)
-            bare = other_text[len("anything "):] if other_text.startswith("anything ") else other_text
             text = rng.choice([f"{article(noun)} {noun}, but not {other_text}",
                                f"{article(noun)} {noun} that isn't {other_text}",
                                f"not {other_text}, {article(noun)} other {noun}",
-                               f"not {other_text}, the other {noun}",
                                f"any {noun} except {other_text}", f"{article(noun)} {noun} other than {other_text}",
                                f"i don't want {other_text}, just {article(noun)} {noun}",
-                               f"i don't want {other_text}, get me another {noun}",
-                               f"{article(noun)} {noun} - no {other_text}",
-                               f"skip {other_text} and bring {article(noun)} {noun}",
-                               f"{article(noun)} {noun}, anything but {other_text}",
-                               f"instead of {other_text}, {article(noun)} different {noun}",
-                               f"{article(noun)} {noun} that's not {bare}",
-                               f"{other_text} is not what i want, {article(noun)} other {noun} please",
-                               f"i'm sick of {other_text}, some other {noun}"])
+                               f"{article(noun)} {noun} - no {other_text}"])
         give = rng.choice(["bring me ", "get me ", "i'd like ", "can i have ", "", "fetch me ", "grab me "])
         if text.startswith(("i ", "not ", "no ")):
             give = ""
