@@ -18,12 +18,14 @@ std::string non_empty(const sim::JsonReader& j) {
 }
 
 BenchmarkInstruction read_instruction(const sim::JsonReader& j, const sim::Scene& scene, const SceneNames& names) {
-  j.require_object({"id", "family", "instruction", "initial", "success"});
+  j.require_object({"id", "family", "class", "instruction", "initial", "success"});
   std::string id = non_empty(j.at("id"));
   std::string family = non_empty(j.at("family"));
+  std::string instruction_class = j.has("class") ? non_empty(j.at("class")) : std::string();
   std::string instruction = non_empty(j.at("instruction"));
   InitialState initial = j.has("initial") ? read_initial(j.at("initial"), names) : InitialState{};
-  return {std::move(id), std::move(family), std::move(instruction), std::move(initial), SuccessPredicate::parse(j.at("success"), scene), j.path()};
+  return {std::move(id),      std::move(family), std::move(instruction_class), std::move(instruction), std::move(initial),
+          SuccessPredicate::parse(j.at("success"), scene), j.path()};
 }
 
 // nlohmann's message, without its "[json.exception...] parse error at line 1, column C: "

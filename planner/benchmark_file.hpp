@@ -4,7 +4,9 @@
 //    "initial": {"robot_at": "table", "holding": null, "objects": {"apple": "far counter"}, "drawer": "closed"},
 //    "success": {"some": {"category": "fruit", "at": "user"}}}
 //
-// read strictly: every key known, every name one the scene has, ids unique; blank lines are
+// and optionally a "class": the trait of phrasing the line tests ("misspelling", "negation", ...:
+// bench/wild.jsonl), so that one instruction is counted both by what it asks and by how it is
+// said. Read strictly: every key known, every name one the scene has, ids unique; blank lines are
 // allowed. `initial` is optional and what it names overrides the scene's own state.
 #pragma once
 
@@ -32,6 +34,7 @@ struct InitialState {
 struct BenchmarkInstruction {
   std::string id;
   std::string family;
+  std::string instruction_class;  // empty when the line has no "class"
   std::string instruction;
   InitialState initial;
   SuccessPredicate success;

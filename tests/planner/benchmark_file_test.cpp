@@ -16,7 +16,7 @@ namespace {
 const std::string kGood =
     R"({"id": "a", "family": "nl_nouns", "instruction": "bring me a fruit", "success": {"some": {"category": "fruit", "at": "user"}}})"
     "\n\n"
-    R"({"id": "b", "family": "embodiment", "instruction": "put it down", "initial": {"robot_at": "table", "holding": "apple", "objects": {"lime": "far counter", "coke can": "trash can"}, "drawer": "open"}, "success": {"at": ["apple", "table"]}})"
+    R"({"id": "b", "family": "embodiment", "class": "start_location", "instruction": "put it down", "initial": {"robot_at": "table", "holding": "apple", "objects": {"lime": "far counter", "coke can": "trash can"}, "drawer": "open"}, "success": {"at": ["apple", "table"]}})"
     "\n";
 
 class BenchmarkFileTest : public ::testing::Test {
@@ -46,6 +46,8 @@ TEST_F(BenchmarkFileTest, ReadsEveryField) {
   EXPECT_EQ(b[0].id, "a");
   EXPECT_EQ(b[0].family, "nl_nouns");
   EXPECT_EQ(b[0].instruction, "bring me a fruit");
+  EXPECT_EQ(b[0].instruction_class, "");
+  EXPECT_EQ(b[1].instruction_class, "start_location");
   EXPECT_FALSE(b[0].initial.robot_at);
   EXPECT_EQ(b[0].where, (dir_ / "bench.jsonl").string() + ":1");
   EXPECT_EQ(b[1].where, (dir_ / "bench.jsonl").string() + ":3");
@@ -103,10 +105,12 @@ TEST_F(BenchmarkFileTest, FileErrors) {
 
 TEST_F(BenchmarkFileTest, FieldErrorsNameTheLine) {
   const std::string ok = R"("family": "f", "instruction": "i", "success": {"robot_at": "table"})";
-  EXPECT_EQ(error_of(kGood + line(ok + R"(, "note": "x")")), "bench.jsonl:4: unknown key 'note' (known: id, family, instruction, initial, success)");
+  EXPECT_EQ(error_of(kGood + line(ok + R"(, "note": "x")")), "bench.jsonl:4: unknown key 'note' (known: id, family, class, instruction, initial, success)");
   EXPECT_EQ(error_of(line(R"("family": "f", "instruction": "i")")), "bench.jsonl:1: missing key 'success'");
   EXPECT_EQ(error_of(line(R"("family": "f", "instruction": " ", "success": {"robot_at": "table"})")), "bench.jsonl:1: instruction: expected a non-empty string");
   EXPECT_EQ(error_of(line(R"("family": 3, "instruction": "i", "success": {"robot_at": "table"})")), "bench.jsonl:1: family: expected a string");
+  EXPECT_EQ(error_of(line(ok + R"(, "class": "")")), "bench.jsonl:1: class: expected a non-empty string");
+  EXPECT_EQ(error_of(line(ok + R"(, "class": ["negation"])")), "bench.jsonl:1: class: expected a string");
   EXPECT_EQ(error_of(kGood + R"({"id": "a", )" + ok + "}\n"), "bench.jsonl:4: id: 'a' is already the id of line 1");
   EXPECT_EQ(error_of(line(ok + R"(, "initial": {"robot": "table"})")), "bench.jsonl:1: initial: unknown key 'robot' (known: robot_at, holding, objects, drawer)");
   EXPECT_EQ(error_of(line(ok + R"(, "initial": {"robot_at": "drawer"})")).rfind("bench.jsonl:1: initial.robot_at: unknown location 'drawer'", 0), 0u);
