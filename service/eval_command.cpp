@@ -1,4 +1,5 @@
-// saycan eval: the planner over an instruction benchmark, plan and execution success per family.
+// saycan eval: the planner over an instruction benchmark, plan and execution success per family,
+// and per class for the lines that have one.
 #include "bench/motion_benchmark.hpp"
 #include "planner/benchmark_file.hpp"
 #include "planner/benchmark_run.hpp"
@@ -77,7 +78,7 @@ int run(const std::vector<std::string>& words) {
   planner::Planner planner(models, load_affordance(args, scene, registry), registry, plan_options);
 
   const auto began = std::chrono::steady_clock::now();
-  std::map<std::string, Tally> families;
+  std::map<std::string, Tally> families, classes;
   Tally all;
   std::vector<double> decisions;
   nlohmann::json failures = nlohmann::json::array();
@@ -97,13 +98,16 @@ int run(const std::vector<std::string>& words) {
                   << (outcome.exec_success ? "succeeded" : "failed") << "\n\n";
       }
       families[instruction.family].add(outcome);
+      if (!instruction.instruction_class.empty()) classes[instruction.instruction_class].add(outcome);
       all.add(outcome);
       for (const auto& s : outcome.run.steps) decisions.push_back(s.decision_ms);
       if (!outcome.plan_success || !outcome.exec_success) {
-        failures.push_back({{"id", instruction.id}, {"seed", seed}, {"instruction", instruction.instruction},
-                            {"plan_success", outcome.plan_success}, {"exec_success", outcome.exec_success},
-                            {"end", planner::end_name(outcome.run.end)}, {"steps", plan_text(outcome.run)},
-                            {"failed_steps", failed_steps(outcome.run)}});
+        nlohmann::json failure = {{"id", instruction.id}, {"seed", seed}, {"instruction", instruction.instruction},
+                                  {"plan_success", outcome.plan_success}, {"exec_success", outcome.exec_success},
+                                  {"end", planner::end_name(outcome.run.end)}, {"steps", plan_text(outcome.run)},
+                                  {"failed_steps", failed_steps(outcome.run)}};
+        if (!instruction.instruction_class.empty()) failure["class"] = instruction.instruction_class;
+        failures.push_back(std::move(failure));
       }
       ++done;
     }
@@ -115,6 +119,10 @@ int run(const std::vector<std::string>& words) {
     nlohmann::json out = all.json();
     out["families"] = nlohmann::json::object();
     for (const auto& [name, tally] : families) out["families"][name] = tally.json();
+    if (!classes.empty()) {
+      out["classes"] = nlohmann::json::object();
+      for (const auto& [name, tally] : classes) out["classes"][name] = tally.json();
+    }
     out["mode"] = planner::mode_name(plan_options.mode);
     out["seeds"] = seeds;
     out["decision_ms_median"] = bench::median(decisions);
@@ -125,17 +133,25 @@ int run(const std::vector<std::string>& words) {
   }
   std::size_t width = 6;
   for (const auto& [name, tally] : families) width = std::max(width, name.size());
+  for (const auto& [name, tally] : classes) width = std::max(width, name.size());
   const auto row = [&](const std::string& name, const Tally& t) {
     char line[160];
     std::snprintf(line, sizeof line, "%-*s %5d %6.2f %6.2f %6.1f\n", static_cast<int>(width), name.c_str(), t.n, t.share(t.plan), t.share(t.exec),
                   t.share(t.steps));
     std::cout << line;
   };
-  char heading[160];
-  std::snprintf(heading, sizeof heading, "%-*s %5s %6s %6s %6s\n", static_cast<int>(width), "family", "n", "plan", "exec", "steps");
-  std::cout << heading;
+  const auto heading = [&](const char* what) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%-*s %5s %6s %6s %6s\n", static_cast<int>(width), what, "n", "plan", "exec", "steps");
+    std::cout << line;
+  };
+  heading("family");
   for (const auto& [name, tally] : families) row(name, tally);
   row("all", all);
+  if (!classes.empty()) {
+    heading("class");
+    for (const auto& [name, tally] : classes) row(name, tally);
+  }
   char summary[160];
   std::snprintf(summary, sizeof summary, "mode %s, %d seed%s, decision median %.1f ms, %.0f s\n", planner::mode_name(plan_options.mode).c_str(),
                 seeds, seeds == 1 ? "" : "s", bench::median(decisions), seconds);
@@ -146,7 +162,7 @@ int run(const std::vector<std::string>& words) {
 }  // namespace
 
 Command eval_command() {
-  return {"eval", "run an instruction benchmark: plan and execution success per family",
+  return {"eval", "run an instruction benchmark: plan and execution success per family and class",
           "usage: saycan eval FILE.jsonl [--mode M] [--seeds K] [--only IDS] [--tables] [--json]\n"
           "\n"
           "Runs the planner on every instruction of FILE (bench/instructions.jsonl, or any file of that\n"
@@ -156,14 +172,16 @@ Command eval_command() {
           "A run is a plan success when the skills it chose, applied with their ideal effects, satisfy\n"
           "the instruction's \"success\" and it chose \"done\"; an execution success when the state the\n"
           "simulation really ended in satisfies it.\n"
-          "Prints per family the runs, both success rates and the mean number of steps.\n"
+          "Prints per family the runs, both success rates and the mean number of steps; and the same\n"
+          "per class when lines have a \"class\" (bench/wild.jsonl: how the request is phrased).\n"
           "\n"
           "  --seeds K            runs per instruction, seeds 1..K (default 1)\n"
           "  --only IDS           only the instructions of these comma-separated ids (e.g. long-05,emb-08)\n"
           "  --tables             print each step's best rows as `saycan run` does, and each run's outcome\n"
           "  --all                with --tables, every skill's row\n"
           "  --json               {\"families\": {name: {\"n\", \"plan_success\", \"exec_success\", \"mean_steps\"}},\n"
-          "                       \"n\", \"plan_success\", \"exec_success\", \"mean_steps\", \"failures\": [...], ...}\n"
+          "                       \"classes\" likewise when lines have a \"class\", \"n\", \"plan_success\",\n"
+          "                       \"exec_success\", \"mean_steps\", \"failures\": [...], ...}\n"
           "  --quiet              no progress on stderr\n" +
               std::string(kPlannerOptionsHelp) + kWorldOptionsHelp,
           run};

@@ -147,6 +147,23 @@ if [ -f "$models/saycan-lm.gguf" ]; then
   expect 0 "plan (succeeded|failed), execution (succeeded|failed)" -- eval "$work/one.jsonl" --only x-1 --tables
   expect 2 "no instruction with id 'x-2' in" -- eval "$work/one.jsonl" --only x-1,x-2
   expect 2 "leave out --json" -- eval "$work/one.jsonl" --tables --json
+  # Lines with a "class" are counted per class as well as per family; a file without any shows no classes.
+  if "$saycan" eval "$work/one.jsonl" --json --quiet | grep -q '"classes"'; then
+    echo "FAIL: saycan eval reports classes for a file whose lines have none"
+    failures=$((failures + 1))
+  fi
+  {
+    echo '{"id": "c-1", "family": "nl_single", "class": "misspelling", "instruction": "go to teh table", "success": {"robot_at": "table"}}'
+    echo '{"id": "c-2", "family": "nl_single", "class": "framing", "instruction": "could you go to the table?", "success": {"robot_at": "table"}}'
+    echo '{"id": "c-3", "family": "nl_single", "class": "framing", "instruction": "I would like you at the trash can", "success": {"robot_at": "trash can"}}'
+  } >"$work/classes.jsonl"
+  expect 0 '"classes": \{' -- eval "$work/classes.jsonl" --json --quiet
+  expect 0 '"framing": \{' -- eval "$work/classes.jsonl" --json --quiet
+  expect 0 '"class": "(misspelling|framing)"|"failures": \[\]' -- eval "$work/classes.jsonl" --json --quiet
+  expect 0 '^nl_single +3 ' -- eval "$work/classes.jsonl" --quiet
+  expect 0 '^class +n +plan +exec +steps' -- eval "$work/classes.jsonl" --quiet
+  expect 0 '^framing +2 ' -- eval "$work/classes.jsonl" --quiet
+  expect 0 '^misspelling +1 ' -- eval "$work/classes.jsonl" --quiet
 fi
 
 if [ "$failures" -ne 0 ]; then
