@@ -1,6 +1,6 @@
 // The shipped instruction benchmarks: every instruction reads, its initial state sets up the
-// kitchen, and the oracle finds a plan for it within the planner's step limit; the families
-// have the sizes the benchmark promises.
+// kitchen, and the oracle finds a plan for it within the step limit it is run with; the families
+// and classes have the sizes the benchmark promises.
 #include "planner/benchmark_file.hpp"
 #include "planner/oracle.hpp"
 #include "skills/builtin_skills.hpp"
@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <map>
+#include <set>
 
 using namespace saycan;
 using saycan::test::shipped_robot;
@@ -16,9 +18,16 @@ using saycan::test::shipped_scene;
 
 namespace {
 
-constexpr std::size_t kStepLimit = 12;  // the planner's default, "done" included
+struct BenchFile {
+  const char* name;
+  std::size_t step_limit;  // "done" included
+};
 
-class BenchInstructions : public ::testing::TestWithParam<const char*> {
+// instructions.jsonl and paraphrases.jsonl keep within the planner's default of 12 steps; wild.jsonl
+// asks for three objects at once, 13 steps at least, and is run with --step-limit 16.
+const BenchFile kFiles[] = {{"instructions.jsonl", 12}, {"paraphrases.jsonl", 12}, {"wild.jsonl", 16}};
+
+class BenchInstructions : public ::testing::TestWithParam<BenchFile> {
  protected:
   static void SetUpTestSuite() {
     registry_ = new skills::SkillRegistry();
@@ -27,7 +36,7 @@ class BenchInstructions : public ::testing::TestWithParam<const char*> {
   static void TearDownTestSuite() { delete registry_; }
 
   static std::vector<planner::BenchmarkInstruction> read() {
-    return planner::read_benchmark(std::string(SAYCAN_BENCH_DIR "/") + GetParam(), shipped_scene());
+    return planner::read_benchmark(std::string(SAYCAN_BENCH_DIR "/") + GetParam().name, shipped_scene());
   }
 
   static skills::SkillRegistry* registry_;
@@ -49,15 +58,15 @@ TEST_P(BenchInstructions, EachSetsUpTheKitchenAndHasAPlanWithinTheStepLimit) {
 
     const auto answer = oracle.solve(start, b.success);
     ASSERT_TRUE(answer) << "no plan";
-    EXPECT_LE(answer->plan.size(), kStepLimit) << answer->plan.size() << " steps";
+    EXPECT_LE(answer->plan.size(), GetParam().step_limit) << answer->plan.size() << " steps";
     sim::SymbolicState s = start;
     for (const auto& step : answer->plan) ASSERT_TRUE(registry_->at(step).apply_ideal(s)) << step;
     EXPECT_TRUE(b.success.holds(s));
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, BenchInstructions, ::testing::Values("instructions.jsonl", "paraphrases.jsonl"),
-                         [](const auto& info) { return std::string(info.param).substr(0, std::string(info.param).find('.')); });
+INSTANTIATE_TEST_SUITE_P(Files, BenchInstructions, ::testing::ValuesIn(kFiles),
+                         [](const auto& info) { return std::string(info.param.name).substr(0, std::string(info.param.name).find('.')); });
 
 std::map<std::string, int> families(const char* file) {
   std::map<std::string, int> n;
@@ -87,6 +96,48 @@ TEST(BenchFamilies, NoParaphraseRepeatsABenchmarkInstruction) {
   for (const auto& b : planner::read_benchmark(SAYCAN_BENCH_DIR "/instructions.jsonl", shipped_scene())) bench.insert(b.instruction);
   for (const auto& p : planner::read_benchmark(SAYCAN_BENCH_DIR "/paraphrases.jsonl", shipped_scene())) {
     EXPECT_EQ(bench.count(p.instruction), 0u) << p.where << ": " << p.instruction;
+  }
+}
+
+// Lower case, every run of characters that are neither letters nor digits one space: "Bring me
+// the pepsi!" and "bring me the Pepsi" are one instruction.
+std::string folded(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (std::isalnum(static_cast<unsigned char>(c))) {
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else if (!out.empty() && out.back() != ' ') {
+      out += ' ';
+    }
+  }
+  if (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+TEST(BenchClasses, WildHasThirteenOfEachClassOrMore) {
+  const std::set<std::string> classes = {"start_location", "other_names", "misspelling", "verbs",   "common_sense",
+                                         "negation",       "source",      "quantities",  "framing", "ending"};
+  const std::set<std::string> families = {"nl_single", "nl_nouns", "nl_verbs", "structured", "embodiment", "crowd", "long_horizon", "drawer"};
+  std::map<std::string, int> n;
+  int total = 0;
+  for (const auto& b : planner::read_benchmark(SAYCAN_BENCH_DIR "/wild.jsonl", shipped_scene())) {
+    EXPECT_EQ(classes.count(b.instruction_class), 1u) << b.where << ": class '" << b.instruction_class << "'";
+    EXPECT_EQ(families.count(b.family), 1u) << b.where << ": family '" << b.family << "'";
+    EXPECT_EQ(b.id.rfind("wild-" + b.instruction_class + "-", 0), 0u) << b.where << ": id " << b.id;
+    ++n[b.instruction_class];
+    ++total;
+  }
+  for (const auto& c : classes) EXPECT_GE(n[c], 13) << c;
+  EXPECT_GE(total, 130);
+}
+
+TEST(BenchClasses, NoWildInstructionRepeatsAnotherBenchmarks) {
+  std::set<std::string> others;
+  for (const char* file : {SAYCAN_BENCH_DIR "/instructions.jsonl", SAYCAN_BENCH_DIR "/paraphrases.jsonl"}) {
+    for (const auto& b : planner::read_benchmark(file, shipped_scene())) others.insert(folded(b.instruction));
+  }
+  for (const auto& w : planner::read_benchmark(SAYCAN_BENCH_DIR "/wild.jsonl", shipped_scene())) {
+    EXPECT_EQ(others.count(folded(w.instruction)), 0u) << w.where << ": " << w.id;
   }
 }
 

@@ -77,7 +77,7 @@ TEST(Prompt, HeaderUsesOnlyTheKitchensSkillTexts) {
 }
 
 TEST(Prompt, HeaderHoldsNoBenchmarkInstruction) {
-  for (const char* file : {SAYCAN_BENCH_DIR "/instructions.jsonl", SAYCAN_BENCH_DIR "/paraphrases.jsonl"}) {
+  for (const char* file : {SAYCAN_BENCH_DIR "/instructions.jsonl", SAYCAN_BENCH_DIR "/paraphrases.jsonl", SAYCAN_BENCH_DIR "/wild.jsonl"}) {
     std::ifstream in(file);
     if (!in) GTEST_SKIP() << file << " is not there";
     std::size_t lines = 0;
