@@ -23,6 +23,11 @@ add_test(NAME lm_training_data_excludes_benchmark
   COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_contamination.py)
 set_tests_properties(lm_training_data_excludes_benchmark PROPERTIES SKIP_RETURN_CODE 77)
 
+# No line of a corpus of training dialogues is a benchmark instruction (bench/instructions.jsonl,
+# paraphrases.jsonl, wild.jsonl): tools/lm/check_corpus_excludes.py on freshly generated dialogues,
+# and on the same with one planted.
+add_test(NAME lm_corpus_excludes_benchmark COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lm/corpus_excludes_test.sh $<TARGET_FILE:saycan>)
+
 # The training dialogues' variant where the robot holds something unsaid plans as it should.
 add_test(NAME lm_dialogues_unsaid_holds
   COMMAND /usr/bin/python3 ${SAYCAN_SOURCE_ROOT}/tools/lm/check_unsaid_holds.py --saycan $<TARGET_FILE:saycan>)

@@ -22,6 +22,8 @@ from grammar import node_sizes, normalise, parses
 from lexicon import Lexicon
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+# Every benchmark of instructions the LM must never have trained on.
+BENCH_FILES = [os.path.join(ROOT, "bench", f) for f in ("instructions.jsonl", "paraphrases.jsonl", "wild.jsonl")]
 
 
 def benchmark_instructions(paths):
@@ -76,8 +78,7 @@ def update(lexicon, instructions):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--scene", default=os.path.join(ROOT, "models/scenes/kitchen.json"))
-    ap.add_argument("--bench", nargs="*", default=[os.path.join(ROOT, "bench/instructions.jsonl"),
-                                                  os.path.join(ROOT, "bench/paraphrases.jsonl")])
+    ap.add_argument("--bench", nargs="*", default=BENCH_FILES)
     ap.add_argument("--header", default=os.path.join(os.path.dirname(__file__), "header.txt"))
     ap.add_argument("--samples", type=int, default=3000)
     ap.add_argument("--update", action="store_true", help=f"reserve template phrases ({os.path.basename(RESERVED_FILE)})")

@@ -70,6 +70,9 @@ else
   $python tools/lm/make_corpus.py --skills "$work/skills.json" --out "$work/corpus.txt" \
     --unsaid-holds-out "$work/corpus-unsaid.txt" --seed 1 --dialogues 150000 \
     --heldout bench/lm_heldout.jsonl --heldout-seed 1001
+  stage "no benchmark instruction in the dialogues"
+  $python tools/lm/check_corpus_excludes.py --corpus "$work/corpus.txt"
+  $python tools/lm/check_corpus_excludes.py --corpus "$work/corpus-unsaid.txt"
   stage "tokenizer"
   $python tools/lm/tokenizer.py --corpus "$work/corpus.txt" --out "$work/tokenizer" --vocab 16000
 fi
