@@ -90,6 +90,9 @@ else
     --unsaid-holds-out "$work/corpus-unsaid.txt" --people-out "$work/corpus-people.txt" \
     --seed 1 --dialogues 150000 --heldout bench/lm_heldout.jsonl --heldout-seed 1001
   echo "$generator" >"$work/generator.digest"
+  for corpus in corpus.txt corpus-unsaid.txt corpus-people.txt; do
+    $python tools/lm/check_corpus_excludes.py --corpus "$work/$corpus"
+  done
   if [ -z "$from" ]; then
     stage tokenizer "tokenizer"
     $python tools/lm/tokenizer.py --corpus "$work/corpus.txt" --out "$work/tokenizer" --vocab 16000
