@@ -18,12 +18,14 @@ std::string non_empty(const sim::JsonReader& j) {
 }
 
 BenchmarkInstruction read_instruction(const sim::JsonReader& j, const sim::Scene& scene, const SceneNames& names) {
-  j.require_object({"id", "family", "instruction", "initial", "success"});
+  j.require_object({"id", "family", "class", "instruction", "initial", "success"});
   std::string id = non_empty(j.at("id"));
   std::string family = non_empty(j.at("family"));
+  std::string instruction_class = j.has("class") ? non_empty(j.at("class")) : std::string();
   std::string instruction = non_empty(j.at("instruction"));
   InitialState initial = j.has("initial") ? read_initial(j.at("initial"), names) : InitialState{};
-  return {std::move(id), std::move(family), std::move(instruction), std::move(initial), SuccessPredicate::parse(j.at("success"), scene), j.path()};
+  return {std::move(id),      std::move(family), std::move(instruction_class), std::move(instruction), std::move(initial),
+          SuccessPredicate::parse(j.at("success"), scene), j.path()};
 }
 
 // nlohmann's message, without its "[json.exception...] parse error at line 1, column C: "
@@ -108,6 +110,16 @@ std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& fi
   if (in.bad()) throw BenchmarkError(name + ": cannot be read");
   if (instructions.empty()) throw BenchmarkError(name + ": holds no instruction");
   return instructions;
+}
+
+void check_skills(const std::vector<BenchmarkInstruction>& instructions, const skills::SkillRegistry& registry) {
+  for (const auto& i : instructions) {
+    for (const auto& text : i.success.skills()) {
+      if (registry.entry(text) == nullptr) {
+        throw BenchmarkError(i.where + ": success: did: no skill '" + text + "' (a plugged-in skill needs its plugin: --plugins DIR)");
+      }
+    }
+  }
 }
 
 sim::SymbolicState scene_state(const sim::Scene& scene) {

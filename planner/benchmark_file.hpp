@@ -4,6 +4,7 @@
 //    "initial": {"robot_at": "table", "holding": null, "objects": {"apple": "far counter"}, "drawer": "closed"},
 //    "success": {"some": {"category": "fruit", "at": "user"}}}
 //
+// with an optional "class" (bench/wild.jsonl's kinds of request, e.g. "plugged_direct").
 // read strictly: every key known, every name one the scene has, ids unique; blank lines are
 // allowed. `initial` is optional and what it names overrides the scene's own state.
 #pragma once
@@ -11,6 +12,7 @@
 #include "planner/scene_names.hpp"
 #include "planner/success_predicate.hpp"
 #include "sim/kitchen.hpp"
+#include "skills/skill_registry.hpp"
 #include "sim/scene.hpp"
 #include "sim/symbolic_state.hpp"
 
@@ -32,6 +34,7 @@ struct InitialState {
 struct BenchmarkInstruction {
   std::string id;
   std::string family;
+  std::string instruction_class;  // "class": the kind of request (see bench/README.md); may be empty
   std::string instruction;
   InitialState initial;
   SuccessPredicate success;
@@ -41,6 +44,10 @@ struct BenchmarkInstruction {
 // Throws BenchmarkError "FILE:LINE: what" (the field at fault named), or "FILE: what" when the
 // file cannot be read or holds no instruction.
 std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& file, const sim::Scene& scene);
+
+// Throws BenchmarkError "FILE:LINE: success: ..." for the first instruction whose `did` names a
+// skill `registry` lacks (a plugged-in skill whose plugin was not loaded).
+void check_skills(const std::vector<BenchmarkInstruction>& instructions, const skills::SkillRegistry& registry);
 
 // The state of a kitchen just built in the scene, without building one: the robot at the start
 // location, the gripper empty, every object at its place, the drawers closed.

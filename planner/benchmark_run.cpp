@@ -2,6 +2,7 @@
 
 #include <array>
 #include <random>
+#include <set>
 #include <vector>
 
 namespace saycan::planner {
@@ -20,8 +21,11 @@ std::uint64_t run_seed(std::string_view instruction_id, std::uint64_t seed) {
 
 bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial, const skills::SkillRegistry& registry,
                          const SuccessPredicate& goal) {
-  for (const auto& step : steps) registry.at(step.chosen).apply_ideal(initial);
-  return goal.holds(initial);
+  std::set<std::string> did;
+  for (const auto& step : steps) {
+    if (registry.at(step.chosen).apply_ideal(initial)) did.insert(step.chosen);
+  }
+  return goal.holds(initial, did);
 }
 
 BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::SkillRegistry& registry, const sim::Robot& robot,
@@ -34,7 +38,11 @@ BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::Skill
   BenchmarkOutcome out;
   out.run = planner.run(instruction.instruction, kitchen, on_step);
   out.plan_success = out.run.end == RunEnd::done && ideal_effects_reach(out.run.steps, initial, registry, instruction.success);
-  out.exec_success = instruction.success.holds(out.run.final_state);
+  std::set<std::string> did;
+  for (const auto& step : out.run.steps) {
+    if (step.ok) did.insert(step.chosen);
+  }
+  out.exec_success = instruction.success.holds(out.run.final_state, did);
   return out;
 }
 

@@ -21,7 +21,7 @@ struct BenchmarkOutcome {
 };
 
 // Whether `steps`' skills, applied with ideal effects from `initial` (an impossible one
-// changes nothing), end where `goal` holds.
+// changes nothing and is not done), end where `goal` holds.
 bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial, const skills::SkillRegistry& registry,
                          const SuccessPredicate& goal);
 

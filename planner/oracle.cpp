@@ -88,14 +88,24 @@ class Search {
       : codec_(start), scratch_(start), goal_(goal), options_(options) {
     std::set<std::string> relevant = goal.objects();
     if (start.holding) relevant.insert(*start.holding);
+    // A skill the goal names may need its own object in hand, or, when its goal names none (wiping
+    // needs the sponge), any object.
+    for (const auto& entry : registry.entries()) {
+      if (!goal.skills().count(entry.skill->text())) continue;
+      if (object_of(*entry.skill)) relevant.insert(*object_of(*entry.skill));
+      else relevant.insert(codec_.objects().begin(), codec_.objects().end());
+    }
     for (const auto& entry : registry.entries()) {
       const std::string* object = object_of(*entry.skill);
       if (!object || relevant.count(*object)) skills_.push_back(entry.skill.get());
     }
+    did_.assign(goal.skills().begin(), goal.skills().end());
     for (const auto& object : codec_.objects()) {
       if (!relevant.count(object)) fixed_bytes_.push_back(codec_.object_byte(object));
     }
-    const auto root = ids_.emplace(codec_.encode(start), 0).first;
+    const std::string start_key = codec_.encode(start);
+    state_bytes_ = start_key.size();
+    const auto root = ids_.emplace(start_key + std::string(did_.size(), '\0'), 0).first;
     keys_.push_back(&root->first);
     depth_.push_back(0);
     into_.emplace_back();
@@ -221,7 +231,11 @@ class Search {
 
   bool holds(int id) {
     codec_.decode(*keys_[id], scratch_);
-    return goal_.holds(scratch_);
+    std::set<std::string> did;
+    for (std::size_t j = 0; j < did_.size(); ++j) {
+      if ((*keys_[id])[state_bytes_ + j]) did.insert(did_[j]);
+    }
+    return goal_.holds(scratch_, did);
   }
 
   // The state skill k leads to from state id, unless it is impossible there or moves an
@@ -229,7 +243,8 @@ class Search {
   std::optional<std::string> successor(int id, std::size_t k) {
     codec_.decode(*keys_[id], scratch_);
     if (!skills_[k]->apply_ideal(scratch_)) return std::nullopt;
-    std::string child = codec_.encode(scratch_);
+    std::string child = codec_.encode(scratch_) + keys_[id]->substr(state_bytes_);
+    if (const auto it = std::find(did_.begin(), did_.end(), skills_[k]->text()); it != did_.end()) child[state_bytes_ + (it - did_.begin())] = 1;
     for (const std::size_t b : fixed_bytes_) {
       if (child[b] != (*keys_[id])[b]) return std::nullopt;
     }
@@ -242,6 +257,9 @@ class Search {
   const OracleOptions& options_;
   std::vector<const skills::Skill*> skills_;
   std::vector<std::size_t> fixed_bytes_;
+  // A state's key is the codec's bytes, then one per skill the goal's `did`s name: done yet.
+  std::vector<std::string> did_;
+  std::size_t state_bytes_ = 0;
   std::unordered_map<std::string, int> ids_;
   std::vector<const std::string*> keys_;  // by id, into ids_
   std::vector<int> depth_;

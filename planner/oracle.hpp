@@ -3,9 +3,10 @@
 // the answers of teacher-forced LM evaluation, and the proof that a benchmark instruction can
 // be done at all.
 //
-// The search moves only what the goal is about: skills acting on another object, and steps
-// that would move one, are left out (under ideal effects they never shorten a plan), which
-// keeps a search over 53 skills to milliseconds.
+// The search moves only what the goal is about (the objects it names, those of the skills its
+// `did`s name, all of them for a named skill without an object): skills acting on another
+// object, and steps that would move one, are left out (under ideal effects they never shorten
+// a plan), which keeps a search over 53 skills to milliseconds.
 #pragma once
 
 #include "planner/success_predicate.hpp"

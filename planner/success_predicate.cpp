@@ -11,11 +11,12 @@
 namespace saycan::planner {
 
 struct SuccessPredicate::Node {
-  enum class Kind { at, robot_at, holding, drawer, count, all, any, negation };
+  enum class Kind { at, robot_at, holding, drawer, count, all, any, negation, did };
   Kind kind = Kind::all;
   std::vector<std::string> objects;    // at: one; count: the category's members
   std::optional<std::string> object;   // holding; none: nothing held
   std::string place;                   // at, robot_at, count
+  std::string skill;                   // did: its text
   bool open = false;                   // drawer
   int min = 1;                         // count
   std::vector<Node> children;          // all, any, not
@@ -27,11 +28,12 @@ using Node = SuccessPredicate::Node;
 
 class Parser {
  public:
-  Parser(const sim::Scene& scene, std::set<std::string>& objects) : names_(scene), objects_(objects) {}
+  Parser(const sim::Scene& scene, std::set<std::string>& objects, std::set<std::string>& skills)
+      : names_(scene), objects_(objects), skills_(skills) {}
 
   Node node(const sim::JsonReader& j, bool negated) {
     if (!j.value().is_object() || j.value().size() != 1) {
-      j.fail("expected a predicate: an object with one key of at, robot_at, holding, drawer, some, count, all, any, not");
+      j.fail("expected a predicate: an object with one key of at, robot_at, holding, drawer, some, count, all, any, not, did");
     }
     const std::string key = j.value().begin().key();
     const sim::JsonReader v = j.at(key);
@@ -81,8 +83,13 @@ class Parser {
     } else if (key == "not") {
       n.kind = Node::Kind::negation;
       n.children.push_back(node(v, !negated));
+    } else if (key == "did") {
+      n.kind = Node::Kind::did;
+      if (!v.value().is_string() || v.string().find_first_not_of(' ') == std::string::npos) v.fail("expected a skill's text");
+      n.skill = v.string();
+      skills_.insert(n.skill);
     } else {
-      j.fail("unknown predicate '" + key + "' (known: at, robot_at, holding, drawer, some, count, all, any, not)");
+      j.fail("unknown predicate '" + key + "' (known: at, robot_at, holding, drawer, some, count, all, any, not, did)");
     }
     return n;
   }
@@ -90,6 +97,7 @@ class Parser {
  private:
   SceneNames names_;
   std::set<std::string>& objects_;
+  std::set<std::string>& skills_;
 };
 
 std::optional<std::string> place_in(const sim::SymbolicState& state, const std::string& object) {
@@ -98,7 +106,7 @@ std::optional<std::string> place_in(const sim::SymbolicState& state, const std::
   return it->second;
 }
 
-bool evaluate(const Node& n, const sim::SymbolicState& s) {
+bool evaluate(const Node& n, const sim::SymbolicState& s, const std::set<std::string>& did) {
   switch (n.kind) {
     case Node::Kind::at: return place_in(s, n.objects.front()) == n.place;
     case Node::Kind::robot_at: return s.robot_at == n.place;
@@ -110,10 +118,11 @@ bool evaluate(const Node& n, const sim::SymbolicState& s) {
     case Node::Kind::count:
       return std::count_if(n.objects.begin(), n.objects.end(), [&](const std::string& o) { return place_in(s, o) == n.place; }) >= n.min;
     case Node::Kind::all:
-      return std::all_of(n.children.begin(), n.children.end(), [&](const Node& c) { return evaluate(c, s); });
+      return std::all_of(n.children.begin(), n.children.end(), [&](const Node& c) { return evaluate(c, s, did); });
     case Node::Kind::any:
-      return std::any_of(n.children.begin(), n.children.end(), [&](const Node& c) { return evaluate(c, s); });
-    case Node::Kind::negation: return !evaluate(n.children.front(), s);
+      return std::any_of(n.children.begin(), n.children.end(), [&](const Node& c) { return evaluate(c, s, did); });
+    case Node::Kind::negation: return !evaluate(n.children.front(), s, did);
+    case Node::Kind::did: return did.count(n.skill) > 0;
   }
   return false;
 }
@@ -123,13 +132,13 @@ bool evaluate(const Node& n, const sim::SymbolicState& s) {
 SuccessPredicate SuccessPredicate::parse(const sim::JsonReader& json, const sim::Scene& scene) {
   SuccessPredicate p;
   try {
-    p.root_ = std::make_shared<const Node>(Parser(scene, p.objects_).node(json, false));
+    p.root_ = std::make_shared<const Node>(Parser(scene, p.objects_, p.skills_).node(json, false));
   } catch (const sim::SimError& e) {
     throw BenchmarkError(e.what());
   }
   return p;
 }
 
-bool SuccessPredicate::holds(const sim::SymbolicState& state) const { return evaluate(*root_, state); }
+bool SuccessPredicate::holds(const sim::SymbolicState& state, const std::set<std::string>& did) const { return evaluate(*root_, state, did); }
 
 }  // namespace saycan::planner

@@ -4,7 +4,12 @@
 //   {"at": ["apple", "user"]}   {"robot_at": "table"}   {"holding": "apple"}   {"holding": null}
 //   {"drawer": "open"}   {"some": {"category": "snack", "at": "user"}}
 //   {"count": {"category": "drink", "at": "trash can", "min": 2}}   {"all": [P, ...]}
-//   {"any": [P, ...]}   {"not": P}
+//   {"any": [P, ...]}   {"not": P}   {"did": "wave to the user"}
+//
+// `did` holds when the run's skill of that text succeeded: for skills whose effect the
+// symbolic state does not show (waving, wiping, sweeping), the run itself is what can be
+// judged. A plan judged by ideal effects did the skills whose ideal effect was possible where
+// they were taken; an executed run, the skills that succeeded.
 //
 // Every name is checked against the scene when the predicate is read, so that a misspelt
 // object in a hand-written benchmark is an error naming its field, not an instruction that
@@ -27,11 +32,15 @@ class SuccessPredicate {
   // "bench.jsonl:12: success.all[1].at[0]: unknown object 'aple' (objects: coke can, ...)".
   static SuccessPredicate parse(const sim::JsonReader& json, const sim::Scene& scene);
 
-  bool holds(const sim::SymbolicState& state) const;
+  // `did`: the texts of the skills that succeeded in the run.
+  bool holds(const sim::SymbolicState& state, const std::set<std::string>& did = {}) const;
 
   // The objects whose place can decide it: those it names, those of the categories it names,
   // and all of them where it asks that the gripper hold something.
   const std::set<std::string>& objects() const { return objects_; }
+  // The skill texts its `did`s name; the scene does not know skills, so whoever has the skill
+  // registry checks them (check_skills in benchmark_file.hpp).
+  const std::set<std::string>& skills() const { return skills_; }
 
   struct Node;
 
@@ -40,6 +49,7 @@ class SuccessPredicate {
 
   std::shared_ptr<const Node> root_;
   std::set<std::string> objects_;
+  std::set<std::string> skills_;
 };
 
 }  // namespace saycan::planner

@@ -73,6 +73,7 @@ int run(const std::vector<std::string>& words) {
     std::erase_if(instructions, [&](const auto& i) { return only.count(i.id) == 0; });
   }
   const auto registry = load_skills(args, scene, "eval");
+  planner::check_skills(instructions, registry);
   const auto models = load_language_models(args);
   planner::Planner planner(models, load_affordance(args, scene, registry), registry, plan_options);
 

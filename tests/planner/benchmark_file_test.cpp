@@ -2,6 +2,7 @@
 // states that set a kitchen up exactly as they say.
 #include "planner/benchmark_error.hpp"
 #include "planner/benchmark_file.hpp"
+#include "skills/builtin_skills.hpp"
 #include "support/shipped_kitchen.hpp"
 #include "support/temp_dir.hpp"
 
@@ -55,6 +56,26 @@ TEST_F(BenchmarkFileTest, ReadsEveryField) {
   EXPECT_EQ(b[1].initial.drawer_open, true);
 }
 
+TEST_F(BenchmarkFileTest, AClassIsReadWhenGiven) {
+  const auto b = read(kGood + R"({"id": "c", "family": "wave", "class": "plugged_direct", "instruction": "wave to the user", "success": {"did": "wave to the user"}})" "\n");
+  EXPECT_EQ(b[0].instruction_class, "");
+  EXPECT_EQ(b[2].instruction_class, "plugged_direct");
+}
+
+TEST_F(BenchmarkFileTest, ADidOfASkillTheRegistryLacksIsAnErrorNamingTheLine) {
+  const auto b = read(kGood + R"({"id": "c", "family": "wave", "instruction": "wave", "success": {"any": [{"did": "find an apple"}, {"did": "wave to the user"}]}})" "\n");
+  skills::SkillRegistry registry;
+  skills::register_builtin_skills(registry, shipped_scene());
+  try {
+    planner::check_skills(b, registry);
+    FAIL() << "no error";
+  } catch (const planner::BenchmarkError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir_ / "bench.jsonl").string() + ":4: success: did: no skill 'wave to the user' (a plugged-in skill needs its plugin: --plugins DIR)");
+  }
+  std::vector<planner::BenchmarkInstruction> known(b.begin(), b.begin() + 2);
+  EXPECT_NO_THROW(planner::check_skills(known, registry));
+}
+
 TEST_F(BenchmarkFileTest, InitialStateOverridesTheScene) {
   const auto b = read(kGood);
   const auto scene = planner::scene_state(shipped_scene());
@@ -103,7 +124,8 @@ TEST_F(BenchmarkFileTest, FileErrors) {
 
 TEST_F(BenchmarkFileTest, FieldErrorsNameTheLine) {
   const std::string ok = R"("family": "f", "instruction": "i", "success": {"robot_at": "table"})";
-  EXPECT_EQ(error_of(kGood + line(ok + R"(, "note": "x")")), "bench.jsonl:4: unknown key 'note' (known: id, family, instruction, initial, success)");
+  EXPECT_EQ(error_of(kGood + line(ok + R"(, "note": "x")")), "bench.jsonl:4: unknown key 'note' (known: id, family, class, instruction, initial, success)");
+  EXPECT_EQ(error_of(line(ok + R"(, "class": "")")), "bench.jsonl:1: class: expected a non-empty string");
   EXPECT_EQ(error_of(line(R"("family": "f", "instruction": "i")")), "bench.jsonl:1: missing key 'success'");
   EXPECT_EQ(error_of(line(R"("family": "f", "instruction": " ", "success": {"robot_at": "table"})")), "bench.jsonl:1: instruction: expected a non-empty string");
   EXPECT_EQ(error_of(line(R"("family": 3, "instruction": "i", "success": {"robot_at": "table"})")), "bench.jsonl:1: family: expected a string");

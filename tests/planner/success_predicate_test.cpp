@@ -1,5 +1,5 @@
-// Success predicates: every form of ARCHITECTURE.md read and evaluated, the objects each one
-// is about, and errors that name the field at fault.
+// Success predicates: every form of ARCHITECTURE.md read and evaluated, the objects (and for
+// `did`, the skills) each one is about, and errors that name the field at fault.
 #include "planner/benchmark_error.hpp"
 #include "planner/benchmark_file.hpp"
 #include "planner/success_predicate.hpp"
@@ -96,7 +96,23 @@ TEST_F(SuccessPredicateTest, HoldingSomethingIsAboutEveryObject) {
   EXPECT_TRUE(p.holds(state_));
 }
 
+TEST_F(SuccessPredicateTest, DidHoldsOnlyWhenThatSkillSucceededInTheRun) {
+  const auto p = parse(R"({"all": [{"did": "wipe the table"}, {"robot_at": "table"}]})");
+  EXPECT_EQ(p.skills(), (std::set<std::string>{"wipe the table"}));
+  EXPECT_TRUE(p.objects().empty());
+  state_.robot_at = "table";
+  EXPECT_FALSE(p.holds(state_));
+  EXPECT_FALSE(p.holds(state_, {"go to the table", "wipe the tables"}));
+  EXPECT_TRUE(p.holds(state_, {"go to the table", "wipe the table"}));
+  state_.robot_at = "user";
+  EXPECT_FALSE(p.holds(state_, {"wipe the table"}));
+  EXPECT_TRUE(parse(R"({"not": {"did": "sweep the floor"}})").holds(state_, {"wipe the table"}));
+  EXPECT_FALSE(parse(R"({"not": {"did": "sweep the floor"}})").holds(state_, {"sweep the floor"}));
+}
+
 TEST_F(SuccessPredicateTest, ErrorsNameTheLineAndTheField) {
+  EXPECT_EQ(error_of(R"({"did": ["wave to the user"]})"), "test.jsonl:3: success.did: expected a skill's text");
+  EXPECT_EQ(error_of(R"({"did": " "})"), "test.jsonl:3: success.did: expected a skill's text");
   EXPECT_EQ(error_of(R"({"at": ["aple", "user"]})").rfind("test.jsonl:3: success.at[0]: unknown object 'aple' (objects: coke can, ", 0), 0u)
       << error_of(R"({"at": ["aple", "user"]})");
   EXPECT_EQ(error_of(R"({"all": [{"robot_at": "table"}, {"at": ["apple", "sink"]}]})").rfind("test.jsonl:3: success.all[1].at[1]: unknown place 'sink' (places: ", 0), 0u);
