@@ -11,3 +11,6 @@ target_link_libraries(motion_micro_bench PRIVATE saycan_sim benchmark::benchmark
 if(SAYCAN_PEER_DIR)
   add_subdirectory(peer)
 endif()
+
+# The skills plugged in after training, for the instruction benchmark (bench/plugins/).
+add_subdirectory(plugins)

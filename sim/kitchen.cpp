@@ -177,7 +177,7 @@ void Kitchen::settle(const std::string& object) {
 
 void Kitchen::send_away(const std::string& object, const std::string& place) {
   if (world().held() == object) throw SimError("the " + object + " is still in the gripper");
-  world().remove_obstacle(object);
+  if (world().has_obstacle(object)) world().remove_obstacle(object);
   away_[object] = place;
 }
 

@@ -59,8 +59,8 @@ class Kitchen {
   // Lets go of an object on whatever lies under it (a surface or a drawer's floor), upright.
   void settle(const std::string& object);
 
-  // An object leaves the collision world for a place that is not a surface (the user's
-  // hand, the trash can); the gripper must not hold it.
+  // An object leaves the collision world for a place that is not a surface (the user's hand,
+  // the trash can) or moves between such places (a bin emptied); the gripper must not hold it.
   void send_away(const std::string& object, const std::string& place);
 
   // Draws a new state: object placements over the surfaces (some at the back edge where the

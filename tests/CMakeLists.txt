@@ -94,6 +94,19 @@ target_compile_definitions(planner_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOU
 target_include_directories(planner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "planner.")
 
+# The skills plugged in for the benchmark, from the build's ready directory (bench/plugins/), and
+# bench/wild_plugged.jsonl read with them.
+file(GLOB BENCH_PLUGIN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_plugins/*_test.cpp)
+add_executable(bench_plugin_tests ${BENCH_PLUGIN_TEST_SOURCES})
+target_link_libraries(bench_plugin_tests PRIVATE saycan_planner GTest::gtest_main)
+target_compile_definitions(bench_plugin_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models"
+  SAYCAN_BENCH_DIR="${SAYCAN_SOURCE_ROOT}/bench" SAYCAN_BENCH_PLUGIN_DIR="$<TARGET_FILE_DIR:household>")
+target_include_directories(bench_plugin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(bench_plugin_tests bench_plugins)
+# The plugins resolve the core's functions from the executable that loads them.
+set_target_properties(bench_plugin_tests PROPERTIES ENABLE_EXPORTS ON)
+gtest_discover_tests(bench_plugin_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "bench_plugins.")
+
 # Held against llama.cpp (label peer), when the build has the llama_peer program.
 if(TARGET llama_peer)
   add_subdirectory(peer)
