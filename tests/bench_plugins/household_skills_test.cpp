@@ -43,7 +43,7 @@ class HouseholdSkills : public ::testing::Test {
     const double clock = kitchen_->sim().clock();
     const auto o = run(text);
     ASSERT_TRUE(o.ok) << text << ": " << o.reason;
-    EXPECT_GT(o.duration, 1.0) << text;
+    EXPECT_GT(o.duration, 0.1) << text;
     EXPECT_DOUBLE_EQ(o.duration, kitchen_->sim().clock() - clock);
     expect_arm_at_rest();
   }

@@ -12,14 +12,17 @@ namespace saycan::household {
 namespace {
 
 // Heights of the tool above the floor, lowest first: the first the arm reaches is swept at.
-constexpr double kHeights[] = {0.03, 0.06, 0.10, 0.15, 0.20, 0.25, 0.30, 0.35};
+constexpr double kHeights[] = {0.03, 0.10, 0.20, 0.30, 0.40, 0.50, 0.60};
 // Where the strokes are centred: this far from the arm's base, straight ahead of the robot,
 // then to its left and right (ahead, a counter or the table may stand on the floor).
-constexpr double kDistances[] = {0.50, 0.45, 0.40};
+constexpr double kDistances[] = {0.50, 0.40};
 constexpr double kSides[] = {0.0, std::numbers::pi / 2, -std::numbers::pi / 2};
 constexpr double kHalfStroke = 0.15;  // m to either side of the centre
 constexpr int kStrokes = 3;           // across and back, and across again
 constexpr double kLiftAfter = 0.10;   // m: up off the floor before the arm tucks
+// A reach that the planner cannot find within this is given up for the next candidate: of up
+// to 42 candidates, most that fail do so at once (no IK), and a slow one is rarely the lowest.
+constexpr double kReachTimeLimit = 0.25;  // s
 
 }  // namespace
 
@@ -46,7 +49,9 @@ skills::SkillOutcome SweepSkill::execute(sim::Kitchen& kitchen) const {
         const double direction = heading + side;
         const Eigen::Vector2d at = shoulder + distance * Eigen::Vector2d(std::cos(direction), std::sin(direction));
         const Eigen::Isometry3d tool = sim::top_down_pose(Eigen::Vector3d(at.x(), at.y(), height), heading);
-        const auto report = sim.move_arm_to_pose(tool);
+        sim::MotionOptions options;
+        options.time_limit = kReachTimeLimit;
+        const auto report = sim.move_arm_to_pose(tool, options);
         if (!report.ok) {
           why = report.reason;
           continue;

@@ -7,7 +7,7 @@
 namespace saycan::household {
 namespace {
 
-constexpr double kLift = 0.10;  // m above the carry pose: clear of the body, steady for a reading
+constexpr double kLift = 0.04;  // m above the carry pose, which is near the top of what the arm reaches straight up
 
 }  // namespace
 
