@@ -112,6 +112,16 @@ std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& fi
   return instructions;
 }
 
+void check_skills(const std::vector<BenchmarkInstruction>& instructions, const skills::SkillRegistry& registry) {
+  for (const auto& i : instructions) {
+    for (const auto& text : i.success.skills()) {
+      if (registry.entry(text) == nullptr) {
+        throw BenchmarkError(i.where + ": success: did: no skill '" + text + "' (a plugged-in skill needs its plugin: --plugins DIR)");
+      }
+    }
+  }
+}
+
 sim::SymbolicState scene_state(const sim::Scene& scene) {
   sim::SymbolicState s;
   s.robot_at = scene.start_location();

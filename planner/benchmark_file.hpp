@@ -13,6 +13,7 @@
 #include "planner/scene_names.hpp"
 #include "planner/success_predicate.hpp"
 #include "sim/kitchen.hpp"
+#include "skills/skill_registry.hpp"
 #include "sim/scene.hpp"
 #include "sim/symbolic_state.hpp"
 
@@ -44,6 +45,10 @@ struct BenchmarkInstruction {
 // Throws BenchmarkError "FILE:LINE: what" (the field at fault named), or "FILE: what" when the
 // file cannot be read or holds no instruction.
 std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& file, const sim::Scene& scene);
+
+// Throws BenchmarkError "FILE:LINE: success: ..." for the first instruction whose `did` names a
+// skill `registry` lacks (a plugged-in skill whose plugin was not loaded).
+void check_skills(const std::vector<BenchmarkInstruction>& instructions, const skills::SkillRegistry& registry);
 
 // The state of a kitchen just built in the scene, without building one: the robot at the start
 // location, the gripper empty, every object at its place, the drawers closed.
