@@ -9,6 +9,7 @@ add_library(saycan_planner
   mode.cpp
   instruction.cpp
   prompt.cpp
+  failure_memory.cpp
   score_table.cpp
   run_result.cpp
   run_json.cpp

@@ -1,5 +1,7 @@
 #include "planner/benchmark_run.hpp"
 
+#include "planner/failure_memory.hpp"
+
 #include <array>
 #include <random>
 #include <vector>
@@ -32,10 +34,38 @@ BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::Skill
   kitchen.noise.enabled = true;
   const sim::SymbolicState initial = kitchen.symbolic();
   BenchmarkOutcome out;
-  out.run = planner.run(instruction.instruction, kitchen, on_step);
+  std::vector<ObservedStep> observed;
+  out.run = planner.run(instruction.instruction, kitchen, [&](const StepRecord& step) {
+    observed.push_back({observed.empty() ? initial : observed.back().after, step.chosen, step.ok, kitchen.symbolic()});
+    if (on_step) on_step(step);
+  });
   out.plan_success = out.run.end == RunEnd::done && ideal_effects_reach(out.run.steps, initial, registry, instruction.success);
   out.exec_success = instruction.success.holds(out.run.final_state);
+  out.retried_twice_failed = retries_a_twice_failed_skill(observed);
   return out;
+}
+
+bool retries_a_twice_failed_skill(const std::vector<ObservedStep>& steps) {
+  FailureMemory failed;
+  for (const auto& step : steps) {
+    if (failed.failures(step.before, step.skill) >= kFailuresToRuleOut) return true;
+    if (!step.ok && step.after == step.before) failed.record(step.before, step.skill);
+  }
+  return false;
+}
+
+void FailureTally::add(const BenchmarkOutcome& outcome) {
+  retried_twice_failed += outcome.retried_twice_failed;
+  ended_after_failure += failed_step_before_end(outcome.run) != nullptr;
+}
+
+nlohmann::json FailureTally::json() const {
+  return {{"retried_twice_failed_runs", retried_twice_failed}, {"ended_after_failure_runs", ended_after_failure}};
+}
+
+std::string FailureTally::text() const {
+  return "runs that retried a skill failed twice from the same state: " + std::to_string(retried_twice_failed) +
+         "; ended right after a failed step: " + std::to_string(ended_after_failure);
 }
 
 }  // namespace saycan::planner

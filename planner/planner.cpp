@@ -1,5 +1,7 @@
 #include "planner/planner.hpp"
 
+#include "planner/failure_memory.hpp"
+
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
@@ -36,6 +38,12 @@ std::string best_candidates(const std::vector<ScoreRow>& rows, std::size_t count
   return out;
 }
 
+// ", right after a failed step (pick up the apple: it slipped)", or nothing; `run.end` set.
+std::string after_failure(const RunResult& run) {
+  const StepRecord* failed = failed_step_before_end(run);
+  return failed == nullptr ? "" : ", right after a failed step (" + failed->chosen + ": " + failed->reason + ")";
+}
+
 }  // namespace
 
 Planner::Planner(std::span<const lm::LanguageModel> lms, const affordance::AffordanceScorer& affordance, const skills::SkillRegistry& registry,
@@ -56,6 +64,7 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
   result.start = kitchen.sim().state().base;
   result.end = RunEnd::step_limit;
   Dialogue dialogue{options_.scene_line ? scene_line(kitchen.symbolic()) : "", result.instruction, {}};
+  FailureMemory failed;
   for (int k = 1;; ++k) {
     if (cancel != nullptr && cancel->load()) {
       result.end = RunEnd::canceled;
@@ -63,7 +72,9 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
       break;
     }
     if (k > options_.step_limit) {
-      result.message = "no 'done' within the step limit of " + std::to_string(options_.step_limit);
+      const int failures = failed_step_count(result);
+      result.message = "no 'done' within the step limit of " + std::to_string(options_.step_limit) + "; " +
+                       (failures == 0 ? "none" : std::to_string(failures)) + " of its steps failed" + after_failure(result);
       break;
     }
     const auto began = std::chrono::steady_clock::now();
@@ -71,14 +82,18 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
     if (!lm) {
       const std::string context = "the language model's context of " + std::to_string(relevance_.context_tokens()) + " tokens";
       if (k == 1) throw InstructionError("the instruction does not fit " + context);
-      result.message = "after " + std::to_string(k - 1) + " steps the dialogue no longer fits " + context;
+      result.message = "after " + std::to_string(k - 1) + " steps the dialogue no longer fits " + context + after_failure(result);
       break;
     }
+    const sim::SymbolicState state = kitchen.symbolic();
     const Eigen::VectorXf& values = affordance_.score(kitchen);
     const std::vector<double> affordance(values.data(), values.data() + values.size());
+    std::vector<int> failures;
+    failures.reserve(skills_.size());
+    for (const auto& skill : skills_) failures.push_back(failed.failures(state, skill));
     StepRecord step;
     step.index = k;
-    step.rows = score_table(skills_, *lm, affordance, options_.mode, excluded_after(result.steps, skills_, options_.max_repeats));
+    step.rows = score_table(skills_, *lm, affordance, options_.mode, excluded_after(result.steps, skills_, options_.max_repeats), failures);
     const ScoreRow& best = *by_rank(step.rows).front();
     step.decision_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     if (!(best.combined > options_.floor)) {
@@ -86,11 +101,12 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
       char floor[32];
       std::snprintf(floor, sizeof floor, "%g", options_.floor);
       result.message = "cannot do this here: no skill scores above " + std::string(floor) + " at step " + std::to_string(k) +
-                       "; the best were " + best_candidates(step.rows, 3);
+                       after_failure(result) + "; the best were " + best_candidates(step.rows, 3);
       break;
     }
     const skills::Skill& skill = registry_.at(best.skill);
     const skills::SkillOutcome outcome = skill.execute(kitchen);
+    if (!outcome.ok && kitchen.symbolic() == state) failed.record(state, best.skill);
     step.chosen = best.skill;
     step.ok = outcome.ok;
     step.reason = outcome.reason;
@@ -101,7 +117,7 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
     if (on_step) on_step(result.steps.back());
     if (skill.family() == "done") {
       result.end = RunEnd::done;
-      result.message = "done after " + std::to_string(k) + " steps";
+      result.message = "done after " + std::to_string(k) + " steps" + after_failure(result);
       break;
     }
   }

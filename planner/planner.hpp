@@ -1,8 +1,10 @@
 // The SayCan loop, closed: at each step every skill gets the LM's relevance to the
 // instruction and the steps so far, and the affordance model's value at the current state;
 // the skill with the best combination runs in the kitchen; its outcome (a failure written as
-// such) and the state it leaves feed the next step. It ends when it chooses "done", at the
-// step limit, on cancel, or when no skill scores above the floor.
+// such) and the state it leaves feed the next step, and a failure that left the state as it
+// was lowers that skill's value there for the rest of the run (failure_memory.hpp). It ends
+// when it chooses "done", at the step limit, on cancel, or when no skill scores above the
+// floor; the message says when that came right after a failed step.
 #pragma once
 
 #include "affordance/affordance_scorer.hpp"
@@ -21,7 +23,7 @@ namespace saycan::planner {
 
 struct PlannerOptions {
   Mode mode = Mode::saycan;
-  int step_limit = 12;
+  int step_limit = 16;     // a request for three objects takes 13 steps
   int max_repeats = 2;     // a skill chosen this many times in a row is excluded from the next step
   double floor = 1e-4;     // the best combined score must be above it, or the run is infeasible
   bool length_normalised = false;

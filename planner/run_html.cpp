@@ -155,7 +155,8 @@ std::string heat_map(const RunResult& run) {
       const bool chosen = r.skill == step.chosen;
       out += "<td style=\"background:" + heat_colour(r.combined) + "\"" + (chosen ? " class=\"chosen\"" : "") + " title=\"step " +
              std::to_string(step.index) + ": " + escaped(r.skill) + "  p_LM " + fixed(r.lm, 4) + "  V " + fixed(r.affordance, 4) +
-             "  combined " + fixed(r.combined, 4) + "  rank " + std::to_string(r.rank) + (r.excluded ? " (excluded)" : "") + "\">" +
+             "  combined " + fixed(r.combined, 4) + "  rank " + std::to_string(r.rank) + (r.excluded ? " (excluded)" : "") +
+             (r.failures > 0 ? " (" + failure_note(r) + ")" : "") + "\">" +
              (chosen ? (step.ok ? "●" : "✕") : "") + "</td>";
     }
     out += "</tr>\n";
@@ -175,7 +176,8 @@ std::string step_table(const StepRecord& step) {
   out += "<table class=\"scores\"><tr><th>#</th><th>skill</th><th colspan=\"2\">p_LM</th><th colspan=\"2\">V</th><th colspan=\"2\">combined</th></tr>\n";
   for (const ScoreRow* r : by_rank(step.rows)) {
     out += std::string("<tr") + (r->skill == step.chosen ? " class=\"chosen\"" : "") + "><td>" + std::to_string(r->rank) + "</td><td>" +
-           escaped(r->skill) + (r->excluded ? " <em>(excluded: chosen too often in a row)</em>" : "") + "</td>" + bar_cell(r->lm) +
+           escaped(r->skill) + (r->excluded ? " <em>(excluded: chosen too often in a row)</em>" : "") +
+           (r->failures > 0 ? " <em>(" + failure_note(*r) + ")</em>" : "") + "</td>" + bar_cell(r->lm) +
            bar_cell(r->affordance) + bar_cell(r->combined) + "</tr>\n";
   }
   return out + "</table>\n";

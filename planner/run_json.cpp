@@ -4,7 +4,7 @@ namespace saycan::planner {
 
 nlohmann::json to_json(const ScoreRow& row) {
   return {{"skill", row.skill}, {"lm", row.lm}, {"affordance", row.affordance}, {"combined", row.combined},
-          {"rank", row.rank}, {"excluded", row.excluded}};
+          {"rank", row.rank}, {"excluded", row.excluded}, {"failures", row.failures}};
 }
 
 nlohmann::json to_json(const StepRecord& step) {
@@ -29,6 +29,8 @@ nlohmann::json to_json(const RunResult& run) {
           {"done", run.end == RunEnd::done},
           {"end", end_name(run.end)},
           {"message", run.message},
+          {"steps_failed", failed_step_count(run)},
+          {"ended_after_failure", failed_step_before_end(run) != nullptr},
           {"final_state", run.final_state.to_json()}};
 }
 

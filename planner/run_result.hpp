@@ -38,4 +38,11 @@ struct RunResult {
   sim::BasePose start;      // where the base stood before the first step
 };
 
+// How many of the run's steps failed.
+int failed_step_count(const RunResult& run);
+
+// The failed step the run ended right after (the one before "done" when it chose it, its
+// last step otherwise), or null when it did not end right after a failure.
+const StepRecord* failed_step_before_end(const RunResult& run);
+
 }  // namespace saycan::planner

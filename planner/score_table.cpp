@@ -1,5 +1,7 @@
 #include "planner/score_table.hpp"
 
+#include "planner/failure_memory.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -8,10 +10,12 @@
 namespace saycan::planner {
 
 std::vector<ScoreRow> score_table(std::span<const std::string> skills, std::span<const double> lm, std::span<const double> affordance,
-                                  Mode mode, const std::vector<bool>& excluded) {
-  if (lm.size() != skills.size() || affordance.size() != skills.size() || (!excluded.empty() && excluded.size() != skills.size())) {
+                                  Mode mode, const std::vector<bool>& excluded, const std::vector<int>& failures) {
+  if (lm.size() != skills.size() || affordance.size() != skills.size() || (!excluded.empty() && excluded.size() != skills.size()) ||
+      (!failures.empty() && failures.size() != skills.size())) {
     throw std::invalid_argument("score table: " + std::to_string(skills.size()) + " skills but " + std::to_string(lm.size()) +
-                                " LM scores and " + std::to_string(affordance.size()) + " affordances");
+                                " LM scores, " + std::to_string(affordance.size()) + " affordances, " + std::to_string(excluded.size()) +
+                                " exclusions and " + std::to_string(failures.size()) + " failure counts");
   }
   std::vector<ScoreRow> rows(skills.size());
   for (std::size_t i = 0; i < skills.size(); ++i) {
@@ -22,7 +26,8 @@ std::vector<ScoreRow> score_table(std::span<const std::string> skills, std::span
     auto& r = rows[i];
     r.skill = skills[i];
     r.lm = lm[i];
-    r.affordance = affordance[i];
+    r.failures = failures.empty() ? 0 : failures[i];
+    r.affordance = value_after_failures(affordance[i], r.failures);
     r.excluded = !excluded.empty() && excluded[i];
     switch (mode) {
       case Mode::saycan: r.combined = r.lm * r.affordance; break;
@@ -34,6 +39,12 @@ std::vector<ScoreRow> score_table(std::span<const std::string> skills, std::span
   const auto ranked = by_rank(rows);
   for (std::size_t k = 0; k < ranked.size(); ++k) rows[static_cast<std::size_t>(ranked[k] - rows.data())].rank = static_cast<int>(k) + 1;
   return rows;
+}
+
+std::string failure_note(const ScoreRow& row) {
+  if (row.failures == 0) return "";
+  const std::string times = row.failures == 1 ? "once" : row.failures == 2 ? "twice" : std::to_string(row.failures) + " times";
+  return "failed here " + times + (row.failures >= kFailuresToRuleOut ? ": ruled out" : ": V halved");
 }
 
 std::vector<const ScoreRow*> by_rank(const std::vector<ScoreRow>& rows) {

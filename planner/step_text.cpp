@@ -72,7 +72,8 @@ std::string step_text(const StepRecord& step, Mode mode, std::size_t top) {
     const std::string rank = std::to_string(r.rank);
     out += std::string(r.skill == step.chosen ? "  ▶ " : "    ") + std::string(rank_width - rank.size() + 1, ' ') + rank + "  " +
            padded(r.skill, skill_width) + column_gap + cell(r.lm) + column_gap + cell(r.affordance) + column_gap +
-           (r.excluded ? "excluded (chosen too often in a row)" : trimmed(cell(r.combined))) + "\n";
+           (r.excluded ? "excluded (chosen too often in a row)" : trimmed(cell(r.combined))) +
+           (r.failures > 0 ? "  " + failure_note(r) : "") + "\n";
   }
   if (shown < ranked.size()) out += "     " + std::string(rank_width + 2, ' ') + "... " + std::to_string(ranked.size() - shown) + " more\n";
   return out;

@@ -79,6 +79,7 @@ int run(const std::vector<std::string>& words) {
   const auto began = std::chrono::steady_clock::now();
   std::map<std::string, Tally> families;
   Tally all;
+  planner::FailureTally failure_tally;
   std::vector<double> decisions;
   nlohmann::json failures = nlohmann::json::array();
   const std::size_t total = instructions.size() * static_cast<std::size_t>(seeds);
@@ -98,6 +99,7 @@ int run(const std::vector<std::string>& words) {
       }
       families[instruction.family].add(outcome);
       all.add(outcome);
+      failure_tally.add(outcome);
       for (const auto& s : outcome.run.steps) decisions.push_back(s.decision_ms);
       if (!outcome.plan_success || !outcome.exec_success) {
         failures.push_back({{"id", instruction.id}, {"seed", seed}, {"instruction", instruction.instruction},
@@ -120,6 +122,7 @@ int run(const std::vector<std::string>& words) {
     out["decision_ms_median"] = bench::median(decisions);
     out["seconds"] = seconds;
     out["failures"] = failures;
+    out.update(failure_tally.json());
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -139,7 +142,7 @@ int run(const std::vector<std::string>& words) {
   char summary[160];
   std::snprintf(summary, sizeof summary, "mode %s, %d seed%s, decision median %.1f ms, %.0f s\n", planner::mode_name(plan_options.mode).c_str(),
                 seeds, seeds == 1 ? "" : "s", bench::median(decisions), seconds);
-  std::cout << summary;
+  std::cout << summary << failure_tally.text() << "\n";
   return 0;
 }
 
@@ -156,14 +159,17 @@ Command eval_command() {
           "A run is a plan success when the skills it chose, applied with their ideal effects, satisfy\n"
           "the instruction's \"success\" and it chose \"done\"; an execution success when the state the\n"
           "simulation really ended in satisfies it.\n"
-          "Prints per family the runs, both success rates and the mean number of steps.\n"
+          "Prints per family the runs, both success rates and the mean number of steps, then how many runs\n"
+          "retried a skill that had failed twice from the same unchanged state and how many ended right\n"
+          "after a failed step.\n"
           "\n"
           "  --seeds K            runs per instruction, seeds 1..K (default 1)\n"
           "  --only IDS           only the instructions of these comma-separated ids (e.g. long-05,emb-08)\n"
           "  --tables             print each step's best rows as `saycan run` does, and each run's outcome\n"
           "  --all                with --tables, every skill's row\n"
           "  --json               {\"families\": {name: {\"n\", \"plan_success\", \"exec_success\", \"mean_steps\"}},\n"
-          "                       \"n\", \"plan_success\", \"exec_success\", \"mean_steps\", \"failures\": [...], ...}\n"
+          "                       \"n\", \"plan_success\", \"exec_success\", \"mean_steps\", \"failures\": [...],\n"
+          "                       \"retried_twice_failed_runs\", \"ended_after_failure_runs\", ...}\n"
           "  --quiet              no progress on stderr\n" +
               std::string(kPlannerOptionsHelp) + kWorldOptionsHelp,
           run};

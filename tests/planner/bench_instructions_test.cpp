@@ -3,6 +3,7 @@
 // have the sizes the benchmark promises.
 #include "planner/benchmark_file.hpp"
 #include "planner/oracle.hpp"
+#include "planner/planner.hpp"
 #include "skills/builtin_skills.hpp"
 #include "support/shipped_kitchen.hpp"
 
@@ -16,7 +17,7 @@ using saycan::test::shipped_scene;
 
 namespace {
 
-constexpr std::size_t kStepLimit = 12;  // the planner's default, "done" included
+const std::size_t kStepLimit = static_cast<std::size_t>(planner::PlannerOptions{}.step_limit);  // "done" included
 
 class BenchInstructions : public ::testing::TestWithParam<const char*> {
  protected:

@@ -40,6 +40,43 @@ TEST(BenchmarkRun, IdealEffectsFollowTheChosenSkillsWhateverTheirOutcome) {
   EXPECT_FALSE(ideal_effects_reach(steps_of({{"go to the user", true}, {"put down the kettle chips", true}}), start, kitchen_skills(), goal));
 }
 
+TEST(BenchmarkRun, CountsARetryOfASkillThatFailedTwiceFromTheSameState) {
+  const auto start = scene_state(shipped_scene());
+  auto at_table = start;
+  at_table.robot_at = "table";
+  const ObservedStep failed{start, "pick up the apple", false, start};
+  const ObservedStep moved{start, "go to the table", true, at_table};
+  const ObservedStep moved_back{at_table, "go to the close counter", true, start};
+  EXPECT_FALSE(retries_a_twice_failed_skill({}));
+  EXPECT_FALSE(retries_a_twice_failed_skill({failed, failed}));  // one retry is allowed
+  EXPECT_TRUE(retries_a_twice_failed_skill({failed, failed, failed}));
+  EXPECT_TRUE(retries_a_twice_failed_skill({failed, failed, {start, "pick up the apple", true, at_table}}));
+  // From another state it is another try; coming back, the two failures still count.
+  EXPECT_FALSE(retries_a_twice_failed_skill({failed, failed, moved, {at_table, "pick up the apple", false, at_table}}));
+  EXPECT_TRUE(retries_a_twice_failed_skill({failed, moved, moved_back, failed, failed}));
+  // A failure that changed the state is not one from an unchanged state.
+  const ObservedStep failed_and_moved{start, "pick up the apple", false, at_table};
+  EXPECT_FALSE(retries_a_twice_failed_skill({failed_and_moved, moved_back, failed_and_moved, moved_back, failed}));
+  // Another skill's failures are its own.
+  EXPECT_FALSE(retries_a_twice_failed_skill({failed, failed, {start, "pick up the lime", false, start}}));
+}
+
+TEST(BenchmarkRun, TalliesRetriesAndRunsEndedRightAfterAFailure) {
+  FailureTally tally;
+  BenchmarkOutcome clean;
+  clean.run.steps = steps_of({{"find an apple", true}, {"done", true}});
+  clean.run.end = RunEnd::done;
+  BenchmarkOutcome after_failure = clean;
+  after_failure.run.steps = steps_of({{"pick up the apple", false}, {"done", true}});
+  BenchmarkOutcome retried = clean;
+  retried.retried_twice_failed = true;
+  for (const auto* o : {&clean, &after_failure, &retried, &after_failure}) tally.add(*o);
+  EXPECT_EQ(tally.retried_twice_failed, 1);
+  EXPECT_EQ(tally.ended_after_failure, 2);
+  EXPECT_EQ(tally.json(), nlohmann::json({{"retried_twice_failed_runs", 1}, {"ended_after_failure_runs", 2}}));
+  EXPECT_EQ(tally.text(), "runs that retried a skill failed twice from the same state: 1; ended right after a failed step: 2");
+}
+
 TEST(BenchmarkRun, EachInstructionDrawsItsOwnNoiseInEveryRun) {
   EXPECT_EQ(run_seed("long-01", 5), run_seed("long-01", 5));
   EXPECT_NE(run_seed("long-01", 5), run_seed("long-02", 5));
@@ -56,8 +93,11 @@ TEST(BenchmarkRun, SetsUpTheInitialStateAndJudgesTheRealEnd) {
   PlannerOptions options;
   options.step_limit = 2;
   Planner planner({&test::random_language_model(), 1}, test::shipped_affordance(kitchen_skills()), kitchen_skills(), options);
-  const auto outcome = run_benchmark_instruction(planner, kitchen_skills(), shipped_robot(), shipped_scene(), *held, 3);
+  int seen = 0;
+  const auto outcome = run_benchmark_instruction(planner, kitchen_skills(), shipped_robot(), shipped_scene(), *held, 3, [&](const StepRecord&) { ++seen; });
   ASSERT_FALSE(outcome.run.steps.empty());
+  EXPECT_EQ(seen, static_cast<int>(outcome.run.steps.size())) << "the caller's on_step sees every step";
+  EXPECT_FALSE(outcome.retried_twice_failed);
   EXPECT_EQ(outcome.exec_success, held->success.holds(outcome.run.final_state));
   if (outcome.run.end != RunEnd::done) {
     EXPECT_FALSE(outcome.plan_success);

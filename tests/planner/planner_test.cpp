@@ -1,3 +1,4 @@
+#include "planner/benchmark_run.hpp"
 #include "planner/planner.hpp"
 #include "planner/run_json.hpp"
 #include "planner_fixture.hpp"
@@ -121,18 +122,81 @@ TEST(Planner, ARepeatedFailureIsWrittenAndThenExcluded) {
   EXPECT_NE(result.message.find("put down the apple"), std::string::npos) << result.message;
 }
 
-TEST(Planner, NoSkillIsChosenMoreThanMaxRepeatsInARow) {
-  Loop loop(some_skills({"put down the apple", "put down the lime"}), with(6, 1, 0.0));
+TEST(Planner, AFailureFromAnUnchangedStateHalvesVThenRulesTheSkillOut) {
+  // No rule against repeats: only the observed failures stop the put down of nothing.
+  Loop loop(some_skills({"put down the apple"}), with(12, 0, 0.0));
   sim::Kitchen kitchen(shipped_robot(), shipped_scene());
-  const auto result = loop.planner.run("put something down", kitchen);
+  const auto result = loop.planner.run("put the apple down", kitchen);
+  ASSERT_EQ(result.steps.size(), 2u) << to_json(result).dump(1);
+  const ScoreRow& first = result.steps[0].rows[0];
+  const ScoreRow& second = result.steps[1].rows[0];
+  EXPECT_EQ(first.failures, 0);
+  EXPECT_GT(first.affordance, 0.0);
+  EXPECT_EQ(second.failures, 1);
+  EXPECT_DOUBLE_EQ(second.affordance, first.affordance / 2);  // the same state: the same predicted V, halved
+  EXPECT_DOUBLE_EQ(second.combined, second.lm * second.affordance);
+  EXPECT_EQ(result.end, RunEnd::infeasible);
+  EXPECT_NE(result.message.find("right after a failed step (put down the apple: the gripper holds nothing)"), std::string::npos)
+      << result.message;
+  const auto j = to_json(result);
+  EXPECT_EQ(j.at("steps").at(1).at("scores").at(0).at("failures"), 1);
+  EXPECT_EQ(j.at("steps_failed"), 2);
+  EXPECT_EQ(j.at("ended_after_failure"), true);
+}
+
+// The planner's failure counts against the states the kitchen went through: at every step each
+// skill's count is the number of its earlier failures from that very state that left it as it was.
+TEST(Planner, FailuresAreRememberedPerStateForTheWholeRun) {
+  // The one move is excluded every other step, so the put downs of nothing get their turns.
+  const std::vector<std::string> skills = {"put down the apple", "put down the lime", "go to the table"};
+  Loop loop(some_skills(skills), with(10, 1, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  std::vector<sim::SymbolicState> before = {kitchen.symbolic()}, after;
+  const auto result = loop.planner.run("put something down somewhere", kitchen, [&](const StepRecord&) {
+    after.push_back(kitchen.symbolic());
+    before.push_back(after.back());
+  });
+  ASSERT_FALSE(result.steps.empty());
+  int lowered = 0;
+  for (std::size_t k = 0; k < result.steps.size(); ++k) {
+    for (std::size_t i = 0; i < skills.size(); ++i) {
+      int expected = 0;
+      for (std::size_t j = 0; j < k; ++j) {
+        const auto& s = result.steps[j];
+        expected += s.chosen == skills[i] && !s.ok && before[j] == before[k] && after[j] == before[j];
+      }
+      EXPECT_EQ(result.steps[k].rows[i].failures, expected) << "step " << k + 1 << ", " << skills[i];
+      lowered += expected > 0;
+    }
+    const auto& chosen = *by_rank(result.steps[k].rows).front();
+    EXPECT_LT(chosen.failures, 2) << "step " << k + 1 << " retried " << chosen.skill << " after two failures from the same state";
+  }
+  EXPECT_GT(lowered, 0) << "no skill failed twice from one state: the run does not test the memory";
+}
+
+TEST(Planner, NoSkillIsChosenMoreThanMaxRepeatsInARow) {
+  Loop loop(some_skills({"go to the table", "go to the user"}), with(6, 1, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("walk around", kitchen);
   ASSERT_EQ(result.steps.size(), 6u);
   EXPECT_EQ(result.end, RunEnd::step_limit);
   for (std::size_t k = 1; k < result.steps.size(); ++k) {
     EXPECT_NE(result.steps[k].chosen, result.steps[k - 1].chosen) << "step " << k + 1;
-    const auto& excluded = result.steps[k].rows[result.steps[k - 1].chosen == "put down the apple" ? 0 : 1];
+    const auto& excluded = result.steps[k].rows[result.steps[k - 1].chosen == "go to the table" ? 0 : 1];
     EXPECT_TRUE(excluded.excluded);
     EXPECT_EQ(excluded.combined, 0.0);
   }
+}
+
+TEST(Planner, TheStepLimitMessageSaysHowManyStepsFailed) {
+  Loop loop(some_skills({"put down the apple", "go to the table"}), with(5, 1, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("wander and put the apple down", kitchen);
+  ASSERT_EQ(result.end, RunEnd::step_limit) << result.message;
+  const int failed = failed_step_count(result);
+  EXPECT_GT(failed, 0) << to_json(result).dump(1);
+  EXPECT_NE(result.message.find("step limit of 5; " + std::to_string(failed) + " of its steps failed"), std::string::npos) << result.message;
+  EXPECT_EQ(result.message.find("right after a failed step") != std::string::npos, !result.steps.back().ok) << result.message;
 }
 
 TEST(Planner, ReportsInfeasibleWithTheBestCandidatesWhenNothingScoresAboveTheFloor) {
@@ -218,6 +282,33 @@ TEST(Planner, ShippedModelBringsASnack) {
   bool snack_at_user = false;
   for (const auto& o : shipped_scene().objects()) snack_at_user = snack_at_user || (o.category == "snack" && result.final_state.objects.at(o.name) == "user");
   EXPECT_TRUE(snack_at_user) << to_json(result).dump(1);
+}
+
+TEST(Planner, ShippedModelsEndNonsenseWithinFourSteps) {
+  const auto* models = test::shipped_language_models();
+  if (models == nullptr) GTEST_SKIP() << "the shipped language models are not there yet";
+  Planner planner(*models, shipped_affordance(kitchen_skills()), kitchen_skills());
+  for (const char* nonsense : {"purple monkey dishwasher", "colourless green ideas sleep furiously", "zxqv blorp fnord"}) {
+    SCOPED_TRACE(nonsense);
+    sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+    const auto initial = kitchen.symbolic();
+    std::vector<ObservedStep> observed;
+    const auto result = planner.run(nonsense, kitchen, [&](const StepRecord& step) {
+      observed.push_back({observed.empty() ? initial : observed.back().after, step.chosen, step.ok, kitchen.symbolic()});
+    });
+    // The shipped models read some nonsense as a request to fetch something (find, pick up, go
+    // to the user, put down, done): five steps, the most a run here may take.
+    EXPECT_LE(result.steps.size(), 5u) << to_json(result).dump(1);
+    EXPECT_TRUE(result.end == RunEnd::done || result.end == RunEnd::infeasible) << end_name(result.end) << ": " << result.message;
+    EXPECT_FALSE(retries_a_twice_failed_skill(observed));
+    for (std::size_t k = 0; k < observed.size(); ++k) {
+      for (std::size_t j = 0; j < k; ++j) {
+        const auto& failed = observed[j];
+        EXPECT_FALSE(!failed.ok && failed.after == failed.before && observed[k].before == failed.before && observed[k].skill == failed.skill)
+            << "step " << k + 1 << " tried " << failed.skill << " again from the state it failed from at step " << j + 1;
+      }
+    }
+  }
 }
 
 }  // namespace

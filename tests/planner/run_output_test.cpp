@@ -65,6 +65,59 @@ TEST(RunJson, HasTheShapeOfTheContract) {
   EXPECT_EQ(state.at("objects").at("apple"), "table");
 }
 
+TEST(RunResult, TellsTheFailedStepItEndedRightAfter) {
+  auto run = two_step_run();  // the step limit, right after the failed grasp
+  EXPECT_EQ(failed_step_count(run), 1);
+  ASSERT_NE(failed_step_before_end(run), nullptr);
+  EXPECT_EQ(failed_step_before_end(run)->chosen, "pick up the apple");
+  EXPECT_EQ(to_json(run).at("steps_failed"), 1);
+  EXPECT_EQ(to_json(run).at("ended_after_failure"), true);
+
+  // "done" right after the failed grasp: the failure is the step before it.
+  StepRecord done = run.steps[0];
+  done.index = 3;
+  done.chosen = "done";
+  run.steps.push_back(done);
+  run.end = RunEnd::done;
+  ASSERT_NE(failed_step_before_end(run), nullptr);
+  EXPECT_EQ(failed_step_before_end(run)->index, 2);
+  EXPECT_EQ(failed_step_count(run), 1);
+
+  run.steps[1].ok = true;
+  EXPECT_EQ(failed_step_before_end(run), nullptr);
+  EXPECT_EQ(failed_step_count(run), 0);
+  EXPECT_EQ(to_json(run).at("ended_after_failure"), false);
+  run.steps = {done};
+  EXPECT_EQ(failed_step_before_end(run), nullptr);
+  run.steps.clear();
+  EXPECT_EQ(failed_step_before_end(run), nullptr);
+  run.end = RunEnd::infeasible;
+  EXPECT_EQ(failed_step_before_end(run), nullptr);
+}
+
+TEST(StepText, ALoweredValueSaysWhy) {
+  StepRecord step = two_step_run().steps[1];
+  step.rows = score_table(std::vector<std::string>{"find an apple", "pick up the apple", "done"}, std::vector<double>{0.1, 0.8, 0.1},
+                          std::vector<double>{0.9, 0.6, 1.0}, Mode::saycan, {}, {0, 1, 2});
+  const std::string text = step_text(step, Mode::saycan, 0);
+  EXPECT_NE(text.find("0.300"), std::string::npos) << text;  // V 0.6 halved
+  std::istringstream in(text);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u) << text;
+  EXPECT_NE(lines[2].find("pick up the apple"), std::string::npos) << lines[2];
+  EXPECT_NE(lines[2].find("failed here once: V halved"), std::string::npos) << lines[2];
+  EXPECT_EQ(lines[3].find("failed here"), std::string::npos) << lines[3];  // find an apple
+  EXPECT_NE(lines[4].find("done"), std::string::npos) << lines[4];
+  EXPECT_NE(lines[4].find("failed here twice: ruled out"), std::string::npos) << lines[4];
+  RunResult run = two_step_run();
+  run.steps[1] = step;
+  sim::Kitchen kitchen(test::shipped_robot(), test::shipped_scene());
+  const std::string html = run_html(run, kitchen);
+  EXPECT_NE(html.find("pick up the apple <em>(failed here once: V halved)</em>"), std::string::npos);
+  EXPECT_NE(html.find("done <em>(failed here twice: ruled out)</em>"), std::string::npos);
+}
+
 TEST(StepText, BarsFillInEighths) {
   EXPECT_EQ(bar(0.0, 4), "    ");
   EXPECT_EQ(bar(1.0, 4), "████");

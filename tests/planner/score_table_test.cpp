@@ -51,10 +51,34 @@ TEST(ScoreTable, ExcludedRowsScoreZeroButKeepTheirNumbers) {
   EXPECT_EQ(rows[0].rank, 1);
 }
 
+TEST(ScoreTable, ObservedFailuresLowerVAndAreMarked) {
+  const std::vector<double> lm = {0.1, 0.6, 0.2, 0.1}, v = {0.9, 0.9, 0.8, 1.0};
+  const auto rows = score_table(kSkills, lm, v, Mode::saycan, {}, {0, 1, 0, 0});
+  EXPECT_DOUBLE_EQ(rows[1].affordance, 0.45);
+  EXPECT_DOUBLE_EQ(rows[1].combined, 0.6 * 0.45);
+  EXPECT_EQ(rows[1].failures, 1);
+  EXPECT_EQ(rows[1].rank, 1);  // 0.27 still beats 0.16
+  EXPECT_EQ(failure_note(rows[1]), "failed here once: V halved");
+  EXPECT_EQ(failure_note(rows[0]), "");
+  EXPECT_DOUBLE_EQ(rows[0].affordance, 0.9);
+
+  const auto twice = score_table(kSkills, lm, v, Mode::saycan, {}, {0, 2, 0, 0});
+  EXPECT_EQ(twice[1].affordance, 0.0);
+  EXPECT_EQ(twice[1].combined, 0.0);
+  EXPECT_EQ(twice[1].lm, 0.6);
+  EXPECT_EQ(twice[1].rank, 4);
+  EXPECT_EQ(twice[2].rank, 1);
+  EXPECT_EQ(failure_note(twice[1]), "failed here twice: ruled out");
+  // The value function alone sees the lowered V too.
+  EXPECT_EQ(by_rank(score_table(kSkills, lm, v, Mode::affordance_only, {}, {0, 0, 0, 1})).front()->skill, "find an apple");
+}
+
 TEST(ScoreTable, RefusesMismatchedOrNonFiniteScores) {
   const std::vector<double> three = {0.1, 0.2, 0.3}, four = {0.1, 0.2, 0.3, 0.4};
   EXPECT_THROW(score_table(kSkills, three, four, Mode::saycan), std::invalid_argument);
   EXPECT_THROW(score_table(kSkills, four, four, Mode::saycan, {true}), std::invalid_argument);
+  EXPECT_THROW(score_table(kSkills, four, four, Mode::saycan, {}, {1, 0}), std::invalid_argument);
+  EXPECT_THROW(score_table(kSkills, four, four, Mode::saycan, {}, {0, -1, 0, 0}), std::invalid_argument);
   const std::vector<double> nan = {0.1, std::nan(""), 0.3, 0.4};
   EXPECT_THROW(score_table(kSkills, nan, four, Mode::saycan), std::invalid_argument);
 }

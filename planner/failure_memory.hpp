@@ -1,0 +1,40 @@
+// What a run has seen fail, and what that does to the value of trying again. The value
+// function predicts V from the state alone; once a skill has failed from a state and left it
+// as it was, V is no longer a prediction but evidence against it. Taken as the mean of a Beta
+// prior of strength 1 around V (V successes, 1 - V failures), n failures make it V / (1 + n):
+// halved after one. After two the skill is ruled out from that state (0), so a run tries an
+// identical failing skill from an unchanged state at most twice.
+#pragma once
+
+#include "sim/symbolic_state.hpp"
+
+#include <string>
+#include <vector>
+
+namespace saycan::planner {
+
+inline constexpr int kFailuresToRuleOut = 2;
+
+// V after `failures` observed failures from the same state; throws std::invalid_argument
+// when `failures` is negative.
+double value_after_failures(double predicted, int failures);
+
+// Per exact symbolic state (robot place, held object, drawers, object places), how many times
+// each skill failed from it and left it unchanged. A failure that changed the state (the base
+// stopped between places, an object fell elsewhere) says nothing about the state it left, so
+// it is not counted; a state reached again later keeps what was seen there.
+class FailureMemory {
+ public:
+  void record(const sim::SymbolicState& state, const std::string& skill);
+  int failures(const sim::SymbolicState& state, const std::string& skill) const;
+
+ private:
+  struct Entry {
+    sim::SymbolicState state;
+    std::string skill;
+    int failures = 0;
+  };
+  std::vector<Entry> entries_;  // a run fails at most once a step: a scan is enough
+};
+
+}  // namespace saycan::planner
