@@ -81,6 +81,7 @@ int run(const std::vector<std::string>& words) {
   const auto began = std::chrono::steady_clock::now();
   std::map<std::string, Tally> families, classes;
   Tally all;
+  planner::FailureTally failure_tally;
   std::vector<double> decisions;
   nlohmann::json failures = nlohmann::json::array();
   const std::size_t total = instructions.size() * static_cast<std::size_t>(seeds);
@@ -101,6 +102,7 @@ int run(const std::vector<std::string>& words) {
       families[instruction.family].add(outcome);
       if (!instruction.instruction_class.empty()) classes[instruction.instruction_class].add(outcome);
       all.add(outcome);
+      failure_tally.add(outcome);
       for (const auto& s : outcome.run.steps) decisions.push_back(s.decision_ms);
       if (!outcome.plan_success || !outcome.exec_success) {
         nlohmann::json failure = {{"id", instruction.id}, {"seed", seed}, {"instruction", instruction.instruction},
@@ -129,6 +131,7 @@ int run(const std::vector<std::string>& words) {
     out["decision_ms_median"] = bench::median(decisions);
     out["seconds"] = seconds;
     out["failures"] = failures;
+    out.update(failure_tally.json());
     std::cout << out.dump(2) << "\n";
     return 0;
   }
@@ -156,7 +159,7 @@ int run(const std::vector<std::string>& words) {
   char summary[160];
   std::snprintf(summary, sizeof summary, "mode %s, %d seed%s, decision median %.1f ms, %.0f s\n", planner::mode_name(plan_options.mode).c_str(),
                 seeds, seeds == 1 ? "" : "s", bench::median(decisions), seconds);
-  std::cout << summary;
+  std::cout << summary << failure_tally.text() << "\n";
   return 0;
 }
 
@@ -173,8 +176,10 @@ Command eval_command() {
           "A run is a plan success when the skills it chose, applied with their ideal effects, satisfy\n"
           "the instruction's \"success\" and it chose \"done\"; an execution success when the state the\n"
           "simulation really ended in satisfies it.\n"
-          "Prints per family the runs, both success rates and the mean number of steps; and the same\n"
-          "per class when lines have a \"class\" (bench/wild.jsonl: how the request is phrased).\n"
+          "Prints per family the runs, both success rates and the mean number of steps, and the same\n"
+          "per class when lines have a \"class\" (bench/wild.jsonl: how the request is phrased); then how\n"
+          "many runs retried a skill that had failed twice from the same unchanged state and how many\n"
+          "ended right after a failed step.\n"
           "\n"
           "  --seeds K            runs per instruction, seeds 1..K (default 1)\n"
           "  --only IDS           only the instructions of these comma-separated ids (e.g. long-05,emb-08)\n"
@@ -182,7 +187,8 @@ Command eval_command() {
           "  --all                with --tables, every skill's row\n"
           "  --json               {\"families\": {name: {\"n\", \"plan_success\", \"exec_success\", \"mean_steps\"}},\n"
           "                       \"classes\" likewise when lines have a \"class\", \"n\", \"plan_success\",\n"
-          "                       \"exec_success\", \"mean_steps\", \"failures\": [...], ...}\n"
+          "                       \"exec_success\", \"mean_steps\", \"failures\": [...],\n"
+          "                       \"retried_twice_failed_runs\", \"ended_after_failure_runs\", ...}\n"
           "  --quiet              no progress on stderr\n" +
               std::string(kPlannerOptionsHelp) + kWorldOptionsHelp,
           run};

@@ -3,6 +3,7 @@
 // and classes have the sizes the benchmark promises.
 #include "planner/benchmark_file.hpp"
 #include "planner/oracle.hpp"
+#include "planner/planner.hpp"
 #include "skills/builtin_skills.hpp"
 #include "support/shipped_kitchen.hpp"
 
@@ -23,9 +24,10 @@ struct BenchFile {
   std::size_t step_limit;  // "done" included
 };
 
-// instructions.jsonl and paraphrases.jsonl keep within the planner's default of 12 steps; wild.jsonl
-// asks for three objects at once, 13 steps at least, and is run with --step-limit 16.
-const BenchFile kFiles[] = {{"instructions.jsonl", 12}, {"paraphrases.jsonl", 12}, {"wild.jsonl", 16}};
+// instructions.jsonl and paraphrases.jsonl keep within 12 steps, the planner's limit when they were
+// written; wild.jsonl asks for three objects at once, 13 steps at least, within today's default.
+const std::size_t kDefaultLimit = static_cast<std::size_t>(planner::PlannerOptions{}.step_limit);
+const BenchFile kFiles[] = {{"instructions.jsonl", 12}, {"paraphrases.jsonl", 12}, {"wild.jsonl", kDefaultLimit}};
 
 class BenchInstructions : public ::testing::TestWithParam<BenchFile> {
  protected:
