@@ -6,6 +6,7 @@ set(SAYCAN_LM_SOURCES
   gguf_value.cpp
   gguf_file.cpp
   dequantize.cpp
+  dequantize_k.cpp
 )
 # Tokenizers: SentencePiece-style and byte-level BPE from the GGUF metadata, as llama.cpp.
 set(SAYCAN_LM_TOKENIZER_SOURCES
@@ -50,14 +51,17 @@ if(SAYCAN_LM_NATIVE)
   endif()
 endif()
 
-# libFuzzer target for the GGUF reader. It compiles the reader's sources itself so they get
-# the fuzzer's coverage instrumentation; it needs clang (and libclang-rt-<version>-dev).
+# libFuzzer target for the GGUF reader and the vocabulary, config and weights layers above
+# it. It compiles lm/'s sources itself so they get the fuzzer's coverage instrumentation; it
+# needs clang (and libclang-rt-<version>-dev).
 option(SAYCAN_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 if(SAYCAN_BUILD_FUZZERS)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    list(TRANSFORM SAYCAN_LM_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-    add_executable(gguf_fuzzer fuzz/gguf_fuzzer.cpp ${SAYCAN_LM_SOURCES})
+    set(SAYCAN_LM_FUZZED_SOURCES ${SAYCAN_LM_SOURCES} ${SAYCAN_LM_TOKENIZER_SOURCES} ${SAYCAN_LM_INFERENCE_SOURCES})
+    list(TRANSFORM SAYCAN_LM_FUZZED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+    add_executable(gguf_fuzzer fuzz/gguf_fuzzer.cpp ${SAYCAN_LM_FUZZED_SOURCES})
     target_include_directories(gguf_fuzzer PRIVATE ${SAYCAN_SOURCE_ROOT})
+    target_link_libraries(gguf_fuzzer PRIVATE Eigen3::Eigen Threads::Threads)
     target_compile_options(gguf_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
                            -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
     target_link_options(gguf_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

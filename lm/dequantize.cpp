@@ -3,23 +3,26 @@
 #include <array>
 #include <cstring>
 
+#include "lm/dequantize_k.hpp"
 #include "lm/gguf_error.hpp"
 #include "lm/half_float.hpp"
+#include "lm/quant_blocks.hpp"
 
 namespace saycan::lm {
 
 namespace {
 
-constexpr std::array kSupported{GgmlType::F32, GgmlType::F16, GgmlType::BF16,
-                                GgmlType::Q8_0, GgmlType::Q4_0, GgmlType::Q4_K};
+using quant::load_fp16;
+using quant::load_u16;
+using quant::load_u32;
+using quant::u8;
 
-std::uint16_t load_u16(const std::byte* p) {
-  std::uint16_t value;
-  std::memcpy(&value, p, sizeof value);
-  return value;
-}
+constexpr std::array kSupported{GgmlType::F32,  GgmlType::F16,  GgmlType::BF16, GgmlType::Q8_0,
+                                GgmlType::Q4_0, GgmlType::Q4_1, GgmlType::Q5_0, GgmlType::Q5_1,
+                                GgmlType::IQ4_NL, GgmlType::Q2_K, GgmlType::Q3_K, GgmlType::Q4_K,
+                                GgmlType::Q5_K, GgmlType::Q6_K};
 
-std::uint8_t u8(std::byte b) { return std::to_integer<std::uint8_t>(b); }
+constexpr std::size_t kQK = 32;  // weights in a block of the 32-weight types
 
 void dequantize_f32(const std::byte* src, float* dst, std::size_t n) { std::memcpy(dst, src, n * sizeof(float)); }
 
@@ -32,54 +35,48 @@ void dequantize_bf16(const std::byte* src, float* dst, std::size_t n) {
 }
 
 void dequantize_q8_0(const std::byte* src, float* dst, std::size_t n_blocks) {
-  for (std::size_t b = 0; b < n_blocks; ++b, src += 34, dst += kQK8_0) {
-    const float d = fp16_to_float(load_u16(src));
-    for (std::uint32_t j = 0; j < kQK8_0; ++j) dst[j] = static_cast<float>(static_cast<std::int8_t>(u8(src[2 + j]))) * d;
+  for (std::size_t b = 0; b < n_blocks; ++b, src += 34, dst += kQK) {
+    const float d = load_fp16(src);
+    for (std::size_t j = 0; j < kQK; ++j) dst[j] = static_cast<float>(static_cast<std::int8_t>(u8(src[2 + j]))) * d;
   }
 }
 
-void dequantize_q4_0(const std::byte* src, float* dst, std::size_t n_blocks) {
-  for (std::size_t b = 0; b < n_blocks; ++b, src += 18, dst += kQK4_0) {
-    const float d = fp16_to_float(load_u16(src));
-    for (std::uint32_t j = 0; j < kQK4_0 / 2; ++j) {
-      const std::uint8_t q = u8(src[2 + j]);
-      dst[j] = static_cast<float>((q & 0x0f) - 8) * d;
-      dst[j + kQK4_0 / 2] = static_cast<float>((q >> 4) - 8) * d;
+// The 4- and 5-bit types of 32: byte j's low nibble is weight j, its high nibble weight
+// j + 16; q5's fifth bits are bit j of a 32-bit word. `offset` is 8 (q4_0) or 16 (q5_0) for
+// the types centred on zero, 0 for those with a min (q4_1, q5_1).
+template <bool kHasMin, bool kFiveBits>
+void dequantize_q4_q5(const std::byte* src, float* dst, std::size_t n_blocks) {
+  constexpr std::size_t kBlockBytes = 2 + (kHasMin ? 2 : 0) + (kFiveBits ? 4 : 0) + kQK / 2;
+  constexpr int kOffset = kHasMin ? 0 : (kFiveBits ? 16 : 8);
+  for (std::size_t b = 0; b < n_blocks; ++b, src += kBlockBytes, dst += kQK) {
+    const float d = load_fp16(src);
+    const float m = kHasMin ? load_fp16(src + 2) : 0.0f;
+    const std::byte* p = src + 2 + (kHasMin ? 2 : 0);
+    const std::uint32_t qh = kFiveBits ? load_u32(p) : 0;
+    const std::byte* qs = p + (kFiveBits ? 4 : 0);
+    for (std::size_t j = 0; j < kQK / 2; ++j) {
+      const int h0 = kFiveBits ? static_cast<int>((qh >> j) & 1) << 4 : 0;
+      const int h1 = kFiveBits ? static_cast<int>((qh >> (j + 16)) & 1) << 4 : 0;
+      const int x0 = ((u8(qs[j]) & 0x0f) | h0) - kOffset;
+      const int x1 = ((u8(qs[j]) >> 4) | h1) - kOffset;
+      if constexpr (kHasMin) {
+        dst[j] = static_cast<float>(x0) * d + m;
+        dst[j + kQK / 2] = static_cast<float>(x1) * d + m;
+      } else {
+        dst[j] = static_cast<float>(x0) * d;
+        dst[j + kQK / 2] = static_cast<float>(x1) * d;
+      }
     }
   }
 }
 
-// The 12 scale bytes pack eight 6-bit (scale, min) pairs: pairs 0..3 in the low 6 bits of
-// bytes 0..7; pairs 4..7 split into nibbles of bytes 8..11 and the top 2 bits of bytes 0..7.
-void q4_k_scale_min(int j, const std::uint8_t* q, std::uint8_t& scale, std::uint8_t& min) {
-  if (j < 4) {
-    scale = q[j] & 63;
-    min = q[j + 4] & 63;
-  } else {
-    scale = static_cast<std::uint8_t>((q[j + 4] & 0x0f) | ((q[j - 4] >> 6) << 4));
-    min = static_cast<std::uint8_t>((q[j + 4] >> 4) | ((q[j] >> 6) << 4));
-  }
-}
-
-void dequantize_q4_k(const std::byte* src, float* dst, std::size_t n_blocks) {
-  for (std::size_t b = 0; b < n_blocks; ++b, src += 144) {
-    const float d = fp16_to_float(load_u16(src));
-    const float dmin = fp16_to_float(load_u16(src + 2));
-    std::uint8_t scales[12];
-    std::memcpy(scales, src + 4, sizeof scales);
-    const std::byte* q = src + 16;
-    int is = 0;
-    for (std::uint32_t j = 0; j < kQK_K; j += 64, q += 32, is += 2) {
-      std::uint8_t sc = 0;
-      std::uint8_t m = 0;
-      q4_k_scale_min(is, scales, sc, m);
-      const float d1 = d * sc;
-      const float m1 = dmin * m;
-      q4_k_scale_min(is + 1, scales, sc, m);
-      const float d2 = d * sc;
-      const float m2 = dmin * m;
-      for (int l = 0; l < 32; ++l) *dst++ = d1 * static_cast<float>(u8(q[l]) & 0x0f) - m1;
-      for (int l = 0; l < 32; ++l) *dst++ = d2 * static_cast<float>(u8(q[l]) >> 4) - m2;
+void dequantize_iq4_nl(const std::byte* src, float* dst, std::size_t n_blocks) {
+  for (std::size_t b = 0; b < n_blocks; ++b, src += 18, dst += kQK) {
+    const float d = load_fp16(src);
+    for (std::size_t j = 0; j < kQK / 2; ++j) {
+      const std::uint8_t q = u8(src[2 + j]);
+      dst[j] = d * static_cast<float>(quant::kIq4nlLevels[q & 0x0f]);
+      dst[j + kQK / 2] = d * static_cast<float>(quant::kIq4nlLevels[q >> 4]);
     }
   }
 }
@@ -127,8 +124,16 @@ void dequantize(GgmlType type, std::span<const std::byte> src, std::span<float> 
     case GgmlType::F16: dequantize_f16(src.data(), dst.data(), dst.size()); break;
     case GgmlType::BF16: dequantize_bf16(src.data(), dst.data(), dst.size()); break;
     case GgmlType::Q8_0: dequantize_q8_0(src.data(), dst.data(), n_blocks); break;
-    case GgmlType::Q4_0: dequantize_q4_0(src.data(), dst.data(), n_blocks); break;
+    case GgmlType::Q4_0: dequantize_q4_q5<false, false>(src.data(), dst.data(), n_blocks); break;
+    case GgmlType::Q4_1: dequantize_q4_q5<true, false>(src.data(), dst.data(), n_blocks); break;
+    case GgmlType::Q5_0: dequantize_q4_q5<false, true>(src.data(), dst.data(), n_blocks); break;
+    case GgmlType::Q5_1: dequantize_q4_q5<true, true>(src.data(), dst.data(), n_blocks); break;
+    case GgmlType::IQ4_NL: dequantize_iq4_nl(src.data(), dst.data(), n_blocks); break;
+    case GgmlType::Q2_K: dequantize_q2_k(src.data(), dst.data(), n_blocks); break;
+    case GgmlType::Q3_K: dequantize_q3_k(src.data(), dst.data(), n_blocks); break;
     case GgmlType::Q4_K: dequantize_q4_k(src.data(), dst.data(), n_blocks); break;
+    case GgmlType::Q5_K: dequantize_q5_k(src.data(), dst.data(), n_blocks); break;
+    case GgmlType::Q6_K: dequantize_q6_k(src.data(), dst.data(), n_blocks); break;
     default: break;  // excluded by can_dequantize
   }
 }

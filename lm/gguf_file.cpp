@@ -1,5 +1,6 @@
 #include "lm/gguf_file.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <limits>
@@ -105,6 +106,30 @@ std::uint64_t checked_mul(std::uint64_t a, std::uint64_t b, const ByteReader& re
   std::uint64_t result = 0;
   if (__builtin_mul_overflow(a, b, &result)) reader.fail_at(at, std::string(what) + " overflows 64 bits");
   return result;
+}
+
+// Two tensors sharing bytes would alias weights that ggml's writers never alias; such a file
+// was made by hand or damaged.
+void refuse_overlaps(const std::vector<GgufTensor>& tensors, ByteReader& reader) {
+  std::vector<const GgufTensor*> by_offset;
+  by_offset.reserve(tensors.size());
+  for (const GgufTensor& tensor : tensors) {
+    if (tensor.n_bytes > 0) by_offset.push_back(&tensor);
+  }
+  std::sort(by_offset.begin(), by_offset.end(), [](const GgufTensor* a, const GgufTensor* b) {
+    return a->offset != b->offset ? a->offset < b->offset : a->info_offset < b->info_offset;
+  });
+  for (std::size_t i = 1; i < by_offset.size(); ++i) {
+    const GgufTensor& before = *by_offset[i - 1];
+    const GgufTensor& tensor = *by_offset[i];
+    if (tensor.offset < before.offset + before.n_bytes) {
+      reader.set_context("tensor '" + std::string(tensor.name) + "'");
+      reader.fail_at(tensor.info_offset, "data [" + std::to_string(tensor.offset) + ", +" +
+                                             std::to_string(tensor.n_bytes) + ") overlaps tensor '" +
+                                             std::string(before.name) + "' at [" + std::to_string(before.offset) +
+                                             ", +" + std::to_string(before.n_bytes) + ")");
+    }
+  }
 }
 
 }  // namespace
@@ -246,6 +271,7 @@ void GgufFile::parse(const GgufLimits& limits) {
     }
     tensor.data = bytes_.subspan(data_offset_ + tensor.offset, tensor.n_bytes);
   }
+  refuse_overlaps(tensors_, reader);
 }
 
 // --- metadata accessors ---

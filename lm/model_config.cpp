@@ -1,7 +1,10 @@
 #include "lm/model_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <vector>
 
 #include "lm/lm_error.hpp"
 
@@ -26,9 +29,14 @@ class ConfigReader {
 
   bool has(std::string_view key) const { return file_.has(prefix_ + std::string(key)); }
 
+  // llama.cpp reads every count as 32 bits; so bounded, products of two of them cannot
+  // overflow, and the tensors' shapes bound them further.
   std::size_t count(std::string_view key) const {
     const std::int64_t value = file_.get_integer(prefix_ + std::string(key));
     if (value <= 0) fail(key, "must be positive, is " + std::to_string(value));
+    if (value > std::numeric_limits<std::int32_t>::max()) {
+      fail(key, std::to_string(value) + " is more than a 32-bit count can hold");
+    }
     return static_cast<std::size_t>(value);
   }
   std::size_t count_or(std::string_view key, std::size_t fallback) const { return has(key) ? count(key) : fallback; }
@@ -50,6 +58,25 @@ class ConfigReader {
   std::string prefix_;
 };
 
+// How many blocks the file holds tensors for: the first N without a "blk.N." tensor. Bounded
+// by the tensor count, whatever indices the names claim.
+std::size_t blocks_present(const GgufFile& file) {
+  const std::size_t n_tensors = file.tensors().size();
+  std::vector<bool> present(n_tensors, false);
+  for (const GgufTensor& tensor : file.tensors()) {
+    std::string_view name = tensor.name;
+    if (!name.starts_with("blk.")) continue;
+    name.remove_prefix(4);
+    std::size_t index = 0;
+    std::size_t digits = 0;
+    for (; digits < name.size() && name[digits] >= '0' && name[digits] <= '9' && index < n_tensors; ++digits) {
+      index = index * 10 + static_cast<std::size_t>(name[digits] - '0');
+    }
+    if (digits > 0 && digits < name.size() && name[digits] == '.' && index < n_tensors) present[index] = true;
+  }
+  return static_cast<std::size_t>(std::find(present.begin(), present.end(), false) - present.begin());
+}
+
 }  // namespace
 
 ModelConfig ModelConfig::from_gguf(const GgufFile& file) {
@@ -70,6 +97,12 @@ ModelConfig ModelConfig::from_gguf(const GgufFile& file) {
   c.n_ctx = r.count("context_length");
   c.n_embd = r.count("embedding_length");
   c.n_layer = r.count("block_count");
+  // Checked before anything is sized by it: a layer's weights and its cache are per block.
+  if (const std::size_t present = blocks_present(file); c.n_layer > present) {
+    r.fail("block_count", std::to_string(c.n_layer) + " blocks, but the file has tensors for " +
+                              (present == 0 ? std::string("none") : std::to_string(present) + " (blk.0 to blk." +
+                                                                         std::to_string(present - 1) + ")"));
+  }
   c.n_ff = r.count("feed_forward_length");
   c.n_head = r.count("attention.head_count");
   c.n_head_kv = r.count_or("attention.head_count_kv", c.n_head);

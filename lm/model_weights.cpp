@@ -1,6 +1,7 @@
 #include "lm/model_weights.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "lm/dequantize.hpp"
@@ -48,7 +49,12 @@ class TensorReader {
   WeightMatrix matrix(const std::string& name, std::size_t rows, std::size_t cols) const {
     return matrix(get(name, {cols, rows}));
   }
+  // Norms, biases and frequency factors are float tensors: llama.cpp's converter writes every
+  // one-dimensional tensor as f32 and llama-quantize leaves them so.
   std::vector<float> floats(const GgufTensor& t) const {
+    if (t.type != GgmlType::F32 && t.type != GgmlType::F16 && t.type != GgmlType::BF16) {
+      fail(t, "has type " + std::string(ggml_type_name(t.type)) + ", a vector must be f32, f16 or bf16");
+    }
     try {
       return dequantize(t);
     } catch (const GgufError& error) {
@@ -78,10 +84,9 @@ ModelWeights ModelWeights::from_gguf(const GgufFile& file, const ModelConfig& c)
   const TensorReader r(file);
   ModelWeights w;
   w.token_embd = r.matrix("token_embd.weight", c.n_vocab, c.n_embd);
-  w.layers.resize(c.n_layer);
   for (std::size_t il = 0; il < c.n_layer; ++il) {
     const std::string blk = "blk." + std::to_string(il) + ".";
-    LayerWeights& l = w.layers[il];
+    LayerWeights& l = w.layers.emplace_back();
     l.attn_norm = r.vector(blk + "attn_norm.weight", c.n_embd);
     l.q = r.linear(blk + "attn_q", c.n_embd, c.n_embd_q());
     l.k = r.linear(blk + "attn_k", c.n_embd, c.n_embd_kv());
@@ -97,6 +102,13 @@ ModelWeights ModelWeights::from_gguf(const GgufFile& file, const ModelConfig& c)
   w.output_tied = output == nullptr;
   w.output = {w.output_tied ? w.token_embd : r.matrix(*output), r.optional_vector("output.bias", c.n_vocab)};
   w.rope_freqs = r.optional_vector("rope_freqs.weight", c.head_dim / 2);
+  // Each divides a rotation angle.
+  for (std::size_t i = 0; i < w.rope_freqs.size(); ++i) {
+    if (!(w.rope_freqs[i] > 0.0f) || !std::isfinite(w.rope_freqs[i])) {
+      throw LmError(file.source() + ": tensor 'rope_freqs.weight' element " + std::to_string(i) + " is " +
+                    std::to_string(w.rope_freqs[i]) + ", a frequency factor must be positive and finite");
+    }
+  }
   return w;
 }
 

@@ -1,16 +1,20 @@
-// Dequantisation checked exactly against blocks quantised here by hand, with scales chosen
-// so every expected value is exact in float.
+// Dequantisation of every type checked exactly against blocks packed here from chosen parts
+// (block_packing.hpp), with scales chosen so every expected value is exact in float.
 #include "lm/dequantize.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
+#include <map>
+#include <stdexcept>
 
 #include "lm/gguf_error.hpp"
 #include "lm/gguf_file.hpp"
 #include "lm/half_float.hpp"
+#include "block_packing.hpp"
 #include "gguf_writer.hpp"
 
 namespace saycan::lm {
@@ -54,49 +58,65 @@ std::vector<std::uint8_t> q8_0_block(float d, const std::vector<std::int8_t>& q)
   return s.bytes;
 }
 
-// Q4_0: fp16 scale, then byte j holds element j (low nibble) and j+16 (high nibble).
-std::vector<std::uint8_t> q4_0_block(float d, const std::vector<std::uint8_t>& nibbles) {
-  ByteSink s;
-  s.put<std::uint16_t>(float_to_fp16(d));
-  for (int j = 0; j < 16; ++j) s.put<std::uint8_t>(static_cast<std::uint8_t>(nibbles[j] | (nibbles[j + 16] << 4)));
-  return s.bytes;
-}
-
-// Q4_K: d, dmin, 8 six-bit (scale, min) pairs packed in 12 bytes, 256 nibbles where chunk c
-// of 64 elements takes the low then the high nibbles of bytes 32c..32c+31.
-std::vector<std::uint8_t> q4_k_block(float d, float dmin, const std::array<std::uint8_t, 8>& sc,
-                                     const std::array<std::uint8_t, 8>& mn, const std::vector<std::uint8_t>& q) {
-  ByteSink s;
-  s.put<std::uint16_t>(float_to_fp16(d));
-  s.put<std::uint16_t>(float_to_fp16(dmin));
-  std::array<std::uint8_t, 12> packed{};
-  for (int j = 0; j < 4; ++j) {
-    packed[j] = sc[j];
-    packed[j + 4] = mn[j];
-  }
-  for (int j = 4; j < 8; ++j) {
-    packed[j + 4] = static_cast<std::uint8_t>((sc[j] & 0x0f) | ((mn[j] & 0x0f) << 4));
-    packed[j - 4] = static_cast<std::uint8_t>(packed[j - 4] | ((sc[j] >> 4) << 6));
-    packed[j] = static_cast<std::uint8_t>(packed[j] | ((mn[j] >> 4) << 6));
-  }
-  for (std::uint8_t b : packed) s.put<std::uint8_t>(b);
-  for (int c = 0; c < 4; ++c) {
-    for (int l = 0; l < 32; ++l) {
-      s.put<std::uint8_t>(static_cast<std::uint8_t>(q[64 * c + l] | (q[64 * c + 32 + l] << 4)));
-    }
-  }
-  return s.bytes;
-}
-
 template <class T> std::vector<T> pattern(std::size_t n, int modulo, int shift) {
   std::vector<T> v(n);
   for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<T>(static_cast<int>((i * 7 + 3) % modulo) + shift);
   return v;
 }
 
+constexpr std::array kQuantisedTypes{GgmlType::Q4_0, GgmlType::Q4_1, GgmlType::Q5_0, GgmlType::Q5_1,
+                                    GgmlType::IQ4_NL, GgmlType::Q2_K, GgmlType::Q3_K, GgmlType::Q4_K,
+                                    GgmlType::Q5_K, GgmlType::Q6_K};
+
+// Block b of a test tensor of `type`; its weights appended to `values`. The scales are powers
+// of two and the levels small integers, so d·scale·q − dmin·min is exact in float.
+std::vector<std::uint8_t> pack_block(GgmlType type, int b, std::vector<float>& values) {
+  const float d = b % 2 == 0 ? 0.5f : -0.0625f * static_cast<float>(b);
+  const float dmin = b % 2 == 0 ? 0.25f : 2.0f;
+  const auto levels = [&](int modulo, int shift) { return pattern<int>(256, modulo, shift + b); };
+  // Each level of the range at least once per block, shifted so the block's edges vary too.
+  const auto wrap = [&](int modulo, int low) {
+    std::vector<int> q = levels(modulo, 0);
+    for (int& x : q) x = (x % modulo) + low;
+    return q;
+  };
+  std::array<int, 16> s16{};
+  std::array<int, 16> m16{};
+  std::array<int, 8> s8{};
+  std::array<int, 8> m8{};
+  switch (type) {
+    case GgmlType::Q4_0: return test::pack_q4_q5(false, false, d, 0.0f, wrap(16, 0), values);
+    case GgmlType::Q4_1: return test::pack_q4_q5(true, false, d, -dmin * 3.0f, wrap(16, 0), values);
+    case GgmlType::Q5_0: return test::pack_q4_q5(false, true, d, 0.0f, wrap(32, 0), values);
+    case GgmlType::Q5_1: return test::pack_q4_q5(true, true, d, dmin, wrap(32, 0), values);
+    case GgmlType::IQ4_NL: return test::pack_iq4_nl(d, wrap(16, 0), values);
+    case GgmlType::Q2_K:
+      for (int i = 0; i < 16; ++i) {
+        s16[static_cast<std::size_t>(i)] = (i * 5 + b) % 16;
+        m16[static_cast<std::size_t>(i)] = (i * 3 + 7 * b) % 16;
+      }
+      return test::pack_q2_k(d, dmin, s16, m16, wrap(4, 0), values);
+    case GgmlType::Q3_K:
+      for (int i = 0; i < 16; ++i) s16[static_cast<std::size_t>(i)] = (i * 13 + 11 * b) % 64 - 32;
+      return test::pack_q3_k(d, s16, wrap(8, -4), values);
+    case GgmlType::Q4_K:
+    case GgmlType::Q5_K:
+      // Values above 15 exercise the high bits split across bytes.
+      s8 = {1, 63, 7, 16, 33, 48, 15, 60 + b};
+      m8 = {0, 5, 62, 17, 31, 63, 32, b};
+      return test::pack_q4_q5_k(type == GgmlType::Q5_K, d, dmin, s8, m8,
+                                wrap(type == GgmlType::Q5_K ? 32 : 16, 0), values);
+    case GgmlType::Q6_K:
+      for (int i = 0; i < 16; ++i) s16[static_cast<std::size_t>(i)] = (i * 37 + 19 * b) % 256 - 128;
+      return test::pack_q6_k(d, s16, wrap(64, -32), values);
+    default: throw std::logic_error("no test block for this type");
+  }
+}
+
 struct QuantisedFile {
   std::vector<std::uint8_t> bytes;
-  std::vector<float> f32, f16, bf16, q8_0, q4_0, q4_k;
+  std::vector<float> f32, f16, bf16, q8_0;
+  std::map<GgmlType, std::vector<float>> quantised;
 };
 
 // Two rows of each type, so row access is tested at a non-zero offset.
@@ -127,35 +147,21 @@ QuantisedFile build_file() {
   }
   w.add_tensor("q8_0", {64, 2}, GgmlType::Q8_0, q8);
 
-  std::vector<std::uint8_t> q4;
-  for (int b = 0; b < 2; ++b) {
-    const float d = b == 0 ? 2.0f : -0.25f;
-    const auto nib = pattern<std::uint8_t>(32, 16, 0);
-    for (std::uint8_t n : nib) out.q4_0.push_back(d * static_cast<float>(n - 8));
-    const auto block = q4_0_block(d, nib);
-    q4.insert(q4.end(), block.begin(), block.end());
-  }
-  w.add_tensor("q4_0", {32, 2}, GgmlType::Q4_0, q4);
-
-  std::vector<std::uint8_t> q4k;
-  for (int b = 0; b < 2; ++b) {
-    const float d = b == 0 ? 0.5f : 0.0625f;
-    const float dmin = b == 0 ? 0.25f : 1.0f;
-    // Values above 15 exercise the high bits split across bytes.
-    const std::array<std::uint8_t, 8> sc{1, 63, 7, 16, 33, 48, 15, static_cast<std::uint8_t>(b + 60)};
-    const std::array<std::uint8_t, 8> mn{0, 5, 62, 17, 31, 63, 32, static_cast<std::uint8_t>(b)};
-    const auto q = pattern<std::uint8_t>(256, 16, 0);
-    for (int i = 0; i < 256; ++i) {
-      const int sub = i / 32;
-      out.q4_k.push_back(d * static_cast<float>(sc[sub]) * static_cast<float>(q[i]) -
-                         dmin * static_cast<float>(mn[sub]));
+  // Every quantised type: two rows of whole blocks, the parts varied per block and chosen so
+  // that each weight is exact in float.
+  for (const GgmlType type : kQuantisedTypes) {
+    const bool k_quant = ggml_type_traits(type).block_size == 256;
+    std::vector<std::uint8_t> data;
+    std::vector<float>& values = out.quantised[type];
+    for (int b = 0; b < (k_quant ? 2 : 4); ++b) {
+      const auto block = pack_block(type, b, values);
+      EXPECT_EQ(block.size(), ggml_type_traits(type).bytes_per_block) << ggml_type_name(type);
+      data.insert(data.end(), block.begin(), block.end());
     }
-    const auto block = q4_k_block(d, dmin, sc, mn, q);
-    q4k.insert(q4k.end(), block.begin(), block.end());
+    w.add_tensor(std::string(ggml_type_name(type)), {k_quant ? 256u : 64u, 2}, type, data);
   }
-  w.add_tensor("q4_K", {256, 2}, GgmlType::Q4_K, q4k);
 
-  w.add_tensor("q6_K", {256}, GgmlType::Q6_K, std::vector<std::uint8_t>(210, 0));
+  w.add_tensor("iq2_xxs", {256}, GgmlType::IQ2_XXS, std::vector<std::uint8_t>(66, 0));
   out.bytes = w.bytes();
   return out;
 }
@@ -171,8 +177,10 @@ void expect_exact(const std::vector<float>& got, const std::vector<float>& want,
 TEST(Dequantize, EveryTypeExactlyWholeAndByRow) {
   const QuantisedFile q = build_file();
   const GgufFile f = GgufFile::from_bytes(test::as_span(q.bytes), "q.gguf");
-  const std::vector<std::pair<std::string, const std::vector<float>*>> cases{
-      {"f32", &q.f32}, {"f16", &q.f16}, {"bf16", &q.bf16}, {"q8_0", &q.q8_0}, {"q4_0", &q.q4_0}, {"q4_K", &q.q4_k}};
+  std::vector<std::pair<std::string, const std::vector<float>*>> cases{
+      {"f32", &q.f32}, {"f16", &q.f16}, {"bf16", &q.bf16}, {"q8_0", &q.q8_0}};
+  for (const auto& [type, values] : q.quantised) cases.emplace_back(std::string(ggml_type_name(type)), &values);
+  EXPECT_EQ(cases.size(), dequantizable_types().size());
   for (const auto& [name, want] : cases) {
     const GgufTensor& t = f.tensor(name);
     EXPECT_EQ(ggml_type_name(t.type), name);
@@ -185,12 +193,13 @@ TEST(Dequantize, EveryTypeExactlyWholeAndByRow) {
 
 TEST(Dequantize, Q4_KMinimumAndScaleExtremes) {
   // All nibbles 15, scale 63, min 63: the largest and smallest reachable values.
-  const std::array<std::uint8_t, 8> all63{63, 63, 63, 63, 63, 63, 63, 63};
-  const auto top = q4_k_block(1.0f, 1.0f, all63, all63, std::vector<std::uint8_t>(256, 15));
+  const std::array<int, 8> all63{63, 63, 63, 63, 63, 63, 63, 63};
+  std::vector<float> values;
+  const auto top = test::pack_q4_q5_k(false, 1.0f, 1.0f, all63, all63, std::vector<int>(256, 15), values);
   std::vector<float> out(256);
   dequantize(GgmlType::Q4_K, std::as_bytes(std::span(top)), out);
   for (float x : out) EXPECT_EQ(x, 63.0f * 15.0f - 63.0f);
-  const auto bottom = q4_k_block(1.0f, 1.0f, all63, all63, std::vector<std::uint8_t>(256, 0));
+  const auto bottom = test::pack_q4_q5_k(false, 1.0f, 1.0f, all63, all63, std::vector<int>(256, 0), values);
   dequantize(GgmlType::Q4_K, std::as_bytes(std::span(bottom)), out);
   for (float x : out) EXPECT_EQ(x, -63.0f);
 }
@@ -198,11 +207,12 @@ TEST(Dequantize, Q4_KMinimumAndScaleExtremes) {
 TEST(Dequantize, UnsupportedTypeListsSupportedOnes) {
   const QuantisedFile q = build_file();
   const GgufFile f = GgufFile::from_bytes(test::as_span(q.bytes), "q.gguf");
-  const GgufTensor& t = f.tensor("q6_K");
+  const GgufTensor& t = f.tensor("iq2_xxs");
   EXPECT_FALSE(can_dequantize(t.type));
   EXPECT_THAT([&] { dequantize(t); },
               ::testing::ThrowsMessage<GgufError>(HasSubstr(
-                  "tensor 'q6_K': cannot dequantise tensor type q6_K (supported: f32, f16, bf16, q8_0, q4_0, q4_K)")));
+                  "tensor 'iq2_xxs': cannot dequantise tensor type iq2_xxs (supported: f32, f16, bf16, q8_0, q4_0, "
+                  "q4_1, q5_0, q5_1, iq4_nl, q2_K, q3_K, q4_K, q5_K, q6_K)")));
   EXPECT_THROW(dequantize_row(t, 0), GgufError);
 }
 

@@ -176,6 +176,26 @@ TEST(GgufRefusal, BadTensorShapes) {
   EXPECT_THAT(refusal(partial_block.bytes()), HasSubstr("row length 48 is not a multiple of q8_0's block size 32"));
 }
 
+TEST(GgufRefusal, OverlappingTensorData) {
+  GgufWriter same;
+  same.add_tensor("a", {8}, GgmlType::F32, std::vector<std::uint8_t>(32, 0));
+  same.add_tensor("b", {8}, GgmlType::F32, std::vector<std::uint8_t>(32, 0), 0);
+  EXPECT_THAT(refusal(same.bytes()), HasSubstr("tensor 'b' at byte 57: data [0, +32) overlaps tensor 'a' at [0, +32)"));
+
+  // The later offset in the file overlaps the tail of the earlier, whatever order the infos have.
+  GgufWriter tail;
+  tail.add_tensor("late", {8}, GgmlType::F32, std::vector<std::uint8_t>(32, 0), 32);
+  tail.add_tensor("early", {16}, GgmlType::F32, std::vector<std::uint8_t>(64, 0), 0);
+  EXPECT_THAT(refusal(tail.bytes()), HasSubstr("tensor 'late' at byte 24: data [32, +32) overlaps tensor 'early' at [0, +64)"));
+
+  // Adjacent data and empty tensors share no bytes.
+  GgufWriter adjacent;
+  adjacent.add_tensor("a", {8}, GgmlType::F32, std::vector<std::uint8_t>(32, 0));
+  adjacent.add_tensor("b", {8}, GgmlType::F32, std::vector<std::uint8_t>(32, 0));
+  adjacent.add_tensor("empty", {0}, GgmlType::F32, {}, 0);
+  EXPECT_NO_THROW(parse(adjacent.bytes()));
+}
+
 TEST(GgufRefusal, DuplicatesAndBadAlignment) {
   GgufWriter keys;
   keys.add<std::uint8_t>("a", 1);

@@ -4,7 +4,9 @@
 //   make_random_gguf --arch llama --type q8_0 --vocab ggml-vocab-llama-spm.gguf --out m.gguf
 //
 // Exits 0 on success, 2 on a usage error, 1 on any other failure, with one line on stderr.
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -17,7 +19,9 @@
 namespace {
 
 constexpr const char* kHelp =
-    "usage: make_random_gguf --arch llama|qwen2 --type f32|q8_0 --out FILE [options]\n"
+    "usage: make_random_gguf --arch llama|qwen2 --type TYPE --out FILE [options]\n"
+    "  --type TYPE       of the matrices: f32, q8_0, q4_0, q4_1, q5_0, q5_1, iq4_nl, q2_K, q3_K,\n"
+    "                    q4_K, q5_K, q6_K\n"
     "  --vocab FILE      copy the tokenizer (every tokenizer.* key) of this GGUF file; without it\n"
     "                    the model has --vocab-size tokens and no tokenizer\n"
     "  --vocab-size N    tokens without --vocab (default 256)\n"
@@ -32,7 +36,7 @@ constexpr const char* kHelp =
     "  --untied          a separate output matrix (default: tied to token_embd)\n"
     "  --qkv-bias        Q/K/V biases for llama too (qwen2 always has them)\n"
     "  --seed S          random seed (default 1)\n"
-    "Matrices are f32 or q8_0 (rows of --embd and --ff must then be multiples of 32).\n";
+    "Rows of --embd and --ff must be whole blocks: multiples of 32, or of 256 for the K-quants.\n";
 
 int run(const std::vector<std::string>& words) {
   using saycan::cli::UsageError;
@@ -47,9 +51,15 @@ int run(const std::vector<std::string>& words) {
   saycan::lm::test::RandomModelSpec spec;
   spec.architecture = args.value_or("arch", "");
   if (spec.architecture != "llama" && spec.architecture != "qwen2") throw UsageError("--arch must be llama or qwen2");
+  using saycan::lm::GgmlType;
   const std::string type = args.value_or("type", "");
-  if (type != "f32" && type != "q8_0") throw UsageError("--type must be f32 or q8_0");
-  spec.type = type == "f32" ? saycan::lm::GgmlType::F32 : saycan::lm::GgmlType::Q8_0;
+  constexpr GgmlType kTypes[] = {GgmlType::F32,  GgmlType::Q8_0,   GgmlType::Q4_0, GgmlType::Q4_1,
+                                 GgmlType::Q5_0, GgmlType::Q5_1,   GgmlType::IQ4_NL, GgmlType::Q2_K,
+                                 GgmlType::Q3_K, GgmlType::Q4_K,   GgmlType::Q5_K, GgmlType::Q6_K};
+  const auto* chosen = std::find_if(std::begin(kTypes), std::end(kTypes),
+                                    [&](GgmlType t) { return saycan::lm::ggml_type_name(t) == type; });
+  if (chosen == std::end(kTypes)) throw UsageError("--type '" + type + "' is not one of the matrix types (see --help)");
+  spec.type = *chosen;
   const std::optional<std::string> out = args.value("out");
   if (!out) throw UsageError("--out FILE is required");
   constexpr long long kMax = 1 << 20;
@@ -69,8 +79,9 @@ int run(const std::vector<std::string>& words) {
     throw UsageError("--heads must divide --embd into heads of an even size");
   }
   if (spec.n_head % spec.n_head_kv != 0) throw UsageError("--kv-heads must divide --heads");
-  if (spec.type == saycan::lm::GgmlType::Q8_0 && (spec.n_embd % 32 != 0 || spec.n_ff % 32 != 0)) {
-    throw UsageError("q8_0 needs --embd and --ff to be multiples of 32");
+  if (const std::size_t block = saycan::lm::ggml_type_traits(spec.type).block_size;
+      spec.n_embd % block != 0 || spec.n_ff % block != 0) {
+    throw UsageError(type + " needs --embd and --ff to be multiples of " + std::to_string(block));
   }
 
   std::optional<saycan::lm::GgufFile> vocab;

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "block_packing.hpp"
 #include "gguf_writer.hpp"
 #include "lm/ggml_type.hpp"
 #include "lm/gguf_file.hpp"
@@ -31,7 +32,8 @@ namespace saycan::lm::test {
 
 struct RandomModelSpec {
   std::string architecture = "llama";  // "llama" (normal RoPE) or "qwen2" (NeoX RoPE, QKV biases)
-  GgmlType type = GgmlType::F32;       // of the matrices: F32 or Q8_0; norms and biases are f32
+  GgmlType type = GgmlType::F32;       // of the matrices: f32, q8_0 or a type block_packing.hpp
+                                       // quantises (rows must be whole blocks); norms and biases are f32
   std::size_t n_vocab = 256;           // unless a vocabulary file gives it
   std::size_t n_ctx = 1024;
   std::size_t n_embd = 64;
@@ -109,6 +111,31 @@ inline std::vector<std::uint8_t> q8_0_bytes(std::vector<float>& values) {
   return bytes;
 }
 
+inline std::vector<std::uint8_t> matrix_bytes(GgmlType type, std::vector<float>& values) {
+  if (type == GgmlType::F32) return f32_bytes(values);
+  if (type == GgmlType::Q8_0) return q8_0_bytes(values);
+  return quantise(type, values);
+}
+
+// llama_ftype of a file whose matrices are all `type` (the presets' numbers where there is one).
+inline std::uint32_t llama_file_type(GgmlType type) {
+  switch (type) {
+    case GgmlType::F32: return 0;
+    case GgmlType::Q4_0: return 2;
+    case GgmlType::Q4_1: return 3;
+    case GgmlType::Q8_0: return 7;
+    case GgmlType::Q5_0: return 8;
+    case GgmlType::Q5_1: return 9;
+    case GgmlType::Q2_K: return 10;
+    case GgmlType::Q3_K: return 12;  // Q3_K_M
+    case GgmlType::Q4_K: return 15;  // Q4_K_M
+    case GgmlType::Q5_K: return 17;  // Q5_K_M
+    case GgmlType::Q6_K: return 18;
+    case GgmlType::IQ4_NL: return 25;
+    default: throw std::invalid_argument("random model: no file type for " + std::string(ggml_type_name(type)));
+  }
+}
+
 // convert_hf_to_gguf.py's LlamaModel.permute: within each head, HF's rows (i, i + head_dim/2)
 // become the adjacent rows (2i, 2i + 1) that llama.cpp's normal RoPE rotates together.
 inline std::vector<float> permute_for_llama_rope(const std::vector<float>& hf, std::size_t n_head, std::size_t row) {
@@ -132,9 +159,6 @@ inline RandomModel make_random_model(RandomModelSpec spec) {
   using namespace random_model_detail;
   if (spec.architecture != "llama" && spec.architecture != "qwen2") {
     throw std::invalid_argument("random model: architecture '" + spec.architecture + "' (llama or qwen2)");
-  }
-  if (spec.type != GgmlType::F32 && spec.type != GgmlType::Q8_0) {
-    throw std::invalid_argument("random model: matrices are f32 or q8_0");
   }
   const bool llama = spec.architecture == "llama";
   if (spec.vocabulary != nullptr) spec.n_vocab = spec.vocabulary->get_raw_array("tokenizer.ggml.tokens").size;
@@ -161,7 +185,7 @@ inline RandomModel make_random_model(RandomModelSpec spec) {
     w.add<float>(arch + ".rope.scaling.factor", spec.rope_scaling_factor);
   }
   w.add<std::uint32_t>(arch + ".vocab_size", static_cast<std::uint32_t>(spec.n_vocab));
-  w.add<std::uint32_t>("general.file_type", spec.type == GgmlType::F32 ? 0 : 7);  // llama_ftype ALL_F32 / MOSTLY_Q8_0
+  w.add<std::uint32_t>("general.file_type", llama_file_type(spec.type));
   if (spec.vocabulary != nullptr) {
     for (const GgufFile::Entry& entry : spec.vocabulary->metadata()) {
       if (entry.key.starts_with("tokenizer.")) w.add_value(entry.key, entry.value);
@@ -174,10 +198,10 @@ inline RandomModel make_random_model(RandomModelSpec spec) {
                           std::size_t permute_heads) {
     std::vector<float> hf = random.values(rows * cols, 0.0f, scale);
     std::vector<float> stored = permute_heads != 0 ? permute_for_llama_rope(hf, permute_heads, cols) : hf;
-    const bool q8 = spec.type == GgmlType::Q8_0;
-    w.add_tensor(name, {cols, rows}, spec.type, q8 ? q8_0_bytes(stored) : f32_bytes(stored));
+    w.add_tensor(name, {cols, rows}, spec.type, matrix_bytes(spec.type, stored));
     stored = {};
-    if (q8) q8_0_bytes(hf);  // each row quantises alike in either order: hf now holds the file's values
+    // Each row quantises alike in either order: hf now holds the file's values.
+    if (spec.type != GgmlType::F32) matrix_bytes(spec.type, hf);
     model.weights[name] = std::move(hf);
   };
   const auto vector = [&](const std::string& name, std::size_t n, float offset, float scale,

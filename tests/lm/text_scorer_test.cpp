@@ -101,5 +101,19 @@ TEST(LanguageModel, RefusesAMissingFileNamingIt) {
   }
 }
 
+// The fuzzer's model seeds (lm/fuzz/make_model_seeds.py) must stay models that load, tokenize
+// and score, or mutations stop at the first layer that refuses them.
+TEST(FuzzSeeds, AreModelsThatLoadAndScore) {
+  for (const char* name : {"seed_llama_spm.gguf", "seed_qwen2_bpe.gguf"}) {
+    const LanguageModel model = LanguageModel::load(std::filesystem::path(SAYCAN_LM_FUZZ_CORPUS_DIR) / name);
+    const std::vector<std::string> candidates{" ab", " a b c"};
+    TextScorer scorer(model, candidates, {.n_ctx = 0, .threads = 1});
+    const std::vector<CandidateScore> scores = scorer.score("ab\nab");
+    ASSERT_EQ(scores.size(), 2u) << name;
+    EXPECT_LT(scores[0].sum_logprob, 0.0) << name;
+    EXPECT_GT(scores[1].tokens, scores[0].tokens) << name;
+  }
+}
+
 }  // namespace
 }  // namespace saycan::lm

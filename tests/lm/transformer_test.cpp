@@ -1,5 +1,5 @@
 // The forward pass against the plain Hugging Face-style reference, on random models of both
-// architectures, both matrix types, tied and separate outputs, MHA, GQA and MQA, with and
+// architectures, every matrix type, tied and separate outputs, MHA, GQA and MQA, with and
 // without RoPE scaling; and the refusals of models the engine cannot run.
 #include "lm/transformer.hpp"
 
@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,19 @@ std::vector<Variant> variants() {
   qwen_scaled.rope_scaling_factor = 2.0f;
   qwen_scaled.rope_freq_base = 1000000.0f;
   v.push_back({"qwen2_rope_scaling", qwen_scaled});
+  // Every other type the engine dequantises, on rows of 256 so the K-quants fit, the two
+  // architectures taking turns.
+  const std::pair<const char*, GgmlType> quantised[] = {
+      {"llama_q4_0", GgmlType::Q4_0}, {"qwen2_q4_1", GgmlType::Q4_1},     {"llama_q5_0", GgmlType::Q5_0},
+      {"qwen2_q5_1", GgmlType::Q5_1}, {"llama_iq4_nl", GgmlType::IQ4_NL}, {"qwen2_q2_K", GgmlType::Q2_K},
+      {"llama_q3_K", GgmlType::Q3_K}, {"qwen2_q4_K", GgmlType::Q4_K},     {"llama_q5_K", GgmlType::Q5_K},
+      {"qwen2_q6_K", GgmlType::Q6_K}};
+  for (const auto& [name, type] : quantised) {
+    RandomModelSpec spec = spec_of(name[0] == 'l' ? "llama" : "qwen2", type, name[0] == 'q', 2);
+    spec.n_embd = 256;
+    spec.n_ff = 256;
+    v.push_back({name, spec});
+  }
   return v;
 }
 
@@ -273,13 +287,68 @@ TEST(TransformerRefuses, ATensorTypeItCannotDequantiseListingTheSupported) {
     w.add_tensor("blk.0.ffn_gate.weight", {64, 96}, GgmlType::F64, std::vector<std::uint8_t>(64 * 96 * 8));
   }));
   EXPECT_EQ(matrix, "edited.gguf: tensor 'blk.0.ffn_gate.weight': type f64 is not supported (supported: f32, f16, "
-                    "bf16, q8_0, q4_0, q4_K)");
+                    "bf16, q8_0, q4_0, q4_1, q5_0, q5_1, iq4_nl, q2_K, q3_K, q4_K, q5_K, q6_K)");
   const std::string norm = load_error(kKeepKeys, replace_tensor("blk.0.ffn_norm.weight", [](test::GgufWriter& w) {
     w.add_tensor("blk.0.ffn_norm.weight", {64}, GgmlType::I32, std::vector<std::uint8_t>(64 * 4));
   }));
-  EXPECT_THAT(norm, HasSubstr("edited.gguf: "));
-  EXPECT_THAT(norm, HasSubstr("'blk.0.ffn_norm.weight'"));
-  EXPECT_THAT(norm, HasSubstr("(supported: f32, f16, bf16, q8_0, q4_0, q4_K)"));
+  EXPECT_EQ(norm, "edited.gguf: tensor 'blk.0.ffn_norm.weight' has type i32, a vector must be f32, f16 or bf16");
+}
+
+// A norm, bias or frequency factor quantised is not what any converter writes.
+TEST(TransformerRefuses, AQuantisedVector) {
+  RandomModelSpec spec;
+  spec.architecture = "qwen2";
+  const std::string bias = load_error(kKeepKeys, replace_tensor("blk.0.attn_q.bias", [](test::GgufWriter& w) {
+    w.add_tensor("blk.0.attn_q.bias", {64}, GgmlType::Q8_0, std::vector<std::uint8_t>(2 * 34));
+  }), spec);
+  EXPECT_EQ(bias, "edited.gguf: tensor 'blk.0.attn_q.bias' has type q8_0, a vector must be f32, f16 or bf16");
+}
+
+TEST(TransformerRefuses, FrequencyFactorsThatAreNotPositive) {
+  RandomModelSpec spec;
+  spec.rope_freqs = true;
+  for (const float bad : {0.0f, -1.0f, std::numeric_limits<float>::infinity()}) {
+    const std::string error = load_error(kKeepKeys, replace_tensor("rope_freqs.weight", [&](test::GgufWriter& w) {
+      std::vector<float> factors(8, 1.0f);
+      factors[5] = bad;
+      const auto* p = reinterpret_cast<const std::uint8_t*>(factors.data());
+      w.add_tensor("rope_freqs.weight", {8}, GgmlType::F32, std::vector<std::uint8_t>(p, p + 32));
+    }), spec);
+    EXPECT_THAT(error, HasSubstr("edited.gguf: tensor 'rope_freqs.weight' element 5 is "));
+    EXPECT_THAT(error, HasSubstr("a frequency factor must be positive and finite"));
+  }
+}
+
+// Counts a hostile header inflates are refused before anything is sized by them.
+TEST(TransformerRefuses, CountsTheTensorsCannotBack) {
+  const auto with_u32 = [](const std::string& key, std::uint32_t value) {
+    return load_error(replace_key(key, [=](test::GgufWriter& w) { w.add<std::uint32_t>(key, value); }), kKeepTensors);
+  };
+  EXPECT_EQ(with_u32("llama.block_count", 5'000'000),
+            "edited.gguf: llama.block_count: 5000000 blocks, but the file has tensors for 2 (blk.0 to blk.1)");
+  EXPECT_EQ(with_u32("llama.block_count", 0xffffffffu),
+            "edited.gguf: llama.block_count: 4294967295 is more than a 32-bit count can hold");
+  EXPECT_EQ(with_u32("llama.attention.head_count", 0x40000000u),
+            "edited.gguf: llama.attention.head_count: 1073741824 heads do not divide embedding_length 64");
+  EXPECT_EQ(with_u32("llama.feed_forward_length", 0x7fffffffu),
+            "edited.gguf: tensor 'blk.0.ffn_gate.weight' has shape [64, 96], expected [64, 2147483647]");
+  EXPECT_EQ(with_u32("llama.context_length", 0x80000000u),
+            "edited.gguf: llama.context_length: 2147483648 is more than a 32-bit count can hold");
+
+  // A key length whose product with the head count would wrap 64 bits, were counts unbounded.
+  const std::string key_length = load_error(replace_key("llama.attention.head_count", [](test::GgufWriter& w) {
+    w.add<std::uint64_t>("llama.attention.head_count", 1ull << 62);
+    w.add<std::uint32_t>("llama.attention.key_length", 4);
+  }), kKeepTensors);
+  EXPECT_EQ(key_length, "edited.gguf: llama.attention.head_count: 4611686018427387904 is more than a 32-bit count can hold");
+
+  // Block names with indices far past the tensor count back no blocks.
+  const std::string far = load_error(replace_key("llama.block_count", [](test::GgufWriter& w) {
+    w.add<std::uint32_t>("llama.block_count", 4'000'000);
+  }), replace_tensor("blk.1.ffn_up.weight", [](test::GgufWriter& w) {
+    w.add_tensor("blk.3999999.ffn_up.weight", {64, 96}, GgmlType::F32, std::vector<std::uint8_t>(64 * 96 * 4));
+  }));
+  EXPECT_EQ(far, "edited.gguf: llama.block_count: 4000000 blocks, but the file has tensors for 2 (blk.0 to blk.1)");
 }
 
 TEST(TransformerRefuses, AMissingHyperparameter) {
@@ -299,7 +368,8 @@ TEST(TransformerRefuses, InconsistentHyperparameters) {
             "edited.gguf: llama.rope.dimension_count: differs from the head size 16 (partial rotary embeddings "
             "are not supported)");
   EXPECT_EQ(with_u32("llama.block_count", 0), "edited.gguf: llama.block_count: must be positive, is 0");
-  EXPECT_EQ(with_u32("llama.block_count", 3), "edited.gguf: tensor 'blk.2.attn_norm.weight' not found");
+  EXPECT_EQ(with_u32("llama.block_count", 3),
+            "edited.gguf: llama.block_count: 3 blocks, but the file has tensors for 2 (blk.0 to blk.1)");
   EXPECT_EQ(with_u32("llama.vocab_size", 300),
             "edited.gguf: tensor 'token_embd.weight' has shape [64, 256], expected [64, 300]");
 }

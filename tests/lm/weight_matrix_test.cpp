@@ -27,9 +27,6 @@ std::vector<std::uint8_t> random_bytes(GgmlType type, std::size_t rows, std::siz
     bytes.push_back(static_cast<std::uint8_t>(v & 0xff));
     bytes.push_back(static_cast<std::uint8_t>(v >> 8));
   };
-  const auto put_random = [&](std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) bytes.push_back(static_cast<std::uint8_t>((random.uniform() + 1.0f) * 128.0f));
-  };
   switch (type) {
     case GgmlType::F32: return test::random_model_detail::f32_bytes(values);
     case GgmlType::F16:
@@ -39,20 +36,7 @@ std::vector<std::uint8_t> random_bytes(GgmlType type, std::size_t rows, std::siz
       for (float v : values) put16(float_to_bf16(v));
       return bytes;
     case GgmlType::Q8_0: return test::random_model_detail::q8_0_bytes(values);
-    case GgmlType::Q4_0:
-      for (std::size_t b = 0; b < values.size() / kQK4_0; ++b) {
-        put16(float_to_fp16(0.1f + 0.05f * random.uniform()));
-        put_random(16);
-      }
-      return bytes;
-    case GgmlType::Q4_K:
-      for (std::size_t b = 0; b < values.size() / kQK_K; ++b) {
-        put16(float_to_fp16(0.01f + 0.005f * random.uniform()));
-        put16(float_to_fp16(0.01f + 0.005f * random.uniform()));
-        put_random(12 + 128);
-      }
-      return bytes;
-    default: ADD_FAILURE() << "no random bytes for " << ggml_type_name(type); return bytes;
+    default: return test::quantise(type, values);
   }
 }
 
@@ -104,8 +88,7 @@ TEST_P(WeightMatrixType, ProductsEqualThePlainProductOfTheDequantisedMatrix) {
 }
 
 INSTANTIATE_TEST_SUITE_P(WeightMatrix, WeightMatrixType,
-                         ::testing::Values(GgmlType::F32, GgmlType::F16, GgmlType::BF16, GgmlType::Q8_0,
-                                           GgmlType::Q4_0, GgmlType::Q4_K),
+                         ::testing::ValuesIn(dequantizable_types().begin(), dequantizable_types().end()),
                          [](const auto& info) { return std::string(ggml_type_name(info.param)); });
 
 TEST(WeightMatrix, RefusesRowsThatAreNotWholeBlocks) {
