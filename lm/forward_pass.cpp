@@ -177,6 +177,11 @@ void ForwardPass::run_chunk(const Batch& batch, std::size_t begin, std::size_t e
     l.q.apply(xb_.data(), n, q_.data(), pool_);
     l.k.apply(xb_.data(), n, k, pool_);
     l.v.apply(xb_.data(), n, v, pool_);
+    // Qwen3: q_h = rms_norm(q_h) ⊙ q_norm, k_g = rms_norm(k_g) ⊙ k_norm, head by head
+    if (!l.q_norm.empty()) {
+      rms_norm(q_.data(), l.q_norm, c.rms_norm_eps, n * c.n_head, q_.data());
+      rms_norm(k, l.k_norm, c.rms_norm_eps, n * c.n_head_kv, k);
+    }
     // RoPE on q and k, each token at its own position
     for (std::size_t i = 0; i < n; ++i) {
       rope(&q_[i * dq], c.n_head, hd, c.rope_layout, &rope_[i * hd]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -10,11 +11,34 @@
 
 namespace saycan::lm {
 
+namespace {
+
+struct ArchitectureEntry {
+  Architecture architecture;
+  std::string_view name;
+  RopeLayout rope_layout;
+};
+
+constexpr ArchitectureEntry kArchitectures[] = {
+    {Architecture::llama, "llama", RopeLayout::normal},
+    {Architecture::qwen2, "qwen2", RopeLayout::neox},
+    {Architecture::qwen3, "qwen3", RopeLayout::neox},
+};
+
+}  // namespace
+
 std::string_view architecture_name(Architecture architecture) {
-  return architecture == Architecture::llama ? "llama" : "qwen2";
+  for (const ArchitectureEntry& entry : kArchitectures) {
+    if (entry.architecture == architecture) return entry.name;
+  }
+  return "unknown";
 }
 
-std::string supported_architecture_names() { return "llama, qwen2"; }
+std::string supported_architecture_names() {
+  std::string names;
+  for (const ArchitectureEntry& entry : kArchitectures) names += (names.empty() ? "" : ", ") + std::string(entry.name);
+  return names;
+}
 
 namespace {
 
@@ -82,12 +106,11 @@ std::size_t blocks_present(const GgufFile& file) {
 ModelConfig ModelConfig::from_gguf(const GgufFile& file) {
   const std::string_view arch = file.get<std::string_view>("general.architecture");
   ModelConfig c;
-  if (arch == "llama") {
-    c.architecture = Architecture::llama;
-    c.rope_layout = RopeLayout::normal;
-  } else if (arch == "qwen2") {
-    c.architecture = Architecture::qwen2;
-    c.rope_layout = RopeLayout::neox;
+  const auto* entry = std::find_if(std::begin(kArchitectures), std::end(kArchitectures),
+                                   [&](const ArchitectureEntry& e) { return e.name == arch; });
+  if (entry != std::end(kArchitectures)) {
+    c.architecture = entry->architecture;
+    c.rope_layout = entry->rope_layout;
   } else {
     throw LmError(file.source() + ": general.architecture: '" + std::string(arch) +
                   "' is not supported (supported: " + supported_architecture_names() + ")");

@@ -10,15 +10,15 @@
 
 namespace saycan::lm {
 
-enum class Architecture { llama, qwen2 };
+enum class Architecture { llama, qwen2, qwen3 };
 
 // Which elements of a head RoPE rotates together: (2i, 2i+1) in the normal layout,
 // (i, i + head_dim/2) in the NeoX one. llama.cpp uses the normal layout for llama, whose
-// GGUF Q and K weights are stored permuted to suit it, and NeoX for qwen2.
+// GGUF Q and K weights are stored permuted to suit it, and NeoX for qwen2 and qwen3.
 enum class RopeLayout { normal, neox };
 
 std::string_view architecture_name(Architecture architecture);
-std::string supported_architecture_names();  // "llama, qwen2"
+std::string supported_architecture_names();  // "llama, qwen2, qwen3"
 
 struct ModelConfig {
   Architecture architecture = Architecture::llama;

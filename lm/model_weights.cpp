@@ -91,6 +91,11 @@ ModelWeights ModelWeights::from_gguf(const GgufFile& file, const ModelConfig& c)
     l.q = r.linear(blk + "attn_q", c.n_embd, c.n_embd_q());
     l.k = r.linear(blk + "attn_k", c.n_embd, c.n_embd_kv());
     l.v = r.linear(blk + "attn_v", c.n_embd, c.n_embd_kv());
+    // Qwen3 normalises each head of Q and K before RoPE; the others have no such weights.
+    if (c.architecture == Architecture::qwen3) {
+      l.q_norm = r.vector(blk + "attn_q_norm.weight", c.head_dim);
+      l.k_norm = r.vector(blk + "attn_k_norm.weight", c.head_dim);
+    }
     l.o = r.linear(blk + "attn_output", c.n_embd_q(), c.n_embd);
     l.ffn_norm = r.vector(blk + "ffn_norm.weight", c.n_embd);
     l.gate = r.linear(blk + "ffn_gate", c.n_embd, c.n_ff);

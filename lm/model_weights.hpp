@@ -1,5 +1,5 @@
 #pragma once
-// A Llama/Qwen2 transformer's weights, found by llama.cpp's standard GGUF tensor names and
+// A Llama/Qwen2/Qwen3 transformer's weights, found by llama.cpp's standard GGUF tensor names and
 // checked against the hyperparameters. Matrices view the mapped file; norms and biases are
 // small and held as floats.
 #include <cstddef>
@@ -25,6 +25,8 @@ struct LayerWeights {
   Linear q;                      // blk.N.attn_q        n_embd → n_embd_q   (+ .bias, Qwen2)
   Linear k;                      // blk.N.attn_k        n_embd → n_embd_kv  (+ .bias, Qwen2)
   Linear v;                      // blk.N.attn_v        n_embd → n_embd_kv  (+ .bias, Qwen2)
+  std::vector<float> q_norm;     // blk.N.attn_q_norm   [head_dim] RMSNorm of each query head (Qwen3), or empty
+  std::vector<float> k_norm;     // blk.N.attn_k_norm   [head_dim] and of each key head
   Linear o;                      // blk.N.attn_output   n_embd_q → n_embd
   std::vector<float> ffn_norm;   // blk.N.ffn_norm      [n_embd]
   Linear gate;                   // blk.N.ffn_gate      n_embd → n_ff

@@ -1,4 +1,4 @@
-// make_random_gguf: writes a small Llama- or Qwen2-layout GGUF model with random weights (see
+// make_random_gguf: writes a small Llama-, Qwen2- or Qwen3-layout GGUF model with random weights (see
 // random_model.hpp), for holding our engine against llama.cpp on the same file.
 //
 //   make_random_gguf --arch llama --type q8_0 --vocab ggml-vocab-llama-spm.gguf --out m.gguf
@@ -19,7 +19,7 @@
 namespace {
 
 constexpr const char* kHelp =
-    "usage: make_random_gguf --arch llama|qwen2 --type TYPE --out FILE [options]\n"
+    "usage: make_random_gguf --arch llama|qwen2|qwen3 --type TYPE --out FILE [options]\n"
     "  --type TYPE       of the matrices: f32, q8_0, q4_0, q4_1, q5_0, q5_1, iq4_nl, q2_K, q3_K,\n"
     "                    q4_K, q5_K, q6_K\n"
     "  --vocab FILE      copy the tokenizer (every tokenizer.* key) of this GGUF file; without it\n"
@@ -34,7 +34,7 @@ constexpr const char* kHelp =
     "  --rope-base B     RoPE frequency base (default 10000)\n"
     "  --rope-scale F    linear RoPE scaling factor (default none)\n"
     "  --untied          a separate output matrix (default: tied to token_embd)\n"
-    "  --qkv-bias        Q/K/V biases for llama too (qwen2 always has them)\n"
+    "  --qkv-bias        Q/K/V biases for llama and qwen3 too (qwen2 always has them)\n"
     "  --seed S          random seed (default 1)\n"
     "Rows of --embd and --ff must be whole blocks: multiples of 32, or of 256 for the K-quants.\n";
 
@@ -50,7 +50,9 @@ int run(const std::vector<std::string>& words) {
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   saycan::lm::test::RandomModelSpec spec;
   spec.architecture = args.value_or("arch", "");
-  if (spec.architecture != "llama" && spec.architecture != "qwen2") throw UsageError("--arch must be llama or qwen2");
+  if (spec.architecture != "llama" && spec.architecture != "qwen2" && spec.architecture != "qwen3") {
+    throw UsageError("--arch must be llama, qwen2 or qwen3");
+  }
   using saycan::lm::GgmlType;
   const std::string type = args.value_or("type", "");
   constexpr GgmlType kTypes[] = {GgmlType::F32,  GgmlType::Q8_0,   GgmlType::Q4_0, GgmlType::Q4_1,

@@ -1,5 +1,5 @@
 #pragma once
-// Small Llama- and Qwen2-layout GGUF models with random weights, written as llama.cpp's
+// Small Llama-, Qwen2- and Qwen3-layout GGUF models with random weights, written as llama.cpp's
 // convert_hf_to_gguf.py writes a Hugging Face checkpoint of that shape: the standard tensor
 // names, llama's Q and K rows permuted for its interleaved RoPE, every key llama.cpp needs to
 // load the file. With a vocabulary file the model gets its tokenizer (every tokenizer.* key
@@ -31,7 +31,8 @@
 namespace saycan::lm::test {
 
 struct RandomModelSpec {
-  std::string architecture = "llama";  // "llama" (normal RoPE) or "qwen2" (NeoX RoPE, QKV biases)
+  std::string architecture = "llama";  // "llama" (normal RoPE), "qwen2" (NeoX RoPE, QKV biases) or
+                                       // "qwen3" (NeoX RoPE, Q and K heads normalised)
   GgmlType type = GgmlType::F32;       // of the matrices: f32, q8_0 or a type block_packing.hpp
                                        // quantises (rows must be whole blocks); norms and biases are f32
   std::size_t n_vocab = 256;           // unless a vocabulary file gives it
@@ -157,8 +158,8 @@ inline std::vector<float> permute_for_llama_rope(const std::vector<float>& hf, s
 
 inline RandomModel make_random_model(RandomModelSpec spec) {
   using namespace random_model_detail;
-  if (spec.architecture != "llama" && spec.architecture != "qwen2") {
-    throw std::invalid_argument("random model: architecture '" + spec.architecture + "' (llama or qwen2)");
+  if (spec.architecture != "llama" && spec.architecture != "qwen2" && spec.architecture != "qwen3") {
+    throw std::invalid_argument("random model: architecture '" + spec.architecture + "' (llama, qwen2 or qwen3)");
   }
   const bool llama = spec.architecture == "llama";
   if (spec.vocabulary != nullptr) spec.n_vocab = spec.vocabulary->get_raw_array("tokenizer.ggml.tokens").size;
@@ -221,10 +222,14 @@ inline RandomModel make_random_model(RandomModelSpec spec) {
     matrix(blk + "attn_q.weight", spec.n_embd, spec.n_embd, fan_in(spec.n_embd), llama ? spec.n_head : 0);
     matrix(blk + "attn_k.weight", n_embd_kv, spec.n_embd, fan_in(spec.n_embd), llama ? spec.n_head_kv : 0);
     matrix(blk + "attn_v.weight", n_embd_kv, spec.n_embd, fan_in(spec.n_embd), 0);
-    if (!llama || spec.qkv_bias) {
+    if (spec.architecture == "qwen2" || spec.qkv_bias) {
       vector(blk + "attn_q.bias", spec.n_embd, 0.0f, 0.2f, llama ? spec.n_head : 0);
       vector(blk + "attn_k.bias", n_embd_kv, 0.0f, 0.2f, llama ? spec.n_head_kv : 0);
       vector(blk + "attn_v.bias", n_embd_kv, 0.0f, 0.2f);
+    }
+    if (spec.architecture == "qwen3") {
+      vector(blk + "attn_q_norm.weight", head_dim, 1.0f, 0.3f);
+      vector(blk + "attn_k_norm.weight", head_dim, 1.0f, 0.3f);
     }
     matrix(blk + "attn_output.weight", spec.n_embd, spec.n_embd, fan_in(spec.n_embd), 0);
     vector(blk + "ffn_norm.weight", spec.n_embd, 1.0f, 0.2f);

@@ -1,8 +1,9 @@
 #pragma once
-// The Llama/Qwen2 forward pass written the plain way, as the Hugging Face implementation
+// The Llama/Qwen2/Qwen3 forward pass written the plain way, as the Hugging Face implementation
 // defines it: one token at a time, in double, RoPE by rotate_half on the unpermuted weights
 // that make_random_model returns. The engine, which computes from the GGUF's permuted (llama)
 // weights with llama.cpp's conventions, must agree with it.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -31,6 +32,10 @@ class ReferenceTransformer {
         std::vector<double> xn = rms_norm(x, w(blk + "attn_norm.weight"));
         std::vector<double> q = linear(blk + "attn_q", xn);
         std::vector<double> k = linear(blk + "attn_k", xn);
+        if (s_.architecture == "qwen3") {
+          norm_heads(q, w(blk + "attn_q_norm.weight"));
+          norm_heads(k, w(blk + "attn_k_norm.weight"));
+        }
         rotate(q, s_.n_head, pos);
         rotate(k, s_.n_head_kv, pos);
         keys[il].push_back(k);
@@ -89,6 +94,15 @@ class ReferenceTransformer {
     std::vector<double> y(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) y[i] = x[i] * scale * weight[i];
     return y;
+  }
+
+  // Qwen3's q_norm and k_norm: RMSNorm over each head.
+  void norm_heads(std::vector<double>& x, const std::vector<float>& weight) const {
+    for (std::size_t h = 0; h < x.size() / weight.size(); ++h) {
+      const auto head = x.begin() + static_cast<std::ptrdiff_t>(h * weight.size());
+      const std::vector<double> normed = rms_norm(std::vector<double>(head, head + static_cast<std::ptrdiff_t>(weight.size())), weight);
+      std::copy(normed.begin(), normed.end(), head);
+    }
   }
 
   // Hugging Face's apply_rotary_pos_emb: x·cos + rotate_half(x)·sin, where rotate_half pairs

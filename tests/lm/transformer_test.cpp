@@ -102,6 +102,9 @@ std::vector<Variant> variants() {
   qwen_scaled.rope_scaling_factor = 2.0f;
   qwen_scaled.rope_freq_base = 1000000.0f;
   v.push_back({"qwen2_rope_scaling", qwen_scaled});
+  // Qwen3: no biases, each query and key head normalised before RoPE.
+  v.push_back({"qwen3_f32_untied_gqa", spec_of("qwen3", GgmlType::F32, false, 2)});
+  v.push_back({"qwen3_q8_0_tied_mqa", spec_of("qwen3", GgmlType::Q8_0, true, 1)});
   // Every other type the engine dequantises, on rows of 256 so the K-quants fit, the two
   // architectures taking turns.
   const std::pair<const char*, GgmlType> quantised[] = {
@@ -252,13 +255,24 @@ TEST(TransformerRefuses, AnUnsupportedArchitectureListingTheSupported) {
   const std::string error = load_error(
       replace_key("general.architecture", [](test::GgufWriter& w) { w.add_string("general.architecture", "gemma"); }),
       kKeepTensors);
-  EXPECT_EQ(error, "edited.gguf: general.architecture: 'gemma' is not supported (supported: llama, qwen2)");
+  EXPECT_EQ(error, "edited.gguf: general.architecture: 'gemma' is not supported (supported: llama, qwen2, qwen3)");
 }
 
 TEST(TransformerRefuses, AMissingTensor) {
   const std::string error =
       load_error(kKeepKeys, replace_tensor("blk.1.ffn_up.weight", [](test::GgufWriter&) {}));
   EXPECT_EQ(error, "edited.gguf: tensor 'blk.1.ffn_up.weight' not found");
+}
+
+TEST(TransformerRefuses, AQwen3WithoutItsHeadNorms) {
+  RandomModelSpec spec;
+  spec.architecture = "qwen3";
+  const std::string error = load_error(kKeepKeys, replace_tensor("blk.1.attn_k_norm.weight", [](test::GgufWriter&) {}), spec);
+  EXPECT_EQ(error, "edited.gguf: tensor 'blk.1.attn_k_norm.weight' not found");
+  const std::string shape = load_error(kKeepKeys, replace_tensor("blk.0.attn_q_norm.weight", [](test::GgufWriter& w) {
+    w.add_tensor("blk.0.attn_q_norm.weight", {64}, GgmlType::F32, std::vector<std::uint8_t>(64 * 4));
+  }), spec);
+  EXPECT_EQ(shape, "edited.gguf: tensor 'blk.0.attn_q_norm.weight' has shape [64], expected [16]");
 }
 
 TEST(TransformerRefuses, AMissingNorm) {
