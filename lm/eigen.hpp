@@ -10,11 +10,16 @@
 #error "Eigen was included before lm/eigen.hpp, under its own namespace"
 #endif
 #define Eigen saycan_lm_eigen
-// GCC 12 warns inside its own AVX-512 intrinsics as Eigen uses them (GCC bug 105593).
+// GCC 12 warns inside its own AVX-512 intrinsics as Eigen uses them (GCC bug 105593); clang,
+// which builds the fuzz target, knows no such warning.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <Eigen/Core>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 namespace saycan::lm {
 
