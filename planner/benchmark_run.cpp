@@ -57,7 +57,11 @@ bool retries_a_twice_failed_skill(const std::vector<ObservedStep>& steps) {
   FailureMemory failed;
   for (const auto& step : steps) {
     if (failed.failures(step.before, step.skill) >= kFailuresToRuleOut) return true;
-    if (!step.ok && step.after == step.before) failed.record(step.before, step.skill);
+    if (step.ok) {
+      failed.forget();
+    } else if (step.after == step.before) {
+      failed.record(step.before, step.skill);
+    }
   }
   return false;
 }

@@ -20,12 +20,16 @@ inline constexpr int kFailuresToRuleOut = 2;
 double value_after_failures(double predicted, int failures);
 
 // Per exact symbolic state (robot place, held object, drawers, object places), how many times
-// each skill failed from it and left it unchanged. A failure that changed the state (the base
-// stopped between places, an object fell elsewhere) says nothing about the state it left, so
-// it is not counted; a state reached again later keeps what was seen there.
+// each skill failed from it and left it unchanged since the robot last did something that
+// succeeded. A failure that changed the state (the base stopped between places, an object fell
+// elsewhere) says nothing about the state it left, so it is not counted; a step that succeeded
+// moved the base, the arm or an object, so what failed before it failed from another state,
+// even where the symbolic state reads the same (finding an object again after two slipped
+// grasps drives up to it anew), and it is forgotten.
 class FailureMemory {
  public:
   void record(const sim::SymbolicState& state, const std::string& skill);
+  void forget() { entries_.clear(); }
   int failures(const sim::SymbolicState& state, const std::string& skill) const;
 
  private:

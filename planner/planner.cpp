@@ -106,7 +106,11 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
     }
     const skills::Skill& skill = registry_.at(best.skill);
     const skills::SkillOutcome outcome = skill.execute(kitchen);
-    if (!outcome.ok && kitchen.symbolic() == state) failed.record(state, best.skill);
+    if (outcome.ok) {
+      failed.forget();
+    } else if (kitchen.symbolic() == state) {
+      failed.record(state, best.skill);
+    }
     step.chosen = best.skill;
     step.ok = outcome.ok;
     step.reason = outcome.reason;

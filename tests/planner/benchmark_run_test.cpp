@@ -51,9 +51,14 @@ TEST(BenchmarkRun, CountsARetryOfASkillThatFailedTwiceFromTheSameState) {
   EXPECT_FALSE(retries_a_twice_failed_skill({failed, failed}));  // one retry is allowed
   EXPECT_TRUE(retries_a_twice_failed_skill({failed, failed, failed}));
   EXPECT_TRUE(retries_a_twice_failed_skill({failed, failed, {start, "pick up the apple", true, at_table}}));
-  // From another state it is another try; coming back, the two failures still count.
+  // From another state it is another try.
   EXPECT_FALSE(retries_a_twice_failed_skill({failed, failed, moved, {at_table, "pick up the apple", false, at_table}}));
-  EXPECT_TRUE(retries_a_twice_failed_skill({failed, moved, moved_back, failed, failed}));
+  // A step that succeeded in between acted on the world (finding the apple again drives up to it
+  // anew): the failures before it were from another state, though the symbolic one reads the same.
+  const ObservedStep found_again{start, "find an apple", true, start};
+  EXPECT_FALSE(retries_a_twice_failed_skill({failed, failed, found_again, failed}));
+  EXPECT_FALSE(retries_a_twice_failed_skill({failed, moved, moved_back, failed, failed}));
+  EXPECT_TRUE(retries_a_twice_failed_skill({failed, found_again, failed, failed, failed}));
   // A failure that changed the state is not one from an unchanged state.
   const ObservedStep failed_and_moved{start, "pick up the apple", false, at_table};
   EXPECT_FALSE(retries_a_twice_failed_skill({failed_and_moved, moved_back, failed_and_moved, moved_back, failed}));

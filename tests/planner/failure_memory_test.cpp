@@ -23,6 +23,17 @@ TEST(FailureMemory, OneFailureHalvesVAndTwoRuleTheSkillOut) {
   EXPECT_THROW(value_after_failures(0.8, -1), std::invalid_argument);
 }
 
+TEST(FailureMemory, ForgetsWhatFailedOnceTheRobotHasActed) {
+  FailureMemory memory;
+  const auto state = at_counter();
+  memory.record(state, "pick up the sponge");
+  memory.record(state, "pick up the sponge");
+  memory.forget();
+  EXPECT_EQ(memory.failures(state, "pick up the sponge"), 0);
+  memory.record(state, "pick up the sponge");
+  EXPECT_EQ(memory.failures(state, "pick up the sponge"), 1);
+}
+
 TEST(FailureMemory, CountsPerSkillAndExactState) {
   FailureMemory memory;
   const auto state = at_counter();

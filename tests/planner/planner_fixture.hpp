@@ -92,18 +92,4 @@ inline const lm::LanguageModel* shipped_language_model() {
   return model.get();
 }
 
-// The shipped pair the commands plan with by default (service/planner_loading.hpp), or null
-// while one of them is not there.
-inline const std::vector<lm::LanguageModel>* shipped_language_models() {
-  static const std::unique_ptr<const std::vector<lm::LanguageModel>> models = []() -> std::unique_ptr<const std::vector<lm::LanguageModel>> {
-    std::vector<lm::LanguageModel> out;
-    for (const char* file : {SAYCAN_MODELS_DIR "/saycan-lm.gguf", SAYCAN_MODELS_DIR "/saycan-lm-wide.gguf"}) {
-      if (!std::filesystem::exists(file)) return nullptr;
-      out.push_back(lm::LanguageModel::load(file));
-    }
-    return std::make_unique<const std::vector<lm::LanguageModel>>(std::move(out));
-  }();
-  return models.get();
-}
-
 }  // namespace saycan::planner::test

@@ -146,7 +146,7 @@ TEST(Planner, AFailureFromAnUnchangedStateHalvesVThenRulesTheSkillOut) {
 
 // The planner's failure counts against the states the kitchen went through: at every step each
 // skill's count is the number of its earlier failures from that very state that left it as it was.
-TEST(Planner, FailuresAreRememberedPerStateForTheWholeRun) {
+TEST(Planner, FailuresAreRememberedPerStateUntilTheRobotActs) {
   // The one move is excluded every other step, so the put downs of nothing get their turns.
   const std::vector<std::string> skills = {"put down the apple", "put down the lime", "go to the table"};
   Loop loop(some_skills(skills), with(10, 1, 0.0));
@@ -163,7 +163,11 @@ TEST(Planner, FailuresAreRememberedPerStateForTheWholeRun) {
       int expected = 0;
       for (std::size_t j = 0; j < k; ++j) {
         const auto& s = result.steps[j];
-        expected += s.chosen == skills[i] && !s.ok && before[j] == before[k] && after[j] == before[j];
+        if (s.ok) {
+          expected = 0;  // a step that succeeded acted on the world: what failed before it is forgotten
+          continue;
+        }
+        expected += s.chosen == skills[i] && before[j] == before[k] && after[j] == before[j];
       }
       EXPECT_EQ(result.steps[k].rows[i].failures, expected) << "step " << k + 1 << ", " << skills[i];
       lowered += expected > 0;
@@ -171,7 +175,7 @@ TEST(Planner, FailuresAreRememberedPerStateForTheWholeRun) {
     const auto& chosen = *by_rank(result.steps[k].rows).front();
     EXPECT_LT(chosen.failures, 2) << "step " << k + 1 << " retried " << chosen.skill << " after two failures from the same state";
   }
-  EXPECT_GT(lowered, 0) << "no skill failed twice from one state: the run does not test the memory";
+  EXPECT_GT(lowered, 0) << "no skill failed from one state before another step: the run does not test the memory";
 }
 
 TEST(Planner, NoSkillIsChosenMoreThanMaxRepeatsInARow) {
@@ -284,10 +288,10 @@ TEST(Planner, ShippedModelBringsASnack) {
   EXPECT_TRUE(snack_at_user) << to_json(result).dump(1);
 }
 
-TEST(Planner, ShippedModelsEndNonsenseWithinFourSteps) {
-  const auto* models = test::shipped_language_models();
-  if (models == nullptr) GTEST_SKIP() << "the shipped language models are not there yet";
-  Planner planner(*models, shipped_affordance(kitchen_skills()), kitchen_skills());
+TEST(Planner, TheShippedModelEndsNonsenseWithinFiveSteps) {
+  const auto* model = test::shipped_language_model();
+  if (model == nullptr) GTEST_SKIP() << "the shipped language model is not there yet";
+  Planner planner(std::span(model, 1), shipped_affordance(kitchen_skills()), kitchen_skills());
   for (const char* nonsense : {"purple monkey dishwasher", "colourless green ideas sleep furiously", "zxqv blorp fnord"}) {
     SCOPED_TRACE(nonsense);
     sim::Kitchen kitchen(shipped_robot(), shipped_scene());
@@ -296,7 +300,7 @@ TEST(Planner, ShippedModelsEndNonsenseWithinFourSteps) {
     const auto result = planner.run(nonsense, kitchen, [&](const StepRecord& step) {
       observed.push_back({observed.empty() ? initial : observed.back().after, step.chosen, step.ok, kitchen.symbolic()});
     });
-    // The shipped models read some nonsense as a request to fetch something (find, pick up, go
+    // The shipped model reads some nonsense as a request to fetch something (find, pick up, go
     // to the user, put down, done): five steps, the most a run here may take.
     EXPECT_LE(result.steps.size(), 5u) << to_json(result).dump(1);
     EXPECT_TRUE(result.end == RunEnd::done || result.end == RunEnd::infeasible) << end_name(result.end) << ": " << result.message;
