@@ -137,7 +137,8 @@ TEST(Service, SighupReloadsThePluginsBetweenRequestsAndKeepsThemWhenOneFailsToLo
   std::filesystem::copy_file(std::filesystem::path(SAYCAN_TEST_PLUGIN_DIR) / "wrong_abi.so", plugins / "wrong_abi.so");
   service.send_signal(SIGHUP);
   ASSERT_TRUE(service.wait_for_output("reload failed, the skills in use stay: ", 30s)) << service.output();
-  EXPECT_NE(service.output().find("wrong_abi.so"), std::string::npos) << service.output();
+  // The line may reach the pipe in pieces (it did under the sanitizers): wait for its reason too.
+  EXPECT_TRUE(service.wait_for_output("wrong_abi.so", 10s)) << service.output();
   r.listen(300ms);
   EXPECT_EQ(published_skills(r, robot).size(), 55u);
   const auto after = r.send(robot, "wipe the table", 1, "affordance-only");
