@@ -3,14 +3,17 @@
 add_library(saycan_sim
   shape.cpp
   robot_model.cpp
+  xml_depth.cpp
   kinematic_chain.cpp
   ik_solver.cpp
   robot_bodies.cpp
   self_collision_matrix.cpp
   collision_world.cpp
   json_reader.cpp
+  regular_file.cpp
   robot.cpp
   scene.cpp
+  rectangle_overlap.cpp
   plan_result.cpp
   motion_bound.cpp
   planner_factory.cpp

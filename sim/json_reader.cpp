@@ -1,19 +1,31 @@
 #include "sim/json_reader.hpp"
 
+#include "sim/regular_file.hpp"
+
 #include <cmath>
-#include <fstream>
 
 namespace saycan::sim {
 
-nlohmann::json JsonReader::parse_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SimError("'" + file.string() + "' cannot be opened");
+nlohmann::json parse_json(std::string_view text) {
+  // The callback sees each array and object open with the number of those around it.
+  const auto limit_depth = [](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+    const bool opens = event == nlohmann::json::parse_event_t::object_start || event == nlohmann::json::parse_event_t::array_start;
+    if (opens && depth >= kMaxJsonDepth) {
+      throw SimError("arrays and objects nested more than " + std::to_string(kMaxJsonDepth) + " deep (the limit for JSON)");
+    }
+    return true;
+  };
+  return nlohmann::json::parse(text, limit_depth);
+}
+
+nlohmann::json JsonReader::parse_file(const std::filesystem::path& file, std::uint64_t max_bytes, std::string_view what) {
+  const std::string text = read_regular_file(file, max_bytes, what);
   try {
-    return nlohmann::json::parse(in);
+    return parse_json(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw SimError("'" + file.string() + "' is not valid JSON: " + e.what());
-  } catch (const std::exception& e) {  // a read error, e.g. the path is a folder
-    throw SimError("'" + file.string() + "' cannot be read: " + e.what());
+  } catch (const SimError& e) {
+    throw SimError("'" + file.string() + "' is not valid JSON: " + e.what());
   }
 }
 

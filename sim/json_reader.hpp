@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -15,13 +16,23 @@
 
 namespace saycan::sim {
 
+// Arrays and objects nested deeper than this are refused in every JSON file saycan reads: no
+// file of its formats needs a tenth of it, and a limit keeps what walks the document (the
+// manifest's line tracking, the success predicates) from going as deep as a hostile file.
+inline constexpr int kMaxJsonDepth = 64;
+
+// nlohmann::json::parse, refusing nesting deeper than kMaxJsonDepth with a SimError that names
+// the limit (the caller adds the file). Other errors are nlohmann's own exceptions.
+nlohmann::json parse_json(std::string_view text);
+
 class JsonReader {
  public:
   JsonReader(const nlohmann::json& value, std::string file, std::string path = "")
       : value_(value), file_(std::move(file)), path_(std::move(path)) {}
 
-  // Parses a file; throws SimError naming it when it cannot be read or is not JSON.
-  static nlohmann::json parse_file(const std::filesystem::path& file);
+  // Parses a regular file of at most `max_bytes` (regular_file.hpp); throws SimError naming it
+  // and `what` ("a scene file") when it cannot be read, is too big or is not JSON.
+  static nlohmann::json parse_file(const std::filesystem::path& file, std::uint64_t max_bytes, std::string_view what);
 
   const nlohmann::json& value() const { return value_; }
   // "kitchen.json: objects[3].size", or the file alone at the root.

@@ -7,7 +7,7 @@
 namespace saycan::sim {
 
 RobotProfile RobotProfile::load(const std::filesystem::path& file) {
-  const auto json = JsonReader::parse_file(file);
+  const auto json = JsonReader::parse_file(file, kMaxProfileBytes, "a robot profile");
   const JsonReader root(json, file.filename().string());
   root.require_object({"urdf", "arm", "gripper", "poses", "base"});
   RobotProfile p;

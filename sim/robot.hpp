@@ -8,12 +8,16 @@
 #include "sim/robot_model.hpp"
 #include "sim/self_collision_matrix.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 
 namespace saycan::sim {
+
+// A robot profile holds at most this; the shipped one is half a kilobyte.
+inline constexpr std::uint64_t kMaxProfileBytes = std::uint64_t{1} << 20;
 
 struct RobotProfile {
   std::filesystem::path urdf;

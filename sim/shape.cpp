@@ -1,6 +1,7 @@
 #include "sim/shape.hpp"
 
 #include "sim/error.hpp"
+#include "sim/regular_file.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -67,9 +68,14 @@ struct MeshBuild {
 };
 
 MeshBuild build_mesh(const std::string& path, const Eigen::Vector3d& scale) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw SimError("mesh file '" + path + "' does not exist or is not a regular file");
+  // Checked here, since Assimp would wait on a FIFO and read a device for ever; Assimp reads
+  // the file itself, so that a mesh finds the files it names beside it.
+  try {
+    if (RegularFile(path, "a mesh file").size() > kMaxMeshBytes) {
+      throw SimError("mesh file '" + path + "' holds more than " + byte_count_text(kMaxMeshBytes) + ", the limit for a mesh file");
+    }
+  } catch (const FileReadError& e) {
+    throw SimError("mesh file " + std::string(e.what()));
   }
   Assimp::Importer importer;
   // Assimp turns a COLLADA file marked Z_UP into its own Y-up convention; URDF meshes are

@@ -5,10 +5,14 @@
 #include <Eigen/Geometry>
 #include <fcl/geometry/collision_geometry.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
 namespace saycan::sim {
+
+// A mesh file (STL, COLLADA, OBJ, ...) holds at most this.
+inline constexpr std::uint64_t kMaxMeshBytes = std::uint64_t{64} << 20;
 
 struct Shape {
   enum class Kind { Box, Cylinder, Sphere, Mesh };
