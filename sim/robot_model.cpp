@@ -1,13 +1,14 @@
 #include "sim/robot_model.hpp"
 
 #include "sim/error.hpp"
+#include "sim/regular_file.hpp"
+#include "sim/xml_depth.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -138,14 +139,14 @@ PlacedShape convert_collision(const urdf::Collision& c, const std::string& link,
 }  // namespace
 
 RobotModel RobotModel::from_urdf_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw SimError("URDF file '" + path.string() + "' is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SimError("URDF file '" + path.string() + "' cannot be opened");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  std::string xml;
   try {
-    return from_urdf_string(buffer.str(), path.parent_path());
+    xml = read_regular_file(path, kMaxUrdfBytes, "a URDF file");
+  } catch (const FileReadError& e) {
+    throw SimError("URDF file " + std::string(e.what()));
+  }
+  try {
+    return from_urdf_string(xml, path.parent_path());
   } catch (const SimError& e) {
     throw SimError("URDF file '" + path.string() + "': " + e.what());
   }
@@ -159,6 +160,9 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
     const auto first = text.find_first_not_of(" \t\r\n");
     if (first == std::string_view::npos) throw SimError("not a valid URDF: the document is empty");
     if (text[first] != '<') throw SimError("not a valid URDF: the document is not XML (it does not begin with '<')");
+    if (xml_nesting_depth(text, kMaxUrdfDepth) > kMaxUrdfDepth) {
+      throw SimError("not a valid URDF: elements nested more than " + std::to_string(kMaxUrdfDepth) + " deep (the limit for URDF)");
+    }
   }
   urdf::ModelInterfaceSharedPtr urdf_model;
   // urdfdom's links own their children, so a loop of joints (refused below) is a loop of

@@ -8,12 +8,19 @@
 
 #include <Eigen/Geometry>
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace saycan::sim {
+
+// A URDF file holds at most this, and its elements nest at most this deep (a robot's URDF
+// nests five deep: robot, link, collision, geometry, box).
+inline constexpr std::uint64_t kMaxUrdfBytes = std::uint64_t{16} << 20;
+inline constexpr std::size_t kMaxUrdfDepth = 64;
 
 enum class JointType { Fixed, Revolute, Continuous, Prismatic };
 
