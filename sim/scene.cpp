@@ -1,11 +1,13 @@
 #include "sim/scene.hpp"
 
 #include "sim/json_reader.hpp"
+#include "sim/rectangle_overlap.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <map>
 #include <set>
 
 namespace saycan::sim {
@@ -107,7 +109,7 @@ Eigen::Vector2d SceneObject::footprint(double heading) const {
 }
 
 Scene Scene::load(const std::filesystem::path& file) {
-  const auto json = JsonReader::parse_file(file);
+  const auto json = JsonReader::parse_file(file, kMaxSceneBytes, "a scene file");
   const JsonReader root(json, file.filename().string());
   root.require_object({"name", "floor", "start", "furniture", "locations", "objects", "drawers"});
   Scene scene;
@@ -157,6 +159,9 @@ Scene Scene::load(const std::filesystem::path& file) {
   scene.start_ = root.has("start") ? root.at("start").string() : scene.locations_.at(0).name;
   if (!location_names.count(scene.start_)) root.at("start").fail("no location named '" + scene.start_ + "'");
 
+  std::map<std::string, const Location*> location_by_name;
+  for (const auto& l : scene.locations_) location_by_name[l.name] = &l;
+  std::map<std::string, std::vector<std::size_t>> on_surface;  // place -> objects on it
   const auto objects = root.at("objects");
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const auto o = objects.at(i);
@@ -168,20 +173,29 @@ Scene Scene::load(const std::filesystem::path& file) {
     obj.shape = read_shape_checked(o);
     obj.mass = o.at("mass").positive();
     obj.place = o.at("at").string();
-    const Location* loc = nullptr;
-    for (const auto& l : scene.locations_) loc = l.name == obj.place ? &l : loc;
+    const auto found = location_by_name.find(obj.place);
+    const Location* loc = found == location_by_name.end() ? nullptr : found->second;
     if (loc == nullptr || !loc->surface) o.at("at").fail("'" + obj.place + "' is not a location with a surface");
     const Eigen::Vector2d xy = o.at("xy").numbers(2);
     const Eigen::Vector3d half = half_extents(obj.shape);
     if (!loc->surface->contains(xy)) o.at("xy").fail("lies outside the surface of '" + obj.place + "'");
     obj.pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), loc->surface->height + half.z() + 1e-3);
-    for (const auto& other : scene.objects_) {
-      if (other.place != obj.place) continue;
-      const Eigen::Vector3d other_half = half_extents(other.shape);
-      const Eigen::Vector2d gap = (other.pose.translation().head<2>() - xy).cwiseAbs() - (half + other_half).head<2>();
-      if ((gap.array() < 0).all()) o.fail("'" + obj.name + "' overlaps '" + other.name + "' on '" + obj.place + "'");
-    }
+    on_surface[obj.place].push_back(scene.objects_.size());
     scene.objects_.push_back(std::move(obj));
+  }
+  for (const auto& [place, members] : on_surface) {
+    std::vector<Rectangle> footprints;
+    footprints.reserve(members.size());
+    for (const std::size_t m : members) {
+      const SceneObject& obj = scene.objects_[m];
+      const Eigen::Vector2d centre = obj.pose.translation().head<2>(), half = half_extents(obj.shape).head<2>();
+      footprints.push_back({centre - half, centre + half});
+    }
+    if (const auto pair = find_overlap(footprints)) {
+      const SceneObject& first = scene.objects_[members[pair->first]];
+      const SceneObject& second = scene.objects_[members[pair->second]];
+      objects.at(members[pair->second]).fail("'" + second.name + "' overlaps '" + first.name + "' on '" + place + "'");
+    }
   }
   if (root.has("drawers")) {
     const auto drawers = root.at("drawers");

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -73,6 +74,9 @@ struct SceneObject {
   // Half-extents of its footprint along the world's x and y when turned by `heading` about z.
   Eigen::Vector2d footprint(double heading) const;
 };
+
+// A scene file holds at most this: ten thousand times the kitchen's.
+inline constexpr std::uint64_t kMaxSceneBytes = std::uint64_t{64} << 20;
 
 class Scene {
  public:
