@@ -1,5 +1,7 @@
 #include "skills/composite_skill.hpp"
 
+#include <algorithm>
+
 namespace saycan::skills {
 namespace {
 
@@ -15,7 +17,15 @@ GoalDescriptor goal_of(const std::vector<std::shared_ptr<const Skill>>& steps) {
 }  // namespace
 
 CompositeSkill::CompositeSkill(std::string text, std::vector<std::shared_ptr<const Skill>> steps)
-    : Skill(std::move(text), goal_of(steps)), steps_(std::move(steps)) {}
+    : Skill(std::move(text), goal_of(steps)), steps_(std::move(steps)) {
+  // From the steps' own counts, so that each composite is counted once however often it is
+  // shared.
+  for (const auto& s : steps_) {
+    const auto* inner = dynamic_cast<const CompositeSkill*>(s.get());
+    if (inner != nullptr) depth_ = std::max(depth_, inner->depth_ + 1);
+    expanded_steps_ = std::min(expanded_steps_ + (inner != nullptr ? inner->expanded_steps_ : 1), kMaxCompositeSteps + 1);
+  }
+}
 
 SkillOutcome CompositeSkill::execute(sim::Kitchen& kitchen) const {
   SkillOutcome total{true, "", 0.0};

@@ -5,10 +5,17 @@
 
 #include "skills/skill.hpp"
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
 namespace saycan::skills {
+
+// A manifest's skill may nest composites this deep and expand to this many steps that are not
+// composites. Each step runs, so a skill past them would never end: a DAG of 60 levels whose
+// skills each name the one below twice expands to 2^60 steps.
+inline constexpr std::size_t kMaxCompositeDepth = 32;
+inline constexpr std::size_t kMaxCompositeSteps = 1000;
 
 class CompositeSkill : public Skill {
  public:
@@ -18,6 +25,11 @@ class CompositeSkill : public Skill {
   CompositeSkill(std::string text, std::vector<std::shared_ptr<const Skill>> steps);
 
   const std::vector<std::shared_ptr<const Skill>>& steps() const { return steps_; }
+  // 1 for a composite of other skills only, one more for each level of composites inside.
+  std::size_t depth() const { return depth_; }
+  // The steps that are not composites it runs when every step succeeds, counting a shared
+  // step each time; at most kMaxCompositeSteps + 1, so that the count itself cannot overflow.
+  std::size_t expanded_steps() const { return expanded_steps_; }
 
   // Stops at the first step that fails, with a reason that names it.
   SkillOutcome execute(sim::Kitchen& kitchen) const override;
@@ -26,6 +38,8 @@ class CompositeSkill : public Skill {
 
  private:
   std::vector<std::shared_ptr<const Skill>> steps_;
+  std::size_t depth_ = 1;
+  std::size_t expanded_steps_ = 0;
 };
 
 }  // namespace saycan::skills

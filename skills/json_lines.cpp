@@ -16,7 +16,9 @@ using json = nlohmann::json;
 class LineRecorder : public json::json_sax_t {
  public:
   LineRecorder(std::string_view text, std::streambuf& source, std::map<std::string, int>& lines)
-      : text_(text), source_(source), lines_(lines) {}
+      : source_(source), lines_(lines) {
+    for (std::size_t i = text.find('\n'); i != std::string_view::npos; i = text.find('\n', i + 1)) newlines_.push_back(i);
+  }
 
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
@@ -70,10 +72,12 @@ class LineRecorder : public json::json_sax_t {
   int current_line() {
     const auto read = static_cast<std::size_t>(source_.pubseekoff(0, std::ios::cur, std::ios::in));
     // The last character read may be a number's look-ahead, already on the next line.
-    return JsonLines::line_at(text_, read == 0 ? 0 : read - 1);
+    const std::size_t offset = read == 0 ? 0 : read - 1;
+    // Counting the newlines before it afresh at every value made a long manifest quadratic.
+    return 1 + static_cast<int>(std::lower_bound(newlines_.begin(), newlines_.end(), offset) - newlines_.begin());
   }
 
-  std::string_view text_;
+  std::vector<std::size_t> newlines_;  // their offsets, in order
   std::streambuf& source_;
   std::map<std::string, int>& lines_;
   json::json_pointer here_;

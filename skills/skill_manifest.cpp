@@ -1,16 +1,15 @@
 #include "skills/skill_manifest.hpp"
 
+#include "sim/json_reader.hpp"
+#include "sim/regular_file.hpp"
 #include "skills/composite_skill.hpp"
 #include "skills/json_lines.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <fstream>
-#include <functional>
 #include <map>
 #include <optional>
-#include <sstream>
 
 namespace saycan::skills {
 namespace {
@@ -27,17 +26,18 @@ struct Declared {
 class ManifestReader {
  public:
   explicit ManifestReader(const std::filesystem::path& file) : file_(file.string()) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw ManifestError(file_ + ": cannot be opened");
-    std::ostringstream raw;
-    raw << in.rdbuf();
-    if (in.bad()) throw ManifestError(file_ + ": cannot be read");
-    text_ = raw.str();
+    try {
+      text_ = sim::read_regular_file(file, kMaxManifestBytes, "a skill manifest");
+    } catch (const sim::FileReadError& e) {
+      throw ManifestError(e.what());
+    }
   }
 
   std::vector<Declared> read() {
     try {
-      document_ = json::parse(text_);
+      document_ = sim::parse_json(text_);
+    } catch (const sim::SimError& e) {
+      throw ManifestError(file_ + ": invalid JSON: " + e.what());
     } catch (const json::parse_error& e) {
       // nlohmann's message carries "[json.exception...] parse error at line L, column C: "; the
       // line leads ours, and the column adds nothing a person fixing a manifest needs.
@@ -126,40 +126,63 @@ std::size_t load_manifest(const std::filesystem::path& file, SkillRegistry& regi
     }
   }
 
-  // Depth first through the manifest's own skills (registered ones cannot lead back into it):
-  // a skill met again while still on the path closes a cycle.
+  // Depth first through the manifest's own skills (registered ones cannot lead back into it),
+  // with a stack of its own: a chain of 30,000 composites must not overflow the thread's. A
+  // skill met again while still on the path closes a cycle.
   enum class Mark { unseen, on_path, done };
   std::vector<Mark> marks(declared.size(), Mark::unseen);
   std::vector<std::shared_ptr<const Skill>> built(declared.size());
-  std::vector<std::string> path;
-  std::function<void(std::size_t)> build = [&](std::size_t i) {
+  struct Visit {
+    std::size_t skill;
+    std::size_t next_step = 0;
+  };
+  std::vector<Visit> path;
+  const auto finish = [&](std::size_t i) {
     const Declared& d = declared[i];
-    marks[i] = Mark::on_path;
-    path.push_back(d.text);
     std::vector<std::shared_ptr<const Skill>> steps;
-    for (std::size_t j = 0; j < d.steps.size(); ++j) {
-      const auto it = local.find(d.steps[j]);
-      if (it == local.end()) {
-        steps.push_back(registry.entry(d.steps[j])->skill);
+    for (const auto& step : d.steps) {
+      const auto it = local.find(step);
+      steps.push_back(it == local.end() ? registry.entry(step)->skill : built[it->second]);
+    }
+    auto skill = std::make_shared<const CompositeSkill>(d.text, std::move(steps));
+    if (skill->depth() > kMaxCompositeDepth) {
+      reader.fail(d.at / "steps", "skill " + in_quotes(d.text) + " nests composite skills more than " +
+                                      std::to_string(kMaxCompositeDepth) + " deep (the limit for a manifest)");
+    }
+    if (skill->expanded_steps() > kMaxCompositeSteps) {
+      reader.fail(d.at / "steps", "skill " + in_quotes(d.text) + " expands to more than " + std::to_string(kMaxCompositeSteps) +
+                                      " steps, counting each shared step every time it runs (the limit for a manifest)");
+    }
+    built[i] = std::move(skill);
+    marks[i] = Mark::done;
+  };
+  for (std::size_t root = 0; root < declared.size(); ++root) {
+    if (marks[root] != Mark::unseen) continue;
+    marks[root] = Mark::on_path;
+    path.push_back({root});
+    while (!path.empty()) {
+      Visit& visit = path.back();
+      const Declared& d = declared[visit.skill];
+      if (visit.next_step == d.steps.size()) {
+        finish(visit.skill);
+        path.pop_back();
         continue;
       }
+      const std::size_t j = visit.next_step++;
+      const auto it = local.find(d.steps[j]);
+      if (it == local.end()) continue;
       const std::size_t k = it->second;
       if (marks[k] == Mark::on_path) {
         std::string through;
-        for (auto p = std::find(path.begin(), path.end(), d.steps[j]) + 1; p != path.end(); ++p) {
-          through += (through.empty() ? "" : " -> ") + in_quotes(*p);
-        }
+        auto on = std::find_if(path.begin(), path.end(), [&](const Visit& v) { return v.skill == k; });
+        for (++on; on != path.end(); ++on) through += (through.empty() ? "" : " -> ") + in_quotes(declared[on->skill].text);
         reader.fail(d.at / "steps" / j, "skill " + in_quotes(d.steps[j]) + " refers to itself" + (through.empty() ? "" : " through " + through));
       }
-      if (marks[k] == Mark::unseen) build(k);
-      steps.push_back(built[k]);
+      if (marks[k] == Mark::unseen) {
+        marks[k] = Mark::on_path;
+        path.push_back({k});
+      }
     }
-    built[i] = std::make_shared<CompositeSkill>(d.text, std::move(steps));
-    marks[i] = Mark::done;
-    path.pop_back();
-  };
-  for (std::size_t i = 0; i < declared.size(); ++i) {
-    if (marks[i] == Mark::unseen) build(i);
   }
   for (auto& skill : built) registry.add(std::move(skill), file.string());
   return built.size();

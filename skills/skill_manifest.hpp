@@ -9,10 +9,15 @@
 
 #include "skills/skill_registry.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 
 namespace saycan::skills {
+
+// A manifest holds at most this; how deep and how far its skills expand is limited in
+// composite_skill.hpp, and its JSON's nesting in sim/json_reader.hpp.
+inline constexpr std::uint64_t kMaxManifestBytes = std::uint64_t{16} << 20;
 
 // "FILE:LINE: what", e.g. `manifest.json:4: unknown skill 'fnid a coke can' in "throw away the coke can"`.
 class ManifestError : public std::runtime_error {

@@ -9,14 +9,13 @@ void SkillRegistry::add(std::shared_ptr<const Skill> skill, std::string origin) 
   if (const Entry* e = entry(skill->text())) {
     throw std::invalid_argument("the skill '" + skill->text() + "' is already registered (" + e->origin + ")");
   }
+  index_.emplace(skill->text(), entries_.size());
   entries_.push_back({std::move(skill), std::move(origin)});
 }
 
 const SkillRegistry::Entry* SkillRegistry::entry(std::string_view text) const {
-  for (const auto& e : entries_) {
-    if (e.skill->text() == text) return &e;
-  }
-  return nullptr;
+  const auto it = index_.find(text);
+  return it == index_.end() ? nullptr : &entries_[it->second];
 }
 
 const Skill* SkillRegistry::find(std::string_view text) const {

@@ -4,6 +4,7 @@
 
 #include "skills/skill.hpp"
 
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -30,6 +31,8 @@ class SkillRegistry {
 
  private:
   std::vector<Entry> entries_;
+  // text -> index in entries_: a manifest of many skills looks each of them up.
+  std::map<std::string, std::size_t, std::less<>> index_;
 };
 
 }  // namespace saycan::skills
