@@ -3,10 +3,12 @@
 #include "planner/benchmark_error.hpp"
 #include "planner/scene_names.hpp"
 #include "sim/error.hpp"
+#include "sim/json_reader.hpp"
+#include "sim/regular_file.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
+#include <algorithm>
 
 namespace saycan::planner {
 namespace {
@@ -80,21 +82,30 @@ InitialState read_initial(const sim::JsonReader& j, const SceneNames& names) {
 
 std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& file, const sim::Scene& scene) {
   const std::string name = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw BenchmarkError(name + ": cannot be opened");
+  std::string content;
+  try {
+    content = sim::read_regular_file(file, kMaxBenchmarkBytes, "a benchmark file");
+  } catch (const sim::FileReadError& e) {
+    throw BenchmarkError(e.what());
+  }
   const SceneNames names(scene);
   std::vector<BenchmarkInstruction> instructions;
   std::map<std::string, int> first_line;  // id -> line
-  std::string text;
-  for (int line = 1; std::getline(in, text); ++line) {
+  std::size_t start = 0;
+  for (int line = 1; start < content.size(); ++line) {
+    const std::size_t end = std::min(content.find('\n', start), content.size());
+    const std::string_view text = std::string_view(content).substr(start, end - start);
+    start = end + 1;
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string where = name + ":" + std::to_string(line);
     nlohmann::json json;
     try {
-      json = nlohmann::json::parse(text);
+      json = sim::parse_json(text);
     } catch (const nlohmann::json::parse_error& e) {
       throw BenchmarkError(where + ": invalid JSON at column " + std::to_string(e.byte) + ": " + json_complaint(e));
     } catch (const nlohmann::json::exception& e) {  // out_of_range for 1e999
+      throw BenchmarkError(where + ": invalid JSON: " + e.what());
+    } catch (const sim::SimError& e) {
       throw BenchmarkError(where + ": invalid JSON: " + e.what());
     }
     try {
@@ -107,7 +118,6 @@ std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& fi
       throw BenchmarkError(e.what());
     }
   }
-  if (in.bad()) throw BenchmarkError(name + ": cannot be read");
   if (instructions.empty()) throw BenchmarkError(name + ": holds no instruction");
   return instructions;
 }

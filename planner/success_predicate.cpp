@@ -31,7 +31,10 @@ class Parser {
   Parser(const sim::Scene& scene, std::set<std::string>& objects, std::set<std::string>& skills)
       : names_(scene), objects_(objects), skills_(skills) {}
 
-  Node node(const sim::JsonReader& j, bool negated) {
+  Node node(const sim::JsonReader& j, bool negated, std::size_t depth = 1) {
+    if (depth > kMaxPredicateDepth) {
+      j.fail("predicates nested more than " + std::to_string(kMaxPredicateDepth) + " deep (the limit for a success predicate)");
+    }
     if (!j.value().is_object() || j.value().size() != 1) {
       j.fail("expected a predicate: an object with one key of at, robot_at, holding, drawer, some, count, all, any, not, did");
     }
@@ -79,10 +82,10 @@ class Parser {
     } else if (key == "all" || key == "any") {
       n.kind = key == "all" ? Node::Kind::all : Node::Kind::any;
       if (v.size() == 0) v.fail("expected a non-empty array of predicates");
-      for (std::size_t i = 0; i < v.size(); ++i) n.children.push_back(node(v.at(i), negated));
+      for (std::size_t i = 0; i < v.size(); ++i) n.children.push_back(node(v.at(i), negated, depth + 1));
     } else if (key == "not") {
       n.kind = Node::Kind::negation;
-      n.children.push_back(node(v, !negated));
+      n.children.push_back(node(v, !negated, depth + 1));
     } else if (key == "did") {
       n.kind = Node::Kind::did;
       if (!v.value().is_string() || v.string().find_first_not_of(' ') == std::string::npos) v.fail("expected a skill's text");

@@ -20,11 +20,16 @@
 #include "sim/scene.hpp"
 #include "sim/symbolic_state.hpp"
 
+#include <cstddef>
 #include <memory>
 #include <set>
 #include <string>
 
 namespace saycan::planner {
+
+// all, any and not nest at most this deep: parsing and judging a predicate recurse once per
+// level, and no instruction needs more than a few.
+inline constexpr std::size_t kMaxPredicateDepth = 32;
 
 class SuccessPredicate {
  public:
