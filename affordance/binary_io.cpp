@@ -1,5 +1,7 @@
 #include "affordance/binary_io.hpp"
 
+#include "sim/regular_file.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -37,23 +39,16 @@ class Fd {
 
 std::string errno_text(int error) { return std::generic_category().message(error); }
 
-std::vector<std::uint8_t> read_whole_file(const std::filesystem::path& path) {
-  Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-  if (fd.get() < 0) throw std::runtime_error("cannot open: " + errno_text(errno));
-  struct stat st {};
-  if (::fstat(fd.get(), &st) != 0) throw std::runtime_error("cannot stat: " + errno_text(errno));
-  if (!S_ISREG(st.st_mode)) throw std::runtime_error("not a regular file");
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(st.st_size));
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::read(fd.get(), bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw std::runtime_error("cannot read: " + errno_text(errno));
-    if (n == 0) break;  // shrank while we read: what we have is the file
-    done += static_cast<std::size_t>(n);
+std::vector<std::uint8_t> read_file_after_magic(const std::filesystem::path& path, std::string_view magic, std::uint64_t max_bytes,
+                                                std::string_view what) {
+  try {
+    const sim::RegularFile file(path, what);
+    const std::string start = file.read_prefix(magic.size());
+    if (start != magic) return {start.begin(), start.end()};
+    return file.read_all_bytes(max_bytes);
+  } catch (const sim::FileReadError& e) {
+    throw std::runtime_error(e.reason());
   }
-  bytes.resize(done);
-  return bytes;
 }
 
 void write_all(int fd, const std::uint8_t* data, std::size_t size) {

@@ -111,9 +111,13 @@ class ByteReader {
   std::size_t pos_ = 0;
 };
 
-// The whole file; throws std::runtime_error with the system's reason (no path: the caller
-// wraps it in its error type).
-std::vector<std::uint8_t> read_whole_file(const std::filesystem::path& path);
+// The whole of a regular file of at most `max_bytes` (sim/regular_file.hpp) whose first bytes
+// are `magic`, checked before the rest is read: a large file of another kind costs nothing.
+// A file that does not start with the magic gives only its first bytes, for the format's
+// parser to refuse with its own message. Throws std::runtime_error with the reason (no path:
+// the caller wraps it in its error type).
+std::vector<std::uint8_t> read_file_after_magic(const std::filesystem::path& path, std::string_view magic, std::uint64_t max_bytes,
+                                                std::string_view what);
 
 // Writes a temporary file beside `path`, syncs it and renames it over `path`: a reader sees
 // the old file or the new one, never a part, and a failure (disk full, a kill) leaves the old

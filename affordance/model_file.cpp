@@ -159,7 +159,7 @@ void save_model(const std::filesystem::path& path, const UvfaModel& model, std::
 ModelFile read_model_file(const std::filesystem::path& path) {
   std::vector<std::uint8_t> bytes;
   try {
-    bytes = read_whole_file(path);
+    bytes = read_file_after_magic(path, kModelFileMagic, kMaxModelFileBytes, "an affordance model");
   } catch (const std::runtime_error& e) {
     throw ModelFileError(path, e.what());
   }

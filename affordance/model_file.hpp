@@ -35,6 +35,8 @@
 namespace saycan::affordance {
 
 inline constexpr std::string_view kModelFileMagic{"SAYCANUV", 8};
+// A model file holds at most this; the shipped one is 72 KB.
+inline constexpr std::uint64_t kMaxModelFileBytes = std::uint64_t{64} << 20;
 inline constexpr std::uint32_t kModelFileVersion = 1;
 
 struct ModelFile {

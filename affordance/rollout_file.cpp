@@ -157,7 +157,7 @@ RolloutReader::RolloutReader(const std::filesystem::path& path) : path_(path) {
   auto fail = [&](const std::string& reason) { return RolloutFileError(path, reason); };
   std::vector<std::uint8_t> bytes;
   try {
-    bytes = read_whole_file(path);
+    bytes = read_file_after_magic(path, kRolloutFileMagic, kMaxRolloutFileBytes, "a rollout file");
   } catch (const std::runtime_error& e) {
     throw fail(e.what());
   }

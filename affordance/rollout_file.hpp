@@ -34,6 +34,9 @@
 namespace saycan::affordance {
 
 inline constexpr std::string_view kRolloutFileMagic{"SAYCANRO", 8};
+// A rollout file holds at most this, read whole into memory; the 48,000 rollouts the shipped
+// model was trained on take about 30 MB.
+inline constexpr std::uint64_t kMaxRolloutFileBytes = std::uint64_t{1} << 30;
 inline constexpr std::uint32_t kRolloutFileVersion = 1;
 
 struct RolloutRecord {

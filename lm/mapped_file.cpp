@@ -29,7 +29,9 @@ struct FileDescriptor {
 }  // namespace
 
 MappedFile::MappedFile(const std::filesystem::path& path) : path_(path) {
-  FileDescriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  // O_NONBLOCK: opening a FIFO for reading waits for a writer otherwise; it is then refused
+  // as not a regular file. The flag changes nothing for a regular file.
+  FileDescriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
   if (file.fd < 0) throw_errno(path, "open");
   struct stat info {};
   if (::fstat(file.fd, &info) != 0) throw_errno(path, "stat");
