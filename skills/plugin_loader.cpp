@@ -1,5 +1,6 @@
 #include "skills/plugin_loader.hpp"
 
+#include "skills/elf_check.hpp"
 #include "skills/shared_library.hpp"
 #include "skills/skill_manifest.hpp"
 #include "skills/skill_plugin.h"
@@ -71,6 +72,7 @@ std::vector<std::filesystem::path> files_with_extension(const std::filesystem::p
 
 std::size_t load_plugin(const std::filesystem::path& file, SkillRegistry& registry, const sim::Scene& scene) {
   const auto error = [&](const std::string& what) { return PluginError(file.string() + ": " + what); };
+  if (const auto problem = elf_problem(file)) throw error("cannot be loaded: " + *problem);
   std::shared_ptr<const SharedLibrary> library;
   try {
     library = std::make_shared<const SharedLibrary>(file);
@@ -102,10 +104,17 @@ std::size_t load_plugin(const std::filesystem::path& file, SkillRegistry& regist
   return count;
 }
 
-PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry, const sim::Scene& scene) {
+PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry, const sim::Scene& scene,
+                                       const PluginVetter& vet) {
   if (!std::filesystem::is_directory(directory)) throw std::runtime_error("the plugin directory '" + directory.string() + "' is not a directory");
   PluginLoadReport report;
   for (const auto& file : files_with_extension(directory, ".so")) {
+    if (vet) {
+      if (auto why = vet(file)) {
+        report.skipped.push_back({file, file.string() + ": " + *why});
+        continue;
+      }
+    }
     try {
       report.loaded.push_back({file, load_plugin(file, registry, scene)});
     } catch (const PluginError& e) {

@@ -7,6 +7,8 @@
 #include "skills/skill_registry.hpp"
 
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,12 +35,20 @@ struct PluginLoadReport {
 };
 
 // Adds the plugin's skills to `registry` with the file as their origin and returns how many;
-// throws PluginError, having added none, when it cannot be loaded, lacks an entry point, was
+// throws PluginError, having added none, when it cannot be loaded (elf_check.hpp is asked
+// first), lacks an entry point, was
 // built for another ABI, or its entry point fails, throws or registers a text twice. Each skill
 // keeps the library loaded for as long as the skill itself exists.
 std::size_t load_plugin(const std::filesystem::path& file, SkillRegistry& registry, const sim::Scene& scene);
 
-// Throws std::runtime_error when `directory` is not a directory.
-PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry, const sim::Scene& scene);
+// Decides whether a plugin may enter this process at all, before it is opened: the reason to
+// skip it, or none. A command vets each plugin by loading it first in a child process
+// (`saycan plugin-check`), so that one whose loading crashes is skipped, not fatal.
+using PluginVetter = std::function<std::optional<std::string>(const std::filesystem::path& file)>;
+
+// Throws std::runtime_error when `directory` is not a directory. Each `*.so` goes through
+// `vet` first, when there is one.
+PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry, const sim::Scene& scene,
+                                       const PluginVetter& vet = {});
 
 }  // namespace saycan::skills
