@@ -1,5 +1,7 @@
 #include "bench/subprocess.hpp"
 
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -52,7 +54,7 @@ class FileActions {
 
 }  // namespace
 
-std::string run_program(const std::vector<std::string>& argv) {
+ProgramRun run_program_within(const std::vector<std::string>& argv, std::optional<std::chrono::milliseconds> timeout) {
   if (argv.empty()) throw std::invalid_argument("run_program: no program");
   const std::string& program = argv[0];
   std::vector<char*> c_argv;
@@ -64,19 +66,41 @@ std::string run_program(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_adddup2(actions.get(), out.write_end(), STDOUT_FILENO);
   posix_spawn_file_actions_addclose(actions.get(), out.read_end());
   posix_spawn_file_actions_addclose(actions.get(), out.write_end());
+  // The child starts with no signal blocked: the service blocks those it waits for before
+  // starting any thread, and a mask is inherited.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
-  if (const int error = posix_spawn(&pid, program.c_str(), actions.get(), nullptr, c_argv.data(), environ); error != 0) {
+  const int spawned = posix_spawn(&pid, program.c_str(), actions.get(), &attributes, c_argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
+  if (const int error = spawned; error != 0) {
     throw std::runtime_error(program + ": cannot be started: " + std::strerror(error));
   }
   out.close_write();
 
-  std::string text;
+  ProgramRun run;
   int read_error = 0;
+  const auto deadline = std::chrono::steady_clock::now() + timeout.value_or(std::chrono::milliseconds(0));
   char buffer[1 << 16];
   for (;;) {
+    if (timeout) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      pollfd ready{out.read_end(), POLLIN, 0};
+      const int polled = left.count() > 0 ? ::poll(&ready, 1, static_cast<int>(left.count())) : 0;
+      if (polled < 0 && errno == EINTR) continue;
+      if (polled == 0) {
+        ::kill(pid, SIGKILL);
+        run.timed_out = true;
+        break;
+      }
+    }
     const ssize_t n = ::read(out.read_end(), buffer, sizeof buffer);
     if (n > 0) {
-      text.append(buffer, static_cast<std::size_t>(n));
+      run.output.append(buffer, static_cast<std::size_t>(n));
     } else if (n == 0 || errno != EINTR) {
       read_error = n < 0 ? errno : 0;
       break;
@@ -89,9 +113,16 @@ std::string run_program(const std::vector<std::string>& argv) {
     if (errno != EINTR) throw std::runtime_error(program + ": cannot wait for it: " + std::strerror(errno));
   }
   if (read_error != 0) throw std::runtime_error(program + ": cannot read its output: " + std::strerror(read_error));
-  if (WIFSIGNALED(status)) throw std::runtime_error(program + " was killed by signal " + std::to_string(WTERMSIG(status)));
-  if (WEXITSTATUS(status) != 0) throw std::runtime_error(program + " exited with status " + std::to_string(WEXITSTATUS(status)));
-  return text;
+  if (WIFSIGNALED(status)) run.signal = WTERMSIG(status);
+  if (WIFEXITED(status)) run.exit_status = WEXITSTATUS(status);
+  return run;
+}
+
+std::string run_program(const std::vector<std::string>& argv) {
+  ProgramRun run = run_program_within(argv, std::nullopt);
+  if (run.signal != 0) throw std::runtime_error(argv[0] + " was killed by signal " + std::to_string(run.signal));
+  if (run.exit_status != 0) throw std::runtime_error(argv[0] + " exited with status " + std::to_string(run.exit_status));
+  return std::move(run.output);
 }
 
 }  // namespace saycan::bench
