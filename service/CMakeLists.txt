@@ -24,6 +24,8 @@ add_executable(saycan
   world_loading.cpp
   motion_demo_command.cpp
   skills_command.cpp
+  plugin_check_command.cpp
+  plugin_vetting.cpp
   bench_motion_command.cpp
   bench_skills_command.cpp
   bench_lm_command.cpp

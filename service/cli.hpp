@@ -78,5 +78,6 @@ Command tokenize_command();
 Command run_command();
 Command eval_command();
 Command eval_lm_command();
+Command plugin_check_command();
 
 }  // namespace saycan::cli

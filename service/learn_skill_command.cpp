@@ -4,6 +4,7 @@
 #include "affordance/model_file.hpp"
 #include "affordance/rollout_collector.hpp"
 #include "service/cli.hpp"
+#include "service/plugin_vetting.hpp"
 #include "service/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
@@ -26,7 +27,7 @@ int run(const std::vector<std::string>& words) {
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
   if (const auto dir = args.value("plugins")) {
-    for (const auto& s : skills::load_plugin_directory(*dir, registry, scene).skipped) std::cerr << "saycan learn-skill: skipped " << s.error << "\n";
+    for (const auto& s : skills::load_plugin_directory(*dir, registry, scene, child_process_vetter(args)).skipped) std::cerr << "saycan learn-skill: skipped " << s.error << "\n";
   }
   const auto& skill = registry.at(text);
   const std::string model_path = args.value_or("model", (sim::models_dir() / "affordance.uvfa").string());

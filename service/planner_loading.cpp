@@ -1,5 +1,7 @@
 #include "service/planner_loading.hpp"
 
+#include "service/plugin_vetting.hpp"
+
 #include "affordance/learned_skill.hpp"
 #include "affordance/model_file.hpp"
 #include "skills/builtin_skills.hpp"
@@ -20,7 +22,7 @@ skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, con
 skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, std::vector<skills::PluginLoadReport::Skipped>& skipped) {
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
-  if (const auto dir = args.value("plugins")) skipped = skills::load_plugin_directory(*dir, registry, scene).skipped;
+  if (const auto dir = args.value("plugins")) skipped = skills::load_plugin_directory(*dir, registry, scene, child_process_vetter(args)).skipped;
   return registry;
 }
 

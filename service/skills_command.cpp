@@ -3,6 +3,7 @@
 #include "service/cli.hpp"
 #include "service/domain_options.hpp"
 #include "service/message_json.hpp"
+#include "service/plugin_vetting.hpp"
 #include "service/service_client.hpp"
 #include "service/service_query.hpp"
 #include "service/text_table.hpp"
@@ -68,7 +69,7 @@ int run(const std::vector<std::string>& words) {
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
   skills::PluginLoadReport report;
-  if (const auto dir = args.value("plugins")) report = skills::load_plugin_directory(*dir, registry, scene);
+  if (const auto dir = args.value("plugins")) report = skills::load_plugin_directory(*dir, registry, scene, child_process_vetter(args));
   // A plugin that does not load is the plugin's problem, not the listing's: it is reported and
   // the command still succeeds with everything else.
   for (const auto& s : report.skipped) std::cerr << "saycan skills: skipped " << s.error << "\n";
