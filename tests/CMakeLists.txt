@@ -72,7 +72,7 @@ target_link_libraries(skills_tests PRIVATE saycan_skills GTest::gtest_main)
 target_compile_definitions(skills_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
 target_include_directories(skills_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Plugins that fail to load, each in its own way; the tests put them beside the good one.
-foreach(broken missing_entry wrong_abi throwing_entry failing_entry duplicate_text)
+foreach(broken missing_entry wrong_abi throwing_entry failing_entry duplicate_text crashing_entry)
   add_library(test_plugin_${broken} MODULE skills/plugins/${broken}.cpp)
   target_link_libraries(test_plugin_${broken} PRIVATE saycan::skills)
   set_target_properties(test_plugin_${broken} PROPERTIES PREFIX "" OUTPUT_NAME ${broken}
@@ -99,6 +99,7 @@ add_test(NAME affordance_micro_bench_runs COMMAND affordance_micro_bench --bench
 file(GLOB LM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*_test.cpp)
 add_executable(lm_tests ${LM_TEST_SOURCES})
 target_link_libraries(lm_tests PRIVATE saycan_lm GTest::gmock GTest::gtest_main)
+target_include_directories(lm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 cmake_path(GET SAYCAN_SOURCE_ROOT PARENT_PATH LM_CHECKOUT_PARENT)
 target_compile_definitions(lm_tests PRIVATE SAYCAN_SHARED_DIR="${LM_CHECKOUT_PARENT}/shared"
   SAYCAN_LM_FUZZ_CORPUS_DIR="${SAYCAN_SOURCE_ROOT}/lm/fuzz/corpus")
@@ -117,7 +118,7 @@ target_include_directories(service_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(service_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models"
   SAYCAN_BINARY="$<TARGET_FILE:saycan>" SAYCAN_C_CLIENT="$<TARGET_FILE:saycan_client>"
   SAYCAN_PLUGIN_DIR="$<TARGET_FILE_DIR:wipe_table>" SAYCAN_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:test_plugin_wrong_abi>")
-add_dependencies(service_tests saycan saycan_client wipe_table test_plugin_wrong_abi)
+add_dependencies(service_tests saycan saycan_client wipe_table test_plugin_wrong_abi test_plugin_crashing_entry)
 gtest_discover_tests(service_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "service."
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml" TIMEOUT 120)
 

@@ -5,6 +5,10 @@
 #include <system_error>
 
 #include "gguf_writer.hpp"
+#include "lm/gguf_error.hpp"
+#include "lm/gguf_file.hpp"
+#include "support/fifo.hpp"
+#include "support/temp_dir.hpp"
 
 namespace saycan::lm {
 namespace {
@@ -39,6 +43,19 @@ TEST(MappedFile, MissingFileNamesPath) {
   } catch (const std::system_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/saycan/x.gguf: cannot open"), std::string::npos);
   }
+}
+
+TEST(MappedFile, AFifoGivenAsAModelIsRefusedWithoutWaitingForAWriter) {
+  const test::TempDir dir;
+  const test::Fifo fifo(dir / "model.gguf");
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    GgufFile::open(fifo.path());
+    FAIL() << "opened a FIFO";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(test::seconds_since(start), 3.0);
 }
 
 }  // namespace
