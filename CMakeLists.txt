@@ -23,6 +23,26 @@ if(SAYCAN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets, in the fuzz/ folder of each part that reads files (scripts/fuzz builds and
+# runs them). Every library is compiled with the fuzzer's coverage instrumentation and
+# ASan/UBSan, so that a fuzzer sees the branches of the parser it drives and its faults.
+option(SAYCAN_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(SAYCAN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SAYCAN_BUILD_FUZZERS needs clang (CMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# saycan_add_fuzzer(NAME SOURCES file... LIBRARIES library...)
+function(saycan_add_fuzzer name)
+  cmake_parse_arguments(PARSE_ARGV 1 FUZZER "" "" "SOURCES;LIBRARIES")
+  add_executable(${name} ${FUZZER_SOURCES})
+  target_link_libraries(${name} PRIVATE ${FUZZER_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE SAYCAN_FUZZ_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)

@@ -26,3 +26,9 @@ target_link_libraries(saycan_affordance PUBLIC Eigen3::Eigen saycan_skills PRIVA
 find_package(benchmark REQUIRED)
 add_executable(affordance_micro_bench micro/affordance_micro_bench.cpp)
 target_link_libraries(affordance_micro_bench PRIVATE saycan_affordance benchmark::benchmark)
+
+# libFuzzer targets for the files this part reads (scripts/fuzz; seeds in fuzz/corpus/).
+if(SAYCAN_BUILD_FUZZERS)
+  saycan_add_fuzzer(uvfa_fuzzer SOURCES fuzz/uvfa_fuzzer.cpp LIBRARIES saycan_affordance)
+  saycan_add_fuzzer(rollout_fuzzer SOURCES fuzz/rollout_fuzzer.cpp LIBRARIES saycan_affordance)
+endif()

@@ -52,20 +52,13 @@ if(SAYCAN_LM_NATIVE)
 endif()
 
 # libFuzzer target for the GGUF reader and the vocabulary, config and weights layers above
-# it. It compiles lm/'s sources itself so they get the fuzzer's coverage instrumentation; it
-# needs clang (and libclang-rt-<version>-dev).
-option(SAYCAN_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+# it. It compiles lm/'s sources itself so they get the fuzzer's coverage instrumentation.
 if(SAYCAN_BUILD_FUZZERS)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    set(SAYCAN_LM_FUZZED_SOURCES ${SAYCAN_LM_SOURCES} ${SAYCAN_LM_TOKENIZER_SOURCES} ${SAYCAN_LM_INFERENCE_SOURCES})
-    list(TRANSFORM SAYCAN_LM_FUZZED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-    add_executable(gguf_fuzzer fuzz/gguf_fuzzer.cpp ${SAYCAN_LM_FUZZED_SOURCES})
-    target_include_directories(gguf_fuzzer PRIVATE ${SAYCAN_SOURCE_ROOT})
-    target_link_libraries(gguf_fuzzer PRIVATE Eigen3::Eigen Threads::Threads)
-    target_compile_options(gguf_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
-                           -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-    target_link_options(gguf_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  else()
-    message(WARNING "SAYCAN_BUILD_FUZZERS needs clang (CMAKE_CXX_COMPILER=clang++); no fuzzers built")
-  endif()
+  set(SAYCAN_LM_FUZZED_SOURCES ${SAYCAN_LM_SOURCES} ${SAYCAN_LM_TOKENIZER_SOURCES} ${SAYCAN_LM_INFERENCE_SOURCES})
+  list(TRANSFORM SAYCAN_LM_FUZZED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  add_executable(gguf_fuzzer fuzz/gguf_fuzzer.cpp ${SAYCAN_LM_FUZZED_SOURCES})
+  target_include_directories(gguf_fuzzer PRIVATE ${SAYCAN_SOURCE_ROOT})
+  target_link_libraries(gguf_fuzzer PRIVATE Eigen3::Eigen Threads::Threads)
+  target_compile_options(gguf_fuzzer PRIVATE -g -O1)
+  target_link_options(gguf_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()

@@ -31,3 +31,10 @@ target_compile_definitions(saycan_sim PRIVATE SAYCAN_DEFAULT_MODELS_DIR="${SAYCA
 target_link_libraries(saycan_sim
   PUBLIC Eigen3::Eigen fcl ${OMPL_LIBRARIES} nlohmann_json::nlohmann_json
   PRIVATE ${urdfdom_LIBRARIES} ccd assimp::assimp)
+
+# libFuzzer targets for the files this part reads (scripts/fuzz; seeds in fuzz/corpus/).
+if(SAYCAN_BUILD_FUZZERS)
+  saycan_add_fuzzer(urdf_fuzzer SOURCES fuzz/urdf_fuzzer.cpp LIBRARIES saycan_sim)
+  saycan_add_fuzzer(profile_fuzzer SOURCES fuzz/profile_fuzzer.cpp LIBRARIES saycan_sim)
+  saycan_add_fuzzer(scene_fuzzer SOURCES fuzz/scene_fuzzer.cpp LIBRARIES saycan_sim)
+endif()

@@ -1,5 +1,7 @@
 #include "sim/xml_depth.hpp"
 
+#include <algorithm>
+
 namespace saycan::sim {
 namespace {
 
@@ -41,11 +43,11 @@ std::size_t xml_nesting_depth(std::string_view xml, std::size_t limit) {
           break;
         }
       }
+      // An empty element is as deep as one with content; only it adds no level around the next.
       const bool empty_element = j < xml.size() && xml[j - 1] == '/';
-      if (!empty_element && ++depth > deepest) {
-        deepest = depth;
-        if (deepest > limit) return limit + 1;
-      }
+      deepest = std::max(deepest, depth + 1);
+      if (deepest > limit) return limit + 1;
+      if (!empty_element) ++depth;
       i = j + 1;
     }
     i = xml.find('<', i);

@@ -31,3 +31,8 @@ target_include_directories(saycan_skill_plugin_api INTERFACE
   $<TARGET_PROPERTY:fcl,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(saycan_skill_plugin_api INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_features(saycan_skill_plugin_api INTERFACE cxx_std_20)
+
+# libFuzzer targets for the files this part reads (scripts/fuzz; seeds in fuzz/corpus/).
+if(SAYCAN_BUILD_FUZZERS)
+  saycan_add_fuzzer(manifest_fuzzer SOURCES fuzz/manifest_fuzzer.cpp LIBRARIES saycan_skills)
+endif()
