@@ -4,6 +4,7 @@
 add_library(saycan_planner
   scene_names.cpp
   success_predicate.cpp
+  json_lines_file.cpp
   benchmark_file.cpp
   oracle.cpp
   mode.cpp
@@ -27,7 +28,7 @@ target_link_libraries(saycan_planner PUBLIC saycan_skills saycan_affordance sayc
 # language model nor the affordance model for them.
 if(SAYCAN_BUILD_FUZZERS)
   foreach(fuzzer predicate benchmark)
-    saycan_add_fuzzer(${fuzzer}_fuzzer SOURCES fuzz/${fuzzer}_fuzzer.cpp scene_names.cpp success_predicate.cpp benchmark_file.cpp
+    saycan_add_fuzzer(${fuzzer}_fuzzer SOURCES fuzz/${fuzzer}_fuzzer.cpp scene_names.cpp success_predicate.cpp json_lines_file.cpp benchmark_file.cpp
       LIBRARIES saycan_skills nlohmann_json::nlohmann_json)
   endforeach()
 endif()

@@ -1,14 +1,11 @@
 #include "planner/benchmark_file.hpp"
 
 #include "planner/benchmark_error.hpp"
+#include "planner/json_lines_file.hpp"
 #include "planner/scene_names.hpp"
 #include "sim/error.hpp"
-#include "sim/json_reader.hpp"
-#include "sim/regular_file.hpp"
 
 #include <nlohmann/json.hpp>
-
-#include <algorithm>
 
 namespace saycan::planner {
 namespace {
@@ -28,16 +25,6 @@ BenchmarkInstruction read_instruction(const sim::JsonReader& j, const sim::Scene
   InitialState initial = j.has("initial") ? read_initial(j.at("initial"), names) : InitialState{};
   return {std::move(id),      std::move(family), std::move(instruction_class), std::move(instruction), std::move(initial),
           SuccessPredicate::parse(j.at("success"), scene), j.path()};
-}
-
-// nlohmann's message, without its "[json.exception...] parse error at line 1, column C: "
-// prefix: the line is ours and the column is given separately.
-std::string json_complaint(const nlohmann::json::parse_error& e) {
-  std::string why = e.what();
-  if (const auto column = why.find("column"); column != std::string::npos) {
-    if (const auto colon = why.find(": ", column); colon != std::string::npos) why.erase(0, colon + 2);
-  }
-  return why;
 }
 
 std::string where_not(const sim::SymbolicState& got, const sim::SymbolicState& wanted) {
@@ -81,33 +68,10 @@ InitialState read_initial(const sim::JsonReader& j, const SceneNames& names) {
 }
 
 std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& file, const sim::Scene& scene) {
-  const std::string name = file.string();
-  std::string content;
-  try {
-    content = sim::read_regular_file(file, kMaxBenchmarkBytes, "a benchmark file");
-  } catch (const sim::FileReadError& e) {
-    throw BenchmarkError(e.what());
-  }
   const SceneNames names(scene);
   std::vector<BenchmarkInstruction> instructions;
   std::map<std::string, int> first_line;  // id -> line
-  std::size_t start = 0;
-  for (int line = 1; start < content.size(); ++line) {
-    const std::size_t end = std::min(content.find('\n', start), content.size());
-    const std::string_view text = std::string_view(content).substr(start, end - start);
-    start = end + 1;
-    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = name + ":" + std::to_string(line);
-    nlohmann::json json;
-    try {
-      json = sim::parse_json(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw BenchmarkError(where + ": invalid JSON at column " + std::to_string(e.byte) + ": " + json_complaint(e));
-    } catch (const nlohmann::json::exception& e) {  // out_of_range for 1e999
-      throw BenchmarkError(where + ": invalid JSON: " + e.what());
-    } catch (const sim::SimError& e) {
-      throw BenchmarkError(where + ": invalid JSON: " + e.what());
-    }
+  for_each_json_line(file, "a benchmark file", [&](const nlohmann::json& json, int line, const std::string& where) {
     try {
       BenchmarkInstruction b = read_instruction(sim::JsonReader(json, where), scene, names);
       if (const auto [it, fresh] = first_line.emplace(b.id, line); !fresh) {
@@ -117,8 +81,8 @@ std::vector<BenchmarkInstruction> read_benchmark(const std::filesystem::path& fi
     } catch (const sim::SimError& e) {
       throw BenchmarkError(e.what());
     }
-  }
-  if (instructions.empty()) throw BenchmarkError(name + ": holds no instruction");
+  });
+  if (instructions.empty()) throw BenchmarkError(file.string() + ": holds no instruction");
   return instructions;
 }
 

@@ -17,7 +17,6 @@
 #include "sim/scene.hpp"
 #include "sim/symbolic_state.hpp"
 
-#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -25,9 +24,6 @@
 #include <vector>
 
 namespace saycan::planner {
-
-// A benchmark file holds at most this; the shipped ones are a few hundred kilobytes.
-inline constexpr std::uint64_t kMaxBenchmarkBytes = std::uint64_t{64} << 20;
 
 struct InitialState {
   std::optional<std::string> robot_at;          // a location

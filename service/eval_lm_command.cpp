@@ -2,6 +2,7 @@
 // correct steps so far, is a correct next skill the one it ranks first among all skills?
 #include "bench/motion_benchmark.hpp"
 #include "planner/benchmark_file.hpp"
+#include "planner/json_lines_file.hpp"
 #include "planner/oracle.hpp"
 #include "planner/relevance.hpp"
 #include "service/cli.hpp"
@@ -14,7 +15,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -84,21 +84,9 @@ class Forcer {
 // indices], "accept": [[skills as right as the plan's at each step]], "initial"?: {"robot_at",
 // "holding", "drawer", "objects"}} (with "initial" the dialogue has a Scene line).
 std::vector<ForcedDialogue> read_heldout(const std::filesystem::path& file, const sim::Scene& scene) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   const planner::SceneNames names(scene);
   std::vector<ForcedDialogue> out;
-  int number = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = file.filename().string() + ":" + std::to_string(number);
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error(where + ": not JSON (" + e.what() + ")");
-    }
+  planner::for_each_json_line(file, "a file of held-out dialogues", [&](const nlohmann::json& j, int, const std::string& where) {
     const sim::JsonReader r(j, where);
     ForcedDialogue d;
     d.family = r.at("family").string();
@@ -122,7 +110,7 @@ std::vector<ForcedDialogue> read_heldout(const std::filesystem::path& file, cons
       d.dialogue.scene = planner::scene_line(planner::initial_state(planner::read_initial(r.at("initial"), names), planner::scene_state(scene)));
     }
     out.push_back(std::move(d));
-  }
+  });
   return out;
 }
 

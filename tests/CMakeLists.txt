@@ -14,6 +14,10 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test.sh $<TARGET_FILE:saycan>
   $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_wrong_abi>)
 
+# saycan plugin-check, and a plugin whose loading crashes skipped by the commands.
+add_test(NAME plugin_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_check_test.sh $<TARGET_FILE:saycan>
+  $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_crashing_entry>)
+
 # The parts include one another only as the table of docs/architecture.md says.
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_include_layers.py
   ${SAYCAN_SOURCE_ROOT})

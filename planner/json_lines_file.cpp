@@ -1,0 +1,53 @@
+#include "planner/json_lines_file.hpp"
+
+#include "planner/benchmark_error.hpp"
+#include "sim/json_reader.hpp"
+#include "sim/regular_file.hpp"
+
+#include <algorithm>
+
+namespace saycan::planner {
+namespace {
+
+// nlohmann's message, without its "[json.exception...] parse error at line 1, column C: "
+// prefix: the line is ours and the column is given separately.
+std::string json_complaint(const nlohmann::json::parse_error& e) {
+  std::string why = e.what();
+  if (const auto column = why.find("column"); column != std::string::npos) {
+    if (const auto colon = why.find(": ", column); colon != std::string::npos) why.erase(0, colon + 2);
+  }
+  return why;
+}
+
+}  // namespace
+
+void for_each_json_line(const std::filesystem::path& file, std::string_view what,
+                        const std::function<void(const nlohmann::json& value, int line, const std::string& where)>& each) {
+  std::string content;
+  try {
+    content = sim::read_regular_file(file, kMaxJsonLinesBytes, what);
+  } catch (const sim::FileReadError& e) {
+    throw BenchmarkError(e.what());
+  }
+  std::size_t start = 0;
+  for (int line = 1; start < content.size(); ++line) {
+    const std::size_t end = std::min(content.find('\n', start), content.size());
+    const std::string_view text = std::string_view(content).substr(start, end - start);
+    start = end + 1;
+    if (text.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+    const std::string where = file.string() + ":" + std::to_string(line);
+    nlohmann::json value;
+    try {
+      value = sim::parse_json(text);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw BenchmarkError(where + ": invalid JSON at column " + std::to_string(e.byte) + ": " + json_complaint(e));
+    } catch (const nlohmann::json::exception& e) {  // out_of_range for 1e999
+      throw BenchmarkError(where + ": invalid JSON: " + e.what());
+    } catch (const sim::SimError& e) {  // nested past the depth limit
+      throw BenchmarkError(where + ": invalid JSON: " + e.what());
+    }
+    each(value, line, where);
+  }
+}
+
+}  // namespace saycan::planner
