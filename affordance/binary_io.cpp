@@ -39,8 +39,8 @@ class Fd {
 
 std::string errno_text(int error) { return std::generic_category().message(error); }
 
-std::vector<std::uint8_t> read_file_after_magic(const std::filesystem::path& path, std::string_view magic, std::uint64_t max_bytes,
-                                                std::string_view what) {
+std::vector<std::uint8_t> read_file_after_magic(const std::filesystem::path& path, std::string_view magic,
+                                                std::uint64_t max_bytes, std::string_view what) {
   try {
     const sim::RegularFile file(path, what);
     const std::string start = file.read_prefix(magic.size());

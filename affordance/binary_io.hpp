@@ -116,8 +116,8 @@ class ByteReader {
 // A file that does not start with the magic gives only its first bytes, for the format's
 // parser to refuse with its own message. Throws std::runtime_error with the reason (no path:
 // the caller wraps it in its error type).
-std::vector<std::uint8_t> read_file_after_magic(const std::filesystem::path& path, std::string_view magic, std::uint64_t max_bytes,
-                                                std::string_view what);
+std::vector<std::uint8_t> read_file_after_magic(const std::filesystem::path& path, std::string_view magic,
+                                                std::uint64_t max_bytes, std::string_view what);
 
 // Writes a temporary file beside `path`, syncs it and renames it over `path`: a reader sees
 // the old file or the new one, never a part, and a failure (disk full, a kill) leaves the old

@@ -21,8 +21,9 @@ std::string json_complaint(const nlohmann::json::parse_error& e) {
 
 }  // namespace
 
-void for_each_json_line(const std::filesystem::path& file, std::string_view what,
-                        const std::function<void(const nlohmann::json& value, int line, const std::string& where)>& each) {
+void for_each_json_line(
+    const std::filesystem::path& file, std::string_view what,
+    const std::function<void(const nlohmann::json& value, int line, const std::string& where)>& each) {
   std::string content;
   try {
     content = sim::read_regular_file(file, kMaxJsonLinesBytes, what);

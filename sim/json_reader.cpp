@@ -9,16 +9,19 @@ namespace saycan::sim {
 nlohmann::json parse_json(std::string_view text) {
   // The callback sees each array and object open with the number of those around it.
   const auto limit_depth = [](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
-    const bool opens = event == nlohmann::json::parse_event_t::object_start || event == nlohmann::json::parse_event_t::array_start;
+    const bool opens =
+        event == nlohmann::json::parse_event_t::object_start || event == nlohmann::json::parse_event_t::array_start;
     if (opens && depth >= kMaxJsonDepth) {
-      throw SimError("arrays and objects nested more than " + std::to_string(kMaxJsonDepth) + " deep (the limit for JSON)");
+      throw SimError("arrays and objects nested more than " + std::to_string(kMaxJsonDepth) +
+                     " deep (the limit for JSON)");
     }
     return true;
   };
   return nlohmann::json::parse(text, limit_depth);
 }
 
-nlohmann::json JsonReader::parse_file(const std::filesystem::path& file, std::uint64_t max_bytes, std::string_view what) {
+nlohmann::json JsonReader::parse_file(const std::filesystem::path& file, std::uint64_t max_bytes,
+                                      std::string_view what) {
   const std::string text = read_regular_file(file, max_bytes, what);
   try {
     return parse_json(text);

@@ -32,7 +32,8 @@ RegularFile::RegularFile(const std::filesystem::path& path, std::string_view wha
   }
   if (!S_ISREG(info.st_mode)) {
     ::close(fd_);
-    throw FileReadError(path_, "is " + kind_of(info.st_mode) + ", not a regular file; only a regular file is read as " + what_);
+    throw FileReadError(
+        path_, "is " + kind_of(info.st_mode) + ", not a regular file; only a regular file is read as " + what_);
   }
   size_ = static_cast<std::uint64_t>(info.st_size);
 }

@@ -23,7 +23,8 @@ CompositeSkill::CompositeSkill(std::string text, std::vector<std::shared_ptr<con
   for (const auto& s : steps_) {
     const auto* inner = dynamic_cast<const CompositeSkill*>(s.get());
     if (inner != nullptr) depth_ = std::max(depth_, inner->depth_ + 1);
-    expanded_steps_ = std::min(expanded_steps_ + (inner != nullptr ? inner->expanded_steps_ : 1), kMaxCompositeSteps + 1);
+    expanded_steps_ =
+        std::min(expanded_steps_ + (inner != nullptr ? inner->expanded_steps_ : 1), kMaxCompositeSteps + 1);
   }
 }
 

@@ -44,7 +44,8 @@ std::optional<std::string> elf_problem(const std::filesystem::path& file) {
   const auto header = read_at<Elf64_Ehdr>(bytes, 0);
   if (header.e_ident[EI_CLASS] != ELFCLASS64) return "not a 64-bit ELF file";
   if (header.e_ident[EI_DATA] != ELFDATA2LSB) return "not a little-endian ELF file";
-  if (header.e_machine != kHostMachine) return "built for another machine (ELF machine " + std::to_string(header.e_machine) + ")";
+  if (header.e_machine != kHostMachine)
+    return "built for another machine (ELF machine " + std::to_string(header.e_machine) + ")";
   if (header.e_type != ET_DYN) return "not a shared library (ELF type " + std::to_string(header.e_type) + ")";
 
   if (header.e_phnum == 0 || header.e_phentsize != sizeof(Elf64_Phdr) ||
@@ -53,13 +54,15 @@ std::optional<std::string> elf_problem(const std::filesystem::path& file) {
   }
   for (std::uint64_t i = 0; i < header.e_phnum; ++i) {
     const auto segment = read_at<Elf64_Phdr>(bytes, header.e_phoff + i * sizeof(Elf64_Phdr));
-    if ((segment.p_type == PT_LOAD || segment.p_type == PT_DYNAMIC) && !within(segment.p_offset, segment.p_filesz, size)) {
-      return "segment " + std::to_string(i) + " ends at byte " + std::to_string(segment.p_offset + segment.p_filesz) + ", past the file's " +
-             std::to_string(size) + " (truncated or damaged)";
+    if ((segment.p_type == PT_LOAD || segment.p_type == PT_DYNAMIC) &&
+        !within(segment.p_offset, segment.p_filesz, size)) {
+      return "segment " + std::to_string(i) + " ends at byte " + std::to_string(segment.p_offset + segment.p_filesz) +
+             ", past the file's " + std::to_string(size) + " (truncated or damaged)";
     }
   }
   if (header.e_shoff == 0) return std::nullopt;  // section headers are optional for loading
-  if (header.e_shentsize != sizeof(Elf64_Shdr) || !within(header.e_shoff, std::uint64_t{header.e_shnum} * sizeof(Elf64_Shdr), size)) {
+  if (header.e_shentsize != sizeof(Elf64_Shdr) ||
+      !within(header.e_shoff, std::uint64_t{header.e_shnum} * sizeof(Elf64_Shdr), size)) {
     return "its section headers lie outside the file (truncated or damaged)";
   }
   for (std::uint64_t i = 0; i < header.e_shnum; ++i) {

@@ -17,7 +17,8 @@ class LineRecorder : public json::json_sax_t {
  public:
   LineRecorder(std::string_view text, std::streambuf& source, std::map<std::string, int>& lines)
       : source_(source), lines_(lines) {
-    for (std::size_t i = text.find('\n'); i != std::string_view::npos; i = text.find('\n', i + 1)) newlines_.push_back(i);
+    for (std::size_t i = text.find('\n'); i != std::string_view::npos; i = text.find('\n', i + 1))
+      newlines_.push_back(i);
   }
 
   bool null() override { return value(); }

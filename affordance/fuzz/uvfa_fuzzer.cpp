@@ -9,7 +9,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const auto file = saycan::affordance::read_model_file(saycan::fuzz::input_file(data, size, "model.uvfa"));
     const auto& model = file.model;
-    const std::vector<float> state(static_cast<std::size_t>(model.state_dim())), goal(static_cast<std::size_t>(model.goal_dim()));
+    const std::vector<float> state(static_cast<std::size_t>(model.state_dim())),
+        goal(static_cast<std::size_t>(model.goal_dim()));
     (void)model.value(model.embed_state(state.data()), model.embed_goal(goal.data()));
   } catch (const saycan::affordance::ModelFileError&) {
   }

@@ -27,7 +27,8 @@ long peak_resident_kib() {
 }
 
 // A sparse file of `size` bytes that starts with `start`.
-std::filesystem::path sparse_file(const TempDir& dir, const std::string& name, const std::string& start, std::uintmax_t size) {
+std::filesystem::path sparse_file(const TempDir& dir, const std::string& name, const std::string& start,
+                                  std::uintmax_t size) {
   const auto file = dir.write(name, start);
   std::filesystem::resize_file(file, size);
   return file;
@@ -59,7 +60,8 @@ TEST(AffordanceFileLimits, AModelFilePastTheCapIsRefusedNamingTheLimit) {
   const auto file = sparse_file(dir, "big.uvfa", std::string(kModelFileMagic), kGigabyte);
   const long peak_before = peak_resident_kib();
   const std::string why = error_of([&] { read_model_file(file); });
-  EXPECT_NE(why.find(file.string() + ": holds more than 64 MiB, the limit for an affordance model"), std::string::npos) << why;
+  EXPECT_NE(why.find(file.string() + ": holds more than 64 MiB, the limit for an affordance model"), std::string::npos)
+      << why;
   EXPECT_LT(peak_resident_kib() - peak_before, 256 * 1024);
 }
 
@@ -75,7 +77,8 @@ TEST(AffordanceFileLimits, FifosAreRefusedWithoutBlocking) {
   const Fifo model(dir / "model.uvfa"), rollouts(dir / "rollouts.bin");
   const auto start = std::chrono::steady_clock::now();
   EXPECT_NE(error_of([&] { read_model_file(model.path()); }).find("a FIFO, not a regular file"), std::string::npos);
-  EXPECT_NE(error_of([&] { RolloutReader reader(rollouts.path()); }).find("a FIFO, not a regular file"), std::string::npos);
+  EXPECT_NE(error_of([&] { RolloutReader reader(rollouts.path()); }).find("a FIFO, not a regular file"),
+            std::string::npos);
   EXPECT_LT(seconds_since(start), 3.0);
 }
 

@@ -35,11 +35,14 @@ std::string alls(std::size_t depth) {
 }
 
 std::string error_of(const TempDir& dir, const std::string& success) {
-  const auto file = dir.write("bench.jsonl", "{\"id\": \"x\", \"family\": \"f\", \"instruction\": \"hold it\", \"success\": " + success + "}\n");
+  const auto file =
+      dir.write("bench.jsonl",
+                "{\"id\": \"x\", \"family\": \"f\", \"instruction\": \"hold it\", \"success\": " + success + "}\n");
   try {
     planner::read_benchmark(file, shipped_scene());
   } catch (const planner::BenchmarkError& e) {
-    EXPECT_NE(std::string(e.what()).find(file.string() + ":1:"), std::string::npos) << "does not name the line: " << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.string() + ":1:"), std::string::npos)
+        << "does not name the line: " << e.what();
     return e.what();
   }
   ADD_FAILURE() << "read without error";
@@ -60,13 +63,16 @@ TEST(PredicateLimits, NotAndAllNested100000DeepAreRefusedNamingTheJsonLimit) {
 TEST(PredicateLimits, NestingPastThePredicateLimitIsRefusedNamingIt) {
   TempDir dir;
   const std::string why = error_of(dir, nots(33));
-  EXPECT_NE(why.find("predicates nested more than 32 deep (the limit for a success predicate)"), std::string::npos) << why;
+  EXPECT_NE(why.find("predicates nested more than 32 deep (the limit for a success predicate)"), std::string::npos)
+      << why;
   EXPECT_NE(why.find("success.not.not"), std::string::npos) << why;
 }
 
 TEST(PredicateLimits, NestingAtThePredicateLimitIsRead) {
   TempDir dir;
-  const auto file = dir.write("bench.jsonl", "{\"id\": \"x\", \"family\": \"f\", \"instruction\": \"hold it\", \"success\": " + nots(32) + "}\n");
+  const auto file =
+      dir.write("bench.jsonl",
+                "{\"id\": \"x\", \"family\": \"f\", \"instruction\": \"hold it\", \"success\": " + nots(32) + "}\n");
   const auto read = planner::read_benchmark(file, shipped_scene());
   ASSERT_EQ(read.size(), 1u);
   sim::SymbolicState holding;

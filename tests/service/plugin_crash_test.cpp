@@ -14,7 +14,8 @@ TEST(PluginCrash, TheServiceSkipsAPluginWhoseLoadingCrashesAndStaysUp) {
   SAYCAN_REQUIRE_MODEL();
   const auto robot = robot_id("crashing-plugin");
   saycan::test::TempDir plugins;
-  std::filesystem::copy_file(std::filesystem::path(SAYCAN_TEST_PLUGIN_DIR) / "crashing_entry.so", plugins / "crashing_entry.so");
+  std::filesystem::copy_file(std::filesystem::path(SAYCAN_TEST_PLUGIN_DIR) / "crashing_entry.so",
+                             plugins / "crashing_entry.so");
   std::filesystem::copy_file(std::filesystem::path(SAYCAN_PLUGIN_DIR) / "wipe_table.so", plugins / "wipe_table.so");
   auto service = serve(93, robot, {"--plugins", plugins.path().string()});
   ASSERT_TRUE(service.wait_for_output("crashing_entry.so: loading it crashed with signal", 60s)) << service.output();
@@ -22,7 +23,8 @@ TEST(PluginCrash, TheServiceSkipsAPluginWhoseLoadingCrashesAndStaysUp) {
 
   Recorder r(93);
   ASSERT_TRUE(r.find(robot, 60s)) << service.output();
-  ASSERT_TRUE(r.until([&] { return r.skills().count(robot) && r.skills().at(robot).skills.size() == 54; }, 30s)) << service.output();
+  ASSERT_TRUE(r.until([&] { return r.skills().count(robot) && r.skills().at(robot).skills.size() == 54; }, 30s))
+      << service.output();
   bool wipe = false;
   for (const auto& s : r.skills().at(robot).skills) wipe = wipe || s.text == "wipe the table";
   EXPECT_TRUE(wipe);

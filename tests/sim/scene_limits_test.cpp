@@ -27,7 +27,8 @@ std::string load_error(const std::filesystem::path& file) {
   try {
     Scene::load(file);
   } catch (const SimError& e) {
-    EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos) << "does not name the file: " << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos)
+        << "does not name the file: " << e.what();
     return e.what();
   }
   ADD_FAILURE() << "loaded " << file;
@@ -40,12 +41,19 @@ nlohmann::json crowded_kitchen(int n) {
   const int side = static_cast<int>(std::ceil(std::sqrt(n)));
   const double pitch = 0.1, extent = side * pitch + 1.0;
   scene["floor"] = {{"min", {0.0, 0.0}}, {"max", {extent + 10.0, extent + 10.0}}};
-  scene["locations"].push_back({{"name", "long table"}, {"kind", "table"}, {"nav", {1.0, 1.0, 0.0}},
-                                {"surface", {{"min", {10.0, 10.0}}, {"max", {10.0 + extent, 10.0 + extent}}, {"height", 0.7}}}});
+  scene["locations"].push_back(
+      {{"name", "long table"},
+       {"kind", "table"},
+       {"nav", {1.0, 1.0, 0.0}},
+       {"surface", {{"min", {10.0, 10.0}}, {"max", {10.0 + extent, 10.0 + extent}}, {"height", 0.7}}}});
   for (int i = 0; i < n; ++i) {
     const double x = 10.5 + pitch * (i % side), y = 10.5 + pitch * (i / side);
-    scene["objects"].push_back({{"name", "box " + std::to_string(i)}, {"category", "box"}, {"box", {0.05, 0.05, 0.05}},
-                                {"mass", 0.1}, {"at", "long table"}, {"xy", {x, y}}});
+    scene["objects"].push_back({{"name", "box " + std::to_string(i)},
+                                {"category", "box"},
+                                {"box", {0.05, 0.05, 0.05}},
+                                {"mass", 0.1},
+                                {"at", "long table"},
+                                {"xy", {x, y}}});
   }
   return scene;
 }

@@ -29,7 +29,8 @@ TEST(UrdfLimits, ElementsNested50000DeepAreRefusedNamingTheLimit) {
     RobotModel::from_urdf_string(nested(50000), "");
     ADD_FAILURE() << "loaded";
   } catch (const SimError& e) {
-    EXPECT_NE(std::string(e.what()).find("nested more than 64 deep (the limit for URDF)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nested more than 64 deep (the limit for URDF)"), std::string::npos)
+        << e.what();
   }
 }
 

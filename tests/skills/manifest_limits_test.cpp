@@ -42,7 +42,8 @@ class ManifestLimits : public ::testing::Test {
     std::string text = "{\"skills\": [\n";
     for (std::size_t i = 0; i < n; ++i) {
       text += std::string(i ? ",\n" : "") + "{\"text\": \"level " + std::to_string(i) + "\", \"steps\": [";
-      for (std::size_t k = 0; k < fan_out; ++k) text += std::string(k ? ", " : "") + "\"" + (i ? "level " + std::to_string(i - 1) : "done") + "\"";
+      for (std::size_t k = 0; k < fan_out; ++k)
+        text += std::string(k ? ", " : "") + "\"" + (i ? "level " + std::to_string(i - 1) : "done") + "\"";
       text += "]}";
     }
     return dir_.write("levels.json", text + "\n]}\n");
@@ -57,13 +58,16 @@ TEST_F(ManifestLimits, AChainOf30000CompositesIsRefusedNamingTheDepthLimit) {
   std::string text = "{\"skills\": [\n";
   const int n = 30000;
   for (int i = 0; i < n; ++i) {
-    text += "{\"text\": \"link " + std::to_string(i) + "\", \"steps\": [\"" + (i + 1 < n ? "link " + std::to_string(i + 1) : "done") + "\"]},\n";
+    text += "{\"text\": \"link " + std::to_string(i) + "\", \"steps\": [\"" +
+            (i + 1 < n ? "link " + std::to_string(i + 1) : "done") + "\"]},\n";
   }
   text.erase(text.size() - 2);
   const auto file = dir_.write("chain.json", text + "\n]}\n");
   const auto start = std::chrono::steady_clock::now();
   const std::string why = error_of(file);
-  EXPECT_NE(why.find("\"link 29967\" nests composite skills more than 32 deep (the limit for a manifest)"), std::string::npos) << why;
+  EXPECT_NE(why.find("\"link 29967\" nests composite skills more than 32 deep (the limit for a manifest)"),
+            std::string::npos)
+      << why;
   EXPECT_LT(seconds_since(start), 10.0);
 }
 
@@ -90,18 +94,21 @@ TEST_F(ManifestLimits, LinesAreTrackedInLinearTime) {
   // value's line was counted from the start of the text.
   std::string text = "{\"skills\": [\n";
   const int n = 20000;
-  for (int i = 0; i < n; ++i) text += "{\"text\": \"composite " + std::to_string(i) + "\", \"steps\": [\"done\", \"done\"]},\n";
+  for (int i = 0; i < n; ++i)
+    text += "{\"text\": \"composite " + std::to_string(i) + "\", \"steps\": [\"done\", \"done\"]},\n";
   text += "{\"text\": \"the last\", \"steps\": [\"fnid a coke can\"]}\n]}\n";
   ASSERT_GT(text.size(), 800000u);
   const auto file = dir_.write("long.json", text);
   const auto start = std::chrono::steady_clock::now();
   const std::string why = error_of(file);
-  EXPECT_NE(why.find("long.json:" + std::to_string(n + 2) + ": unknown skill 'fnid a coke can'"), std::string::npos) << why;
+  EXPECT_NE(why.find("long.json:" + std::to_string(n + 2) + ": unknown skill 'fnid a coke can'"), std::string::npos)
+      << why;
   EXPECT_LT(seconds_since(start), 10.0);
 }
 
 TEST_F(ManifestLimits, ArraysNested100000DeepAreRefusedNamingTheJsonLimit) {
-  const auto file = dir_.write("deep.json", "{\"skills\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+  const auto file =
+      dir_.write("deep.json", "{\"skills\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
   const auto start = std::chrono::steady_clock::now();
   const std::string why = error_of(file);
   EXPECT_NE(why.find("nested more than 64 deep (the limit for JSON)"), std::string::npos) << why;

@@ -19,7 +19,8 @@ namespace saycan::test {
 
 class Fifo {
  public:
-  explicit Fifo(std::filesystem::path path, std::chrono::seconds patience = std::chrono::seconds(5)) : path_(std::move(path)) {
+  explicit Fifo(std::filesystem::path path, std::chrono::seconds patience = std::chrono::seconds(5))
+      : path_(std::move(path)) {
     if (::mkfifo(path_.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + path_.string() + " failed");
     unblocker_ = std::thread([this, patience] {
       std::unique_lock lock(mutex_);
