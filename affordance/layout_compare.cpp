@@ -1,5 +1,7 @@
 #include "affordance/layout_compare.hpp"
 
+#include "sim/json_reader.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -32,10 +34,8 @@ void diff(const json& file, const json& expected, const std::string& at, std::ve
   if (file.is_object() && expected.is_object()) {
     for (const auto& [key, value] : file.items()) {
       const std::string p = at + "/" + escape_key(key);
-      if (!expected.contains(key))
-        out.push_back("the file has " + p + ", this build does not");
-      else
-        diff(value, expected.at(key), p, out);
+      if (!expected.contains(key)) out.push_back("the file has " + p + ", this build does not");
+      else diff(value, expected.at(key), p, out);
       if (out.size() >= kMaxDifferences) return;
     }
     for (const auto& [key, value] : expected.items())
@@ -47,19 +47,14 @@ void diff(const json& file, const json& expected, const std::string& at, std::ve
   }
   if (file.is_array() && expected.is_array()) {
     if (file.size() != expected.size())
-      out.push_back("at " + pointer(at) + " the file has " + std::to_string(file.size()) + " entries, this build expects " +
-                    std::to_string(expected.size()));
-    for (std::size_t i = 0; i < std::min(file.size(), expected.size()); ++i) diff(file[i], expected[i], at + "/" + std::to_string(i), out);
+      out.push_back("at " + pointer(at) + " the file has " + std::to_string(file.size()) +
+                    " entries, this build expects " + std::to_string(expected.size()));
+    for (std::size_t i = 0; i < std::min(file.size(), expected.size()); ++i)
+      diff(file[i], expected[i], at + "/" + std::to_string(i), out);
     return;
   }
   out.push_back("at " + pointer(at) + " the file has " + shorten(file.dump()) + ", this build expects " +
                 shorten(expected.dump()));
-}
-
-std::optional<json> parse(std::string_view text) {
-  json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return std::nullopt;
-  return j;
 }
 
 std::string excerpt(std::string_view s, std::size_t at) {
@@ -75,7 +70,8 @@ std::string excerpt(std::string_view s, std::size_t at) {
 }  // namespace
 
 std::string describe_layout_difference(std::string_view file_layout, std::string_view expected_layout) {
-  const auto file = parse(file_layout), expected = parse(expected_layout);
+  // Within the depth limit: comparing and printing a layout recurse through it.
+  const auto file = sim::try_parse_json(file_layout), expected = sim::try_parse_json(expected_layout);
   if (file && expected) {
     std::vector<std::string> differences;
     diff(*file, *expected, "", differences);
@@ -84,7 +80,8 @@ std::string describe_layout_difference(std::string_view file_layout, std::string
     return out;
   }
   if (file_layout == expected_layout) return {};
-  const auto [a, b] = std::mismatch(file_layout.begin(), file_layout.end(), expected_layout.begin(), expected_layout.end());
+  const auto [a, b] =
+      std::mismatch(file_layout.begin(), file_layout.end(), expected_layout.begin(), expected_layout.end());
   const auto at = static_cast<std::size_t>(a - file_layout.begin());
   (void)b;
   return "the layouts first differ at character " + std::to_string(at) + ": the file has " + excerpt(file_layout, at) +

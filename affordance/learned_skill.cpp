@@ -1,5 +1,7 @@
 #include "affordance/learned_skill.hpp"
 
+#include "sim/json_reader.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -16,7 +18,7 @@ Eigen::VectorXf fit_goal_embedding(const Eigen::MatrixXf& state_embeddings, cons
   Eigen::VectorXf psi = initial, m = Eigen::VectorXf::Zero(initial.size()), v = Eigen::VectorXf::Zero(initial.size());
   const float n = static_cast<float>(std::max<Eigen::Index>(1, labels.size()));
   for (int t = 1; t <= iterations; ++t) {
-    const Eigen::VectorXf logits = (state_embeddings * psi).array() + bias;       // [n]
+    const Eigen::VectorXf logits = (state_embeddings * psi).array() + bias;        // [n]
     const Eigen::VectorXf p = (1.0f / (1.0f + (-logits.array()).exp())).matrix();  // [n]
     const Eigen::VectorXf grad = state_embeddings.transpose() * (p - labels) / n + pull * (psi - initial);
     m = 0.9f * m + 0.1f * grad;
@@ -30,9 +32,9 @@ Eigen::VectorXf fit_goal_embedding(const Eigen::MatrixXf& state_embeddings, cons
 
 std::map<std::string, Eigen::VectorXf> learned_embeddings(const std::string& metadata) {
   std::map<std::string, Eigen::VectorXf> out;
-  const auto json = nlohmann::json::parse(metadata, nullptr, false);
-  if (json.is_discarded() || !json.is_object() || !json.contains(kKey) || !json[kKey].is_object()) return out;
-  for (const auto& [text, values] : json[kKey].items()) {
+  const auto json = sim::try_parse_json(metadata);
+  if (!json || !json->is_object() || !json->contains(kKey) || !(*json)[kKey].is_object()) return out;
+  for (const auto& [text, values] : (*json)[kKey].items()) {
     if (!values.is_array()) continue;
     Eigen::VectorXf e(static_cast<Eigen::Index>(values.size()));
     bool finite = true;
@@ -45,9 +47,11 @@ std::map<std::string, Eigen::VectorXf> learned_embeddings(const std::string& met
   return out;
 }
 
-std::string with_learned_embedding(const std::string& metadata, const std::string& text, const Eigen::VectorXf& embedding) {
-  auto json = nlohmann::json::parse(metadata, nullptr, false);
-  if (json.is_discarded() || !json.is_object()) json = nlohmann::json::object();
+std::string with_learned_embedding(const std::string& metadata, const std::string& text,
+                                   const Eigen::VectorXf& embedding) {
+  // Within the depth limit: dump() recurses through what it writes.
+  auto json = sim::try_parse_json(metadata).value_or(nlohmann::json::object());
+  if (!json.is_object()) json = nlohmann::json::object();
   json[kKey][text] = std::vector<float>(embedding.data(), embedding.data() + embedding.size());
   return json.dump();
 }

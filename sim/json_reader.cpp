@@ -20,6 +20,15 @@ nlohmann::json parse_json(std::string_view text) {
   return nlohmann::json::parse(text, limit_depth);
 }
 
+std::optional<nlohmann::json> try_parse_json(std::string_view text) {
+  try {
+    return parse_json(text);
+  } catch (const nlohmann::json::exception&) {
+  } catch (const SimError&) {
+  }
+  return std::nullopt;
+}
+
 nlohmann::json JsonReader::parse_file(const std::filesystem::path& file, std::uint64_t max_bytes,
                                       std::string_view what) {
   const std::string text = read_regular_file(file, max_bytes, what);

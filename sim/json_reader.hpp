@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -24,6 +25,8 @@ inline constexpr int kMaxJsonDepth = 64;
 // nlohmann::json::parse, refusing nesting deeper than kMaxJsonDepth with a SimError that names
 // the limit (the caller adds the file). Other errors are nlohmann's own exceptions.
 nlohmann::json parse_json(std::string_view text);
+// The same, or none for text that is not JSON or nests too deeply.
+std::optional<nlohmann::json> try_parse_json(std::string_view text);
 
 class JsonReader {
  public:

@@ -1,6 +1,7 @@
 // The affordance files are read within limits: a 1 GB file is judged by its first bytes and
 // never read whole (it was, before its magic was checked), a file past the cap is refused
 // naming the limit, and a FIFO is refused without blocking.
+#include "affordance/learned_skill.hpp"
 #include "affordance/model_file.hpp"
 #include "affordance/rollout_file.hpp"
 #include "support/fifo.hpp"
@@ -80,6 +81,23 @@ TEST(AffordanceFileLimits, FifosAreRefusedWithoutBlocking) {
   EXPECT_NE(error_of([&] { RolloutReader reader(rollouts.path()); }).find("a FIFO, not a regular file"),
             std::string::npos);
   EXPECT_LT(seconds_since(start), 3.0);
+}
+
+TEST(AffordanceFileLimits, ALayoutAndMetadataNested100000DeepAreRefusedWithoutRecursingThroughThem) {
+  // Comparing the layouts printed the file's, and adding an embedding dumped the metadata,
+  // both recursing once per level.
+  TempDir dir;
+  const std::string deep = "{\"state\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  const UvfaModel model(
+      UvfaShape{.state_dim = 3, .goal_dim = 2, .state_hidden = {4}, .goal_hidden = {}, .embedding = 2}, 1);
+  const auto file = dir / "deep.uvfa";
+  save_model(file, model, deep, deep);
+  const std::string why = error_of([&] { load_model(file, R"({"state": 1, "goal": 2})"); });
+  EXPECT_NE(why.find("feature layout mismatch"), std::string::npos) << why;
+  const ModelFile read = read_model_file(file);
+  EXPECT_TRUE(learned_embeddings(read.metadata).empty());
+  EXPECT_EQ(with_learned_embedding(read.metadata, "wipe the table", Eigen::VectorXf::Zero(2)),
+            R"({"learned_goal_embeddings":{"wipe the table":[0.0,0.0]}})");
 }
 
 }  // namespace
