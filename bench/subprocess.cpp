@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 
 extern char** environ;
 
@@ -88,7 +89,8 @@ ProgramRun run_program_within(const std::vector<std::string>& argv, std::optiona
   char buffer[1 << 16];
   for (;;) {
     if (timeout) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       pollfd ready{out.read_end(), POLLIN, 0};
       const int polled = left.count() > 0 ? ::poll(&ready, 1, static_cast<int>(left.count())) : 0;
       if (polled < 0 && errno == EINTR) continue;
@@ -106,11 +108,20 @@ ProgramRun run_program_within(const std::vector<std::string>& argv, std::optiona
       break;
     }
   }
-  // Reaped even when reading failed, so that no zombie is left behind.
+  // Reaped even when reading failed, so that no zombie is left behind; within the time left,
+  // since a program may close its output and go on running.
   out.close_read();
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(program + ": cannot wait for it: " + std::strerror(errno));
+  for (;;) {
+    const pid_t done = ::waitpid(pid, &status, timeout && !run.timed_out ? WNOHANG : 0);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) throw std::runtime_error(program + ": cannot wait for it: " + std::strerror(errno));
+    if (done == 0 && std::chrono::steady_clock::now() >= deadline) {
+      ::kill(pid, SIGKILL);
+      run.timed_out = true;
+    } else if (done == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
   }
   if (read_error != 0) throw std::runtime_error(program + ": cannot read its output: " + std::strerror(read_error));
   if (WIFSIGNALED(status)) run.signal = WTERMSIG(status);
@@ -121,7 +132,8 @@ ProgramRun run_program_within(const std::vector<std::string>& argv, std::optiona
 std::string run_program(const std::vector<std::string>& argv) {
   ProgramRun run = run_program_within(argv, std::nullopt);
   if (run.signal != 0) throw std::runtime_error(argv[0] + " was killed by signal " + std::to_string(run.signal));
-  if (run.exit_status != 0) throw std::runtime_error(argv[0] + " exited with status " + std::to_string(run.exit_status));
+  if (run.exit_status != 0)
+    throw std::runtime_error(argv[0] + " exited with status " + std::to_string(run.exit_status));
   return std::move(run.output);
 }
 
