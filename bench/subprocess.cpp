@@ -67,18 +67,8 @@ ProgramRun run_program_within(const std::vector<std::string>& argv, std::optiona
   posix_spawn_file_actions_adddup2(actions.get(), out.write_end(), STDOUT_FILENO);
   posix_spawn_file_actions_addclose(actions.get(), out.read_end());
   posix_spawn_file_actions_addclose(actions.get(), out.write_end());
-  // The child starts with no signal blocked: the service blocks those it waits for before
-  // starting any thread, and a mask is inherited.
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attributes, &none);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, program.c_str(), actions.get(), &attributes, c_argv.data(), environ);
-  posix_spawnattr_destroy(&attributes);
-  if (const int error = spawned; error != 0) {
+  if (const int error = posix_spawn(&pid, program.c_str(), actions.get(), nullptr, c_argv.data(), environ); error != 0) {
     throw std::runtime_error(program + ": cannot be started: " + std::strerror(error));
   }
   out.close_write();
