@@ -5,17 +5,22 @@
 #include <nlohmann/json.hpp>
 
 #include <cstring>
-#include <filesystem>
+#include <stdexcept>
 
 namespace saycan::cli {
 
 skills::PluginVetter child_process_vetter(const Args& args) {
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   const auto scene = args.value("scene");
-  return [self, scene](const std::filesystem::path& file) -> std::optional<std::string> {
-    std::vector<std::string> argv = {self, "plugin-check", file.string(), "--json"};
+  return [scene](const std::filesystem::path& file) -> std::optional<std::string> {
+    // This very executable, even when a rebuild has replaced its file since it started.
+    std::vector<std::string> argv = {"/proc/self/exe", "plugin-check", file.string(), "--json"};
     if (scene) argv.insert(argv.end(), {"--scene", *scene});
-    const bench::ProgramRun run = bench::run_program_within(argv, kPluginCheckTimeout);
+    bench::ProgramRun run;
+    try {
+      run = bench::run_program_within(argv, kPluginCheckTimeout);
+    } catch (const std::runtime_error& e) {
+      return std::string("no check process could be run (") + e.what() + "); skipped";
+    }
     const std::string check = " in a check process (saycan plugin-check " + file.string() + "); skipped";
     if (run.timed_out) return "loading it took more than " + std::to_string(kPluginCheckTimeout.count()) + " s" + check;
     if (run.signal != 0) {
