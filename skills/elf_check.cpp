@@ -56,8 +56,8 @@ std::optional<std::string> elf_problem(const std::filesystem::path& file) {
     const auto segment = read_at<Elf64_Phdr>(bytes, header.e_phoff + i * sizeof(Elf64_Phdr));
     if ((segment.p_type == PT_LOAD || segment.p_type == PT_DYNAMIC) &&
         !within(segment.p_offset, segment.p_filesz, size)) {
-      return "segment " + std::to_string(i) + " ends at byte " + std::to_string(segment.p_offset + segment.p_filesz) +
-             ", past the file's " + std::to_string(size) + " (truncated or damaged)";
+      return "segment " + std::to_string(i) + " (up to byte " + std::to_string(segment.p_offset + segment.p_filesz) +
+             ") lies outside the file of " + std::to_string(size) + " bytes (truncated or damaged)";
     }
   }
   if (header.e_shoff == 0) return std::nullopt;  // section headers are optional for loading

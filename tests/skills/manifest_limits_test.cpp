@@ -36,8 +36,8 @@ class ManifestLimits : public ::testing::Test {
     return "";
   }
 
-  // Skills "level 0" .. "level N-1": level 0 runs done, each level above runs the one below
-  // `fan_out` times.
+  // Skills "level 0" .. "level N-1": level 0 runs done `fan_out` times, each level above runs
+  // the one below `fan_out` times.
   std::filesystem::path levels(std::size_t n, std::size_t fan_out) {
     std::string text = "{\"skills\": [\n";
     for (std::size_t i = 0; i < n; ++i) {
@@ -75,18 +75,18 @@ TEST_F(ManifestLimits, ADagThatDoublesAtEachOf60LevelsIsRefusedNamingTheExpansio
   const auto file = levels(60, 2);
   const auto start = std::chrono::steady_clock::now();
   const std::string why = error_of(file);
-  // Level 9 runs 2^9 = 512 steps, level 10 1024.
-  EXPECT_NE(why.find("\"level 10\" expands to more than 1000 steps"), std::string::npos) << why;
-  EXPECT_NE(why.find("levels.json:12:"), std::string::npos) << why;
+  // Level 8 runs 2^9 = 512 steps, level 9 1024.
+  EXPECT_NE(why.find("\"level 9\" expands to more than 1000 steps"), std::string::npos) << why;
+  EXPECT_NE(why.find("levels.json:11:"), std::string::npos) << why;
   EXPECT_LT(seconds_since(start), 2.0);
 }
 
 TEST_F(ManifestLimits, SharedStepsWithinTheLimitsLoadAndCountEachRun) {
-  ASSERT_EQ(skills::load_manifest(levels(10, 2), registry_), 10u);
-  const auto* top = dynamic_cast<const skills::CompositeSkill*>(registry_.find("level 9"));
+  ASSERT_EQ(skills::load_manifest(levels(9, 2), registry_), 9u);
+  const auto* top = dynamic_cast<const skills::CompositeSkill*>(registry_.find("level 8"));
   ASSERT_NE(top, nullptr);
   EXPECT_EQ(top->expanded_steps(), 512u);
-  EXPECT_EQ(top->depth(), 10u);
+  EXPECT_EQ(top->depth(), 9u);
 }
 
 TEST_F(ManifestLimits, LinesAreTrackedInLinearTime) {
