@@ -7,17 +7,28 @@
 namespace saycan::sim {
 
 nlohmann::json parse_json(std::string_view text) {
-  // The callback sees each array and object open with the number of those around it.
-  const auto limit_depth = [](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
-    const bool opens =
-        event == nlohmann::json::parse_event_t::object_start || event == nlohmann::json::parse_event_t::array_start;
-    if (opens && depth >= kMaxJsonDepth) {
-      throw SimError("arrays and objects nested more than " + std::to_string(kMaxJsonDepth) +
-                     " deep (the limit for JSON)");
+  // A scan of its own, before the parser: nlohmann's callback for the depth makes its
+  // end_object walk the enclosing container, which is quadratic in an array of objects (a
+  // scene of 20,000 objects took seconds). Brackets inside strings are no nesting; what is
+  // not JSON is left to the parser to refuse.
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        throw SimError("arrays and objects nested more than " + std::to_string(kMaxJsonDepth) + " deep (the limit for JSON)");
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
     }
-    return true;
-  };
-  return nlohmann::json::parse(text, limit_depth);
+  }
+  return nlohmann::json::parse(text);
 }
 
 std::optional<nlohmann::json> try_parse_json(std::string_view text) {
