@@ -46,8 +46,8 @@ TEST(MappedFile, MissingFileNamesPath) {
 }
 
 TEST(MappedFile, AFifoGivenAsAModelIsRefusedWithoutWaitingForAWriter) {
-  const test::TempDir dir;
-  const test::Fifo fifo(dir / "model.gguf");
+  const saycan::test::TempDir dir;
+  const saycan::test::Fifo fifo(dir / "model.gguf");
   const auto start = std::chrono::steady_clock::now();
   try {
     GgufFile::open(fifo.path());
@@ -55,7 +55,7 @@ TEST(MappedFile, AFifoGivenAsAModelIsRefusedWithoutWaitingForAWriter) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
   }
-  EXPECT_LT(test::seconds_since(start), 3.0);
+  EXPECT_LT(saycan::test::seconds_since(start), 3.0);
 }
 
 }  // namespace
