@@ -227,7 +227,7 @@ TEST_F(ModelFileTest, TrailingBytesAndMissingFilesAreRefused) {
   // The checksum is read where the format puts it, so the extra byte is reported as such.
   EXPECT_NE(refusal(bytes).find("1 unexpected bytes after the checksum"), std::string::npos);
   const std::string m = error_message<ModelFileError>([&] { load_model(dir_ / "absent.uvfa", kLayout); });
-  EXPECT_NE(m.find("absent.uvfa: cannot open"), std::string::npos) << m;
+  EXPECT_NE(m.find("absent.uvfa: cannot be opened"), std::string::npos) << m;
   EXPECT_THROW(load_model(dir_.path(), kLayout), ModelFileError);  // a directory
 }
 
