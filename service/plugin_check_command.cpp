@@ -37,7 +37,8 @@ int run(const std::vector<std::string>& words) {
     std::cout << file << ": loads, " << added.size() << " skills\n";
     for (const auto& text : added) std::cout << "  " << text << "\n";
   }
-  if (!error.empty()) std::cerr << "saycan plugin-check: " << error << "\n";
+  // With --json the verdict carries the error: a command running the check prints its own line.
+  if (!error.empty() && !args.flag("json")) std::cerr << "saycan plugin-check: " << error << "\n";
   return error.empty() ? 0 : 1;
 }
 
@@ -54,7 +55,7 @@ Command plugin_check_command() {
           "with its reason, and never enters their own process.\n"
           "\n"
           "  --scene SCENE   the scene whose objects and locations the plugin sees (default the kitchen)\n"
-          "  --json          {\"file\", \"loads\", \"skills\": [texts], \"error\"?}\n",
+          "  --json          {\"file\", \"loads\", \"skills\": [texts], \"error\"?}, and nothing on stderr\n",
           run};
 }
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <map>
+#include <numbers>
 #include <set>
 
 namespace saycan::sim {
@@ -181,6 +181,7 @@ Scene Scene::load(const std::filesystem::path& file) {
     if (!loc->surface->contains(xy)) o.at("xy").fail("lies outside the surface of '" + obj.place + "'");
     obj.pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), loc->surface->height + half.z() + 1e-3);
     on_surface[obj.place].push_back(scene.objects_.size());
+    scene.object_index_[obj.name] = scene.objects_.size();
     scene.objects_.push_back(std::move(obj));
   }
   for (const auto& [place, members] : on_surface) {
@@ -217,7 +218,8 @@ Scene Scene::load(const std::filesystem::path& file) {
       drawer.handle = d.at("handle").numbers(3);
       const auto interior = d.at("interior");
       interior.require_object({"min", "max", "height"});
-      drawer.interior = {interior.at("min").numbers(2), interior.at("max").numbers(2), interior.at("height").positive()};
+      drawer.interior = {interior.at("min").numbers(2), interior.at("max").numbers(2),
+                         interior.at("height").positive()};
       scene.drawers_.push_back(std::move(drawer));
     }
   }
@@ -234,9 +236,7 @@ const Location& Scene::location(const std::string& name) const {
 }
 
 const SceneObject& Scene::object(const std::string& name) const {
-  for (const auto& o : objects_) {
-    if (o.name == name) return o;
-  }
+  if (const auto it = object_index_.find(name); it != object_index_.end()) return objects_[it->second];
   throw SimError("scene '" + name_ + "' has no object '" + name + "'");
 }
 
@@ -249,7 +249,8 @@ BasePose Scene::approach_pose(const Location& location, const Eigen::Vector2d& x
   const auto& s = *location.surface;
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
-  for (const Eigen::Vector2d& corner : {s.min, s.max, Eigen::Vector2d(s.min.x(), s.max.y()), Eigen::Vector2d(s.max.x(), s.min.y())}) {
+  for (const Eigen::Vector2d& corner :
+       {s.min, s.max, Eigen::Vector2d(s.min.x(), s.max.y()), Eigen::Vector2d(s.max.x(), s.min.y())}) {
     lo = std::min(lo, (corner - nav).dot(side));
     hi = std::max(hi, (corner - nav).dot(side));
   }
@@ -262,7 +263,8 @@ BasePose Scene::approach_pose(const Location& location, const Eigen::Vector2d& x
 void Scene::populate(CollisionWorld& world) const {
   for (const auto& f : furniture_) world.add_obstacle(f.name, f.shapes, Eigen::Isometry3d::Identity());
   for (const auto& d : drawers_) world.add_obstacle(d.name, d.shapes, d.pose(0.0));
-  for (const auto& o : objects_) world.add_obstacle(o.name, {PlacedShape{o.shape, Eigen::Isometry3d::Identity()}}, o.pose);
+  for (const auto& o : objects_)
+    world.add_obstacle(o.name, {PlacedShape{o.shape, Eigen::Isometry3d::Identity()}}, o.pose);
 }
 
 }  // namespace saycan::sim
