@@ -1,6 +1,7 @@
 // The byte-level pieces both affordance file formats share: little-endian encoding that
 // does not depend on the host's byte order, a bounds-checked reader, FNV-1a 64 and an
-// atomic whole-file write. Internal to the library.
+// atomic whole-file write. Internal to the library, but for planner/learned_words.cpp, which
+// digests a model file and writes its words with the same two.
 #pragma once
 
 #include <bit>

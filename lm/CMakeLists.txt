@@ -34,6 +34,7 @@ set(SAYCAN_LM_INFERENCE_SOURCES
   session.cpp
   language_model.cpp
   text_scorer.cpp
+  output_rows.cpp
 )
 add_library(saycan_lm ${SAYCAN_LM_SOURCES} ${SAYCAN_LM_TOKENIZER_SOURCES} ${SAYCAN_LM_INFERENCE_SOURCES})
 target_include_directories(saycan_lm PUBLIC ${SAYCAN_SOURCE_ROOT})

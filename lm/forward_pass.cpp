@@ -115,10 +115,18 @@ std::span<const float> ForwardPass::run(const Batch& batch, KvCache& cache) {
     run_chunk(batch, begin, end, prefix, cache,
               hidden_.data() + static_cast<std::size_t>(out_begin - batch.logit_rows.begin()) * c.n_embd);
   }
+  // features = [hidden | context], row by row
+  const std::size_t width = feature_width();
+  features_.resize(context_.empty() ? 0 : n_out * width);
+  for (std::size_t r = 0; r < n_out && !context_.empty(); ++r) {
+    std::copy_n(&hidden_[r * c.n_embd], c.n_embd, &features_[r * width]);
+    std::copy(context_.begin(), context_.end(), &features_[r * width + c.n_embd]);
+  }
 
   // logits = hidden · W_outᵀ (+ b)                 n_out × n_vocab
   logits_.resize(n_out * c.n_vocab);
   model_.weights().output.apply(hidden_.data(), n_out, logits_.data(), pool_);
+  if (model_.output_rows().width() == width) model_.output_rows().apply(features().data(), n_out, logits_.data(), c.n_vocab);
   return {logits_.data(), n_out * c.n_vocab};
 }
 

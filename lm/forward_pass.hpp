@@ -41,6 +41,13 @@ class ForwardPass {
   // valid until the next run. Tokens must be < n_vocab and parents well formed (the caller's
   // checks).
   std::span<const float> run(const Batch& batch, KvCache& cache);
+  // The context vector that follows the final hidden state in every row of features() from the
+  // next run on (lm/output_rows.hpp); none at first.
+  void set_context(std::span<const float> context) { context_.assign(context.begin(), context.end()); }
+  // The output features of the last run's logit rows (logit_rows.size() × feature_width()):
+  // the final hidden state (after output_norm), then the context; valid until the next run.
+  std::span<const float> features() const { return context_.empty() ? std::span<const float>(hidden_) : features_; }
+  std::size_t feature_width() const { return model_.config().n_embd + context_.size(); }
 
  private:
   void run_chunk(const Batch& batch, std::size_t begin, std::size_t end, std::size_t prefix, KvCache& cache,
@@ -50,6 +57,8 @@ class ForwardPass {
   ThreadPool& pool_;
   // Work buffers, row-major, one row per token of the chunk (shapes in forward_pass.cpp).
   FloatBuffer x_, xb_, q_, att_, hb_, hb2_, rope_, mask_, hidden_, logits_;
+  std::vector<float> context_;
+  FloatBuffer features_;  // logit rows × feature_width(), when there is a context
 };
 
 }  // namespace saycan::lm

@@ -57,6 +57,8 @@ class GgufFile {
   std::uint32_t alignment() const noexcept { return alignment_; }
   std::uint64_t data_offset() const noexcept { return data_offset_; }
   std::uint64_t file_size() const noexcept { return bytes_.size(); }
+  // The whole file as mapped (or as given to from_bytes).
+  std::span<const std::byte> bytes() const noexcept { return bytes_; }
 
   // --- metadata, in file order ---
   const std::vector<Entry>& metadata() const noexcept { return metadata_; }

@@ -5,6 +5,7 @@
 //   auto model = saycan::lm::LanguageModel::load("models/lm.gguf");
 //   saycan::lm::TextScorer scorer(model, candidate_texts);
 #include <filesystem>
+#include <utility>
 
 #include "lm/model_config.hpp"
 #include "lm/tokenizer.hpp"
@@ -20,6 +21,8 @@ class LanguageModel {
   const Tokenizer& tokenizer() const { return tokenizer_; }
   const ModelConfig& config() const { return transformer_.config(); }
   const Transformer& transformer() const { return transformer_; }
+  // See Transformer::set_output_rows: before any session runs the model.
+  void set_output_rows(OutputRows rows) { transformer_.set_output_rows(std::move(rows)); }
 
  private:
   LanguageModel(Transformer transformer, Tokenizer tokenizer);

@@ -45,6 +45,7 @@ void Session::clear() {
   cache_.resize(0);
   tokens_.clear();
   last_logits_.clear();
+  last_features_.clear();
 }
 
 void Session::set_prompt(std::span<const Token> tokens) {
@@ -68,6 +69,7 @@ void Session::set_prompt(std::span<const Token> tokens) {
   try {
     const std::span<const float> logits = pass_->run(Batch::sequence(tokens.subspan(keep), keep, false), cache_);
     last_logits_.assign(logits.begin(), logits.end());
+    last_features_.assign(pass_->features().begin(), pass_->features().end());
   } catch (...) {
     clear();
     throw;
@@ -93,6 +95,7 @@ std::vector<float> Session::logits_all(std::span<const Token> tokens) {
   const std::size_t n_vocab = model_->config().n_vocab;
   tokens_.assign(tokens.begin(), tokens.end());
   last_logits_.assign(logits.end() - static_cast<std::ptrdiff_t>(n_vocab), logits.end());
+  last_features_.assign(pass_->features().end() - static_cast<std::ptrdiff_t>(pass_->feature_width()), pass_->features().end());
   tokens_evaluated_ += tokens.size();
   return {logits.begin(), logits.end()};
 }
@@ -134,30 +137,68 @@ std::vector<CandidateScore> Session::score(std::span<const std::vector<Token>> c
   cache_.resize(n_prompt);  // the candidates' keys and values are not part of the prompt
   tokens_evaluated_ += batch.tokens.size();
 
-  // log p(token | parent) = logits_parent[token] - log Σ exp(logits_parent)
+  // log p(token | parent) = logits_parent[token] - log Σ exp(logits_parent), and the same
+  // over the parent's children in the trie only (CandidateScore::among_logprob)
   const std::size_t n_vocab = model_->config().n_vocab;
   std::vector<double> log_norm(batch.logit_rows.size());
   for (std::size_t r = 0; r < log_norm.size(); ++r) log_norm[r] = log_sum_exp(&logits[r * n_vocab], n_vocab);
   const double prompt_log_norm = log_sum_exp(last_logits_.data(), n_vocab);
-  std::vector<double> logprob(trie.nodes().size());
+  std::vector<double> logit(trie.nodes().size()), parent_log_norm(trie.nodes().size());
+  std::vector<double> children_log_norm(trie.nodes().size() + 1, -INFINITY);  // by parent + 1
   for (std::size_t i = 0; i < trie.nodes().size(); ++i) {
     const TokenTrie::Node& node = trie.nodes()[i];
     const auto token = static_cast<std::size_t>(node.token);
     if (node.parent < 0) {
-      logprob[i] = last_logits_[token] - prompt_log_norm;
+      logit[i] = last_logits_[token];
+      parent_log_norm[i] = prompt_log_norm;
     } else {
       const auto row = static_cast<std::size_t>(logit_row[static_cast<std::size_t>(node.parent)]);
-      logprob[i] = logits[row * n_vocab + token] - log_norm[row];
+      logit[i] = logits[row * n_vocab + token];
+      parent_log_norm[i] = log_norm[row];
     }
+    double& children = children_log_norm[static_cast<std::size_t>(node.parent + 1)];
+    const double max = std::max(children, logit[i]);
+    children = max + std::log(std::exp(children - max) + std::exp(logit[i] - max));
   }
 
   std::vector<CandidateScore> scores(candidates.size());
   for (std::size_t c = 0; c < candidates.size(); ++c) {
-    for (std::size_t node : trie.path(c)) scores[c].sum_logprob += logprob[node];
+    for (std::size_t node : trie.path(c)) {
+      scores[c].sum_logprob += logit[node] - parent_log_norm[node];
+      scores[c].among_logprob += logit[node] - children_log_norm[static_cast<std::size_t>(trie.nodes()[node].parent + 1)];
+    }
     scores[c].tokens = candidates[c].size();
     scores[c].mean_logprob = scores[c].sum_logprob / static_cast<double>(scores[c].tokens);
   }
   return scores;
+}
+
+Session::Predictions Session::predict(std::span<const Token> continuation) {
+  if (tokens_.empty()) throw LmError("predict: no prompt to continue (set_prompt first)");
+  if (continuation.empty()) throw LmError("predict: an empty continuation");
+  check_tokens(continuation, "predict");
+  const std::size_t n_prompt = tokens_.size();
+  if (n_prompt + continuation.size() > n_ctx_) {
+    throw LmError("predict: a continuation of " + std::to_string(continuation.size()) + " tokens after the prompt of " +
+                  std::to_string(n_prompt) + " does not fit the context of " + std::to_string(n_ctx_));
+  }
+  Predictions out;
+  out.features.assign(last_features_.begin(), last_features_.end());
+  out.logits.assign(last_logits_.begin(), last_logits_.end());
+  if (continuation.size() > 1) {
+    std::span<const float> logits;
+    try {
+      logits = pass_->run(Batch::sequence(continuation.first(continuation.size() - 1), n_prompt, true), cache_);
+    } catch (...) {
+      cache_.resize(n_prompt);
+      throw;
+    }
+    cache_.resize(n_prompt);  // the continuation is not part of the prompt
+    tokens_evaluated_ += continuation.size() - 1;
+    out.features.insert(out.features.end(), pass_->features().begin(), pass_->features().end());
+    out.logits.insert(out.logits.end(), logits.begin(), logits.end());
+  }
+  return out;
 }
 
 }  // namespace saycan::lm

@@ -31,6 +31,11 @@ struct SessionOptions {
 struct CandidateScore {
   double sum_logprob = 0.0;   // Σ log p(token | prompt, earlier tokens)
   double mean_logprob = 0.0;  // sum_logprob / tokens
+  // Σ log p(token | ...) with p renormalised, at each token, among the tokens that continue
+  // some candidate there: the candidate's probability when the model may write nothing but
+  // the candidates' texts. Past the token where it parts from every other candidate, a
+  // candidate pays nothing more, however unsure the model is of how its text goes on.
+  double among_logprob = 0.0;
   std::size_t tokens = 0;
 };
 
@@ -60,6 +65,21 @@ class Session {
   // or a candidate reaching past n_ctx.
   std::vector<CandidateScore> score(std::span<const std::vector<Token>> candidates);
 
+  // What predicts each token of `continuation` after the prompt: for token i, the output
+  // features (ForwardPass::features) and the logits at the token before it, the prompt's last
+  // for i = 0. For fitting output rows (planner/output_row_fit.hpp). The prompt stays as it
+  // was. Throws LmError as score does.
+  struct Predictions {
+    std::vector<float> features;  // continuation.size() × feature_width()
+    std::vector<float> logits;    // continuation.size() × n_vocab
+  };
+  std::size_t feature_width() const { return pass_->feature_width(); }
+  // The context vector of the output features (ForwardPass::set_context) for what is evaluated
+  // from now on; the model's output rows read it when they were fitted with one of its width.
+  // Set it before the prompt it belongs to: a prompt already cached keeps what it was run with.
+  void set_context(std::span<const float> context) { pass_->set_context(context); }
+  Predictions predict(std::span<const Token> continuation);
+
   std::size_t n_ctx() const { return n_ctx_; }
   // Tokens run through the network so far (prompt tokens and trie nodes), for tests and
   // benchmarks of what the cache saves.
@@ -76,6 +96,7 @@ class Session {
   KvCache cache_;
   std::vector<Token> tokens_;  // what the cache holds
   FloatBuffer last_logits_;
+  FloatBuffer last_features_;  // the prompt's last token's output features
   std::size_t tokens_evaluated_ = 0;
 };
 

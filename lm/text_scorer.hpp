@@ -35,6 +35,9 @@ class TextScorer {
   std::vector<CandidateScore> score(std::string_view prompt) { return score(encode(prompt)); }
 
   std::size_t candidates() const { return candidates_.size(); }
+  const LanguageModel& model() const { return model_; }
+  // See Session::set_context.
+  void set_context(std::span<const float> context) { session_.set_context(context); }
   const Session& session() const { return session_; }
 
  private:

@@ -1,6 +1,9 @@
 #include "lm/transformer.hpp"
 
+#include <string>
 #include <utility>
+
+#include "lm/lm_error.hpp"
 
 namespace saycan::lm {
 
@@ -14,6 +17,20 @@ Transformer Transformer::from_gguf(GgufFile file) {
   ModelWeights weights = ModelWeights::from_gguf(file, config);
   // The weights view the mapping, which stays where it is when the file object moves.
   return Transformer(std::move(file), std::move(config), std::move(weights));
+}
+
+void Transformer::set_output_rows(OutputRows rows) {
+  if (!rows.empty() && rows.n_embd() != config_.n_embd) {
+    throw LmError(file_.source() + ": output rows of " + std::to_string(rows.n_embd()) + " floats, the model's are " +
+                  std::to_string(config_.n_embd));
+  }
+  for (Token t : rows.tokens()) {
+    if (static_cast<std::size_t>(t) >= config_.n_vocab) {
+      throw LmError(file_.source() + ": an output row for token " + std::to_string(t) + ", outside the vocabulary of " +
+                    std::to_string(config_.n_vocab));
+    }
+  }
+  output_rows_ = std::move(rows);
 }
 
 }  // namespace saycan::lm

@@ -10,6 +10,7 @@
 #include "lm/gguf_file.hpp"
 #include "lm/model_config.hpp"
 #include "lm/model_weights.hpp"
+#include "lm/output_rows.hpp"
 
 namespace saycan::lm {
 
@@ -23,6 +24,11 @@ class Transformer {
   const GgufFile& file() const { return file_; }
   const ModelConfig& config() const { return config_; }
   const ModelWeights& weights() const { return weights_; }
+  // Output rows that replace the file's for their tokens (OutputRows), or none. Set them before
+  // any session runs the model: sessions read them on every forward pass, unguarded. Throws
+  // LmError for rows of another width than n_embd or a token outside the vocabulary.
+  void set_output_rows(OutputRows rows);
+  const OutputRows& output_rows() const { return output_rows_; }
 
  private:
   Transformer(GgufFile file, ModelConfig config, ModelWeights weights);
@@ -30,6 +36,7 @@ class Transformer {
   GgufFile file_;
   ModelConfig config_;
   ModelWeights weights_;
+  OutputRows output_rows_;
 };
 
 }  // namespace saycan::lm

@@ -15,7 +15,11 @@ add_library(saycan_planner
   run_json.cpp
   step_text.cpp
   run_html.cpp
+  request_context.cpp
   relevance.cpp
+  output_row_fit.cpp
+  phrasing_adaptation.cpp
+  learned_words.cpp
   planner.cpp
   benchmark_run.cpp
 )

@@ -51,7 +51,7 @@ Planner::Planner(std::span<const lm::LanguageModel> lms, const affordance::Affor
     : registry_(registry),
       options_(options),
       skills_(texts_of(registry)),
-      relevance_(lms, skills_, options.length_normalised),
+      relevance_(lms, skills_, options.likelihood),
       affordance_(affordance) {
   if (options_.step_limit < 1) throw std::invalid_argument("the step limit must be at least 1, not " + std::to_string(options_.step_limit));
 }

@@ -26,7 +26,7 @@ struct PlannerOptions {
   int step_limit = 16;     // a request for three objects takes 13 steps
   int max_repeats = 2;     // a skill chosen this many times in a row is excluded from the next step
   double floor = 1e-4;     // the best combined score must be above it, or the run is infeasible
-  bool length_normalised = false;
+  SkillLikelihood likelihood = SkillLikelihood::among_skills;
   bool scene_line = true;  // the prompt states where the robot is, what it holds, the drawer
 };
 

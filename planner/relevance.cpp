@@ -1,5 +1,7 @@
 #include "planner/relevance.hpp"
 
+#include "planner/request_context.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,9 +31,9 @@ std::vector<double> softmax(std::span<const double> log_likelihoods) {
 
 namespace saycan::planner {
 
-RelevanceScorer::RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, bool length_normalised,
+RelevanceScorer::RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, SkillLikelihood likelihood,
                                  std::string header, lm::SessionOptions options)
-    : length_normalised_(length_normalised), header_(std::move(header)) {
+    : likelihood_(likelihood), header_(std::move(header)) {
   if (models.empty()) throw std::invalid_argument("the relevance of skills needs at least one language model");
   std::vector<std::string> candidates;
   for (const auto& s : skills) candidates.push_back(candidate_text(s));
@@ -47,6 +49,8 @@ std::size_t RelevanceScorer::context_tokens() const {
 }
 
 std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member, const std::string& prompt, const Dialogue& so_far) {
+  // Words learned for plugged-in skills read the request (planner/phrasing_adaptation.hpp).
+  if (member.model().transformer().output_rows().context_width() > 0) member.set_context(request_context(member.model(), so_far.instruction));
   std::vector<lm::Token> tokens = member.encode(prompt);
   if (!member.fits(tokens)) {
     tokens = member.encode(step_prompt("", so_far));
@@ -55,7 +59,11 @@ std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member
   const auto scores = member.score(tokens);
   std::vector<double> log_likelihoods;
   log_likelihoods.reserve(scores.size());
-  for (const auto& s : scores) log_likelihoods.push_back(length_normalised_ ? s.mean_logprob : s.sum_logprob);
+  for (const auto& s : scores) {
+    log_likelihoods.push_back(likelihood_ == SkillLikelihood::among_skills ? s.among_logprob
+                              : likelihood_ == SkillLikelihood::text       ? s.sum_logprob
+                                                                           : s.mean_logprob);
+  }
   return softmax(log_likelihoods);
 }
 

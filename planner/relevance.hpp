@@ -1,7 +1,11 @@
 // The LM's relevance of each skill: its log-likelihood as the continuation of the prompt,
-// turned into a distribution over the candidate skills by a softmax. Summed log-probs are
-// SayCan's choice (a long text pays for every token); the mean over tokens is the
-// length-normalised variant.
+// turned into a distribution over the candidate skills by a softmax. By default each token's
+// probability is renormalised among the tokens that continue some skill there
+// (CandidateScore::among_logprob): the model chooses among the skills' texts, and a text pays
+// only where it parts from the others. SayCan's summed log-probs over the whole vocabulary
+// make a long text pay for every token, and a skill plugged in after training pay for every
+// word after its new verb, which the model never saw followed (planner/phrasing_adaptation.hpp);
+// they and their mean per token remain as options.
 #pragma once
 
 #include "lm/language_model.hpp"
@@ -18,6 +22,12 @@
 
 namespace saycan::planner {
 
+enum class SkillLikelihood {
+  among_skills,  // Σ log p renormalised among the skills' tokens (the default)
+  text,          // Σ log p over the whole vocabulary: SayCan's
+  text_mean,     // its mean per token: the length-normalised variant
+};
+
 // exp(x_i - max) / Σ exp(x_j - max): sums to 1; -inf entries get 0. Throws
 // std::invalid_argument when a value is NaN or +inf, or when every value is -inf.
 std::vector<double> softmax(std::span<const double> log_likelihoods);
@@ -31,7 +41,7 @@ std::vector<double> softmax(std::span<const double> log_likelihoods);
 class RelevanceScorer {
  public:
   // The models must outlive the scorer; there must be at least one.
-  RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, bool length_normalised,
+  RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, SkillLikelihood likelihood,
                   std::string header = few_shot_header(), lm::SessionOptions options = {});
 
   // One probability per skill, in the order given to the constructor, as the next step of
@@ -51,7 +61,7 @@ class RelevanceScorer {
   // member's work fills those waits (on two cores the shipped pair scores a step in 25.6 ms
   // against 27.5 one after the other).
   std::unique_ptr<lm::ThreadPool> member_threads_;
-  bool length_normalised_;
+  SkillLikelihood likelihood_;
   std::string header_;
 };
 

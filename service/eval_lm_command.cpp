@@ -40,8 +40,8 @@ struct SetResult {
 
 class Forcer {
  public:
-  Forcer(std::span<const lm::LanguageModel> models, const skills::SkillRegistry& registry, bool length_normalised)
-      : skills_(texts(registry)), relevance_(models, skills_, length_normalised) {}
+  Forcer(std::span<const lm::LanguageModel> models, const skills::SkillRegistry& registry, planner::SkillLikelihood likelihood)
+      : skills_(texts(registry)), relevance_(models, skills_, likelihood) {}
 
   void force(const ForcedDialogue& d, SetResult& out) {
     planner::Dialogue so_far{d.dialogue.scene, d.dialogue.instruction, {}};
@@ -163,12 +163,12 @@ nlohmann::json set_json(const SetResult& r) {
 }
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet", "length-normalised"}, {"robot", "scene", "model", "plugins", "heldout", "bench", "paraphrases"});
+  const Args args(words, {"json", "quiet", "length-normalised", "text-likelihood"}, {"robot", "scene", "model", "plugins", "heldout", "bench", "paraphrases"});
   const auto bench_dir = sim::models_dir().parent_path() / "bench";
   const auto scene = load_scene(args);
   const auto registry = load_skills(args, scene, "eval-lm");
   const auto models = load_language_models(args);
-  Forcer forcer(models, registry, args.flag("length-normalised"));
+  Forcer forcer(models, registry, skill_likelihood(args));
 
   struct Set {
     std::string key;  // top1_<key>
@@ -245,7 +245,7 @@ Command eval_lm_command() {
           "  --heldout FILE       held-out dialogues (default bench/lm_heldout.jsonl)\n"
           "  --bench FILE         benchmark instructions (default bench/instructions.jsonl)\n"
           "  --paraphrases FILE   paraphrased instructions (default bench/paraphrases.jsonl)\n"
-          "  --length-normalised  rank by the mean log-probability per token, not the sum\n"
+          SAYCAN_LIKELIHOOD_OPTIONS_HELP
           "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
           "  --json               {\"top1_heldout\", \"top1_bench\", \"top1_paraphrase\", \"score_step_ms\", and per set\n"
           "                       {\"top1\", \"steps\", \"families\", \"misses\": [...]}}\n"

@@ -1,15 +1,22 @@
-// saycan learn-skill: fits the value function to a skill it was not trained on.
+// saycan learn-skill: fits the value function to a skill it was not trained on, and teaches the
+// language model the words of the plugged-in skills from their phrasings.
 #include "affordance/learned_skill.hpp"
 #include "affordance/metrics.hpp"
 #include "affordance/model_file.hpp"
 #include "affordance/rollout_collector.hpp"
+#include "planner/learned_words.hpp"
+#include "planner/phrasing_adaptation.hpp"
 #include "service/cli.hpp"
+#include "service/planner_loading.hpp"
 #include "service/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
+#include "skills/skill_phrasings.hpp"
+#include "sim/kitchen.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <thread>
@@ -17,19 +24,11 @@
 namespace saycan::cli {
 namespace {
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet"}, {"robot", "scene", "model", "out", "plugins", "rollouts", "seed", "threads"});
-  if (args.positional().size() != 1) throw UsageError("give the skill's text, quoted, e.g. \"wipe the table\"");
-  const std::string text = args.positional().front();
-  const auto robot = load_robot(args);
-  const auto scene = load_scene(args);
-  skills::SkillRegistry registry;
-  skills::register_builtin_skills(registry, scene);
-  if (const auto dir = args.value("plugins")) {
-    for (const auto& s : skills::load_plugin_directory(*dir, registry, scene).skipped) std::cerr << "saycan learn-skill: skipped " << s.error << "\n";
-  }
+// The value side: rollouts of the skill, its goal embedding fitted, the model written.
+nlohmann::json learn_value(const Args& args, const std::string& text, const sim::Robot& robot, const sim::Scene& scene,
+                           const skills::SkillRegistry& registry) {
   const auto& skill = registry.at(text);
-  const std::string model_path = args.value_or("model", (sim::models_dir() / "affordance.uvfa").string());
+  const std::string model_path = args.value_or("affordance", (sim::models_dir() / "affordance.uvfa").string());
   const affordance::FeatureLayout layout(scene);
   auto file = affordance::load_model(model_path, layout.describe());
 
@@ -80,38 +79,118 @@ int run(const std::vector<std::string>& words) {
 
   const std::string out = args.value_or("out", model_path);
   affordance::save_model(out, file.model, file.layout, affordance::with_learned_embedding(file.metadata, text, learned));
+  return {{"auc_before", before}, {"auc_after", after}, {"held_out_rollouts", judge.size()},
+          {"success_rate", successes / static_cast<double>(samples.size())}, {"out", out}};
+}
+
+// The language side: the words of every phrased skill of the plugin directory (and of this one,
+// and of those learned before), fitted together for each model and written beside the plugins.
+nlohmann::json learn_words(const Args& args, const std::string& text, const std::filesystem::path& dir, const sim::Robot& robot,
+                           const sim::Scene& scene, const skills::SkillRegistry& registry) {
+  std::vector<skills::SkillPhrasings> phrasings;
+  for (const auto& file : skills::plugin_files(dir, ".phrasings")) {
+    for (auto& p : skills::load_phrasings(file, registry)) phrasings.push_back(std::move(p));
+  }
+  auto phrased = [&](const std::string& skill) {
+    return std::any_of(phrasings.begin(), phrasings.end(), [&](const auto& p) { return p.skill == skill; });
+  };
+  if (!phrased(text)) phrasings.push_back({text, {}});
+  sim::Kitchen kitchen(robot, scene);
+  const auto states = planner::varied_states(kitchen.symbolic(), scene, 240, 1);
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& model_file : language_model_files(args)) {
+    lm::LanguageModel model = lm::LanguageModel::load(model_file);
+    const auto file = planner::words_file(dir, model_file);
+    std::vector<skills::SkillPhrasings> these = phrasings;
+    if (std::filesystem::exists(file)) {
+      // Skills learned before keep their words while they are still registered.
+      try {
+        for (const auto& skill : planner::load_words(file, model).skills) {
+          const bool listed = std::any_of(these.begin(), these.end(), [&](const auto& p) { return p.skill == skill; });
+          if (!listed && registry.find(skill)) these.push_back({skill, {}});
+        }
+      } catch (const planner::WordsFileError& e) {
+        std::cerr << "saycan learn-skill: replacing " << e.what() << "\n";
+      }
+    }
+    const auto adapted = planner::adapt_to_phrasings(model, registry, scene, these, states);
+    std::vector<std::string> skills;
+    for (const auto& p : these) skills.push_back(p.skill);
+    planner::save_words(file, model, adapted.rows, skills);
+    out.push_back({{"model", model_file}, {"words", adapted.words}, {"skills", skills}, {"dialogues", adapted.dialogues},
+                   {"positions", adapted.positions}, {"loss_before", adapted.loss_before}, {"loss_after", adapted.loss_after},
+                   {"out", file.string()}});
+  }
+  return out;
+}
+
+int run(const std::vector<std::string>& words) {
+  const Args args(words, {"json", "quiet", "words-only"},
+                  {"robot", "scene", "model", "affordance", "out", "plugins", "rollouts", "seed", "threads"});
+  if (args.positional().size() != 1) throw UsageError("give the skill's text, quoted, e.g. \"wipe the table\"");
+  const std::string text = args.positional().front();
+  const auto robot = load_robot(args);
+  const auto scene = load_scene(args);
+  skills::SkillRegistry registry;
+  skills::register_builtin_skills(registry, scene);
+  const auto dir = args.value("plugins");
+  if (dir) {
+    for (const auto& s : skills::load_plugin_directory(*dir, registry, scene).skipped) std::cerr << "saycan learn-skill: skipped " << s.error << "\n";
+  }
+  registry.at(text);  // an unknown skill is refused before any work
+  nlohmann::json result = {{"skill", text}};
+  if (!args.flag("words-only")) result["value"] = learn_value(args, text, robot, scene, registry);
+  if (dir) result["words"] = learn_words(args, text, *dir, robot, scene, registry);
   if (args.flag("json")) {
-    std::cout << nlohmann::json{{"skill", text}, {"auc_before", before}, {"auc_after", after}, {"held_out_rollouts", judge.size()},
-                                {"success_rate", successes / static_cast<double>(samples.size())}, {"out", out}}
-                     .dump(2)
-              << "\n";
+    std::cout << result.dump(2) << "\n";
     return 0;
   }
-  std::cout << std::fixed << std::setprecision(3) << "'" << text << "': AUC " << before << " before (zero-shot from its features), " << after
-            << " after, on " << judge.size() << " held-out rollouts (" << std::setprecision(0) << 100.0 * successes / samples.size()
-            << "% of all succeeded); wrote " << out << "\n";
+  if (result.contains("value")) {
+    const auto& v = result["value"];
+    std::cout << std::fixed << std::setprecision(3) << "'" << text << "': AUC " << v["auc_before"].get<double>()
+              << " before (zero-shot from its features), " << v["auc_after"].get<double>() << " after, on " << v["held_out_rollouts"].get<std::size_t>()
+              << " held-out rollouts (" << std::setprecision(0) << 100.0 * v["success_rate"].get<double>() << "% of all succeeded); wrote "
+              << v["out"].get<std::string>() << "\n";
+  }
+  if (result.contains("words")) {
+    for (const auto& w : result["words"]) {
+      std::cout << std::fixed << std::setprecision(3) << "words of " << w["skills"].size() << " plugged-in skills for "
+                << w["model"].get<std::string>() << ": " << w["words"].size() << " tokens fitted on " << w["positions"].get<std::size_t>()
+                << " positions of " << w["dialogues"].get<std::size_t>() << " dialogues, loss " << w["loss_before"].get<double>() << " -> "
+                << w["loss_after"].get<double>() << " nats; wrote " << w["out"].get<std::string>() << "\n";
+    }
+  }
   return 0;
 }
 
 }  // namespace
 
 Command learn_skill_command() {
-  return {"learn-skill", "fit the affordance model to a plugged-in skill from its rollouts",
-          "usage: saycan learn-skill TEXT [--plugins DIR] [--rollouts N] [--model MODEL] [--out MODEL]\n"
+  return {"learn-skill", "fit the value function and the language model to a plugged-in skill",
+          "usage: saycan learn-skill TEXT [--plugins DIR] [--rollouts N] [--affordance MODEL] [--out MODEL]\n"
+          "                          [--model GGUF[,GGUF]] [--words-only]\n"
           "\n"
-          "Rolls out the skill TEXT (half of the time from kitchens where its text is possible) and\n"
-          "fits its goal embedding with the state stream fixed. Reports its ROC AUC on held-out\n"
-          "rollouts before (zero-shot, from its features) and after, and writes the model with the\n"
-          "learned embedding, which everything scoring skills with that model then uses.\n"
+          "The value: rolls out the skill TEXT (half of the time from kitchens where its text is\n"
+          "possible) and fits its goal embedding with the state stream fixed. Reports its ROC AUC on\n"
+          "held-out rollouts before (zero-shot, from its features) and after, and writes the model\n"
+          "with the learned embedding, which everything scoring skills with that model then uses.\n"
           "\n"
-          "  --plugins DIR   plugin directory that provides the skill\n"
-          "  --rollouts N    rollouts of the skill (default 400)\n"
-          "  --model MODEL   the model to start from (default models/affordance.uvfa)\n"
-          "  --out MODEL     where to write it (default: MODEL itself, replaced atomically)\n"
-          "  --seed S        seed of the kitchens (default 1)\n"
-          "  --threads T     worker threads (default: one per core)\n"
-          "  --json          the result as one JSON object\n"
-          "  --quiet         no progress on stderr\n" +
+          "The words, with --plugins DIR: teaches the language model to say the plugged-in skills\n"
+          "after the requests their authors give in DIR/*.phrasings (TEXT, and every skill learned\n"
+          "before, at least after its own text), in seconds. Only the output rows of the skills' new\n"
+          "tokens are fitted; they are written to DIR/<model>.words, which every command planning\n"
+          "with that model and --plugins DIR applies.\n"
+          "\n"
+          "  --plugins DIR       plugin directory that provides the skill (and gets the words)\n"
+          "  --rollouts N        rollouts of the skill (default 400)\n"
+          "  --affordance MODEL  the value model to start from (default models/affordance.uvfa)\n"
+          "  --out MODEL         where to write it (default: MODEL itself, replaced atomically)\n"
+          "  --words-only        only the words: no rollouts, the value model untouched\n"
+          SAYCAN_MODEL_OPTION_HELP
+          "  --seed S            seed of the kitchens (default 1)\n"
+          "  --threads T         worker threads (default: one per core)\n"
+          "  --json              the result as one JSON object\n"
+          "  --quiet             no progress on stderr\n" +
               std::string(kWorldOptionsHelp),
           run};
 }

@@ -2,6 +2,7 @@
 
 #include "affordance/learned_skill.hpp"
 #include "affordance/model_file.hpp"
+#include "planner/learned_words.hpp"
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
 #include "sim/robot.hpp"
@@ -39,8 +40,26 @@ std::vector<std::string> language_model_files(const Args& args) {
 
 std::vector<lm::LanguageModel> load_language_models(const Args& args) {
   std::vector<lm::LanguageModel> out;
-  for (const auto& file : language_model_files(args)) out.push_back(lm::LanguageModel::load(file));
+  for (const auto& file : language_model_files(args)) {
+    out.push_back(lm::LanguageModel::load(file));
+    const auto dir = args.value("plugins");
+    if (!dir) continue;
+    const auto words = planner::words_file(*dir, file);
+    if (!std::filesystem::exists(words)) continue;
+    try {
+      out.back().set_output_rows(planner::load_words(words, out.back()).rows);
+    } catch (const std::exception& e) {
+      std::cerr << "saycan: the plugged-in skills' words are not used: " << e.what() << "\n";
+    }
+  }
   return out;
+}
+
+planner::SkillLikelihood skill_likelihood(const Args& args) {
+  if (args.flag("length-normalised") && args.flag("text-likelihood")) throw UsageError("--length-normalised and --text-likelihood exclude each other");
+  if (args.flag("length-normalised")) return planner::SkillLikelihood::text_mean;
+  if (args.flag("text-likelihood")) return planner::SkillLikelihood::text;
+  return planner::SkillLikelihood::among_skills;
 }
 
 planner::PlannerOptions planner_options(const Args& args) {
@@ -53,7 +72,7 @@ planner::PlannerOptions planner_options(const Args& args) {
     }
   }
   options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, 1000));
-  options.length_normalised = args.flag("length-normalised");
+  options.likelihood = skill_likelihood(args);
   options.scene_line = !args.flag("no-scene");
   return options;
 }

@@ -17,7 +17,12 @@
 namespace saycan::cli {
 
 inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "plugins", "mode", "step-limit"};
-inline const std::set<std::string> kPlannerFlags = {"length-normalised", "no-scene"};
+inline const std::set<std::string> kPlannerFlags = {"length-normalised", "text-likelihood", "no-scene"};
+// How skills' texts are scored (planner/relevance.hpp), for every command that plans.
+#define SAYCAN_LIKELIHOOD_OPTIONS_HELP                                                                  \
+  "  --text-likelihood    rank skills by their texts' log-probability over the whole vocabulary\n"    \
+  "                       (SayCan's), not renormalised among the skills' texts at each token\n"     \
+  "  --length-normalised  the same, by the mean log-probability of their tokens, not the sum\n"
 // The --model line of every command that reads language models.
 #define SAYCAN_MODEL_OPTION_HELP                                                         \
   "  --model GGUF[,GGUF]  the language model, or several, an ensemble: p_LM is then\n"    \
@@ -28,7 +33,7 @@ inline constexpr const char* kPlannerOptionsHelp =
     "  --affordance MODEL   the affordance model (default models/affordance.uvfa)\n"
     "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
     "  --step-limit N       steps at most before giving up (default 16)\n"
-    "  --length-normalised  rank skills by the mean log-probability of their tokens, not the sum\n"
+    SAYCAN_LIKELIHOOD_OPTIONS_HELP
     "  --no-scene           leave the Scene line out of the prompt: the model is not told where the robot\n"
     "                       is, what it holds or the drawer, as in SayCan; only the affordance knows\n";
 
@@ -39,9 +44,13 @@ skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, con
 skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, std::vector<skills::PluginLoadReport::Skipped>& skipped);
 affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene, const skills::SkillRegistry& registry);
 // The files of --model A.gguf[,B.gguf...] (several make an ensemble), or the shipped model's;
-// and those models loaded.
+// and those models loaded, each with the words `learn-skill` taught it for the skills of
+// --plugins DIR (DIR/<model>.words, planner/learned_words.hpp) when there are any. Words that
+// do not fit the model are reported on stderr and left out.
 std::vector<std::string> language_model_files(const Args& args);
 std::vector<lm::LanguageModel> load_language_models(const Args& args);
+// --length-normalised, --text-likelihood, or neither (the default, among the skills).
+planner::SkillLikelihood skill_likelihood(const Args& args);
 planner::PlannerOptions planner_options(const Args& args);
 
 }  // namespace saycan::cli

@@ -12,6 +12,7 @@ add_library(saycan_skills
   composite_skill.cpp
   json_lines.cpp
   skill_manifest.cpp
+  skill_phrasings.cpp
   shared_library.cpp
   plugin_loader.cpp
   skill_sampler.cpp

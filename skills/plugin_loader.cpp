@@ -58,7 +58,9 @@ class StagingContext final : public PluginContext {
   std::optional<std::string> rejection_;  // the first add() refused, even if the plugin caught it
 };
 
-std::vector<std::filesystem::path> files_with_extension(const std::filesystem::path& directory, const std::string& extension) {
+}  // namespace
+
+std::vector<std::filesystem::path> plugin_files(const std::filesystem::path& directory, const std::string& extension) {
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(directory)) {
     if (entry.is_regular_file() && entry.path().extension() == extension) files.push_back(entry.path());
@@ -66,8 +68,6 @@ std::vector<std::filesystem::path> files_with_extension(const std::filesystem::p
   std::sort(files.begin(), files.end());
   return files;
 }
-
-}  // namespace
 
 std::size_t load_plugin(const std::filesystem::path& file, SkillRegistry& registry, const sim::Scene& scene) {
   const auto error = [&](const std::string& what) { return PluginError(file.string() + ": " + what); };
@@ -105,14 +105,14 @@ std::size_t load_plugin(const std::filesystem::path& file, SkillRegistry& regist
 PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry, const sim::Scene& scene) {
   if (!std::filesystem::is_directory(directory)) throw std::runtime_error("the plugin directory '" + directory.string() + "' is not a directory");
   PluginLoadReport report;
-  for (const auto& file : files_with_extension(directory, ".so")) {
+  for (const auto& file : plugin_files(directory, ".so")) {
     try {
       report.loaded.push_back({file, load_plugin(file, registry, scene)});
     } catch (const PluginError& e) {
       report.skipped.push_back({file, e.what()});
     }
   }
-  for (const auto& file : files_with_extension(directory, ".json")) {
+  for (const auto& file : plugin_files(directory, ".json")) {
     try {
       report.loaded.push_back({file, load_manifest(file, registry)});
     } catch (const ManifestError& e) {

@@ -2,6 +2,9 @@
 // every `*.json` as a skill manifest (see skill_manifest.hpp), each in the order of their
 // names, so that a manifest may compose the plugins' skills. A file that fails is skipped with
 // its reason and leaves none of its skills behind; the others load as if it were not there.
+// The directory may also hold the phrasings of its skills (`*.phrasings`,
+// skills/skill_phrasings.hpp) and the words a model learned from them (`*.words`,
+// planner/learned_words.hpp), which `saycan learn-skill` and the planning commands read.
 #pragma once
 
 #include "skills/skill_registry.hpp"
@@ -37,6 +40,9 @@ struct PluginLoadReport {
 // built for another ABI, or its entry point fails, throws or registers a text twice. Each skill
 // keeps the library loaded for as long as the skill itself exists.
 std::size_t load_plugin(const std::filesystem::path& file, SkillRegistry& registry, const sim::Scene& scene);
+
+// The regular files of `directory` whose names end in `extension` (".so"), in name order.
+std::vector<std::filesystem::path> plugin_files(const std::filesystem::path& directory, const std::string& extension);
 
 // Throws std::runtime_error when `directory` is not a directory.
 PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry, const sim::Scene& scene);

@@ -90,7 +90,17 @@ expect 2 'possible-share expects a number from 0 to 1, got .2.' -- collect --rol
 expect 2 '--out FILE is required' -- collect --rollouts 5
 expect 1 "no object 'unicorn'" -- collect --rollouts 5 --out "$work/x.bin" --exclude unicorn
 if [ -n "$plugins" ]; then
-  expect 0 "'wipe the table': AUC .* before .* after" -- learn-skill "wipe the table" --plugins "$plugins" --rollouts 40 --out "$work/learned.uvfa" --quiet
+  # A copy of the plugin directory, which learn-skill writes the model's words into.
+  cp -r "$plugins" "$work/plugins"
+  expect 0 "'wipe the table': AUC .* before .* after" -- learn-skill "wipe the table" --plugins "$work/plugins" --rollouts 40 --out "$work/learned.uvfa" --quiet
+  expect 0 "words of 1 plugged-in skills for .*saycan-lm.gguf: 1 tokens fitted on .* wrote .*plugins/saycan-lm.words" -- \
+    learn-skill "wipe the table" --plugins "$work/plugins" --words-only --quiet
+  # With its words the model chooses the skill; words learned for another model are left out,
+  # by name, and planning goes on without them.
+  echo '{"id": "wipe-1", "family": "wipe", "instruction": "wipe the table", "initial": {"robot_at": "table", "holding": "sponge"}, "success": {"did": "wipe the table"}}' >"$work/wipe.jsonl"
+  expect 0 "^all +1 +1\.00 +1\.00" -- eval "$work/wipe.jsonl" --plugins "$work/plugins" --quiet
+  sed -i 's/"model_digest":"[0-9a-f]*"/"model_digest":"0123456789abcdef"/' "$work/plugins/saycan-lm.words"
+  expect 0 "saycan-lm.words: was learned for another model" -- eval "$work/wipe.jsonl" --plugins "$work/plugins" --quiet
 fi
 expect 1 "unknown skill 'fly to the moon'" -- learn-skill "fly to the moon" --rollouts 40 --out "$work/learned.uvfa"
 head -c 600 "$models/affordance.uvfa" >"$work/cut.uvfa"

@@ -262,6 +262,60 @@ TEST_P(SessionTest, ManyCandidatesAfterALongPrompt) {
   }
 }
 
+TEST_P(SessionTest, PredictGivesTheLogitsOfEachTokensPredecessorAndKeepsThePrompt) {
+  Session session(net_);
+  session.set_prompt(kPrompt);
+  const std::vector<Token> continuation = {40, 41, 42, 43};
+  const auto predicted = session.predict(continuation);
+  ASSERT_EQ(predicted.logits.size(), continuation.size() * n_vocab());
+  ASSERT_EQ(predicted.features.size(), continuation.size() * session.feature_width());
+  EXPECT_EQ(session.feature_width(), net_.config().n_embd);
+  Session fresh(net_);
+  const std::vector<float> all = fresh.logits_all(concat(kPrompt, continuation));
+  for (std::size_t i = 0; i < continuation.size(); ++i) {
+    EXPECT_LT(relative_error(std::span(predicted.logits).subspan(i * n_vocab(), n_vocab()),
+                             std::span(all).subspan((kPrompt.size() - 1 + i) * n_vocab(), n_vocab())),
+              1e-5)
+        << i;
+  }
+  EXPECT_THAT(session.prompt(), ::testing::ElementsAreArray(kPrompt));
+  EXPECT_LT(relative_error(session.last_logits(), recomputed_last_logits(kPrompt)), 1e-6);
+  EXPECT_THROW(session.predict(std::vector<Token>{}), LmError);
+}
+
+TEST_P(SessionTest, OutputRowsSetTheirTokensLogitsFromTheFeaturesAndTheContext) {
+  const std::size_t d = net_.config().n_embd;
+  Session plain(net_);
+  plain.set_prompt(kPrompt);
+  const std::vector<Token> two = {40, 41}, one = {40};
+  const auto before = plain.predict(two);
+  // Token 41's row: zero over the hidden state, ones over a context of 3 floats.
+  std::vector<float> row(d + 3, 0.0f);
+  std::fill(row.end() - 3, row.end(), 1.0f);
+  Transformer adapted = Transformer::from_gguf(GgufFile::from_bytes(as_span(model_.bytes), "random.gguf"));
+  adapted.set_output_rows(OutputRows({41}, row, d, 3));
+  Session with_context(adapted);
+  const std::vector<float> context = {0.5f, 1.5f, 2.0f};
+  with_context.set_context(context);
+  with_context.set_prompt(kPrompt);
+  const auto after = with_context.predict(two);
+  EXPECT_EQ(with_context.feature_width(), d + 3);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_FLOAT_EQ(after.logits[i * n_vocab() + 41], 4.0f) << i;  // 0.5 + 1.5 + 2
+    EXPECT_FLOAT_EQ(after.logits[i * n_vocab() + 40], before.logits[i * n_vocab() + 40]) << i;
+    EXPECT_FLOAT_EQ(after.features[i * (d + 3) + d + 1], 1.5f);
+  }
+  // Without the context they were fitted with, the rows do not apply.
+  Session without(adapted);
+  without.set_prompt(kPrompt);
+  EXPECT_FLOAT_EQ(without.predict(one).logits[41], before.logits[41]);
+  // Rows of another width, or for a token past the vocabulary, are refused.
+  EXPECT_THROW(adapted.set_output_rows(OutputRows({41}, std::vector<float>(d + 1), d + 1)), LmError);
+  EXPECT_THROW(adapted.set_output_rows(OutputRows({static_cast<Token>(n_vocab())}, std::vector<float>(d), d)), LmError);
+  EXPECT_THROW(OutputRows({41, 41}, std::vector<float>(2 * d), d), LmError);
+  EXPECT_THROW(OutputRows({41}, std::vector<float>(d - 1), d), LmError);
+}
+
 INSTANTIATE_TEST_SUITE_P(Session, SessionTest, ::testing::Values("llama", "qwen2"));
 
 }  // namespace

@@ -28,7 +28,7 @@ PlannerOptions with(int step_limit, int max_repeats, double floor) {
   PlannerOptions o;
   // The random model's summed log-probs favour the shortest text, "done", above all; by the
   // mean per token its choices spread over the skills.
-  o.length_normalised = true;
+  o.likelihood = SkillLikelihood::text_mean;
   o.step_limit = step_limit;
   o.max_repeats = max_repeats;
   o.floor = floor;

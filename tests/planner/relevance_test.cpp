@@ -49,9 +49,9 @@ TEST(Relevance, AnEnsembleGivesTheMeanOfItsModelsDistributions) {
   models.push_back(test::make_random_language_model(2048, 8));
   const auto texts = some_texts();
   // By the mean per token: the random models' summed log-probs put all on the shortest text.
-  const auto first = RelevanceScorer({&models[0], 1}, texts, true).score(two_steps());
-  const auto second = RelevanceScorer({&models[1], 1}, texts, true).score(two_steps());
-  RelevanceScorer both(models, texts, true);
+  const auto first = RelevanceScorer({&models[0], 1}, texts, SkillLikelihood::text_mean).score(two_steps());
+  const auto second = RelevanceScorer({&models[1], 1}, texts, SkillLikelihood::text_mean).score(two_steps());
+  RelevanceScorer both(models, texts, SkillLikelihood::text_mean);
   const auto mean = both.score(two_steps());
   ASSERT_TRUE(first && second && mean);
   double largest_gap = 0.0;
@@ -69,9 +69,9 @@ TEST(Relevance, AnEnsembleMemberWithTooSmallAContextEndsTheDialogue) {
   models.push_back(test::make_random_language_model(4096, 7));
   models.push_back(test::make_random_language_model(40, 8));  // byte tokens: the dialogue alone is longer
   const auto texts = some_texts();
-  EXPECT_TRUE(RelevanceScorer({&models[0], 1}, texts, false).score(two_steps()));
-  EXPECT_FALSE(RelevanceScorer(models, texts, false).score(two_steps()));
-  EXPECT_THROW(RelevanceScorer(std::span<const lm::LanguageModel>{}, texts, false), std::invalid_argument);
+  EXPECT_TRUE(RelevanceScorer({&models[0], 1}, texts, SkillLikelihood::text).score(two_steps()));
+  EXPECT_FALSE(RelevanceScorer(models, texts, SkillLikelihood::text).score(two_steps()));
+  EXPECT_THROW(RelevanceScorer(std::span<const lm::LanguageModel>{}, texts, SkillLikelihood::text), std::invalid_argument);
 }
 
 }  // namespace

@@ -19,3 +19,5 @@ add_library(wipe_table MODULE wipe_table_skill.cpp wipe_table_plugin.cpp)
 target_link_libraries(wipe_table PRIVATE saycan::skills)
 set_target_properties(wipe_table PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY "${WIPE_TABLE_PLUGIN_DIR}")
 configure_file(throw_away.json "${WIPE_TABLE_PLUGIN_DIR}/throw_away.json" COPYONLY)
+# Requests the skill answers, for `saycan learn-skill` to teach the language model its words.
+configure_file(wipe_table.phrasings "${WIPE_TABLE_PLUGIN_DIR}/wipe_table.phrasings" COPYONLY)

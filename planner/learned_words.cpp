@@ -1,0 +1,112 @@
+#include "planner/learned_words.hpp"
+
+#include "affordance/binary_io.hpp"
+#include "lm/lm_error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace saycan::planner {
+namespace {
+
+using json = nlohmann::json;
+constexpr const char* kFormat = "saycan words 1";
+
+std::string hex(std::uint64_t v) {
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(v));
+  return out;
+}
+
+}  // namespace
+
+std::uint64_t model_digest(const lm::LanguageModel& model) {
+  const auto bytes = model.transformer().file().bytes();
+  return affordance::fnv1a64({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
+}
+
+std::filesystem::path words_file(const std::filesystem::path& dir, const std::filesystem::path& model_file) {
+  return dir / (model_file.stem().string() + ".words");
+}
+
+void save_words(const std::filesystem::path& file, const lm::LanguageModel& model, const lm::OutputRows& rows,
+                const std::vector<std::string>& skills) {
+  json words = json::array();
+  const std::size_t d = rows.width();
+  for (std::size_t j = 0; j < rows.tokens().size(); ++j) {
+    const lm::Token t = rows.tokens()[j];
+    words.push_back({{"token", t}, {"text", model.tokenizer().vocabulary().text(t)},
+                     {"row", std::vector<float>(rows.rows().begin() + static_cast<std::ptrdiff_t>(j * d),
+                                                rows.rows().begin() + static_cast<std::ptrdiff_t>((j + 1) * d))}});
+  }
+  const json doc = {{"format", kFormat},
+                    {"model", std::filesystem::path(model.transformer().file().source()).filename().string()},
+                    {"model_digest", hex(model_digest(model))},
+                    {"n_embd", rows.n_embd()},
+                    {"context_width", rows.context_width()},
+                    {"skills", skills},
+                    {"words", words}};
+  const std::string text = doc.dump() + "\n";
+  try {
+    affordance::write_file_atomically(file, {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
+  } catch (const std::runtime_error& e) {
+    throw WordsFileError(file.string() + ": " + e.what());
+  }
+}
+
+LearnedWords load_words(const std::filesystem::path& file, const lm::LanguageModel& model) {
+  const auto fail = [&](const std::string& what) { return WordsFileError(file.string() + ": " + what); };
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw fail("not a regular file");
+  if (const auto size = std::filesystem::file_size(file, ec); ec || size > kWordsFileBytes) {
+    throw fail(ec ? "cannot be read: " + ec.message() : std::to_string(size) + " bytes, more than the limit of " + std::to_string(kWordsFileBytes));
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream raw;
+  raw << in.rdbuf();
+  if (!in) throw fail("cannot be read");
+  const json doc = json::parse(raw.str(), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) throw fail("not JSON");
+  if (doc.value("format", "") != kFormat) throw fail(std::string("not a words file (expected \"format\": \"") + kFormat + "\")");
+  const std::string digest = hex(model_digest(model));
+  if (doc.value("model_digest", "") != digest) {
+    throw fail("was learned for another model (" + doc.value("model", std::string("?")) + ", digest " + doc.value("model_digest", std::string("?")) +
+               ", not " + digest + "): run saycan learn-skill again for this one");
+  }
+  const auto context = doc.value("context_width", std::size_t{0});
+  if (context > kWordsContextWidth) throw fail("a context of " + std::to_string(context) + " floats, more than the limit of " + std::to_string(kWordsContextWidth));
+  const std::size_t d = model.config().n_embd + context;
+  if (!doc.contains("words") || !doc["words"].is_array()) throw fail("no \"words\" array");
+  std::vector<lm::Token> tokens;
+  std::vector<float> rows;
+  for (const json& w : doc["words"]) {
+    if (!w.is_object() || !w.contains("token") || !w["token"].is_number_integer() || !w.contains("row") || !w["row"].is_array() ||
+        w["row"].size() != d) {
+      throw fail("a word needs an integer \"token\" and a \"row\" of " + std::to_string(d) + " numbers");
+    }
+    tokens.push_back(w["token"].get<lm::Token>());
+    for (const json& x : w["row"]) {
+      if (!x.is_number() || !std::isfinite(x.get<double>())) throw fail("a row holds a value that is not a finite number");
+      rows.push_back(x.get<float>());
+    }
+  }
+  LearnedWords out;
+  if (doc.contains("skills") && doc["skills"].is_array()) {
+    for (const json& skill : doc["skills"]) {
+      if (!skill.is_string()) throw fail("\"skills\" must hold skill texts");
+      out.skills.push_back(skill.get<std::string>());
+    }
+  }
+  try {
+    out.rows = lm::OutputRows(std::move(tokens), std::move(rows), model.config().n_embd, context);
+    return out;
+  } catch (const lm::LmError& e) {
+    throw fail(e.what());
+  }
+}
+
+}  // namespace saycan::planner

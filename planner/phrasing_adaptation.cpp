@@ -1,0 +1,169 @@
+#include "planner/phrasing_adaptation.hpp"
+
+#include "lm/session.hpp"
+#include "planner/oracle.hpp"
+#include "planner/prompt.hpp"
+#include "planner/request_context.hpp"
+#include "planner/success_predicate.hpp"
+#include "sim/json_reader.hpp"
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+namespace saycan::planner {
+namespace {
+
+// States each request is written from (each gives the whole plan from there, and the skill
+// alone from where the plan's preparation leaves the kitchen); the states tried for them; and
+// the longest plan taken (the steps before the skill's own, a few, so that a request stays
+// about its skill rather than about what has to be moved first).
+constexpr std::size_t kStatesPerRequest = 8;
+constexpr std::size_t kStatesTried = 40;
+constexpr std::size_t kLongestPlan = 4;
+
+// A dialogue to predict, and how much its positions weigh.
+struct Example {
+  Dialogue dialogue;
+  float weight = 1.0f;
+};
+
+}  // namespace
+
+PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skills::SkillRegistry& registry, const sim::Scene& scene,
+                                      std::span<const skills::SkillPhrasings> phrasings, std::span<const sim::SymbolicState> states,
+                                      RowFitOptions options) {
+  if (states.empty()) throw std::invalid_argument("adapt_to_phrasings: no kitchen state to write Scene lines with");
+  const lm::Tokenizer& tokenizer = model.tokenizer();
+  std::set<std::string> phrased;
+  for (const auto& p : phrasings) phrased.insert(p.skill);
+
+  // Tokens the model already says: those of the built-in skills and of the dialogue's frame.
+  std::set<lm::Token> known;
+  std::vector<Example> examples;
+  for (const auto& entry : registry.entries()) {
+    const std::string& text = entry.skill->text();
+    if (entry.origin != "built-in" || phrased.count(text)) continue;
+    for (lm::Token t : tokenizer.encode_continuation(candidate_text(text))) known.insert(t);
+  }
+  for (lm::Token t : tokenizer.encode_continuation(", 2. done.\n")) known.insert(t);
+
+  std::vector<lm::Token> fitted;
+  for (const auto& p : phrasings) {
+    for (lm::Token t : tokenizer.encode_continuation(candidate_text(p.skill))) {
+      if (!known.count(t) && std::find(fitted.begin(), fitted.end(), t) == fitted.end()) fitted.push_back(t);
+    }
+  }
+  if (fitted.empty()) {
+    throw std::invalid_argument("the phrased skills' texts have no word the built-in skills lack: the model already says them");
+  }
+
+  // Each request after the Scene lines of a few states, taken in turn from `states`, each
+  // answered by the oracle's plan for doing the skill from there; the built-in skills and the
+  // worked dialogues after one state each, weighted to balance the two.
+  const Oracle oracle(registry);
+  std::size_t next_state = 0;
+  const auto planned = [&](const std::string& request, const std::string& skill, std::size_t wanted, std::vector<Example>& out) {
+    const std::size_t before = out.size();
+    const SuccessPredicate goal = SuccessPredicate::parse(sim::JsonReader(nlohmann::json{{"did", skill}}, "phrasings"), scene);
+    std::size_t found = 0;
+    for (std::size_t tried = 0; tried < kStatesTried && found < wanted; ++tried) {
+      const sim::SymbolicState& state = states[next_state++ % states.size()];
+      const auto answer = oracle.solve(state, goal);
+      if (!answer || answer->plan.size() < 2 || answer->plan.size() > kLongestPlan + 1) continue;
+      Dialogue d{scene_line(state), request, {}};
+      for (std::size_t i = 0; i + 1 < answer->plan.size(); ++i) d.steps.push_back({answer->plan[i]});
+      out.push_back({std::move(d)});
+      // And from where the plan's preparation leaves the kitchen: the skill at once.
+      if (answer->plan.size() > 2) {
+        sim::SymbolicState ready = state;
+        for (std::size_t i = 0; i + 2 < answer->plan.size(); ++i) registry.at(answer->plan[i]).apply_ideal(ready);
+        out.push_back({{scene_line(ready), request, {{skill}}}});
+      }
+      ++found;
+    }
+    return out.size() - before;
+  };
+  std::size_t phrased_dialogues = 0;
+  for (const auto& p : phrasings) {
+    std::vector<std::string> requests = {p.skill};
+    requests.insert(requests.end(), p.requests.begin(), p.requests.end());
+    for (const auto& request : requests) phrased_dialogues += planned(request, p.skill, kStatesPerRequest, examples);
+  }
+  if (phrased_dialogues == 0) throw std::invalid_argument("no kitchen state given has a short plan for the phrased skills");
+  std::vector<Example> builtin;
+  for (const auto& entry : registry.entries()) {
+    const std::string& text = entry.skill->text();
+    if (entry.origin == "built-in" && !phrased.count(text) && text != "done") planned(text, text, 1, builtin);
+  }
+  for (const auto& d : few_shot_dialogues()) builtin.push_back({d});
+  const float builtin_weight = static_cast<float>(phrased_dialogues) / static_cast<float>(std::max<std::size_t>(1, builtin.size()));
+  for (auto& e : builtin) {
+    e.weight = builtin_weight;
+    examples.push_back(std::move(e));
+  }
+
+  const std::size_t n_vocab = model.config().n_vocab, n_embd = model.config().n_embd;
+  lm::Session session(model);
+  session.set_context(request_context(model, ""));
+  const std::size_t width = session.feature_width();
+  RowFitPositions positions(fitted, width);
+  const std::string& header = few_shot_header();
+  for (const auto& e : examples) {
+    Dialogue opening = e.dialogue;
+    opening.steps.clear();
+    const std::string prompt = step_prompt(header, opening);
+    const std::string whole = header + dialogue_text(e.dialogue);
+    const std::vector<lm::Token> continuation = tokenizer.encode_continuation(std::string_view(whole).substr(prompt.size()));
+    session.set_context(request_context(model, e.dialogue.instruction));
+    session.set_prompt(tokenizer.encode(prompt, /*add_bos=*/true));
+    const auto predicted = session.predict(continuation);
+    for (std::size_t i = 0; i < continuation.size(); ++i) {
+      positions.add(&predicted.features[i * width], &predicted.logits[i * n_vocab], n_vocab, continuation[i], e.weight);
+    }
+  }
+
+  // The model's own rows over the final state, nothing yet over the request's words.
+  std::vector<float> initial(fitted.size() * width, 0.0f);
+  const lm::WeightMatrix& output = model.transformer().weights().output.weight;  // token_embd when tied
+  for (std::size_t j = 0; j < fitted.size(); ++j) output.row(static_cast<std::size_t>(fitted[j]), &initial[j * width]);
+  RowFitResult fit = fit_output_rows(positions, initial, options);
+
+  PhrasingAdaptation out;
+  out.rows = lm::OutputRows(fitted, std::move(fit.rows), n_embd, width - n_embd);
+  for (lm::Token t : fitted) out.words.push_back(tokenizer.vocabulary().text(t));
+  out.dialogues = examples.size();
+  out.positions = positions.size();
+  out.loss_before = fit.loss_before;
+  out.loss_after = fit.loss_after;
+  return out;
+}
+
+std::vector<sim::SymbolicState> varied_states(const sim::SymbolicState& start, const sim::Scene& scene, std::size_t count,
+                                              std::uint64_t seed) {
+  sim::SymbolicState empty_handed = start;
+  if (empty_handed.holding) empty_handed.objects.erase(*empty_handed.holding);
+  empty_handed.holding.reset();
+  std::mt19937_64 rng(seed);
+  const auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
+  const auto& locations = scene.locations();
+  const auto& objects = scene.objects();
+  std::vector<sim::SymbolicState> states;
+  for (std::size_t i = 0; i < count && !locations.empty(); ++i) {
+    sim::SymbolicState s = empty_handed;
+    s.robot_at = locations[pick(locations.size())].name;
+    if (!objects.empty() && rng() % 2 == 0) {
+      s.holding = objects[pick(objects.size())].name;
+      s.objects[*s.holding] = "gripper";
+    }
+    if (!objects.empty() && rng() % 2 == 0) {
+      const std::string& moved = objects[pick(objects.size())].name;
+      if (moved != s.holding) s.objects[moved] = locations[pick(locations.size())].name;
+    }
+    states.push_back(std::move(s));
+  }
+  return states;
+}
+
+}  // namespace saycan::planner

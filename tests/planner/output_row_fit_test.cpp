@@ -1,0 +1,55 @@
+// Fitting output rows (planner/output_row_fit.hpp) on positions whose features say when the new
+// token comes next: the fit finds it, keeps it away elsewhere, and refuses what it cannot use.
+#include "planner/output_row_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace saycan::planner;
+
+namespace {
+
+constexpr std::size_t kVocab = 6, kWidth = 4;
+constexpr saycan::lm::Token kNew = 5;
+
+// Positions whose first feature says whether the new token follows (then it does), with the
+// model's logits favouring token 0 everywhere, the new token's lowest of all.
+RowFitPositions positions(std::size_t n, std::uint64_t seed) {
+  RowFitPositions p({kNew}, kWidth);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool wanted = i % 2 == 0;
+    const float features[kWidth] = {wanted ? 1.0f : -1.0f, noise(rng), noise(rng), 1.0f};
+    const float logits[kVocab] = {3.0f, 1.0f, 0.5f, 0.0f, 0.0f, -20.0f};
+    p.add(features, logits, kVocab, wanted ? kNew : 0);
+  }
+  return p;
+}
+
+// The new token's probability at a position of features `f` under rows `w`.
+double new_token_p(const std::vector<float>& w, const float* f) {
+  double z = 0.0;
+  for (std::size_t i = 0; i < kWidth; ++i) z += static_cast<double>(w[i]) * f[i];
+  const double others = std::exp(3.0) + std::exp(1.0) + std::exp(0.5) + 2.0;
+  return std::exp(z) / (std::exp(z) + others);
+}
+
+TEST(OutputRowFit, LearnsWhereTheNewTokenComesAndWhereNot) {
+  const auto p = positions(200, 1);
+  EXPECT_EQ(p.fitted_targets(), 100u);
+  const auto fit = fit_output_rows(p, std::vector<float>(kWidth, 0.0f));
+  EXPECT_LT(fit.loss_after, 0.5 * fit.loss_before);
+  const float wanted[kWidth] = {1.0f, 0.3f, -0.2f, 1.0f}, unwanted[kWidth] = {-1.0f, 0.3f, -0.2f, 1.0f};
+  EXPECT_GT(new_token_p(fit.rows, wanted), 0.9);
+  EXPECT_LT(new_token_p(fit.rows, unwanted), 0.1);
+}
+
+TEST(OutputRowFit, RefusesNoPositionsAndRowsOfAnotherSize) {
+  EXPECT_THROW(fit_output_rows(RowFitPositions({kNew}, kWidth), std::vector<float>(kWidth)), std::invalid_argument);
+  EXPECT_THROW(fit_output_rows(positions(4, 2), std::vector<float>(kWidth + 1)), std::invalid_argument);
+}
+
+}  // namespace
