@@ -1,6 +1,7 @@
 #include "lm/transformer.hpp"
 
 #include <string>
+#include <vector>
 #include <utility>
 
 #include "lm/lm_error.hpp"
@@ -24,7 +25,9 @@ void Transformer::set_output_rows(OutputRows rows) {
     throw LmError(file_.source() + ": output rows of " + std::to_string(rows.n_embd()) + " floats, the model's are " +
                   std::to_string(config_.n_embd));
   }
-  for (Token t : rows.tokens()) {
+  std::vector<Token> all(rows.tokens().begin(), rows.tokens().end());
+  all.insert(all.end(), rows.shifted().begin(), rows.shifted().end());
+  for (Token t : all) {
     if (static_cast<std::size_t>(t) >= config_.n_vocab) {
       throw LmError(file_.source() + ": an output row for token " + std::to_string(t) + ", outside the vocabulary of " +
                     std::to_string(config_.n_vocab));

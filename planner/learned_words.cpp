@@ -35,21 +35,24 @@ std::filesystem::path words_file(const std::filesystem::path& dir, const std::fi
 
 void save_words(const std::filesystem::path& file, const lm::LanguageModel& model, const lm::OutputRows& rows,
                 const std::vector<std::string>& skills) {
-  json words = json::array();
-  const std::size_t d = rows.width();
-  for (std::size_t j = 0; j < rows.tokens().size(); ++j) {
-    const lm::Token t = rows.tokens()[j];
-    words.push_back({{"token", t}, {"text", model.tokenizer().vocabulary().text(t)},
-                     {"row", std::vector<float>(rows.rows().begin() + static_cast<std::ptrdiff_t>(j * d),
-                                                rows.rows().begin() + static_cast<std::ptrdiff_t>((j + 1) * d))}});
-  }
+  // {"token", "text", "row"} for each token of `tokens`, its row of `d` floats from `values`.
+  const auto listed = [&](std::span<const lm::Token> tokens, std::span<const float> values, std::size_t d) {
+    json out = json::array();
+    for (std::size_t j = 0; j < tokens.size(); ++j) {
+      out.push_back({{"token", tokens[j]}, {"text", model.tokenizer().vocabulary().text(tokens[j])},
+                     {"row", std::vector<float>(values.begin() + static_cast<std::ptrdiff_t>(j * d),
+                                                values.begin() + static_cast<std::ptrdiff_t>((j + 1) * d))}});
+    }
+    return out;
+  };
   const json doc = {{"format", kFormat},
                     {"model", std::filesystem::path(model.transformer().file().source()).filename().string()},
                     {"model_digest", hex(model_digest(model))},
                     {"n_embd", rows.n_embd()},
                     {"context_width", rows.context_width()},
                     {"skills", skills},
-                    {"words", words}};
+                    {"words", listed(rows.tokens(), rows.rows(), rows.width())},
+                    {"shifts", listed(rows.shifted(), rows.shifts(), rows.context_width())}};
   const std::string text = doc.dump() + "\n";
   try {
     affordance::write_file_atomically(file, {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
@@ -80,20 +83,28 @@ LearnedWords load_words(const std::filesystem::path& file, const lm::LanguageMod
   const auto context = doc.value("context_width", std::size_t{0});
   if (context > kWordsContextWidth) throw fail("a context of " + std::to_string(context) + " floats, more than the limit of " + std::to_string(kWordsContextWidth));
   const std::size_t d = model.config().n_embd + context;
-  if (!doc.contains("words") || !doc["words"].is_array()) throw fail("no \"words\" array");
-  std::vector<lm::Token> tokens;
-  std::vector<float> rows;
-  for (const json& w : doc["words"]) {
-    if (!w.is_object() || !w.contains("token") || !w["token"].is_number_integer() || !w.contains("row") || !w["row"].is_array() ||
-        w["row"].size() != d) {
-      throw fail("a word needs an integer \"token\" and a \"row\" of " + std::to_string(d) + " numbers");
+  if (!doc.contains("words")) throw fail("no \"words\" array");
+  std::vector<float> rows, shifts;
+  // The tokens and rows of `key`, each row of `width` floats.
+  const auto read = [&](const char* key, std::size_t width, std::vector<float>& values) {
+    std::vector<lm::Token> tokens;
+    if (!doc.contains(key)) return tokens;
+    if (!doc[key].is_array()) throw fail(std::string("\"") + key + "\" must be an array");
+    for (const json& w : doc[key]) {
+      if (!w.is_object() || !w.contains("token") || !w["token"].is_number_integer() || !w.contains("row") || !w["row"].is_array() ||
+          w["row"].size() != width) {
+        throw fail(std::string("each of \"") + key + "\" needs an integer \"token\" and a \"row\" of " + std::to_string(width) + " numbers");
+      }
+      tokens.push_back(w["token"].get<lm::Token>());
+      for (const json& x : w["row"]) {
+        if (!x.is_number() || !std::isfinite(x.get<double>())) throw fail("a row holds a value that is not a finite number");
+        values.push_back(x.get<float>());
+      }
     }
-    tokens.push_back(w["token"].get<lm::Token>());
-    for (const json& x : w["row"]) {
-      if (!x.is_number() || !std::isfinite(x.get<double>())) throw fail("a row holds a value that is not a finite number");
-      rows.push_back(x.get<float>());
-    }
-  }
+    return tokens;
+  };
+  std::vector<lm::Token> tokens = read("words", d, rows);
+  std::vector<lm::Token> shifted = read("shifts", context, shifts);
   LearnedWords out;
   if (doc.contains("skills") && doc["skills"].is_array()) {
     for (const json& skill : doc["skills"]) {
@@ -102,7 +113,7 @@ LearnedWords load_words(const std::filesystem::path& file, const lm::LanguageMod
     }
   }
   try {
-    out.rows = lm::OutputRows(std::move(tokens), std::move(rows), model.config().n_embd, context);
+    out.rows = lm::OutputRows(std::move(tokens), std::move(rows), model.config().n_embd, context, std::move(shifted), std::move(shifts));
     return out;
   } catch (const lm::LmError& e) {
     throw fail(e.what());

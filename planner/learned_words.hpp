@@ -4,7 +4,8 @@
 //
 //   {"format": "saycan words 1", "model": "saycan-lm.gguf", "model_digest": "<FNV-1a 64, hex>",
 //    "n_embd": 256, "context_width": 256, "skills": ["wipe the table", ...],
-//    "words": [{"token": 812, "text": "▁wipe", "row": [n_embd + context_width floats]}, ...]}
+//    "words": [{"token": 812, "text": "▁wipe", "row": [n_embd + context_width floats]}, ...],
+//    "shifts": [{"token": 95, "text": "▁go", "row": [context_width floats]}, ...]}
 //
 // The rows are the model's hidden space, so they are refused for any other file, even one of
 // the same shape: the digest of the whole GGUF must match.

@@ -108,7 +108,17 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   lm::Session session(model);
   session.set_context(request_context(model, ""));
   const std::size_t width = session.feature_width();
-  RowFitPositions positions(fitted, width);
+  // Every other word of a skill's text is shifted by the request: the skills the model knows
+  // are how a new one is prepared for ("go to the user" before "wave to the user").
+  std::vector<lm::Token> shifted;
+  for (const auto& entry : registry.entries()) {
+    for (lm::Token t : tokenizer.encode_continuation(candidate_text(entry.skill->text()))) {
+      if (std::find(fitted.begin(), fitted.end(), t) == fitted.end() && std::find(shifted.begin(), shifted.end(), t) == shifted.end()) {
+        shifted.push_back(t);
+      }
+    }
+  }
+  RowFitPositions positions(fitted, width, shifted, width - n_embd);
   const std::string& header = few_shot_header();
   for (const auto& e : examples) {
     Dialogue opening = e.dialogue;
@@ -131,7 +141,7 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   RowFitResult fit = fit_output_rows(positions, initial, options);
 
   PhrasingAdaptation out;
-  out.rows = lm::OutputRows(fitted, std::move(fit.rows), n_embd, width - n_embd);
+  out.rows = lm::OutputRows(fitted, std::move(fit.rows), n_embd, width - n_embd, shifted, std::move(fit.shifts));
   for (lm::Token t : fitted) out.words.push_back(tokenizer.vocabulary().text(t));
   out.dialogues = examples.size();
   out.positions = positions.size();

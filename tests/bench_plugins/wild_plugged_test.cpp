@@ -7,10 +7,12 @@
 #include "planner/oracle.hpp"
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
+#include "skills/skill_phrasings.hpp"
 #include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <map>
 #include <set>
 
@@ -74,6 +76,39 @@ TEST_F(WildPlugged, BothClassesHoldTwelveOrMoreAndAskForEverySkill) {
   EXPECT_GE(n["plugged_paraphrased"], 12);
   EXPECT_EQ(skills_by_class["plugged_direct"], kPlugged);
   EXPECT_EQ(skills_by_class["plugged_paraphrased"], kPlugged);
+}
+
+// Case, punctuation and spacing dropped.
+std::string normalised(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (std::isalnum(static_cast<unsigned char>(c))) {
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else if (c == ' ' && !out.empty() && out.back() != ' ') {
+      out += ' ';
+    }
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+TEST_F(WildPlugged, NoRequestOfTheTestSetIsAPhrasingOrInTheDevelopmentSet) {
+  std::set<std::string> test_set;
+  for (const auto& b : planner::read_benchmark(kFile, shipped_scene())) test_set.insert(normalised(b.instruction));
+  std::size_t phrasings = 0;
+  for (const auto& file : skills::plugin_files(SAYCAN_BENCH_PLUGIN_DIR, ".phrasings")) {
+    for (const auto& p : skills::load_phrasings(file, registry_)) {
+      for (const auto& request : p.requests) {
+        ++phrasings;
+        EXPECT_EQ(test_set.count(normalised(request)), 0u) << file << ": " << request;
+      }
+    }
+  }
+  EXPECT_GE(phrasings, 30u);
+  for (const auto& b : planner::read_benchmark(SAYCAN_BENCH_DIR "/plugged_dev.jsonl", shipped_scene())) {
+    if (b.success.skills().size() == 1 && *b.success.skills().begin() == b.instruction) continue;  // the skill's own text
+    EXPECT_EQ(test_set.count(normalised(b.instruction)), 0u) << b.id;
+  }
 }
 
 TEST(WildPluggedWithoutPlugins, IsRefusedNamingTheSkillAndTheOption) {

@@ -305,6 +305,16 @@ TEST_P(SessionTest, OutputRowsSetTheirTokensLogitsFromTheFeaturesAndTheContext) 
     EXPECT_FLOAT_EQ(after.logits[i * n_vocab() + 40], before.logits[i * n_vocab() + 40]) << i;
     EXPECT_FLOAT_EQ(after.features[i * (d + 3) + d + 1], 1.5f);
   }
+  // A shifted token keeps its logit and adds context · shift.
+  Transformer shifted = Transformer::from_gguf(GgufFile::from_bytes(as_span(model_.bytes), "random.gguf"));
+  shifted.set_output_rows(OutputRows({41}, row, d, 3, {40}, {1.0f, 0.0f, -1.0f}));
+  Session with_shift(shifted);
+  with_shift.set_context(context);
+  with_shift.set_prompt(kPrompt);
+  const auto moved = with_shift.predict(two);
+  EXPECT_NEAR(moved.logits[40], before.logits[40] + 0.5f - 2.0f, 1e-5);
+  EXPECT_THROW(OutputRows({41}, row, d, 3, {41}, {0.0f, 0.0f, 0.0f}), LmError);  // both kinds
+  EXPECT_THROW(OutputRows({41}, row, d, 3, {40}, {0.0f}), LmError);             // a shift of another width
   // Without the context they were fitted with, the rows do not apply.
   Session without(adapted);
   without.set_prompt(kPrompt);

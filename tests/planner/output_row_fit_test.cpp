@@ -47,6 +47,24 @@ TEST(OutputRowFit, LearnsWhereTheNewTokenComesAndWhereNot) {
   EXPECT_LT(new_token_p(fit.rows, unwanted), 0.1);
 }
 
+TEST(OutputRowFit, ShiftsAKnownTokenByTheContextWhereItShouldComeInstead) {
+  // Token 1 comes next where the context's first value is 1, token 0 (the model's favourite)
+  // where it is -1; the file's logits stay, only the context may move token 1.
+  RowFitPositions p({kNew}, kWidth, {1}, 2);
+  for (std::size_t i = 0; i < 200; ++i) {
+    const float c = i % 2 == 0 ? 1.0f : -1.0f;
+    const float features[kWidth] = {0.0f, 0.0f, c, 1.0f};
+    const float logits[kVocab] = {3.0f, 1.0f, 0.5f, 0.0f, 0.0f, -20.0f};
+    p.add(features, logits, kVocab, c > 0 ? 1 : 0);
+  }
+  const auto fit = fit_output_rows(p, std::vector<float>(kWidth, 0.0f));
+  ASSERT_EQ(fit.shifts.size(), 2u);
+  EXPECT_GT(fit.shifts[0], 1.0f);  // up by the first context value: 1 beats 0 there, not elsewhere
+  EXPECT_LT(fit.loss_after, 0.5 * fit.loss_before);
+  EXPECT_THROW(RowFitPositions({kNew}, kWidth, {kNew}, 2), std::invalid_argument);
+  EXPECT_THROW(RowFitPositions({kNew}, kWidth, {1}, 0), std::invalid_argument);
+}
+
 TEST(OutputRowFit, RefusesNoPositionsAndRowsOfAnotherSize) {
   EXPECT_THROW(fit_output_rows(RowFitPositions({kNew}, kWidth), std::vector<float>(kWidth)), std::invalid_argument);
   EXPECT_THROW(fit_output_rows(positions(4, 2), std::vector<float>(kWidth + 1)), std::invalid_argument);
