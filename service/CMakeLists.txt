@@ -21,6 +21,7 @@ target_link_libraries(saycan_service PUBLIC saycan_idl saycan_planner saycan_ben
 add_executable(saycan
   main.cpp
   cli.cpp
+  figure_floors.cpp
   world_loading.cpp
   motion_demo_command.cpp
   skills_command.cpp

@@ -2,6 +2,7 @@
 // llama.cpp on the same model and tokens in the same run when the peer program is there.
 #include "bench/lm_benchmark.hpp"
 #include "service/cli.hpp"
+#include "service/figure_floors.hpp"
 #include "service/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
 
@@ -106,7 +107,8 @@ nlohmann::json to_json(const std::filesystem::path& model, const bench::LmBenchm
 }
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "no-peer"}, {"robot", "scene", "model", "peer", "repeats", "naive-repeats", "threads"});
+  const Args args(words, {"json", "no-peer"}, {"robot", "scene", "model", "peer", "repeats", "naive-repeats", "threads", kMinOption});
+  const FigureFloors floors(args);
   bench::LmBenchmarkOptions options;
   options.repeats = static_cast<int>(args.integer_or("repeats", options.repeats, 1, 1000));
   options.naive_repeats = static_cast<int>(args.integer_or("naive-repeats", options.naive_repeats, 1, 1000));
@@ -124,11 +126,13 @@ int run(const std::vector<std::string>& words) {
   const auto model = lm::LanguageModel::load(model_file);
   const auto input = bench::planner_step_input(model.tokenizer(), texts);
   const auto result = bench::run_lm_benchmark(model_file, model, input, options);
+  const auto out = to_json(model_file, options, result, absent);
   if (args.flag("json")) {
-    std::cout << to_json(model_file, options, result, absent).dump(2) << "\n";
+    std::cout << out.dump(2) << "\n";
   } else {
     print_text(model_file, options, result, absent);
   }
+  floors.check(out);
   return 0;
 }
 
@@ -137,7 +141,7 @@ int run(const std::vector<std::string>& words) {
 Command bench_lm_command() {
   return {"bench lm", "language-model benchmark: prompt speed and candidate scoring, against llama.cpp",
           "usage: saycan bench lm [--model GGUF] [--peer PATH | --no-peer] [--repeats N] [--naive-repeats N]\n"
-          "                       [--threads T] [--json]\n"
+          "                       [--threads T] [--json] [--min KEY=VALUE]\n"
           "\n"
           "Times the embedded language model on one planner step: a prompt of about 300 tokens (the\n"
           "few-shot header and more worked dialogues, a scene line, an instruction, a step done) and\n"
@@ -163,7 +167,7 @@ Command bench_lm_command() {
           "                      \"peer_score_step_ms_batched\", \"peer_score_step_ms_naive\", \"prompt_ratio_vs_peer\",\n"
           "                      \"ratio_vs_peer_batched\", \"ratio_vs_peer_naive\", \"load_average\", ...};\n"
           "                      \"peer\": null and \"peer_absent\" (why) without llama.cpp\n" +
-              std::string(kWorldOptionsHelp),
+              min_option_help(22, "ratio_vs_peer_batched") + kWorldOptionsHelp,
           run};
 }
 

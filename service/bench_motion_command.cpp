@@ -1,6 +1,7 @@
 // saycan bench motion: the motion-planning figures the README quotes.
 #include "bench/motion_benchmark.hpp"
 #include "service/cli.hpp"
+#include "service/figure_floors.hpp"
 #include "service/world_loading.hpp"
 
 #include <nlohmann/json.hpp>
@@ -13,7 +14,8 @@ namespace saycan::cli {
 namespace {
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet"}, {"robot", "scene", "queries", "seed", "planner"});
+  const Args args(words, {"json", "quiet"}, {"robot", "scene", "queries", "seed", "planner", kMinOption});
+  const FigureFloors floors(args);
   bench::MotionBenchmarkOptions options;
   options.queries = static_cast<int>(args.integer_or("queries", options.queries, 1, 100000));
   options.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 62));
@@ -45,6 +47,7 @@ int run(const std::vector<std::string>& words) {
   };
   if (args.flag("json")) {
     std::cout << out.dump(2) << "\n";
+    floors.check(out);
     return 0;
   }
   std::cout << std::fixed;
@@ -56,6 +59,7 @@ int run(const std::vector<std::string>& words) {
             << std::setprecision(3) << r.ik_success_rate << "\n";
   std::cout << "base plans          median " << std::setprecision(2) << r.base_plan_median_ms << " ms over "
             << r.base_plans << " location pairs, solved " << r.base_solved << "\n";
+  floors.check(out);
   return 0;
 }
 
@@ -63,7 +67,7 @@ int run(const std::vector<std::string>& words) {
 
 Command bench_motion_command() {
   return {"bench motion", "motion benchmark: validity checks, arm and base plans, IK",
-          "usage: saycan bench motion [--queries N] [--seed S] [--planner NAME] [--json] [--quiet]\n"
+          "usage: saycan bench motion [--queries N] [--seed S] [--planner NAME] [--json] [--quiet] [--min KEY=VALUE]\n"
           "\n"
           "Measures, in the scene: full-state validity checks per second (self + environment, one\n"
           "thread), arm plans from the tucked pose to pre-grasp poses above the objects, IK on\n"
@@ -74,7 +78,7 @@ Command bench_motion_command() {
           "  --planner NAME  OMPL planner for the arm (default RRTConnect)\n"
           "  --json          print one JSON object with the figures\n"
           "  --quiet         no progress on stderr\n" +
-              std::string(kWorldOptionsHelp),
+              min_option_help(18, "plan_success_rate") + kWorldOptionsHelp,
           run};
 }
 

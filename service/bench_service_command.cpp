@@ -1,6 +1,7 @@
 // saycan bench service: a service under concurrent clients, over real DDS.
 #include "bench/motion_benchmark.hpp"
 #include "service/cli.hpp"
+#include "service/figure_floors.hpp"
 #include "service/serve_process.hpp"
 #include "service/service_benchmark.hpp"
 
@@ -16,8 +17,9 @@ namespace saycan::cli {
 namespace {
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, {"clients", "requests", "step-limit", "domain", "model", "affordance", "plugins", "timeout"});
+  const Args args(words, {"json"}, {"clients", "requests", "step-limit", "domain", "model", "affordance", "plugins", "timeout", kMinOption});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
+  const FigureFloors floors(args);
   service::ServiceBenchmarkOptions options;
   options.clients = static_cast<int>(args.integer_or("clients", options.clients, 1, 64));
   options.requests_per_client = static_cast<int>(args.integer_or("requests", options.requests_per_client, 1, 100000));
@@ -40,25 +42,24 @@ int run(const std::vector<std::string>& words) {
   const double accepted_p95 = r.accepted_ms.empty() ? 0.0 : bench::percentile(r.accepted_ms, 0.95);
   const double final_median = r.final_ms.empty() ? 0.0 : bench::median(r.final_ms);
   const double final_p95 = r.final_ms.empty() ? 0.0 : bench::percentile(r.final_ms, 0.95);
+  const nlohmann::json out = {{"clients", options.clients},
+                              {"requests_per_client", options.requests_per_client},
+                              {"step_limit", options.step_limit},
+                              {"requests", r.requests},
+                              {"lost", r.lost},
+                              {"duplicated", r.duplicated},
+                              {"succeeded", r.succeeded},
+                              {"failed", r.failed},
+                              {"rejected", r.rejected},
+                              {"canceled", r.canceled},
+                              {"accepted_median_ms", accepted_median},
+                              {"accepted_p95_ms", accepted_p95},
+                              {"final_median_ms", final_median},
+                              {"final_p95_ms", final_p95},
+                              {"requests_per_second", r.requests / r.wall_s},
+                              {"wall_s", r.wall_s}};
   if (args.flag("json")) {
-    std::cout << nlohmann::json{{"clients", options.clients},
-                                {"requests_per_client", options.requests_per_client},
-                                {"step_limit", options.step_limit},
-                                {"requests", r.requests},
-                                {"lost", r.lost},
-                                {"duplicated", r.duplicated},
-                                {"succeeded", r.succeeded},
-                                {"failed", r.failed},
-                                {"rejected", r.rejected},
-                                {"canceled", r.canceled},
-                                {"accepted_median_ms", accepted_median},
-                                {"accepted_p95_ms", accepted_p95},
-                                {"final_median_ms", final_median},
-                                {"final_p95_ms", final_p95},
-                                {"requests_per_second", r.requests / r.wall_s},
-                                {"wall_s", r.wall_s}}
-                     .dump(2)
-              << "\n";
+    std::cout << out.dump(2) << "\n";
   } else {
     std::cout << std::fixed << std::setprecision(1) << r.requests << " requests from " << options.clients << " clients in " << r.wall_s
               << " s: " << r.lost << " lost, " << r.duplicated << " duplicated; " << r.succeeded << " succeeded, " << r.failed
@@ -66,7 +67,9 @@ int run(const std::vector<std::string>& words) {
               << std::setprecision(2) << "send -> ACCEPTED  median " << accepted_median << " ms, p95 " << accepted_p95 << " ms\n"
               << "send -> final     median " << final_median << " ms, p95 " << final_p95 << " ms\n";
   }
-  return r.lost == 0 && r.duplicated == 0 ? 0 : 1;
+  if (r.lost != 0 || r.duplicated != 0) return 1;
+  floors.check(out);
+  return 0;
 }
 
 }  // namespace
@@ -74,6 +77,7 @@ int run(const std::vector<std::string>& words) {
 Command bench_service_command() {
   return {"bench service", "service benchmark: concurrent clients over DDS, lost and duplicated requests, latencies",
           "usage: saycan bench service [--clients N] [--requests N] [--step-limit N] [--domain N] [--json]\n"
+          "                           [--min KEY=VALUE]\n"
           "\n"
           "Starts `saycan serve` as a process of its own on the domain, then N client threads, each\n"
           "with its own DDS participant, send instructions one after another and follow each to its\n"
@@ -89,7 +93,8 @@ Command bench_service_command() {
           "  --timeout S      seconds a request may go unanswered (default 10)\n"
           "  --model GGUF, --affordance MODEL, --plugins DIR   passed to saycan serve\n"
           "  --json           {\"requests\", \"lost\", \"duplicated\", \"accepted_median_ms\", \"accepted_p95_ms\",\n"
-          "                   \"final_median_ms\", \"final_p95_ms\", \"requests_per_second\", ...}\n",
+          "                   \"final_median_ms\", \"final_p95_ms\", \"requests_per_second\", ...}\n" +
+              min_option_help(19, "requests_per_second"),
           run};
 }
 

@@ -1,6 +1,7 @@
 // saycan bench skills: wall time per skill family and rollouts per second.
 #include "bench/skill_benchmark.hpp"
 #include "service/cli.hpp"
+#include "service/figure_floors.hpp"
 #include "service/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
 
@@ -14,7 +15,8 @@ namespace saycan::cli {
 namespace {
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet", "no-noise"}, {"robot", "scene", "rollouts", "seed", "threads"});
+  const Args args(words, {"json", "quiet", "no-noise"}, {"robot", "scene", "rollouts", "seed", "threads", kMinOption});
+  const FigureFloors floors(args);
   bench::SkillBenchmarkOptions options;
   options.rollouts = static_cast<int>(args.integer_or("rollouts", options.rollouts, 1, 10000000));
   options.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 40));
@@ -34,11 +36,11 @@ int run(const std::vector<std::string>& words) {
   for (const auto& [name, f] : r.families) {
     families[name] = {{"median_ms", f.median_ms}, {"success_median_ms", f.success_median_ms}, {"success_rate", static_cast<double>(f.succeeded) / f.rollouts}, {"rollouts", f.rollouts}};
   }
+  const nlohmann::json out = {{"families", families}, {"rollouts_per_second", r.rollouts_per_second}, {"rollouts", options.rollouts},
+                              {"threads", options.threads}, {"noise", options.noise}, {"seed", options.seed}};
   if (args.flag("json")) {
-    std::cout << nlohmann::json{{"families", families}, {"rollouts_per_second", r.rollouts_per_second}, {"rollouts", options.rollouts},
-                                {"threads", options.threads}, {"noise", options.noise}, {"seed", options.seed}}
-                     .dump(2)
-              << "\n";
+    std::cout << out.dump(2) << "\n";
+    floors.check(out);
     return 0;
   }
   std::cout << std::left << std::setw(14) << "family" << std::right << std::setw(10) << "rollouts" << std::setw(12) << "success" << std::setw(12) << "median ms" << std::setw(16) << "when it works\n";
@@ -48,6 +50,7 @@ int run(const std::vector<std::string>& words) {
   }
   std::cout << std::setprecision(1) << r.rollouts_per_second << " rollouts/s on " << options.threads << " threads"
             << (options.noise ? " (noise on)" : "") << "\n";
+  floors.check(out);
   return 0;
 }
 
@@ -56,6 +59,7 @@ int run(const std::vector<std::string>& words) {
 Command bench_skills_command() {
   return {"bench skills", "skill benchmark: wall time per family, rollouts per second",
           "usage: saycan bench skills [--rollouts N] [--seed S] [--threads T] [--no-noise] [--json] [--quiet]\n"
+          "                          [--min KEY=VALUE]\n"
           "\n"
           "Runs rollouts of the real skills: each draws a random kitchen, then a skill (mostly one\n"
           "its text allows there), executes it in the simulation with the noise model on, and times\n"
@@ -68,7 +72,7 @@ Command bench_skills_command() {
           "  --no-noise      exact execution: no grasp slips, no base pose error\n"
           "  --json          {\"families\": {NAME: {\"median_ms\", \"success_median_ms\", \"success_rate\", \"rollouts\"}}, \"rollouts_per_second\"}\n"
           "  --quiet         no progress on stderr\n" +
-              std::string(kWorldOptionsHelp),
+              min_option_help(18, "families.pick.success_rate") + kWorldOptionsHelp,
           run};
 }
 

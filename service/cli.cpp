@@ -27,7 +27,7 @@ Args::Args(const std::vector<std::string>& words, const std::set<std::string>& f
       flags_.insert(name);
     } else if (options.count(name)) {
       if (!inline_value && i + 1 >= words.size()) throw UsageError("option --" + name + " needs a value");
-      values_[name] = inline_value ? *inline_value : words[++i];
+      values_[name].push_back(inline_value ? *inline_value : words[++i]);
     } else {
       throw UsageError("unknown option --" + name);
     }
@@ -37,7 +37,12 @@ Args::Args(const std::vector<std::string>& words, const std::set<std::string>& f
 std::optional<std::string> Args::value(const std::string& name) const {
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
-  return it->second;
+  return it->second.back();
+}
+
+std::vector<std::string> Args::values(const std::string& name) const {
+  auto it = values_.find(name);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::string Args::value_or(const std::string& name, const std::string& fallback) const {

@@ -22,11 +22,14 @@ class UsageError : public std::runtime_error {
 class Args {
  public:
   // `flags` take no value (--json); `options` take one (--seed 3 or --seed=3). Everything
-  // after "--", and every word that is not an option, is positional.
+  // after "--", and every word that is not an option, is positional. An option given twice
+  // means its last value, except to values(), which has them all.
   Args(const std::vector<std::string>& words, const std::set<std::string>& flags, const std::set<std::string>& options);
 
   bool flag(const std::string& name) const { return flags_.count(name) != 0; }
   std::optional<std::string> value(const std::string& name) const;
+  // Every value of an option that may be repeated (--min a=1 --min b=2), in their order.
+  std::vector<std::string> values(const std::string& name) const;
   std::string value_or(const std::string& name, const std::string& fallback) const;
   long long integer_or(const std::string& name, long long fallback, long long min, long long max) const;
   double number_or(const std::string& name, double fallback, double min, double max) const;
@@ -38,7 +41,7 @@ class Args {
 
  private:
   std::set<std::string> flags_;
-  std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> values_;
   std::vector<std::string> positional_;
 };
 

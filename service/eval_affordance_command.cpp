@@ -6,6 +6,7 @@
 #include "affordance/rollout_collector.hpp"
 #include "bench/motion_benchmark.hpp"
 #include "service/cli.hpp"
+#include "service/figure_floors.hpp"
 #include "service/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
 
@@ -47,9 +48,10 @@ nlohmann::json ruled_out_summary(std::vector<float> values) {
 }
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet"}, {"robot", "scene", "model", "rollouts", "seed", "threads", "unseen"});
+  const Args args(words, {"json", "quiet"}, {"robot", "scene", "model", "rollouts", "seed", "threads", "unseen", kMinOption});
   const auto model_path = args.value("model");
   if (!model_path) throw UsageError("--model MODEL is required");
+  const FigureFloors floors(args);
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
   const affordance::FeatureLayout layout(scene);
@@ -139,6 +141,7 @@ int run(const std::vector<std::string>& words) {
   }
   if (args.flag("json")) {
     std::cout << out.dump(2) << "\n";
+    floors.check(out);
     return 0;
   }
   std::cout << std::fixed << std::setprecision(3) << "auc_seen            " << out["auc_seen"].get<double>() << " (" << seen_scores.size() << " rollouts)\n";
@@ -155,6 +158,7 @@ int run(const std::vector<std::string>& words) {
             << std::setprecision(2) << kNotRuledOut << std::setprecision(3) << ", p99 " << out["ruled_out"]["p99"].get<double>() << "; by family";
   for (const auto& [family, j] : out["ruled_out_by_family"].items()) std::cout << " " << family << " " << share(j);
   std::cout << "\n";
+  floors.check(out);
   return 0;
 }
 
@@ -163,6 +167,7 @@ int run(const std::vector<std::string>& words) {
 Command eval_affordance_command() {
   return {"eval-affordance", "evaluate an affordance model on fresh rollouts",
           "usage: saycan eval-affordance --model MODEL [--rollouts N] [--seed S] [--unseen OBJECTS] [--json]\n"
+          "                              [--min KEY=VALUE]\n"
           "\n"
           "Rolls out skills in fresh random kitchens (a seed no training recipe uses) and compares\n"
           "the model's values with what happened: ROC AUC, expected calibration error (10 bins),\n"
@@ -178,7 +183,7 @@ Command eval_affordance_command() {
           "  --threads T       worker threads (default: one per core)\n"
           "  --json            {\"auc_seen\", \"auc_unseen_goals\", \"ece\", \"brier\", \"infer_us_all_skills\",\n"
           "                    \"ruled_out\": {\"n\", \"share_above\", \"p99\"}, \"ruled_out_by_family\", ...}\n" +
-              std::string(kWorldOptionsHelp),
+              min_option_help(20, "auc_by_family.pick") + kWorldOptionsHelp,
           run};
 }
 

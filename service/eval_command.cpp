@@ -5,6 +5,7 @@
 #include "planner/benchmark_run.hpp"
 #include "planner/step_text.hpp"
 #include "service/cli.hpp"
+#include "service/figure_floors.hpp"
 #include "service/planner_loading.hpp"
 #include "service/world_loading.hpp"
 
@@ -50,11 +51,12 @@ nlohmann::json failed_steps(const planner::RunResult& run) {
 }
 
 int run(const std::vector<std::string>& words) {
-  std::set<std::string> flags = {"json", "quiet", "tables", "all"}, options = {"robot", "scene", "seeds", "only"};
+  std::set<std::string> flags = {"json", "quiet", "tables", "all"}, options = {"robot", "scene", "seeds", "only", kMinOption};
   flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
   options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
   const Args args(words, flags, options);
   if (args.positional().size() != 1) throw UsageError("give the benchmark file, e.g. bench/instructions.jsonl");
+  const FigureFloors floors(args);
   const auto plan_options = planner_options(args);
   const int seeds = static_cast<int>(args.integer_or("seeds", 1, 1, 1000));
   const bool tables = args.flag("tables");
@@ -118,21 +120,22 @@ int run(const std::vector<std::string>& words) {
   if (!args.flag("quiet") && !tables) std::cerr << "\r\033[K";
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
+  nlohmann::json out = all.json();
+  out["families"] = nlohmann::json::object();
+  for (const auto& [name, tally] : families) out["families"][name] = tally.json();
+  if (!classes.empty()) {
+    out["classes"] = nlohmann::json::object();
+    for (const auto& [name, tally] : classes) out["classes"][name] = tally.json();
+  }
+  out["mode"] = planner::mode_name(plan_options.mode);
+  out["seeds"] = seeds;
+  out["decision_ms_median"] = bench::median(decisions);
+  out["seconds"] = seconds;
+  out["failures"] = failures;
+  out.update(failure_tally.json());
   if (args.flag("json")) {
-    nlohmann::json out = all.json();
-    out["families"] = nlohmann::json::object();
-    for (const auto& [name, tally] : families) out["families"][name] = tally.json();
-    if (!classes.empty()) {
-      out["classes"] = nlohmann::json::object();
-      for (const auto& [name, tally] : classes) out["classes"][name] = tally.json();
-    }
-    out["mode"] = planner::mode_name(plan_options.mode);
-    out["seeds"] = seeds;
-    out["decision_ms_median"] = bench::median(decisions);
-    out["seconds"] = seconds;
-    out["failures"] = failures;
-    out.update(failure_tally.json());
     std::cout << out.dump(2) << "\n";
+    floors.check(out);
     return 0;
   }
   std::size_t width = 6;
@@ -160,6 +163,7 @@ int run(const std::vector<std::string>& words) {
   std::snprintf(summary, sizeof summary, "mode %s, %d seed%s, decision median %.1f ms, %.0f s\n", planner::mode_name(plan_options.mode).c_str(),
                 seeds, seeds == 1 ? "" : "s", bench::median(decisions), seconds);
   std::cout << summary << failure_tally.text() << "\n";
+  floors.check(out);
   return 0;
 }
 
@@ -167,7 +171,7 @@ int run(const std::vector<std::string>& words) {
 
 Command eval_command() {
   return {"eval", "run an instruction benchmark: plan and execution success per family and class",
-          "usage: saycan eval FILE.jsonl [--mode M] [--seeds K] [--only IDS] [--tables] [--json]\n"
+          "usage: saycan eval FILE.jsonl [--mode M] [--seeds K] [--only IDS] [--tables] [--json] [--min KEY=VALUE]\n"
           "\n"
           "Runs the planner on every instruction of FILE (bench/instructions.jsonl, or any file of that\n"
           "form), each in a kitchen set up as its \"initial\" says, with the noise model on (grasps may\n"
@@ -190,7 +194,7 @@ Command eval_command() {
           "                       \"exec_success\", \"mean_steps\", \"failures\": [...],\n"
           "                       \"retried_twice_failed_runs\", \"ended_after_failure_runs\", ...}\n"
           "  --quiet              no progress on stderr\n" +
-              std::string(kPlannerOptionsHelp) + kWorldOptionsHelp,
+              min_option_help(23, "families.drawer.plan_success") + kPlannerOptionsHelp + kWorldOptionsHelp,
           run};
 }
 

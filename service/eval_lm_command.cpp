@@ -5,6 +5,7 @@
 #include "planner/oracle.hpp"
 #include "planner/relevance.hpp"
 #include "service/cli.hpp"
+#include "service/figure_floors.hpp"
 #include "service/planner_loading.hpp"
 #include "service/world_loading.hpp"
 #include "sim/json_reader.hpp"
@@ -163,7 +164,8 @@ nlohmann::json set_json(const SetResult& r) {
 }
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet", "length-normalised"}, {"robot", "scene", "model", "plugins", "heldout", "bench", "paraphrases"});
+  const Args args(words, {"json", "quiet", "length-normalised"}, {"robot", "scene", "model", "plugins", "heldout", "bench", "paraphrases", kMinOption});
+  const FigureFloors floors(args);
   const auto bench_dir = sim::models_dir().parent_path() / "bench";
   const auto scene = load_scene(args);
   const auto registry = load_skills(args, scene, "eval-lm");
@@ -203,6 +205,7 @@ int run(const std::vector<std::string>& words) {
   out["models"] = language_model_files(args);
   if (args.flag("json")) {
     std::cout << out.dump(2) << "\n";
+    floors.check(out);
     return 0;
   }
   for (const auto& set : sets) {
@@ -225,6 +228,7 @@ int run(const std::vector<std::string>& words) {
   char timing[120];
   std::snprintf(timing, sizeof timing, "score_step_ms     %.1f  (all %zu skills, one step, median)\n", out["score_step_ms"].get<double>(), registry.size());
   std::cout << timing;
+  floors.check(out);
   return 0;
 }
 
@@ -232,7 +236,7 @@ int run(const std::vector<std::string>& words) {
 
 Command eval_lm_command() {
   return {"eval-lm", "the language model alone: is the correct next skill ranked first?",
-          "usage: saycan eval-lm [--model GGUF] [--json]\n"
+          "usage: saycan eval-lm [--model GGUF] [--json] [--min KEY=VALUE]\n"
           "\n"
           "Teacher-forced: for each step of a correct plan, the prompt holds the instruction and the\n"
           "correct steps before it, and the step counts as right when the skill the model ranks first\n"
@@ -249,8 +253,8 @@ Command eval_lm_command() {
           "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
           "  --json               {\"top1_heldout\", \"top1_bench\", \"top1_paraphrase\", \"score_step_ms\", and per set\n"
           "                       {\"top1\", \"steps\", \"families\", \"misses\": [...]}}\n"
-          "  --quiet              no progress on stderr\n"
-          "  --scene FILE         scene (default models/scenes/kitchen.json)\n",
+          "  --quiet              no progress on stderr\n" +
+              min_option_help(23, "top1_heldout") + "  --scene FILE         scene (default models/scenes/kitchen.json)\n",
           run};
 }
 

@@ -14,6 +14,13 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test.sh $<TARGET_FILE:saycan>
   $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_wrong_abi>)
 
+# The command line's options, and --min's floors on the figures, without running a command.
+file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+add_executable(cli_tests ${CLI_TEST_SOURCES} ${SAYCAN_SOURCE_ROOT}/service/cli.cpp ${SAYCAN_SOURCE_ROOT}/service/figure_floors.cpp)
+target_include_directories(cli_tests PRIVATE ${SAYCAN_SOURCE_ROOT})
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cli.")
+
 # The parts include one another only as the table of docs/architecture.md says.
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_include_layers.py
   ${SAYCAN_SOURCE_ROOT})
