@@ -21,6 +21,9 @@ target_include_directories(cli_tests PRIVATE ${SAYCAN_SOURCE_ROOT})
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cli.")
 
+# The headline figures, each held to a floor just under what it measures today.
+add_subdirectory(floors)
+
 # The parts include one another only as the table of docs/architecture.md says.
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_include_layers.py
   ${SAYCAN_SOURCE_ROOT})

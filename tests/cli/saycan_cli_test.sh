@@ -42,6 +42,17 @@ expect 0 '"ok": true' -- motion-demo --json --object "coke can"
 expect 0 "pre-grasp 10.0 cm above the lime" -- motion-demo --object lime
 expect 0 '"checks_per_second"' -- bench motion --json --quiet --queries 3
 
+# --min KEY=VALUE: every benchmark command holds its figures to floors, exit 1 when one is short.
+for command in "bench motion" "bench skills" "bench lm" "bench service" eval eval-lm eval-affordance; do
+  # shellcheck disable=SC2086  # "bench motion" is two words
+  expect 0 "--min KEY=VALUE +exit 1 when the figure KEY" -- $command --help
+done
+expect 0 '"plan_success_rate"' -- bench motion --json --quiet --queries 3 --min plan_success_rate=1 --min checks_per_second=1
+expect 1 '^saycan bench motion: plan_success_rate is 1, below its floor 1\.5$' -- bench motion --quiet --queries 3 --min plan_success_rate=1.5
+expect 2 "option --min: no figure 'plan_rate'; the figures are .*plan_success_rate" -- bench motion --quiet --queries 3 --min plan_rate=1
+expect 2 "option --min expects KEY=NUMBER, got 'plan_success_rate'" -- bench motion --min plan_success_rate
+expect 0 '"rollouts_per_second"' -- bench skills --json --quiet --rollouts 20 --min rollouts_per_second=0.1
+
 # saycan skills: the 53 built-in skills, and with a plugin directory ($2: the build's) the
 # plugin's and the manifest's; a broken plugin is one line on stderr and changes nothing else.
 plugins="${2:-}"
@@ -144,7 +155,11 @@ if [ -f "$models/saycan-lm.gguf" ]; then
   expect 1 "no 'done' within the step limit of 1" -- run "bring me a snack" --step-limit 1
   echo '{"id": "x-1", "family": "nl_single", "instruction": "go to the table", "success": {"robot_at": "table"}}' >"$work/one.jsonl"
   expect 0 '"families": \{' -- eval "$work/one.jsonl" --json --quiet
-  expect 0 "plan (succeeded|failed), execution (succeeded|failed)" -- eval "$work/one.jsonl" --only x-1 --tables
+  # The shipped models go to the table and say done, on seed 1 as on every other.
+  expect 0 "done after 2 steps; plan succeeded, execution succeeded" -- eval "$work/one.jsonl" --only x-1 --tables
+  expect 0 '"plan_success": 1\.0' -- eval "$work/one.jsonl" --json --quiet --min plan_success=1 --min families.nl_single.exec_success=1
+  expect 1 '^saycan eval: mean_steps is 2, below its floor 3$' -- eval "$work/one.jsonl" --quiet --min mean_steps=3
+  expect 2 "option --min: no figure 'families.drawer.plan_success'; the figures are .*families.nl_single.plan_success" -- eval "$work/one.jsonl" --quiet --min families.drawer.plan_success=0.5
   expect 2 "no instruction with id 'x-2' in" -- eval "$work/one.jsonl" --only x-1,x-2
   expect 2 "leave out --json" -- eval "$work/one.jsonl" --tables --json
   # Lines with a "class" are counted per class as well as per family; a file without any shows no classes.
@@ -159,11 +174,11 @@ if [ -f "$models/saycan-lm.gguf" ]; then
   } >"$work/classes.jsonl"
   expect 0 '"classes": \{' -- eval "$work/classes.jsonl" --json --quiet
   expect 0 '"framing": \{' -- eval "$work/classes.jsonl" --json --quiet
-  expect 0 '"class": "(misspelling|framing)"|"failures": \[\]' -- eval "$work/classes.jsonl" --json --quiet
-  expect 0 '^nl_single +3 ' -- eval "$work/classes.jsonl" --quiet
+  expect 0 '"failures": \[\]' -- eval "$work/classes.jsonl" --json --quiet
+  expect 0 '^nl_single +3 +1\.00 +1\.00 +2\.0$' -- eval "$work/classes.jsonl" --quiet
   expect 0 '^class +n +plan +exec +steps' -- eval "$work/classes.jsonl" --quiet
-  expect 0 '^framing +2 ' -- eval "$work/classes.jsonl" --quiet
-  expect 0 '^misspelling +1 ' -- eval "$work/classes.jsonl" --quiet
+  expect 0 '^framing +2 +1\.00 +1\.00 +2\.0$' -- eval "$work/classes.jsonl" --quiet
+  expect 0 '^misspelling +1 +1\.00 +1\.00 +2\.0$' -- eval "$work/classes.jsonl" --quiet
 fi
 
 if [ "$failures" -ne 0 ]; then

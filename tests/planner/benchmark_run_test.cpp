@@ -22,6 +22,16 @@ std::vector<StepRecord> steps_of(const std::vector<std::pair<std::string, bool>>
   return out;
 }
 
+// A benchmark line in the shipped kitchen as it is built, its success predicate given as JSON.
+BenchmarkInstruction line(const std::string& id, const std::string& instruction, const char* success) {
+  BenchmarkInstruction out;
+  out.id = id;
+  out.family = "nl_single";
+  out.instruction = instruction;
+  out.success = SuccessPredicate::parse(sim::JsonReader(nlohmann::json::parse(success), "test"), shipped_scene());
+  return out;
+}
+
 SuccessPredicate snack_at_user() {
   const nlohmann::json j = nlohmann::json::parse(R"({"some": {"category": "snack", "at": "user"}})");
   return SuccessPredicate::parse(sim::JsonReader(j, "test"), shipped_scene());
@@ -91,7 +101,7 @@ TEST(BenchmarkRun, EachInstructionDrawsItsOwnNoiseInEveryRun) {
   EXPECT_EQ(run_seed("long-01", 1), 12125909176338177532ull);
 }
 
-TEST(BenchmarkRun, SetsUpTheInitialStateAndJudgesTheRealEnd) {
+TEST(BenchmarkRun, SetsUpTheInitialState) {
   const auto instructions = read_benchmark(SAYCAN_BENCH_DIR "/instructions.jsonl", shipped_scene());
   const auto held = std::find_if(instructions.begin(), instructions.end(), [](const BenchmarkInstruction& b) { return b.initial.holding.has_value(); });
   ASSERT_NE(held, instructions.end());
@@ -103,15 +113,45 @@ TEST(BenchmarkRun, SetsUpTheInitialStateAndJudgesTheRealEnd) {
   ASSERT_FALSE(outcome.run.steps.empty());
   EXPECT_EQ(seen, static_cast<int>(outcome.run.steps.size())) << "the caller's on_step sees every step";
   EXPECT_FALSE(outcome.retried_twice_failed);
-  EXPECT_EQ(outcome.exec_success, held->success.holds(outcome.run.final_state));
-  if (outcome.run.end != RunEnd::done) {
-    EXPECT_FALSE(outcome.plan_success);
-  }
   // The first step was decided in the instruction's state: holding what it says.
   const auto& rows = outcome.run.steps.front().rows;
   const auto put_down = std::find_if(rows.begin(), rows.end(), [&](const ScoreRow& r) { return r.skill == "put down the " + *held->initial.holding; });
   ASSERT_NE(put_down, rows.end());
   EXPECT_GT(put_down->affordance, 0.5);
+}
+
+// Each outcome below is known from the request alone: the robot starts at the close counter, and
+// "go to the table" is one step and then done.
+TEST(BenchmarkRun, JudgesThePlanAndTheRealEndApart) {
+  const auto* model = test::shipped_language_model();
+  if (model == nullptr) GTEST_SKIP() << "models/saycan-lm.gguf is not there yet";
+  Planner planner({model, 1}, test::shipped_affordance(kitchen_skills()), kitchen_skills());
+  const auto run = [&](Planner& p, const BenchmarkInstruction& instruction) {
+    return run_benchmark_instruction(p, kitchen_skills(), shipped_robot(), shipped_scene(), instruction, 1);
+  };
+
+  const auto reached = run(planner, line("to-table", "go to the table", R"({"robot_at": "table"})"));
+  ASSERT_EQ(reached.run.end, RunEnd::done) << reached.run.message;
+  EXPECT_EQ(reached.run.final_state.robot_at, "table");
+  EXPECT_TRUE(reached.plan_success);
+  EXPECT_TRUE(reached.exec_success);
+
+  // Done, but where the line's predicate does not ask: neither the plan nor the end succeeds.
+  const auto elsewhere = run(planner, line("to-table", "go to the table", R"({"robot_at": "trash can"})"));
+  ASSERT_EQ(elsewhere.run.end, RunEnd::done) << elsewhere.run.message;
+  EXPECT_FALSE(elsewhere.plan_success);
+  EXPECT_FALSE(elsewhere.exec_success);
+
+  // At the table after its one step, but stopped before "done": the kitchen is where the line
+  // asks, yet a plan that never ended is no plan success.
+  PlannerOptions one_step;
+  one_step.step_limit = 1;
+  Planner stopped_planner({model, 1}, test::shipped_affordance(kitchen_skills()), kitchen_skills(), one_step);
+  const auto stopped = run(stopped_planner, line("to-table", "go to the table", R"({"robot_at": "table"})"));
+  ASSERT_EQ(stopped.run.end, RunEnd::step_limit) << stopped.run.message;
+  EXPECT_EQ(stopped.run.final_state.robot_at, "table");
+  EXPECT_FALSE(stopped.plan_success);
+  EXPECT_TRUE(stopped.exec_success);
 }
 
 }  // namespace

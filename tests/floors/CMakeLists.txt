@@ -1,0 +1,27 @@
+# The headline figures held to floors just under what they measure today (README), so that a
+# change that costs plan success, the language model's top-1 or an affordance family's AUC fails
+# CI instead of only moving a table. Each figure is deterministic for its seed, so the floors are
+# tight: at most one step of eval-lm's held-out set more ranked wrong, no other loss. A change
+# that improves a figure may raise its floor; one that lowers it says why in the README.
+# Label `floors`: `ctest --preset default -L floors` runs them alone (about 3 minutes here).
+
+# Plan and execution success on bench/instructions.jsonl, seed 1, the shipped models: 121 of 133.
+add_test(NAME floor_eval_plan_success
+  COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/instructions.jsonl --quiet
+    --min plan_success=0.909 --min exec_success=0.909)
+
+# Top-1 of the shipped language model, teacher-forced: held-out dialogues 0.9683 (3,088 of
+# 3,189 steps), the benchmark's instructions 0.9388, the paraphrases 0.8703.
+add_test(NAME floor_eval_lm_top1
+  COMMAND saycan eval-lm --quiet --min top1_heldout=0.968 --min top1_bench=0.938 --min top1_paraphrase=0.870)
+
+# The shipped affordance model's ROC AUC on 4,000 fresh rollouts of seed 7000001, overall 0.99939
+# and per family: close drawer 0.99675, open drawer 0.89587, pick 0.99086, put down 1.
+add_test(NAME floor_eval_affordance_auc
+  COMMAND saycan eval-affordance --model ${SAYCAN_SOURCE_ROOT}/models/affordance.uvfa --quiet
+    --min auc_seen=0.999 "--min=auc_by_family.close drawer=0.996" "--min=auc_by_family.open drawer=0.895"
+    --min auc_by_family.pick=0.990 "--min=auc_by_family.put down=0.999")
+
+# The longest tests of the suite: started first, so that none is left running alone at the end.
+set_tests_properties(floor_eval_plan_success floor_eval_lm_top1 floor_eval_affordance_auc PROPERTIES
+  LABELS floors COST 10000 TIMEOUT 1200)
