@@ -2,8 +2,9 @@
 # change that costs plan success, the language model's top-1 or an affordance family's AUC fails
 # CI instead of only moving a table. Each figure is deterministic for its seed, so the floors are
 # tight: at most one step of eval-lm's held-out set more ranked wrong, no other loss. A change
-# that improves a figure may raise its floor; one that lowers it says why in the README.
-# Label `floors`: `ctest --preset default -L floors` runs them alone (about 3 minutes here).
+# that moves a figure on purpose moves its floor with the README's figure.
+# Label `floors`: `ctest --preset default -L floors` runs them alone. Together they take about
+# 125 s of CPU time (eval-lm 95, eval 17, eval-affordance 10), a minute or so on two idle cores.
 
 # Plan and execution success on bench/instructions.jsonl, seed 1, the shipped models: 121 of 133.
 add_test(NAME floor_eval_plan_success
@@ -22,6 +23,8 @@ add_test(NAME floor_eval_affordance_auc
     --min auc_seen=0.999 "--min=auc_by_family.close drawer=0.996" "--min=auc_by_family.open drawer=0.895"
     --min auc_by_family.pick=0.990 "--min=auc_by_family.put down=0.999")
 
-# The longest tests of the suite: started first, so that none is left running alone at the end.
+# Each runs on every core (the language model's thread pool, the rollout workers), and a pool
+# that shares its cores with another test slows down many times over: so each has both of
+# CTest's slots, and starts first, as the longest tests of the suite.
 set_tests_properties(floor_eval_plan_success floor_eval_lm_top1 floor_eval_affordance_auc PROPERTIES
-  LABELS floors COST 10000 TIMEOUT 1200)
+  LABELS floors PROCESSORS 2 COST 10000 TIMEOUT 1200)

@@ -24,12 +24,8 @@ std::vector<StepRecord> steps_of(const std::vector<std::pair<std::string, bool>>
 
 // A benchmark line in the shipped kitchen as it is built, its success predicate given as JSON.
 BenchmarkInstruction line(const std::string& id, const std::string& instruction, const char* success) {
-  BenchmarkInstruction out;
-  out.id = id;
-  out.family = "nl_single";
-  out.instruction = instruction;
-  out.success = SuccessPredicate::parse(sim::JsonReader(nlohmann::json::parse(success), "test"), shipped_scene());
-  return out;
+  return {id, "nl_single", "", instruction, {}, SuccessPredicate::parse(sim::JsonReader(nlohmann::json::parse(success), "test"), shipped_scene()),
+          "test"};
 }
 
 SuccessPredicate snack_at_user() {
