@@ -3,8 +3,13 @@
 # CI instead of only moving a table. Each figure is deterministic for its seed, so the floors are
 # tight: at most one step of eval-lm's held-out set more ranked wrong, no other loss. A change
 # that moves a figure on purpose moves its floor with the README's figure.
-# Label `floors`: `ctest --preset default -L floors` runs them alone. Together they take about
-# 125 s of CPU time (eval-lm 95, eval 17, eval-affordance 10), a minute or so on two idle cores.
+# Together they take about 125 s of CPU time (eval-lm 95, eval 17, eval-affordance 10), a
+# minute or so on two idle cores; label `floors` (`ctest --preset default -L floors`). The figures
+# are a Release build's, and a sanitized build would take hours over them: only Release has them.
+
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
+  return()
+endif()
 
 # Plan and execution success on bench/instructions.jsonl, seed 1, the shipped models: 121 of 133.
 add_test(NAME floor_eval_plan_success
