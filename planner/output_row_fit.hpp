@@ -4,7 +4,7 @@
 // the network and the rest of the output layer held fixed. Two kinds of token are fitted: new
 // ones, whose whole row (over the final hidden state and the context) is learned; and shifted
 // ones, which keep the file's row and learn a row over the context only, added to their logit
-// (the built-in skills' words: "go" must come before "wave" when the robot is elsewhere). A
+// (the built-in skills' first words: "go" must come before "wave" when the robot is elsewhere). A
 // position's logits are then fixed values plus linear functions of the rows, so the loss is
 // convex in them and full-batch Adam reaches its minimum in a few hundred steps of small
 // matrix products. It lives in planner/, beside what it is for

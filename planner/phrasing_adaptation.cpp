@@ -108,14 +108,15 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   lm::Session session(model);
   session.set_context(request_context(model, ""));
   const std::size_t width = session.feature_width();
-  // Every other word of a skill's text is shifted by the request: the skills the model knows
-  // are how a new one is prepared for ("go to the user" before "wave to the user").
+  // The first word of every other skill's text is shifted by the request: the skills the model
+  // knows are how a new one is prepared for ("go to the user" before "wave to the user"). Only
+  // the first: shifted object and place names took the built-in requests' objects with them.
   std::vector<lm::Token> shifted;
   for (const auto& entry : registry.entries()) {
-    for (lm::Token t : tokenizer.encode_continuation(candidate_text(entry.skill->text()))) {
-      if (std::find(fitted.begin(), fitted.end(), t) == fitted.end() && std::find(shifted.begin(), shifted.end(), t) == shifted.end()) {
-        shifted.push_back(t);
-      }
+    const auto tokens = tokenizer.encode_continuation(candidate_text(entry.skill->text()));
+    const lm::Token t = tokens.front();
+    if (std::find(fitted.begin(), fitted.end(), t) == fitted.end() && std::find(shifted.begin(), shifted.end(), t) == shifted.end()) {
+      shifted.push_back(t);
     }
   }
   RowFitPositions positions(fitted, width, shifted, width - n_embd);
