@@ -1,5 +1,6 @@
 // saycan bench service: a service under concurrent clients, over real DDS.
 #include "bench/motion_benchmark.hpp"
+#include "planner/planner.hpp"
 #include "service/cli.hpp"
 #include "service/serve_process.hpp"
 #include "service/service_benchmark.hpp"
@@ -21,7 +22,7 @@ int run(const std::vector<std::string>& words) {
   service::ServiceBenchmarkOptions options;
   options.clients = static_cast<int>(args.integer_or("clients", options.clients, 1, 64));
   options.requests_per_client = static_cast<int>(args.integer_or("requests", options.requests_per_client, 1, 100000));
-  options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, 100));
+  options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, planner::kMaxStepLimit));
   options.timeout = std::chrono::milliseconds(static_cast<long long>(args.number_or("timeout", 10.0, 0.1, 3600.0) * 1000.0));
   const auto domain = static_cast<dds_domainid_t>(args.integer_or("domain", 0, 0, 232));
 

@@ -52,7 +52,7 @@ planner::PlannerOptions planner_options(const Args& args) {
       throw UsageError(e.what());
     }
   }
-  options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, 1000));
+  options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, planner::kMaxStepLimit));
   options.length_normalised = args.flag("length-normalised");
   options.scene_line = !args.flag("no-scene");
   return options;

@@ -141,9 +141,9 @@ void PlanningService::on_instruction(const Instruction& in) {
     if (const auto problem = request_id_problem(in.request_id); !problem.empty()) throw std::invalid_argument(problem);
     request.text = planner::checked_instruction(in.text);
     if (!in.mode.empty()) request.mode = planner::parse_mode(in.mode);
-    if (in.step_limit < 0 || in.step_limit > kMaxStepLimit) {
+    if (in.step_limit < 0 || in.step_limit > planner::kMaxStepLimit) {
       throw std::invalid_argument("the step limit " + std::to_string(in.step_limit) + " is out of range (1 to " +
-                                  std::to_string(kMaxStepLimit) + ", or 0 for the default)");
+                                  std::to_string(planner::kMaxStepLimit) + ", or 0 for the default)");
     }
     if (queue_.full()) {
       throw std::invalid_argument("the queue is full: " + std::to_string(queue_.limit()) + " requests are waiting");

@@ -50,7 +50,6 @@
 namespace saycan::service {
 
 inline constexpr std::size_t kDefaultQueueLimit = 16;
-inline constexpr int kMaxStepLimit = 100;
 
 struct ServiceOptions {
   std::string robot_id = "robot";

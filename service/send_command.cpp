@@ -1,5 +1,6 @@
 // saycan send: one instruction to a robot's service over DDS, its score tables as they arrive,
 // then how it ended.
+#include "planner/planner.hpp"
 #include "planner/step_text.hpp"
 #include "service/cli.hpp"
 #include "service/domain_options.hpp"
@@ -40,7 +41,7 @@ int run(const std::vector<std::string>& words) {
   instruction.robot_id = args.value_or("robot", kDefaultRobotId);
   instruction.text = args.positional().front();
   instruction.mode = args.value_or("mode", "");
-  instruction.step_limit = static_cast<int>(args.integer_or("step-limit", 0, 0, 1000));
+  instruction.step_limit = static_cast<int>(args.integer_or("step-limit", 0, 0, planner::kMaxStepLimit));
 
   struct sigaction action {};
   action.sa_handler = on_interrupt;
