@@ -21,10 +21,6 @@
 
 namespace saycan::planner {
 
-// The most steps a run may take, wherever a step limit is given: the command line, a request
-// to the service. A run longer than this is looping, not planning.
-inline constexpr int kMaxStepLimit = 100;
-
 struct PlannerOptions {
   Mode mode = Mode::saycan;
   int step_limit = 16;     // a request for three objects takes 13 steps

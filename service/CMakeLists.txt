@@ -5,14 +5,19 @@ add_library(saycan_service
   messages.cpp
   wire.cpp
   message_json.cpp
+  terminal_text.cpp
   request_id.cpp
   service_client.cpp
   send_instruction.cpp
   request_queue.cpp
+  host_name.cpp
+  log_directory_lock.cpp
   run_log.cpp
+  robot_claim.cpp
   planning_service.cpp
   serve_process.cpp
   service_benchmark.cpp
+  service_soak.cpp
 )
 target_include_directories(saycan_service PUBLIC ${SAYCAN_SOURCE_ROOT})
 target_link_libraries(saycan_service PUBLIC saycan_idl saycan_planner saycan_bench)
@@ -40,6 +45,7 @@ add_executable(saycan
   service_query.cpp
   cancel_command.cpp
   bench_service_command.cpp
+  bench_soak_command.cpp
   tokenize_command.cpp
   planner_loading.cpp
   run_command.cpp

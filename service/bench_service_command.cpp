@@ -1,6 +1,6 @@
 // saycan bench service: a service under concurrent clients, over real DDS.
 #include "bench/motion_benchmark.hpp"
-#include "planner/planner.hpp"
+#include "planner/step_limit.hpp"
 #include "service/cli.hpp"
 #include "service/serve_process.hpp"
 #include "service/service_benchmark.hpp"

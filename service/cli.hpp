@@ -74,6 +74,7 @@ Command scores_command();
 Command status_command();
 Command cancel_command();
 Command bench_service_command();
+Command bench_soak_command();
 Command tokenize_command();
 Command run_command();
 Command eval_command();

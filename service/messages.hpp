@@ -21,6 +21,9 @@ std::string state_name(RequestState state);
 std::optional<RequestState> parse_state(std::string_view name);
 bool is_final(RequestState state);
 
+// A request id keys its status: 1 to 64 printable ASCII characters.
+inline constexpr std::size_t kMaxRequestIdBytes = 64;
+
 struct Instruction {
   std::string request_id;
   std::string robot_id;
@@ -65,6 +68,14 @@ struct World {
   std::string robot_id;
   sim::SymbolicState state;
   sim::BasePose base;
+};
+
+// The service that serves a robot id, as it announces itself before serving.
+struct Owner {
+  std::string robot_id;
+  std::string host;
+  int pid = 0;
+  long long started_ns = 0;
 };
 
 // "SUCCEEDED: done after 5 steps", "REJECTED: the instruction is empty": for a person.

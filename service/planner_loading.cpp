@@ -1,6 +1,7 @@
 #include "service/planner_loading.hpp"
 
 #include "affordance/learned_skill.hpp"
+#include "planner/step_limit.hpp"
 #include "affordance/model_file.hpp"
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"

@@ -27,7 +27,7 @@ inline constexpr const char* kPlannerOptionsHelp =
     SAYCAN_MODEL_OPTION_HELP
     "  --affordance MODEL   the affordance model (default models/affordance.uvfa)\n"
     "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
-    "  --step-limit N       steps at most before giving up (default 16)\n"
+    "  --step-limit N       steps at most before giving up, 1 to 100 (default 16)\n"
     "  --length-normalised  rank skills by the mean log-probability of their tokens, not the sum\n"
     "  --no-scene           leave the Scene line out of the prompt: the model is not told where the robot\n"
     "                       is, what it holds or the drawer, as in SayCan; only the affordance knows\n";

@@ -1,6 +1,8 @@
 #include "service/planning_service.hpp"
 
 #include "planner/instruction.hpp"
+#include "planner/step_limit.hpp"
+#include "service/terminal_text.hpp"
 #include "service/wire.hpp"
 
 #include <chrono>
@@ -14,16 +16,15 @@ using namespace std::chrono_literals;
 // Final statuses handed to late joiners; older ones are forgotten (the log keeps them all).
 constexpr std::size_t kRetainedStatuses = 100;
 constexpr std::size_t kRememberedRequests = 100000;
-constexpr std::size_t kMaxRequestIdBytes = 64;
 constexpr std::size_t kMaxPlanners = 8;
 
 constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3;
 
 // Why a request id cannot be used, or "" when it can: it keys the request's status.
 std::string request_id_problem(const std::string& id) {
-  if (id.size() > kMaxRequestIdBytes) return "the request id is " + std::to_string(id.size()) + " bytes long; at most 64 are accepted";
+  if (id.size() > kMaxRequestIdBytes) return "the request id is " + std::to_string(id.size()) + " bytes long; at most " + std::to_string(kMaxRequestIdBytes) + " are accepted";
   for (const char c : id) {
-    if (c <= ' ' || c > '~') return "the request id '" + id + "' holds a character other than printable ASCII";
+    if (c <= ' ' || c > '~') return "the request id '" + terminal_text(id) + "' holds a character other than printable ASCII";
   }
   return "";
 }
@@ -40,6 +41,7 @@ PlanningService::PlanningService(ServiceOptions options, std::span<const lm::Lan
       kitchen_(kitchen),
       participant_(options_.domain),
       topics_(participant_),
+      claim_(participant_, topics_, options_.robot_id),
       instruction_reader_(participant_, topics_.instruction, command_qos()),
       cancel_reader_(participant_, topics_.cancel, command_qos()),
       status_writer_(participant_, topics_.status, state_qos(kStatusDepth)),
@@ -56,12 +58,17 @@ PlanningService::PlanningService(ServiceOptions options, std::span<const lm::Lan
   waitset_.attach(stop_, kStopToken);
 
   if (options_.log_dir) {
-    log_.emplace(*options_.log_dir, options_.robot_id);
+    log_.emplace(*options_.log_dir, options_.robot_id, options_.log_max_bytes);
     const auto& past = log_->past();
     for (const auto& line : past.skipped) {
       if (options_.on_note) options_.on_note("skipped " + line);
     }
-    for (const auto& id : past.request_ids) remember(id);
+    if (!past.moved_aside.empty() && options_.on_note) options_.on_note(past.moved_aside);
+    {
+      std::lock_guard lock(status_mutex_);
+      for (const auto& id : past.request_ids) remember(id, RequestState::accepted, 0);
+      for (const auto& s : past.finished) remember(s.request_id, s.state, s.step);
+    }
     const std::size_t from = past.finished.size() > kRetainedStatuses ? past.finished.size() - kRetainedStatuses : 0;
     for (std::size_t i = from; i < past.finished.size(); ++i) {
       auto s = past.finished[i];
@@ -129,8 +136,22 @@ void PlanningService::on_instruction(const Instruction& in) {
     if (options_.on_note) options_.on_note("ignored an instruction without a request id");
     return;
   }
-  if (seen_.count(in.request_id)) return;  // a resend: it runs once
-  remember(in.request_id);
+  if (const auto problem = request_id_problem(in.request_id); !problem.empty()) {
+    if (log_) log_->request(in);
+    publish_once({in.request_id, options_.robot_id, RequestState::rejected, 0, problem, ""});
+    return;
+  }
+  {
+    std::unique_lock lock(status_mutex_);
+    if (seen_.count(in.request_id)) {
+      // A resend: it runs once, and its status is there for the client, or said to be gone.
+      const auto answer = answer_to_resend(in.request_id);
+      lock.unlock();
+      if (answer) publish(*answer, false);
+      return;
+    }
+    remember(in.request_id, RequestState::accepted, 0);
+  }
 
   // The text goes back in the status only if it is one a client can print.
   const bool printable = in.text.size() <= planner::kMaxInstructionBytes && planner::invalid_utf8_at(in.text) == std::string::npos;
@@ -138,7 +159,6 @@ void PlanningService::on_instruction(const Instruction& in) {
   if (log_) log_->request(in);
   Request request{in.request_id, "", options_.planner.mode, in.step_limit == 0 ? options_.planner.step_limit : in.step_limit};
   try {
-    if (const auto problem = request_id_problem(in.request_id); !problem.empty()) throw std::invalid_argument(problem);
     request.text = planner::checked_instruction(in.text);
     if (!in.mode.empty()) request.mode = planner::parse_mode(in.mode);
     if (in.step_limit < 0 || in.step_limit > planner::kMaxStepLimit) {
@@ -169,13 +189,26 @@ void PlanningService::on_cancel(const CancelRequest& cancel) {
   }
 }
 
-void PlanningService::remember(const std::string& request_id) {
-  if (!seen_.insert(request_id).second) return;
+void PlanningService::remember(const std::string& request_id, RequestState state, int step) {
+  const auto [it, added] = seen_.insert_or_assign(request_id, Seen{state, step});
+  if (!added) return;
   seen_order_.push_back(request_id);
   if (seen_order_.size() > kRememberedRequests) {
     seen_.erase(seen_order_.front());
     seen_order_.pop_front();
   }
+}
+
+std::optional<Status> PlanningService::answer_to_resend(const std::string& request_id) const {
+  const auto& seen = seen_.at(request_id);
+  if (!is_final(seen.state)) return std::nullopt;  // waiting or running: its status is out there
+  for (const auto& s : retained_) {
+    if (s.request_id == request_id) return std::nullopt;  // still handed to every reader
+  }
+  return Status{request_id, options_.robot_id, seen.state, seen.step,
+                "this request ended earlier (" + state_name(seen.state) + " after " + steps_text(static_cast<std::size_t>(seen.step)) +
+                    "); its final status had expired, so only its state and step count are known now",
+                ""};
 }
 
 void PlanningService::work() {
@@ -267,6 +300,7 @@ void PlanningService::publish(const Status& status, bool logged) {
   // Logged before it is published: what a client heard of, a restarted service knows of.
   if (logged && log_) log_->status(status);
   write(status_writer_, status);
+  if (const auto it = seen_.find(status.request_id); it != seen_.end()) it->second = Seen{status.state, status.step};
   if (!is_final(status.state)) return;
   if (logged && options_.on_final) options_.on_final(status);
   retained_.push_back(status);
@@ -274,6 +308,14 @@ void PlanningService::publish(const Status& status, bool logged) {
     unregister(status_writer_, retained_.front());
     retained_.pop_front();
   }
+}
+
+void PlanningService::publish_once(const Status& status) {
+  std::lock_guard lock(status_mutex_);
+  if (log_) log_->status(status);
+  write(status_writer_, status);
+  unregister(status_writer_, status);
+  if (options_.on_final) options_.on_final(status);
 }
 
 void PlanningService::publish_world() {

@@ -10,7 +10,14 @@
 // CANCELED.
 //
 // Nothing a client sends stops the service: a bad sample is answered or, without a request
-// id to answer, reported through on_note.
+// id to answer, reported through on_note. A request id that cannot be used (too long, not
+// printable ASCII) is answered REJECTED once, to whoever listens then, and neither remembered
+// nor kept for late joiners, so that such ids cannot fill the service's memory. A resent
+// request id whose final status has expired (only the last 100 are kept on the topic) is
+// answered with its final state again and a message that says so, never with silence.
+//
+// It starts only when no other live service answers for its robot id on the domain
+// (RobotClaim), and with a log only when no other service writes to that directory.
 //
 // The skills and the value function can be replaced while it serves (saycan serve does on
 // SIGHUP): between two requests, so that a run plans with one set from its first step to its
@@ -28,6 +35,7 @@
 #include "service/dds/writer.hpp"
 #include "service/messages.hpp"
 #include "service/request_queue.hpp"
+#include "service/robot_claim.hpp"
 #include "service/run_log.hpp"
 #include "service/topics.hpp"
 #include "sim/kitchen.hpp"
@@ -45,7 +53,7 @@
 #include <span>
 #include <string>
 #include <thread>
-#include <unordered_set>
+#include <unordered_map>
 
 namespace saycan::service {
 
@@ -61,6 +69,7 @@ struct ServiceOptions {
   // short); none by default.
   std::chrono::milliseconds step_pause{0};
   std::optional<std::filesystem::path> log_dir;
+  std::uintmax_t log_max_bytes = kDefaultLogMaxBytes;  // rotated past this
   // Every final status, and one line for what could not be answered.
   std::function<void(const Status&)> on_final;
   std::function<void(const std::string&)> on_note;
@@ -102,9 +111,14 @@ class PlanningService {
   void on_instruction(const Instruction& instruction);
   void on_cancel(const CancelRequest& cancel);
   void execute(const Request& request);
-  void remember(const std::string& request_id);
+  // Remembers a request id with where it stands (with status_mutex_ held).
+  void remember(const std::string& request_id, RequestState state, int step);
+  // What to answer to a request id seen before, if anything (with status_mutex_ held).
+  std::optional<Status> answer_to_resend(const std::string& request_id) const;
   planner::Planner& planner_for(const Request& request);
   void publish(const Status& status, bool logged = true);
+  // Logged, written and at once forgotten: for a request id that cannot be used.
+  void publish_once(const Status& status);
   void publish_world();
   void publish_skills();
   void adopt_pending_skills();  // with skills_mutex_ held
@@ -121,6 +135,7 @@ class PlanningService {
 
   dds::Participant participant_;
   Topics topics_;
+  RobotClaim claim_;
   dds::Reader<saycan_msg_dds__Instruction_> instruction_reader_;
   dds::Reader<saycan_msg_dds__Cancel_> cancel_reader_;
   dds::Writer<saycan_msg_dds__Status_> status_writer_;
@@ -132,8 +147,13 @@ class PlanningService {
   dds::WaitSet waitset_;
 
   RequestQueue queue_;
-  // Request ids answered (the log's included), the most recent ones, oldest first.
-  std::unordered_set<std::string> seen_;
+  // Request ids answered (the log's included), the most recent ones, oldest first, with the
+  // state each last reached; guarded by status_mutex_.
+  struct Seen {
+    RequestState state;
+    int step;
+  };
+  std::unordered_map<std::string, Seen> seen_;
   std::deque<std::string> seen_order_;
   // One planner per mode and step limit asked for, kept so that its language model session
   // keeps the prompt's common beginning evaluated from one request to the next.

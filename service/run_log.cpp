@@ -1,8 +1,13 @@
 #include "service/run_log.hpp"
 
+#include "affordance/binary_io.hpp"
+#include "planner/instruction.hpp"
 #include "planner/run_json.hpp"
+#include "service/host_name.hpp"
 
 #include <nlohmann/json.hpp>
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -10,11 +15,16 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
-#include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace saycan::service {
 namespace {
+
+// A mode is one of three short names; anything longer is logged by size.
+constexpr std::size_t kMaxLoggedModeBytes = 64;
+// The service's own messages are short; this bounds one that quotes a long reason.
+constexpr std::size_t kMaxLoggedMessageBytes = 16 << 10;
 
 std::string now_utc() {
   const auto now = std::chrono::system_clock::now();
@@ -28,99 +38,224 @@ std::string now_utc() {
   return text;
 }
 
-// The requests a log holds and each one's last status, in order.
-RunLog::Past read_past(const std::filesystem::path& path, bool& ends_in_newline) {
-  RunLog::Past past;
-  ends_in_newline = true;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return past;
-  std::map<std::string, Status> last;  // by request id
-  std::vector<std::string> order;
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    ends_in_newline = !in.eof();
-    const auto where = path.string() + ":" + std::to_string(number) + ": ";
-    try {
-      const auto j = nlohmann::json::parse(line);
-      const auto id = j.at("request_id").get<std::string>();
-      const auto event = j.at("event").get<std::string>();
-      if (event == "request") {
-        if (!last.count(id)) order.push_back(id);
-        last[id] = Status{id, "", RequestState::accepted, 0, "", j.at("instruction").get<std::string>()};
-      } else if (event == "status") {
-        const auto state = parse_state(j.at("state").get<std::string>());
-        if (!state) throw std::runtime_error("unknown state " + j.at("state").dump());
-        if (!last.count(id)) order.push_back(id);
-        auto& s = last[id];
-        s.request_id = id;
-        s.state = *state;
-        s.step = j.at("step").get<int>();
-        s.message = j.at("message").get<std::string>();
-        if (is_final(*state)) past.finished.push_back(s);
-      } else if (event == "step") {
-        if (!last.count(id)) order.push_back(id);
-        auto& s = last[id];
-        s.request_id = id;
-        s.step = std::max(s.step, j.at("step").at("index").get<int>());
-      } else {
-        throw std::runtime_error("unknown event '" + event + "'");
+std::string digest(std::string_view text) {
+  const auto h = affordance::fnv1a64({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+// j[key] = text when it is at most `limit` bytes, else its size and digest.
+void put(nlohmann::json& j, const std::string& key, const std::string& text, std::size_t limit) {
+  if (text.size() <= limit) {
+    j[key] = text;
+  } else {
+    j[key + "_bytes"] = text.size();
+    j[key + "_fnv1a64"] = digest(text);
+  }
+}
+
+std::string line_of(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
+std::string status_line(const Status& status) {
+  nlohmann::json j{{"time", now_utc()}, {"event", "status"}};
+  put(j, "request_id", status.request_id, kMaxRequestIdBytes);
+  j["state"] = state_name(status.state);
+  j["step"] = status.step;
+  put(j, "message", status.message, kMaxLoggedMessageBytes);
+  return line_of(j);
+}
+
+// What the lines of a log say of each request, file after file.
+class PastReader {
+ public:
+  struct Broken {
+    std::uintmax_t at = 0;  // where the broken last line starts
+    std::string why;
+  };
+
+  // Reads `path` (no file: nothing). Returns whether its last line ended in a newline, and
+  // sets `broken` when its last line could not be read.
+  bool read(const std::filesystem::path& path, std::optional<Broken>& broken) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return true;
+    bool ends_in_newline = true;
+    std::uintmax_t offset = 0;
+    std::string line;
+    for (std::size_t number = 1; std::getline(in, line); ++number) {
+      ends_in_newline = !in.eof();
+      const std::uintmax_t start = offset;
+      offset += line.size() + (ends_in_newline ? 1 : 0);
+      try {
+        take(nlohmann::json::parse(line));
+      } catch (const std::exception& e) {
+        if (in.peek() == std::char_traits<char>::eof()) {
+          broken = Broken{start, e.what()};
+        } else {
+          past_.skipped.push_back(path.string() + ":" + std::to_string(number) + ": " + e.what());
+        }
       }
-    } catch (const std::exception& e) {
-      past.skipped.push_back(where + e.what());
+    }
+    return ends_in_newline;
+  }
+
+  RunLog::Past finish() && {
+    for (const auto& id : order_) {
+      past_.request_ids.push_back(id);
+      if (!is_final(last_[id].state)) past_.unfinished.push_back(last_[id]);
+    }
+    return std::move(past_);
+  }
+
+ private:
+  void take(const nlohmann::json& j) {
+    const auto event = j.at("event").get<std::string>();
+    // About a request id too long to be used (it was rejected), or a line too long to keep.
+    if (event == "omitted" || (!j.contains("request_id") && j.contains("request_id_bytes"))) return;
+    const auto id = j.at("request_id").get<std::string>();
+    if (event == "request") {
+      if (!last_.count(id)) order_.push_back(id);
+      last_[id] = Status{id, "", RequestState::accepted, 0, "", j.value("instruction", "")};
+    } else if (event == "status") {
+      const auto state = parse_state(j.at("state").get<std::string>());
+      if (!state) throw std::runtime_error("unknown state " + j.at("state").dump());
+      if (!last_.count(id)) order_.push_back(id);
+      auto& s = last_[id];
+      s.request_id = id;
+      s.state = *state;
+      s.step = j.at("step").get<int>();
+      s.message = j.value("message", "");
+      if (is_final(*state)) past_.finished.push_back(s);
+    } else if (event == "step") {
+      if (!last_.count(id)) order_.push_back(id);
+      auto& s = last_[id];
+      s.request_id = id;
+      s.step = std::max(s.step, j.at("step").at("index").get<int>());
+    } else {
+      throw std::runtime_error("unknown event '" + event + "'");
     }
   }
-  for (const auto& id : order) {
-    past.request_ids.push_back(id);
-    if (!is_final(last[id].state)) past.unfinished.push_back(last[id]);
+
+  RunLog::Past past_;
+  std::map<std::string, Status> last_;  // by request id
+  std::vector<std::string> order_;
+};
+
+std::filesystem::path rotated(const std::filesystem::path& path, int k) { return path.string() + "." + std::to_string(k); }
+
+// Moves the bytes of `path` from `at` on to PATH.broken, and cuts them off.
+void move_aside(const std::filesystem::path& path, std::uintmax_t at) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(at));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.empty() || bytes.back() != '\n') bytes += '\n';
+  const auto aside = path.string() + ".broken";
+  std::ofstream out(aside, std::ios::binary | std::ios::app);
+  if (!out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())) || !out.flush()) {
+    throw std::runtime_error("cannot write " + aside + ": " + std::strerror(errno));
   }
-  return past;
+  std::error_code ec;
+  std::filesystem::resize_file(path, at, ec);
+  if (ec) throw std::runtime_error("cannot cut the broken last line off " + path.string() + ": " + ec.message());
 }
 
 }  // namespace
 
-RunLog::RunLog(const std::filesystem::path& dir, const std::string& robot_id)
-    : path_(dir / (robot_id + ".jsonl")), file_(nullptr, &std::fclose) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot make the log directory " + dir.string() + ": " + ec.message());
-  bool ends_in_newline = true;
-  past_ = read_past(path_, ends_in_newline);
+RunLog::RunLog(const std::filesystem::path& dir, const std::string& robot_id, std::uintmax_t max_bytes)
+    : lock_(dir, "saycan serve of robot " + robot_id + " on host " + host_name() + ", pid " + std::to_string(::getpid())),
+      path_(dir / (robot_id + ".jsonl")),
+      max_bytes_(max_bytes),
+      file_(nullptr, &std::fclose) {
+  PastReader reader;
+  std::optional<PastReader::Broken> broken;
+  reader.read(rotated(path_, 1), broken);
+  broken.reset();  // a rotated file was whole when it was rotated; a bad line there was skipped
+  const bool ends_in_newline = reader.read(path_, broken);
+  past_ = std::move(reader).finish();
+  if (broken) {
+    const auto size = std::filesystem::file_size(path_) - broken->at;
+    move_aside(path_, broken->at);
+    past_.moved_aside = "moved the broken last line of " + path_.string() + " (" + std::to_string(size) + " bytes: " + broken->why + ") to " +
+                        path_.string() + ".broken";
+  }
+  open_file();
+  // A last line that was whole but for its newline gets one; what follows starts on a line of its own.
+  std::lock_guard lock(mutex_);
+  if (!broken && !ends_in_newline) append("");
+}
+
+void RunLog::open_file() {
   file_.reset(std::fopen(path_.c_str(), "ab"));
   if (!file_) throw std::runtime_error("cannot open the run log " + path_.string() + ": " + std::strerror(errno));
-  // A line cut short by a kill is left as it is; what follows starts on a line of its own.
-  if (!ends_in_newline) append("");
+  std::error_code ec;
+  bytes_ = std::filesystem::file_size(path_, ec);
+  carried_bytes_ = 0;
 }
 
 void RunLog::request(const Instruction& instruction) {
-  append(nlohmann::json{{"time", now_utc()},
-                        {"event", "request"},
-                        {"request_id", instruction.request_id},
-                        {"instruction", instruction.text},
-                        {"mode", instruction.mode},
-                        {"step_limit", instruction.step_limit}}
-             .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  nlohmann::json j{{"time", now_utc()}, {"event", "request"}};
+  put(j, "request_id", instruction.request_id, kMaxRequestIdBytes);
+  put(j, "instruction", instruction.text, planner::kMaxInstructionBytes);
+  put(j, "mode", instruction.mode, kMaxLoggedModeBytes);
+  j["step_limit"] = instruction.step_limit;
+  const auto line = line_of(j);
+  std::lock_guard lock(mutex_);
+  append(line);
+  if (instruction.request_id.size() <= kMaxRequestIdBytes) open_[instruction.request_id] = {line, ""};
 }
 
 void RunLog::step(const std::string& request_id, const planner::StepRecord& step) {
-  append(nlohmann::json{{"time", now_utc()}, {"event", "step"}, {"request_id", request_id}, {"step", planner::to_json(step)}}.dump());
+  nlohmann::json j{{"time", now_utc()}, {"event", "step"}};
+  put(j, "request_id", request_id, kMaxRequestIdBytes);
+  j["step"] = planner::to_json(step);
+  const auto line = line_of(j);
+  std::lock_guard lock(mutex_);
+  append(line);
 }
 
 void RunLog::status(const Status& status) {
-  append(nlohmann::json{{"time", now_utc()},
-                        {"event", "status"},
-                        {"request_id", status.request_id},
-                        {"state", state_name(status.state)},
-                        {"step", status.step},
-                        {"message", status.message}}
-             .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  const auto line = status_line(status);
+  std::lock_guard lock(mutex_);
+  append(line);
+  if (is_final(status.state)) open_.erase(status.request_id);
+  else if (const auto it = open_.find(status.request_id); it != open_.end()) it->second.status_line = line;
 }
 
 void RunLog::append(const std::string& line) {
-  std::lock_guard lock(mutex_);
-  const std::string text = line + "\n";
+  std::string text = line;
+  if (text.size() > kMaxLogLineBytes) {
+    text = line_of({{"time", now_utc()}, {"event", "omitted"}, {"line_bytes", line.size()}, {"line_fnv1a64", digest(line)}});
+  }
+  text += '\n';
   if (std::fwrite(text.data(), 1, text.size(), file_.get()) != text.size() || std::fflush(file_.get()) != 0) {
     throw std::runtime_error("cannot write the run log " + path_.string() + ": " + std::strerror(errno));
   }
+  bytes_ += text.size();
+  // A new file holds at least what it started with: rotated only once it has more.
+  if (bytes_ >= max_bytes_ && bytes_ > carried_bytes_) rotate();
+}
+
+void RunLog::rotate() {
+  file_.reset();
+  std::error_code ec;
+  for (int k = kRotatedLogsKept - 1; k >= 1; --k) {
+    if (std::filesystem::exists(rotated(path_, k))) std::filesystem::rename(rotated(path_, k), rotated(path_, k + 1), ec);
+  }
+  std::filesystem::rename(path_, rotated(path_, 1), ec);
+  if (ec) throw std::runtime_error("cannot rotate the run log " + path_.string() + ": " + ec.message());
+  open_file();
+  for (const auto& [id, open] : open_) {
+    for (const auto* line : {&open.request_line, &open.status_line}) {
+      if (line->empty()) continue;
+      const std::string text = *line + "\n";
+      if (std::fwrite(text.data(), 1, text.size(), file_.get()) != text.size()) {
+        throw std::runtime_error("cannot write the run log " + path_.string() + ": " + std::strerror(errno));
+      }
+      bytes_ += text.size();
+    }
+  }
+  if (std::fflush(file_.get()) != 0) throw std::runtime_error("cannot write the run log " + path_.string() + ": " + std::strerror(errno));
+  carried_bytes_ = bytes_;
 }
 
 }  // namespace saycan::service

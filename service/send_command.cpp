@@ -1,6 +1,6 @@
 // saycan send: one instruction to a robot's service over DDS, its score tables as they arrive,
 // then how it ended.
-#include "planner/planner.hpp"
+#include "planner/step_limit.hpp"
 #include "planner/step_text.hpp"
 #include "service/cli.hpp"
 #include "service/domain_options.hpp"
@@ -88,7 +88,7 @@ Command send_command() {
                       "the timeout.\n"
                       "\n"
                       "  --mode M        saycan, no-affordance or affordance-only (default: the service's)\n"
-                      "  --step-limit N  steps at most (default: the service's)\n"
+                      "  --step-limit N  steps at most, 1 to 100 (default: the service's)\n"
                       "  --all           print every row of each table, not the best five\n"
                       "  --json          at the end: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\",\n"
                       "                  \"instruction\", \"steps\": [{\"index\", \"skill\", \"ok\", \"reason\", \"scores\", ...}]}\n") +

@@ -10,7 +10,6 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = ServiceClient::Clock;
 
-constexpr auto kResendEvery = 500ms;
 // After the final status, how long the score tables it counts may still take to arrive: they
 // travel on their own topic.
 constexpr auto kTablesGrace = 1s;

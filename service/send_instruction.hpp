@@ -18,6 +18,9 @@
 
 namespace saycan::service {
 
+// How often an instruction not yet answered is sent again.
+inline constexpr std::chrono::milliseconds kResendEvery{500};
+
 struct SendResult {
   enum class End { finished, no_service, no_answer, service_gone };
   End end = End::finished;

@@ -4,6 +4,7 @@
 #include "service/domain_options.hpp"
 #include "service/planner_loading.hpp"
 #include "service/planning_service.hpp"
+#include "service/terminal_text.hpp"
 #include "service/world_loading.hpp"
 
 #include <nlohmann/json.hpp>
@@ -41,7 +42,7 @@ std::shared_ptr<const service::SkillSet> load_skill_set(const Args& args, const 
 }
 
 int run(const std::vector<std::string>& words) {
-  std::set<std::string> flags = {"json"}, options = {"domain", "robot", "robot-profile", "scene", "log", "queue", "step-pause"};
+  std::set<std::string> flags = {"json"}, options = {"domain", "robot", "robot-profile", "scene", "log", "log-max-mb", "queue", "step-pause"};
   flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
   options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
   const Args args(words, flags, options);
@@ -55,6 +56,8 @@ int run(const std::vector<std::string>& words) {
   service_options.step_pause = std::chrono::milliseconds(static_cast<long long>(args.number_or("step-pause", 0.0, 0.0, 3600.0) * 1000.0));
   service_options.planner = planner_options(args);
   if (const auto dir = args.value("log")) service_options.log_dir = *dir;
+  service_options.log_max_bytes = static_cast<std::uintmax_t>(
+      args.number_or("log-max-mb", static_cast<double>(service::kDefaultLogMaxBytes >> 20), 0.01, 1e6) * (1 << 20));
 
   // SIGINT, SIGTERM and SIGHUP are taken by this thread alone (sigwait below): blocked before
   // any other thread, DDS's included, exists, so that none of them is interrupted instead.
@@ -71,20 +74,22 @@ int run(const std::vector<std::string>& words) {
   const auto models = load_language_models(args);
   sim::Kitchen kitchen(robot, scene);
 
+  // A rejected request's id and the notes may carry what a client sent: escaped, as every
+  // client prints wire text.
   std::mutex out_mutex;
   service_options.on_final = [&](const service::Status& s) {
     std::lock_guard lock(out_mutex);
     if (json) {
-      std::cout << json_line({{"event", "final"}, {"request_id", s.request_id}, {"state", service::state_name(s.state)}, {"step", s.step},
-                              {"message", s.message}})
+      std::cout << json_line({{"event", "final"}, {"request_id", service::terminal_text(s.request_id)}, {"state", service::state_name(s.state)},
+                              {"step", s.step}, {"message", service::terminal_text(s.message)}})
                 << std::endl;
     } else {
-      std::cout << s.request_id << " " << service::status_text(s) << std::endl;
+      std::cout << service::terminal_text(s.request_id) << " " << service::terminal_text(service::status_text(s)) << std::endl;
     }
   };
   service_options.on_note = [&](const std::string& note) {
     std::lock_guard lock(out_mutex);
-    std::cerr << "saycan serve: " << note << std::endl;
+    std::cerr << "saycan serve: " << service::terminal_text(note) << std::endl;
   };
 
   const std::size_t skill_count = skill_set->registry.size();
@@ -136,7 +141,8 @@ Command serve_command() {
           std::string("usage: saycan serve [--robot ID] [--domain N] [--log DIR] [OPTIONS]\n"
                       "\n"
                       "Serves instructions for one robot over DDS (topics rt/saycan/instruction, cancel, status,\n"
-                      "score_table, skills, world; see idl/saycan.idl) until SIGINT or SIGTERM. Prints one line\n"
+                      "score_table, skills, world, owner; see idl/saycan.idl) until SIGINT or SIGTERM. Refuses to\n"
+                      "start when another service answers for the same robot id on the domain. Prints one line\n"
                       "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
                       "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
                       "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP\n"
@@ -147,7 +153,10 @@ Command serve_command() {
                       "  --robot ID           the robot id this service answers for (default robot)\n"
                       "  --domain N           DDS domain id, 0 to 232 (default: CYCLONEDDS_URI's, else 0)\n"
                       "  --log DIR            append every request, step and status to DIR/ID.jsonl; a service\n"
-                      "                       started again on it answers FAILED for what was left running\n"
+                      "                       started again on it answers FAILED for what was left running.\n"
+                      "                       One service per directory (DIR/serve.lock); a broken last line is\n"
+                      "                       moved to DIR/ID.jsonl.broken on restart\n"
+                      "  --log-max-mb X       rotate the log past X MB (default 64): ID.jsonl.1 ... ID.jsonl.4\n"
                       "  --queue N            requests that may wait (default 16)\n"
                       "  --step-pause S       wait S seconds after each step, to watch a run step by step\n"
                       "  --robot-profile FILE robot profile (default models/robot/saycan_robot.json)\n"

@@ -31,6 +31,9 @@ class ServeProcess {
   // Sends `signal` (SIGHUP: read the plugins again) and returns at once.
   void send_signal(int signal) const;
 
+  // Its process id; -1 once it has been reaped.
+  pid_t pid() const { return pid_; }
+
   // Everything printed so far.
   std::string output() const;
   // Waits until the output holds `text`; false when `timeout` passed first.

@@ -1,5 +1,6 @@
 #include "service/service_client.hpp"
 
+#include "service/terminal_text.hpp"
 #include "service/wire.hpp"
 
 #include <algorithm>
@@ -38,24 +39,34 @@ bool ServiceClient::poll(Clock::time_point deadline, const Handlers& handlers) {
   waitset_.wait(left);
   std::size_t got = 0;
   got += status_reader_.take([&](const saycan_msg_dds__Status_& s) {
-    if (auto status = from_sample(s); status && handlers.status) handlers.status(*status);
+    auto status = from_sample(s);
+    if (!status || !handlers.status) return;
+    escape_for_terminal(*status);
+    handlers.status(*status);
   });
   got += score_table_reader_.take([&](const saycan_msg_dds__ScoreTable_& s) {
-    if (handlers.score_table) handlers.score_table(from_sample(s));
+    if (!handlers.score_table) return;
+    auto table = from_sample(s);
+    escape_for_terminal(table);
+    handlers.score_table(table);
   });
   got += skills_reader_.take(
       [&](const saycan_msg_dds__Skills_& s) {
         auto list = from_sample(s);
+        escape_for_terminal(list);
         services_.insert(list.robot_id);
         if (handlers.skills) handlers.skills(list);
       },
       [&](const saycan_msg_dds__Skills_& s) {
-        const std::string robot = s.robot_id != nullptr ? s.robot_id : "";
+        const std::string robot = terminal_text(s.robot_id != nullptr ? s.robot_id : "");
         services_.erase(robot);
         if (handlers.service_gone) handlers.service_gone(robot);
       });
   got += world_reader_.take([&](const saycan_msg_dds__World_& s) {
-    if (handlers.world) handlers.world(from_sample(s));
+    if (!handlers.world) return;
+    auto world = from_sample(s);
+    escape_for_terminal(world);
+    handlers.world(world);
   });
   return got > 0;
 }

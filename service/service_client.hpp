@@ -1,6 +1,7 @@
 // A program's connection to the saycan services of one DDS domain: it sends instructions and
 // cancels, and hands over what the services publish (statuses, score tables, skills, worlds)
-// as it arrives, late-joiner history included.
+// as it arrives, late-joiner history included. Every text it hands over has its control
+// characters escaped (service/terminal_text.hpp): whoever prints it prints no raw ones.
 #pragma once
 
 #include "service/dds/participant.hpp"

@@ -12,6 +12,7 @@ Topics::Topics(const dds::Participant& participant)
       status(participant, saycan_msg_dds__Status__desc, "rt/saycan/status", state_qos(kStatusDepth)),
       score_table(participant, saycan_msg_dds__ScoreTable__desc, "rt/saycan/score_table", state_qos(kScoreTableDepth)),
       skills(participant, saycan_msg_dds__Skills__desc, "rt/saycan/skills", state_qos(1)),
-      world(participant, saycan_msg_dds__World__desc, "rt/saycan/world", state_qos(1)) {}
+      world(participant, saycan_msg_dds__World__desc, "rt/saycan/world", state_qos(1)),
+      owner(participant, saycan_msg_dds__Owner__desc, "rt/saycan/owner", state_qos(1)) {}
 
 }  // namespace saycan::service

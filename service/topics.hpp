@@ -7,6 +7,7 @@
 //   rt/saycan/score_table   ScoreTable_    reliable, transient-local, keep last 64 per robot
 //   rt/saycan/skills        Skills_        reliable, transient-local, keep last 1 per robot
 //   rt/saycan/world         World_         reliable, transient-local, keep last 1 per robot
+//   rt/saycan/owner         Owner_         reliable, transient-local, keep last 1 per robot
 //
 // The names follow ROS 2's: a ROS 2 node sees these topics as /saycan/instruction, ...
 #pragma once
@@ -39,6 +40,7 @@ struct Topics {
   dds::Topic<saycan_msg_dds__ScoreTable_> score_table;
   dds::Topic<saycan_msg_dds__Skills_> skills;
   dds::Topic<saycan_msg_dds__World_> world;
+  dds::Topic<saycan_msg_dds__Owner_> owner;
 };
 
 }  // namespace saycan::service

@@ -165,4 +165,15 @@ World from_sample(const saycan_msg_dds__World_& s) {
   return m;
 }
 
+void write(const dds::Writer<saycan_msg_dds__Owner_>& writer, const Owner& m) {
+  saycan_msg_dds__Owner_ s{};
+  s.robot_id = c_str(m.robot_id);
+  s.host = c_str(m.host);
+  s.pid = m.pid;
+  s.started_ns = m.started_ns;
+  writer.write(s);
+}
+
+Owner from_sample(const saycan_msg_dds__Owner_& s) { return {text(s.robot_id), text(s.host), s.pid, s.started_ns}; }
+
 }  // namespace saycan::service

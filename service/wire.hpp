@@ -17,6 +17,7 @@ void write(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status& mes
 void write(const dds::Writer<saycan_msg_dds__ScoreTable_>& writer, const ScoreTable& message);
 void write(const dds::Writer<saycan_msg_dds__Skills_>& writer, const SkillList& message);
 void write(const dds::Writer<saycan_msg_dds__World_>& writer, const World& message);
+void write(const dds::Writer<saycan_msg_dds__Owner_>& writer, const Owner& message);
 
 // Drops the request's status from what late joiners are handed.
 void unregister(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status& message);
@@ -28,5 +29,6 @@ std::optional<Status> from_sample(const saycan_msg_dds__Status_& sample);
 ScoreTable from_sample(const saycan_msg_dds__ScoreTable_& sample);
 SkillList from_sample(const saycan_msg_dds__Skills_& sample);
 World from_sample(const saycan_msg_dds__World_& sample);
+Owner from_sample(const saycan_msg_dds__Owner_& sample);
 
 }  // namespace saycan::service

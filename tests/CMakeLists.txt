@@ -120,6 +120,12 @@ target_compile_definitions(service_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOU
 add_dependencies(service_tests saycan saycan_client wipe_table test_plugin_wrong_abi)
 gtest_discover_tests(service_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "service."
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml" TIMEOUT 120)
+# The soak: two minutes of mixed traffic, the service killed and restarted every 50 requests;
+# fails on any request lost, duplicated or without exactly one final status in the log.
+add_test(NAME service_soak COMMAND saycan bench soak --minutes 2 --restart-every 50 --domain 88
+  --model ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf)
+set_tests_properties(service_soak PROPERTIES TIMEOUT 600
+  ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
 
 # The planner and the instruction benchmark; the benchmark tests read the shipped bench/ files.
 file(GLOB PLANNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_test.cpp)

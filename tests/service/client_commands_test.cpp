@@ -105,6 +105,26 @@ TEST(ClientCommands, SendStatusScoresSkillsWorldAndCancel) {
   EXPECT_NE(late_cancel.err.find("had already ended " + state), std::string::npos) << late_cancel.err;
 }
 
+TEST(ClientCommands, ControlCharactersFromTheWireArePrintedEscaped) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("escaped");
+  auto service = serve(87, robot);
+  const std::string text = "go to the \x1b[2J\x1b]0;owned\x07table\xe2\x80\xae";
+  const auto sent = run(saycan({"send", text, "--step-limit", "1", "--domain", "87", "--robot", robot}));
+  EXPECT_EQ(sent.out.find('\x1b'), std::string::npos) << sent.out;
+  const auto id = sent.out.substr(sent.out.find("request ") + 8, 36);
+
+  const auto shown = run(saycan({"status", id, "--domain", "87"}));
+  EXPECT_EQ(shown.exit, 0) << shown.err;
+  EXPECT_EQ(shown.out.find('\x1b'), std::string::npos) << shown.out;
+  EXPECT_NE(shown.out.find("go to the \\x1b[2J\\x1b]0;owned\\x07table\\u202e"), std::string::npos) << shown.out;
+  const auto listing = run(saycan({"status", "--domain", "87", "--robot", robot}));
+  EXPECT_EQ(listing.out.find('\x1b'), std::string::npos) << listing.out;
+  EXPECT_NE(listing.out.find("\\x1b[2J"), std::string::npos) << listing.out;
+  const auto json = run(saycan({"status", id, "--json", "--domain", "87"}));
+  EXPECT_EQ(nlohmann::json::parse(json.out).at("instruction"), "go to the \\x1b[2J\\x1b]0;owned\\x07table\\u202e") << json.out;
+}
+
 TEST(ClientCommands, CancelStopsARunningRequest) {
   SAYCAN_REQUIRE_MODEL();
   const auto robot = robot_id("cancel-command");

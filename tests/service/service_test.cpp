@@ -213,6 +213,46 @@ TEST(Service, ARequestIdSentAgainRunsOnce) {
   EXPECT_EQ(lines, 4 + 2 * f.step) << "request, ACCEPTED, RUNNING, a step and a RUNNING per step, the final";
 }
 
+TEST(Service, AnExpiredRequestIdIsAnsweredWithAStatusThatSaysSo) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("expired");
+  auto service = serve(85, robot);
+  Recorder r(85);
+  ASSERT_TRUE(r.find(robot));
+  // Refused at once, so that 101 of them end quickly: the oldest is no longer kept on the topic.
+  std::vector<Instruction> sent;
+  for (int k = 0; k < 101; ++k) {
+    sent.push_back({new_request_id(), robot, "", "", 0});
+    r.submit(sent.back());
+  }
+  for (const auto& i : sent) ASSERT_TRUE(r.final(i.request_id)) << i.request_id;
+  const auto& oldest = sent.front();
+  r.client().send(oldest);
+  ASSERT_TRUE(r.until([&] { return r.statuses(oldest.request_id).size() >= 2; }, 5s)) << "a resent expired id went unanswered";
+  const auto again = r.statuses(oldest.request_id).back();
+  EXPECT_EQ(again.state, RequestState::rejected);
+  EXPECT_NE(again.message.find("this request ended earlier (REJECTED after 0 steps); its final status had expired"), std::string::npos)
+      << again.message;
+  // It did not run again, and a request id still kept is not answered twice.
+  EXPECT_FALSE(r.has_state(oldest.request_id, RequestState::accepted));
+  r.client().send(sent.back());
+  r.listen(500ms);
+  EXPECT_EQ(r.statuses(sent.back().request_id).size(), 1u);
+}
+
+TEST(Service, WireTextIsEscapedInWhatTheServicePrints) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("escape");
+  auto service = serve(86, robot);
+  Recorder r(86);
+  ASSERT_TRUE(r.find(robot));
+  r.client().send({"\x1b]0;owned\x07", robot, "go to the table", "", 1});
+  ASSERT_TRUE(service.wait_for_output("holds a character other than printable ASCII", 10s)) << service.output();
+  const auto printed = service.output();
+  EXPECT_EQ(printed.find('\x1b'), std::string::npos) << printed;
+  EXPECT_NE(printed.find("\\x1b]0;owned\\x07"), std::string::npos) << printed;
+}
+
 TEST(Service, BadInputIsAnsweredAndNeverStopsTheService) {
   SAYCAN_REQUIRE_MODEL();
   const auto robot = robot_id("bad-input");
