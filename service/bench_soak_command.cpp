@@ -76,7 +76,8 @@ int run(const std::vector<std::string>& words) {
     for (const auto& [k, n] : r.final_states) std::cout << " " << k << " " << n;
     std::cout << "\n  final statuses per request in the log:";
     for (const auto& [n, requests] : r.logged_finals_per_request) std::cout << " " << n << ": " << requests;
-    std::cout << "\n  service resident memory: " << r.rss_start_mb << " MB after warm-up, " << r.rss_end_mb << " MB at the end ("
+    std::cout << "\n  service resident memory: " << r.rss_start_mb << " MB (the first service, before its kill), " << r.rss_end_mb
+              << " MB (the last, at the end; "
               << std::showpos << growth << std::noshowpos << " MB), at most " << r.rss_max_mb << " MB\n";
     for (const auto& p : r.problems) std::cout << "  " << p << "\n";
   }
@@ -97,8 +98,9 @@ Command bench_soak_command() {
           "the service is killed with SIGKILL and started again on the same log. Prints how many\n"
           "requests were lost (no final status heard) or duplicated (more than one final status in\n"
           "the log, or two different final states heard), the final states, how many final statuses\n"
-          "the log holds per request, and the service's resident memory (after 5 s, at the end, the\n"
-          "most). Exits 1 when any request was lost or duplicated or the log holds other than one\n"
+          "the log holds per request, and the service's resident memory: the first service's before\n"
+          "its kill, the last one's at the end (a restarted service starts small again, so this shows\n"
+          "what later ones keep more of), the most seen. Exits 1 when any request was lost or duplicated or the log holds other than one\n"
           "final status for it.\n"
           "\n"
           "  --minutes N        how long clients send (default 2; fractions allowed)\n"

@@ -200,8 +200,9 @@ void RunLog::request(const Instruction& instruction) {
   j["step_limit"] = instruction.step_limit;
   const auto line = line_of(j);
   std::lock_guard lock(mutex_);
-  append(line);
+  // Known as open before the line is written: a rotation that the line sets off carries it over.
   if (instruction.request_id.size() <= kMaxRequestIdBytes) open_[instruction.request_id] = {line, ""};
+  append(line);
 }
 
 void RunLog::step(const std::string& request_id, const planner::StepRecord& step) {
@@ -216,9 +217,11 @@ void RunLog::step(const std::string& request_id, const planner::StepRecord& step
 void RunLog::status(const Status& status) {
   const auto line = status_line(status);
   std::lock_guard lock(mutex_);
-  append(line);
+  // Updated before the line is written: a rotation it sets off carries a final request no more
+  // (its final status stays in the file before), and an open one with this status.
   if (is_final(status.state)) open_.erase(status.request_id);
   else if (const auto it = open_.find(status.request_id); it != open_.end()) it->second.status_line = line;
+  append(line);
 }
 
 void RunLog::append(const std::string& line) {

@@ -122,7 +122,7 @@ class SoakClient {
   void run(Clock::time_point end) {
     while (Clock::now() < end) {
       const auto roll = rng_() % 100;
-      const Kind kind = roll < 45 ? Kind::valid : roll < 65 ? Kind::invalid : roll < 75 ? Kind::cancel : roll < 85 ? Kind::duplicate : Kind::burst;
+      const Kind kind = roll < 50 ? Kind::valid : roll < 70 ? Kind::invalid : roll < 80 ? Kind::cancel : roll < 92 ? Kind::duplicate : Kind::burst;
       std::vector<Instruction> batch;
       if (kind == Kind::invalid) {
         batch.push_back(invalid_instruction(rng_, robot_));
@@ -246,19 +246,27 @@ SoakResult run_soak(const SoakOptions& options) {
   }
 
   // The supervisor: memory every second, a kill and a restart every restart_every requests.
+  // A restarted service starts small again, so growth is measured between the first and the
+  // last service at their ends (just before each kill, and before the final stop): what a
+  // later one keeps more of, from the longer log it read, shows there.
   int next_restart = options.restart_every;
   auto next_sample = began + kWarmUp;
   std::optional<double> rss_start;
+  const auto sample = [&] {
+    const double rss = rss_mb(serve->pid());
+    result.rss_max_mb = std::max(result.rss_max_mb, rss);
+    return rss;
+  };
   while (running > 0) {
     const auto now = Clock::now();
     if (now >= next_sample) {
-      const double rss = rss_mb(serve->pid());
-      if (!rss_start) rss_start = rss;
-      result.rss_end_mb = rss;
-      result.rss_max_mb = std::max(result.rss_max_mb, rss);
+      const double rss = sample();
+      if (!rss_start && options.restart_every == 0) rss_start = rss;
       next_sample = now + 1s;
     }
     if (options.restart_every > 0 && now < end && sent >= next_restart) {
+      const double rss = sample();
+      if (!rss_start) rss_start = rss;
       serve->kill();
       ++result.restarts;
       serve.emplace(options.saycan, serve_options);
@@ -268,6 +276,7 @@ SoakResult run_soak(const SoakOptions& options) {
   }
   for (auto& t : clients) t.join();
   result.wall_s = std::chrono::duration<double>(Clock::now() - began).count();
+  result.rss_end_mb = sample();
   result.rss_start_mb = rss_start.value_or(result.rss_end_mb);
   serve->stop();
 

@@ -7,7 +7,7 @@
 //
 // A request is lost when no final status for it was ever heard; duplicated when the log
 // holds more than one final status for it, or two different final states were heard. The
-// service's resident memory is sampled every second.
+// service's resident memory is taken before each kill and at the end.
 #pragma once
 
 #include <dds/dds.h>
@@ -43,6 +43,8 @@ struct SoakResult {
   std::map<std::string, int> kinds;               // "valid", "invalid", "cancel", "duplicate", "burst"
   std::map<std::string, int> final_states;        // the first final state heard, per request
   std::map<int, int> logged_finals_per_request;   // final statuses in the log -> requests with that many
+  // The first service's before its kill (after kWarmUp when never killed), the last one's at
+  // the end, the most seen.
   double rss_start_mb = 0.0, rss_end_mb = 0.0, rss_max_mb = 0.0;
   double wall_s = 0.0;
   std::vector<std::string> problems;  // the first lost or duplicated requests, for a person

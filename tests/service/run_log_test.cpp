@@ -77,7 +77,7 @@ TEST(RunLog, ABrokenLastLineIsMovedAsideAndTheFileLeftWhole) {
     EXPECT_EQ(slurp(dir / "r.jsonl.broken"), "{\"time\": \"2026-01-02T03:04:05.678Z\", \"event\": \"sta\n");
     log.status({"b", "r", RequestState::failed, 0, "service restarted before it ran", ""});
   }
-  for (const auto& line : lines_of(dir / "r.jsonl")) EXPECT_NO_THROW((void)nlohmann::json::parse(line)) << line;
+  for (const auto& line : lines_of(dir / "r.jsonl")) EXPECT_TRUE(nlohmann::json::accept(line)) << line;
   RunLog again(dir.path(), "r");
   EXPECT_TRUE(again.past().moved_aside.empty());
   EXPECT_TRUE(again.past().unfinished.empty());
@@ -101,9 +101,13 @@ TEST(RunLog, ItRotatesAndCarriesTheOpenRequestsOver) {
   EXPECT_FALSE(std::filesystem::exists(dir / "r.jsonl.5"));
   EXPECT_LE(std::filesystem::file_size(dir / "r.jsonl.1"), 4096u + 1000u);
   // The current file starts with the request still running, so a restart still answers it.
-  const auto first = nlohmann::json::parse(lines_of(dir / "r.jsonl").front());
-  EXPECT_EQ(first.at("request_id"), "open");
-  EXPECT_EQ(first.at("event"), "request");
+  std::vector<nlohmann::json> open;
+  for (const auto& line : lines_of(dir / "r.jsonl")) {
+    if (const auto j = nlohmann::json::parse(line); j.at("request_id") == "open") open.push_back(j);
+  }
+  ASSERT_EQ(open.size(), 2u);
+  EXPECT_EQ(open[0].at("event"), "request");
+  EXPECT_EQ(open[1].at("state"), "RUNNING");
   RunLog again(dir.path(), "r", 4096);
   ASSERT_EQ(again.past().unfinished.size(), 1u);
   EXPECT_EQ(again.past().unfinished[0].request_id, "open");
