@@ -30,7 +30,7 @@ LogDirectoryLock::LogDirectoryLock(const std::filesystem::path& dir, const std::
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot make the log directory " + dir.string() + ": " + ec.message());
   const auto path = dir / "serve.lock";
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot open " + path.string() + ": " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;

@@ -126,6 +126,9 @@ expect 2 "the instruction is empty" -- run "  "
 expect 2 "not valid UTF-8 \(byte 9\)" -- run $'bring me \xff'
 expect 2 "1001 bytes long; at most 1000" -- run "$(head -c 1001 /dev/zero | tr '\0' a)"
 expect 2 "unknown mode 'fast'" -- run "bring me a snack" --mode fast
+expect 0 "usage: saycan bench soak" -- bench soak --help
+expect 2 "option --minutes expects a number from" -- bench soak --minutes 0
+expect 2 "option --log-max-mb expects a number from" -- serve --log-max-mb 0
 # One step limit everywhere: what send accepts is what the service accepts.
 expect 2 "option --step-limit expects a whole number from 0 to 100, got '101'" -- send "bring me a snack" --step-limit 101
 expect 2 "option --step-limit expects a whole number from 1 to 100, got '101'" -- run "bring me a snack" --step-limit 101

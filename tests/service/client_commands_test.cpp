@@ -2,14 +2,13 @@
 // `saycan serve` process.
 #include "service_fixture.hpp"
 
+#include "support/file_text.hpp"
 #include "support/temp_dir.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
-#include <fstream>
-#include <sstream>
 
 namespace saycan::service::test {
 namespace {
@@ -33,13 +32,7 @@ Run run(const std::vector<std::string>& argv) {
   }
   command.append(">").append((dir / "out").string()).append(" 2>").append((dir / "err").string());
   const int status = std::system(command.c_str());
-  const auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, saycan::test::file_text(dir / "out"), saycan::test::file_text(dir / "err")};
 }
 
 std::vector<std::string> saycan(std::vector<std::string> args) {

@@ -1,13 +1,13 @@
 // The run log on its own: what it caps, what it moves aside, how it rotates, and its lock.
 #include "service/run_log.hpp"
 
+#include "support/file_text.hpp"
 #include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
-#include <sstream>
 
 namespace saycan::service {
 namespace {
@@ -17,13 +17,6 @@ std::vector<std::string> lines_of(const std::filesystem::path& file) {
   std::vector<std::string> out;
   for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
-}
-
-std::string slurp(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 Instruction instruction(const std::string& id, const std::string& text = "bring me a snack") { return {id, "r", text, "", 0}; }
@@ -63,7 +56,7 @@ TEST(RunLog, ABrokenLastLineIsMovedAsideAndTheFileLeftWhole) {
     log.status({"a", "r", RequestState::succeeded, 3, "done after 3 steps", ""});
     log.request(instruction("b"));
   }
-  const std::string whole = slurp(dir / "r.jsonl");
+  const std::string whole = saycan::test::file_text(dir / "r.jsonl");
   { std::ofstream(dir / "r.jsonl", std::ios::binary | std::ios::app) << R"({"time": "2026-01-02T03:04:05.678Z", "event": "sta)"; }
 
   {
@@ -73,8 +66,8 @@ TEST(RunLog, ABrokenLastLineIsMovedAsideAndTheFileLeftWhole) {
     EXPECT_TRUE(log.past().skipped.empty());
     ASSERT_EQ(log.past().unfinished.size(), 1u);
     EXPECT_EQ(log.past().unfinished[0].request_id, "b");
-    EXPECT_EQ(slurp(dir / "r.jsonl"), whole);
-    EXPECT_EQ(slurp(dir / "r.jsonl.broken"), "{\"time\": \"2026-01-02T03:04:05.678Z\", \"event\": \"sta\n");
+    EXPECT_EQ(saycan::test::file_text(dir / "r.jsonl"), whole);
+    EXPECT_EQ(saycan::test::file_text(dir / "r.jsonl.broken"), "{\"time\": \"2026-01-02T03:04:05.678Z\", \"event\": \"sta\n");
     log.status({"b", "r", RequestState::failed, 0, "service restarted before it ran", ""});
   }
   for (const auto& line : lines_of(dir / "r.jsonl")) EXPECT_TRUE(nlohmann::json::accept(line)) << line;
