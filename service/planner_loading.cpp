@@ -1,6 +1,7 @@
 #include "service/planner_loading.hpp"
 
 #include "affordance/learned_skill.hpp"
+#include "planner/step_limit.hpp"
 #include "affordance/model_file.hpp"
 #include "planner/learned_words.hpp"
 #include "skills/builtin_skills.hpp"
@@ -71,7 +72,7 @@ planner::PlannerOptions planner_options(const Args& args) {
       throw UsageError(e.what());
     }
   }
-  options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, 1000));
+  options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, planner::kMaxStepLimit));
   options.likelihood = skill_likelihood(args);
   options.scene_line = !args.flag("no-scene");
   return options;
