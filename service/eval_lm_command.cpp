@@ -6,6 +6,7 @@
 #include "planner/oracle.hpp"
 #include "planner/relevance.hpp"
 #include "service/cli.hpp"
+#include "service/figure_floors.hpp"
 #include "service/planner_loading.hpp"
 #include "service/world_loading.hpp"
 #include "sim/json_reader.hpp"
@@ -40,8 +41,8 @@ struct SetResult {
 
 class Forcer {
  public:
-  Forcer(std::span<const lm::LanguageModel> models, const skills::SkillRegistry& registry, bool length_normalised)
-      : skills_(texts(registry)), relevance_(models, skills_, length_normalised) {}
+  Forcer(std::span<const lm::LanguageModel> models, const skills::SkillRegistry& registry, planner::SkillLikelihood likelihood)
+      : skills_(texts(registry)), relevance_(models, skills_, likelihood) {}
 
   void force(const ForcedDialogue& d, SetResult& out) {
     planner::Dialogue so_far{d.dialogue.scene, d.dialogue.instruction, {}};
@@ -151,12 +152,14 @@ nlohmann::json set_json(const SetResult& r) {
 }
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet", "length-normalised"}, {"robot", "scene", "model", "plugins", "heldout", "bench", "paraphrases"});
+  const Args args(words, {"json", "quiet", "length-normalised", "text-likelihood"},
+                  {"robot", "scene", "model", "plugins", "heldout", "bench", "paraphrases", kMinOption});
+  const FigureFloors floors(args);
   const auto bench_dir = sim::models_dir().parent_path() / "bench";
   const auto scene = load_scene(args);
   const auto registry = load_skills(args, scene, "eval-lm");
   const auto models = load_language_models(args);
-  Forcer forcer(models, registry, args.flag("length-normalised"));
+  Forcer forcer(models, registry, skill_likelihood(args));
 
   struct Set {
     std::string key;  // top1_<key>
@@ -191,6 +194,7 @@ int run(const std::vector<std::string>& words) {
   out["models"] = language_model_files(args);
   if (args.flag("json")) {
     std::cout << out.dump(2) << "\n";
+    floors.check(out);
     return 0;
   }
   for (const auto& set : sets) {
@@ -213,6 +217,7 @@ int run(const std::vector<std::string>& words) {
   char timing[120];
   std::snprintf(timing, sizeof timing, "score_step_ms     %.1f  (all %zu skills, one step, median)\n", out["score_step_ms"].get<double>(), registry.size());
   std::cout << timing;
+  floors.check(out);
   return 0;
 }
 
@@ -220,7 +225,7 @@ int run(const std::vector<std::string>& words) {
 
 Command eval_lm_command() {
   return {"eval-lm", "the language model alone: is the correct next skill ranked first?",
-          "usage: saycan eval-lm [--model GGUF] [--json]\n"
+          "usage: saycan eval-lm [--model GGUF] [--json] [--min KEY=VALUE]\n"
           "\n"
           "Teacher-forced: for each step of a correct plan, the prompt holds the instruction and the\n"
           "correct steps before it, and the step counts as right when the skill the model ranks first\n"
@@ -233,12 +238,12 @@ Command eval_lm_command() {
           "  --heldout FILE       held-out dialogues (default bench/lm_heldout.jsonl)\n"
           "  --bench FILE         benchmark instructions (default bench/instructions.jsonl)\n"
           "  --paraphrases FILE   paraphrased instructions (default bench/paraphrases.jsonl)\n"
-          "  --length-normalised  rank by the mean log-probability per token, not the sum\n"
+          SAYCAN_LIKELIHOOD_OPTIONS_HELP
           "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
           "  --json               {\"top1_heldout\", \"top1_bench\", \"top1_paraphrase\", \"score_step_ms\", and per set\n"
           "                       {\"top1\", \"steps\", \"families\", \"misses\": [...]}}\n"
-          "  --quiet              no progress on stderr\n"
-          "  --scene FILE         scene (default models/scenes/kitchen.json)\n",
+          "  --quiet              no progress on stderr\n" +
+              min_option_help(23, "top1_heldout") + "  --scene FILE         scene (default models/scenes/kitchen.json)\n",
           run};
 }
 

@@ -13,6 +13,7 @@ add_library(saycan_skills
   json_lines.cpp
   skill_manifest.cpp
   elf_check.cpp
+  skill_phrasings.cpp
   shared_library.cpp
   plugin_loader.cpp
   skill_sampler.cpp

@@ -17,6 +17,15 @@ add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test
 # saycan plugin-check, and a plugin whose loading crashes skipped by the commands.
 add_test(NAME plugin_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_check_test.sh $<TARGET_FILE:saycan>
   $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_crashing_entry>)
+# The command line's options, and --min's floors on the figures, without running a command.
+file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+add_executable(cli_tests ${CLI_TEST_SOURCES} ${SAYCAN_SOURCE_ROOT}/service/cli.cpp ${SAYCAN_SOURCE_ROOT}/service/figure_floors.cpp)
+target_include_directories(cli_tests PRIVATE ${SAYCAN_SOURCE_ROOT})
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cli.")
+
+# The headline figures, each held to a floor just under what it measures today.
+add_subdirectory(floors)
 
 # The parts include one another only as the table of docs/architecture.md says.
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_include_layers.py
@@ -125,6 +134,12 @@ target_compile_definitions(service_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOU
 add_dependencies(service_tests saycan saycan_client wipe_table test_plugin_wrong_abi test_plugin_crashing_entry)
 gtest_discover_tests(service_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "service."
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml" TIMEOUT 120)
+# The soak: two minutes of mixed traffic, the service killed and restarted every 50 requests;
+# fails on any request lost, duplicated or without exactly one final status in the log.
+add_test(NAME service_soak COMMAND saycan bench soak --minutes 2 --restart-every 50 --domain 88
+  --model ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf)
+set_tests_properties(service_soak PROPERTIES TIMEOUT 600
+  ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
 
 # The planner and the instruction benchmark; the benchmark tests read the shipped bench/ files.
 file(GLOB PLANNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_test.cpp)

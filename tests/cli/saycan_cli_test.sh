@@ -42,6 +42,17 @@ expect 0 '"ok": true' -- motion-demo --json --object "coke can"
 expect 0 "pre-grasp 10.0 cm above the lime" -- motion-demo --object lime
 expect 0 '"checks_per_second"' -- bench motion --json --quiet --queries 3
 
+# --min KEY=VALUE: every benchmark command holds its figures to floors, exit 1 when one is short.
+for command in "bench motion" "bench skills" "bench lm" "bench service" eval eval-lm eval-affordance; do
+  # shellcheck disable=SC2086  # "bench motion" is two words
+  expect 0 "--min KEY=VALUE +exit 1 when the figure KEY" -- $command --help
+done
+expect 0 '"plan_success_rate"' -- bench motion --json --quiet --queries 3 --min plan_success_rate=1 --min checks_per_second=1
+expect 1 '^saycan bench motion: plan_success_rate is 1, below its floor 1\.5$' -- bench motion --quiet --queries 3 --min plan_success_rate=1.5
+expect 2 "option --min: no figure 'plan_rate'; the figures are .*plan_success_rate" -- bench motion --quiet --queries 3 --min plan_rate=1
+expect 2 "option --min expects KEY=NUMBER, got 'plan_success_rate'" -- bench motion --min plan_success_rate
+expect 0 '"rollouts_per_second"' -- bench skills --json --quiet --rollouts 20 --min rollouts_per_second=0.1
+
 # saycan skills: the 53 built-in skills, and with a plugin directory ($2: the build's) the
 # plugin's and the manifest's; a broken plugin is one line on stderr and changes nothing else.
 plugins="${2:-}"
@@ -90,7 +101,17 @@ expect 2 'possible-share expects a number from 0 to 1, got .2.' -- collect --rol
 expect 2 '--out FILE is required' -- collect --rollouts 5
 expect 1 "no object 'unicorn'" -- collect --rollouts 5 --out "$work/x.bin" --exclude unicorn
 if [ -n "$plugins" ]; then
-  expect 0 "'wipe the table': AUC .* before .* after" -- learn-skill "wipe the table" --plugins "$plugins" --rollouts 40 --out "$work/learned.uvfa" --quiet
+  # A copy of the plugin directory, which learn-skill writes the model's words into.
+  cp -r "$plugins" "$work/plugins"
+  expect 0 "'wipe the table': AUC .* before .* after" -- learn-skill "wipe the table" --plugins "$work/plugins" --rollouts 40 --out "$work/learned.uvfa" --quiet
+  expect 0 "words of 1 plugged-in skills for .*saycan-lm.gguf: 1 tokens fitted on .* wrote .*plugins/saycan-lm.words" -- \
+    learn-skill "wipe the table" --plugins "$work/plugins" --words-only --quiet
+  # With its words the model chooses the skill; words learned for another model are left out,
+  # by name, and planning goes on without them.
+  echo '{"id": "wipe-1", "family": "wipe", "instruction": "wipe the table", "initial": {"robot_at": "table", "holding": "sponge"}, "success": {"did": "wipe the table"}}' >"$work/wipe.jsonl"
+  expect 0 "^all +1 +1\.00 +1\.00" -- eval "$work/wipe.jsonl" --plugins "$work/plugins" --quiet
+  sed -i 's/"model_digest":"[0-9a-f]*"/"model_digest":"0123456789abcdef"/' "$work/plugins/saycan-lm.words"
+  expect 0 "saycan-lm.words: was learned for another model" -- eval "$work/wipe.jsonl" --plugins "$work/plugins" --quiet
 fi
 expect 1 "unknown skill 'fly to the moon'" -- learn-skill "fly to the moon" --rollouts 40 --out "$work/learned.uvfa"
 head -c 600 "$models/affordance.uvfa" >"$work/cut.uvfa"
@@ -126,6 +147,12 @@ expect 2 "the instruction is empty" -- run "  "
 expect 2 "not valid UTF-8 \(byte 9\)" -- run $'bring me \xff'
 expect 2 "1001 bytes long; at most 1000" -- run "$(head -c 1001 /dev/zero | tr '\0' a)"
 expect 2 "unknown mode 'fast'" -- run "bring me a snack" --mode fast
+expect 0 "usage: saycan bench soak" -- bench soak --help
+expect 2 "option --minutes expects a number from" -- bench soak --minutes 0
+expect 2 "option --log-max-mb expects a number from" -- serve --log-max-mb 0
+# One step limit everywhere: what send accepts is what the service accepts.
+expect 2 "option --step-limit expects a whole number from 0 to 100, got '101'" -- send "bring me a snack" --step-limit 101
+expect 2 "option --step-limit expects a whole number from 1 to 100, got '101'" -- run "bring me a snack" --step-limit 101
 expect 2 "give one instruction" -- run bring me a snack
 expect 1 "none.gguf: cannot open" -- run "bring me a snack" --model "$work/none.gguf"
 expect 2 "give the benchmark file" -- eval
@@ -144,7 +171,11 @@ if [ -f "$models/saycan-lm.gguf" ]; then
   expect 1 "no 'done' within the step limit of 1" -- run "bring me a snack" --step-limit 1
   echo '{"id": "x-1", "family": "nl_single", "instruction": "go to the table", "success": {"robot_at": "table"}}' >"$work/one.jsonl"
   expect 0 '"families": \{' -- eval "$work/one.jsonl" --json --quiet
-  expect 0 "plan (succeeded|failed), execution (succeeded|failed)" -- eval "$work/one.jsonl" --only x-1 --tables
+  # The shipped models go to the table and say done, on seed 1 as on every other.
+  expect 0 "done after 2 steps; plan succeeded, execution succeeded" -- eval "$work/one.jsonl" --only x-1 --tables
+  expect 0 '"plan_success": 1\.0' -- eval "$work/one.jsonl" --json --quiet --min plan_success=1 --min families.nl_single.exec_success=1
+  expect 1 '^saycan eval: mean_steps is 2, below its floor 3$' -- eval "$work/one.jsonl" --quiet --min mean_steps=3
+  expect 2 "option --min: no figure 'families.drawer.plan_success'; the figures are .*families.nl_single.plan_success" -- eval "$work/one.jsonl" --quiet --min families.drawer.plan_success=0.5
   expect 2 "no instruction with id 'x-2' in" -- eval "$work/one.jsonl" --only x-1,x-2
   expect 2 "leave out --json" -- eval "$work/one.jsonl" --tables --json
   # Lines with a "class" are counted per class as well as per family; a file without any shows no classes.
@@ -159,11 +190,11 @@ if [ -f "$models/saycan-lm.gguf" ]; then
   } >"$work/classes.jsonl"
   expect 0 '"classes": \{' -- eval "$work/classes.jsonl" --json --quiet
   expect 0 '"framing": \{' -- eval "$work/classes.jsonl" --json --quiet
-  expect 0 '"class": "(misspelling|framing)"|"failures": \[\]' -- eval "$work/classes.jsonl" --json --quiet
-  expect 0 '^nl_single +3 ' -- eval "$work/classes.jsonl" --quiet
+  expect 0 '"failures": \[\]' -- eval "$work/classes.jsonl" --json --quiet
+  expect 0 '^nl_single +3 +1\.00 +1\.00 +2\.0$' -- eval "$work/classes.jsonl" --quiet
   expect 0 '^class +n +plan +exec +steps' -- eval "$work/classes.jsonl" --quiet
-  expect 0 '^framing +2 ' -- eval "$work/classes.jsonl" --quiet
-  expect 0 '^misspelling +1 ' -- eval "$work/classes.jsonl" --quiet
+  expect 0 '^framing +2 +1\.00 +1\.00 +2\.0$' -- eval "$work/classes.jsonl" --quiet
+  expect 0 '^misspelling +1 +1\.00 +1\.00 +2\.0$' -- eval "$work/classes.jsonl" --quiet
 fi
 
 if [ "$failures" -ne 0 ]; then

@@ -2,14 +2,13 @@
 // `saycan serve` process.
 #include "service_fixture.hpp"
 
+#include "support/file_text.hpp"
 #include "support/temp_dir.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
-#include <fstream>
-#include <sstream>
 
 namespace saycan::service::test {
 namespace {
@@ -33,13 +32,7 @@ Run run(const std::vector<std::string>& argv) {
   }
   command.append(">").append((dir / "out").string()).append(" 2>").append((dir / "err").string());
   const int status = std::system(command.c_str());
-  const auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, saycan::test::file_text(dir / "out"), saycan::test::file_text(dir / "err")};
 }
 
 std::vector<std::string> saycan(std::vector<std::string> args) {
@@ -103,6 +96,26 @@ TEST(ClientCommands, SendStatusScoresSkillsWorldAndCancel) {
   const auto late_cancel = run(saycan({"cancel", id, "--domain", "78"}));
   EXPECT_EQ(late_cancel.exit, 1);
   EXPECT_NE(late_cancel.err.find("had already ended " + state), std::string::npos) << late_cancel.err;
+}
+
+TEST(ClientCommands, ControlCharactersFromTheWireArePrintedEscaped) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("escaped");
+  auto service = serve(87, robot);
+  const std::string text = "go to the \x1b[2J\x1b]0;owned\x07table\xe2\x80\xae";
+  const auto sent = run(saycan({"send", text, "--step-limit", "1", "--domain", "87", "--robot", robot}));
+  EXPECT_EQ(sent.out.find('\x1b'), std::string::npos) << sent.out;
+  const auto id = sent.out.substr(sent.out.find("request ") + 8, 36);
+
+  const auto shown = run(saycan({"status", id, "--domain", "87"}));
+  EXPECT_EQ(shown.exit, 0) << shown.err;
+  EXPECT_EQ(shown.out.find('\x1b'), std::string::npos) << shown.out;
+  EXPECT_NE(shown.out.find("go to the \\x1b[2J\\x1b]0;owned\\x07table\\u202e"), std::string::npos) << shown.out;
+  const auto listing = run(saycan({"status", "--domain", "87", "--robot", robot}));
+  EXPECT_EQ(listing.out.find('\x1b'), std::string::npos) << listing.out;
+  EXPECT_NE(listing.out.find("\\x1b[2J"), std::string::npos) << listing.out;
+  const auto json = run(saycan({"status", id, "--json", "--domain", "87"}));
+  EXPECT_EQ(nlohmann::json::parse(json.out).at("instruction"), "go to the \\x1b[2J\\x1b]0;owned\\x07table\\u202e") << json.out;
 }
 
 TEST(ClientCommands, CancelStopsARunningRequest) {
