@@ -2,13 +2,13 @@
 
 #include "affordance/binary_io.hpp"
 #include "lm/lm_error.hpp"
+#include "sim/json_reader.hpp"
+#include "sim/regular_file.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 namespace saycan::planner {
 namespace {
@@ -63,16 +63,13 @@ void save_words(const std::filesystem::path& file, const lm::LanguageModel& mode
 
 LearnedWords load_words(const std::filesystem::path& file, const lm::LanguageModel& model) {
   const auto fail = [&](const std::string& what) { return WordsFileError(file.string() + ": " + what); };
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw fail("not a regular file");
-  if (const auto size = std::filesystem::file_size(file, ec); ec || size > kWordsFileBytes) {
-    throw fail(ec ? "cannot be read: " + ec.message() : std::to_string(size) + " bytes, more than the limit of " + std::to_string(kWordsFileBytes));
+  std::string text;
+  try {
+    text = sim::read_regular_file(file, kWordsFileBytes, "a words file");
+  } catch (const sim::FileReadError& e) {
+    throw WordsFileError(e.what());
   }
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream raw;
-  raw << in.rdbuf();
-  if (!in) throw fail("cannot be read");
-  const json doc = json::parse(raw.str(), nullptr, false);
+  const json doc = sim::try_parse_json(text).value_or(json::value_t::discarded);
   if (doc.is_discarded() || !doc.is_object()) throw fail("not JSON");
   if (doc.value("format", "") != kFormat) throw fail(std::string("not a words file (expected \"format\": \"") + kFormat + "\")");
   const std::string digest = hex(model_digest(model));

@@ -1,11 +1,10 @@
 #include "skills/skill_phrasings.hpp"
 
+#include "sim/json_reader.hpp"
+#include "sim/regular_file.hpp"
 #include "skills/json_lines.hpp"
 
 #include <nlohmann/json.hpp>
-
-#include <fstream>
-#include <sstream>
 
 namespace saycan::skills {
 namespace {
@@ -13,21 +12,11 @@ namespace {
 using json = nlohmann::json;
 
 std::string read_bounded(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw PhrasingsError(file.string() + ": not a regular file");
-  const auto size = std::filesystem::file_size(file, ec);
-  if (ec) throw PhrasingsError(file.string() + ": cannot be read: " + ec.message());
-  if (size > kPhrasingsFileBytes) {
-    throw PhrasingsError(file.string() + ": " + std::to_string(size) + " bytes, more than the limit of " +
-                         std::to_string(kPhrasingsFileBytes) + " for a phrasings file");
+  try {
+    return sim::read_regular_file(file, kPhrasingsFileBytes, "a phrasings file");
+  } catch (const sim::FileReadError& e) {
+    throw PhrasingsError(e.what());
   }
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream raw;
-  raw << in.rdbuf();
-  if (!in) throw PhrasingsError(file.string() + ": cannot be read");
-  std::string text = raw.str();
-  if (text.size() > kPhrasingsFileBytes) throw PhrasingsError(file.string() + ": grew past the limit while being read");
-  return text;
 }
 
 }  // namespace
@@ -36,7 +25,9 @@ std::vector<SkillPhrasings> load_phrasings(const std::filesystem::path& file, co
   const std::string text = read_bounded(file);
   json document;
   try {
-    document = json::parse(text);
+    document = sim::parse_json(text);
+  } catch (const sim::SimError& e) {
+    throw PhrasingsError(file.string() + ": invalid JSON: " + e.what());
   } catch (const json::parse_error& e) {
     throw PhrasingsError(file.string() + ":" + std::to_string(JsonLines::line_at(text, e.byte == 0 ? 0 : e.byte - 1)) +
                          ": invalid JSON");

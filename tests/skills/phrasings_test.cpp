@@ -64,7 +64,7 @@ TEST_F(Phrasings, ReadsOnlyRegularFilesWithinTheSizeLimit) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_THAT(error(fifo), HasSubstr("not a regular file"));  // and does not block on it
   const std::string big = "{\"phrasings\": {\"go to the table\": [\"" + std::string(skills::kPhrasingsFileBytes, ' ') + "\"]}}";
-  EXPECT_THAT(error(write(big)), HasSubstr("more than the limit of 1048576"));
+  EXPECT_THAT(error(write(big)), HasSubstr("more than 1 MiB, the limit for a phrasings file"));
 }
 
 }  // namespace
