@@ -16,6 +16,12 @@ add_test(NAME floor_eval_plan_success
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/instructions.jsonl --quiet
     --min plan_success=0.909 --min exec_success=0.909)
 
+# The skills plugged in after training, with the words the build learned for them from their
+# phrasings (bench/plugins), seed 1: direct requests 12 of 14, paraphrases 6 of 13.
+add_test(NAME floor_eval_plugged_skills
+  COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/wild_plugged.jsonl --plugins ${CMAKE_BINARY_DIR}/bench/plugins --quiet
+    --min classes.plugged_direct.plan_success=0.857 --min classes.plugged_paraphrased.plan_success=0.461)
+
 # Top-1 of the shipped language model, teacher-forced: held-out dialogues 0.9683 (3,088 of
 # 3,189 steps), the benchmark's instructions 0.9388, the paraphrases 0.8703.
 add_test(NAME floor_eval_lm_top1
@@ -31,5 +37,5 @@ add_test(NAME floor_eval_affordance_auc
 # Each runs on every core (the language model's thread pool, the rollout workers), and a pool
 # that shares its cores with another test slows down many times over: so each has both of
 # CTest's slots, and starts first, as the longest tests of the suite.
-set_tests_properties(floor_eval_plan_success floor_eval_lm_top1 floor_eval_affordance_auc PROPERTIES
+set_tests_properties(floor_eval_plan_success floor_eval_plugged_skills floor_eval_lm_top1 floor_eval_affordance_auc PROPERTIES
   LABELS floors PROCESSORS 2 COST 10000 TIMEOUT 1200)
