@@ -9,7 +9,6 @@ set(SAYCAN_AFFORDANCE_SOURCES
   uvfa_model.cpp
   metrics.cpp
   trainer.cpp
-  binary_io.cpp
   layout_compare.cpp
   model_file.cpp
   rollout_file.cpp

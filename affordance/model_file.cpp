@@ -1,12 +1,19 @@
 #include "affordance/model_file.hpp"
 
-#include "affordance/binary_io.hpp"
 #include "affordance/layout_compare.hpp"
+#include "sim/binary_io.hpp"
 
 #include <cmath>
 #include <vector>
 
 namespace saycan::affordance {
+
+using sim::ByteReader;
+using sim::ByteWriter;
+using sim::fnv1a64;
+using sim::read_whole_file;
+using sim::TruncatedRead;
+using sim::write_file_atomically;
 
 namespace {
 

@@ -1,7 +1,7 @@
 #include "affordance/rollout_file.hpp"
 
-#include "affordance/binary_io.hpp"
 #include "affordance/layout_compare.hpp"
+#include "sim/binary_io.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -12,6 +12,14 @@
 #include <stdexcept>
 
 namespace saycan::affordance {
+
+using sim::ByteReader;
+using sim::ByteWriter;
+using sim::errno_text;
+using sim::fnv1a64;
+using sim::read_whole_file;
+using sim::TruncatedRead;
+using sim::write_all;
 
 namespace {
 

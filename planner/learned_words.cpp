@@ -1,6 +1,6 @@
 #include "planner/learned_words.hpp"
 
-#include "affordance/binary_io.hpp"
+#include "sim/binary_io.hpp"
 #include "lm/lm_error.hpp"
 
 #include <nlohmann/json.hpp>
@@ -26,7 +26,7 @@ std::string hex(std::uint64_t v) {
 
 std::uint64_t model_digest(const lm::LanguageModel& model) {
   const auto bytes = model.transformer().file().bytes();
-  return affordance::fnv1a64({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
+  return sim::fnv1a64({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
 }
 
 std::filesystem::path words_file(const std::filesystem::path& dir, const std::filesystem::path& model_file) {
@@ -55,7 +55,7 @@ void save_words(const std::filesystem::path& file, const lm::LanguageModel& mode
                     {"shifts", listed(rows.shifted(), rows.shifts(), rows.context_width())}};
   const std::string text = doc.dump() + "\n";
   try {
-    affordance::write_file_atomically(file, {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
+    sim::write_file_atomically(file, {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
   } catch (const std::runtime_error& e) {
     throw WordsFileError(file.string() + ": " + e.what());
   }

@@ -9,6 +9,7 @@ add_library(saycan_sim
   self_collision_matrix.cpp
   collision_world.cpp
   json_reader.cpp
+  binary_io.cpp
   robot.cpp
   scene.cpp
   plan_result.cpp

@@ -2,7 +2,7 @@
 // file is refused with a message that says which kind, made by damaging a good file byte-wise.
 #include "affordance/model_file.hpp"
 
-#include "affordance/binary_io.hpp"
+#include "sim/binary_io.hpp"
 #include "affordance_test_util.hpp"
 #include "support/temp_dir.hpp"
 
@@ -16,6 +16,7 @@
 namespace {
 
 using namespace saycan::affordance;
+using saycan::sim::fnv1a64;
 using affordance_test::error_message;
 using affordance_test::read_bytes;
 using saycan::test::TempDir;

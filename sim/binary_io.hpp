@@ -1,7 +1,7 @@
-// The byte-level pieces both affordance file formats share: little-endian encoding that
-// does not depend on the host's byte order, a bounds-checked reader, FNV-1a 64 and an
-// atomic whole-file write. Internal to the library, but for planner/learned_words.cpp, which
-// digests a model file and writes its words with the same two.
+// The byte-level pieces the project's binary files share (the self-collision cache here, the
+// affordance model and rollout files above): little-endian encoding that does not depend on
+// the host's byte order, a bounds-checked reader, FNV-1a 64 and an atomic whole-file write.
+// It lives at the bottom layer so that every part above can use the one copy.
 #pragma once
 
 #include <bit>
@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace saycan::affordance {
+namespace saycan::sim {
 
 // FNV-1a 64: no table, no dependency, and it catches the byte flips and cuts that a file
 // on disk actually suffers (it is not meant against deliberate tampering).
@@ -126,4 +126,4 @@ void write_all(int fd, const std::uint8_t* data, std::size_t size);
 
 std::string errno_text(int error);
 
-}  // namespace saycan::affordance
+}  // namespace saycan::sim

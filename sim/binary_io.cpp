@@ -1,4 +1,4 @@
-#include "affordance/binary_io.hpp"
+#include "sim/binary_io.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace saycan::affordance {
+namespace saycan::sim {
 
 namespace {
 
@@ -90,4 +90,4 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
   if (dir_fd.get() >= 0) ::fsync(dir_fd.get());
 }
 
-}  // namespace saycan::affordance
+}  // namespace saycan::sim
