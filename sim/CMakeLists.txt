@@ -7,9 +7,12 @@ add_library(saycan_sim
   ik_solver.cpp
   robot_bodies.cpp
   self_collision_matrix.cpp
+  cache_dir.cpp
+  self_collision_cache.cpp
   collision_world.cpp
   json_reader.cpp
   binary_io.cpp
+  robot_profile_check.cpp
   robot.cpp
   scene.cpp
   plan_result.cpp

@@ -1,6 +1,9 @@
 #include "sim/robot.hpp"
 
+#include "sim/cache_dir.hpp"
 #include "sim/json_reader.hpp"
+#include "sim/robot_profile_check.hpp"
+#include "sim/self_collision_cache.hpp"
 
 #include <cstdlib>
 
@@ -11,6 +14,7 @@ RobotProfile RobotProfile::load(const std::filesystem::path& file) {
   const JsonReader root(json, file.filename().string());
   root.require_object({"urdf", "arm", "gripper", "poses", "base"});
   RobotProfile p;
+  p.file = file;
   p.urdf = file.parent_path() / root.at("urdf").string();
   const auto arm = root.at("arm");
   arm.require_object({"base_link", "tip_link"});
@@ -49,14 +53,8 @@ Robot Robot::from_profile(RobotProfile profile) {
   Robot r;
   auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(profile.urdf));
   r.arm = std::make_shared<KinematicChain>(model, profile.arm_base_link, profile.arm_tip_link);
-  model->link_index(profile.gripper_link);
-  model->joint_index(profile.finger_joint);
-  for (const auto& [name, q] : profile.arm_poses) {
-    if (q.size() != r.arm->dof()) {
-      throw SimError("arm pose '" + name + "' has " + std::to_string(q.size()) + " values for an arm of " + std::to_string(r.arm->dof()) + " joints");
-    }
-  }
-  r.self_collision = std::make_shared<SelfCollisionMatrix>(SelfCollisionMatrix::compute(*model));
+  check_profile(profile, *model, *r.arm);
+  r.self_collision = std::make_shared<SelfCollisionMatrix>(cached_self_collision_matrix(*model, profile.urdf, profile.file, cache_dir()));
   r.model = std::move(model);
   r.profile = std::move(profile);
   return r;

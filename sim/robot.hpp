@@ -16,6 +16,7 @@
 namespace saycan::sim {
 
 struct RobotProfile {
+  std::filesystem::path file;  // the profile it was read from; empty for one made in code
   std::filesystem::path urdf;
   std::string arm_base_link;
   std::string arm_tip_link;
@@ -29,6 +30,7 @@ struct RobotProfile {
   double base_max_angular_velocity = 1.0;  // rad/s
 
   // Throws SimError naming the file and entry; the URDF path is resolved against the file's folder.
+  // What the profile says about the URDF is checked when the robot is made from it.
   static RobotProfile load(const std::filesystem::path& file);
 };
 
@@ -38,6 +40,8 @@ struct Robot {
   std::shared_ptr<const SelfCollisionMatrix> self_collision;
   std::shared_ptr<const KinematicChain> arm;
 
+  // Both check the profile against the URDF (robot_profile_check.hpp) and take the
+  // self-collision matrix from the cache when it holds this robot's (self_collision_cache.hpp).
   static Robot load(const std::filesystem::path& profile_file);
   static Robot from_profile(RobotProfile profile);
 

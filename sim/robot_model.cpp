@@ -237,7 +237,9 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
         joint.upper = j->limits->upper;
         if (!(joint.lower <= joint.upper)) throw SimError("joint '" + name + "' has lower limit above upper limit");
       }
-      joint.max_velocity = j->limits && j->limits->velocity > 0 ? j->limits->velocity : 1.0;
+      // As written, so that a robot's profile check can refuse a 0 (also urdfdom's value for
+      // none given), a negative or a NaN rather than have it become some default speed.
+      joint.max_velocity = j->limits ? j->limits->velocity : 0.0;
     }
     model.links_[joint.child_link].parent_joint = static_cast<int>(model.joints_.size());
     model.links_[joint.parent_link].child_joints.push_back(static_cast<int>(model.joints_.size()));

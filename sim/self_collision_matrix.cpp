@@ -115,6 +115,19 @@ SelfCollisionMatrix SelfCollisionMatrix::compute(const RobotModel& model, int sa
   return m;
 }
 
+SelfCollisionMatrix SelfCollisionMatrix::from_pairs(int link_count, std::vector<Pair> pairs) {
+  SelfCollisionMatrix m;
+  m.enabled_.assign(link_count, std::vector<char>(link_count, 0));
+  for (const auto& p : pairs) {
+    if (p.first < 0 || p.second < 0 || p.first >= link_count || p.second >= link_count || p.first == p.second) {
+      throw SimError("self-collision pair of links " + std::to_string(p.first) + " and " + std::to_string(p.second) + " in a robot of " + std::to_string(link_count) + " links");
+    }
+    if (p.reason == Reason::Enabled) m.enabled_[p.first][p.second] = m.enabled_[p.second][p.first] = 1;
+  }
+  m.pairs_ = std::move(pairs);
+  return m;
+}
+
 bool SelfCollisionMatrix::enabled(int first, int second) const {
   // A matrix computed for another robot would otherwise be read out of bounds.
   const int n = static_cast<int>(enabled_.size());

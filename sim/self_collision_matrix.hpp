@@ -22,7 +22,16 @@ class SelfCollisionMatrix {
     Reason reason = Reason::Enabled;
   };
 
+  // Raise it with every change to compute() that can change its answer: cached matrices
+  // (self_collision_cache.hpp) are keyed by it.
+  static constexpr int kAlgorithmVersion = 1;
+
   static SelfCollisionMatrix compute(const RobotModel& model, int samples = 10000, std::uint64_t seed = 1);
+  // A matrix read back from a file (self_collision_cache.hpp); throws SimError when a pair
+  // names a link outside [0, link_count) or a link with itself.
+  static SelfCollisionMatrix from_pairs(int link_count, std::vector<Pair> pairs);
+
+  int link_count() const { return static_cast<int>(enabled_.size()); }
 
   const std::vector<Pair>& pairs() const { return pairs_; }  // every pair of links with geometry
   bool enabled(int first, int second) const;

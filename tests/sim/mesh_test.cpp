@@ -6,17 +6,17 @@
 #include "sim/robot_model.hpp"
 #include "sim/shape.hpp"
 #include "sim_test_util.hpp"
+#include "support/scoped_env.hpp"
 #include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <optional>
 #include <sstream>
 
 using namespace saycan::sim;
+using saycan::test::ScopedEnv;
 using saycan::test::TempDir;
 
 namespace {
@@ -128,28 +128,13 @@ TEST(Mesh, ObjByPackageUriBesideThePackagesUrdfFolder) {
   expect_collides_as_scaled_box(model);
 }
 
-class RosPackagePath {
- public:
-  explicit RosPackagePath(const std::string& value) {
-    if (const char* old = std::getenv("ROS_PACKAGE_PATH")) old_ = old;
-    ::setenv("ROS_PACKAGE_PATH", value.c_str(), 1);
-  }
-  ~RosPackagePath() {
-    if (old_) ::setenv("ROS_PACKAGE_PATH", old_->c_str(), 1);
-    else ::unsetenv("ROS_PACKAGE_PATH");
-  }
-
- private:
-  std::optional<std::string> old_;
-};
-
 TEST(Mesh, StlByPackageUriFoundThroughRosPackagePath) {
   TempDir dir;
   dir.write("workspace/src/other_thing/.keep", "");
   dir.write("workspace/src/cube_description/meshes/cube.stl", ascii_stl_cube());
   // The URDF lives elsewhere, so only ROS_PACKAGE_PATH can lead to the package.
   const auto urdf = dir.write("elsewhere/robot.urdf", one_mesh_robot("package://cube_description/meshes/cube.stl", kScale));
-  RosPackagePath env((dir.path() / "nothing_here").string() + ":" + (dir.path() / "workspace/src").string());
+  ScopedEnv env("ROS_PACKAGE_PATH", (dir.path() / "nothing_here").string() + ":" + (dir.path() / "workspace/src").string());
   const auto model = std::make_shared<const RobotModel>(RobotModel::from_urdf_file(urdf));
   EXPECT_EQ(std::filesystem::path(model->links()[model->link_index("body")].collisions[0].shape.mesh_file),
             dir.path() / "workspace/src/cube_description/meshes/cube.stl");

@@ -1,0 +1,13 @@
+// Where saycan keeps what it can recompute but would rather not (the self-collision matrices of
+// robots): $SAYCAN_CACHE_DIR, else $XDG_CACHE_HOME/saycan, else ~/.cache/saycan. Nothing in it
+// is needed; deleting the folder only costs the time to fill it again.
+#pragma once
+
+#include <filesystem>
+
+namespace saycan::sim {
+
+// Empty when no variable names a folder (no HOME either): the caller then works uncached.
+std::filesystem::path cache_dir();
+
+}  // namespace saycan::sim
