@@ -14,7 +14,6 @@ RobotProfile RobotProfile::load(const std::filesystem::path& file) {
   const JsonReader root(json, file.filename().string());
   root.require_object({"urdf", "arm", "gripper", "poses", "base"});
   RobotProfile p;
-  p.file = file;
   p.urdf = file.parent_path() / root.at("urdf").string();
   const auto arm = root.at("arm");
   arm.require_object({"base_link", "tip_link"});
@@ -41,24 +40,32 @@ RobotProfile RobotProfile::load(const std::filesystem::path& file) {
   return p;
 }
 
+namespace {
+
+// `profile_file` is empty for a profile made in code: its errors then name no file, and its
+// cached matrix is keyed without a profile's bytes.
+Robot make_robot(RobotProfile profile, const std::filesystem::path& profile_file) {
+  Robot r;
+  auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(profile.urdf));
+  r.arm = std::make_shared<KinematicChain>(model, profile.arm_base_link, profile.arm_tip_link);
+  check_profile(profile, profile_file, *model, *r.arm);
+  r.self_collision = std::make_shared<SelfCollisionMatrix>(cached_self_collision_matrix(*model, profile.urdf, profile_file, cache_dir()));
+  r.model = std::move(model);
+  r.profile = std::move(profile);
+  return r;
+}
+
+}  // namespace
+
 Robot Robot::load(const std::filesystem::path& profile_file) {
   try {
-    return from_profile(RobotProfile::load(profile_file));
+    return make_robot(RobotProfile::load(profile_file), profile_file);
   } catch (const SimError& e) {
     throw SimError("robot profile '" + profile_file.string() + "': " + e.what());
   }
 }
 
-Robot Robot::from_profile(RobotProfile profile) {
-  Robot r;
-  auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(profile.urdf));
-  r.arm = std::make_shared<KinematicChain>(model, profile.arm_base_link, profile.arm_tip_link);
-  check_profile(profile, *model, *r.arm);
-  r.self_collision = std::make_shared<SelfCollisionMatrix>(cached_self_collision_matrix(*model, profile.urdf, profile.file, cache_dir()));
-  r.model = std::move(model);
-  r.profile = std::move(profile);
-  return r;
-}
+Robot Robot::from_profile(RobotProfile profile) { return make_robot(std::move(profile), {}); }
 
 const Eigen::VectorXd& Robot::arm_pose(const std::string& name) const {
   auto it = profile.arm_poses.find(name);

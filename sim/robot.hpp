@@ -16,7 +16,6 @@
 namespace saycan::sim {
 
 struct RobotProfile {
-  std::filesystem::path file;  // the profile it was read from; empty for one made in code
   std::filesystem::path urdf;
   std::string arm_base_link;
   std::string arm_tip_link;

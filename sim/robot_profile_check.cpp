@@ -28,8 +28,8 @@ std::string names(const RobotModel& model, const std::vector<int>& joints) {
 
 class Checker {
  public:
-  Checker(const RobotProfile& profile, const RobotModel& model, const KinematicChain& arm)
-      : profile_(profile), model_(model), arm_(arm), file_(profile.file.filename().string()), urdf_(profile.urdf.filename().string()) {}
+  Checker(const RobotProfile& profile, const std::filesystem::path& file, const RobotModel& model, const KinematicChain& arm)
+      : profile_(profile), model_(model), arm_(arm), file_(file.filename().string()), urdf_(profile.urdf.filename().string()) {}
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw SimError((file_.empty() ? "" : file_ + ": ") + key + ": " + what);
@@ -115,8 +115,8 @@ class Checker {
 
 }  // namespace
 
-void check_profile(const RobotProfile& profile, const RobotModel& model, const KinematicChain& arm) {
-  const Checker check(profile, model, arm);
+void check_profile(const RobotProfile& profile, const std::filesystem::path& profile_file, const RobotModel& model, const KinematicChain& arm) {
+  const Checker check(profile, profile_file, model, arm);
   check.gripper_link();
   check.finger_joint();
   check.poses();

@@ -14,7 +14,7 @@ namespace {
 
 constexpr std::string_view kMagic = "SAYCANSC";
 constexpr std::uint32_t kFormatVersion = 1;
-// Those of SelfCollisionMatrix::compute's defaults that every robot loads with.
+// The sampling every robot is loaded with (compute()'s defaults); both are in the digest.
 constexpr int kSamples = 10000;
 constexpr std::uint64_t kSeed = 1;
 // magic, format version, digest, link count, pair count; then 9 bytes a pair; then the checksum.

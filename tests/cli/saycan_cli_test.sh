@@ -40,6 +40,14 @@ echo '{"floor": ' >"$work/broken.json"
 expect 1 "broken.json' is not valid JSON" -- motion-demo --scene "$work/broken.json"
 expect 0 '"ok": true' -- motion-demo --json --object "coke can"
 expect 0 "pre-grasp 10.0 cm above the lime" -- motion-demo --object lime
+# A profile mistake stops the start with the key, the value and what is allowed.
+robot_dir="$(dirname "$0")/../../models/robot"
+cp "$robot_dir/saycan_robot.urdf" "$work/"
+sed 's/"left_finger_joint"/"elbow_joint"/' "$robot_dir/saycan_robot.json" >"$work/elbow.json"
+expect 1 "elbow.json: gripper.finger_joint: 'elbow_joint' is a joint of the arm; expected a moving joint below gripper.link" -- motion-demo --robot "$work/elbow.json"
+# A cache folder that cannot be made costs only the time.
+touch "$work/blocker"
+SAYCAN_CACHE_DIR="$work/blocker/saycan" expect 0 "pre-grasp 10.0 cm above the lime" -- motion-demo --object lime
 expect 0 '"checks_per_second"' -- bench motion --json --quiet --queries 3
 
 # --min KEY=VALUE: every benchmark command holds its figures to floors, exit 1 when one is short.

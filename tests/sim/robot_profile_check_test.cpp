@@ -9,24 +9,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <functional>
 #include <initializer_list>
-#include <sstream>
 #include <string>
 
 using namespace saycan::sim;
 using saycan::test::ScopedEnv;
+using saycan::test::read_text;
 using saycan::test::TempDir;
 
 namespace {
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 const std::filesystem::path kShipped = SAYCAN_MODELS_DIR "/robot";
 

@@ -11,24 +11,17 @@
 #include <sys/stat.h>
 
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 using namespace saycan::sim;
 using saycan::test::ScopedEnv;
+using saycan::test::read_text;
 using saycan::test::TempDir;
 
 namespace {
 
 const std::filesystem::path kShipped = SAYCAN_MODELS_DIR "/robot";
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 void write_text(const std::filesystem::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
 
