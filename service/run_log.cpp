@@ -1,9 +1,9 @@
 #include "service/run_log.hpp"
 
-#include "affordance/binary_io.hpp"
 #include "planner/instruction.hpp"
 #include "planner/run_json.hpp"
 #include "service/host_name.hpp"
+#include "sim/binary_io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -39,7 +39,7 @@ std::string now_utc() {
 }
 
 std::string digest(std::string_view text) {
-  const auto h = affordance::fnv1a64({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
+  const auto h = sim::fnv1a64({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;

@@ -3,6 +3,7 @@
 // shipped one with one thing changed, written beside a copy of the shipped URDF.
 #include "sim/error.hpp"
 #include "sim/robot.hpp"
+#include "support/file_text.hpp"
 #include "support/scoped_env.hpp"
 #include "support/temp_dir.hpp"
 
@@ -15,7 +16,7 @@
 
 using namespace saycan::sim;
 using saycan::test::ScopedEnv;
-using saycan::test::read_text;
+using saycan::test::file_text;
 using saycan::test::TempDir;
 
 namespace {
@@ -28,9 +29,9 @@ class RobotProfileCheck : public ::testing::Test {
   // `edit_urdf`, into the temporary folder; returns the profile's path.
   std::filesystem::path write_robot(const std::function<void(nlohmann::json&)>& edit,
                                     const std::function<void(std::string&)>& edit_urdf = {}) {
-    auto profile = nlohmann::json::parse(read_text(kShipped / "saycan_robot.json"));
+    auto profile = nlohmann::json::parse(file_text(kShipped / "saycan_robot.json"));
     edit(profile);
-    std::string urdf = read_text(kShipped / "saycan_robot.urdf");
+    std::string urdf = file_text(kShipped / "saycan_robot.urdf");
     if (edit_urdf) edit_urdf(urdf);
     dir_.write("saycan_robot.urdf", urdf);
     return dir_.write("saycan_robot.json", profile.dump(2));

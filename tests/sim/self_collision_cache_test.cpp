@@ -4,6 +4,7 @@
 #include "sim/cache_dir.hpp"
 #include "sim/robot.hpp"
 #include "sim/self_collision_matrix.hpp"
+#include "support/file_text.hpp"
 #include "support/scoped_env.hpp"
 #include "support/temp_dir.hpp"
 
@@ -16,7 +17,7 @@
 
 using namespace saycan::sim;
 using saycan::test::ScopedEnv;
-using saycan::test::read_text;
+using saycan::test::file_text;
 using saycan::test::TempDir;
 
 namespace {
@@ -53,8 +54,8 @@ void expect_same(const SelfCollisionMatrix& a, const SelfCollisionMatrix& b) {
 class SelfCollisionCache : public ::testing::Test {
  protected:
   SelfCollisionCache() {
-    dir_.write("robot/saycan_robot.urdf", read_text(kShipped / "saycan_robot.urdf"));
-    profile_ = dir_.write("robot/saycan_robot.json", read_text(kShipped / "saycan_robot.json"));
+    dir_.write("robot/saycan_robot.urdf", file_text(kShipped / "saycan_robot.urdf"));
+    profile_ = dir_.write("robot/saycan_robot.json", file_text(kShipped / "saycan_robot.json"));
   }
 
   // What sampling gives, without any cache.
@@ -78,12 +79,12 @@ TEST_F(SelfCollisionCache, TheSecondLoadReadsTheMatrixTheFirstWrote) {
   ASSERT_EQ(files.size(), 1u);
   EXPECT_EQ(files[0].extension(), ".bin");
   const ino_t written = inode(files[0]);
-  const std::string bytes = read_text(files[0]);
+  const std::string bytes = file_text(files[0]);
 
   const Robot second = Robot::load(profile_);
   // Not written again: the same file, byte for byte (a rewrite renames a new file over it).
   EXPECT_EQ(inode(files[0]), written);
-  EXPECT_EQ(read_text(files[0]), bytes);
+  EXPECT_EQ(file_text(files[0]), bytes);
   EXPECT_EQ(files_in(cache_).size(), 1u);
   expect_same(*second.self_collision, *first.self_collision);
   expect_same(*second.self_collision, sampled());
@@ -91,11 +92,11 @@ TEST_F(SelfCollisionCache, TheSecondLoadReadsTheMatrixTheFirstWrote) {
 
 TEST_F(SelfCollisionCache, AChangedProfileOrUrdfIsADifferentEntry) {
   Robot::load(profile_);
-  write_text(profile_, read_text(profile_) + "\n");
+  write_text(profile_, file_text(profile_) + "\n");
   Robot::load(profile_);
   EXPECT_EQ(files_in(cache_).size(), 2u);
   const auto urdf = dir_ / "robot" / "saycan_robot.urdf";
-  write_text(urdf, read_text(urdf) + "\n<!-- edited -->\n");
+  write_text(urdf, file_text(urdf) + "\n<!-- edited -->\n");
   Robot::load(profile_);
   EXPECT_EQ(files_in(cache_).size(), 3u);
 }
@@ -104,15 +105,15 @@ TEST_F(SelfCollisionCache, ACorruptFileIsIgnoredAndReplaced) {
   Robot::load(profile_);
   const auto files = files_in(cache_);
   ASSERT_EQ(files.size(), 1u);
-  const std::string good = read_text(files[0]);
+  const std::string good = file_text(files[0]);
   ASSERT_GT(good.size(), 40u);
 
   // Another robot's file, whole and valid, under this one's name: its digest gives it away.
-  dir_.write("other/saycan_robot.urdf", read_text(kShipped / "saycan_robot.urdf"));
-  Robot::load(dir_.write("other/saycan_robot.json", read_text(profile_) + " "));
+  dir_.write("other/saycan_robot.urdf", file_text(kShipped / "saycan_robot.urdf"));
+  Robot::load(dir_.write("other/saycan_robot.json", file_text(profile_) + " "));
   std::string foreign;
   for (const auto& f : files_in(cache_))
-    if (f != files[0]) foreign = read_text(f);
+    if (f != files[0]) foreign = file_text(f);
   ASSERT_EQ(foreign.size(), good.size());
 
   std::string flipped = good;
@@ -123,7 +124,7 @@ TEST_F(SelfCollisionCache, ACorruptFileIsIgnoredAndReplaced) {
     write_text(files[0], bad);
     const Robot robot = Robot::load(profile_);
     expect_same(*robot.self_collision, sampled());
-    EXPECT_EQ(read_text(files[0]), good);
+    EXPECT_EQ(file_text(files[0]), good);
   }
 }
 

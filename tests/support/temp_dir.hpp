@@ -7,7 +7,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <system_error>
 
@@ -45,14 +44,5 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
-
-// A whole file's bytes (empty when it cannot be read), to copy a shipped file into a TempDir
-// with a change, or to compare a file before and after.
-inline std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 }  // namespace saycan::test
