@@ -8,9 +8,13 @@ add_library(saycan_sim
   ik_solver.cpp
   robot_bodies.cpp
   self_collision_matrix.cpp
+  cache_dir.cpp
+  self_collision_cache.cpp
   collision_world.cpp
   json_reader.cpp
   regular_file.cpp
+  binary_io.cpp
+  robot_profile_check.cpp
   robot.cpp
   scene.cpp
   rectangle_overlap.cpp

@@ -1,6 +1,9 @@
 #include "sim/robot.hpp"
 
+#include "sim/cache_dir.hpp"
 #include "sim/json_reader.hpp"
+#include "sim/robot_profile_check.hpp"
+#include "sim/self_collision_cache.hpp"
 
 #include <cstdlib>
 
@@ -37,30 +40,32 @@ RobotProfile RobotProfile::load(const std::filesystem::path& file) {
   return p;
 }
 
+namespace {
+
+// `profile_file` is empty for a profile made in code: its errors then name no file, and its
+// cached matrix is keyed without a profile's bytes.
+Robot make_robot(RobotProfile profile, const std::filesystem::path& profile_file) {
+  Robot r;
+  auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(profile.urdf));
+  r.arm = std::make_shared<KinematicChain>(model, profile.arm_base_link, profile.arm_tip_link);
+  check_profile(profile, profile_file, *model, *r.arm);
+  r.self_collision = std::make_shared<SelfCollisionMatrix>(cached_self_collision_matrix(*model, profile.urdf, profile_file, cache_dir()));
+  r.model = std::move(model);
+  r.profile = std::move(profile);
+  return r;
+}
+
+}  // namespace
+
 Robot Robot::load(const std::filesystem::path& profile_file) {
   try {
-    return from_profile(RobotProfile::load(profile_file));
+    return make_robot(RobotProfile::load(profile_file), profile_file);
   } catch (const SimError& e) {
     throw SimError("robot profile '" + profile_file.string() + "': " + e.what());
   }
 }
 
-Robot Robot::from_profile(RobotProfile profile) {
-  Robot r;
-  auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(profile.urdf));
-  r.arm = std::make_shared<KinematicChain>(model, profile.arm_base_link, profile.arm_tip_link);
-  model->link_index(profile.gripper_link);
-  model->joint_index(profile.finger_joint);
-  for (const auto& [name, q] : profile.arm_poses) {
-    if (q.size() != r.arm->dof()) {
-      throw SimError("arm pose '" + name + "' has " + std::to_string(q.size()) + " values for an arm of " + std::to_string(r.arm->dof()) + " joints");
-    }
-  }
-  r.self_collision = std::make_shared<SelfCollisionMatrix>(SelfCollisionMatrix::compute(*model));
-  r.model = std::move(model);
-  r.profile = std::move(profile);
-  return r;
-}
+Robot Robot::from_profile(RobotProfile profile) { return make_robot(std::move(profile), {}); }
 
 const Eigen::VectorXd& Robot::arm_pose(const std::string& name) const {
   auto it = profile.arm_poses.find(name);

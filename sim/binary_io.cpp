@@ -1,4 +1,4 @@
-#include "affordance/binary_io.hpp"
+#include "sim/binary_io.hpp"
 
 #include "sim/regular_file.hpp"
 
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace saycan::affordance {
+namespace saycan::sim {
 
 namespace {
 
@@ -85,4 +85,4 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
   if (dir_fd.get() >= 0) ::fsync(dir_fd.get());
 }
 
-}  // namespace saycan::affordance
+}  // namespace saycan::sim
