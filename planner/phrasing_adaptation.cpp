@@ -41,7 +41,6 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
 
   // Tokens the model already says: those of the built-in skills and of the dialogue's frame.
   std::set<lm::Token> known;
-  std::vector<Example> examples;
   for (const auto& entry : registry.entries()) {
     const std::string& text = entry.skill->text();
     if (entry.origin != "built-in" || phrased.count(text)) continue;
@@ -63,6 +62,7 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   // answered by the oracle's plan for doing the skill from there; the built-in skills and the
   // worked dialogues after one state each, weighted to balance the two.
   const Oracle oracle(registry);
+  std::vector<Example> examples;
   std::size_t next_state = 0;
   const auto planned = [&](const std::string& request, const std::string& skill, std::size_t wanted, std::vector<Example>& out) {
     const std::size_t before = out.size();

@@ -8,9 +8,7 @@
 #include "planner/phrasing_adaptation.hpp"
 #include "service/cli.hpp"
 #include "service/planner_loading.hpp"
-#include "service/plugin_vetting.hpp"
 #include "service/world_loading.hpp"
-#include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
 #include "skills/skill_phrasings.hpp"
 #include "sim/kitchen.hpp"
@@ -84,6 +82,10 @@ nlohmann::json learn_value(const Args& args, const std::string& text, const sim:
           {"success_rate", successes / static_cast<double>(samples.size())}, {"out", out}};
 }
 
+bool has_phrasings(const std::vector<skills::SkillPhrasings>& phrasings, const std::string& skill) {
+  return std::any_of(phrasings.begin(), phrasings.end(), [&](const auto& p) { return p.skill == skill; });
+}
+
 // The language side: the words of every phrased skill of the plugin directory (and of this one,
 // and of those learned before), fitted together for each model and written beside the plugins.
 nlohmann::json learn_words(const Args& args, const std::string& text, const std::filesystem::path& dir, const sim::Robot& robot,
@@ -92,10 +94,7 @@ nlohmann::json learn_words(const Args& args, const std::string& text, const std:
   for (const auto& file : skills::plugin_files(dir, ".phrasings")) {
     for (auto& p : skills::load_phrasings(file, registry)) phrasings.push_back(std::move(p));
   }
-  auto phrased = [&](const std::string& skill) {
-    return std::any_of(phrasings.begin(), phrasings.end(), [&](const auto& p) { return p.skill == skill; });
-  };
-  if (!phrased(text)) phrasings.push_back({text, {}});
+  if (!has_phrasings(phrasings, text)) phrasings.push_back({text, {}});
   sim::Kitchen kitchen(robot, scene);
   const auto states = planner::varied_states(kitchen.symbolic(), scene, 240, 1);
   nlohmann::json out = nlohmann::json::array();
@@ -107,8 +106,7 @@ nlohmann::json learn_words(const Args& args, const std::string& text, const std:
       // Skills learned before keep their words while they are still registered.
       try {
         for (const auto& skill : planner::load_words(file, model).skills) {
-          const bool listed = std::any_of(these.begin(), these.end(), [&](const auto& p) { return p.skill == skill; });
-          if (!listed && registry.find(skill)) these.push_back({skill, {}});
+          if (!has_phrasings(these, skill) && registry.find(skill)) these.push_back({skill, {}});
         }
       } catch (const planner::WordsFileError& e) {
         std::cerr << "saycan learn-skill: replacing " << e.what() << "\n";
@@ -132,12 +130,8 @@ int run(const std::vector<std::string>& words) {
   const std::string text = args.positional().front();
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
-  skills::SkillRegistry registry;
-  skills::register_builtin_skills(registry, scene);
+  const auto registry = load_skills(args, scene, "learn-skill");
   const auto dir = args.value("plugins");
-  if (dir) {
-    for (const auto& s : skills::load_plugin_directory(*dir, registry, scene, child_process_vetter(args)).skipped) std::cerr << "saycan learn-skill: skipped " << s.error << "\n";
-  }
   registry.at(text);  // an unknown skill is refused before any work
   nlohmann::json result = {{"skill", text}};
   if (!args.flag("words-only")) result["value"] = learn_value(args, text, robot, scene, registry);
