@@ -146,8 +146,10 @@ Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vect
   auto pool = std::make_shared<SamplerPool>();
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   {
-    // OMPL seeds every RNG from one process-wide generator at construction; reseeding it and
-    // making every RNG this query will use while holding the lock makes the query repeatable.
+    // OMPL seeds every RNG from one process-wide generator at construction, the planner's
+    // nearest-neighbour structures' included, which its setup() makes. Reseeding it and making
+    // every RNG this query will use while holding the lock makes the query repeatable, however
+    // many threads plan at once.
     std::lock_guard lock(seeding_mutex());
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // failures are reported as results
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed % 1000000000ULL) + 1U);
@@ -155,31 +157,31 @@ Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vect
     for (int i = 0; i < 4; ++i) pool->samplers.push_back(problem.space->allocDefaultStateSampler());
     planner = make_planner(options.planner, si);
     simplifier = std::make_unique<og::PathSimplifier>(si);
-  }
-  problem.space->setStateSamplerAllocator([pool](const ob::StateSpace* space) {
-    std::lock_guard lock(pool->mutex);
-    if (pool->samplers.empty()) return space->allocDefaultStateSampler();
-    auto s = pool->samplers.front();
-    pool->samplers.pop_front();
-    return s;
-  });
+    problem.space->setStateSamplerAllocator([pool](const ob::StateSpace* space) {
+      std::lock_guard lock(pool->mutex);
+      if (pool->samplers.empty()) return space->allocDefaultStateSampler();
+      auto s = pool->samplers.front();
+      pool->samplers.pop_front();
+      return s;
+    });
 
-  ob::ScopedState<> start_state(problem.space);
-  start_state = start;
-  pdef->addStartState(start_state);
-  auto goal = std::make_shared<ob::GoalStates>(si);
-  for (const auto& g : goals) {
-    ob::ScopedState<> s(problem.space);
-    s = g;
-    goal->addState(s);
+    ob::ScopedState<> start_state(problem.space);
+    start_state = start;
+    pdef->addStartState(start_state);
+    auto goal = std::make_shared<ob::GoalStates>(si);
+    for (const auto& g : goals) {
+      ob::ScopedState<> s(problem.space);
+      s = g;
+      goal->addState(s);
+    }
+    pdef->setGoal(goal);
+    // Optimising planners stop at their first solution; the simplifier shortens it after.
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+    pdef->setOptimizationObjective(objective);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
   }
-  pdef->setGoal(goal);
-  // Optimising planners stop at their first solution; the simplifier shortens it after.
-  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-  objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
-  pdef->setOptimizationObjective(objective);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
 
   const double budget = options.time_limit * kInstrumentedSlowdown;
   const auto status = planner->solve(ob::timedPlannerTerminationCondition(budget));

@@ -13,6 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <thread>
+
 using namespace saycan::sim;
 using saycan::test::shipped_robot;
 using saycan::test::shipped_scene;
@@ -132,6 +135,34 @@ TEST_F(ArmPlannerTest, SameSeedSamePath) {
   ASSERT_GT(a.waypoints.size(), 2u);
   ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
   for (std::size_t i = 0; i < a.waypoints.size(); ++i) EXPECT_EQ(a.waypoints[i], b.waypoints[i]) << "waypoint " << i;
+}
+
+// The rollout workers plan in parallel: a query's path must not depend on what other threads
+// plan meanwhile (OMPL seeds its RNGs from one process-wide generator).
+TEST_F(ArmPlannerTest, SameSeedSamePathWhileOtherThreadsPlan) {
+  const Eigen::VectorXd goal = goal_behind_block();
+  ASSERT_GT(goal.size(), 0);
+  MotionOptions options;
+  options.seed = 42;
+  const auto alone = ArmPlanner(sim_->world(), *shipped_robot().arm).plan_to_joints(start_, goal, options);
+  ASSERT_TRUE(alone.ok()) << alone.reason;
+  std::vector<SimulatedRobot> kitchens(4, *sim_);  // the block included; one world per thread
+  std::atomic<int> differing{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      ArmPlanner planner(kitchens[static_cast<std::size_t>(t)].world(), *shipped_robot().arm);
+      for (int k = 0; k < 60; ++k) {
+        MotionOptions other = options;
+        other.seed = 100 + static_cast<std::uint64_t>(t * 10 + k);
+        planner.plan_to_joints(start_, goal, other);
+        const auto again = planner.plan_to_joints(start_, goal, options);
+        if (again.waypoints != alone.waypoints) ++differing;
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(differing.load(), 0) << "of 240 plans with the same seed";
 }
 
 TEST_F(ArmPlannerTest, StartInCollisionNamesThePair) {
