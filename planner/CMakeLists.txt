@@ -9,6 +9,7 @@ add_library(saycan_planner
   oracle.cpp
   mode.cpp
   instruction.cpp
+  spelling.cpp
   prompt.cpp
   failure_memory.cpp
   score_table.cpp

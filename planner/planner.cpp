@@ -15,6 +15,12 @@ std::vector<std::string> texts_of(const skills::SkillRegistry& registry) {
   return out;
 }
 
+// The texts whose words are the kitchen's: the skills' and the worked dialogues'.
+std::vector<std::string> kitchen_texts(std::vector<std::string> skills) {
+  skills.push_back(few_shot_header());
+  return skills;
+}
+
 // The skills chosen `max_repeats` times in a row up to now may not be chosen again.
 std::vector<bool> excluded_after(const std::vector<StepRecord>& steps, const std::vector<std::string>& skills, int max_repeats) {
   std::vector<bool> out(skills.size(), false);
@@ -52,6 +58,7 @@ Planner::Planner(std::span<const lm::LanguageModel> lms, const affordance::Affor
       options_(options),
       skills_(texts_of(registry)),
       relevance_(lms, skills_, options.likelihood),
+      spelling_(lms.front().tokenizer().vocabulary(), kitchen_texts(skills_)),
       affordance_(affordance) {
   if (options_.step_limit < 1) throw std::invalid_argument("the step limit must be at least 1, not " + std::to_string(options_.step_limit));
 }
@@ -60,6 +67,7 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
                        const std::atomic<bool>* cancel) {
   RunResult result;
   result.instruction = checked_instruction(instruction);
+  if (options_.spelling) result.instruction = spelling_.correct(result.instruction, &result.corrections);
   result.mode = options_.mode;
   result.start = kitchen.sim().state().base;
   result.end = RunEnd::step_limit;

@@ -11,6 +11,7 @@
 #include "lm/language_model.hpp"
 #include "planner/instruction.hpp"
 #include "planner/relevance.hpp"
+#include "planner/spelling.hpp"
 #include "planner/run_result.hpp"
 #include "skills/skill_registry.hpp"
 
@@ -28,6 +29,7 @@ struct PlannerOptions {
   double floor = 1e-4;     // the best combined score must be above it, or the run is infeasible
   SkillLikelihood likelihood = SkillLikelihood::among_skills;
   bool scene_line = true;  // the prompt states where the robot is, what it holds, the drawer
+  bool spelling = true;    // typing errors are mended before the model reads the request (spelling.hpp)
 };
 
 class Planner {
@@ -49,6 +51,7 @@ class Planner {
   PlannerOptions options_;
   std::vector<std::string> skills_;  // the registry's texts, in its order
   RelevanceScorer relevance_;
+  SpellingCorrector spelling_;
   affordance::AffordanceScorer affordance_;  // a copy: scoring reuses its buffers
 };
 

@@ -23,7 +23,10 @@ nlohmann::json to_json(const StepRecord& step) {
 nlohmann::json to_json(const RunResult& run) {
   nlohmann::json steps = nlohmann::json::array();
   for (const auto& step : run.steps) steps.push_back(to_json(step));
+  nlohmann::json corrections = nlohmann::json::array();
+  for (const auto& c : run.corrections) corrections.push_back({{"typed", c.typed}, {"read", c.read}});
   return {{"instruction", run.instruction},
+          {"corrections", std::move(corrections)},
           {"mode", mode_name(run.mode)},
           {"steps", std::move(steps)},
           {"done", run.end == RunEnd::done},

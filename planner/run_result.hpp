@@ -4,6 +4,7 @@
 
 #include "planner/mode.hpp"
 #include "planner/score_table.hpp"
+#include "planner/spelling.hpp"
 #include "sim/robot_state.hpp"
 #include "sim/symbolic_state.hpp"
 
@@ -29,7 +30,8 @@ enum class RunEnd { done, step_limit, canceled, infeasible, refused };
 std::string end_name(RunEnd end);
 
 struct RunResult {
-  std::string instruction;  // as the prompt wrote it
+  std::string instruction;  // as the prompt wrote it, typing errors mended
+  std::vector<Correction> corrections;  // the words mended, as typed and as read
   Mode mode = Mode::saycan;
   std::vector<StepRecord> steps;
   RunEnd end = RunEnd::done;

@@ -77,6 +77,7 @@ planner::PlannerOptions planner_options(const Args& args) {
   options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, planner::kMaxStepLimit));
   options.likelihood = skill_likelihood(args);
   options.scene_line = !args.flag("no-scene");
+  options.spelling = !args.flag("as-typed");
   return options;
 }
 

@@ -17,7 +17,7 @@
 namespace saycan::cli {
 
 inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "plugins", "mode", "step-limit"};
-inline const std::set<std::string> kPlannerFlags = {"length-normalised", "text-likelihood", "no-scene"};
+inline const std::set<std::string> kPlannerFlags = {"length-normalised", "text-likelihood", "no-scene", "as-typed"};
 // How skills' texts are scored (planner/relevance.hpp), for every command that plans.
 #define SAYCAN_LIKELIHOOD_OPTIONS_HELP                                                                  \
   "  --text-likelihood    rank skills by their texts' log-probability over the whole vocabulary\n"    \
@@ -35,7 +35,9 @@ inline constexpr const char* kPlannerOptionsHelp =
     "  --step-limit N       steps at most before giving up, 1 to 100 (default 16)\n"
     SAYCAN_LIKELIHOOD_OPTIONS_HELP
     "  --no-scene           leave the Scene line out of the prompt: the model is not told where the robot\n"
-    "                       is, what it holds or the drawer, as in SayCan; only the affordance knows\n";
+    "                       is, what it holds or the drawer, as in SayCan; only the affordance knows\n"
+    "  --as-typed           give the model the request as typed: no typing errors mended (\"brign me a\n"
+    "                       pepsy\" is otherwise read as \"bring me a pepsi\")\n";
 
 // The built-in skills and those of --plugins DIR (a file that cannot be loaded is skipped
 // with its reason on stderr).
