@@ -29,7 +29,7 @@ struct PlannerOptions {
   double floor = 1e-4;     // the best combined score must be above it, or the run is infeasible
   SkillLikelihood likelihood = SkillLikelihood::among_skills;
   bool scene_line = true;  // the prompt states where the robot is, what it holds, the drawer
-  bool spelling = true;    // typing errors are mended before the model reads the request (spelling.hpp)
+  bool spelling = true;    // the request is read in lower case, typing errors mended (spelling.hpp)
 };
 
 class Planner {

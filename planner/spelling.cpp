@@ -36,17 +36,6 @@ void add_by_length(std::vector<std::vector<std::string>>& buckets, std::string w
   buckets[length].push_back(std::move(word));
 }
 
-// `typed` with the letter case of how it was typed: all capitals, a capital first, or as read.
-std::string with_case_of(std::string_view typed, std::string read) {
-  const bool all_upper = std::all_of(typed.begin(), typed.end(), [](char c) { return std::isupper(static_cast<unsigned char>(c)); });
-  if (all_upper) {
-    for (auto& c : read) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  } else if (std::isupper(static_cast<unsigned char>(typed.front()))) {
-    read.front() = static_cast<char>(std::toupper(static_cast<unsigned char>(read.front())));
-  }
-  return read;
-}
-
 }  // namespace
 
 int edit_distance(std::string_view a, std::string_view b, int limit) {
@@ -139,16 +128,16 @@ std::string SpellingCorrector::correct(std::string_view text, std::vector<Correc
     }
     std::size_t j = i;
     while (j < text.size() && is_letter(text[j])) ++j;
-    const auto typed = text.substr(i, j - i);
+    const auto typed = lower(text.substr(i, j - i));
     // A word run into bytes past ASCII ("café") is not an English word to mend.
     const bool whole = j == text.size() || static_cast<unsigned char>(text[j]) < 0x80;
     const bool starts = i == 0 || static_cast<unsigned char>(text[i - 1]) < 0x80;
-    const std::string read = whole && starts ? read_as(lower(typed)) : std::string();
+    const std::string read = whole && starts ? read_as(typed) : std::string();
     if (read.empty()) {
       out += typed;
     } else {
-      out += with_case_of(typed, read);
-      if (corrections != nullptr) corrections->push_back({std::string(typed), with_case_of(typed, read)});
+      out += read;
+      if (corrections != nullptr) corrections->push_back({typed, read});
     }
     i = j;
   }

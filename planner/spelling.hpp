@@ -33,8 +33,9 @@ class SpellingCorrector {
   // `kitchen_texts`: the texts whose words are the kitchen's (skills, worked dialogues).
   SpellingCorrector(const lm::Vocabulary& vocabulary, std::span<const std::string> kitchen_texts);
 
-  // The text with its mistyped words mended (case kept as typed: "Pepsy" -> "Pepsi"), and
-  // what was mended, in order, in `corrections` when given.
+  // The text in lower case, as the model was trained to read requests ("Bring me the Coke"
+  // failed where "bring me the coke" did not), with its mistyped words mended, and what was
+  // mended, in order, in `corrections` when given.
   std::string correct(std::string_view text, std::vector<Correction>* corrections = nullptr) const;
 
   // The word `typed` (lower case ASCII letters) is read as, or empty when it stays.

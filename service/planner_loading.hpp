@@ -36,8 +36,8 @@ inline constexpr const char* kPlannerOptionsHelp =
     SAYCAN_LIKELIHOOD_OPTIONS_HELP
     "  --no-scene           leave the Scene line out of the prompt: the model is not told where the robot\n"
     "                       is, what it holds or the drawer, as in SayCan; only the affordance knows\n"
-    "  --as-typed           give the model the request as typed: no typing errors mended (\"brign me a\n"
-    "                       pepsy\" is otherwise read as \"bring me a pepsi\")\n";
+    "  --as-typed           give the model the request as typed: not in lower case, no typing errors\n"
+    "                       mended (\"Bring me a pepsy\" is otherwise read as \"bring me a pepsi\")\n";
 
 // The built-in skills and those of --plugins DIR (a file that cannot be loaded is skipped
 // with its reason on stderr).

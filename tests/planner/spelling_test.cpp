@@ -82,10 +82,10 @@ TEST(SpellingCorrector, OffersOnlyTheKitchensWords) {
   EXPECT_EQ(spelling.read_as("zzzzzz"), "");
 }
 
-TEST(SpellingCorrector, KeepsTheCaseAsTypedAndLeavesWordsRunIntoOtherScripts) {
+TEST(SpellingCorrector, ReadsLowerCaseAndLeavesWordsRunIntoOtherScripts) {
   const SpellingCorrector spelling(vocabulary_of({}), kKitchen);
-  EXPECT_EQ(spelling.correct("Pepsy PEPSY pepsy"), "Pepsi PEPSI pepsi");
-  EXPECT_EQ(spelling.correct("pepsy\xC3\xA9 \xC3\xA9pepsy 42pepsy"), "pepsy\xC3\xA9 \xC3\xA9pepsy 42pepsi");
+  EXPECT_EQ(spelling.correct("Pepsy PEPSY, I said: the Coke"), "pepsi pepsi, i said: the coke");
+  EXPECT_EQ(spelling.correct("pepsy\xC3\xA9 \xC3\xA9pepsy 42pepsy \xC3\x89"), "pepsy\xC3\xA9 \xC3\xA9pepsy 42pepsi \xC3\x89");
   EXPECT_EQ(spelling.correct(""), "");
 }
 
