@@ -65,6 +65,20 @@ TEST(Service, AnInstructionRunsToOneFinalStatusWithAScoreTablePerStep) {
   }
 }
 
+// A client learns from the final status how the service read a mistyped request.
+TEST(Service, TheFinalStatusSaysHowAMistypedRequestWasRead) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("mistyped");
+  auto service = serve(89, robot);
+  Recorder r(89);
+  ASSERT_TRUE(r.find(robot));
+  const auto id = r.send(robot, "bring me the jalepeno chps");
+  const auto final = r.wait_final(id);
+  EXPECT_EQ(final.instruction, "bring me the jalepeno chps");
+  EXPECT_NE(final.message.find("read as \"bring me the jalapeno chips\" (jalepeno -> jalapeno, chps -> chips)"), std::string::npos)
+      << final.message;
+}
+
 TEST(Service, CancelStopsARunningRequestBetweenStepsAndAWaitingOneAtOnce) {
   SAYCAN_REQUIRE_MODEL();
   const auto robot = robot_id("cancel");
