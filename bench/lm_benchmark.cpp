@@ -1,7 +1,7 @@
 #include "bench/lm_benchmark.hpp"
 
-#include "bench/motion_benchmark.hpp"
 #include "bench/resident_memory.hpp"
+#include "bench/statistics.hpp"
 #include "bench/subprocess.hpp"
 #include "lm/session.hpp"
 #include "planner/prompt.hpp"

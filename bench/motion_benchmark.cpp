@@ -1,5 +1,6 @@
 #include "bench/motion_benchmark.hpp"
 
+#include "bench/statistics.hpp"
 #include "sim/arm_planner.hpp"
 #include "sim/base_planner.hpp"
 #include "sim/grasp_pose.hpp"
@@ -18,17 +19,6 @@ constexpr double kPregraspStandoff = 0.10;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
-
-double median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double rank = p * static_cast<double>(values.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(rank));
-  const auto hi = std::min(values.size() - 1, lo + 1);
-  return values[lo] + (rank - static_cast<double>(lo)) * (values[hi] - values[lo]);
-}
 
 MotionBenchmarkResult run_motion_benchmark(const sim::Robot& robot, const sim::Scene& scene,
                                            const MotionBenchmarkOptions& options, const Progress& progress) {

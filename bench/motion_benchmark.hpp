@@ -39,7 +39,4 @@ using Progress = std::function<void(const std::string&)>;
 MotionBenchmarkResult run_motion_benchmark(const sim::Robot& robot, const sim::Scene& scene,
                                            const MotionBenchmarkOptions& options, const Progress& progress);
 
-double median(std::vector<double> values);
-double percentile(std::vector<double> values, double p);
-
 }  // namespace saycan::bench

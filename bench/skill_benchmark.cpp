@@ -1,6 +1,6 @@
 #include "bench/skill_benchmark.hpp"
 
-#include "bench/motion_benchmark.hpp"
+#include "bench/statistics.hpp"
 #include "skills/skill_sampler.hpp"
 
 #include <atomic>

@@ -1,5 +1,5 @@
 // saycan bench service: a service under concurrent clients, over real DDS.
-#include "bench/motion_benchmark.hpp"
+#include "bench/statistics.hpp"
 #include "planner/step_limit.hpp"
 #include "service/cli.hpp"
 #include "service/figure_floors.hpp"

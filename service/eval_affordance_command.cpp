@@ -4,7 +4,7 @@
 #include "affordance/metrics.hpp"
 #include "affordance/model_file.hpp"
 #include "affordance/rollout_collector.hpp"
-#include "bench/motion_benchmark.hpp"
+#include "bench/statistics.hpp"
 #include "service/cli.hpp"
 #include "service/figure_floors.hpp"
 #include "service/world_loading.hpp"

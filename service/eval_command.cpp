@@ -1,6 +1,6 @@
 // saycan eval: the planner over an instruction benchmark, plan and execution success per family,
 // and per class for the lines that have one.
-#include "bench/motion_benchmark.hpp"
+#include "bench/statistics.hpp"
 #include "planner/benchmark_file.hpp"
 #include "planner/benchmark_run.hpp"
 #include "planner/step_text.hpp"

@@ -1,6 +1,6 @@
 // saycan eval-lm: the language model alone, teacher-forced: given the instruction and the
 // correct steps so far, is a correct next skill the one it ranks first among all skills?
-#include "bench/motion_benchmark.hpp"
+#include "bench/statistics.hpp"
 #include "planner/benchmark_file.hpp"
 #include "planner/json_lines_file.hpp"
 #include "planner/oracle.hpp"

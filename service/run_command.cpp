@@ -1,5 +1,5 @@
 // saycan run: the planner in-process, on the simulated kitchen, printing each step's table.
-#include "bench/motion_benchmark.hpp"
+#include "bench/statistics.hpp"
 #include "planner/planner.hpp"
 #include "planner/run_html.hpp"
 #include "planner/run_json.hpp"
