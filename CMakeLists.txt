@@ -64,6 +64,7 @@ add_subdirectory(affordance)
 add_subdirectory(planner)
 add_subdirectory(bench)
 add_subdirectory(service)
+add_subdirectory(cli)
 add_subdirectory(examples)
 include(cmake/sdk.cmake)
 

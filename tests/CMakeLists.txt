@@ -19,7 +19,7 @@ add_test(NAME plugin_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_check_
   $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_crashing_entry>)
 # The command line's options, and --min's floors on the figures, without running a command.
 file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
-add_executable(cli_tests ${CLI_TEST_SOURCES} ${SAYCAN_SOURCE_ROOT}/service/cli.cpp ${SAYCAN_SOURCE_ROOT}/service/figure_floors.cpp)
+add_executable(cli_tests ${CLI_TEST_SOURCES} ${SAYCAN_SOURCE_ROOT}/cli/cli.cpp ${SAYCAN_SOURCE_ROOT}/cli/figure_floors.cpp)
 target_include_directories(cli_tests PRIVATE ${SAYCAN_SOURCE_ROOT})
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cli.")
@@ -118,7 +118,7 @@ target_compile_definitions(lm_tests PRIVATE SAYCAN_SHARED_DIR="${LM_CHECKOUT_PAR
   SAYCAN_LM_FUZZ_CORPUS_DIR="${SAYCAN_SOURCE_ROOT}/lm/fuzz/corpus")
 gtest_discover_tests(lm_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "lm.")
 # Random-weight Llama/Qwen2 GGUF files with a real vocabulary, for runs against llama.cpp.
-add_executable(make_random_gguf lm/make_random_gguf.cpp ${SAYCAN_SOURCE_ROOT}/service/cli.cpp)
+add_executable(make_random_gguf lm/make_random_gguf.cpp ${SAYCAN_SOURCE_ROOT}/cli/cli.cpp)
 target_link_libraries(make_random_gguf PRIVATE saycan_lm)
 set_target_properties(make_random_gguf PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/lm")
 

@@ -1,4 +1,4 @@
-#include "service/figure_floors.hpp"
+#include "cli/figure_floors.hpp"
 
 #include <gtest/gtest.h>
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli.hpp"
 #include "random_model.hpp"
-#include "service/cli.hpp"
 
 namespace {
 

@@ -1,0 +1,42 @@
+# The saycan command line: the argument layer, the loaders that turn options into a robot, a
+# scene, skills and models, and one file per command in commands/.
+add_executable(saycan
+  main.cpp
+  cli.cpp
+  figure_floors.cpp
+  world_loading.cpp
+  planner_loading.cpp
+  plugin_vetting.cpp
+  text_table.cpp
+  service_query.cpp
+  commands/motion_demo_command.cpp
+  commands/skills_command.cpp
+  commands/plugin_check_command.cpp
+  commands/bench_motion_command.cpp
+  commands/bench_skills_command.cpp
+  commands/bench_lm_command.cpp
+  commands/world_command.cpp
+  commands/collect_command.cpp
+  commands/train_affordance_command.cpp
+  commands/eval_affordance_command.cpp
+  commands/learn_skill_command.cpp
+  commands/serve_command.cpp
+  commands/send_command.cpp
+  commands/scores_command.cpp
+  commands/status_command.cpp
+  commands/cancel_command.cpp
+  commands/bench_service_command.cpp
+  commands/bench_soak_command.cpp
+  commands/tokenize_command.cpp
+  commands/run_command.cpp
+  commands/eval_command.cpp
+  commands/eval_lm_command.cpp
+)
+target_include_directories(saycan PRIVATE ${SAYCAN_SOURCE_ROOT})
+target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench saycan_lm saycan_planner saycan_service)
+
+# Skill plugins resolve the core's functions from this executable (see skills/skill_plugin.h).
+# The binary stays at build/<preset>/service/saycan, where the scripts, tools and docs run it
+# and where `saycan bench lm` finds llama_peer beside it.
+set_target_properties(saycan PROPERTIES ENABLE_EXPORTS ON
+  RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/service")

@@ -1,0 +1,171 @@
+// saycan serve: the planning service of one robot on a DDS domain, until SIGINT or SIGTERM;
+// SIGHUP reads the plugins, the manifests and the affordance model again.
+#include "cli/cli.hpp"
+#include "cli/domain_options.hpp"
+#include "cli/planner_loading.hpp"
+#include "cli/world_loading.hpp"
+#include "service/planning_service.hpp"
+#include "service/terminal_text.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <pthread.h>
+
+namespace saycan::cli {
+namespace {
+
+// The robot id names the run log's file, so it is kept to what any file system takes.
+std::string checked_robot_id(const std::string& id) {
+  const bool ok = !id.empty() && id.size() <= 64 && id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.") == std::string::npos &&
+                  id.front() != '.';
+  if (!ok) throw UsageError("--robot expects 1 to 64 letters, digits, '-', '_' or '.' (not first), got '" + id + "'");
+  return id;
+}
+
+std::string json_line(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
+// The skills of --plugins DIR and the affordance model over them, read now. At the start a
+// plugin or manifest that is skipped is reported and the rest served; a reload takes the whole
+// directory or nothing, so there it throws, naming the file.
+std::shared_ptr<const service::SkillSet> load_skill_set(const Args& args, const sim::Scene& scene, bool reloading) {
+  std::vector<skills::PluginLoadReport::Skipped> skipped;
+  auto registry = load_skills(args, scene, skipped);
+  if (reloading && !skipped.empty()) throw std::runtime_error(skipped.front().error);
+  for (const auto& s : skipped) std::cerr << "saycan serve: skipped " << s.error << "\n";
+  auto affordance = load_affordance(args, scene, registry);
+  return std::make_shared<const service::SkillSet>(service::SkillSet{std::move(registry), std::move(affordance)});
+}
+
+int run(const std::vector<std::string>& words) {
+  std::set<std::string> flags = {"json"}, options = {"domain", "robot", "robot-profile", "scene", "log", "log-max-mb", "queue", "step-pause"};
+  flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
+  options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
+  const Args args(words, flags, options);
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
+  const bool json = args.flag("json");
+
+  service::ServiceOptions service_options;
+  service_options.robot_id = checked_robot_id(args.value_or("robot", kDefaultRobotId));
+  service_options.domain = domain_of(args);
+  service_options.queue_limit = static_cast<std::size_t>(args.integer_or("queue", service::kDefaultQueueLimit, 1, 10000));
+  service_options.step_pause = std::chrono::milliseconds(static_cast<long long>(args.number_or("step-pause", 0.0, 0.0, 3600.0) * 1000.0));
+  service_options.planner = planner_options(args);
+  if (const auto dir = args.value("log")) service_options.log_dir = *dir;
+  service_options.log_max_bytes = static_cast<std::uintmax_t>(
+      args.number_or("log-max-mb", static_cast<double>(service::kDefaultLogMaxBytes >> 20), 0.01, 1e6) * (1 << 20));
+
+  // SIGINT, SIGTERM and SIGHUP are taken by this thread alone (sigwait below): blocked before
+  // any other thread, DDS's included, exists, so that none of them is interrupted instead.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  const auto robot = load_robot(args, "robot-profile");
+  const auto scene = load_scene(args);
+  auto skill_set = load_skill_set(args, scene, false);
+  const auto models = load_language_models(args);
+  sim::Kitchen kitchen(robot, scene);
+
+  // A rejected request's id and the notes may carry what a client sent: escaped, as every
+  // client prints wire text.
+  std::mutex out_mutex;
+  service_options.on_final = [&](const service::Status& s) {
+    std::lock_guard lock(out_mutex);
+    if (json) {
+      std::cout << json_line({{"event", "final"}, {"request_id", service::terminal_text(s.request_id)}, {"state", service::state_name(s.state)},
+                              {"step", s.step}, {"message", service::terminal_text(s.message)}})
+                << std::endl;
+    } else {
+      std::cout << service::terminal_text(s.request_id) << " " << service::terminal_text(service::status_text(s)) << std::endl;
+    }
+  };
+  service_options.on_note = [&](const std::string& note) {
+    std::lock_guard lock(out_mutex);
+    std::cerr << "saycan serve: " << service::terminal_text(note) << std::endl;
+  };
+
+  const std::size_t skill_count = skill_set->registry.size();
+  service::PlanningService service(service_options, models, std::move(skill_set), kitchen);
+  const auto log = service.log_path();
+  {
+    std::lock_guard lock(out_mutex);
+    const std::string domain = args.value("domain") ? *args.value("domain") : "default";
+    if (json) {
+      std::cout << json_line({{"event", "ready"}, {"robot_id", service_options.robot_id}, {"domain", domain}, {"skills", skill_count},
+                              {"queue", service_options.queue_limit}, {"log", log ? nlohmann::json(log->string()) : nlohmann::json()}})
+                << std::endl;
+    } else {
+      std::cout << "saycan serve: robot " << service_options.robot_id << " ready on DDS domain " << domain << ", " << skill_count
+                << " skills, queue of " << service_options.queue_limit << (log ? ", log " + log->string() : "") << std::endl;
+    }
+  }
+
+  int signal = 0;
+  for (;;) {
+    sigwait(&signals, &signal);
+    if (signal != SIGHUP) break;
+    // Read while the service keeps serving; it changes over between requests.
+    try {
+      auto reloaded = load_skill_set(args, scene, true);
+      const std::size_t n = reloaded->registry.size();
+      service.replace_skills(std::move(reloaded));
+      std::lock_guard lock(out_mutex);
+      if (json) {
+        std::cout << json_line({{"event", "reloaded"}, {"skills", n}}) << std::endl;
+      } else {
+        std::cout << "saycan serve: reloaded, " << n << " skills from the next request on" << std::endl;
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard lock(out_mutex);
+      std::cerr << "saycan serve: reload failed, the skills in use stay: " << e.what() << std::endl;
+    }
+  }
+  service.stop();
+  std::lock_guard lock(out_mutex);
+  if (!json) std::cout << "saycan serve: stopped (" << (signal == SIGINT ? "SIGINT" : "SIGTERM") << ")" << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+Command serve_command() {
+  return {"serve", "run the planning service of one robot on a DDS domain",
+          std::string("usage: saycan serve [--robot ID] [--domain N] [--log DIR] [OPTIONS]\n"
+                      "\n"
+                      "Serves instructions for one robot over DDS (topics rt/saycan/instruction, cancel, status,\n"
+                      "score_table, skills, world, owner; see idl/saycan.idl) until SIGINT or SIGTERM. Refuses to\n"
+                      "start when another service answers for the same robot id on the domain. Prints one line\n"
+                      "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
+                      "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
+                      "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP\n"
+                      "it reads --plugins DIR and the affordance model again and plans with them from the next\n"
+                      "request on, keeping the queue, and publishes the new skills; when a plugin or manifest\n"
+                      "fails to load, the skills in use stay and the reason goes to stderr.\n"
+                      "\n"
+                      "  --robot ID           the robot id this service answers for (default robot)\n"
+                      "  --domain N           DDS domain id, 0 to 232 (default: CYCLONEDDS_URI's, else 0)\n"
+                      "  --log DIR            append every request, step and status to DIR/ID.jsonl; a service\n"
+                      "                       started again on it answers FAILED for what was left running.\n"
+                      "                       One service per directory (DIR/serve.lock); a broken last line is\n"
+                      "                       moved to DIR/ID.jsonl.broken on restart\n"
+                      "  --log-max-mb X       rotate the log past X MB (default 64): ID.jsonl.1 ... ID.jsonl.4\n"
+                      "  --queue N            requests that may wait (default 16)\n"
+                      "  --step-pause S       wait S seconds after each step, to watch a run step by step\n"
+                      "  --robot-profile FILE robot profile (default models/robot/saycan_robot.json)\n"
+                      "  --scene FILE         scene (default models/scenes/kitchen.json)\n"
+                      "  --json               the ready line and each finished request as JSON lines\n"
+                      "\n"
+                      "Defaults for requests that name no mode or step limit:\n") +
+              kPlannerOptionsHelp,
+          run};
+}
+
+}  // namespace saycan::cli
