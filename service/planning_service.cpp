@@ -33,10 +33,8 @@ std::string steps_text(std::size_t n) { return std::to_string(n) + (n == 1 ? " s
 
 }  // namespace
 
-PlanningService::PlanningService(ServiceOptions options, std::span<const lm::LanguageModel> lms, std::shared_ptr<const SkillSet> skills,
-                                 sim::Kitchen& kitchen)
+PlanningService::PlanningService(ServiceOptions options, std::shared_ptr<const SkillSet> skills, sim::Kitchen& kitchen)
     : options_(std::move(options)),
-      lms_(lms),
       skills_(std::move(skills)),
       kitchen_(kitchen),
       participant_(options_.domain),
@@ -239,7 +237,7 @@ void PlanningService::replace_skills(std::shared_ptr<const SkillSet> skills) {
 
 void PlanningService::adopt_pending_skills() {
   if (!pending_skills_) return;
-  // The planners hold the old set's registry and value function.
+  // The planners hold the old set's registry, value function and models.
   planners_.clear();
   skills_ = std::move(pending_skills_);
   publish_skills();
@@ -258,7 +256,7 @@ planner::Planner& PlanningService::planner_for(const Request& request) {
   auto options = options_.planner;
   options.mode = request.mode;
   options.step_limit = request.step_limit;
-  return planners_.try_emplace(key, lms_, skills_->affordance, skills_->registry, options).first->second;
+  return planners_.try_emplace(key, skills_->models, skills_->affordance, skills_->registry, options).first->second;
 }
 
 void PlanningService::execute(const Request& request) {

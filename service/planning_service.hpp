@@ -75,11 +75,13 @@ struct ServiceOptions {
   std::function<void(const std::string&)> on_note;
 };
 
-// The skills a service plans with and the value function built over that registry (same
-// skills, same order): they are replaced together.
+// The skills a service plans with, the value function built over that registry (same skills,
+// same order) and the language models with the words learned for those skills
+// (planner/learned_words.hpp): they are replaced together.
 struct SkillSet {
   skills::SkillRegistry registry;
   affordance::AffordanceScorer affordance;
+  std::vector<lm::LanguageModel> models;
 };
 
 class PlanningService {
@@ -87,8 +89,7 @@ class PlanningService {
   // Joins the domain, answers for what a previous run left unfinished in the log (FAILED,
   // "service restarted during execution"), publishes the skills, the world and the past
   // statuses, and starts serving.
-  PlanningService(ServiceOptions options, std::span<const lm::LanguageModel> lms, std::shared_ptr<const SkillSet> skills,
-                  sim::Kitchen& kitchen);
+  PlanningService(ServiceOptions options, std::shared_ptr<const SkillSet> skills, sim::Kitchen& kitchen);
   ~PlanningService();
   PlanningService(const PlanningService&) = delete;
   PlanningService& operator=(const PlanningService&) = delete;
@@ -124,7 +125,6 @@ class PlanningService {
   void adopt_pending_skills();  // with skills_mutex_ held
 
   ServiceOptions options_;
-  std::span<const lm::LanguageModel> lms_;
   // The set the worker plans with; a replacement waits in pending_skills_ while a request
   // runs (executing_), all three guarded by skills_mutex_.
   std::shared_ptr<const SkillSet> skills_, pending_skills_;

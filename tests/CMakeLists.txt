@@ -130,8 +130,9 @@ target_link_libraries(service_tests PRIVATE saycan_service GTest::gtest_main)
 target_include_directories(service_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(service_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models"
   SAYCAN_BINARY="$<TARGET_FILE:saycan>" SAYCAN_C_CLIENT="$<TARGET_FILE:saycan_client>"
-  SAYCAN_PLUGIN_DIR="$<TARGET_FILE_DIR:wipe_table>" SAYCAN_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:test_plugin_wrong_abi>")
-add_dependencies(service_tests saycan saycan_client wipe_table test_plugin_wrong_abi test_plugin_crashing_entry)
+  SAYCAN_PLUGIN_DIR="$<TARGET_FILE_DIR:wipe_table>" SAYCAN_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:test_plugin_wrong_abi>"
+  SAYCAN_BENCH_PLUGIN_DIR="$<TARGET_FILE_DIR:household>")
+add_dependencies(service_tests saycan saycan_client wipe_table test_plugin_wrong_abi test_plugin_crashing_entry bench_plugin_words)
 gtest_discover_tests(service_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "service."
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml" TIMEOUT 120)
 # The soak: two minutes of mixed traffic, the service killed and restarted every 50 requests;

@@ -1,5 +1,5 @@
 // saycan serve: the planning service of one robot on a DDS domain, until SIGINT or SIGTERM;
-// SIGHUP reads the plugins, the manifests and the affordance model again.
+// SIGHUP reads the plugins, the manifests, the affordance model and the learned words again.
 #include "cli/cli.hpp"
 #include "cli/domain_options.hpp"
 #include "cli/planner_loading.hpp"
@@ -29,16 +29,17 @@ std::string checked_robot_id(const std::string& id) {
 
 std::string json_line(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
 
-// The skills of --plugins DIR and the affordance model over them, read now. At the start a
-// plugin or manifest that is skipped is reported and the rest served; a reload takes the whole
-// directory or nothing, so there it throws, naming the file.
+// The skills of --plugins DIR, the affordance model over them and the language models with
+// the words learned for them, read now. At the start a plugin or manifest that is skipped is
+// reported and the rest served; a reload takes the whole directory or nothing, so there it
+// throws, naming the file.
 std::shared_ptr<const service::SkillSet> load_skill_set(const Args& args, const sim::Scene& scene, bool reloading) {
   std::vector<skills::PluginLoadReport::Skipped> skipped;
   auto registry = load_skills(args, scene, skipped);
   if (reloading && !skipped.empty()) throw std::runtime_error(skipped.front().error);
   for (const auto& s : skipped) std::cerr << "saycan serve: skipped " << s.error << "\n";
   auto affordance = load_affordance(args, scene, registry);
-  return std::make_shared<const service::SkillSet>(service::SkillSet{std::move(registry), std::move(affordance)});
+  return std::make_shared<const service::SkillSet>(service::SkillSet{std::move(registry), std::move(affordance), load_language_models(args)});
 }
 
 int run(const std::vector<std::string>& words) {
@@ -71,7 +72,6 @@ int run(const std::vector<std::string>& words) {
   const auto robot = load_robot(args, "robot-profile");
   const auto scene = load_scene(args);
   auto skill_set = load_skill_set(args, scene, false);
-  const auto models = load_language_models(args);
   sim::Kitchen kitchen(robot, scene);
 
   // A rejected request's id and the notes may carry what a client sent: escaped, as every
@@ -93,7 +93,7 @@ int run(const std::vector<std::string>& words) {
   };
 
   const std::size_t skill_count = skill_set->registry.size();
-  service::PlanningService service(service_options, models, std::move(skill_set), kitchen);
+  service::PlanningService service(service_options, std::move(skill_set), kitchen);
   const auto log = service.log_path();
   {
     std::lock_guard lock(out_mutex);
@@ -146,9 +146,10 @@ Command serve_command() {
                       "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
                       "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
                       "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP\n"
-                      "it reads --plugins DIR and the affordance model again and plans with them from the next\n"
-                      "request on, keeping the queue, and publishes the new skills; when a plugin or manifest\n"
-                      "fails to load, the skills in use stay and the reason goes to stderr.\n"
+                      "it reads --plugins DIR, the affordance model and the words learned for DIR's skills again\n"
+                      "and plans with them from the next request on, keeping the queue, and publishes the new\n"
+                      "skills; when a plugin or manifest fails to load, the skills in use stay and the reason goes\n"
+                      "to stderr.\n"
                       "\n"
                       "  --robot ID           the robot id this service answers for (default robot)\n"
                       "  --domain N           DDS domain id, 0 to 232 (default: CYCLONEDDS_URI's, else 0)\n"

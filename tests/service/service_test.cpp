@@ -161,6 +161,40 @@ TEST(Service, SighupReloadsThePluginsBetweenRequestsAndKeepsThemWhenOneFailsToLo
   for (const auto& t : r.tables(after)) EXPECT_EQ(t.step.rows.size(), 55u);
 }
 
+// learn-skill writes a plugin directory's words while its service runs: SIGHUP takes them up.
+TEST(Service, SighupReadsTheWordsLearnedForThePluggedInSkills) {
+  SAYCAN_REQUIRE_MODEL();
+  if (std::getenv("SAYCAN_TEST_MODEL")) GTEST_SKIP() << "the words were learned for the shipped model";
+  const auto robot = robot_id("words");
+  saycan::test::TempDir plugins;
+  for (const char* file : {"household.so", "wipe_table.so"}) {
+    std::filesystem::copy_file(std::filesystem::path(SAYCAN_BENCH_PLUGIN_DIR) / file, plugins / file);
+  }
+  auto service = serve(90, robot, {"--plugins", plugins.path().string()});
+  Recorder r(90);
+  ASSERT_TRUE(r.find(robot));
+  // p_LM of the skill at the first step of the request of its own text.
+  const auto first_step_lm = [&] {
+    const auto id = r.send(robot, "wipe the table", 1);
+    r.wait_final(id);
+    const auto tables = r.tables(id);
+    EXPECT_FALSE(tables.empty());
+    for (const auto& row : tables.empty() ? std::vector<planner::ScoreRow>{} : tables.front().step.rows) {
+      if (row.skill == "wipe the table") return row.lm;
+    }
+    return -1.0;
+  };
+  const double without = first_step_lm();
+  std::filesystem::copy_file(std::filesystem::path(SAYCAN_BENCH_PLUGIN_DIR) / "saycan-lm.words", plugins / "saycan-lm.words");
+  service.send_signal(SIGHUP);
+  ASSERT_TRUE(service.wait_for_output("reloaded", 30s)) << service.output();
+  const double with = first_step_lm();
+  // Its first step goes to the table, but the words already give the skill a thousand times
+  // the mass (8.5e-6 against 0.015 measured).
+  EXPECT_GE(without, 0.0);
+  EXPECT_GT(with, 100.0 * without) << "p_LM " << without << " without the words, " << with << " with them";
+}
+
 TEST(Service, AFullQueueRejectsAndStoppingCancelsEverything) {
   SAYCAN_REQUIRE_MODEL();
   const auto robot = robot_id("queue");
