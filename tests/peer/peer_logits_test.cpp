@@ -4,6 +4,7 @@
 // argmax everywhere, q8_0 (where llama.cpp also quantises the activations) with a mean KL
 // divergence under 1e-3. Built only with SAYCAN_PEER_DIR; CTest label `peer`.
 #include "bench/subprocess.hpp"
+#include "distributions.hpp"
 #include "lm/language_model.hpp"
 #include "lm/session.hpp"
 #include "lm/random_model.hpp"
@@ -35,25 +36,6 @@ std::vector<std::vector<float>> peer_logits(const std::filesystem::path& model, 
   return out.at("logits").get<std::vector<std::vector<float>>>();
 }
 
-std::vector<double> log_softmax(std::span<const float> logits) {
-  const float top = *std::max_element(logits.begin(), logits.end());
-  double sum = 0.0;
-  for (const float x : logits) sum += std::exp(static_cast<double>(x) - top);
-  const double log_sum = std::log(sum);
-  std::vector<double> out(logits.size());
-  for (std::size_t v = 0; v < logits.size(); ++v) out[v] = logits[v] - top - log_sum;
-  return out;
-}
-
-// KL(llama.cpp || ours) of one position's next-token distributions.
-double kl_divergence(std::span<const float> peer, std::span<const float> ours) {
-  const auto p = log_softmax(peer);
-  const auto q = log_softmax(ours);
-  double kl = 0.0;
-  for (std::size_t v = 0; v < p.size(); ++v) kl += std::exp(p[v]) * (p[v] - q[v]);
-  return kl;
-}
-
 enum class Criterion { exact_f32, kl };
 
 // Runs both on `text` and checks them against each other by `criterion`.
@@ -83,7 +65,7 @@ void expect_logits_agree(const std::filesystem::path& model_file, Criterion crit
       const auto argmax = [](std::span<const float> r) { return std::max_element(r.begin(), r.end()) - r.begin(); };
       EXPECT_EQ(argmax(row), argmax(peer[i])) << "position " << i;
     } else {
-      const double kl = kl_divergence(peer[i], row);
+      const double kl = test::kl_divergence(peer[i], row);
       kl_sum += kl;
       kl_max = std::max(kl_max, kl);
     }
