@@ -7,20 +7,6 @@
 #include <algorithm>
 
 namespace saycan::planner {
-namespace {
-
-// nlohmann's message, without its "[json.exception...] parse error at line 1, column C: "
-// prefix: the line is ours and the column is given separately.
-std::string json_complaint(const nlohmann::json::parse_error& e) {
-  std::string why = e.what();
-  if (const auto column = why.find("column"); column != std::string::npos) {
-    if (const auto colon = why.find(": ", column); colon != std::string::npos) why.erase(0, colon + 2);
-  }
-  return why;
-}
-
-}  // namespace
-
 void for_each_json_line(
     const std::filesystem::path& file, std::string_view what,
     const std::function<void(const nlohmann::json& value, int line, const std::string& where)>& each) {
@@ -41,9 +27,9 @@ void for_each_json_line(
     try {
       value = sim::parse_json(text);
     } catch (const nlohmann::json::parse_error& e) {
-      throw BenchmarkError(where + ": invalid JSON at column " + std::to_string(e.byte) + ": " + json_complaint(e));
+      throw BenchmarkError(where + ": invalid JSON at column " + std::to_string(e.byte) + ": " + sim::json_complaint(e));
     } catch (const nlohmann::json::exception& e) {  // out_of_range for 1e999
-      throw BenchmarkError(where + ": invalid JSON: " + e.what());
+      throw BenchmarkError(where + ": invalid JSON: " + sim::json_complaint(e));
     } catch (const sim::SimError& e) {  // nested past the depth limit
       throw BenchmarkError(where + ": invalid JSON: " + e.what());
     }

@@ -40,6 +40,18 @@ std::optional<nlohmann::json> try_parse_json(std::string_view text) {
   return std::nullopt;
 }
 
+std::string json_complaint(const nlohmann::json::exception& e) {
+  std::string why = e.what();
+  if (why.starts_with("[json.exception.")) {
+    if (const auto end = why.find("] "); end != std::string::npos) why.erase(0, end + 2);
+  }
+  // "parse error at line L, column C: ", "parse error at byte B: " or "parse error: ".
+  if (why.starts_with("parse error")) {
+    if (const auto colon = why.find(": "); colon != std::string::npos) why.erase(0, colon + 2);
+  }
+  return why;
+}
+
 nlohmann::json JsonReader::parse_file(const std::filesystem::path& file, std::uint64_t max_bytes,
                                       std::string_view what) {
   const std::string text = read_regular_file(file, max_bytes, what);

@@ -27,6 +27,10 @@ inline constexpr int kMaxJsonDepth = 64;
 nlohmann::json parse_json(std::string_view text);
 // The same, or none for text that is not JSON or nests too deeply.
 std::optional<nlohmann::json> try_parse_json(std::string_view text);
+// nlohmann's message without its "[json.exception.parse_error.101] parse error at line L,
+// column C: " prefix, for a reader that names the file and the line itself: "syntax error
+// while parsing value - unexpected end of input; ...", "number overflow parsing '1e999'".
+std::string json_complaint(const nlohmann::json::exception& e);
 
 class JsonReader {
  public:

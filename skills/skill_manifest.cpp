@@ -39,15 +39,10 @@ class ManifestReader {
     } catch (const sim::SimError& e) {
       throw ManifestError(file_ + ": invalid JSON: " + e.what());
     } catch (const json::parse_error& e) {
-      // nlohmann's message carries "[json.exception...] parse error at line L, column C: "; the
-      // line leads ours, and the column adds nothing a person fixing a manifest needs.
-      std::string why = e.what();
-      if (const auto column = why.find("column"); column != std::string::npos) {
-        if (const auto colon = why.find(": ", column); colon != std::string::npos) why.erase(0, colon + 2);
-      }
-      fail_at(JsonLines::line_at(text_, e.byte == 0 ? 0 : e.byte - 1), "invalid JSON: " + why);
-    } catch (const json::exception& e) {
-      throw ManifestError(file_ + ": invalid JSON: " + e.what());
+      // The line leads ours, and the column adds nothing a person fixing a manifest needs.
+      fail_at(JsonLines::line_at(text_, e.byte == 0 ? 0 : e.byte - 1), "invalid JSON: " + sim::json_complaint(e));
+    } catch (const json::exception& e) {  // out_of_range for 1e999
+      throw ManifestError(file_ + ": invalid JSON: " + sim::json_complaint(e));
     }
     lines_.emplace(text_);
 
