@@ -21,6 +21,7 @@ add_library(saycan_planner
   relevance.cpp
   output_row_fit.cpp
   phrasing_adaptation.cpp
+  learned_words_json.cpp
   learned_words.cpp
   planner.cpp
   benchmark_run.cpp

@@ -8,11 +8,13 @@
 //    "shifts": [{"token": 95, "text": "▁go", "row": [context_width floats]}, ...]}
 //
 // The rows are the model's hidden space, so they are refused for any other file, even one of
-// the same shape: the digest of the whole GGUF must match.
+// the same shape: the digest of the whole GGUF must match. The JSON is read by
+// planner/learned_words_json.hpp, which holds the limits.
 #pragma once
 
 #include "lm/language_model.hpp"
 #include "lm/output_rows.hpp"
+#include "planner/learned_words_json.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -21,14 +23,6 @@
 #include <vector>
 
 namespace saycan::planner {
-
-class WordsFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-inline constexpr std::size_t kWordsFileBytes = 64 << 20;
-inline constexpr std::size_t kWordsContextWidth = 1 << 16;
 
 // FNV-1a 64 of the model's whole file.
 std::uint64_t model_digest(const lm::LanguageModel& model);
@@ -40,15 +34,14 @@ std::filesystem::path words_file(const std::filesystem::path& dir, const std::fi
 void save_words(const std::filesystem::path& file, const lm::LanguageModel& model, const lm::OutputRows& rows,
                 const std::vector<std::string>& skills);
 
-struct LearnedWords {
-  lm::OutputRows rows;
-  std::vector<std::string> skills;  // whose words they are
-};
+// What a words file must match of `model` (its digest reads the whole mapped file).
+WordsModel words_model(const lm::LanguageModel& model);
 
 // The rows, checked against the model's digest and width (Transformer::set_output_rows checks
-// the vocabulary when they are applied). Throws
-// WordsFileError naming the file and the problem (not a regular file, over kWordsFileBytes,
-// not JSON, not this format, another model).
+// the vocabulary when they are applied). Throws WordsFileError naming the file and the problem:
+// not a regular file, over kWordsFileBytes, or refused by parse_words.
 LearnedWords load_words(const std::filesystem::path& file, const lm::LanguageModel& model);
+// The same for a model known by what the file must match of it.
+LearnedWords load_words(const std::filesystem::path& file, const WordsModel& model);
 
 }  // namespace saycan::planner

@@ -11,30 +11,33 @@ namespace {
 
 using json = nlohmann::json;
 
-std::string read_bounded(const std::filesystem::path& file) {
-  try {
-    return sim::read_regular_file(file, kPhrasingsFileBytes, "a phrasings file");
-  } catch (const sim::FileReadError& e) {
-    throw PhrasingsError(e.what());
-  }
-}
-
 }  // namespace
 
 std::vector<SkillPhrasings> load_phrasings(const std::filesystem::path& file, const SkillRegistry& registry) {
-  const std::string text = read_bounded(file);
+  std::string text;
+  try {
+    text = sim::read_regular_file(file, kPhrasingsFileBytes, "a phrasings file");
+  } catch (const sim::FileReadError& e) {
+    throw PhrasingsError(e.what());
+  }
+  return parse_phrasings(text, file.string(), registry);
+}
+
+std::vector<SkillPhrasings> parse_phrasings(const std::string& text, const std::string& file, const SkillRegistry& registry) {
   json document;
   try {
     document = sim::parse_json(text);
-  } catch (const sim::SimError& e) {
-    throw PhrasingsError(file.string() + ": invalid JSON: " + e.what());
+  } catch (const sim::SimError& e) {  // nested past the depth limit
+    throw PhrasingsError(file + ": invalid JSON: " + e.what());
   } catch (const json::parse_error& e) {
-    throw PhrasingsError(file.string() + ":" + std::to_string(JsonLines::line_at(text, e.byte == 0 ? 0 : e.byte - 1)) +
-                         ": invalid JSON");
+    throw PhrasingsError(file + ":" + std::to_string(JsonLines::line_at(text, e.byte == 0 ? 0 : e.byte - 1)) +
+                         ": invalid JSON: " + sim::json_complaint(e));
+  } catch (const json::exception& e) {  // out_of_range for 1e999
+    throw PhrasingsError(file + ": invalid JSON: " + sim::json_complaint(e));
   }
   const JsonLines lines(text);
   const auto fail = [&](const json::json_pointer& at, const std::string& what) {
-    throw PhrasingsError(file.string() + ":" + std::to_string(lines.line(at)) + ": " + what);
+    throw PhrasingsError(file + ":" + std::to_string(lines.line(at)) + ": " + what);
   };
   const json::json_pointer root;
   if (!document.is_object() || document.size() != 1 || !document.contains("phrasings") || !document["phrasings"].is_object()) {
