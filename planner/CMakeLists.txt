@@ -30,11 +30,13 @@ target_include_directories(saycan_planner PUBLIC ${SAYCAN_SOURCE_ROOT})
 target_link_libraries(saycan_planner PUBLIC saycan_skills saycan_affordance saycan_lm nlohmann_json::nlohmann_json)
 
 # libFuzzer targets for the files this part reads (scripts/fuzz; seeds in fuzz/corpus/). They
-# compile the benchmark file's sources themselves, so that the fuzz build compiles neither the
-# language model nor the affordance model for them.
+# compile the sources of the readers themselves, so that the fuzz build compiles neither the
+# language model nor the affordance model for them (the words file needs only lm/'s output rows).
 if(SAYCAN_BUILD_FUZZERS)
   foreach(fuzzer predicate benchmark)
     saycan_add_fuzzer(${fuzzer}_fuzzer SOURCES fuzz/${fuzzer}_fuzzer.cpp scene_names.cpp success_predicate.cpp json_lines_file.cpp benchmark_file.cpp
       LIBRARIES saycan_skills nlohmann_json::nlohmann_json)
   endforeach()
+  saycan_add_fuzzer(words_fuzzer SOURCES fuzz/words_fuzzer.cpp learned_words_json.cpp ${SAYCAN_SOURCE_ROOT}/lm/output_rows.cpp
+    LIBRARIES saycan_sim nlohmann_json::nlohmann_json)
 endif()

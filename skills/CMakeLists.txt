@@ -36,4 +36,5 @@ target_compile_features(saycan_skill_plugin_api INTERFACE cxx_std_20)
 # libFuzzer targets for the files this part reads (scripts/fuzz; seeds in fuzz/corpus/).
 if(SAYCAN_BUILD_FUZZERS)
   saycan_add_fuzzer(manifest_fuzzer SOURCES fuzz/manifest_fuzzer.cpp LIBRARIES saycan_skills)
+  saycan_add_fuzzer(phrasings_fuzzer SOURCES fuzz/phrasings_fuzzer.cpp LIBRARIES saycan_skills)
 endif()
