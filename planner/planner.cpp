@@ -9,12 +9,6 @@
 namespace saycan::planner {
 namespace {
 
-std::vector<std::string> texts_of(const skills::SkillRegistry& registry) {
-  std::vector<std::string> out;
-  for (const auto& e : registry.entries()) out.push_back(e.skill->text());
-  return out;
-}
-
 // The texts whose words are the kitchen's: the skills' and the worked dialogues'.
 std::vector<std::string> kitchen_texts(std::vector<std::string> skills) {
   skills.push_back(few_shot_header());
@@ -56,7 +50,7 @@ Planner::Planner(std::span<const lm::LanguageModel> lms, const affordance::Affor
                  PlannerOptions options)
     : registry_(registry),
       options_(options),
-      skills_(texts_of(registry)),
+      skills_(registry.texts()),
       relevance_(lms, skills_, options.likelihood),
       spelling_(lms.front().tokenizer().vocabulary(), kitchen_texts(skills_)),
       affordance_(affordance) {

@@ -18,6 +18,13 @@ const SkillRegistry::Entry* SkillRegistry::entry(std::string_view text) const {
   return it == index_.end() ? nullptr : &entries_[it->second];
 }
 
+std::vector<std::string> SkillRegistry::texts() const {
+  std::vector<std::string> out;
+  out.reserve(entries_.size());
+  for (const auto& e : entries_) out.push_back(e.skill->text());
+  return out;
+}
+
 const Skill* SkillRegistry::find(std::string_view text) const {
   const Entry* e = entry(text);
   return e != nullptr ? e->skill.get() : nullptr;

@@ -28,6 +28,8 @@ class SkillRegistry {
   const Skill& at(std::string_view text) const;
   const std::vector<Entry>& entries() const { return entries_; }
   std::size_t size() const { return entries_.size(); }
+  // The skills' texts, in the registry's order: the candidates the language model scores.
+  std::vector<std::string> texts() const;
 
  private:
   std::vector<Entry> entries_;

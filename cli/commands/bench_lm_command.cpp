@@ -120,8 +120,7 @@ int run(const std::vector<std::string>& words) {
   const auto scene = load_scene(args);
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
-  std::vector<std::string> texts;
-  for (const auto& e : registry.entries()) texts.push_back(e.skill->text());
+  const auto texts = registry.texts();
 
   const auto model = lm::LanguageModel::load(model_file);
   const auto input = bench::planner_step_input(model.tokenizer(), texts);

@@ -42,7 +42,7 @@ struct SetResult {
 class Forcer {
  public:
   Forcer(std::span<const lm::LanguageModel> models, const skills::SkillRegistry& registry, planner::SkillLikelihood likelihood)
-      : skills_(texts(registry)), relevance_(models, skills_, likelihood) {}
+      : skills_(registry.texts()), relevance_(models, skills_, likelihood) {}
 
   void force(const ForcedDialogue& d, SetResult& out) {
     planner::Dialogue so_far{d.dialogue.scene, d.dialogue.instruction, {}};
@@ -70,12 +70,6 @@ class Forcer {
   const std::vector<double>& step_ms() const { return step_ms_; }
 
  private:
-  static std::vector<std::string> texts(const skills::SkillRegistry& registry) {
-    std::vector<std::string> out;
-    for (const auto& e : registry.entries()) out.push_back(e.skill->text());
-    return out;
-  }
-
   std::vector<std::string> skills_;
   planner::RelevanceScorer relevance_;
   std::vector<double> step_ms_;

@@ -45,8 +45,7 @@ class PluggedWords : public ::testing::Test {
   // p_LM of `skill` as the first step of `request`, the robot at `at` holding `held` (or nothing).
   static double p_lm(const lm::LanguageModel& model, const std::string& request, const std::string& at, const std::string& held,
                      const std::string& skill) {
-    std::vector<std::string> texts;
-    for (const auto& e : registry_->entries()) texts.push_back(e.skill->text());
+    const auto texts = registry_->texts();
     planner::RelevanceScorer relevance(std::span(&model, 1), texts, planner::SkillLikelihood::among_skills);
     sim::SymbolicState s = *start_;
     s.robot_at = at;
