@@ -1,5 +1,7 @@
 #include "affordance/features.hpp"
 
+#include "skills/skill_family.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -37,7 +39,8 @@ FeatureLayout::FeatureLayout(const sim::Scene& scene) : floor_min_(scene.floor_m
   places_.push_back("gripper");
   places_.push_back("floor");
   for (const auto& o : scene.objects()) categories.insert(o.category);
-  families_ = {"find", "go to", "pick", "put down", "open drawer", "close drawer", "done", "other"};
+  families_ = {skills::family::kFind,       skills::family::kGoTo,        skills::family::kPick, skills::family::kPutDown,
+               skills::family::kOpenDrawer, skills::family::kCloseDrawer, skills::family::kDone, "other"};
   categories_ = with_other(categories);
   shapes_ = {"box", "cylinder", "sphere", "other"};
   kinds_ = with_other(kinds);

@@ -1,5 +1,7 @@
 #include "planner/oracle.hpp"
 
+#include "skills/skill_family.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -76,7 +78,7 @@ const std::string* object_of(const skills::Skill& skill) {
 }
 
 bool picks_up(const skills::Skill& skill, const std::string& object) {
-  return skill.family() == "pick" && object_of(skill) && *object_of(skill) == object;
+  return skill.family() == skills::family::kPick && object_of(skill) && *object_of(skill) == object;
 }
 
 // Breadth-first search from one state to the shallowest goal states, remembering every edge
@@ -174,7 +176,7 @@ class Search {
     for (std::size_t k = 0; k < skills_.size(); ++k) {
       const auto child = successor(id, k);
       if (!child) continue;
-      const std::string* found = skills_[k]->family() == "find" ? object_of(*skills_[k]) : nullptr;
+      const std::string* found = skills_[k]->family() == skills::family::kFind ? object_of(*skills_[k]) : nullptr;
       if (*child == *keys_[id]) {
         if (found && picks_now(id, *found)) steps.push_back({k, id});
         continue;
@@ -198,7 +200,7 @@ class Search {
     std::size_t skill;
   };
 
-  int cost(std::size_t k) const { return skills_[k]->family() == "pick" ? 1 : 0; }
+  int cost(std::size_t k) const { return skills_[k]->family() == skills::family::kPick ? 1 : 0; }
 
   // The state `child`, reached from state id by skill k, when that is a step of a best plan.
   std::optional<int> onward(int id, std::size_t k, const std::string& child) const {
@@ -293,11 +295,11 @@ std::optional<OracleAnswer> Oracle::solve(const sim::SymbolicState& state, const
     const auto rank = [&](const Search::Step& s) {
       const skills::Skill& k = search.skill(s.skill);
       if (previous && object_of(*previous) && object_of(k) && *object_of(k) == *object_of(*previous)) return 0;
-      return k.family() == "put down" ? 1 : 2;
+      return k.family() == skills::family::kPutDown ? 1 : 2;
     };
     const auto chosen = std::min_element(steps.begin(), steps.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
     previous = &search.skill(chosen->skill);
-    if (previous->family() == "find") found = object_of(*previous);
+    if (previous->family() == skills::family::kFind) found = object_of(*previous);
     else if (search.robot_at(chosen->to) != search.robot_at(id)) found = nullptr;
     answer.plan.push_back(previous->text());
     id = chosen->to;

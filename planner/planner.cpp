@@ -1,6 +1,7 @@
 #include "planner/planner.hpp"
 
 #include "planner/failure_memory.hpp"
+#include "skills/skill_family.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -121,7 +122,7 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
     dialogue.steps.push_back({step.chosen, !step.ok});
     result.steps.push_back(std::move(step));
     if (on_step) on_step(result.steps.back());
-    if (skill.family() == "done") {
+    if (skill.family() == skills::family::kDone) {
       result.end = RunEnd::done;
       result.message = "done after " + std::to_string(k) + " steps" + after_failure(result);
       break;

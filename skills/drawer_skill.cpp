@@ -2,6 +2,7 @@
 
 #include "skills/execution.hpp"
 #include "skills/pick_skill.hpp"
+#include "skills/skill_family.hpp"
 
 namespace saycan::skills {
 namespace {
@@ -23,7 +24,7 @@ Eigen::Isometry3d handle_grip(const sim::Drawer& d, double opening) {
 }  // namespace
 
 DrawerSkill::DrawerSkill(const sim::Drawer& drawer, const sim::Location& location, bool open)
-    : Skill((open ? "open the " : "close the ") + drawer.name, {open ? "open drawer" : "close drawer", std::nullopt, attributes_of(location)}),
+    : Skill((open ? "open the " : "close the ") + drawer.name, {open ? family::kOpenDrawer : family::kCloseDrawer, std::nullopt, attributes_of(location)}),
       drawer_(drawer.name),
       location_(location.name),
       open_(open) {}

@@ -1,11 +1,12 @@
 #include "skills/navigation_skills.hpp"
 
 #include "skills/execution.hpp"
+#include "skills/skill_family.hpp"
 
 namespace saycan::skills {
 
 FindSkill::FindSkill(const sim::SceneObject& object, KitchenLayout layout)
-    : Skill("find " + with_article(object.name), {"find", attributes_of(object), std::nullopt}),
+    : Skill("find " + with_article(object.name), {family::kFind, attributes_of(object), std::nullopt}),
       object_(object.name),
       layout_(std::move(layout)) {}
 
@@ -34,7 +35,7 @@ bool FindSkill::apply_ideal(sim::SymbolicState& state) const {
 }
 
 GoToSkill::GoToSkill(const sim::Location& location)
-    : Skill("go to the " + location.name, {"go to", std::nullopt, attributes_of(location)}), location_(location.name) {}
+    : Skill("go to the " + location.name, {family::kGoTo, std::nullopt, attributes_of(location)}), location_(location.name) {}
 
 SkillOutcome GoToSkill::execute(sim::Kitchen& kitchen) const {
   Execution run(kitchen);
@@ -47,7 +48,7 @@ bool GoToSkill::apply_ideal(sim::SymbolicState& state) const {
   return true;
 }
 
-DoneSkill::DoneSkill() : Skill("done", {"done", std::nullopt, std::nullopt}) {}
+DoneSkill::DoneSkill() : Skill("done", {family::kDone, std::nullopt, std::nullopt}) {}
 
 SkillOutcome DoneSkill::execute(sim::Kitchen& kitchen) const { return Execution(kitchen).outcome(); }
 

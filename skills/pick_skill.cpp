@@ -2,6 +2,7 @@
 
 #include "sim/grasp_pose.hpp"
 #include "skills/execution.hpp"
+#include "skills/skill_family.hpp"
 
 #include <iomanip>
 #include <optional>
@@ -28,7 +29,7 @@ std::string place_phrase(const std::string& place) {
 }
 
 PickSkill::PickSkill(const sim::SceneObject& object, KitchenLayout layout)
-    : Skill("pick up the " + object.name, {"pick", attributes_of(object), std::nullopt}), object_(object.name), layout_(std::move(layout)) {}
+    : Skill("pick up the " + object.name, {family::kPick, attributes_of(object), std::nullopt}), object_(object.name), layout_(std::move(layout)) {}
 
 SkillOutcome PickSkill::execute(sim::Kitchen& kitchen) const {
   Execution run(kitchen);

@@ -3,6 +3,7 @@
 #include "sim/grasp_pose.hpp"
 #include "skills/execution.hpp"
 #include "skills/pick_skill.hpp"
+#include "skills/skill_family.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -24,7 +25,7 @@ double footprint(const sim::SceneObject& o) {
 }  // namespace
 
 PutDownSkill::PutDownSkill(const sim::SceneObject& object, KitchenLayout layout)
-    : Skill("put down the " + object.name, {"put down", attributes_of(object), std::nullopt}), object_(object.name), layout_(std::move(layout)) {}
+    : Skill("put down the " + object.name, {family::kPutDown, attributes_of(object), std::nullopt}), object_(object.name), layout_(std::move(layout)) {}
 
 SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   Execution run(kitchen);

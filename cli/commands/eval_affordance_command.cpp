@@ -9,6 +9,7 @@
 #include "cli/figure_floors.hpp"
 #include "cli/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
+#include "skills/skill_family.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -33,8 +34,9 @@ constexpr float kNotRuledOut = 0.05f;  // a V above it can beat a skill the LM g
 // The skills whose executors fail at once on what the gripper holds: a pick or a drawer with a
 // full hand, a put down of what it does not hold.
 bool ruled_out_by_the_hand(const skills::GoalDescriptor& goal, const std::optional<std::string>& held) {
-  if (goal.family == "pick" || goal.family == "open drawer" || goal.family == "close drawer") return held.has_value();
-  if (goal.family == "put down") return !goal.object || held != goal.object->name;
+  namespace family = skills::family;
+  if (goal.family == family::kPick || goal.family == family::kOpenDrawer || goal.family == family::kCloseDrawer) return held.has_value();
+  if (goal.family == family::kPutDown) return !goal.object || held != goal.object->name;
   return false;
 }
 
