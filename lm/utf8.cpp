@@ -76,4 +76,12 @@ void append_utf8(std::string& out, char32_t cpt) {
   }
 }
 
+std::string ascii_lower_case(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
 }  // namespace saycan::lm

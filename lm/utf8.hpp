@@ -22,4 +22,8 @@ std::vector<char32_t> decode_utf8(std::string_view text);
 
 void append_utf8(std::string& out, char32_t cpt);
 
+// The text with its ASCII letters in lower case and every other byte as it was: names and
+// words compared without case, whatever else the text holds.
+std::string ascii_lower_case(std::string_view text);
+
 }  // namespace saycan::lm

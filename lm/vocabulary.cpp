@@ -1,11 +1,11 @@
 #include "lm/vocabulary.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <functional>
 
 #include "lm/gguf_error.hpp"
 #include "lm/gguf_file.hpp"
+#include "lm/utf8.hpp"
 
 namespace saycan::lm {
 
@@ -70,12 +70,6 @@ std::optional<Token> read_special_id(const GgufFile& file, std::string_view key,
   return in_range(id) ? std::optional<Token>(static_cast<Token>(id)) : fallback;
 }
 
-std::string lower_case(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 }  // namespace
 
 Vocabulary Vocabulary::from_gguf(const GgufFile& file, SpecialTokenIds defaults) {
@@ -123,7 +117,7 @@ Vocabulary Vocabulary::from_gguf(const GgufFile& file, SpecialTokenIds defaults)
 
   // Phi-3's special tokens swallow the whitespace after them, except these three; llama.cpp
   // knows the model by its name.
-  const std::string name = lower_case(file.get_optional<std::string_view>("general.name").value_or(""));
+  const std::string name = ascii_lower_case(file.get_optional<std::string_view>("general.name").value_or(""));
   if (name.find("phi-3") != std::string::npos || name.find("phi3") != std::string::npos) {
     for (const Token id : v.special_tokens_) v.attributes_[static_cast<std::size_t>(id)] |= kAttrRightStrip;
     for (const std::string_view text : {"<unk>", "<s>", "<|endoftext|>"}) {

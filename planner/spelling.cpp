@@ -1,7 +1,8 @@
 #include "planner/spelling.hpp"
 
+#include "lm/utf8.hpp"
+
 #include <algorithm>
-#include <cctype>
 
 namespace saycan::planner {
 namespace {
@@ -12,19 +13,13 @@ constexpr std::size_t kLongest = 40;       // longer runs of letters are no word
 
 bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // The word a token holds whole, lower case: "▁apple" and "Ġapple" hold "apple"; a piece that
 // only ends or continues a word ("ing") holds none.
 std::string whole_word(std::string_view token) {
   for (std::string_view prefix : {std::string_view("\xE2\x96\x81"), std::string_view("\xC4\xA0")}) {
     if (token.size() > prefix.size() + 1 && token.substr(0, prefix.size()) == prefix) {
       const auto word = token.substr(prefix.size());
-      if (std::all_of(word.begin(), word.end(), is_letter)) return lower(word);
+      if (std::all_of(word.begin(), word.end(), is_letter)) return lm::ascii_lower_case(word);
     }
   }
   return {};
@@ -70,6 +65,11 @@ std::string corrections_text(std::span<const Correction> corrections) {
   return out;
 }
 
+std::string read_as_text(std::string_view read, std::span<const Correction> corrections) {
+  if (corrections.empty()) return {};
+  return "read as \"" + std::string(read) + "\" (" + corrections_text(corrections) + ")";
+}
+
 SpellingCorrector::SpellingCorrector(const lm::Vocabulary& vocabulary, std::span<const std::string> kitchen_texts) {
   std::unordered_set<std::string> kitchen;
   for (const auto& text : kitchen_texts) {
@@ -80,7 +80,7 @@ SpellingCorrector::SpellingCorrector(const lm::Vocabulary& vocabulary, std::span
       }
       std::size_t j = i;
       while (j < text.size() && is_letter(text[j])) ++j;
-      kitchen.insert(lower(std::string_view(text).substr(i, j - i)));
+      kitchen.insert(lm::ascii_lower_case(std::string_view(text).substr(i, j - i)));
       i = j;
     }
   }
@@ -128,7 +128,7 @@ std::string SpellingCorrector::correct(std::string_view text, std::vector<Correc
     }
     std::size_t j = i;
     while (j < text.size() && is_letter(text[j])) ++j;
-    const auto typed = lower(text.substr(i, j - i));
+    const auto typed = lm::ascii_lower_case(text.substr(i, j - i));
     // A word run into bytes past ASCII ("café") is not an English word to mend.
     const bool whole = j == text.size() || static_cast<unsigned char>(text[j]) < 0x80;
     const bool starts = i == 0 || static_cast<unsigned char>(text[i - 1]) < 0x80;

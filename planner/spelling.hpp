@@ -1,5 +1,5 @@
-// Typing errors in a request, mended before the language model reads it: "brign me a pepsy"
-// is read as "bring me a pepsi". A word is left as it is when the model's vocabulary holds it
+// Typing errors in a request, mended before the language model reads it: "get me the jalepeno
+// chps" is read as "get me the jalapeno chips". A word is left as it is when the model's vocabulary holds it
 // whole (a token "▁word" or "Ġword"), or when it is shorter than four letters. Any other word
 // becomes the word of the kitchen (the skills' texts, the prompt's worked dialogues) nearest
 // to it, at most one edit away (two for words of seven letters or more; an edit is a letter
@@ -46,8 +46,11 @@ class SpellingCorrector {
   std::vector<std::vector<std::string>> kitchen_;  // by length
 };
 
-// "brign -> bring, pepsy -> pepsi"
+// "jalepeno -> jalapeno, chps -> chips"
 std::string corrections_text(std::span<const Correction> corrections);
+// `read as "get me the jalapeno chips" (jalepeno -> jalapeno, chps -> chips)`, as a run tells
+// a person or a client what it planned for; empty when nothing was mended.
+std::string read_as_text(std::string_view read, std::span<const Correction> corrections);
 
 // The optimal-string-alignment distance of a and b (a swap of neighbours is one edit), or
 // limit + 1 when it is above `limit`.

@@ -282,9 +282,7 @@ void PlanningService::execute(const Request& request) {
       case planner::RunEnd::infeasible: status.state = RequestState::failed; break;
     }
     status.message = result.message;
-    if (!result.corrections.empty()) {
-      status.message += "; read as \"" + result.instruction + "\" (" + planner::corrections_text(result.corrections) + ")";
-    }
+    if (!result.corrections.empty()) status.message += "; " + planner::read_as_text(result.instruction, result.corrections);
     if (result.end == planner::RunEnd::canceled && stopped_) status.message = "the service stopped after " + steps_text(result.steps.size());
   } catch (const planner::InstructionError& e) {
     status.state = RequestState::rejected;

@@ -84,7 +84,7 @@ int run(const std::vector<std::string>& words) {
     char timing[160];
     std::snprintf(timing, sizeof timing, "%zu steps, %.2f s planning and execution (%.2f s with loading), decision median %.1f ms",
                   result.steps.size(), planning_s, total_s, bench::median(decisions));
-    if (!result.corrections.empty()) std::cout << "read as: " << result.instruction << " (" << planner::corrections_text(result.corrections) << ")\n";
+    if (!result.corrections.empty()) std::cout << planner::read_as_text(result.instruction, result.corrections) << "\n";
     std::cout << result.message << "\n"
               << timing << "\n"
               << "final state: " << state_summary(result.final_state) << "; " << moved_objects(initial, result.final_state) << "\n";
