@@ -27,6 +27,7 @@ add_executable(saycan
   commands/cancel_command.cpp
   commands/bench_service_command.cpp
   commands/bench_soak_command.cpp
+  commands/bench_decision_command.cpp
   commands/tokenize_command.cpp
   commands/run_command.cpp
   commands/eval_command.cpp

@@ -78,6 +78,7 @@ Command status_command();
 Command cancel_command();
 Command bench_service_command();
 Command bench_soak_command();
+Command bench_decision_command();
 Command tokenize_command();
 Command run_command();
 Command eval_command();

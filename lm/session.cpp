@@ -7,7 +7,6 @@
 #include "lm/eigen.hpp"
 #include "lm/language_model.hpp"
 #include "lm/lm_error.hpp"
-#include "lm/token_trie.hpp"
 
 namespace saycan::lm {
 
@@ -100,19 +99,38 @@ std::vector<float> Session::logits_all(std::span<const Token> tokens) {
   return {logits.begin(), logits.end()};
 }
 
-std::vector<CandidateScore> Session::score(std::span<const std::vector<Token>> candidates) {
+TokenTrie Session::checked_trie(std::span<const std::vector<Token>> candidates) const {
   if (tokens_.empty()) throw LmError("score: no prompt to score candidates after (set_prompt first)");
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     const std::string what = "candidate " + std::to_string(c);
     if (candidates[c].empty()) throw LmError(what + " has no tokens");
     check_tokens(candidates[c], what.c_str());
   }
-  const TokenTrie trie(candidates);
-  const std::size_t n_prompt = tokens_.size();
-  if (n_prompt + trie.depth() > n_ctx_) {
+  TokenTrie trie(candidates);
+  if (tokens_.size() + trie.depth() > n_ctx_) {
     throw LmError("score: a candidate of " + std::to_string(trie.depth()) + " tokens after the prompt of " +
-                  std::to_string(n_prompt) + " does not fit the context of " + std::to_string(n_ctx_));
+                  std::to_string(tokens_.size()) + " does not fit the context of " + std::to_string(n_ctx_));
   }
+  return trie;
+}
+
+std::span<const float> Session::run_after_prompt(const Batch& batch) {
+  const std::size_t n_prompt = tokens_.size();
+  std::span<const float> logits;
+  try {
+    logits = pass_->run(batch, cache_);
+  } catch (...) {
+    cache_.resize(n_prompt);
+    throw;
+  }
+  cache_.resize(n_prompt);  // what follows the prompt is not part of it
+  tokens_evaluated_ += batch.tokens.size();
+  return logits;
+}
+
+std::vector<CandidateScore> Session::score(std::span<const std::vector<Token>> candidates) {
+  const TokenTrie trie = checked_trie(candidates);
+  const std::size_t n_prompt = tokens_.size();
 
   // The trie as one batch after the prompt; logits are needed where a node has children.
   Batch batch;
@@ -127,24 +145,14 @@ std::vector<CandidateScore> Session::score(std::span<const std::vector<Token>> c
       batch.logit_rows.push_back(i);
     }
   }
-  std::span<const float> logits;
-  try {
-    logits = pass_->run(batch, cache_);
-  } catch (...) {
-    cache_.resize(n_prompt);
-    throw;
-  }
-  cache_.resize(n_prompt);  // the candidates' keys and values are not part of the prompt
-  tokens_evaluated_ += batch.tokens.size();
+  const std::span<const float> logits = run_after_prompt(batch);
 
-  // log p(token | parent) = logits_parent[token] - log Σ exp(logits_parent), and the same
-  // over the parent's children in the trie only (CandidateScore::among_logprob)
+  // log p(token | parent) = logits_parent[token] - log Σ exp(logits_parent)
   const std::size_t n_vocab = model_->config().n_vocab;
   std::vector<double> log_norm(batch.logit_rows.size());
   for (std::size_t r = 0; r < log_norm.size(); ++r) log_norm[r] = log_sum_exp(&logits[r * n_vocab], n_vocab);
   const double prompt_log_norm = log_sum_exp(last_logits_.data(), n_vocab);
   std::vector<double> logit(trie.nodes().size()), parent_log_norm(trie.nodes().size());
-  std::vector<double> children_log_norm(trie.nodes().size() + 1, -INFINITY);  // by parent + 1
   for (std::size_t i = 0; i < trie.nodes().size(); ++i) {
     const TokenTrie::Node& node = trie.nodes()[i];
     const auto token = static_cast<std::size_t>(node.token);
@@ -156,19 +164,72 @@ std::vector<CandidateScore> Session::score(std::span<const std::vector<Token>> c
       logit[i] = logits[row * n_vocab + token];
       parent_log_norm[i] = log_norm[row];
     }
-    double& children = children_log_norm[static_cast<std::size_t>(node.parent + 1)];
-    const double max = std::max(children, logit[i]);
-    children = max + std::log(std::exp(children - max) + std::exp(logit[i] - max));
   }
 
   std::vector<CandidateScore> scores(candidates.size());
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     for (std::size_t node : trie.path(c)) {
       scores[c].sum_logprob += logit[node] - parent_log_norm[node];
-      scores[c].among_logprob += logit[node] - children_log_norm[static_cast<std::size_t>(trie.nodes()[node].parent + 1)];
     }
     scores[c].tokens = candidates[c].size();
     scores[c].mean_logprob = scores[c].sum_logprob / static_cast<double>(scores[c].tokens);
+  }
+  return scores;
+}
+
+std::vector<double> Session::score_among(std::span<const std::vector<Token>> candidates) {
+  const TokenTrie trie = checked_trie(candidates);
+  const std::vector<TokenTrie::Node>& nodes = trie.nodes();
+  std::vector<std::size_t> children(nodes.size() + 1, 0);  // by parent + 1
+  for (const TokenTrie::Node& node : nodes) ++children[static_cast<std::size_t>(node.parent + 1)];
+  const auto branches = [&](std::size_t node) { return children[node + 1] >= 2; };
+
+  // A token that is its parent's only child costs nothing, so the network runs only the nodes
+  // at a branching or above one (whose keys and values the branching's logits read), and past
+  // the last branching a candidate's tokens are never evaluated: with hundreds of skills that
+  // share their words, a few nodes in ten.
+  std::vector<bool> needed(nodes.size(), false);
+  for (std::size_t i = nodes.size(); i-- > 0;) {
+    needed[i] = needed[i] || branches(i);
+    if (needed[i] && nodes[i].parent >= 0) needed[static_cast<std::size_t>(nodes[i].parent)] = true;
+  }
+  Batch batch;
+  std::vector<std::int32_t> in_batch(nodes.size(), -1), logit_row(nodes.size(), -1);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (!needed[i]) continue;
+    const TokenTrie::Node& node = nodes[i];
+    in_batch[i] = static_cast<std::int32_t>(batch.tokens.size());
+    batch.tokens.push_back(node.token);
+    batch.positions.push_back(tokens_.size() + node.depth);
+    batch.parents.push_back(node.parent < 0 ? -1 : in_batch[static_cast<std::size_t>(node.parent)]);
+    if (branches(i)) {
+      logit_row[i] = static_cast<std::int32_t>(batch.logit_rows.size());
+      batch.logit_rows.push_back(static_cast<std::size_t>(in_batch[i]));
+    }
+  }
+  const std::span<const float> logits = batch.tokens.empty() ? std::span<const float>() : run_after_prompt(batch);
+
+  // log p(token | parent) renormalised among the parent's children, for the children of
+  // branchings; 0 for every other node
+  const std::size_t n_vocab = model_->config().n_vocab;
+  std::vector<double> logit(nodes.size(), 0.0);
+  std::vector<double> children_log_norm(nodes.size() + 1, -INFINITY);  // by parent + 1
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::int32_t parent = nodes[i].parent;
+    if (children[static_cast<std::size_t>(parent + 1)] < 2) continue;
+    const float* row = parent < 0 ? last_logits_.data()
+                                  : &logits[static_cast<std::size_t>(logit_row[static_cast<std::size_t>(parent)]) * n_vocab];
+    logit[i] = row[static_cast<std::size_t>(nodes[i].token)];
+    double& norm = children_log_norm[static_cast<std::size_t>(parent + 1)];
+    const double max = std::max(norm, logit[i]);
+    norm = max + std::log(std::exp(norm - max) + std::exp(logit[i] - max));
+  }
+  std::vector<double> scores(candidates.size(), 0.0);
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    for (std::size_t node : trie.path(c)) {
+      const auto parent = static_cast<std::size_t>(nodes[node].parent + 1);
+      if (children[parent] >= 2) scores[c] += logit[node] - children_log_norm[parent];
+    }
   }
   return scores;
 }
@@ -186,15 +247,8 @@ Session::Predictions Session::predict(std::span<const Token> continuation) {
   out.features.assign(last_features_.begin(), last_features_.end());
   out.logits.assign(last_logits_.begin(), last_logits_.end());
   if (continuation.size() > 1) {
-    std::span<const float> logits;
-    try {
-      logits = pass_->run(Batch::sequence(continuation.first(continuation.size() - 1), n_prompt, true), cache_);
-    } catch (...) {
-      cache_.resize(n_prompt);
-      throw;
-    }
-    cache_.resize(n_prompt);  // the continuation is not part of the prompt
-    tokens_evaluated_ += continuation.size() - 1;
+    const std::span<const float> logits =
+        run_after_prompt(Batch::sequence(continuation.first(continuation.size() - 1), n_prompt, true));
     out.features.insert(out.features.end(), pass_->features().begin(), pass_->features().end());
     out.logits.insert(out.logits.end(), logits.begin(), logits.end());
   }

@@ -16,6 +16,7 @@
 #include "lm/forward_pass.hpp"
 #include "lm/kv_cache.hpp"
 #include "lm/thread_pool.hpp"
+#include "lm/token_trie.hpp"
 #include "lm/tokenizer.hpp"
 #include "lm/transformer.hpp"
 
@@ -31,11 +32,6 @@ struct SessionOptions {
 struct CandidateScore {
   double sum_logprob = 0.0;   // Σ log p(token | prompt, earlier tokens)
   double mean_logprob = 0.0;  // sum_logprob / tokens
-  // Σ log p(token | ...) with p renormalised, at each token, among the tokens that continue
-  // some candidate there: the candidate's probability when the model may write nothing but
-  // the candidates' texts. Past the token where it parts from every other candidate, a
-  // candidate pays nothing more, however unsure the model is of how its text goes on.
-  double among_logprob = 0.0;
   std::size_t tokens = 0;
 };
 
@@ -64,6 +60,13 @@ class Session {
   // Throws LmError without a prompt, for an empty candidate, a token outside the vocabulary,
   // or a candidate reaching past n_ctx.
   std::vector<CandidateScore> score(std::span<const std::vector<Token>> candidates);
+  // For each candidate: Σ log p(token | ...) with p renormalised, at each token, among the
+  // tokens that continue some candidate there: the candidate's probability when the model may
+  // write nothing but the candidates' texts. Past the token where it parts from every other
+  // candidate, a candidate pays nothing more, however unsure the model is of how its text goes
+  // on; so only the trie's nodes up to where candidates part are evaluated, and logits only
+  // where they do. Throws as score does.
+  std::vector<double> score_among(std::span<const std::vector<Token>> candidates);
 
   // What predicts each token of `continuation` after the prompt: for token i, the output
   // features (ForwardPass::features) and the logits at the token before it, the prompt's last
@@ -87,6 +90,10 @@ class Session {
 
  private:
   void check_tokens(std::span<const Token> tokens, const char* what) const;
+  // The candidates' trie after checking them and that they fit after the prompt.
+  TokenTrie checked_trie(std::span<const std::vector<Token>> candidates) const;
+  // Evaluates a batch after the prompt and drops it from the cache again.
+  std::span<const float> run_after_prompt(const Batch& batch);
   void clear();
 
   const Transformer* model_;

@@ -26,4 +26,9 @@ std::vector<CandidateScore> TextScorer::score(std::span<const Token> prompt) {
   return session_.score(candidates_);
 }
 
+std::vector<double> TextScorer::score_among(std::span<const Token> prompt) {
+  session_.set_prompt(prompt);
+  return session_.score_among(candidates_);
+}
+
 }  // namespace saycan::lm

@@ -33,6 +33,8 @@ class TextScorer {
   // that encodes to no tokens, the context exceeded).
   std::vector<CandidateScore> score(std::span<const Token> prompt);
   std::vector<CandidateScore> score(std::string_view prompt) { return score(encode(prompt)); }
+  // Each candidate's log-likelihood among the candidates (Session::score_among).
+  std::vector<double> score_among(std::span<const Token> prompt);
 
   std::size_t candidates() const { return candidates_.size(); }
   const LanguageModel& model() const { return model_; }

@@ -56,14 +56,11 @@ std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member
     tokens = member.encode(step_prompt("", so_far));
     if (!member.fits(tokens)) return std::nullopt;
   }
+  if (likelihood_ == SkillLikelihood::among_skills) return softmax(member.score_among(tokens));
   const auto scores = member.score(tokens);
   std::vector<double> log_likelihoods;
   log_likelihoods.reserve(scores.size());
-  for (const auto& s : scores) {
-    log_likelihoods.push_back(likelihood_ == SkillLikelihood::among_skills ? s.among_logprob
-                              : likelihood_ == SkillLikelihood::text       ? s.sum_logprob
-                                                                           : s.mean_logprob);
-  }
+  for (const auto& s : scores) log_likelihoods.push_back(likelihood_ == SkillLikelihood::text ? s.sum_logprob : s.mean_logprob);
   return softmax(log_likelihoods);
 }
 

@@ -1,7 +1,7 @@
 // The LM's relevance of each skill: its log-likelihood as the continuation of the prompt,
 // turned into a distribution over the candidate skills by a softmax. By default each token's
 // probability is renormalised among the tokens that continue some skill there
-// (CandidateScore::among_logprob): the model chooses among the skills' texts, and a text pays
+// (Session::score_among): the model chooses among the skills' texts, and a text pays
 // only where it parts from the others. SayCan's summed log-probs over the whole vocabulary
 // make a long text pay for every token, and a skill plugged in after training pay for every
 // word after its new verb, which the model never saw followed (planner/phrasing_adaptation.hpp);

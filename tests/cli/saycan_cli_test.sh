@@ -51,7 +51,7 @@ SAYCAN_CACHE_DIR="$work/blocker/saycan" expect 0 "pre-grasp 10.0 cm above the li
 expect 0 '"checks_per_second"' -- bench motion --json --quiet --queries 3
 
 # --min KEY=VALUE: every benchmark command holds its figures to floors, exit 1 when one is short.
-for command in "bench motion" "bench skills" "bench lm" "bench service" eval eval-lm eval-affordance; do
+for command in "bench motion" "bench skills" "bench lm" "bench service" "bench decision" eval eval-lm eval-affordance; do
   # shellcheck disable=SC2086  # "bench motion" is two words
   expect 0 "--min KEY=VALUE +exit 1 when the figure KEY" -- $command --help
 done
@@ -60,6 +60,14 @@ expect 1 '^saycan bench motion: plan_success_rate is 1, below its floor 1\.5$' -
 expect 2 "option --min: no figure 'plan_rate'; the figures are .*plan_success_rate" -- bench motion --quiet --queries 3 --min plan_rate=1
 expect 2 "option --min expects KEY=NUMBER, got 'plan_success_rate'" -- bench motion --min plan_success_rate
 expect 0 '"rollouts_per_second"' -- bench skills --json --quiet --rollouts 20 --min rollouts_per_second=0.1
+
+# saycan bench decision: the same instructions with the built-in skills and with composites
+# added up to --skills, which the scene's objects and locations bound.
+bench_dir="$(dirname "$0")/../../bench"
+expect 0 '"skills": 120' -- bench decision "$bench_dir/instructions.jsonl" --count 1 --skills 120 --json --quiet --min base.steps=1
+expect 0 '^   53 skills: decision median' -- bench decision "$bench_dir/instructions.jsonl" --count 1 --skills 60 --quiet
+expect 2 "--skills 10 is fewer than the 53 skills there are already" -- bench decision "$bench_dir/instructions.jsonl" --skills 10
+expect 1 "the scene's 15 objects and 5 locations make at most 803 skills, not 5000" -- bench decision "$bench_dir/instructions.jsonl" --skills 5000 --quiet
 
 # saycan skills: the 53 built-in skills, and with a plugin directory ($2: the build's) the
 # plugin's and the manifest's; a broken plugin is one line on stderr and changes nothing else.

@@ -6,7 +6,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <vector>
 
 #include "lm/lm_error.hpp"
@@ -173,6 +175,50 @@ TEST_P(SessionTest, ScoringTheTrieEqualsScoringEachCandidateAlone) {
     EXPECT_NEAR(session.score(one)[0].sum_logprob, alone, 1e-4) << "candidate " << c;
   }
   EXPECT_DOUBLE_EQ(scores[0].sum_logprob, scores[6].sum_logprob);
+}
+
+// Σ over the candidate's tokens of log p renormalised among the tokens that continue some
+// candidate with the same prefix, each from logits_all over the prompt and that prefix.
+double among_alone(const std::vector<Token>& prompt, const std::vector<Token>& candidate,
+                   const std::vector<std::vector<Token>>& all, const Transformer& net) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < candidate.size(); ++i) {
+    std::vector<Token> context = prompt;
+    context.insert(context.end(), candidate.begin(), candidate.begin() + static_cast<long>(i));
+    std::set<Token> next;
+    for (const auto& other : all) {
+      if (other.size() > i && std::equal(candidate.begin(), candidate.begin() + static_cast<long>(i), other.begin())) next.insert(other[i]);
+    }
+    Session fresh(net);
+    const std::vector<float> logits = fresh.logits_all(context);
+    const float* row = &logits[(context.size() - 1) * net.config().n_vocab];
+    double z = 0.0;
+    for (Token t : next) z += std::exp(static_cast<double>(row[t]));
+    sum += row[candidate[i]] - std::log(z);
+  }
+  return sum;
+}
+
+TEST_P(SessionTest, ScoringAmongTheCandidatesRunsOnlyWhereTheyPart) {
+  Session session(net_);
+  session.set_prompt(kPrompt);
+  const std::size_t before = session.tokens_evaluated();
+  const std::vector<double> among = session.score_among(kCandidates);
+  // Only 40, 41 and 42 have more than one child; 70's one child and 71..76 cost nothing.
+  EXPECT_EQ(session.tokens_evaluated() - before, 3u);
+  ASSERT_EQ(among.size(), kCandidates.size());
+  for (std::size_t c = 0; c < kCandidates.size(); ++c) {
+    EXPECT_NEAR(among[c], among_alone(kPrompt, kCandidates[c], kCandidates, net_), 1e-4) << "candidate " << c;
+    EXPECT_LE(among[c], 0.0);
+  }
+  EXPECT_DOUBLE_EQ(among[0], among[6]);
+  EXPECT_DOUBLE_EQ(among[4], among[7]) << "{70} and {70, 3} part nowhere after 70";
+  double total = 0.0;  // the leaves' probabilities, each distinct path once, sum to one
+  for (std::size_t c : {0u, 1u, 2u, 5u, 7u, 8u}) total += std::exp(among[c]);
+  EXPECT_NEAR(total, 1.0, 1e-6);
+  // One candidate alone parts from nothing.
+  EXPECT_EQ(session.score_among(std::vector<std::vector<Token>>{{40, 41}})[0], 0.0);
+  EXPECT_THAT(session.prompt(), ::testing::ElementsAreArray(kPrompt));
 }
 
 TEST_P(SessionTest, ScoringLeavesThePromptAsItWas) {
