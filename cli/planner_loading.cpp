@@ -78,6 +78,11 @@ planner::PlannerOptions planner_options(const Args& args) {
   options.likelihood = skill_likelihood(args);
   options.scene_line = !args.flag("no-scene");
   options.spelling = !args.flag("as-typed");
+  if (const auto prompt = args.value("prompt")) {
+    const auto style = planner::parse_prompt_style(*prompt);
+    if (!style) throw UsageError("--prompt is auto, native or few-shot, not '" + *prompt + "'");
+    options.prompt = *style;
+  }
   return options;
 }
 

@@ -16,7 +16,7 @@
 
 namespace saycan::cli {
 
-inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "plugins", "mode", "step-limit"};
+inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "plugins", "mode", "step-limit", "prompt"};
 inline const std::set<std::string> kPlannerFlags = {"length-normalised", "text-likelihood", "no-scene", "as-typed"};
 // How skills' texts are scored (planner/relevance.hpp), for every command that plans.
 #define SAYCAN_LIKELIHOOD_OPTIONS_HELP                                                                  \
@@ -30,6 +30,10 @@ inline const std::set<std::string> kPlannerFlags = {"length-normalised", "text-l
 inline constexpr const char* kPlannerOptionsHelp =
     "  --mode M             saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)\n"
     SAYCAN_MODEL_OPTION_HELP
+    "  --prompt P           how the language model reads the dialogue: native (the shipped model's\n"
+    "                       dialogues), few-shot (SayCan's prompt, in the model's chat template when\n"
+    "                       its file has one), or auto (default: native for a model trained by\n"
+    "                       tools/lm, few-shot for any other)\n"
     "  --affordance MODEL   the affordance model (default models/affordance.uvfa)\n"
     "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
     "  --step-limit N       steps at most before giving up, 1 to 100 (default 16)\n"

@@ -17,7 +17,9 @@ TextScorer::TextScorer(const LanguageModel& model, std::span<const std::string> 
   }
 }
 
-std::vector<Token> TextScorer::encode(std::string_view prompt) const { return model_.tokenizer().encode(prompt, /*add_bos=*/true); }
+std::vector<Token> TextScorer::encode(std::string_view prompt, bool control_tokens) const {
+  return model_.tokenizer().encode(prompt, /*add_bos=*/true, control_tokens);
+}
 
 bool TextScorer::fits(std::span<const Token> prompt) const { return prompt.size() + longest_candidate_ <= session_.n_ctx(); }
 

@@ -24,8 +24,9 @@ class TextScorer {
   // to no tokens.
   TextScorer(const LanguageModel& model, std::span<const std::string> candidates, SessionOptions options = {});
 
-  // The prompt's tokens, with BOS where the vocabulary asks for it.
-  std::vector<Token> encode(std::string_view prompt) const;
+  // The prompt's tokens, with BOS where the vocabulary asks for it; with control_tokens, the
+  // texts of control tokens in it (a chat template's markers) are those tokens.
+  std::vector<Token> encode(std::string_view prompt, bool control_tokens = false) const;
   // Whether the prompt leaves room in the context for the longest candidate after it.
   bool fits(std::span<const Token> prompt) const;
 

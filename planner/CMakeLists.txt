@@ -19,6 +19,7 @@ add_library(saycan_planner
   run_html.cpp
   request_context.cpp
   relevance.cpp
+  prompt_format.cpp
   output_row_fit.cpp
   phrasing_adaptation.cpp
   learned_words_json.cpp

@@ -52,7 +52,7 @@ Planner::Planner(std::span<const lm::LanguageModel> lms, const affordance::Affor
     : registry_(registry),
       options_(options),
       skills_(registry.texts()),
-      relevance_(lms, skills_, options.likelihood),
+      relevance_(lms, skills_, options.likelihood, options.prompt),
       spelling_(lms.front().tokenizer().vocabulary(), kitchen_texts(skills_)),
       affordance_(affordance) {
   if (options_.step_limit < 1) throw std::invalid_argument("the step limit must be at least 1, not " + std::to_string(options_.step_limit));
@@ -62,6 +62,7 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
                        const std::atomic<bool>* cancel) {
   RunResult result;
   result.instruction = checked_instruction(instruction);
+  relevance_.check_request(result.instruction);
   if (options_.spelling) result.instruction = spelling_.correct(result.instruction, &result.corrections);
   result.mode = options_.mode;
   result.start = kitchen.sim().state().base;

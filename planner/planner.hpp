@@ -29,6 +29,7 @@ struct PlannerOptions {
   double floor = 1e-4;     // the best combined score must be above it, or the run is infeasible
   SkillLikelihood likelihood = SkillLikelihood::among_skills;
   bool scene_line = true;  // the prompt states where the robot is, what it holds, the drawer
+  PromptStyle prompt = PromptStyle::automatic;  // how each model reads the dialogue (prompt_format.hpp)
   bool spelling = true;    // the request is read in lower case, typing errors mended (spelling.hpp)
 };
 
@@ -45,6 +46,8 @@ class Planner {
                 const std::atomic<bool>* cancel = nullptr);
 
   const PlannerOptions& options() const { return options_; }
+  // How each language model reads the dialogue, in the order of the models.
+  const std::vector<PromptFormat>& prompt_formats() const { return relevance_.formats(); }
 
  private:
   const skills::SkillRegistry& registry_;

@@ -32,13 +32,16 @@ std::vector<double> softmax(std::span<const double> log_likelihoods) {
 namespace saycan::planner {
 
 RelevanceScorer::RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, SkillLikelihood likelihood,
-                                 std::string header, lm::SessionOptions options)
-    : likelihood_(likelihood), header_(std::move(header)) {
+                                 PromptStyle prompt, lm::SessionOptions options)
+    : likelihood_(likelihood) {
   if (models.empty()) throw std::invalid_argument("the relevance of skills needs at least one language model");
   std::vector<std::string> candidates;
   for (const auto& s : skills) candidates.push_back(candidate_text(s));
   members_.reserve(models.size());
-  for (const auto& model : models) members_.emplace_back(model, candidates, options);
+  for (const auto& model : models) {
+    members_.emplace_back(model, candidates, options);
+    formats_.push_back(PromptFormat::for_model(model, prompt));
+  }
   if (members_.size() > 1) member_threads_ = std::make_unique<lm::ThreadPool>(members_.size());
 }
 
@@ -48,12 +51,19 @@ std::size_t RelevanceScorer::context_tokens() const {
   return out;
 }
 
-std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member, const std::string& prompt, const Dialogue& so_far) {
+void RelevanceScorer::check_request(std::string_view request) const {
+  for (std::size_t m = 0; m < members_.size(); ++m) {
+    if (formats_[m].control_tokens()) check_no_control_tokens(request, members_[m].model());
+  }
+}
+
+std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member, const PromptFormat& format, const Dialogue& so_far) {
   // Words learned for plugged-in skills read the request (planner/phrasing_adaptation.hpp).
   if (member.model().transformer().output_rows().context_width() > 0) member.set_context(request_context(member.model(), so_far.instruction));
-  std::vector<lm::Token> tokens = member.encode(prompt);
+  const std::string request = format.request(so_far);
+  std::vector<lm::Token> tokens = member.encode(format.header() + request, format.control_tokens());
   if (!member.fits(tokens)) {
-    tokens = member.encode(step_prompt("", so_far));
+    tokens = member.encode(request, format.control_tokens());
     if (!member.fits(tokens)) return std::nullopt;
   }
   if (likelihood_ == SkillLikelihood::among_skills) return softmax(member.score_among(tokens));
@@ -65,10 +75,9 @@ std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member
 }
 
 std::optional<std::vector<double>> RelevanceScorer::score(const Dialogue& so_far) {
-  const std::string prompt = step_prompt(header_, so_far);
-  if (members_.size() == 1) return score(members_.front(), prompt, so_far);
+  if (members_.size() == 1) return score(members_.front(), formats_.front(), so_far);
   std::vector<std::optional<std::vector<double>>> p(members_.size());
-  member_threads_->for_each(members_.size(), [&](std::size_t m, std::size_t) { p[m] = score(members_[m], prompt, so_far); });
+  member_threads_->for_each(members_.size(), [&](std::size_t m, std::size_t) { p[m] = score(members_[m], formats_[m], so_far); });
   std::vector<double> mean(members_.front().candidates(), 0.0);
   for (const auto& member : p) {
     if (!member) return std::nullopt;

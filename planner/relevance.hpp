@@ -12,6 +12,7 @@
 #include "lm/text_scorer.hpp"
 #include "lm/thread_pool.hpp"
 #include "planner/prompt.hpp"
+#include "planner/prompt_format.hpp"
 
 #include <cstddef>
 #include <memory>
@@ -33,16 +34,17 @@ enum class SkillLikelihood {
 std::vector<double> softmax(std::span<const double> log_likelihoods);
 
 // p_LM over the candidate skills, the few-shot header's tokens evaluated once and the prompt
-// extended step by step (the scorer's cache keeps the common prefix). A prompt that leaves no
-// room for the longest candidate in a model's context goes without the header (a model
-// trained with it was trained without it too). Given several models, an ensemble, p_LM is
+// extended step by step (the scorer's cache keeps the common prefix). Each model reads the
+// dialogue in its own format (prompt_format.hpp). A prompt that leaves no room for the longest
+// candidate in a model's context goes without the header (a model trained with it was trained
+// without it too). Given several models, an ensemble, p_LM is
 // the mean of their distributions: each reads the prompt with its own tokenizer, and the
 // mean tempers what one training run learnt by chance from what all of them learnt.
 class RelevanceScorer {
  public:
   // The models must outlive the scorer; there must be at least one.
   RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, SkillLikelihood likelihood,
-                  std::string header = few_shot_header(), lm::SessionOptions options = {});
+                  PromptStyle prompt = PromptStyle::automatic, lm::SessionOptions options = {});
 
   // One probability per skill, in the order given to the constructor, as the next step of
   // the dialogue so far; none when the dialogue does not fit a model's context even without the header.
@@ -50,10 +52,14 @@ class RelevanceScorer {
 
   // The smallest context of the models.
   std::size_t context_tokens() const;
+  // Each model's format, in the order of the models.
+  const std::vector<PromptFormat>& formats() const { return formats_; }
+  // Throws InstructionError for a request that a model would read as its chat's control tokens.
+  void check_request(std::string_view request) const;
 
  private:
-  // `prompt` is the dialogue with the header; without it when that does not fit the model.
-  std::optional<std::vector<double>> score(lm::TextScorer& member, const std::string& prompt, const Dialogue& so_far);
+  // With the format's header; without it when that does not fit the model.
+  std::optional<std::vector<double>> score(lm::TextScorer& member, const PromptFormat& format, const Dialogue& so_far);
 
   std::vector<lm::TextScorer> members_;  // one per model, over the candidates " " + skill
   // Members score side by side, a thread each: a small model's forward pass is a chain of
@@ -61,8 +67,8 @@ class RelevanceScorer {
   // member's work fills those waits (on two cores the shipped pair scores a step in 25.6 ms
   // against 27.5 one after the other).
   std::unique_ptr<lm::ThreadPool> member_threads_;
+  std::vector<PromptFormat> formats_;  // one per model
   SkillLikelihood likelihood_;
-  std::string header_;
 };
 
 }  // namespace saycan::planner

@@ -59,6 +59,13 @@ int run(const std::vector<std::string>& words) {
   const auto initial = kitchen.symbolic();
   const bool json = args.flag("json");
   const std::size_t top = args.flag("all") ? 0 : kTableRows;
+  if (!json) {
+    const auto files = language_model_files(args);
+    for (std::size_t m = 0; m < files.size(); ++m) {
+      const planner::PromptFormat& format = planner.prompt_formats()[m];
+      if (format.style() != planner::PromptStyle::native) std::cout << "prompt of " << files[m] << ": " << format.describe() << "\n";
+    }
+  }
   const auto planning_began = std::chrono::steady_clock::now();
   const auto result = planner.run(args.positional().front(), kitchen, [&](const planner::StepRecord& step) {
     if (!json) std::cout << planner::step_text(step, plan_options.mode, top) << "\n" << std::flush;

@@ -44,11 +44,17 @@ inline affordance::AffordanceScorer shipped_affordance(const skills::SkillRegist
   return affordance::AffordanceScorer(std::move(file.model), layout, registry, affordance::learned_embeddings(file.metadata));
 }
 
-// SentencePiece-style: the control tokens and the 256 byte tokens every text falls back to.
-inline std::vector<std::uint8_t> byte_vocabulary() {
+// SentencePiece-style: the control tokens and the 256 byte tokens every text falls back to;
+// `controls` adds control tokens after them (a chat template's markers), and a `chat_template`
+// is written as tokenizer.chat_template.
+inline std::vector<std::uint8_t> byte_vocabulary(const std::vector<std::string>& controls = {}, const std::string& chat_template = "") {
   lm::test::GgufWriter w;
   std::vector<std::string> tokens = {"<unk>", "<s>", "</s>"};
   std::vector<std::int32_t> types = {2, 3, 3};  // unknown, control, control
+  for (const auto& c : controls) {
+    tokens.push_back(c);
+    types.push_back(3);
+  }
   for (int b = 0; b < 256; ++b) {
     char name[8];
     std::snprintf(name, sizeof name, "<0x%02X>", b);
@@ -62,15 +68,18 @@ inline std::vector<std::uint8_t> byte_vocabulary() {
   w.add<std::uint32_t>("tokenizer.ggml.unknown_token_id", 0);
   w.add<std::uint32_t>("tokenizer.ggml.bos_token_id", 1);
   w.add<std::uint32_t>("tokenizer.ggml.eos_token_id", 2);
+  if (!chat_template.empty()) w.add_string("tokenizer.chat_template", chat_template);
   return w.bytes();
 }
 
-inline lm::LanguageModel make_random_language_model(std::size_t n_ctx, std::uint64_t seed = 7) {
+inline lm::LanguageModel make_random_language_model(std::size_t n_ctx, std::uint64_t seed = 7,
+                                                    const std::vector<std::uint8_t>& vocabulary_bytes = byte_vocabulary(),
+                                                    const std::string& architecture = "llama") {
   const saycan::test::TempDir dir;
-  const auto vocabulary_bytes = byte_vocabulary();
   const auto vocabulary = lm::GgufFile::open(dir.write("vocabulary.gguf", std::string(vocabulary_bytes.begin(), vocabulary_bytes.end())));
   lm::test::RandomModelSpec spec;
   spec.vocabulary = &vocabulary;
+  spec.architecture = architecture;
   spec.n_ctx = n_ctx;
   spec.seed = seed;
   const auto random = lm::test::make_random_model(spec);
