@@ -179,6 +179,14 @@ LmBenchmarkResult run_lm_benchmark(const std::filesystem::path& model_file, cons
     for (const auto& s : scores) result.sum_logprob.push_back(s.sum_logprob);
   }
   result.score_step_ms = median(step_ms);
+  // The planner's own step: the candidates' probabilities among themselves (Session::score_among).
+  std::vector<double> among_ms;
+  for (int r = 0; r <= options.repeats; ++r) {
+    const auto t0 = Clock::now();
+    session.score_among(input.candidates);
+    if (r > 0) among_ms.push_back(ms_since(t0));
+  }
+  result.score_step_among_ms = median(among_ms);
   result.rss_mb = resident_memory_mb();
 
   if (options.peer) result.peer = run_peer_benchmark(*options.peer, model_file, input, options);

@@ -52,6 +52,8 @@ struct LmBenchmarkResult {
   std::size_t candidate_tokens = 0;
   double prompt_tokens_per_s = 0.0;  // from an empty cache, median
   double score_step_ms = 0.0;        // all candidates after the cached prompt, median
+  // The same step as the planner scores it by default, among the candidates only, median
+  double score_step_among_ms = 0.0;
   double rss_mb = 0.0;               // resident memory after the runs
   // The machine's 1-minute load average when the runs began: above its core count the
   // figures say more about the other processes than about either engine (llama.cpp's threads

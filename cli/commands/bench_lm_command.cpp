@@ -60,6 +60,8 @@ void print_text(const std::filesystem::path& model, const bench::LmBenchmarkOpti
   row("prompt tokens/s", r.prompt_tokens_per_s, p ? p->prompt_tokens_per_s : NAN, r.prompt_ratio_vs_peer(), ">= 0.8", 1);
   row("score step ms, batched", r.score_step_ms, p ? p->score_step_ms_batched : NAN, r.ratio_vs_peer_batched(), ">= 1.5", 2);
   if (p) row("score step ms, naive", NAN, p->score_step_ms_naive, r.ratio_vs_peer_naive(), ">= 10", 2);
+  std::cout << std::left << std::setw(26) << "score step ms, among" << std::right << std::setprecision(2) << std::setw(10)
+            << r.score_step_among_ms << (r.peer ? "  (the planner's: candidates among themselves)" : "") << "\n";
   std::cout << std::left << std::setw(26) << "resident MB" << std::right << std::setprecision(1) << std::setw(10) << r.rss_mb;
   if (p) std::cout << std::setw(12) << p->rss_mb;
   std::cout << "\n\n";
@@ -86,6 +88,7 @@ nlohmann::json to_json(const std::filesystem::path& model, const bench::LmBenchm
                         {"candidate_tokens", r.candidate_tokens},
                         {"prompt_tokens_per_s", r.prompt_tokens_per_s},
                         {"score_step_ms", r.score_step_ms},
+                        {"score_step_among_ms", r.score_step_among_ms},
                         {"rss_mb", r.rss_mb},
                         {"load_average", r.load_average}};
   if (!r.peer) {
@@ -145,8 +148,9 @@ Command bench_lm_command() {
           "Times the embedded language model on one planner step: a prompt of about 300 tokens (the\n"
           "few-shot header and more worked dialogues, a scene line, an instruction, a step done) and\n"
           "every skill text of the scene as a candidate. Reports prompt processing in tokens/s from\n"
-          "an empty cache, the time to score all candidates after the cached prompt, and resident\n"
-          "memory; medians over the repeats.\n"
+          "an empty cache, the time to score all candidates after the cached prompt (their summed\n"
+          "log-probabilities over the vocabulary, as llama.cpp computes them, and as the planner\n"
+          "scores them by default, among themselves), and resident memory; medians over the repeats.\n"
           "\n"
           "In the same run, llama.cpp (the llama_peer program) is given the same model and token ids\n"
           "and measured three ways: prompt processing; scoring with the prompt decoded once and copied\n"
@@ -162,9 +166,9 @@ Command bench_lm_command() {
           "  --repeats N         timed runs of each measurement, after one warm-up (default 5)\n"
           "  --naive-repeats N   timed runs of llama.cpp's naive scoring, the slow one (default 1)\n"
           "  --threads T         threads, for ours and llama.cpp (default 2)\n"
-          "  --json              {\"prompt_tokens_per_s\", \"score_step_ms\", \"rss_mb\", \"peer\", \"peer_prompt_tokens_per_s\",\n"
-          "                      \"peer_score_step_ms_batched\", \"peer_score_step_ms_naive\", \"prompt_ratio_vs_peer\",\n"
-          "                      \"ratio_vs_peer_batched\", \"ratio_vs_peer_naive\", \"load_average\", ...};\n"
+          "  --json              {\"prompt_tokens_per_s\", \"score_step_ms\", \"score_step_among_ms\", \"rss_mb\", \"peer\",\n"
+          "                      \"peer_prompt_tokens_per_s\", \"peer_score_step_ms_batched\", \"peer_score_step_ms_naive\",\n"
+          "                      \"prompt_ratio_vs_peer\", \"ratio_vs_peer_batched\", \"ratio_vs_peer_naive\", \"load_average\", ...};\n"
           "                      \"peer\": null and \"peer_absent\" (why) without llama.cpp\n" +
               min_option_help(22, "ratio_vs_peer_batched") + kWorldOptionsHelp,
           run};
