@@ -51,6 +51,7 @@ find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CycloneDDS REQUIRED)
+find_package(OpenSSL 3 REQUIRED)
 
 # Every part includes headers by their folder: "sim/robot_model.hpp".
 set(SAYCAN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")

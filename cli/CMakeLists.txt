@@ -25,6 +25,7 @@ add_executable(saycan
   commands/scores_command.cpp
   commands/status_command.cpp
   commands/cancel_command.cpp
+  commands/security_command.cpp
   commands/bench_service_command.cpp
   commands/bench_soak_command.cpp
   commands/bench_decision_command.cpp

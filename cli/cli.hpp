@@ -76,6 +76,8 @@ Command send_command();
 Command scores_command();
 Command status_command();
 Command cancel_command();
+Command security_init_command();
+Command security_add_command();
 Command bench_service_command();
 Command bench_soak_command();
 Command bench_decision_command();

@@ -11,7 +11,7 @@ std::vector<saycan::cli::Command> command_table() {
   return {saycan::cli::motion_demo_command(), saycan::cli::bench_motion_command(), saycan::cli::world_command(),
           saycan::cli::skills_command(), saycan::cli::bench_skills_command(), saycan::cli::bench_lm_command(), saycan::cli::collect_command(), saycan::cli::train_affordance_command(),
           saycan::cli::eval_affordance_command(), saycan::cli::learn_skill_command(),
-          saycan::cli::serve_command(), saycan::cli::send_command(), saycan::cli::scores_command(), saycan::cli::status_command(), saycan::cli::cancel_command(), saycan::cli::bench_service_command(), saycan::cli::bench_soak_command(), saycan::cli::bench_decision_command(),
+          saycan::cli::serve_command(), saycan::cli::send_command(), saycan::cli::scores_command(), saycan::cli::status_command(), saycan::cli::cancel_command(), saycan::cli::security_init_command(), saycan::cli::security_add_command(), saycan::cli::bench_service_command(), saycan::cli::bench_soak_command(), saycan::cli::bench_decision_command(),
           saycan::cli::tokenize_command(), saycan::cli::run_command(), saycan::cli::eval_command(), saycan::cli::eval_lm_command(), saycan::cli::plugin_check_command()};
 }
 

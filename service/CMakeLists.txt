@@ -18,7 +18,11 @@ add_library(saycan_service
   serve_process.cpp
   service_benchmark.cpp
   service_soak.cpp
+  openssl_handles.cpp
+  security_documents.cpp
+  security_authority.cpp
+  security_identity.cpp
 )
 target_include_directories(saycan_service PUBLIC ${SAYCAN_SOURCE_ROOT})
-target_link_libraries(saycan_service PUBLIC saycan_idl saycan_planner)
+target_link_libraries(saycan_service PUBLIC saycan_idl saycan_planner PRIVATE OpenSSL::Crypto)
 

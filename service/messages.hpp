@@ -46,6 +46,11 @@ struct Status {
   std::string instruction;
 };
 
+// A secured service answers a cancel it refuses with the request's status as it stands and a
+// message starting so, then why.
+inline constexpr std::string_view kCancelRefused = "cancel refused: ";
+inline bool is_cancel_refusal(const Status& status) { return status.message.starts_with(kCancelRefused); }
+
 struct ScoreTable {
   std::string request_id;
   std::string robot_id;

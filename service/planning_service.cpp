@@ -2,6 +2,7 @@
 
 #include "planner/instruction.hpp"
 #include "planner/step_limit.hpp"
+#include "service/security_documents.hpp"
 #include "service/terminal_text.hpp"
 #include "service/wire.hpp"
 
@@ -17,6 +18,12 @@ using namespace std::chrono_literals;
 constexpr std::size_t kRetainedStatuses = 100;
 constexpr std::size_t kRememberedRequests = 100000;
 constexpr std::size_t kMaxPlanners = 8;
+
+// The robot's partition for a secured service, so that its permissions can bind it to its
+// robot id; the default one otherwise.
+dds::Qos robot_partition_qos_for(const ServiceOptions& options) {
+  return options.security ? dds::Qos().partitions({robot_partition(options.robot_id)}) : dds::Qos();
+}
 
 constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3;
 
@@ -37,15 +44,18 @@ PlanningService::PlanningService(ServiceOptions options, std::shared_ptr<const S
     : options_(std::move(options)),
       skills_(std::move(skills)),
       kitchen_(kitchen),
-      participant_(options_.domain),
+      participant_(options_.domain, participant_qos(options_.security)),
       topics_(participant_),
-      claim_(participant_, topics_, options_.robot_id),
+      robot_publisher_(participant_, robot_partition_qos_for(options_)),
+      robot_subscriber_(participant_, robot_partition_qos_for(options_)),
+      cancel_subscriber_(participant_, options_.security ? dds::Qos().partitions({"", kCancelAnyPartition}) : dds::Qos()),
+      claim_(robot_publisher_, robot_subscriber_, topics_, options_.robot_id),
       instruction_reader_(participant_, topics_.instruction, command_qos()),
-      cancel_reader_(participant_, topics_.cancel, command_qos()),
-      status_writer_(participant_, topics_.status, state_qos(kStatusDepth)),
-      score_table_writer_(participant_, topics_.score_table, state_qos(kScoreTableDepth)),
-      skills_writer_(participant_, topics_.skills, state_qos(1)),
-      world_writer_(participant_, topics_.world, state_qos(1)),
+      cancel_reader_(cancel_subscriber_, topics_.cancel, command_qos()),
+      status_writer_(robot_publisher_, topics_.status, state_qos(kStatusDepth)),
+      score_table_writer_(robot_publisher_, topics_.score_table, state_qos(kScoreTableDepth)),
+      skills_writer_(robot_publisher_, topics_.skills, state_qos(1)),
+      world_writer_(robot_publisher_, topics_.world, state_qos(1)),
       instruction_ready_(instruction_reader_),
       cancel_ready_(cancel_reader_),
       stop_(participant_),
@@ -111,16 +121,16 @@ void PlanningService::receive() {
       if (token == kStopToken) return;
     }
     // Each sample on its own: one that cannot be handled is reported, the rest still are.
-    instruction_reader_.take([&](const saycan_msg_dds__Instruction_& s) {
+    instruction_reader_.take_with_info([&](const saycan_msg_dds__Instruction_& s, const dds_sample_info_t& info) {
       try {
-        on_instruction(from_sample(s));
+        on_instruction(from_sample(s), sender_of(instruction_reader_.handle(), info));
       } catch (const std::exception& e) {
         if (options_.on_note) options_.on_note(std::string("cannot answer an instruction: ") + e.what());
       }
     });
-    cancel_reader_.take([&](const saycan_msg_dds__Cancel_& s) {
+    cancel_reader_.take_with_info([&](const saycan_msg_dds__Cancel_& s, const dds_sample_info_t& info) {
       try {
-        on_cancel(from_sample(s));
+        on_cancel(from_sample(s), sender_of(cancel_reader_.handle(), info));
       } catch (const std::exception& e) {
         if (options_.on_note) options_.on_note(std::string("cannot answer a cancel: ") + e.what());
       }
@@ -128,7 +138,12 @@ void PlanningService::receive() {
   }
 }
 
-void PlanningService::on_instruction(const Instruction& in) {
+std::optional<dds::Publication> PlanningService::sender_of(dds_entity_t reader, const dds_sample_info_t& info) const {
+  if (!options_.security) return std::nullopt;
+  return dds::matched_publication(reader, info.publication_handle);
+}
+
+void PlanningService::on_instruction(const Instruction& in, const std::optional<dds::Publication>& sender) {
   if (in.robot_id != options_.robot_id) return;  // another robot's service answers it
   if (in.request_id.empty()) {
     if (options_.on_note) options_.on_note("ignored an instruction without a request id");
@@ -148,7 +163,7 @@ void PlanningService::on_instruction(const Instruction& in) {
       if (answer) publish(*answer, false);
       return;
     }
-    remember(in.request_id, RequestState::accepted, 0);
+    remember(in.request_id, RequestState::accepted, 0, sender ? std::optional(sender->identity) : std::nullopt);
   }
 
   // The text goes back in the status only if it is one a client can print.
@@ -178,8 +193,19 @@ void PlanningService::on_instruction(const Instruction& in) {
   queue_.push(std::move(request));
 }
 
-void PlanningService::on_cancel(const CancelRequest& cancel) {
+void PlanningService::on_cancel(const CancelRequest& cancel, const std::optional<dds::Publication>& sender) {
   if (cancel.robot_id != options_.robot_id) return;
+  if (options_.security) {
+    std::unique_lock lock(status_mutex_);
+    const auto it = seen_.find(cancel.request_id);
+    if (it == seen_.end() || is_final(it->second.state)) return;  // nothing to cancel
+    if (const auto refusal = cancel_refusal(cancel.request_id, sender); !refusal.empty()) {
+      const Status answer{cancel.request_id, options_.robot_id, it->second.state, it->second.step, refusal, ""};
+      lock.unlock();
+      publish(answer);
+      return;
+    }
+  }
   // A running request answers for itself when its planner stops; an unknown or finished one
   // has nothing to cancel.
   if (queue_.cancel(cancel.request_id) == RequestQueue::Canceled::waiting) {
@@ -187,8 +213,18 @@ void PlanningService::on_cancel(const CancelRequest& cancel) {
   }
 }
 
-void PlanningService::remember(const std::string& request_id, RequestState state, int step) {
-  const auto [it, added] = seen_.insert_or_assign(request_id, Seen{state, step});
+std::string PlanningService::cancel_refusal(const std::string& request_id, const std::optional<dds::Publication>& sender) const {
+  if (!sender) return std::string(kCancelRefused) + "its sender left before its identity could be checked";
+  for (const auto& p : sender->partitions) {
+    if (p == kCancelAnyPartition) return "";  // access control let only a cancel-any operator write there
+  }
+  const auto& requester = seen_.at(request_id).sender;
+  if (requester && *requester == sender->identity) return "";
+  return std::string(kCancelRefused) + "it came from another identity than the one that sent the request, and only that one or an operator holding cancel-any may cancel it";
+}
+
+void PlanningService::remember(const std::string& request_id, RequestState state, int step, std::optional<std::array<std::uint8_t, 6>> sender) {
+  const auto [it, added] = seen_.insert_or_assign(request_id, Seen{state, step, sender});
   if (!added) return;
   seen_order_.push_back(request_id);
   if (seen_order_.size() > kRememberedRequests) {
@@ -299,7 +335,10 @@ void PlanningService::publish(const Status& status, bool logged) {
   // Logged before it is published: what a client heard of, a restarted service knows of.
   if (logged && log_) log_->status(status);
   write(status_writer_, status);
-  if (const auto it = seen_.find(status.request_id); it != seen_.end()) it->second = Seen{status.state, status.step};
+  if (const auto it = seen_.find(status.request_id); it != seen_.end()) {
+    it->second.state = status.state;
+    it->second.step = status.step;
+  }
   if (!is_final(status.state)) return;
   if (logged && options_.on_final) options_.on_final(status);
   retained_.push_back(status);

@@ -19,6 +19,13 @@
 // It starts only when no other live service answers for its robot id on the domain
 // (RobotClaim), and with a log only when no other service writes to that directory.
 //
+// With a DDS Security identity (ServiceOptions::security) it publishes in its robot's partition,
+// which its permissions name (service/security_documents.hpp), and binds each request to the
+// identity that sent it: a cancel is honoured only from that identity, or written in the
+// cancel-any partition that only an operator holding cancel-any may write in; any other is
+// answered with the request's status and a message saying why it was refused. Without one,
+// anybody on the domain may cancel anything, as there is nobody to tell apart.
+//
 // The skills and the value function can be replaced while it serves (saycan serve does on
 // SIGHUP): between two requests, so that a run plans with one set from its first step to its
 // last, and without touching the queue.
@@ -28,6 +35,9 @@
 #include "lm/language_model.hpp"
 #include "planner/planner.hpp"
 #include "service/dds/guard_condition.hpp"
+#include "service/dds/publication.hpp"
+#include "service/dds/publisher.hpp"
+#include "service/dds/subscriber.hpp"
 #include "service/dds/participant.hpp"
 #include "service/dds/read_condition.hpp"
 #include "service/dds/reader.hpp"
@@ -37,6 +47,7 @@
 #include "service/request_queue.hpp"
 #include "service/robot_claim.hpp"
 #include "service/run_log.hpp"
+#include "service/security_identity.hpp"
 #include "service/topics.hpp"
 #include "sim/kitchen.hpp"
 #include "skills/skill_registry.hpp"
@@ -62,6 +73,7 @@ inline constexpr std::size_t kDefaultQueueLimit = 16;
 struct ServiceOptions {
   std::string robot_id = "robot";
   dds_domainid_t domain = DDS_DOMAIN_DEFAULT;
+  std::optional<SecurityIdentity> security;
   std::size_t queue_limit = kDefaultQueueLimit;
   // For requests that name no mode (mode "") or no step limit (0).
   planner::PlannerOptions planner;
@@ -109,11 +121,15 @@ class PlanningService {
  private:
   void receive();
   void work();
-  void on_instruction(const Instruction& instruction);
-  void on_cancel(const CancelRequest& cancel);
+  // `sender`: who wrote it, when secured and still known.
+  void on_instruction(const Instruction& instruction, const std::optional<dds::Publication>& sender);
+  void on_cancel(const CancelRequest& cancel, const std::optional<dds::Publication>& sender);
+  // Why the cancel's sender may not cancel the request, or "" (with status_mutex_ held).
+  std::string cancel_refusal(const std::string& request_id, const std::optional<dds::Publication>& sender) const;
+  std::optional<dds::Publication> sender_of(dds_entity_t reader, const dds_sample_info_t& info) const;
   void execute(const Request& request);
   // Remembers a request id with where it stands (with status_mutex_ held).
-  void remember(const std::string& request_id, RequestState state, int step);
+  void remember(const std::string& request_id, RequestState state, int step, std::optional<std::array<std::uint8_t, 6>> sender = std::nullopt);
   // What to answer to a request id seen before, if anything (with status_mutex_ held).
   std::optional<Status> answer_to_resend(const std::string& request_id) const;
   planner::Planner& planner_for(const Request& request);
@@ -135,6 +151,10 @@ class PlanningService {
 
   dds::Participant participant_;
   Topics topics_;
+  // The robot's partition when secured, the default one otherwise; cancels in the default one
+  // and the cancel-any one.
+  dds::Publisher robot_publisher_;
+  dds::Subscriber robot_subscriber_, cancel_subscriber_;
   RobotClaim claim_;
   dds::Reader<saycan_msg_dds__Instruction_> instruction_reader_;
   dds::Reader<saycan_msg_dds__Cancel_> cancel_reader_;
@@ -152,6 +172,8 @@ class PlanningService {
   struct Seen {
     RequestState state;
     int step;
+    // The identity that sent it, when secured and known.
+    std::optional<std::array<std::uint8_t, 6>> sender;
   };
   std::unordered_map<std::string, Seen> seen_;
   std::deque<std::string> seen_order_;

@@ -62,10 +62,10 @@ std::optional<Owner> earlier_owner(const dds::Reader<saycan_msg_dds__Owner_>& re
 
 }  // namespace
 
-RobotClaim::RobotClaim(const dds::Participant& participant, const Topics& topics, const std::string& robot_id,
+RobotClaim::RobotClaim(const dds::Entity& publisher, const dds::Entity& subscriber, const Topics& topics, const std::string& robot_id,
                        std::chrono::milliseconds listen)
-    : writer_(participant, topics.owner, state_qos(1)) {
-  const dds::Reader<saycan_msg_dds__Owner_> reader(participant, topics.owner, state_qos(kAnnouncementsKept));
+    : writer_(publisher, topics.owner, state_qos(1)) {
+  const dds::Reader<saycan_msg_dds__Owner_> reader(subscriber, topics.owner, state_qos(kAnnouncementsKept));
   const Owner self{robot_id, host_name(), static_cast<int>(::getpid()),
                    std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count()};
   write(writer_, self);

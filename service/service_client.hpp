@@ -2,20 +2,31 @@
 // cancels, and hands over what the services publish (statuses, score tables, skills, worlds)
 // as it arrives, late-joiner history included. Every text it hands over has its control
 // characters escaped (service/terminal_text.hpp): whoever prints it prints no raw ones.
+//
+// With a DDS Security identity it reads every robot's partition and drops any state sample whose
+// writer's partition is not its robot id's, so that a service permitted for one robot id cannot
+// speak for another; it has the writers its permissions allow (none for an observer), and
+// writes cancels in the cancel-any partition when they allow that.
 #pragma once
 
 #include "service/dds/participant.hpp"
+#include "service/dds/publisher.hpp"
+#include "service/dds/subscriber.hpp"
 #include "service/dds/read_condition.hpp"
 #include "service/dds/reader.hpp"
 #include "service/dds/waitset.hpp"
 #include "service/dds/writer.hpp"
 #include "service/messages.hpp"
+#include "service/security_identity.hpp"
 #include "service/topics.hpp"
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 namespace saycan::service {
 
@@ -33,8 +44,9 @@ class ServiceClient {
     std::function<void(const std::string& robot_id)> service_gone;
   };
 
-  explicit ServiceClient(dds_domainid_t domain);
+  explicit ServiceClient(dds_domainid_t domain, const std::optional<SecurityIdentity>& security = std::nullopt);
 
+  // These three throw std::runtime_error when this identity's permissions allow no such writer.
   void send(const Instruction& instruction) const;
   void cancel(const CancelRequest& cancel) const;
   // How many services' instruction readers this client's writer is matched with.
@@ -53,10 +65,17 @@ class ServiceClient {
   void poll_quiet(Clock::duration quiet, Clock::time_point deadline, const Handlers& handlers);
 
  private:
+  const dds::Writer<saycan_msg_dds__Instruction_>& instruction_writer() const;
+  // Whether the writer of a sample about `robot_id` may speak for it.
+  bool from_robot(dds_entity_t reader, const dds_sample_info_t& info, const char* robot_id);
+
+  bool secured_;
   dds::Participant participant_;
   Topics topics_;
-  dds::Writer<saycan_msg_dds__Instruction_> instruction_writer_;
-  dds::Writer<saycan_msg_dds__Cancel_> cancel_writer_;
+  dds::Subscriber subscriber_;
+  dds::Publisher cancel_any_publisher_;
+  std::optional<dds::Writer<saycan_msg_dds__Instruction_>> instruction_writer_;
+  std::optional<dds::Writer<saycan_msg_dds__Cancel_>> cancel_writer_;
   dds::Reader<saycan_msg_dds__Status_> status_reader_;
   dds::Reader<saycan_msg_dds__ScoreTable_> score_table_reader_;
   dds::Reader<saycan_msg_dds__Skills_> skills_reader_;
@@ -64,6 +83,8 @@ class ServiceClient {
   dds::ReadCondition status_ready_, score_table_ready_, skills_ready_, world_ready_;
   dds::WaitSet waitset_;
   std::set<std::string> services_;
+  // The partitions of each writer heard from, by publication handle.
+  std::unordered_map<dds_instance_handle_t, std::vector<std::string>> partitions_;
 };
 
 }  // namespace saycan::service

@@ -25,19 +25,29 @@ int run(const std::vector<std::string>& words) {
     if (s.request_id == id && (!robot || s.robot_id == *robot) && !(latest && is_final(latest->state))) latest = s;
   };
   handlers.service_gone = [&](const std::string& r) { gone = gone || (latest && r == latest->robot_id); };
-  service::ServiceClient client(domain_of(args));
+  service::ServiceClient client(domain_of(args), security_of(args));
   // The request's own status says which robot's service to ask.
   if (!client.poll_until([&] { return latest.has_value(); }, Clock::now() + timeout_of(args), handlers)) {
     throw std::runtime_error("no request " + id + " is known to the services on the domain");
   }
   const bool was_final = is_final(latest->state);
   auto last_sent = Clock::now() - 1s;
+  std::optional<Clock::time_point> first_sent;
   while (!is_final(latest->state)) {
+    // A status heard after this cancel went out that refuses a cancel refuses this one.
+    if (first_sent && service::is_cancel_refusal(*latest)) {
+      throw std::runtime_error("the service of robot '" + latest->robot_id + "' refused to cancel " + id + ": " +
+                               latest->message.substr(service::kCancelRefused.size()));
+    }
     if (gone) throw std::runtime_error("the service of robot '" + latest->robot_id + "' went away");
     // Sent again until answered: a service that had not yet matched this client missed it.
     if (Clock::now() - last_sent >= 500ms) {
       client.cancel({id, latest->robot_id});
       last_sent = Clock::now();
+      if (!first_sent) {
+        first_sent = last_sent;
+        latest->message.clear();  // a refusal from before this cancel is not its answer
+      }
     }
     client.poll(Clock::now() + 100ms, handlers);
   }
@@ -60,7 +70,9 @@ Command cancel_command() {
                       "\n"
                       "Cancels the request: a waiting one leaves the queue at once, a running one stops after its\n"
                       "current step. Waits for its final status and prints it. Exit status 0 when it ended\n"
-                      "CANCELED, 1 when it had ended otherwise (or did before the cancel took).\n"
+                      "CANCELED, 1 when it had ended otherwise (or did before the cancel took) or the service\n"
+                      "refused the cancel (a secured service honours one only from the identity that sent the\n"
+                      "request, or an operator holding cancel-any).\n"
                       "\n"
                       "  --json   the final status: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\"}\n") +
               kDomainOptionsHelp,

@@ -43,7 +43,7 @@ int run(const std::vector<std::string>& words) {
     if (follow) print(t);
     else tables.push_back(t);
   };
-  service::ServiceClient client(domain_of(args));
+  service::ServiceClient client(domain_of(args), security_of(args));
   await_service(client, robot, Clock::now() + timeout_of(args), handlers);
   if (follow) {
     for (;;) client.poll(Clock::now() + 1h, handlers);

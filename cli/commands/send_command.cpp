@@ -48,7 +48,7 @@ int run(const std::vector<std::string>& words) {
   action.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the program as usual
   sigaction(SIGINT, &action, nullptr);
 
-  service::ServiceClient client(domain_of(args));
+  service::ServiceClient client(domain_of(args), security_of(args));
   service::SendWatch watch;
   if (!json) {
     watch.accepted = [](const service::Status& s) {

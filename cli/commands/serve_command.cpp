@@ -5,6 +5,7 @@
 #include "cli/planner_loading.hpp"
 #include "cli/world_loading.hpp"
 #include "service/planning_service.hpp"
+#include "service/plain_name.hpp"
 #include "service/terminal_text.hpp"
 
 #include <nlohmann/json.hpp>
@@ -21,9 +22,7 @@ namespace {
 
 // The robot id names the run log's file, so it is kept to what any file system takes.
 std::string checked_robot_id(const std::string& id) {
-  const bool ok = !id.empty() && id.size() <= 64 && id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.") == std::string::npos &&
-                  id.front() != '.';
-  if (!ok) throw UsageError("--robot expects 1 to 64 letters, digits, '-', '_' or '.' (not first), got '" + id + "'");
+  if (!service::is_plain_name(id)) throw UsageError(std::string("--robot expects ") + service::kPlainNameRule + ", got '" + id + "'");
   return id;
 }
 
@@ -43,7 +42,7 @@ std::shared_ptr<const service::SkillSet> load_skill_set(const Args& args, const 
 }
 
 int run(const std::vector<std::string>& words) {
-  std::set<std::string> flags = {"json"}, options = {"domain", "robot", "robot-profile", "scene", "log", "log-max-mb", "queue", "step-pause"};
+  std::set<std::string> flags = {"json"}, options = {"domain", "robot", "robot-profile", "scene", "log", "log-max-mb", "queue", "step-pause", "security"};
   flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
   options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
   const Args args(words, flags, options);
@@ -53,6 +52,7 @@ int run(const std::vector<std::string>& words) {
   service::ServiceOptions service_options;
   service_options.robot_id = checked_robot_id(args.value_or("robot", kDefaultRobotId));
   service_options.domain = domain_of(args);
+  service_options.security = security_of(args);
   service_options.queue_limit = static_cast<std::size_t>(args.integer_or("queue", service::kDefaultQueueLimit, 1, 10000));
   service_options.step_pause = std::chrono::milliseconds(static_cast<long long>(args.number_or("step-pause", 0.0, 0.0, 3600.0) * 1000.0));
   service_options.planner = planner_options(args);
@@ -163,6 +163,9 @@ Command serve_command() {
                       "  --robot-profile FILE robot profile (default models/robot/saycan_robot.json)\n"
                       "  --scene FILE         scene (default models/scenes/kitchen.json)\n"
                       "  --json               the ready line and each finished request as JSON lines\n"
+                      "  --security DIR/NAME  serve with the DDS Security identity NAME of DIR, a service identity for\n"
+                      "                       this robot id (saycan security add); cancels are then honoured only\n"
+                      "                       from the identity that sent the request, or an operator with cancel-any\n"
                       "\n"
                       "Defaults for requests that name no mode or step limit:\n") +
               kPlannerOptionsHelp,

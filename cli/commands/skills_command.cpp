@@ -41,7 +41,7 @@ int run_service(const Args& args) {
   handlers.skills = [&](const service::SkillList& l) {
     if (!robot || l.robot_id == *robot) lists[l.robot_id] = l;
   };
-  service::ServiceClient client(domain_of(args));
+  service::ServiceClient client(domain_of(args), security_of(args));
   await_service(client, [&] { return !lists.empty(); }, robot, service::ServiceClient::Clock::now() + timeout_of(args), handlers);
   settle(client, handlers);
   if (args.flag("json")) {

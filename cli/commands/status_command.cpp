@@ -31,7 +31,7 @@ int run(const std::vector<std::string>& words) {
     if (!latest.count(s.request_id)) order.push_back(s.request_id);
     latest[s.request_id] = s;
   };
-  service::ServiceClient client(domain_of(args));
+  service::ServiceClient client(domain_of(args), security_of(args));
   const auto deadline = Clock::now() + timeout_of(args);
   await_service(client, robot, deadline, handlers);
   if (id) client.poll_until([&] { return latest.count(*id) != 0; }, std::min(deadline, Clock::now() + 2s), handlers);

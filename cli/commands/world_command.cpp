@@ -34,7 +34,7 @@ int run_service(const Args& args) {
   handlers.world = [&](const service::World& w) {
     if (!robot || w.robot_id == *robot) worlds[w.robot_id] = w;
   };
-  service::ServiceClient client(domain_of(args));
+  service::ServiceClient client(domain_of(args), security_of(args));
   await_service(client, [&] { return !worlds.empty(); }, robot, service::ServiceClient::Clock::now() + timeout_of(args), handlers);
   settle(client, handlers);
   if (args.flag("json")) {

@@ -5,6 +5,8 @@
 #include <dds/dds.h>
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace saycan::service::dds {
 
@@ -43,6 +45,19 @@ class Qos {
   // Nothing is dropped: a reliable writer waits for the readers instead.
   Qos& keep_all() {
     dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+    return *this;
+  }
+
+  // A name-value property; a participant's "dds.sec.*" ones configure DDS Security for it.
+  Qos& property(const std::string& name, const std::string& value) {
+    dds_qset_prop(qos_, name.c_str(), value.c_str());
+    return *this;
+  }
+  // The partitions of a publisher or subscriber (a writer's or reader's are its parent's).
+  Qos& partitions(const std::vector<std::string>& names) {
+    std::vector<const char*> c_names;
+    for (const auto& n : names) c_names.push_back(n.c_str());
+    dds_qset_partition(qos_, static_cast<std::uint32_t>(c_names.size()), c_names.data());
     return *this;
   }
 
