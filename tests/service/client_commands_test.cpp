@@ -2,43 +2,14 @@
 // `saycan serve` process.
 #include "service_fixture.hpp"
 
-#include "support/file_text.hpp"
-#include "support/temp_dir.hpp"
+#include "support/program_run.hpp"
 
 #include <nlohmann/json.hpp>
-
-#include <sys/wait.h>
-
 
 namespace saycan::service::test {
 namespace {
 
-struct Run {
-  int exit = -1;
-  std::string out, err;
-};
-
-// Runs a program with arguments (each quoted for the shell), capturing its output.
-Run run(const std::vector<std::string>& argv) {
-  saycan::test::TempDir dir;
-  std::string command;
-  for (const auto& a : argv) {
-    std::string quoted = "'";
-    for (const char c : a) {
-      if (c == '\'') quoted += "'\\''";
-      else quoted += c;
-    }
-    command += quoted + "' ";
-  }
-  command.append(">").append((dir / "out").string()).append(" 2>").append((dir / "err").string());
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, saycan::test::file_text(dir / "out"), saycan::test::file_text(dir / "err")};
-}
-
-std::vector<std::string> saycan(std::vector<std::string> args) {
-  args.insert(args.begin(), SAYCAN_BINARY);
-  return args;
-}
+using saycan::test::run;
 
 TEST(ClientCommands, SendStatusScoresSkillsWorldAndCancel) {
   SAYCAN_REQUIRE_MODEL();

@@ -39,6 +39,12 @@ inline std::vector<std::string> serve_options(dds_domainid_t domain, const std::
   return o;
 }
 
+// `saycan ARGS...`, for saycan::test::run.
+inline std::vector<std::string> saycan(std::vector<std::string> args) {
+  args.insert(args.begin(), SAYCAN_BINARY);
+  return args;
+}
+
 inline ServeProcess serve(dds_domainid_t domain, const std::string& robot, std::vector<std::string> extra = {}) {
   return ServeProcess(SAYCAN_BINARY, serve_options(domain, robot, std::move(extra)));
 }
@@ -54,7 +60,7 @@ inline ServeProcess serve(dds_domainid_t domain, const std::string& robot, std::
 // A client that keeps everything it hears.
 class Recorder {
  public:
-  explicit Recorder(dds_domainid_t domain) : client_(domain) {
+  explicit Recorder(dds_domainid_t domain, const std::optional<SecurityIdentity>& security = std::nullopt) : client_(domain, security) {
     handlers_.status = [this](const Status& s) { statuses_[s.request_id].push_back(s); };
     handlers_.score_table = [this](const ScoreTable& t) { tables_[t.request_id].push_back(t); };
     handlers_.skills = [this](const SkillList& l) { skills_[l.robot_id] = l; };
