@@ -31,7 +31,7 @@ ServiceBenchmarkResult run_service_benchmark(dds_domainid_t domain, const std::s
   // Every final status on the domain, counted per request, whoever it was meant for.
   std::map<std::string, int> finals;
   std::atomic<bool> clients_done{false};
-  ServiceClient observer(domain);
+  ServiceClient observer(domain, options.security);
   ServiceClient::Handlers counting;
   counting.status = [&](const Status& s) {
     if (s.robot_id == robot_id && is_final(s.state)) ++finals[s.request_id];
@@ -47,7 +47,7 @@ ServiceBenchmarkResult run_service_benchmark(dds_domainid_t domain, const std::s
   std::vector<std::thread> clients;
   for (int c = 0; c < options.clients; ++c) {
     clients.emplace_back([&, c] {
-      ServiceClient client(domain);
+      ServiceClient client(domain, options.security);
       // Each client joins before the clock starts: found the service, and left it the time to
       // match this client in turn (a first sample sent sooner may have to be resent).
       client.poll_until([&] { return client.has_service(robot_id) && client.services_matched() > 0; }, Clock::now() + options.timeout, {});

@@ -4,9 +4,12 @@
 // when no final status arrives for it, duplicated when more than one does.
 #pragma once
 
+#include "service/security_identity.hpp"
+
 #include <dds/dds.h>
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,8 @@ struct ServiceBenchmarkOptions {
   int requests_per_client = 25;
   int step_limit = 2;  // short runs: the figures are the service's, not the planner's
   std::chrono::milliseconds timeout{10000};
+  // The identity the clients and the observer join with (one operator's); none: unsecured.
+  std::optional<SecurityIdentity> security;
 };
 
 struct ServiceBenchmarkResult {

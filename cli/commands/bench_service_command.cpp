@@ -4,6 +4,7 @@
 #include "cli/figure_floors.hpp"
 #include "planner/step_limit.hpp"
 #include "service/serve_process.hpp"
+#include "service/security_authority.hpp"
 #include "service/service_benchmark.hpp"
 
 #include <nlohmann/json.hpp>
@@ -13,12 +14,56 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 namespace saycan::cli {
 namespace {
 
+// One benchmark: `saycan serve` as a process of its own, as it runs, under a robot id no other
+// service on the domain has, with `service_identity` when secured.
+nlohmann::json measure(const Args& args, const service::ServiceBenchmarkOptions& options, dds_domainid_t domain, const std::string& robot_id,
+                       const std::optional<service::SecurityIdentity>& service_identity) {
+  std::vector<std::string> serve_options = {"--domain", std::to_string(domain), "--robot", robot_id};
+  for (const char* option : {"model", "affordance", "plugins"}) {
+    if (const auto v = args.value(option)) serve_options.insert(serve_options.end(), {std::string("--") + option, *v});
+  }
+  if (service_identity) serve_options.insert(serve_options.end(), {"--security", service_identity->text()});
+  service::ServeProcess serve(std::filesystem::read_symlink("/proc/self/exe").string(), serve_options);
+  const auto r = service::run_service_benchmark(domain, robot_id, options);
+  serve.stop();
+
+  return {{"clients", options.clients},
+          {"requests_per_client", options.requests_per_client},
+          {"step_limit", options.step_limit},
+          {"requests", r.requests},
+          {"lost", r.lost},
+          {"duplicated", r.duplicated},
+          {"succeeded", r.succeeded},
+          {"failed", r.failed},
+          {"rejected", r.rejected},
+          {"canceled", r.canceled},
+          {"accepted_median_ms", r.accepted_ms.empty() ? 0.0 : bench::median(r.accepted_ms)},
+          {"accepted_p95_ms", r.accepted_ms.empty() ? 0.0 : bench::percentile(r.accepted_ms, 0.95)},
+          {"final_median_ms", r.final_ms.empty() ? 0.0 : bench::median(r.final_ms)},
+          {"final_p95_ms", r.final_ms.empty() ? 0.0 : bench::percentile(r.final_ms, 0.95)},
+          {"requests_per_second", r.requests / r.wall_s},
+          {"wall_s", r.wall_s}};
+}
+
+void print(const nlohmann::json& out, const char* heading) {
+  std::cout << heading << std::fixed << std::setprecision(1) << out["requests"].get<int>() << " requests from " << out["clients"].get<int>()
+            << " clients in " << out["wall_s"].get<double>() << " s: " << out["lost"].get<int>() << " lost, " << out["duplicated"].get<int>()
+            << " duplicated; " << out["succeeded"].get<int>() << " succeeded, " << out["failed"].get<int>() << " failed, "
+            << out["rejected"].get<int>() << " rejected, " << out["canceled"].get<int>() << " canceled\n"
+            << std::setprecision(2) << "send -> ACCEPTED  median " << out["accepted_median_ms"].get<double>() << " ms, p95 "
+            << out["accepted_p95_ms"].get<double>() << " ms\n"
+            << "send -> final     median " << out["final_median_ms"].get<double>() << " ms, p95 " << out["final_p95_ms"].get<double>() << " ms\n";
+}
+
+bool intact(const nlohmann::json& out) { return out["lost"].get<int>() == 0 && out["duplicated"].get<int>() == 0; }
+
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, {"clients", "requests", "step-limit", "domain", "model", "affordance", "plugins", "timeout", kMinOption});
+  const Args args(words, {"json", "secure"}, {"clients", "requests", "step-limit", "domain", "model", "affordance", "plugins", "timeout", kMinOption});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
   const FigureFloors floors(args);
   service::ServiceBenchmarkOptions options;
@@ -27,48 +72,45 @@ int run(const std::vector<std::string>& words) {
   options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, planner::kMaxStepLimit));
   options.timeout = std::chrono::milliseconds(static_cast<long long>(args.number_or("timeout", 10.0, 0.1, 3600.0) * 1000.0));
   const auto domain = static_cast<dds_domainid_t>(args.integer_or("domain", 0, 0, 232));
-
-  // The service runs as a process of its own, as `saycan serve` does, under a robot id no
-  // other service on the domain has.
   const std::string robot_id = "bench-" + std::to_string(::getpid());
-  std::vector<std::string> serve_options = {"--domain", std::to_string(domain), "--robot", robot_id};
-  for (const char* option : {"model", "affordance", "plugins"}) {
-    if (const auto v = args.value(option)) serve_options.insert(serve_options.end(), {std::string("--") + option, *v});
-  }
-  service::ServeProcess serve(std::filesystem::read_symlink("/proc/self/exe").string(), serve_options);
-  const auto r = service::run_service_benchmark(domain, robot_id, options);
-  serve.stop();
 
-  const double accepted_median = r.accepted_ms.empty() ? 0.0 : bench::median(r.accepted_ms);
-  const double accepted_p95 = r.accepted_ms.empty() ? 0.0 : bench::percentile(r.accepted_ms, 0.95);
-  const double final_median = r.final_ms.empty() ? 0.0 : bench::median(r.final_ms);
-  const double final_p95 = r.final_ms.empty() ? 0.0 : bench::percentile(r.final_ms, 0.95);
-  const nlohmann::json out = {{"clients", options.clients},
-                              {"requests_per_client", options.requests_per_client},
-                              {"step_limit", options.step_limit},
-                              {"requests", r.requests},
-                              {"lost", r.lost},
-                              {"duplicated", r.duplicated},
-                              {"succeeded", r.succeeded},
-                              {"failed", r.failed},
-                              {"rejected", r.rejected},
-                              {"canceled", r.canceled},
-                              {"accepted_median_ms", accepted_median},
-                              {"accepted_p95_ms", accepted_p95},
-                              {"final_median_ms", final_median},
-                              {"final_p95_ms", final_p95},
-                              {"requests_per_second", r.requests / r.wall_s},
-                              {"wall_s", r.wall_s}};
+  auto out = measure(args, options, domain, robot_id, std::nullopt);
+  bool ok = intact(out);
+  if (args.flag("secure")) {
+    // The same load again with DDS Security, identities issued for this run alone.
+    const struct Scratch {
+      std::filesystem::path path;
+      ~Scratch() { std::filesystem::remove_all(path); }
+    } scratch{std::filesystem::temp_directory_path() / ("saycan-bench-security-" + std::to_string(::getpid()))};
+    const auto& dir = scratch.path;
+    std::filesystem::remove_all(dir);
+    service::init_authority(dir, std::chrono::days(1));
+    const auto now = std::chrono::system_clock::now();
+    service::add_identity(dir, {"bench-service", service::Role::service, robot_id, false, now - std::chrono::minutes(5), now + std::chrono::days(1)});
+    service::add_identity(dir, {"bench-operator", service::Role::operator_, "", false, now - std::chrono::minutes(5), now + std::chrono::days(1)});
+    auto secured_options = options;
+    secured_options.security = service::SecurityIdentity{dir, "bench-operator"};
+    auto secured = measure(args, secured_options, domain, robot_id, service::SecurityIdentity{dir, "bench-service"});
+    ok = ok && intact(secured);
+    const auto ratio = [&](const char* key) {
+      const double unsecured = out[key].get<double>();
+      return unsecured > 0.0 ? secured[key].get<double>() / unsecured : 0.0;
+    };
+    secured["accepted_p95_ratio"] = ratio("accepted_p95_ms");
+    secured["final_p95_ratio"] = ratio("final_p95_ms");
+    secured["unsecured"] = out;
+    out = secured;
+  }
   if (args.flag("json")) {
     std::cout << out.dump(2) << "\n";
+  } else if (args.flag("secure")) {
+    print(out["unsecured"], "unsecured: ");
+    print(out, "secured:   ");
+    std::cout << "secured / unsecured p95: ACCEPTED " << out["accepted_p95_ratio"].get<double>() << "x, final " << out["final_p95_ratio"].get<double>() << "x\n";
   } else {
-    std::cout << std::fixed << std::setprecision(1) << r.requests << " requests from " << options.clients << " clients in " << r.wall_s
-              << " s: " << r.lost << " lost, " << r.duplicated << " duplicated; " << r.succeeded << " succeeded, " << r.failed
-              << " failed, " << r.rejected << " rejected, " << r.canceled << " canceled\n"
-              << std::setprecision(2) << "send -> ACCEPTED  median " << accepted_median << " ms, p95 " << accepted_p95 << " ms\n"
-              << "send -> final     median " << final_median << " ms, p95 " << final_p95 << " ms\n";
+    print(out, "");
   }
-  if (r.lost != 0 || r.duplicated != 0) return 1;
+  if (!ok) return 1;
   floors.check(out);
   return 0;
 }
@@ -77,8 +119,8 @@ int run(const std::vector<std::string>& words) {
 
 Command bench_service_command() {
   return {"bench service", "service benchmark: concurrent clients over DDS, lost and duplicated requests, latencies",
-          "usage: saycan bench service [--clients N] [--requests N] [--step-limit N] [--domain N] [--json]\n"
-          "                           [--min KEY=VALUE]\n"
+          "usage: saycan bench service [--clients N] [--requests N] [--step-limit N] [--domain N] [--secure]\n"
+          "                           [--json] [--min KEY=VALUE]\n"
           "\n"
           "Starts `saycan serve` as a process of its own on the domain, then N client threads, each\n"
           "with its own DDS participant, send instructions one after another and follow each to its\n"
@@ -92,6 +134,9 @@ Command bench_service_command() {
           "  --step-limit N   steps per run (default 2: short runs, so the figures are the service's)\n"
           "  --domain N       DDS domain id (default 0)\n"
           "  --timeout S      seconds a request may go unanswered (default 10)\n"
+          "  --secure         then the same with DDS Security (a CA and identities made for the run): the\n"
+          "                   secured figures, \"unsecured\": the first run's, and \"accepted_p95_ratio\",\n"
+          "                   \"final_p95_ratio\" (secured over unsecured); exits 1 when either run lost any\n"
           "  --model GGUF, --affordance MODEL, --plugins DIR   passed to saycan serve\n"
           "  --json           {\"requests\", \"lost\", \"duplicated\", \"accepted_median_ms\", \"accepted_p95_ms\",\n"
           "                   \"final_median_ms\", \"final_p95_ms\", \"requests_per_second\", ...}\n" +
