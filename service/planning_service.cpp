@@ -21,8 +21,8 @@ constexpr std::size_t kMaxPlanners = 8;
 
 // The robot's partition for a secured service, so that its permissions can bind it to its
 // robot id; the default one otherwise.
-dds::Qos robot_partition_qos_for(const ServiceOptions& options) {
-  return options.security ? dds::Qos().partitions({robot_partition(options.robot_id)}) : dds::Qos();
+dds::Qos robot_partition_qos(bool secured, const std::string& robot_id) {
+  return secured ? dds::Qos().partitions({robot_partition(robot_id)}) : dds::Qos();
 }
 
 constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3;
@@ -45,10 +45,11 @@ PlanningService::PlanningService(ServiceOptions options, std::shared_ptr<const S
       skills_(std::move(skills)),
       kitchen_(kitchen),
       participant_(options_.domain, participant_qos(options_.security)),
+      secured_(dds::is_secured(participant_)),
       topics_(participant_),
-      robot_publisher_(participant_, robot_partition_qos_for(options_)),
-      robot_subscriber_(participant_, robot_partition_qos_for(options_)),
-      cancel_subscriber_(participant_, options_.security ? dds::Qos().partitions({"", kCancelAnyPartition}) : dds::Qos()),
+      robot_publisher_(participant_, robot_partition_qos(secured_, options_.robot_id)),
+      robot_subscriber_(participant_, robot_partition_qos(secured_, options_.robot_id)),
+      cancel_subscriber_(participant_, secured_ ? dds::Qos().partitions({"", kCancelAnyPartition}) : dds::Qos()),
       claim_(robot_publisher_, robot_subscriber_, topics_, options_.robot_id),
       instruction_reader_(participant_, topics_.instruction, command_qos()),
       cancel_reader_(cancel_subscriber_, topics_.cancel, command_qos()),
@@ -139,7 +140,7 @@ void PlanningService::receive() {
 }
 
 std::optional<dds::Publication> PlanningService::sender_of(dds_entity_t reader, const dds_sample_info_t& info) const {
-  if (!options_.security) return std::nullopt;
+  if (!secured_) return std::nullopt;
   return dds::matched_publication(reader, info.publication_handle);
 }
 
@@ -195,7 +196,7 @@ void PlanningService::on_instruction(const Instruction& in, const std::optional<
 
 void PlanningService::on_cancel(const CancelRequest& cancel, const std::optional<dds::Publication>& sender) {
   if (cancel.robot_id != options_.robot_id) return;
-  if (options_.security) {
+  if (secured_) {
     std::unique_lock lock(status_mutex_);
     const auto it = seen_.find(cancel.request_id);
     if (it == seen_.end() || is_final(it->second.state)) return;  // nothing to cancel

@@ -19,7 +19,7 @@
 // It starts only when no other live service answers for its robot id on the domain
 // (RobotClaim), and with a log only when no other service writes to that directory.
 //
-// With a DDS Security identity (ServiceOptions::security) it publishes in its robot's partition,
+// With a DDS Security identity (ServiceOptions::security, or CYCLONEDDS_URI's) it publishes in its robot's partition,
 // which its permissions name (service/security_documents.hpp), and binds each request to the
 // identity that sent it: a cancel is honoured only from that identity, or written in the
 // cancel-any partition that only an operator holding cancel-any may write in; any other is
@@ -37,6 +37,7 @@
 #include "service/dds/guard_condition.hpp"
 #include "service/dds/publication.hpp"
 #include "service/dds/publisher.hpp"
+#include "service/dds/security_state.hpp"
 #include "service/dds/subscriber.hpp"
 #include "service/dds/participant.hpp"
 #include "service/dds/read_condition.hpp"
@@ -150,6 +151,7 @@ class PlanningService {
   std::optional<RunLog> log_;
 
   dds::Participant participant_;
+  bool secured_;
   Topics topics_;
   // The robot's partition when secured, the default one otherwise; cancels in the default one
   // and the cancel-any one.

@@ -3,6 +3,7 @@
 #include "service/openssl_handles.hpp"
 #include "service/plain_name.hpp"
 #include "service/security_files.hpp"
+#include "service/security_identity.hpp"
 #include "sim/binary_io.hpp"
 
 #include <openssl/ec.h>
@@ -166,6 +167,7 @@ void add_identity(const path& dir, const IdentityRequest& request) {
   write_key(files::key(dir, request.name), key.get());
   write_certificate(files::certificate(dir, request.name), certificate.get());
   write_signed(files::permissions(dir, request.name), permissions_xml(grant), permissions_ca);
+  write_text(files::cyclone_config(dir, request.name), cyclone_config_xml({dir, request.name}));
 }
 
 }  // namespace saycan::service

@@ -19,6 +19,8 @@ inline path governance(const path& dir) { return dir / "governance.p7s"; }
 inline path certificate(const path& dir, const std::string& name) { return dir / (name + ".pem"); }
 inline path key(const path& dir, const std::string& name) { return dir / (name + ".key"); }
 inline path permissions(const path& dir, const std::string& name) { return dir / (name + ".permissions.p7s"); }
+// The same identity as a Cyclone DDS configuration, for CYCLONEDDS_URI.
+inline path cyclone_config(const path& dir, const std::string& name) { return dir / (name + ".xml"); }
 
 // The subject of NAME's certificate, which its permissions grant names.
 inline std::string subject(const std::string& name) { return "CN=" + name + ",O=saycan"; }

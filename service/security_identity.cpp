@@ -115,4 +115,35 @@ dds::Qos participant_qos(const std::optional<SecurityIdentity>& identity) {
   return qos;
 }
 
+std::string cyclone_config_xml(const SecurityIdentity& identity) {
+  const auto& dir = identity.dir;
+  const auto& name = identity.name;
+  const auto library = [](const char* file, const char* init, const char* finalize) {
+    return "<Library path=\"" + plugin(file).string() + "\" initFunction=\"" + init + "\" finalizeFunction=\"" + finalize + "\"/>";
+  };
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+         "<!-- The DDS Security identity " + name + " (saycan security add): add this file to CYCLONEDDS_URI. -->\n"
+         "<CycloneDDS xmlns=\"https://cdds.io/config\">\n"
+         "  <Domain id=\"any\">\n"
+         "    <Security>\n"
+         "      <Authentication>\n"
+         "        " + library("libdds_security_auth.so", "init_authentication", "finalize_authentication") + "\n"
+         "        <IdentityCA>" + file_uri(files::identity_ca(dir)) + "</IdentityCA>\n"
+         "        <IdentityCertificate>" + file_uri(files::certificate(dir, name)) + "</IdentityCertificate>\n"
+         "        <PrivateKey>" + file_uri(files::key(dir, name)) + "</PrivateKey>\n"
+         "      </Authentication>\n"
+         "      <Cryptographic>\n"
+         "        " + library("libdds_security_crypto.so", "init_crypto", "finalize_crypto") + "\n"
+         "      </Cryptographic>\n"
+         "      <AccessControl>\n"
+         "        " + library("libdds_security_ac.so", "init_access_control", "finalize_access_control") + "\n"
+         "        <PermissionsCA>" + file_uri(files::permissions_ca(dir)) + "</PermissionsCA>\n"
+         "        <Governance>" + file_uri(files::governance(dir)) + "</Governance>\n"
+         "        <Permissions>" + file_uri(files::permissions(dir, name)) + "</Permissions>\n"
+         "      </AccessControl>\n"
+         "    </Security>\n"
+         "  </Domain>\n"
+         "</CycloneDDS>\n";
+}
+
 }  // namespace saycan::service

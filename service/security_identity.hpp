@@ -33,4 +33,10 @@ struct SecurityIdentity {
 // decides). Throws std::runtime_error naming the file and what is wrong with it.
 dds::Qos participant_qos(const std::optional<SecurityIdentity>& identity);
 
+// The same identity as a Cyclone DDS configuration's <Security> element (`saycan security add`
+// writes it to DIR/NAME.xml), for CYCLONEDDS_URI="file://...loopback.xml,file://DIR/NAME.xml":
+// then every participant of the process joins with it, a saycan command without --security or
+// any other DDS program.
+std::string cyclone_config_xml(const SecurityIdentity& identity);
+
 }  // namespace saycan::service

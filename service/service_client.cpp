@@ -26,8 +26,8 @@ std::optional<dds::Writer<Sample>> permitted_writer(bool secured, const dds::Ent
 }  // namespace
 
 ServiceClient::ServiceClient(dds_domainid_t domain, const std::optional<SecurityIdentity>& security)
-    : secured_(security.has_value()),
-      participant_(domain, participant_qos(security)),
+    : participant_(domain, participant_qos(security)),
+      secured_(dds::is_secured(participant_)),
       topics_(participant_),
       subscriber_(participant_, secured_ ? dds::Qos().partitions({"*"}) : dds::Qos()),
       cancel_any_publisher_(participant_, dds::Qos().partitions({kCancelAnyPartition})),

@@ -3,7 +3,7 @@
 // as it arrives, late-joiner history included. Every text it hands over has its control
 // characters escaped (service/terminal_text.hpp): whoever prints it prints no raw ones.
 //
-// With a DDS Security identity it reads every robot's partition and drops any state sample whose
+// With a DDS Security identity (its own, or CYCLONEDDS_URI's) it reads every robot's partition and drops any state sample whose
 // writer's partition is not its robot id's, so that a service permitted for one robot id cannot
 // speak for another; it has the writers its permissions allow (none for an observer), and
 // writes cancels in the cancel-any partition when they allow that.
@@ -11,6 +11,7 @@
 
 #include "service/dds/participant.hpp"
 #include "service/dds/publisher.hpp"
+#include "service/dds/security_state.hpp"
 #include "service/dds/subscriber.hpp"
 #include "service/dds/read_condition.hpp"
 #include "service/dds/reader.hpp"
@@ -69,8 +70,8 @@ class ServiceClient {
   // Whether the writer of a sample about `robot_id` may speak for it.
   bool from_robot(dds_entity_t reader, const dds_sample_info_t& info, const char* robot_id);
 
-  bool secured_;
   dds::Participant participant_;
+  bool secured_;
   Topics topics_;
   dds::Subscriber subscriber_;
   dds::Publisher cancel_any_publisher_;

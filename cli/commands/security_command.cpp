@@ -47,7 +47,8 @@ int run_add(const std::vector<std::string>& words) {
     throw UsageError(e.what());
   }
   std::cout << request.name << ": " << service::role_name(request.role) << (request.cancel_any ? " with cancel-any" : "")
-            << (request.robot_id.empty() ? "" : " of robot " + request.robot_id) << "; use --security " << (dir / request.name).string() << "\n";
+            << (request.robot_id.empty() ? "" : " of robot " + request.robot_id) << "; use --security " << (dir / request.name).string() << ", or add "
+            << service::security_files::cyclone_config(dir, request.name).string() << " to CYCLONEDDS_URI\n";
   return 0;
 }
 
@@ -73,7 +74,9 @@ Command security_add_command() {
                       "\n"
                       "Issues NAME a key (NAME.key), a certificate from DIR's identity CA (NAME.pem, subject\n"
                       "CN=NAME,O=saycan) and permissions signed by DIR's permissions CA (NAME.permissions.p7s).\n"
-                      "A participant joins with it by --security DIR/NAME. Issuing a name again replaces it.\n"
+                      "A saycan command joins with it by --security DIR/NAME; NAME.xml holds it as a Cyclone DDS\n"
+                      "configuration, for any DDS program: CYCLONEDDS_URI=\"...,file://DIR/NAME.xml\". Issuing a\n"
+                      "name again replaces it.\n"
                       "\n"
                       "  --role service    a robot's service: writes status, score tables, skills, world and owner\n"
                       "                    for --robot-id's robot only; reads instructions and cancels\n"

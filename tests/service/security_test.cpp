@@ -1,6 +1,6 @@
 // DDS Security over real DDS on loopback: identities issued by the code `saycan security` runs,
 // a secured `saycan serve`, and clients in this process with identities of their own (each on a
-// domain of its own, 100 to 104).
+// domain of its own, 100 to 105).
 #include "service/security_authority.hpp"
 #include "service/security_documents.hpp"
 #include "service/security_files.hpp"
@@ -8,6 +8,7 @@
 #include "service/wire.hpp"
 #include "service_fixture.hpp"
 #include "support/program_run.hpp"
+#include "support/scoped_env.hpp"
 
 #include <dds/security/dds_security_api_defs.h>
 #include <nlohmann/json.hpp>
@@ -165,6 +166,31 @@ TEST_F(Secured, AForgedStatusFromANonServiceIdentityNeverReachesAClient) {
   const dds::Participant bob(103, participant_qos(id("bob")));
   const Topics bob_topics(bob);
   EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(bob, bob_topics.status, state_qos(1)); }));
+}
+
+TEST_F(Secured, AnIdentityInCycloneddsUriIsHeldToItsRoleAsOneGivenBySecurity) {
+  SAYCAN_REQUIRE_MODEL();
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  const auto with = [&](const std::string& name) {
+    return (uri != nullptr ? std::string(uri) + "," : std::string()) + "file://" + files::cyclone_config(dir_, name).string();
+  };
+  std::optional<ServeProcess> service;
+  {
+    const saycan::test::ScopedEnv env("CYCLONEDDS_URI", with("svc"));
+    service.emplace(SAYCAN_BINARY, serve_options(105, robot_, {"--step-pause", "2"}));
+  }
+  Recorder alice(105, id("alice"));
+  ASSERT_TRUE(alice.find(robot_));
+  const auto request = alice.send(robot_, "bring me the apple");
+  saycan::test::Run by_bob;
+  {
+    const saycan::test::ScopedEnv env("CYCLONEDDS_URI", with("bob"));
+    by_bob = run(saycan({"cancel", request, "--domain", "105", "--robot", robot_}));
+  }
+  EXPECT_EQ(by_bob.exit, 1);
+  EXPECT_NE(by_bob.err.find("refused to cancel " + request), std::string::npos) << by_bob.err;
+  alice.cancel(request, robot_);
+  EXPECT_EQ(alice.wait_final(request).state, RequestState::canceled);
 }
 
 TEST_F(Secured, AnExpiredOrWronglySignedCertificateIsRefusedNamingTheCause) {
