@@ -166,6 +166,20 @@ expect 2 "unknown mode 'fast'" -- run "bring me a snack" --mode fast
 expect 0 "usage: saycan bench soak" -- bench soak --help
 expect 2 "option --minutes expects a number from" -- bench soak --minutes 0
 expect 2 "option --log-max-mb expects a number from" -- serve --log-max-mb 0
+# DDS Security: the CAs and identities, and what --security refuses before joining.
+expect 0 "usage: saycan security init DIR" -- security init --help
+expect 0 "usage: saycan security add DIR NAME --role ROLE" -- security add --help
+expect 0 "governance $work/ca/governance.p7s" -- security init "$work/ca"
+expect 2 "holds a CA already" -- security init "$work/ca"
+expect 0 "alice: operator; use --security $work/ca/alice" -- security add "$work/ca" alice --role operator
+expect 0 "kitchen: service of robot kitchen" -- security add "$work/ca" kitchen --role service --robot-id kitchen
+expect 2 "unknown role 'admin'" -- security add "$work/ca" eve --role admin
+expect 2 "a service identity needs its robot id" -- security add "$work/ca" svc --role service
+expect 2 "only an operator may hold cancel-any" -- security add "$work/ca" olga --role observer --cancel-any
+expect 2 "an identity's name is 1 to 64 letters" -- security add "$work/ca" "a,b" --role observer
+expect 1 "no identity CA $work/none/identity_ca.pem" -- security add "$work/none" alice --role operator
+expect 2 "--security expects DIR/NAME" -- status --security "$work/ca/"
+expect 1 "no identity certificate $work/ca/nobody.pem" -- status --security "$work/ca/nobody"
 # One step limit everywhere: what send accepts is what the service accepts.
 expect 2 "option --step-limit expects a whole number from 0 to 100, got '101'" -- send "bring me a snack" --step-limit 101
 expect 2 "option --step-limit expects a whole number from 1 to 100, got '101'" -- run "bring me a snack" --step-limit 101
