@@ -1,6 +1,6 @@
 // DDS Security over real DDS on loopback: identities issued by the code `saycan security` runs,
 // a secured `saycan serve`, and clients in this process with identities of their own (each on a
-// domain of its own, 100 to 105).
+// domain of its own, 100 to 106).
 #include "service/security_authority.hpp"
 #include "service/security_documents.hpp"
 #include "service/security_files.hpp"
@@ -161,11 +161,19 @@ TEST_F(Secured, AForgedStatusFromANonServiceIdentityNeverReachesAClient) {
   EXPECT_EQ(heard.out.find(forged.request_id), std::string::npos) << heard.out;
   EXPECT_EQ(everything.out.find(forged.request_id), std::string::npos) << everything.out;
   EXPECT_NE(everything.out.find(own.request_id), std::string::npos) << everything.out;
+}
 
-  // An operator may not write statuses at all.
-  const dds::Participant bob(103, participant_qos(id("bob")));
-  const Topics bob_topics(bob);
-  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(bob, bob_topics.status, state_qos(1)); }));
+// Alone in its process: a second identity there would be checked against the first one's
+// permissions (service/README.md, "One identity per process").
+TEST_F(Secured, AnOperatorHasNoWriterToForgeAStatusWith) {
+  const dds::Participant bob(106, participant_qos(id("bob")));
+  const Topics topics(bob);
+  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(bob, topics.status, state_qos(1)); }));
+  const dds::Publisher in_partition(bob, dds::Qos().partitions({robot_partition(robot_)}));
+  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(in_partition, topics.status, state_qos(1)); }));
+  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__ScoreTable_>(in_partition, topics.score_table, state_qos(1)); }));
+  // What it may write, it can.
+  EXPECT_NO_THROW(dds::Writer<saycan_msg_dds__Instruction_>(bob, topics.instruction, command_qos()));
 }
 
 TEST_F(Secured, AnIdentityInCycloneddsUriIsHeldToItsRoleAsOneGivenBySecurity) {
