@@ -197,13 +197,13 @@ void PlanningService::on_instruction(const Instruction& in, const std::optional<
 void PlanningService::on_cancel(const CancelRequest& cancel, const std::optional<dds::Publication>& sender) {
   if (cancel.robot_id != options_.robot_id) return;
   if (secured_) {
-    std::unique_lock lock(status_mutex_);
+    std::lock_guard lock(status_mutex_);
     const auto it = seen_.find(cancel.request_id);
     if (it == seen_.end() || is_final(it->second.state)) return;  // nothing to cancel
     if (const auto refusal = cancel_refusal(cancel.request_id, sender); !refusal.empty()) {
-      const Status answer{cancel.request_id, options_.robot_id, it->second.state, it->second.step, refusal, ""};
-      lock.unlock();
-      publish(answer);
+      // Under the same lock as the final status, so that the answer never follows it and
+      // takes its place on the topic.
+      publish_locked({cancel.request_id, options_.robot_id, it->second.state, it->second.step, refusal, ""}, true);
       return;
     }
   }
@@ -333,6 +333,10 @@ void PlanningService::execute(const Request& request) {
 
 void PlanningService::publish(const Status& status, bool logged) {
   std::lock_guard lock(status_mutex_);
+  publish_locked(status, logged);
+}
+
+void PlanningService::publish_locked(const Status& status, bool logged) {
   // Logged before it is published: what a client heard of, a restarted service knows of.
   if (logged && log_) log_->status(status);
   write(status_writer_, status);

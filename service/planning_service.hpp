@@ -135,6 +135,7 @@ class PlanningService {
   std::optional<Status> answer_to_resend(const std::string& request_id) const;
   planner::Planner& planner_for(const Request& request);
   void publish(const Status& status, bool logged = true);
+  void publish_locked(const Status& status, bool logged);  // with status_mutex_ held
   // Logged, written and at once forgotten: for a request id that cannot be used.
   void publish_once(const Status& status);
   void publish_world();
