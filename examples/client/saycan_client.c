@@ -4,7 +4,11 @@
  *
  *   saycan_client [-d DOMAIN] [-r ROBOT_ID] "bring me a snack"
  *
- * Exit status: 0 SUCCEEDED, 1 FAILED or CANCELED, 2 REJECTED, no service or a usage error. */
+ * Exit status: 0 SUCCEEDED, 1 FAILED or CANCELED, 2 REJECTED, no service or a usage error.
+ *
+ * On a DDS Security domain it joins with the identity CYCLONEDDS_URI gives it (the DIR/NAME.xml
+ * that `saycan security add` writes); unlike saycan's own clients it does not check that a
+ * status's writer may speak for the robot the status names. */
 #include "idl/saycan.h"
 
 #include <dds/dds.h>
@@ -78,8 +82,13 @@ int main(int argc, char** argv) {
   dds_entity_t table_topic =
       checked(dds_create_topic(participant, &saycan_msg_dds__ScoreTable__desc, "rt/saycan/score_table", tables, NULL), "topic");
   dds_entity_t writer = checked(dds_create_writer(participant, instruction_topic, commands, NULL), "writer");
-  dds_entity_t status_reader = checked(dds_create_reader(participant, status_topic, statuses, NULL), "reader");
-  dds_entity_t table_reader = checked(dds_create_reader(participant, table_topic, tables, NULL), "reader");
+  /* Every partition: a service on a DDS Security domain publishes in its robot's own. */
+  dds_qos_t* every_partition = dds_create_qos();
+  dds_qset_partition1(every_partition, "*");
+  dds_entity_t subscriber = checked(dds_create_subscriber(participant, every_partition, NULL), "subscriber");
+  dds_delete_qos(every_partition);
+  dds_entity_t status_reader = checked(dds_create_reader(subscriber, status_topic, statuses, NULL), "reader");
+  dds_entity_t table_reader = checked(dds_create_reader(subscriber, table_topic, tables, NULL), "reader");
   dds_delete_qos(commands);
   dds_delete_qos(statuses);
   dds_delete_qos(tables);

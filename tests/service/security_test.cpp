@@ -199,6 +199,14 @@ TEST_F(Secured, AnIdentityInCycloneddsUriIsHeldToItsRoleAsOneGivenBySecurity) {
   EXPECT_NE(by_bob.err.find("refused to cancel " + request), std::string::npos) << by_bob.err;
   alice.cancel(request, robot_);
   EXPECT_EQ(alice.wait_final(request).state, RequestState::canceled);
+
+  // A DDS program that knows nothing of saycan's security joins with it too.
+  saycan::test::Run c_client;
+  {
+    const saycan::test::ScopedEnv env("CYCLONEDDS_URI", with("alice"));
+    c_client = run({SAYCAN_C_CLIENT, "-d", "105", "-r", robot_, "go to the table"});
+  }
+  EXPECT_NE(c_client.out.find("SUCCEEDED"), std::string::npos) << c_client.out << c_client.err;
 }
 
 TEST_F(Secured, AnExpiredOrWronglySignedCertificateIsRefusedNamingTheCause) {
