@@ -1,8 +1,10 @@
 # The saycan command line: the argument layer, the loaders that turn options into a robot, a
-# scene, skills and models, and one file per command in commands/.
-add_executable(saycan
-  main.cpp
+# scene, skills and models, and one file per command in commands/; a library, so that the tests
+# read the table of commands, and main.cpp the executable.
+add_library(saycan_cli STATIC
   cli.cpp
+  option.cpp
+  command_table.cpp
   figure_floors.cpp
   world_loading.cpp
   planner_loading.cpp
@@ -34,8 +36,11 @@ add_executable(saycan
   commands/eval_command.cpp
   commands/eval_lm_command.cpp
 )
-target_include_directories(saycan PRIVATE ${SAYCAN_SOURCE_ROOT})
-target_link_libraries(saycan PRIVATE saycan_sim saycan_skills saycan_affordance saycan_bench saycan_lm saycan_planner saycan_service)
+target_include_directories(saycan_cli PUBLIC ${SAYCAN_SOURCE_ROOT})
+target_link_libraries(saycan_cli PUBLIC saycan_sim saycan_skills saycan_affordance saycan_bench saycan_lm saycan_planner saycan_service)
+
+add_executable(saycan main.cpp)
+target_link_libraries(saycan PRIVATE saycan_cli)
 
 # Skill plugins resolve the core's functions from this executable (see skills/skill_plugin.h).
 # The binary stays at build/<preset>/service/saycan, where the scripts, tools and docs run it

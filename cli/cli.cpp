@@ -1,11 +1,25 @@
 #include "cli/cli.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 
 namespace saycan::cli {
 
-Args::Args(const std::vector<std::string>& words, const std::set<std::string>& flags, const std::set<std::string>& options) {
+namespace {
+
+// " (did you mean --robot-id?)" for --robot where only --robot-id is declared, else nothing.
+std::string near_names(const std::string& name, const Options& declared) {
+  std::string near;
+  for (const auto& o : declared) {
+    if (o.name.rfind(name + "-", 0) == 0) near += (near.empty() ? "" : ", ") + ("--" + o.name);
+  }
+  return near.empty() ? "" : " (did you mean " + near + "?)";
+}
+
+}  // namespace
+
+Args::Args(const std::vector<std::string>& words, const Options& declared) {
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string& w = words[i];
     if (w == "--") {
@@ -22,14 +36,14 @@ Args::Args(const std::vector<std::string>& words, const std::set<std::string>& f
       inline_value = name.substr(eq + 1);
       name = name.substr(0, eq);
     }
-    if (flags.count(name)) {
+    const auto option = std::find_if(declared.begin(), declared.end(), [&](const Option& o) { return o.name == name; });
+    if (option == declared.end()) throw UsageError("unknown option --" + name + near_names(name, declared));
+    if (option->value.empty()) {
       if (inline_value) throw UsageError("option --" + name + " takes no value");
       flags_.insert(name);
-    } else if (options.count(name)) {
+    } else {
       if (!inline_value && i + 1 >= words.size()) throw UsageError("option --" + name + " needs a value");
       values_[name].push_back(inline_value ? *inline_value : words[++i]);
-    } else {
-      throw UsageError("unknown option --" + name);
     }
   }
 }

@@ -2,6 +2,8 @@
 // value is a usage error naming it), and the table of subcommands.
 #pragma once
 
+#include "cli/option.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -21,10 +23,11 @@ class UsageError : public std::runtime_error {
 
 class Args {
  public:
-  // `flags` take no value (--json); `options` take one (--seed 3 or --seed=3). Everything
-  // after "--", and every word that is not an option, is positional. An option given twice
-  // means its last value, except to values(), which has them all.
-  Args(const std::vector<std::string>& words, const std::set<std::string>& flags, const std::set<std::string>& options);
+  // Only the `declared` options are accepted: a flag takes no value (--json), any other option
+  // one (--seed 3 or --seed=3). Everything after "--", and every word that is not an option, is
+  // positional. An option given twice means its last value, except to values(), which has
+  // them all.
+  Args(const std::vector<std::string>& words, const Options& declared);
 
   bool flag(const std::string& name) const { return flags_.count(name) != 0; }
   std::optional<std::string> value(const std::string& name) const;
@@ -48,18 +51,21 @@ class Args {
 struct Command {
   std::string name;     // "motion-demo", or "bench motion" for a command with a subject
   std::string summary;  // one line for `saycan --help`
-  std::string help;     // the whole text of `saycan NAME --help`
-  std::function<int(const std::vector<std::string>& words)> run;
+  std::string about;    // the usage lines and what the command does, for `saycan NAME --help`
+  Options options;      // every option it accepts, described after `about`
+  std::function<int(const Args& args)> run;
+
+  // The whole text of `saycan NAME --help`.
+  std::string help() const { return about + "\n" + options_help(options); }
 };
+
+// Every command, in the order `saycan --help` lists them.
+std::vector<Command> command_table();
 
 // Rows of a step's score table that the commands print unless --all asks for every one.
 inline constexpr std::size_t kTableRows = 5;
 
-// Options every command that loads the robot and its scene takes.
-inline const std::set<std::string> kWorldOptions = {"robot", "scene"};
-inline constexpr const char* kWorldOptionsHelp =
-    "  --robot FILE    robot profile (JSON beside its URDF; default models/robot/saycan_robot.json)\n"
-    "  --scene FILE    scene (default models/scenes/kitchen.json)\n";
+inline const Option kQuietOption = {"quiet", "", "no progress on stderr"};
 
 Command motion_demo_command();
 Command bench_motion_command();

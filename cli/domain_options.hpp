@@ -1,5 +1,5 @@
-// The options every command that talks DDS takes: which domain, which robot's service, how
-// long to wait for it, and the DDS Security identity to join with.
+// The options of the commands that talk DDS: which domain, which robot's service, how long to
+// wait for it, and the DDS Security identity to join with.
 #pragma once
 
 #include "cli/cli.hpp"
@@ -9,31 +9,33 @@
 
 #include <chrono>
 #include <optional>
-#include <set>
 #include <stdexcept>
 #include <string>
 
 namespace saycan::cli {
 
-inline constexpr const char* kSecurityHelp =
-    "  --security DIR/NAME   join with the DDS Security identity NAME of DIR (saycan security add)\n";
-
-inline const std::set<std::string> kDomainOptions = {"domain", "robot", "timeout", "security"};
-inline const std::string kDomainOptionsHelp = std::string(
-    "  --domain N    DDS domain id, 0 to 232 (default: CYCLONEDDS_URI's, else 0)\n"
-    "  --robot ID    the robot whose service to talk to (default robot)\n"
-    "  --timeout S   seconds to wait for a service (default 10)\n") + kSecurityHelp;
+// What every command that joins a DDS domain as a service or its client takes (serve, send,
+// scores, status, cancel, and skills and world with --service).
+inline const Options kDdsOptions = {
+    {"domain", "N", "DDS domain id, 0 to 232 (default: CYCLONEDDS_URI's, else 0)"},
+    {"security", "DIR/NAME", "join with the DDS Security identity NAME of DIR (saycan security add)"},
+};
 
 inline constexpr const char* kDefaultRobotId = "robot";
+inline const Option kTimeoutOption = {"timeout", "S", "seconds to wait for a service (default 10)"};
 
-// For the commands that show the local view by default (skills, world), where --robot names
-// the robot profile: --service asks the running services instead (--domain implies it).
-inline const std::set<std::string> kServiceQueryOptions = {"domain", "robot-id", "timeout", "security"};
-inline const std::string kServiceQueryHelp = std::string(
-    "  --service       ask the services running on the DDS domain instead (every robot's, or --robot-id's)\n"
-    "  --domain N      DDS domain id, 0 to 232 (implies --service)\n"
-    "  --robot-id ID   only the service of this robot\n"
-    "  --timeout S     seconds to wait for a service (default 10)\n") + kSecurityHelp;
+// The commands that talk to one robot's service (send, cancel).
+inline const Options kServiceClientOptions =
+    join({kDdsOptions, {{"robot-id", "ID", "the robot whose service to talk to (default robot)"}, kTimeoutOption}});
+
+// The commands that inspect the services of every robot on the domain, or of one.
+inline const Option kRobotIdFilterOption = {"robot-id", "ID", "only the service of this robot (default: every robot's)"};
+inline const Options kServiceInspectOptions = join({kDdsOptions, {kRobotIdFilterOption, kTimeoutOption}});
+
+// For the commands that show the local view by default (skills, world): --service asks the
+// running services instead (--domain implies it).
+inline const Options kServiceQueryOptions =
+    join({{{"service", "", "ask the services running on the DDS domain instead (implied by --domain)"}}, kServiceInspectOptions});
 inline bool asks_service(const Args& args) { return args.flag("service") || args.value("domain").has_value(); }
 
 inline dds_domainid_t domain_of(const Args& args) {

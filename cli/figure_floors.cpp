@@ -45,12 +45,9 @@ std::string number_text(double x) {
 
 }  // namespace
 
-std::string min_option_help(std::size_t column, std::string_view example) {
-  const std::string head = "  --min KEY=VALUE";
-  const std::string indent(column, ' ');
-  return head + std::string(head.size() < column ? column - head.size() : 1, ' ') +
-         "exit 1 when the figure KEY of --json (nested members joined by dots, e.g.\n" + indent + std::string(example) +
-         ") is below VALUE; repeatable\n";
+Option min_option(std::string_view example) {
+  return {kMinOption, "KEY=VALUE",
+          "exit 1 when the figure KEY of --json (nested members joined by dots, e.g. " + std::string(example) + ") is below VALUE; repeatable"};
 }
 
 FigureFloors::FigureFloors(const Args& args) {

@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,9 +15,8 @@ namespace saycan::cli {
 
 inline constexpr const char* kMinOption = "min";
 
-// The --min line of a command's help, its text starting at `column` as the command's other
-// options do, with `example` a key of that command.
-std::string min_option_help(std::size_t column, std::string_view example);
+// The --min option of a command, its help with `example` a key of that command's figures.
+Option min_option(std::string_view example);
 
 class FigureFloors {
  public:

@@ -7,14 +7,6 @@
 
 namespace {
 
-std::vector<saycan::cli::Command> command_table() {
-  return {saycan::cli::motion_demo_command(), saycan::cli::bench_motion_command(), saycan::cli::world_command(),
-          saycan::cli::skills_command(), saycan::cli::bench_skills_command(), saycan::cli::bench_lm_command(), saycan::cli::collect_command(), saycan::cli::train_affordance_command(),
-          saycan::cli::eval_affordance_command(), saycan::cli::learn_skill_command(),
-          saycan::cli::serve_command(), saycan::cli::send_command(), saycan::cli::scores_command(), saycan::cli::status_command(), saycan::cli::cancel_command(), saycan::cli::security_init_command(), saycan::cli::security_add_command(), saycan::cli::bench_service_command(), saycan::cli::bench_soak_command(), saycan::cli::bench_decision_command(),
-          saycan::cli::tokenize_command(), saycan::cli::run_command(), saycan::cli::eval_command(), saycan::cli::eval_lm_command(), saycan::cli::plugin_check_command()};
-}
-
 void print_overview(const std::vector<saycan::cli::Command>& table) {
   std::cout << "usage: saycan COMMAND [OPTIONS]\n\n"
                "A SayCan-style task planner for a simulated mobile manipulator.\n\ncommands:\n";
@@ -28,7 +20,7 @@ void print_overview(const std::vector<saycan::cli::Command>& table) {
 
 int main(int argc, char** argv) {
   const std::vector<std::string> words(argv + 1, argv + argc);
-  const auto table = command_table();
+  const auto table = saycan::cli::command_table();
   if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
     print_overview(table);
     return words.empty() ? 2 : 0;
@@ -57,12 +49,12 @@ int main(int argc, char** argv) {
   for (const auto& w : rest) {
     if (w == "--") break;
     if (w == "--help" || w == "-h") {
-      std::cout << chosen->help;
+      std::cout << chosen->help();
       return 0;
     }
   }
   try {
-    return chosen->run(rest);
+    return chosen->run(saycan::cli::Args(rest, chosen->options));
   } catch (const saycan::cli::UsageError& e) {
     std::cerr << "saycan " << chosen->name << ": " << e.what() << "; see 'saycan " << chosen->name << " --help'\n";
     return 2;

@@ -34,6 +34,14 @@ affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene&
   return affordance::AffordanceScorer(std::move(file.model), layout, registry, affordance::learned_embeddings(file.metadata));
 }
 
+std::vector<std::string> serve_child_words(const Args& args) {
+  std::vector<std::string> out;
+  for (const auto& o : kServeChildOptions) {
+    if (const auto v = args.value(o.name)) out.insert(out.end(), {"--" + o.name, *v});
+  }
+  return out;
+}
+
 std::vector<std::string> language_model_files(const Args& args) {
   if (!args.value("model")) return {(sim::models_dir() / "saycan-lm.gguf").string()};
   auto files = args.list("model");

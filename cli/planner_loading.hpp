@@ -10,38 +10,51 @@
 #include "skills/plugin_loader.hpp"
 #include "skills/skill_registry.hpp"
 
-#include <set>
 #include <string>
 #include <vector>
 
 namespace saycan::cli {
 
-inline const std::set<std::string> kPlannerOptions = {"model", "affordance", "plugins", "mode", "step-limit", "prompt"};
-inline const std::set<std::string> kPlannerFlags = {"length-normalised", "text-likelihood", "no-scene", "as-typed"};
+// The --model of every command that reads language models.
+inline const Option kModelOption = {"model", "GGUF[,GGUF]",
+                                    "the language model, or several, an ensemble: p_LM is then the mean of their distributions "
+                                    "(default models/saycan-lm.gguf)"};
+inline const Option kPluginsOption = {"plugins", "DIR", "skill plugins and manifests to add to the built-in skills"};
 // How skills' texts are scored (planner/relevance.hpp), for every command that plans.
-#define SAYCAN_LIKELIHOOD_OPTIONS_HELP                                                                  \
-  "  --text-likelihood    rank skills by their texts' log-probability over the whole vocabulary\n"    \
-  "                       (SayCan's), not renormalised among the skills' texts at each token\n"     \
-  "  --length-normalised  the same, by the mean log-probability of their tokens, not the sum\n"
-// The --model line of every command that reads language models.
-#define SAYCAN_MODEL_OPTION_HELP                                                         \
-  "  --model GGUF[,GGUF]  the language model, or several, an ensemble: p_LM is then\n"    \
-  "                       the mean of their distributions (default models/saycan-lm.gguf)\n"
-inline constexpr const char* kPlannerOptionsHelp =
-    "  --mode M             saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)\n"
-    SAYCAN_MODEL_OPTION_HELP
-    "  --prompt P           how the language model reads the dialogue: native (the shipped model's\n"
-    "                       dialogues), few-shot (SayCan's prompt, in the model's chat template when\n"
-    "                       its file has one), or auto (default: native for a model trained by\n"
-    "                       tools/lm, few-shot for any other)\n"
-    "  --affordance MODEL   the affordance model (default models/affordance.uvfa)\n"
-    "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
-    "  --step-limit N       steps at most before giving up, 1 to 100 (default 16)\n"
-    SAYCAN_LIKELIHOOD_OPTIONS_HELP
-    "  --no-scene           leave the Scene line out of the prompt: the model is not told where the robot\n"
-    "                       is, what it holds or the drawer, as in SayCan; only the affordance knows\n"
-    "  --as-typed           give the model the request as typed: not in lower case, no typing errors\n"
-    "                       mended (\"Bring me a pepsy\" is otherwise read as \"bring me a pepsi\")\n";
+inline const Options kLikelihoodOptions = {
+    {"text-likelihood", "",
+     "rank skills by their texts' log-probability over the whole vocabulary (SayCan's), not renormalised among the skills' "
+     "texts at each token"},
+    {"length-normalised", "", "the same, by the mean log-probability of their tokens, not the sum"},
+};
+// What planner_options() and the loaders below read, for every command that plans.
+inline const Options kPlannerOptions = join({
+    {{"mode", "M", "saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)"},
+     kModelOption,
+     {"prompt", "P",
+      "how the language model reads the dialogue: native (the shipped model's dialogues), few-shot (SayCan's prompt, in the "
+      "model's chat template when its file has one), or auto (default: native for a model trained by tools/lm, few-shot for "
+      "any other)"},
+     {"affordance", "MODEL", "the affordance model (default models/affordance.uvfa)"},
+     kPluginsOption,
+     {"step-limit", "N", "steps at most before giving up, 1 to 100 (default 16)"}},
+    kLikelihoodOptions,
+    {{"no-scene", "",
+      "leave the Scene line out of the prompt: the model is not told where the robot is, what it holds or the drawer, as in "
+      "SayCan; only the affordance knows"},
+     {"as-typed", "",
+      "give the model the request as typed: not in lower case, no typing errors mended (\"Bring me a pepsy\" is otherwise "
+      "read as \"bring me a pepsi\")"}},
+});
+
+// What the benchmarks that start `saycan serve` as a child take and pass on to it.
+inline const Options kServeChildOptions = {
+    {"model", "GGUF", "passed to saycan serve"},
+    {"affordance", "MODEL", "passed to saycan serve"},
+    {"plugins", "DIR", "passed to saycan serve"},
+};
+// The words of `args` that pass kServeChildOptions on.
+std::vector<std::string> serve_child_words(const Args& args);
 
 // The built-in skills and those of --plugins DIR (a file that cannot be loaded is skipped
 // with its reason on stderr).

@@ -2,8 +2,12 @@
 
 namespace saycan::cli {
 
-sim::Robot load_robot(const Args& args, const std::string& option) {
-  return sim::Robot::load(args.value_or(option, (sim::models_dir() / "robot" / "saycan_robot.json").string()));
+sim::Robot load_robot(const Args& args) {
+  const auto given = args.value("robot");
+  if (given && !given->ends_with(".json")) {
+    throw UsageError("--robot takes a robot profile (FILE.json), not '" + *given + "'; the robot id is --robot-id");
+  }
+  return sim::Robot::load(given.value_or((sim::models_dir() / "robot" / "saycan_robot.json").string()));
 }
 
 sim::Scene load_scene(const Args& args) {

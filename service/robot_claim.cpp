@@ -74,7 +74,7 @@ RobotClaim::RobotClaim(const dds::Entity& publisher, const dds::Entity& subscrib
     if (const auto other = earlier_owner(reader, self)) {
       throw std::runtime_error("robot id '" + robot_id + "' is already served on this DDS domain by saycan serve on host " + terminal_text(other->host) +
                                ", pid " + std::to_string(other->pid) + ", since " + since(other->started_ns) +
-                               "; stop it first or give this one another --robot");
+                               "; stop it first or give this one another --robot-id");
     }
     if (std::chrono::steady_clock::now() >= deadline) return;
     std::this_thread::sleep_for(50ms);

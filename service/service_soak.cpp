@@ -225,7 +225,7 @@ std::map<std::string, int> logged_finals(const std::filesystem::path& dir, const
 SoakResult run_soak(const SoakOptions& options) {
   SoakResult result;
   const std::string robot = "soak-" + std::to_string(::getpid());
-  std::vector<std::string> serve_options = {"--domain", std::to_string(options.domain), "--robot", robot, "--log", options.log_dir.string(),
+  std::vector<std::string> serve_options = {"--domain", std::to_string(options.domain), "--robot-id", robot, "--log", options.log_dir.string(),
                                             "--queue", std::to_string(options.queue), "--log-max-mb", "4096"};
   serve_options.insert(serve_options.end(), options.serve_options.begin(), options.serve_options.end());
   std::optional<ServeProcess> serve;

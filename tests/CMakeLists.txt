@@ -17,11 +17,11 @@ add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test
 # saycan plugin-check, and a plugin whose loading crashes skipped by the commands.
 add_test(NAME plugin_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_check_test.sh $<TARGET_FILE:saycan>
   $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_crashing_entry>)
-# The command line's options, and --min's floors on the figures, without running a command.
+# The command line's options and every command's --help, and --min's floors on the figures,
+# without running a command.
 file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
-add_executable(cli_tests ${CLI_TEST_SOURCES} ${SAYCAN_SOURCE_ROOT}/cli/cli.cpp ${SAYCAN_SOURCE_ROOT}/cli/figure_floors.cpp)
-target_include_directories(cli_tests PRIVATE ${SAYCAN_SOURCE_ROOT})
-target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+add_executable(cli_tests ${CLI_TEST_SOURCES})
+target_link_libraries(cli_tests PRIVATE saycan_cli GTest::gtest_main)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cli.")
 
 # The headline figures, each held to a floor just under what it measures today.
@@ -118,7 +118,7 @@ target_compile_definitions(lm_tests PRIVATE SAYCAN_SHARED_DIR="${LM_CHECKOUT_PAR
   SAYCAN_LM_FUZZ_CORPUS_DIR="${SAYCAN_SOURCE_ROOT}/lm/fuzz/corpus")
 gtest_discover_tests(lm_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "lm.")
 # Random-weight Llama/Qwen2 GGUF files with a real vocabulary, for runs against llama.cpp.
-add_executable(make_random_gguf lm/make_random_gguf.cpp ${SAYCAN_SOURCE_ROOT}/cli/cli.cpp)
+add_executable(make_random_gguf lm/make_random_gguf.cpp ${SAYCAN_SOURCE_ROOT}/cli/cli.cpp ${SAYCAN_SOURCE_ROOT}/cli/option.cpp)
 target_link_libraries(make_random_gguf PRIVATE saycan_lm)
 set_target_properties(make_random_gguf PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/lm")
 

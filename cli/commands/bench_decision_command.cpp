@@ -19,11 +19,7 @@ nlohmann::json times_json(const bench::DecisionTimes& t) {
   return {{"skills", t.skills}, {"steps", t.ms.size()}, {"median_ms", t.median_ms}, {"p90_ms", t.p90_ms}};
 }
 
-int run(const std::vector<std::string>& words) {
-  std::set<std::string> flags = {"json", "quiet"}, options = {"robot", "scene", "skills", "count", kMinOption};
-  flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
-  options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
-  const Args args(words, flags, options);
+int run(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("give the instructions' file, e.g. bench/instructions.jsonl");
   const FigureFloors floors(args);
   bench::DecisionBenchmarkOptions options_;
@@ -83,14 +79,17 @@ Command bench_decision_command() {
           "every step. The composites are made from the scene's objects and locations (\"bring the\n"
           "apple to the table\": find, pick up, go to, put down); their texts share long prefixes,\n"
           "as a real skill library's do. Both run in one process, one after the other; medians\n"
-          "and 90th percentiles over the steps.\n"
-          "\n"
-          "  --skills N           skills in all with the composites (default 551)\n"
-          "  --count K            how many instructions, from the first (default 10)\n"
-          "  --json               {\"base\": {\"skills\", \"steps\", \"median_ms\", \"p90_ms\"}, \"extended\": {...},\n"
-          "                       \"ratio\", \"instructions\", \"mode\"}\n"
-          "  --quiet              no progress on stderr\n" +
-              min_option_help(23, "ratio") + kPlannerOptionsHelp + kWorldOptionsHelp,
+          "and 90th percentiles over the steps.\n",
+          join({{
+              {"skills", "N", "skills in all with the composites (default 551)"},
+              {"count", "K", "how many instructions, from the first (default 10)"},
+              {"json", "",
+               "{\"base\": {\"skills\", \"steps\", \"median_ms\", \"p90_ms\"}, \"extended\": {...}, \"ratio\", "
+               "\"instructions\", \"mode\"}"},
+              kQuietOption,
+              min_option("ratio"),
+           },
+           kPlannerOptions, kWorldOptions}),
           run};
 }
 

@@ -109,8 +109,7 @@ nlohmann::json to_json(const std::filesystem::path& model, const bench::LmBenchm
   return out;
 }
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "no-peer"}, {"robot", "scene", "model", "peer", "repeats", "naive-repeats", "threads", kMinOption});
+int run(const Args& args) {
   const FigureFloors floors(args);
   bench::LmBenchmarkOptions options;
   options.repeats = static_cast<int>(args.integer_or("repeats", options.repeats, 1, 1000));
@@ -158,19 +157,22 @@ Command bench_lm_command() {
           "prompt and candidate decoded afresh for each candidate. Ratios: our prompt speed over\n"
           "llama.cpp's (target >= 0.8), llama.cpp's step time over ours (targets >= 1.5 batched,\n"
           ">= 10 naive). A build configured with -DSAYCAN_PEER_DIR puts llama_peer beside saycan, where\n"
-          "it is found; scripts/peer-check makes one. Without it, ours alone is measured, and said so.\n"
-          "\n"
-          "  --model GGUF        the model (default models/saycan-lm.gguf)\n"
-          "  --peer PATH         the llama_peer program (default: beside saycan, if there)\n"
-          "  --no-peer           measure ours alone\n"
-          "  --repeats N         timed runs of each measurement, after one warm-up (default 5)\n"
-          "  --naive-repeats N   timed runs of llama.cpp's naive scoring, the slow one (default 1)\n"
-          "  --threads T         threads, for ours and llama.cpp (default 2)\n"
-          "  --json              {\"prompt_tokens_per_s\", \"score_step_ms\", \"score_step_among_ms\", \"rss_mb\", \"peer\",\n"
-          "                      \"peer_prompt_tokens_per_s\", \"peer_score_step_ms_batched\", \"peer_score_step_ms_naive\",\n"
-          "                      \"prompt_ratio_vs_peer\", \"ratio_vs_peer_batched\", \"ratio_vs_peer_naive\", \"load_average\", ...};\n"
-          "                      \"peer\": null and \"peer_absent\" (why) without llama.cpp\n" +
-              min_option_help(22, "ratio_vs_peer_batched") + kWorldOptionsHelp,
+          "it is found; scripts/peer-check makes one. Without it, ours alone is measured, and said so.\n",
+          join({{
+              {"model", "GGUF", "the model (default models/saycan-lm.gguf)"},
+              {"peer", "PATH", "the llama_peer program (default: beside saycan, if there)"},
+              {"no-peer", "", "measure ours alone"},
+              {"repeats", "N", "timed runs of each measurement, after one warm-up (default 5)"},
+              {"naive-repeats", "N", "timed runs of llama.cpp's naive scoring, the slow one (default 1)"},
+              {"threads", "T", "threads, for ours and llama.cpp (default 2)"},
+              {"json", "",
+               "{\"prompt_tokens_per_s\", \"score_step_ms\", \"score_step_among_ms\", \"rss_mb\", \"peer\", \"peer_prompt_tokens_per_s\", "
+               "\"peer_score_step_ms_batched\", \"peer_score_step_ms_naive\", \"prompt_ratio_vs_peer\", "
+               "\"ratio_vs_peer_batched\", \"ratio_vs_peer_naive\", \"load_average\", ...}; \"peer\": null and "
+               "\"peer_absent\" (why) without llama.cpp"},
+              min_option("ratio_vs_peer_batched"),
+           },
+           kWorldOptions}),
           run};
 }
 

@@ -13,8 +13,7 @@
 namespace saycan::cli {
 namespace {
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet"}, {"robot", "scene", "queries", "seed", "planner", kMinOption});
+int run(const Args& args) {
   const FigureFloors floors(args);
   bench::MotionBenchmarkOptions options;
   options.queries = static_cast<int>(args.integer_or("queries", options.queries, 1, 100000));
@@ -71,14 +70,16 @@ Command bench_motion_command() {
           "\n"
           "Measures, in the scene: full-state validity checks per second (self + environment, one\n"
           "thread), arm plans from the tucked pose to pre-grasp poses above the objects, IK on\n"
-          "reachable poses, and base plans between every pair of named locations.\n"
-          "\n"
-          "  --queries N     arm plans to time (default 50; IK uses ten times as many problems)\n"
-          "  --seed S        seed of the queries and planners (default 1)\n"
-          "  --planner NAME  OMPL planner for the arm (default RRTConnect)\n"
-          "  --json          print one JSON object with the figures\n"
-          "  --quiet         no progress on stderr\n" +
-              min_option_help(18, "plan_success_rate") + kWorldOptionsHelp,
+          "reachable poses, and base plans between every pair of named locations.\n",
+          join({{
+              {"queries", "N", "arm plans to time (default 50; IK uses ten times as many problems)"},
+              {"seed", "S", "seed of the queries and planners (default 1)"},
+              {"planner", "NAME", "OMPL planner for the arm (default RRTConnect)"},
+              {"json", "", "print one JSON object with the figures"},
+              kQuietOption,
+              min_option("plan_success_rate"),
+           },
+           kWorldOptions}),
           run};
 }
 

@@ -1,6 +1,7 @@
 // saycan bench service: a service under concurrent clients, over real DDS.
 #include "bench/statistics.hpp"
 #include "cli/cli.hpp"
+#include "cli/planner_loading.hpp"
 #include "cli/figure_floors.hpp"
 #include "planner/step_limit.hpp"
 #include "service/serve_process.hpp"
@@ -23,10 +24,9 @@ namespace {
 // service on the domain has, with `service_identity` when secured.
 nlohmann::json measure(const Args& args, const service::ServiceBenchmarkOptions& options, dds_domainid_t domain, const std::string& robot_id,
                        const std::optional<service::SecurityIdentity>& service_identity) {
-  std::vector<std::string> serve_options = {"--domain", std::to_string(domain), "--robot", robot_id};
-  for (const char* option : {"model", "affordance", "plugins"}) {
-    if (const auto v = args.value(option)) serve_options.insert(serve_options.end(), {std::string("--") + option, *v});
-  }
+  std::vector<std::string> serve_options = {"--domain", std::to_string(domain), "--robot-id", robot_id};
+  const auto passed = serve_child_words(args);
+  serve_options.insert(serve_options.end(), passed.begin(), passed.end());
   if (service_identity) serve_options.insert(serve_options.end(), {"--security", service_identity->text()});
   service::ServeProcess serve(std::filesystem::read_symlink("/proc/self/exe").string(), serve_options);
   const auto r = service::run_service_benchmark(domain, robot_id, options);
@@ -62,8 +62,7 @@ void print(const nlohmann::json& out, const char* heading) {
 
 bool intact(const nlohmann::json& out) { return out["lost"].get<int>() == 0 && out["duplicated"].get<int>() == 0; }
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "secure"}, {"clients", "requests", "step-limit", "domain", "model", "affordance", "plugins", "timeout", kMinOption});
+int run(const Args& args) {
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
   const FigureFloors floors(args);
   service::ServiceBenchmarkOptions options;
@@ -127,20 +126,23 @@ Command bench_service_command() {
           "final status, while an observer counts the final statuses of every request. Prints how many\n"
           "requests were lost (no final status) or duplicated (more than one), and the median and 95th\n"
           "percentile of the time from sending to ACCEPTED and to the final status. Exits 1 when any\n"
-          "request was lost or duplicated.\n"
-          "\n"
-          "  --clients N      client threads (default 8)\n"
-          "  --requests N     instructions per client (default 25)\n"
-          "  --step-limit N   steps per run (default 2: short runs, so the figures are the service's)\n"
-          "  --domain N       DDS domain id (default 0)\n"
-          "  --timeout S      seconds a request may go unanswered (default 10)\n"
-          "  --secure         then the same with DDS Security (a CA and identities made for the run): the\n"
-          "                   secured figures, \"unsecured\": the first run's, and \"accepted_p95_ratio\",\n"
-          "                   \"final_p95_ratio\" (secured over unsecured); exits 1 when either run lost any\n"
-          "  --model GGUF, --affordance MODEL, --plugins DIR   passed to saycan serve\n"
-          "  --json           {\"requests\", \"lost\", \"duplicated\", \"accepted_median_ms\", \"accepted_p95_ms\",\n"
-          "                   \"final_median_ms\", \"final_p95_ms\", \"requests_per_second\", ...}\n" +
-              min_option_help(19, "requests_per_second"),
+          "request was lost or duplicated.\n",
+          join({{
+              {"clients", "N", "client threads (default 8)"},
+              {"requests", "N", "instructions per client (default 25)"},
+              {"step-limit", "N", "steps per run (default 2: short runs, so the figures are the service's)"},
+              {"domain", "N", "DDS domain id (default 0)"},
+              {"timeout", "S", "seconds a request may go unanswered (default 10)"},
+              {"secure", "",
+               "then the same with DDS Security (a CA and identities made for the run): the secured figures, "
+               "\"unsecured\": the first run's, and \"accepted_p95_ratio\", \"final_p95_ratio\" (secured over "
+               "unsecured); exits 1 when either run lost any"},
+              {"json", "",
+               "{\"requests\", \"lost\", \"duplicated\", \"accepted_median_ms\", \"accepted_p95_ms\", "
+               "\"final_median_ms\", \"final_p95_ms\", \"requests_per_second\", ...}"},
+              min_option("requests_per_second"),
+           },
+           kServeChildOptions}),
           run};
 }
 

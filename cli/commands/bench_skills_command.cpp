@@ -14,8 +14,7 @@
 namespace saycan::cli {
 namespace {
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet", "no-noise"}, {"robot", "scene", "rollouts", "seed", "threads", kMinOption});
+int run(const Args& args) {
   const FigureFloors floors(args);
   bench::SkillBenchmarkOptions options;
   options.rollouts = static_cast<int>(args.integer_or("rollouts", options.rollouts, 1, 10000000));
@@ -64,15 +63,19 @@ Command bench_skills_command() {
           "Runs rollouts of the real skills: each draws a random kitchen, then a skill (mostly one\n"
           "its text allows there), executes it in the simulation with the noise model on, and times\n"
           "it. Prints per family the rollouts, the share that succeeded, the median wall time of an\n"
-          "execution and that of the executions that succeeded (the whole skill carried out).\n"
-          "\n"
-          "  --rollouts N    how many (default 400)\n"
-          "  --seed S        seed of the kitchens and skills (default 1)\n"
-          "  --threads T     worker threads (default: one per core)\n"
-          "  --no-noise      exact execution: no grasp slips, no base pose error\n"
-          "  --json          {\"families\": {NAME: {\"median_ms\", \"success_median_ms\", \"success_rate\", \"rollouts\"}}, \"rollouts_per_second\"}\n"
-          "  --quiet         no progress on stderr\n" +
-              min_option_help(18, "families.pick.success_rate") + kWorldOptionsHelp,
+          "execution and that of the executions that succeeded (the whole skill carried out).\n",
+          join({{
+              {"rollouts", "N", "how many (default 400)"},
+              {"seed", "S", "seed of the kitchens and skills (default 1)"},
+              {"threads", "T", "worker threads (default: one per core)"},
+              {"no-noise", "", "exact execution: no grasp slips, no base pose error"},
+              {"json", "",
+               "{\"families\": {NAME: {\"median_ms\", \"success_median_ms\", \"success_rate\", \"rollouts\"}}, "
+               "\"rollouts_per_second\"}"},
+              kQuietOption,
+              min_option("families.pick.success_rate"),
+           },
+           kWorldOptions}),
           run};
 }
 

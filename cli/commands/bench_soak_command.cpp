@@ -1,5 +1,6 @@
 // saycan bench soak: the service under mixed traffic for minutes, killed and restarted as it goes.
 #include "cli/cli.hpp"
+#include "cli/planner_loading.hpp"
 #include "service/service_soak.hpp"
 
 #include <nlohmann/json.hpp>
@@ -14,8 +15,7 @@
 namespace saycan::cli {
 namespace {
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, {"minutes", "clients", "restart-every", "queue", "seed", "domain", "timeout", "log", "model", "affordance", "plugins"});
+int run(const Args& args) {
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
   service::SoakOptions options;
   options.saycan = std::filesystem::read_symlink("/proc/self/exe").string();
@@ -26,9 +26,7 @@ int run(const std::vector<std::string>& words) {
   options.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 62));
   options.domain = static_cast<dds_domainid_t>(args.integer_or("domain", 0, 0, 232));
   options.timeout = std::chrono::milliseconds(static_cast<long long>(args.number_or("timeout", 120.0, 1.0, 3600.0) * 1000.0));
-  for (const char* option : {"model", "affordance", "plugins"}) {
-    if (const auto v = args.value(option)) options.serve_options.insert(options.serve_options.end(), {std::string("--") + option, *v});
-  }
+  options.serve_options = serve_child_words(args);
   // The log the restarts recover from: a fresh directory unless one is given.
   const bool own_log = !args.value("log");
   if (own_log) {
@@ -101,19 +99,21 @@ Command bench_soak_command() {
           "the log holds per request, and the service's resident memory: the first service's before\n"
           "its kill, the last one's at the end (a restarted service starts small again, so this shows\n"
           "what later ones keep more of), the most seen. Exits 1 when any request was lost or duplicated or the log holds other than one\n"
-          "final status for it.\n"
-          "\n"
-          "  --minutes N        how long clients send (default 2; fractions allowed)\n"
-          "  --clients N        client threads (default 4)\n"
-          "  --restart-every K  requests between kills (default 50; 0: never)\n"
-          "  --queue N          the service's queue (default 4, so that bursts of N+4 go past it)\n"
-          "  --seed N           the traffic's random seed (default 1)\n"
-          "  --domain N         DDS domain id (default 0)\n"
-          "  --timeout S        seconds a request may wait for its final status (default 120)\n"
-          "  --log DIR          keep the service's log there (default: a temporary directory, removed)\n"
-          "  --model GGUF, --affordance MODEL, --plugins DIR   passed to saycan serve\n"
-          "  --json             {\"requests\", \"lost\", \"duplicated\", \"restarts\", \"kinds\", \"final_states\",\n"
-          "                     \"logged_finals_per_request\", \"rss_start_mb\", \"rss_end_mb\", \"rss_growth_mb\", ...}\n",
+          "final status for it.\n",
+          join({{
+              {"minutes", "N", "how long clients send (default 2; fractions allowed)"},
+              {"clients", "N", "client threads (default 4)"},
+              {"restart-every", "K", "requests between kills (default 50; 0: never)"},
+              {"queue", "N", "the service's queue (default 4, so that bursts of N+4 go past it)"},
+              {"seed", "N", "the traffic's random seed (default 1)"},
+              {"domain", "N", "DDS domain id (default 0)"},
+              {"timeout", "S", "seconds a request may wait for its final status (default 120)"},
+              {"log", "DIR", "keep the service's log there (default: a temporary directory, removed)"},
+              {"json", "",
+               "{\"requests\", \"lost\", \"duplicated\", \"restarts\", \"kinds\", \"final_states\", "
+               "\"logged_finals_per_request\", \"rss_start_mb\", \"rss_end_mb\", \"rss_growth_mb\", ...}"},
+           },
+           kServeChildOptions}),
           run};
 }
 

@@ -12,11 +12,10 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = service::ServiceClient::Clock;
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, kDomainOptions);
+int run(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("give the request id to cancel");
   const std::string id = args.positional().front();
-  const auto robot = args.value("robot");
+  const auto robot = args.value("robot-id");
 
   std::optional<service::Status> latest;
   bool gone = false;
@@ -66,16 +65,18 @@ int run(const std::vector<std::string>& words) {
 
 Command cancel_command() {
   return {"cancel", "cancel a request, waiting or running, over DDS",
-          std::string("usage: saycan cancel REQUEST_ID [--robot ID] [--domain N] [--json]\n"
-                      "\n"
-                      "Cancels the request: a waiting one leaves the queue at once, a running one stops after its\n"
-                      "current step. Waits for its final status and prints it. Exit status 0 when it ended\n"
-                      "CANCELED, 1 when it had ended otherwise (or did before the cancel took) or the service\n"
-                      "refused the cancel (a secured service honours one only from the identity that sent the\n"
-                      "request, or an operator holding cancel-any).\n"
-                      "\n"
-                      "  --json   the final status: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\"}\n") +
-              kDomainOptionsHelp,
+          "usage: saycan cancel REQUEST_ID [--robot-id ID] [--domain N] [--json]\n"
+          "\n"
+          "Cancels the request: a waiting one leaves the queue at once, a running one stops after its\n"
+          "current step. Waits for its final status and prints it. Exit status 0 when it ended\n"
+          "CANCELED, 1 when it had ended otherwise (or did before the cancel took) or the service\n"
+          "refused the cancel (a secured service honours one only from the identity that sent the\n"
+          "request, or an operator holding cancel-any).\n",
+          join({{
+              {"json", "",
+               "the final status: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\"}"},
+           },
+           kServiceClientOptions}),
           run};
 }
 

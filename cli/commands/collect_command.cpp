@@ -15,8 +15,7 @@
 namespace saycan::cli {
 namespace {
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet", "no-noise", "resume"}, {"robot", "scene", "rollouts", "out", "seed", "threads", "exclude", "skills-per-state", "possible-share"});
+int run(const Args& args) {
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE is required");
   affordance::CollectOptions options;
@@ -82,21 +81,23 @@ Command collect_command() {
           "the noise model on, and appends one record per attempt to FILE: the state and goal\n"
           "features, success and the simulated duration. Every record is on disk when written: a\n"
           "file cut short by a kill stays readable up to its last whole record, and --resume\n"
-          "continues it.\n"
-          "\n"
-          "  --rollouts N          attempts in all (default 1000)\n"
-          "  --out FILE            the rollout file to write\n"
-          "  --seed S              seed of the kitchens and the skills drawn (default 1)\n"
-          "  --threads T           worker threads (default: one per core)\n"
-          "  --skills-per-state K  attempts from each random kitchen (default 4)\n"
-          "  --possible-share F    the share of attempts drawn among the skills whose ideal effect is\n"
-          "                        possible in the kitchen; the others among all (default 0.8)\n"
-          "  --exclude OBJECTS     comma-separated objects whose skills are never tried (held out)\n"
-          "  --no-noise            exact execution\n"
-          "  --resume              append to FILE after what it holds\n"
-          "  --json                the summary as one JSON object\n"
-          "  --quiet               no progress on stderr\n" +
-              std::string(kWorldOptionsHelp),
+          "continues it.\n",
+          join({{
+              {"rollouts", "N", "attempts in all (default 1000)"},
+              {"out", "FILE", "the rollout file to write"},
+              {"seed", "S", "seed of the kitchens and the skills drawn (default 1)"},
+              {"threads", "T", "worker threads (default: one per core)"},
+              {"skills-per-state", "K", "attempts from each random kitchen (default 4)"},
+              {"possible-share", "F",
+               "the share of attempts drawn among the skills whose ideal effect is possible in the kitchen; the "
+               "others among all (default 0.8)"},
+              {"exclude", "OBJECTS", "comma-separated objects whose skills are never tried (held out)"},
+              {"no-noise", "", "exact execution"},
+              {"resume", "", "append to FILE after what it holds"},
+              {"json", "", "the summary as one JSON object"},
+              kQuietOption,
+           },
+           kWorldOptions}),
           run};
 }
 

@@ -49,8 +49,7 @@ nlohmann::json ruled_out_summary(std::vector<float> values) {
           {"p99", values.empty() ? 0.0 : values[std::min(values.size() - 1, values.size() * 99 / 100)]}};
 }
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet"}, {"robot", "scene", "model", "rollouts", "seed", "threads", "unseen", kMinOption});
+int run(const Args& args) {
   const auto model_path = args.value("model");
   if (!model_path) throw UsageError("--model MODEL is required");
   const FigureFloors floors(args);
@@ -175,17 +174,22 @@ Command eval_affordance_command() {
           "the model's values with what happened: ROC AUC, expected calibration error (10 bins),\n"
           "Brier score, and the median time to score every skill at one state. Also, at 400 fresh\n"
           "states, the values of the skills the gripper rules out (a pick or a drawer with a full\n"
-          "hand, a put down of what it does not hold): the share above 0.05 and the 99th percentile.\n"
-          "\n"
-          "  --model MODEL     the .uvfa file\n"
-          "  --rollouts N      evaluation rollouts (default 4000)\n"
-          "  --seed S          their seed (default 7000001)\n"
-          "  --unseen OBJECTS  comma-separated objects the model was trained without: their skills\n"
-          "                    are scored apart, as auc_unseen_goals\n"
-          "  --threads T       worker threads (default: one per core)\n"
-          "  --json            {\"auc_seen\", \"auc_unseen_goals\", \"ece\", \"brier\", \"infer_us_all_skills\",\n"
-          "                    \"ruled_out\": {\"n\", \"share_above\", \"p99\"}, \"ruled_out_by_family\", ...}\n" +
-              min_option_help(20, "auc_by_family.pick") + kWorldOptionsHelp,
+          "hand, a put down of what it does not hold): the share above 0.05 and the 99th percentile.\n",
+          join({{
+              {"model", "MODEL", "the .uvfa file"},
+              {"rollouts", "N", "evaluation rollouts (default 4000)"},
+              {"seed", "S", "their seed (default 7000001)"},
+              {"unseen", "OBJECTS",
+               "comma-separated objects the model was trained without: their skills are scored apart, as "
+               "auc_unseen_goals"},
+              {"threads", "T", "worker threads (default: one per core)"},
+              {"json", "",
+               "{\"auc_seen\", \"auc_unseen_goals\", \"ece\", \"brier\", \"infer_us_all_skills\", \"ruled_out\": "
+               "{\"n\", \"share_above\", \"p99\"}, \"ruled_out_by_family\", ...}"},
+              kQuietOption,
+              min_option("auc_by_family.pick"),
+           },
+           kWorldOptions}),
           run};
 }
 

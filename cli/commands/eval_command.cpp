@@ -50,11 +50,7 @@ nlohmann::json failed_steps(const planner::RunResult& run) {
   return out;
 }
 
-int run(const std::vector<std::string>& words) {
-  std::set<std::string> flags = {"json", "quiet", "tables", "all"}, options = {"robot", "scene", "seeds", "only", kMinOption};
-  flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
-  options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
-  const Args args(words, flags, options);
+int run(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("give the benchmark file, e.g. bench/instructions.jsonl");
   const FigureFloors floors(args);
   const auto plan_options = planner_options(args);
@@ -183,18 +179,20 @@ Command eval_command() {
           "Prints per family the runs, both success rates and the mean number of steps, and the same\n"
           "per class when lines have a \"class\" (bench/wild.jsonl: how the request is phrased); then how\n"
           "many runs retried a skill that had failed twice from the same unchanged state and how many\n"
-          "ended right after a failed step.\n"
-          "\n"
-          "  --seeds K            runs per instruction, seeds 1..K (default 1)\n"
-          "  --only IDS           only the instructions of these comma-separated ids (e.g. long-05,emb-08)\n"
-          "  --tables             print each step's best rows as `saycan run` does, and each run's outcome\n"
-          "  --all                with --tables, every skill's row\n"
-          "  --json               {\"families\": {name: {\"n\", \"plan_success\", \"exec_success\", \"mean_steps\"}},\n"
-          "                       \"classes\" likewise when lines have a \"class\", \"n\", \"plan_success\",\n"
-          "                       \"exec_success\", \"mean_steps\", \"failures\": [...],\n"
-          "                       \"retried_twice_failed_runs\", \"ended_after_failure_runs\", ...}\n"
-          "  --quiet              no progress on stderr\n" +
-              min_option_help(23, "families.drawer.plan_success") + kPlannerOptionsHelp + kWorldOptionsHelp,
+          "ended right after a failed step.\n",
+          join({{
+              {"seeds", "K", "runs per instruction, seeds 1..K (default 1)"},
+              {"only", "IDS", "only the instructions of these comma-separated ids (e.g. long-05,emb-08)"},
+              {"tables", "", "print each step's best rows as `saycan run` does, and each run's outcome"},
+              {"all", "", "with --tables, every skill's row"},
+              {"json", "",
+               "{\"families\": {name: {\"n\", \"plan_success\", \"exec_success\", \"mean_steps\"}}, \"classes\" "
+               "likewise when lines have a \"class\", \"n\", \"plan_success\", \"exec_success\", \"mean_steps\", "
+               "\"failures\": [...], \"retried_twice_failed_runs\", \"ended_after_failure_runs\", ...}"},
+              kQuietOption,
+              min_option("families.drawer.plan_success"),
+           },
+           kPlannerOptions, kWorldOptions}),
           run};
 }
 

@@ -145,9 +145,9 @@ nlohmann::json set_json(const SetResult& r) {
   return out;
 }
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet", "length-normalised", "text-likelihood"},
-                  {"robot", "scene", "model", "plugins", "heldout", "bench", "paraphrases", kMinOption});
+// --robot is taken as by every command of the world (kWorldOptions), so that a script passes
+// all of them the same world; the language model needs the scene alone.
+int run(const Args& args) {
   const FigureFloors floors(args);
   const auto bench_dir = sim::models_dir().parent_path() / "bench";
   const auto scene = load_scene(args);
@@ -226,18 +226,19 @@ Command eval_lm_command() {
           "among all skills is a correct one there. Three sets: held-out generated dialogues (their\n"
           "\"accept\" lists say what is correct), the benchmark's instructions and the hand-written\n"
           "paraphrases (the symbolic oracle's plans, and at each step every skill that starts a\n"
-          "shortest plan from there). Also the median time to score every skill for one step.\n"
-          "\n"
-          SAYCAN_MODEL_OPTION_HELP
-          "  --heldout FILE       held-out dialogues (default bench/lm_heldout.jsonl)\n"
-          "  --bench FILE         benchmark instructions (default bench/instructions.jsonl)\n"
-          "  --paraphrases FILE   paraphrased instructions (default bench/paraphrases.jsonl)\n"
-          SAYCAN_LIKELIHOOD_OPTIONS_HELP
-          "  --plugins DIR        skill plugins and manifests to add to the built-in skills\n"
-          "  --json               {\"top1_heldout\", \"top1_bench\", \"top1_paraphrase\", \"score_step_ms\", and per set\n"
-          "                       {\"top1\", \"steps\", \"families\", \"misses\": [...]}}\n"
-          "  --quiet              no progress on stderr\n" +
-              min_option_help(23, "top1_heldout") + "  --scene FILE         scene (default models/scenes/kitchen.json)\n",
+          "shortest plan from there). Also the median time to score every skill for one step.\n",
+          join({{
+              {"heldout", "FILE", "held-out dialogues (default bench/lm_heldout.jsonl)"},
+              {"bench", "FILE", "benchmark instructions (default bench/instructions.jsonl)"},
+              {"paraphrases", "FILE", "paraphrased instructions (default bench/paraphrases.jsonl)"},
+              kPluginsOption,
+              {"json", "",
+               "{\"top1_heldout\", \"top1_bench\", \"top1_paraphrase\", \"score_step_ms\", and per set {\"top1\", "
+               "\"steps\", \"families\", \"misses\": [...]}}"},
+              kQuietOption,
+              min_option("top1_heldout"),
+           },
+           {kModelOption}, kLikelihoodOptions, kWorldOptions}),
           run};
 }
 

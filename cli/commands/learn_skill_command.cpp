@@ -123,9 +123,7 @@ nlohmann::json learn_words(const Args& args, const std::string& text, const std:
   return out;
 }
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet", "words-only"},
-                  {"robot", "scene", "model", "affordance", "out", "plugins", "rollouts", "seed", "threads"});
+int run(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("give the skill's text, quoted, e.g. \"wipe the table\"");
   const std::string text = args.positional().front();
   const auto robot = load_robot(args);
@@ -174,19 +172,19 @@ Command learn_skill_command() {
           "after the requests their authors give in DIR/*.phrasings (TEXT, and every skill learned\n"
           "before, at least after its own text), in seconds. Only the output rows of the skills' new\n"
           "tokens are fitted; they are written to DIR/<model>.words, which every command planning\n"
-          "with that model and --plugins DIR applies.\n"
-          "\n"
-          "  --plugins DIR       plugin directory that provides the skill (and gets the words)\n"
-          "  --rollouts N        rollouts of the skill (default 400)\n"
-          "  --affordance MODEL  the value model to start from (default models/affordance.uvfa)\n"
-          "  --out MODEL         where to write it (default: MODEL itself, replaced atomically)\n"
-          "  --words-only        only the words: no rollouts, the value model untouched\n"
-          SAYCAN_MODEL_OPTION_HELP
-          "  --seed S            seed of the kitchens (default 1)\n"
-          "  --threads T         worker threads (default: one per core)\n"
-          "  --json              the result as one JSON object\n"
-          "  --quiet             no progress on stderr\n" +
-              std::string(kWorldOptionsHelp),
+          "with that model and --plugins DIR applies.\n",
+          join({{
+              {"plugins", "DIR", "plugin directory that provides the skill (and gets the words)"},
+              {"rollouts", "N", "rollouts of the skill (default 400)"},
+              {"affordance", "MODEL", "the value model to start from (default models/affordance.uvfa)"},
+              {"out", "MODEL", "where to write it (default: MODEL itself, replaced atomically)"},
+              {"words-only", "", "only the words: no rollouts, the value model untouched"},
+              {"seed", "S", "seed of the kitchens (default 1)"},
+              {"threads", "T", "worker threads (default: one per core)"},
+              {"json", "", "the result as one JSON object"},
+              kQuietOption,
+           },
+           {kModelOption}, kWorldOptions}),
           run};
 }
 

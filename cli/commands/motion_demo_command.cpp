@@ -28,8 +28,7 @@ std::string pose_text(const sim::BasePose& p) {
   return out.str();
 }
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, {"robot", "scene", "object", "planner", "seed"});
+int run(const Args& args) {
   const bool json = args.flag("json");
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
@@ -102,13 +101,14 @@ Command motion_demo_command() {
           "\n"
           "Drives the base from the scene's start location to the location of an object, then\n"
           "moves the arm from its tucked pose to a pre-grasp pose 10 cm above the object, both\n"
-          "planned with OMPL and checked with FCL, and prints what it did.\n"
-          "\n"
-          "  --object NAME   the object to approach (default: 7up can)\n"
-          "  --planner NAME  OMPL planner: RRTConnect (default), RRTstar, PRM, BITstar, KPIECE1, ...\n"
-          "  --seed S        planner seed (default 1); the same seed gives the same motions\n"
-          "  --json          print one JSON object instead of text\n" +
-              std::string(kWorldOptionsHelp),
+          "planned with OMPL and checked with FCL, and prints what it did.\n",
+          join({{
+              {"object", "NAME", "the object to approach (default: 7up can)"},
+              {"planner", "NAME", "OMPL planner: RRTConnect (default), RRTstar, PRM, BITstar, KPIECE1, ..."},
+              {"seed", "S", "planner seed (default 1); the same seed gives the same motions"},
+              {"json", "", "print one JSON object instead of text"},
+           },
+           kWorldOptions}),
           run};
 }
 

@@ -13,8 +13,7 @@
 namespace saycan::cli {
 namespace {
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, {"scene"});
+int run(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("expected one plugin file");
   const std::string file = args.positional().front();
   const auto scene = load_scene(args);
@@ -46,16 +45,16 @@ int run(const std::vector<std::string>& words) {
 
 Command plugin_check_command() {
   return {"plugin-check", "load one skill plugin and say whether it loads and which skills it adds",
-          "usage: saycan plugin-check FILE [--scene SCENE] [--json]\n"
+          "usage: saycan plugin-check FILE [--scene FILE] [--json]\n"
           "\n"
-          "Loads the plugin FILE into the built-in skills of the scene, as --plugins does for each\n"
-          "plugin of a directory, and prints the skills it adds; exits 1 with the reason when it\n"
-          "does not load. The commands that take --plugins run this first, as a child process, for\n"
-          "each plugin: one whose loading crashes the child or takes more than 30 s is skipped,\n"
-          "with its reason, and never enters their own process.\n"
-          "\n"
-          "  --scene SCENE   the scene whose objects and locations the plugin sees (default the kitchen)\n"
-          "  --json          {\"file\", \"loads\", \"skills\": [texts], \"error\"?}, and nothing on stderr\n",
+          "Loads the plugin FILE into the built-in skills of the scene, as `saycan run --plugins DIR`\n"
+          "does for each plugin of a directory, and prints the skills it adds; exits 1 with the reason\n"
+          "when it does not load. The commands that take a plugin directory run this first, as a child\n"
+          "process, for each plugin: one whose loading crashes the child or takes more than 30 s is\n"
+          "skipped, with its reason, and never enters their own process.\n",
+          {
+              kSceneOption,
+              {"json", "", "{\"file\", \"loads\", \"skills\": [texts], \"error\"?}, and nothing on stderr"}},
           run};
 }
 

@@ -32,11 +32,7 @@ std::string moved_objects(const sim::SymbolicState& before, const sim::SymbolicS
   return out.empty() ? "no object moved" : out;
 }
 
-int run(const std::vector<std::string>& words) {
-  std::set<std::string> flags = {"json", "all", "noise"}, options = {"robot", "scene", "html", "seed"};
-  flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
-  options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
-  const Args args(words, flags, options);
+int run(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("give one instruction, quoted, e.g. \"bring me a snack\"");
   const auto began = std::chrono::steady_clock::now();
   try {
@@ -115,16 +111,19 @@ Command run_command() {
           "affordance V (how likely it succeeds from the current state); the skill with the highest\n"
           "p_LM × V runs in the simulated kitchen, and its outcome goes into the next step's prompt.\n"
           "Prints each step's best rows, the chosen one marked, then how the run ended. Exits 1 when\n"
-          "it did not end by choosing \"done\".\n"
-          "\n"
-          "  --all                print every skill's row, not the best five\n"
-          "  --json               the whole run as one JSON object: {\"instruction\", \"mode\", \"steps\": [{\"skill\",\n"
-          "                       \"ok\", \"reason\", \"decision_ms\", \"scores\": [...]}], \"done\", \"final_state\", ...}\n"
-          "  --html FILE          also write the run as a self-contained page: the tables, a heat map of the\n"
-          "                       combined scores, the kitchen from above with the robot's path\n"
-          "  --seed S             start from a seeded random kitchen (as `saycan world --seed S` shows)\n"
-          "  --noise              the noise model on: grasps may slip, the base stops a little off\n" +
-              std::string(kPlannerOptionsHelp) + kWorldOptionsHelp,
+          "it did not end by choosing \"done\".\n",
+          join({{
+              {"all", "", "print every skill's row, not the best five"},
+              {"json", "",
+               "the whole run as one JSON object: {\"instruction\", \"mode\", \"steps\": [{\"skill\", \"ok\", "
+               "\"reason\", \"decision_ms\", \"scores\": [...]}], \"done\", \"final_state\", ...}"},
+              {"html", "FILE",
+               "also write the run as a self-contained page: the tables, a heat map of the combined scores, the "
+               "kitchen from above with the robot's path"},
+              {"seed", "S", "start from a seeded random kitchen (as `saycan world --seed S` shows)"},
+              {"noise", "", "the noise model on: grasps may slip, the base stops a little off"},
+           },
+           kPlannerOptions, kWorldOptions}),
           run};
 }
 

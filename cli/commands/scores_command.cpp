@@ -15,12 +15,9 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = service::ServiceClient::Clock;
 
-int run(const std::vector<std::string>& words) {
-  std::set<std::string> options = {"request"};
-  options.insert(kDomainOptions.begin(), kDomainOptions.end());
-  const Args args(words, {"json", "follow", "all"}, options);
+int run(const Args& args) {
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
-  const auto robot = args.value("robot");
+  const auto robot = args.value("robot-id");
   const auto request = args.value("request");
   const bool json = args.flag("json"), follow = args.flag("follow");
   const std::size_t top = args.flag("all") ? 0 : kTableRows;
@@ -64,18 +61,20 @@ int run(const std::vector<std::string>& words) {
 
 Command scores_command() {
   return {"scores", "the score tables a robot's service published over DDS (--follow: as they come)",
-          std::string("usage: saycan scores [--follow] [--robot ID] [--request ID] [--all] [--domain N] [--json]\n"
-                      "\n"
-                      "Prints the score tables the services on the domain still hold (the last 64 steps per robot),\n"
-                      "each with its step's chosen skill and outcome; with --follow, every new one as it arrives,\n"
-                      "until interrupted. Without --robot, every robot's.\n"
-                      "\n"
-                      "  --follow       keep printing tables as they arrive\n"
-                      "  --request ID   only this request's tables\n"
-                      "  --all          every row of each table, not the best five\n"
-                      "  --json         {\"tables\": [{\"request_id\", \"robot_id\", \"mode\", \"step\": {\"index\", \"skill\", \"ok\",\n"
-                      "                 \"reason\", \"scores\", ...}}]}; with --follow one such table object per line\n") +
-              kDomainOptionsHelp,
+          "usage: saycan scores [--follow] [--robot-id ID] [--request ID] [--all] [--domain N] [--json]\n"
+          "\n"
+          "Prints the score tables the services on the domain still hold (the last 64 steps per robot),\n"
+          "each with its step's chosen skill and outcome; with --follow, every new one as it arrives,\n"
+          "until interrupted. Without --robot-id, every robot's.\n",
+          join({{
+              {"follow", "", "keep printing tables as they arrive"},
+              {"request", "ID", "only this request's tables"},
+              {"all", "", "every row of each table, not the best five"},
+              {"json", "",
+               "{\"tables\": [{\"request_id\", \"robot_id\", \"mode\", \"step\": {\"index\", \"skill\", \"ok\", "
+               "\"reason\", \"scores\", ...}}]}; with --follow one such table object per line"},
+           },
+           kServiceInspectOptions}),
           run};
 }
 

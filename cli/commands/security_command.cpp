@@ -10,12 +10,11 @@
 namespace saycan::cli {
 namespace {
 
-constexpr const char* kDaysHelp = "  --days N   how long it is valid, from now (default 365)\n";
+const Option kDaysOption = {"days", "N", "how long it is valid, from now (default 365)"};
 
 std::chrono::days days_of(const Args& args) { return std::chrono::days(args.integer_or("days", 365, 1, 36500)); }
 
-int run_init(const std::vector<std::string>& words) {
-  const Args args(words, {}, {"days"});
+int run_init(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("give the directory to hold the CAs");
   const std::filesystem::path dir = args.positional().front();
   try {
@@ -28,8 +27,7 @@ int run_init(const std::vector<std::string>& words) {
   return 0;
 }
 
-int run_add(const std::vector<std::string>& words) {
-  const Args args(words, {"cancel-any"}, {"role", "robot-id", "days"});
+int run_add(const Args& args) {
   if (args.positional().size() != 2) throw UsageError("give the CA directory and the identity's name");
   const auto role = args.value("role");
   if (!role) throw UsageError("--role is required: service, operator or observer");
@@ -56,35 +54,35 @@ int run_add(const std::vector<std::string>& words) {
 
 Command security_init_command() {
   return {"security init", "make the CAs and the signed governance of a secured DDS domain",
-          std::string("usage: saycan security init DIR [--days N]\n"
-                      "\n"
-                      "Makes an identity CA (identity_ca.pem, .key) and a permissions CA (permissions_ca.pem,\n"
-                      "key) in DIR, and the domain's governance signed by the permissions CA (governance.p7s):\n"
-                      "only authenticated participants join, discovery and liveliness are encrypted, instructions\n"
-                      "and cancels encrypted and signed, the other topics signed, every topic access-controlled.\n"
-                      "Refuses a DIR that holds a CA already. Keep the .key files to whoever issues identities.\n"
-                      "\n") +
-              kDaysHelp,
+          "usage: saycan security init DIR [--days N]\n"
+          "\n"
+          "Makes an identity CA (identity_ca.pem, .key) and a permissions CA (permissions_ca.pem,\n"
+          "key) in DIR, and the domain's governance signed by the permissions CA (governance.p7s):\n"
+          "only authenticated participants join, discovery and liveliness are encrypted, instructions\n"
+          "and cancels encrypted and signed, the other topics signed, every topic access-controlled.\n"
+          "Refuses a DIR that holds a CA already. Keep the .key files to whoever issues identities.\n",
+          {kDaysOption},
           run_init};
 }
 
 Command security_add_command() {
   return {"security add", "issue a DDS Security identity and its permissions for one role",
-          std::string("usage: saycan security add DIR NAME --role ROLE [--robot-id ID] [--cancel-any] [--days N]\n"
-                      "\n"
-                      "Issues NAME a key (NAME.key), a certificate from DIR's identity CA (NAME.pem, subject\n"
-                      "CN=NAME,O=saycan) and permissions signed by DIR's permissions CA (NAME.permissions.p7s).\n"
-                      "A saycan command joins with it by --security DIR/NAME; NAME.xml holds it as a Cyclone DDS\n"
-                      "configuration, for any DDS program: CYCLONEDDS_URI=\"...,file://DIR/NAME.xml\". Issuing a\n"
-                      "name again replaces it.\n"
-                      "\n"
-                      "  --role service    a robot's service: writes status, score tables, skills, world and owner\n"
-                      "                    for --robot-id's robot only; reads instructions and cancels\n"
-                      "  --role operator   writes instructions and cancels, reads every robot's state\n"
-                      "  --role observer   reads every robot's state, writes nothing\n"
-                      "  --robot-id ID     the service's robot id (required for --role service)\n"
-                      "  --cancel-any      an operator that may cancel any request, not only its own\n") +
-              kDaysHelp,
+          "usage: saycan security add DIR NAME --role ROLE [--robot-id ID] [--cancel-any] [--days N]\n"
+          "\n"
+          "Issues NAME a key (NAME.key), a certificate from DIR's identity CA (NAME.pem, subject\n"
+          "CN=NAME,O=saycan) and permissions signed by DIR's permissions CA (NAME.permissions.p7s).\n"
+          "A saycan command joins with it by `saycan send --security DIR/NAME`; NAME.xml holds it as a\n"
+          "Cyclone DDS configuration, for any DDS program: CYCLONEDDS_URI=\"...,file://DIR/NAME.xml\".\n"
+          "Issuing a name again replaces it.\n",
+          {
+              {"role", "ROLE",
+               "service: a robot's service, which writes status, score tables, skills, world and owner for --robot-id's "
+               "robot only and reads instructions and cancels; operator: writes instructions and cancels, reads every "
+               "robot's state; observer: reads every robot's state, writes nothing"},
+              {"robot-id", "ID", "the service's robot id (required for --role service)"},
+              {"cancel-any", "", "an operator that may cancel any request, not only its own"},
+              kDaysOption,
+          },
           run_add};
 }
 

@@ -28,17 +28,14 @@ int exit_code(service::RequestState state) {
   }
 }
 
-int run(const std::vector<std::string>& words) {
-  std::set<std::string> options = {"mode", "step-limit"};
-  options.insert(kDomainOptions.begin(), kDomainOptions.end());
-  const Args args(words, {"json", "all"}, options);
+int run(const Args& args) {
   if (args.positional().size() != 1) throw UsageError("give one instruction, quoted, e.g. \"bring me a snack\"");
   const bool json = args.flag("json");
   const std::size_t top = args.flag("all") ? 0 : kTableRows;
 
   service::Instruction instruction;
   instruction.request_id = service::new_request_id();
-  instruction.robot_id = args.value_or("robot", kDefaultRobotId);
+  instruction.robot_id = args.value_or("robot-id", kDefaultRobotId);
   instruction.text = args.positional().front();
   instruction.mode = args.value_or("mode", "");
   instruction.step_limit = static_cast<int>(args.integer_or("step-limit", 0, 0, planner::kMaxStepLimit));
@@ -79,20 +76,22 @@ int run(const std::vector<std::string>& words) {
 
 Command send_command() {
   return {"send", "send an instruction to a robot's service over DDS and follow it to its end",
-          std::string("usage: saycan send \"INSTRUCTION\" [--robot ID] [--domain N] [--timeout S] [--json]\n"
-                      "\n"
-                      "Sends the instruction to the service of robot ID (saycan serve) and prints each step's\n"
-                      "score table as it arrives (the best rows, the chosen one marked), then the final status.\n"
-                      "Ctrl-C cancels the request (a second one quits at once).\n"
-                      "Exit status: 0 SUCCEEDED, 1 FAILED or CANCELED, 2 REJECTED or no service answering within\n"
-                      "the timeout.\n"
-                      "\n"
-                      "  --mode M        saycan, no-affordance or affordance-only (default: the service's)\n"
-                      "  --step-limit N  steps at most, 1 to 100 (default: the service's)\n"
-                      "  --all           print every row of each table, not the best five\n"
-                      "  --json          at the end: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\",\n"
-                      "                  \"instruction\", \"steps\": [{\"index\", \"skill\", \"ok\", \"reason\", \"scores\", ...}]}\n") +
-              kDomainOptionsHelp,
+          "usage: saycan send \"INSTRUCTION\" [--robot-id ID] [--domain N] [--timeout S] [--json]\n"
+          "\n"
+          "Sends the instruction to the service of robot ID (saycan serve --robot-id ID) and prints each step's\n"
+          "score table as it arrives (the best rows, the chosen one marked), then the final status.\n"
+          "Ctrl-C cancels the request (a second one quits at once).\n"
+          "Exit status: 0 SUCCEEDED, 1 FAILED or CANCELED, 2 REJECTED or no service answering within\n"
+          "the timeout.\n",
+          join({{
+              {"mode", "M", "saycan, no-affordance or affordance-only (default: the service's)"},
+              {"step-limit", "N", "steps at most, 1 to 100 (default: the service's)"},
+              {"all", "", "print every row of each table, not the best five"},
+              {"json", "",
+               "at the end: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\", "
+               "\"steps\": [{\"index\", \"skill\", \"ok\", \"reason\", \"scores\", ...}]}"},
+           },
+           kServiceClientOptions}),
           run};
 }
 

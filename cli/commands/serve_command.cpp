@@ -22,7 +22,7 @@ namespace {
 
 // The robot id names the run log's file, so it is kept to what any file system takes.
 std::string checked_robot_id(const std::string& id) {
-  if (!service::is_plain_name(id)) throw UsageError(std::string("--robot expects ") + service::kPlainNameRule + ", got '" + id + "'");
+  if (!service::is_plain_name(id)) throw UsageError(std::string("--robot-id expects ") + service::kPlainNameRule + ", got '" + id + "'");
   return id;
 }
 
@@ -41,16 +41,12 @@ std::shared_ptr<const service::SkillSet> load_skill_set(const Args& args, const 
   return std::make_shared<const service::SkillSet>(service::SkillSet{std::move(registry), std::move(affordance), load_language_models(args)});
 }
 
-int run(const std::vector<std::string>& words) {
-  std::set<std::string> flags = {"json"}, options = {"domain", "robot", "robot-profile", "scene", "log", "log-max-mb", "queue", "step-pause", "security"};
-  flags.insert(kPlannerFlags.begin(), kPlannerFlags.end());
-  options.insert(kPlannerOptions.begin(), kPlannerOptions.end());
-  const Args args(words, flags, options);
+int run(const Args& args) {
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
   const bool json = args.flag("json");
 
   service::ServiceOptions service_options;
-  service_options.robot_id = checked_robot_id(args.value_or("robot", kDefaultRobotId));
+  service_options.robot_id = checked_robot_id(args.value_or("robot-id", kDefaultRobotId));
   service_options.domain = domain_of(args);
   service_options.security = security_of(args);
   service_options.queue_limit = static_cast<std::size_t>(args.integer_or("queue", service::kDefaultQueueLimit, 1, 10000));
@@ -69,7 +65,7 @@ int run(const std::vector<std::string>& words) {
   sigaddset(&signals, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  const auto robot = load_robot(args, "robot-profile");
+  const auto robot = load_robot(args);
   const auto scene = load_scene(args);
   auto skill_set = load_skill_set(args, scene, false);
   sim::Kitchen kitchen(robot, scene);
@@ -138,37 +134,36 @@ int run(const std::vector<std::string>& words) {
 
 Command serve_command() {
   return {"serve", "run the planning service of one robot on a DDS domain",
-          std::string("usage: saycan serve [--robot ID] [--domain N] [--log DIR] [OPTIONS]\n"
-                      "\n"
-                      "Serves instructions for one robot over DDS (topics rt/saycan/instruction, cancel, status,\n"
-                      "score_table, skills, world, owner; see idl/saycan.idl) until SIGINT or SIGTERM. Refuses to\n"
-                      "start when another service answers for the same robot id on the domain. Prints one line\n"
-                      "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
-                      "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
-                      "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP\n"
-                      "it reads --plugins DIR, the affordance model and the words learned for DIR's skills again\n"
-                      "and plans with them from the next request on, keeping the queue, and publishes the new\n"
-                      "skills; when a plugin or manifest fails to load, the skills in use stay and the reason goes\n"
-                      "to stderr.\n"
-                      "\n"
-                      "  --robot ID           the robot id this service answers for (default robot)\n"
-                      "  --domain N           DDS domain id, 0 to 232 (default: CYCLONEDDS_URI's, else 0)\n"
-                      "  --log DIR            append every request, step and status to DIR/ID.jsonl; a service\n"
-                      "                       started again on it answers FAILED for what was left running.\n"
-                      "                       One service per directory (DIR/serve.lock); a broken last line is\n"
-                      "                       moved to DIR/ID.jsonl.broken on restart\n"
-                      "  --log-max-mb X       rotate the log past X MB (default 64): ID.jsonl.1 ... ID.jsonl.4\n"
-                      "  --queue N            requests that may wait (default 16)\n"
-                      "  --step-pause S       wait S seconds after each step, to watch a run step by step\n"
-                      "  --robot-profile FILE robot profile (default models/robot/saycan_robot.json)\n"
-                      "  --scene FILE         scene (default models/scenes/kitchen.json)\n"
-                      "  --json               the ready line and each finished request as JSON lines\n"
-                      "  --security DIR/NAME  serve with the DDS Security identity NAME of DIR, a service identity for\n"
-                      "                       this robot id (saycan security add); cancels are then honoured only\n"
-                      "                       from the identity that sent the request, or an operator with cancel-any\n"
-                      "\n"
-                      "Defaults for requests that name no mode or step limit:\n") +
-              kPlannerOptionsHelp,
+          "usage: saycan serve [--robot-id ID] [--domain N] [--log DIR] [OPTIONS]\n"
+          "\n"
+          "Serves instructions for one robot over DDS (topics rt/saycan/instruction, cancel, status,\n"
+          "score_table, skills, world, owner; see idl/saycan.idl) until SIGINT or SIGTERM. Refuses to\n"
+          "start when another service answers for the same robot id on the domain. Prints one line\n"
+          "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
+          "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
+          "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP\n"
+          "it reads --plugins DIR, the affordance model and the words learned for DIR's skills again\n"
+          "and plans with them from the next request on, keeping the queue, and publishes the new\n"
+          "skills; when a plugin or manifest fails to load, the skills in use stay and the reason goes\n"
+          "to stderr. The planner's options (--mode, --step-limit, ...) are the defaults for requests\n"
+          "that name none. With --security, a service identity for this robot id (saycan security\n"
+          "add), cancels are honoured only from the identity that sent the request, or an operator\n"
+          "with cancel-any.\n",
+          join({kDdsOptions,
+                {
+              {"robot-id", "ID", "the robot id this service answers for (default robot)"},
+              {"log", "DIR",
+               "append every request, step and status to DIR/ID.jsonl; a service started again on it answers FAILED "
+               "for what was left running. One service per directory (DIR/serve.lock); a broken last line is moved to "
+               "DIR/ID.jsonl.broken on restart"},
+              {"log-max-mb", "X", "rotate the log past X MB (default 64): ID.jsonl.1 ... ID.jsonl.4"},
+              {"queue", "N", "requests that may wait (default 16)"},
+              {"step-pause", "S", "wait S seconds after each step, to watch a run step by step"},
+              kRobotOption,
+              kSceneOption,
+              {"json", "", "the ready line and each finished request as JSON lines"},
+                },
+                kPlannerOptions}),
           run};
 }
 

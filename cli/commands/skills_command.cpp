@@ -1,6 +1,7 @@
 // saycan skills: every skill the robot has in this scene, with what the affordance model
 // reads of it and where it came from: built in, a plugin, or a manifest.
 #include "cli/cli.hpp"
+#include "cli/planner_loading.hpp"
 #include "cli/domain_options.hpp"
 #include "cli/plugin_vetting.hpp"
 #include "cli/service_query.hpp"
@@ -58,12 +59,9 @@ int run_service(const Args& args) {
   return 0;
 }
 
-int run(const std::vector<std::string>& words) {
-  // --robot is taken as by every command of the world, so that a script passes all of them the
-  // same world; listing the skills needs the scene alone.
-  std::set<std::string> options = {"robot", "scene", "plugins"};
-  options.insert(kServiceQueryOptions.begin(), kServiceQueryOptions.end());
-  const Args args(words, {"json", "service"}, options);
+// --robot is taken as by every command of the world, so that a script passes all of them the
+// same world; listing the skills needs the scene alone.
+int run(const Args& args) {
   if (asks_service(args)) return run_service(args);
   const auto scene = load_scene(args);
   skills::SkillRegistry registry;
@@ -102,13 +100,15 @@ Command skills_command() {
           "*.so in it is a skill plugin, each *.json a manifest composing skills from others.\n"
           "A plugin or manifest that fails to load is skipped with one line on stderr,\n"
           "'saycan skills: skipped FILE: reason', and the others are still listed. With --service,\n"
-          "the skills each running service publishes.\n"
-          "\n"
-          "  --plugins DIR   load skill plugins and manifests from DIR (e.g. build/default/plugins)\n"
-          "  --json          {\"skills\": [{\"text\", \"family\", \"params\": {\"object\", \"location\"}, \"origin\"}]};\n"
-          "                  with --service {\"services\": [{\"robot_id\", \"skills\": [{\"text\", \"family\", \"origin\"}]}]},\n"
-          "                  or that one service's object with --robot-id\n" +
-              std::string(kWorldOptionsHelp) + kServiceQueryHelp,
+          "the skills each running service publishes.\n",
+          join({{
+              kPluginsOption,
+              {"json", "",
+               "{\"skills\": [{\"text\", \"family\", \"params\": {\"object\", \"location\"}, \"origin\"}]}; with "
+               "--service {\"services\": [{\"robot_id\", \"skills\": [{\"text\", \"family\", \"origin\"}]}]}, or that "
+               "one service's object with --robot-id"},
+           },
+           kWorldOptions, kServiceQueryOptions}),
           run};
 }
 

@@ -15,11 +15,10 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = service::ServiceClient::Clock;
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, kDomainOptions);
+int run(const Args& args) {
   if (args.positional().size() > 1) throw UsageError("give at most one request id");
   const std::optional<std::string> id = args.positional().empty() ? std::nullopt : std::optional(args.positional().front());
-  const auto robot = args.value("robot");
+  const auto robot = args.value("robot-id");
   const bool json = args.flag("json");
 
   // The latest status of each request, in the order they were first heard of.
@@ -67,15 +66,18 @@ int run(const std::vector<std::string>& words) {
 
 Command status_command() {
   return {"status", "the requests of the services on a DDS domain, or one request",
-          std::string("usage: saycan status [REQUEST_ID] [--robot ID] [--domain N] [--json]\n"
-                      "\n"
-                      "Lists the latest status of every request the services on the domain still show (the last\n"
-                      "100 finished per robot, those waiting and running; with --log, from before a restart too),\n"
-                      "or of one request. Without --robot, every robot's.\n"
-                      "\n"
-                      "  --json   {\"requests\": [{\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\"}]},\n"
-                      "           or that one object for REQUEST_ID\n") +
-              kDomainOptionsHelp,
+          "usage: saycan status [REQUEST_ID] [--robot-id ID] [--domain N] [--json]\n"
+          "\n"
+          "Lists the latest status of every request the services on the domain still show (the last\n"
+          "100 finished per robot, those waiting and running; from before a restart too\n"
+          "when the service keeps a log, `saycan serve --log DIR`),\n"
+          "or of one request. Without --robot-id, every robot's.\n",
+          join({{
+              {"json", "",
+               "{\"requests\": [{\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\"}]}, "
+               "or that one object for REQUEST_ID"},
+           },
+           kServiceInspectOptions}),
           run};
 }
 

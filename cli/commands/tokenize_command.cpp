@@ -11,8 +11,7 @@
 namespace saycan::cli {
 namespace {
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, {"model"});
+int run(const Args& args) {
   const auto model = args.value("model");
   if (!model) throw UsageError("needs --model GGUF");
   if (args.positional().size() != 1) {
@@ -39,10 +38,10 @@ Command tokenize_command() {
           "Tokenizes TEXT with the tokenizer in the GGUF file's metadata (SentencePiece or byte-level\n"
           "BPE), exactly as llama.cpp does, and prints the ids separated by spaces, as llama.cpp's\n"
           "tokenizer tests do: no BOS, and control tokens such as <|im_start|> written in TEXT are\n"
-          "plain text. Put TEXT after -- when it starts with a dash.\n"
-          "\n"
-          "  --model GGUF   a model or vocabulary-only GGUF file\n"
-          "  --json         {\"tokens\": [ID, ...]}\n",
+          "plain text. Put TEXT after -- when it starts with a dash.\n",
+          {
+              {"model", "GGUF", "a model or vocabulary-only GGUF file"},
+              {"json", "", "{\"tokens\": [ID, ...]}"}},
           run};
 }
 

@@ -18,8 +18,7 @@
 namespace saycan::cli {
 namespace {
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json", "quiet"}, {"robot", "scene", "data", "out", "seed", "epochs", "recipe", "validation"});
+int run(const Args& args) {
   const auto data_path = args.value("data");
   const auto out = args.value("out");
   if (!data_path || !out) throw UsageError("--data FILE and --out MODEL are required");
@@ -110,18 +109,20 @@ Command train_affordance_command() {
           "\n"
           "Fits V(s, g) = sigmoid(phi(s) . psi(g) + b) to the rollouts in FILE, keeping a share of the\n"
           "start states out for validation (progress per epoch on stderr; training stops when the\n"
-          "validation loss stops improving), and writes the model file MODEL.\n"
-          "\n"
-          "  --data FILE       rollouts from `saycan collect`\n"
-          "  --out MODEL       the model file to write (.uvfa)\n"
-          "  --seed S          initialisation, split and minibatch order (default 1)\n"
-          "  --recipe R        bce: end to end on binary cross-entropy (default); two-stage: factor the\n"
-          "                    state x goal matrix, regress the streams onto it, then fine-tune\n"
-          "  --epochs N        at most (default 200)\n"
-          "  --validation F    share of start states held out (default 0.15)\n"
-          "  --json            the summary as one JSON object\n"
-          "  --quiet           no progress on stderr\n" +
-              std::string(kWorldOptionsHelp),
+          "validation loss stops improving), and writes the model file MODEL.\n",
+          join({{
+              {"data", "FILE", "rollouts from `saycan collect`"},
+              {"out", "MODEL", "the model file to write (.uvfa)"},
+              {"seed", "S", "initialisation, split and minibatch order (default 1)"},
+              {"recipe", "R",
+               "bce: end to end on binary cross-entropy (default); two-stage: factor the state x goal matrix, regress "
+               "the streams onto it, then fine-tune"},
+              {"epochs", "N", "at most (default 200)"},
+              {"validation", "F", "share of start states held out (default 0.15)"},
+              {"json", "", "the summary as one JSON object"},
+              kQuietOption,
+           },
+           kWorldOptions}),
           run};
 }
 

@@ -50,10 +50,7 @@ int run_service(const Args& args) {
   return 0;
 }
 
-int run(const std::vector<std::string>& words) {
-  std::set<std::string> options = {"robot", "scene", "seed"};
-  options.insert(kServiceQueryOptions.begin(), kServiceQueryOptions.end());
-  const Args args(words, {"json", "service"}, options);
+int run(const Args& args) {
   if (asks_service(args)) return run_service(args);
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
@@ -82,12 +79,14 @@ Command world_command() {
           "Prints where the robot is, what it holds, the drawer's state and where every object is,\n"
           "all derived from the simulated geometry. Without --seed it is the scene as loaded; with\n"
           "--seed S it is the seeded random kitchen that data collection draws. With --service it is the\n"
-          "world of each running service, as its robot's last step left it.\n"
-          "\n"
-          "  --seed S   randomise the kitchen with this seed\n"
-          "  --json     {\"robot_at\", \"holding\", \"drawer\", \"objects\": {NAME: PLACE}, \"base\": [x, y, theta]};\n"
-          "             with --service each with its \"robot_id\", in {\"services\": [...]} unless --robot-id\n" +
-              std::string(kWorldOptionsHelp) + kServiceQueryHelp,
+          "world of each running service, as its robot's last step left it.\n",
+          join({{
+              {"seed", "S", "randomise the kitchen with this seed"},
+              {"json", "",
+               "{\"robot_at\", \"holding\", \"drawer\", \"objects\": {NAME: PLACE}, \"base\": [x, y, theta]}; with "
+               "--service each with its \"robot_id\", in {\"services\": [...]} unless --robot-id"},
+           },
+           kWorldOptions, kServiceQueryOptions}),
           run};
 }
 

@@ -9,7 +9,7 @@
 namespace saycan::cli {
 namespace {
 
-FigureFloors floors_of(const std::vector<std::string>& words) { return FigureFloors(Args(words, {}, {kMinOption})); }
+FigureFloors floors_of(const std::vector<std::string>& words) { return FigureFloors(Args(words, {min_option("plan_success")})); }
 
 const nlohmann::json kFigures = nlohmann::json::parse(R"({
   "plan_success": 0.91, "seeds": 1, "mode": "saycan", "top1_bench": null,
@@ -70,14 +70,14 @@ TEST(FigureFloors, RefusesAFloorThatIsNotKeyEqualsNumberBeforeAnyFigure) {
   }
 }
 
-TEST(FigureFloors, HelpLineStartsItsTextAtTheCommandsColumn) {
-  EXPECT_EQ(min_option_help(20, "auc_seen"),
-            "  --min KEY=VALUE   exit 1 when the figure KEY of --json (nested members joined by dots, e.g.\n"
-            "                    auc_seen) is below VALUE; repeatable\n");
+TEST(FigureFloors, HelpNamesTheCommandsExampleKey) {
+  EXPECT_EQ(options_help({min_option("auc_seen")}),
+            "  --min KEY=VALUE  exit 1 when the figure KEY of --json (nested members joined by dots, e.g.\n"
+            "                   auc_seen) is below VALUE; repeatable\n");
 }
 
 TEST(Args, KeepsEveryValueOfARepeatedOption) {
-  const Args args({"--min", "a=1", "--seed", "3", "--min=b=2"}, {}, {"min", "seed"});
+  const Args args({"--min", "a=1", "--seed", "3", "--min=b=2"}, {min_option("a"), {"seed", "S", "the seed"}});
   EXPECT_EQ(args.values("min"), (std::vector<std::string>{"a=1", "b=2"}));
   EXPECT_EQ(args.value("min"), "b=2");
   EXPECT_TRUE(args.values("model").empty());

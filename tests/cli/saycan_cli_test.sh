@@ -31,6 +31,9 @@ expect 0 "usage: saycan bench motion" -- bench motion --help
 expect 2 "unknown command 'fly'" -- fly
 expect 2 "did you mean bench motion" -- bench
 expect 2 "unknown option --speed" -- motion-demo --speed 3
+# --robot is the robot profile on every command; the id of a robot's service is --robot-id.
+expect 2 "unknown option --robot \(did you mean --robot-id\?\)" -- send "bring me a snack" --robot demo
+expect 2 "--robot takes a robot profile \(FILE.json\), not 'demo'; the robot id is --robot-id" -- serve --robot demo
 expect 2 "--queries expects a whole number" -- bench motion --queries many
 expect 2 "--seed needs a value" -- motion-demo --seed
 expect 1 "no object 'unicorn'" -- motion-demo --object unicorn

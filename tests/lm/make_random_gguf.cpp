@@ -18,33 +18,35 @@
 
 namespace {
 
-constexpr const char* kHelp =
-    "usage: make_random_gguf --arch llama|qwen2|qwen3 --type TYPE --out FILE [options]\n"
-    "  --type TYPE       of the matrices: f32, q8_0, q4_0, q4_1, q5_0, q5_1, iq4_nl, q2_K, q3_K,\n"
-    "                    q4_K, q5_K, q6_K\n"
-    "  --vocab FILE      copy the tokenizer (every tokenizer.* key) of this GGUF file; without it\n"
-    "                    the model has --vocab-size tokens and no tokenizer\n"
-    "  --vocab-size N    tokens without --vocab (default 256)\n"
-    "  --embd N          embedding length (default 64)\n"
-    "  --layers N        blocks (default 2)\n"
-    "  --heads N         attention heads (default 4)\n"
-    "  --kv-heads N      key/value heads (default 2)\n"
-    "  --ff N            feed-forward length (default 96)\n"
-    "  --ctx N           context length (default 1024)\n"
-    "  --rope-base B     RoPE frequency base (default 10000)\n"
-    "  --rope-scale F    linear RoPE scaling factor (default none)\n"
-    "  --untied          a separate output matrix (default: tied to token_embd)\n"
-    "  --qkv-bias        Q/K/V biases for llama and qwen3 too (qwen2 always has them)\n"
-    "  --seed S          random seed (default 1)\n"
-    "Rows of --embd and --ff must be whole blocks: multiples of 32, or of 256 for the K-quants.\n";
+const saycan::cli::Options kOptions = {
+    {"arch", "A", "llama, qwen2 or qwen3"},
+    {"type", "TYPE", "of the matrices: f32, q8_0, q4_0, q4_1, q5_0, q5_1, iq4_nl, q2_K, q3_K, q4_K, q5_K, q6_K"},
+    {"out", "FILE", "the model file to write"},
+    {"vocab", "FILE",
+     "copy the tokenizer (every tokenizer.* key) of this GGUF file; without it the model has --vocab-size tokens and "
+     "no tokenizer"},
+    {"vocab-size", "N", "tokens without --vocab (default 256)"},
+    {"embd", "N", "embedding length (default 64)"},
+    {"layers", "N", "blocks (default 2)"},
+    {"heads", "N", "attention heads (default 4)"},
+    {"kv-heads", "N", "key/value heads (default 2)"},
+    {"ff", "N", "feed-forward length (default 96)"},
+    {"ctx", "N", "context length (default 1024)"},
+    {"rope-base", "B", "RoPE frequency base (default 10000)"},
+    {"rope-scale", "F", "linear RoPE scaling factor (default none)"},
+    {"untied", "", "a separate output matrix (default: tied to token_embd)"},
+    {"qkv-bias", "", "Q/K/V biases for llama and qwen3 too (qwen2 always has them)"},
+    {"seed", "S", "random seed (default 1)"},
+    {"help", "", "this text"},
+};
 
 int run(const std::vector<std::string>& words) {
   using saycan::cli::UsageError;
-  const saycan::cli::Args args(words, {"untied", "qkv-bias", "help"},
-                               {"arch", "type", "out", "vocab", "vocab-size", "embd", "layers", "heads", "kv-heads",
-                                "ff", "ctx", "rope-base", "rope-scale", "seed"});
+  const saycan::cli::Args args(words, kOptions);
   if (args.flag("help")) {
-    std::cout << kHelp;
+    std::cout << "usage: make_random_gguf --arch llama|qwen2|qwen3 --type TYPE --out FILE [options]\n"
+              << saycan::cli::options_help(kOptions)
+              << "Rows of --embd and --ff must be whole blocks: multiples of 32, or of 256 for the K-quants.\n";
     return 0;
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");

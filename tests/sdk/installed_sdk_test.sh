@@ -36,7 +36,7 @@ cmake --build "$work/plugin" -j2 >"$work/build.log" 2>&1 || fail "building the e
 [ -f "$work/plugin/plugins/wipe_table.so" ] || fail "the build made no plugins/wipe_table.so"
 
 robot="sdk-$$"
-"$prefix/bin/saycan" serve --domain "$domain" --robot "$robot" --plugins "$work/plugin/plugins" >"$work/serve.log" 2>&1 &
+"$prefix/bin/saycan" serve --domain "$domain" --robot-id "$robot" --plugins "$work/plugin/plugins" >"$work/serve.log" 2>&1 &
 serve=$!
 for _ in $(seq 600); do
   grep -q " ready on DDS domain " "$work/serve.log" && break

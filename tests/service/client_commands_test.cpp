@@ -15,7 +15,7 @@ TEST(ClientCommands, SendStatusScoresSkillsWorldAndCancel) {
   SAYCAN_REQUIRE_MODEL();
   const auto robot = robot_id("commands");
   auto service = serve(78, robot);
-  const std::vector<std::string> where = {"--domain", "78", "--robot", robot};
+  const std::vector<std::string> where = {"--domain", "78", "--robot-id", robot};
 
   auto send = saycan({"send", "bring me a snack", "--json", "--step-limit", "4"});
   send.insert(send.end(), where.begin(), where.end());
@@ -36,19 +36,19 @@ TEST(ClientCommands, SendStatusScoresSkillsWorldAndCancel) {
   EXPECT_NE(shown.out.find("▶"), std::string::npos) << shown.out;
   EXPECT_NE(shown.out.find("no 'done' within the step limit of 2"), std::string::npos) << shown.out;
 
-  const auto rejected = run(saycan({"send", "", "--domain", "78", "--robot", robot}));
+  const auto rejected = run(saycan({"send", "", "--domain", "78", "--robot-id", robot}));
   EXPECT_EQ(rejected.exit, 2);
   EXPECT_NE(rejected.out.find("REJECTED: the instruction is empty"), std::string::npos) << rejected.out;
   EXPECT_EQ(rejected.err, "saycan send: REJECTED: the instruction is empty\n");
 
-  const auto nobody = run(saycan({"send", "bring me a snack", "--domain", "78", "--robot", robot + "-absent", "--timeout", "1"}));
+  const auto nobody = run(saycan({"send", "bring me a snack", "--domain", "78", "--robot-id", robot + "-absent", "--timeout", "1"}));
   EXPECT_EQ(nobody.exit, 2);
   EXPECT_EQ(nobody.err, "saycan send: no service for robot '" + robot + "-absent' found within 1.0 s\n");
 
   const auto status = run(saycan({"status", id, "--json", "--domain", "78"}));
   EXPECT_EQ(status.exit, 0) << status.err;
   EXPECT_EQ(nlohmann::json::parse(status.out).at("state"), state);
-  const auto listing = run(saycan({"status", "--domain", "78", "--robot", robot}));
+  const auto listing = run(saycan({"status", "--domain", "78", "--robot-id", robot}));
   EXPECT_NE(listing.out.find(id), std::string::npos) << listing.out;
   EXPECT_NE(listing.out.find("REQUEST"), std::string::npos) << listing.out;
   EXPECT_EQ(run(saycan({"status", new_request_id(), "--domain", "78", "--timeout", "2"})).exit, 1);
@@ -74,7 +74,7 @@ TEST(ClientCommands, ControlCharactersFromTheWireArePrintedEscaped) {
   const auto robot = robot_id("escaped");
   auto service = serve(87, robot);
   const std::string text = "go to the \x1b[2J\x1b]0;owned\x07table\xe2\x80\xae";
-  const auto sent = run(saycan({"send", text, "--step-limit", "1", "--domain", "87", "--robot", robot}));
+  const auto sent = run(saycan({"send", text, "--step-limit", "1", "--domain", "87", "--robot-id", robot}));
   EXPECT_EQ(sent.out.find('\x1b'), std::string::npos) << sent.out;
   const auto id = sent.out.substr(sent.out.find("request ") + 8, 36);
 
@@ -82,7 +82,7 @@ TEST(ClientCommands, ControlCharactersFromTheWireArePrintedEscaped) {
   EXPECT_EQ(shown.exit, 0) << shown.err;
   EXPECT_EQ(shown.out.find('\x1b'), std::string::npos) << shown.out;
   EXPECT_NE(shown.out.find("go to the \\x1b[2J\\x1b]0;owned\\x07table\\u202e"), std::string::npos) << shown.out;
-  const auto listing = run(saycan({"status", "--domain", "87", "--robot", robot}));
+  const auto listing = run(saycan({"status", "--domain", "87", "--robot-id", robot}));
   EXPECT_EQ(listing.out.find('\x1b'), std::string::npos) << listing.out;
   EXPECT_NE(listing.out.find("\\x1b[2J"), std::string::npos) << listing.out;
   const auto json = run(saycan({"status", id, "--json", "--domain", "87"}));

@@ -70,7 +70,7 @@ TEST_F(Secured, AParticipantWithoutACertificateSeesNoServiceAndCannotSend) {
   Recorder alice(100, id("alice"));
   ASSERT_TRUE(alice.find(robot_));
 
-  const auto sent = run(saycan({"send", "bring me the apple", "--domain", "100", "--robot", robot_, "--timeout", "3"}));
+  const auto sent = run(saycan({"send", "bring me the apple", "--domain", "100", "--robot-id", robot_, "--timeout", "3"}));
   EXPECT_EQ(sent.exit, 2) << sent.err;
   EXPECT_NE(sent.err.find("no service for robot"), std::string::npos) << sent.err;
   const auto listed = run(saycan({"status", "--domain", "100", "--timeout", "2", "--json"}));
@@ -80,7 +80,7 @@ TEST_F(Secured, AParticipantWithoutACertificateSeesNoServiceAndCannotSend) {
   const auto elsewhere = dir_ / "elsewhere";
   init_authority(elsewhere, std::chrono::days(1));
   add_identity(elsewhere, {"mallory", Role::operator_, "", true, system_clock::now() - 1h, system_clock::now() + 1h});
-  const auto mallory = run(saycan({"send", "bring me the apple", "--domain", "100", "--robot", robot_, "--timeout", "3", "--security", (elsewhere / "mallory").string()}));
+  const auto mallory = run(saycan({"send", "bring me the apple", "--domain", "100", "--robot-id", robot_, "--timeout", "3", "--security", (elsewhere / "mallory").string()}));
   EXPECT_EQ(mallory.exit, 2) << mallory.err;
   EXPECT_NE(mallory.err.find("no service for robot"), std::string::npos) << mallory.err;
 }
@@ -90,11 +90,11 @@ TEST_F(Secured, AnObserverReadsScoreTablesButCannotSendOrCancel) {
   auto service = secured_service(101);
   Recorder olga(101, id("olga"));
   ASSERT_TRUE(olga.until([&] { return olga.skills().count(robot_) != 0; }));
-  const auto sent = run(saycan({"send", "bring me the apple", "--domain", "101", "--robot", robot_, "--step-limit", "3", "--json", "--security", id("alice").text()}));
+  const auto sent = run(saycan({"send", "bring me the apple", "--domain", "101", "--robot-id", robot_, "--step-limit", "3", "--json", "--security", id("alice").text()}));
   const auto request = nlohmann::json::parse(sent.out).at("request_id").get<std::string>();
   EXPECT_TRUE(olga.until([&] { return !olga.tables(request).empty() && olga.final(request).has_value(); }, 30s));
 
-  const auto refused = run(saycan({"send", "bring me the apple", "--domain", "101", "--robot", robot_, "--security", id("olga").text()}));
+  const auto refused = run(saycan({"send", "bring me the apple", "--domain", "101", "--robot-id", robot_, "--security", id("olga").text()}));
   EXPECT_EQ(refused.exit, 1);
   EXPECT_NE(refused.err.find("permissions do not allow sending instructions"), std::string::npos) << refused.err;
   EXPECT_THROW(olga.client().send({new_request_id(), robot_, "bring me the apple", "", 0}), std::runtime_error);
@@ -112,7 +112,7 @@ TEST_F(Secured, AnOperatorCannotCancelAnotherOperatorsRequest) {
   Recorder alice(102, id("alice"));
   ASSERT_TRUE(alice.find(robot_));
   const auto cancel_as = [&](const std::string& request, const std::string& name) {
-    return run(saycan({"cancel", request, "--domain", "102", "--robot", robot_, "--security", id(name).text()}));
+    return run(saycan({"cancel", request, "--domain", "102", "--robot-id", robot_, "--security", id(name).text()}));
   };
 
   const auto first = alice.send(robot_, "bring me the apple");
@@ -155,7 +155,7 @@ TEST_F(Secured, AForgedStatusFromANonServiceIdentityNeverReachesAClient) {
   write(writer, forged);
   write(writer, own);
 
-  const auto heard = run(saycan({"status", "--domain", "103", "--robot", robot_, "--json", "--timeout", "10", "--security", id("alice").text()}));
+  const auto heard = run(saycan({"status", "--domain", "103", "--robot-id", robot_, "--json", "--timeout", "10", "--security", id("alice").text()}));
   const auto everything = run(saycan({"status", "--domain", "103", "--json", "--timeout", "10", "--security", id("alice").text()}));
   EXPECT_EQ(heard.exit, 0) << heard.err;
   EXPECT_EQ(heard.out.find(forged.request_id), std::string::npos) << heard.out;
@@ -193,7 +193,7 @@ TEST_F(Secured, AnIdentityInCycloneddsUriIsHeldToItsRoleAsOneGivenBySecurity) {
   saycan::test::Run by_bob;
   {
     const saycan::test::ScopedEnv env("CYCLONEDDS_URI", with("bob"));
-    by_bob = run(saycan({"cancel", request, "--domain", "105", "--robot", robot_}));
+    by_bob = run(saycan({"cancel", request, "--domain", "105", "--robot-id", robot_}));
   }
   EXPECT_EQ(by_bob.exit, 1);
   EXPECT_NE(by_bob.err.find("refused to cancel " + request), std::string::npos) << by_bob.err;

@@ -34,7 +34,7 @@ inline std::filesystem::path test_model() {
 inline std::string robot_id(const std::string& name) { return name + "-" + std::to_string(::getpid()); }
 
 inline std::vector<std::string> serve_options(dds_domainid_t domain, const std::string& robot, std::vector<std::string> extra = {}) {
-  std::vector<std::string> o = {"--domain", std::to_string(domain), "--robot", robot, "--model", test_model().string()};
+  std::vector<std::string> o = {"--domain", std::to_string(domain), "--robot-id", robot, "--model", test_model().string()};
   o.insert(o.end(), extra.begin(), extra.end());
   return o;
 }
