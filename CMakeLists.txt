@@ -57,6 +57,7 @@ find_package(OpenSSL 3 REQUIRED)
 set(SAYCAN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 include(GNUInstallDirs)
 
+add_subdirectory(base)
 add_subdirectory(idl)
 add_subdirectory(sim)
 add_subdirectory(lm)

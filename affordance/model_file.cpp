@@ -1,6 +1,7 @@
 #include "affordance/model_file.hpp"
 
 #include "affordance/layout_compare.hpp"
+#include "base/byte_reader.hpp"
 #include "sim/binary_io.hpp"
 
 #include <cmath>
@@ -8,11 +9,11 @@
 
 namespace saycan::affordance {
 
-using sim::ByteReader;
+using base::ByteReader;
+using base::TruncatedRead;
 using sim::ByteWriter;
 using sim::fnv1a64;
 using sim::read_file_after_magic;
-using sim::TruncatedRead;
 using sim::write_file_atomically;
 
 namespace {
@@ -129,7 +130,7 @@ ModelFile parse(const std::filesystem::path& path, std::span<const std::uint8_t>
     f.model = UvfaModel(Mlp(std::move(state_layers)), Mlp(std::move(goal_layers)), bias);
     return f;
   } catch (const TruncatedRead& t) {
-    throw fail("truncated at byte " + std::to_string(t.offset) + " while reading " + t.what);
+    throw fail("truncated at byte " + std::to_string(t.end) + " while reading " + t.what);
   } catch (const Invalid& e) {
     throw fail(e.reason);
   }

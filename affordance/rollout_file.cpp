@@ -1,6 +1,7 @@
 #include "affordance/rollout_file.hpp"
 
 #include "affordance/layout_compare.hpp"
+#include "base/byte_reader.hpp"
 #include "sim/binary_io.hpp"
 
 #include <fcntl.h>
@@ -13,12 +14,12 @@
 
 namespace saycan::affordance {
 
-using sim::ByteReader;
+using base::ByteReader;
+using base::TruncatedRead;
 using sim::ByteWriter;
 using sim::errno_text;
 using sim::fnv1a64;
 using sim::read_file_after_magic;
-using sim::TruncatedRead;
 using sim::write_all;
 
 namespace {
@@ -193,7 +194,7 @@ RolloutReader::RolloutReader(const std::filesystem::path& path) : path_(path) {
     state_dim_ = static_cast<int>(sd);
     goal_dim_ = static_cast<int>(gd);
   } catch (const TruncatedRead& t) {
-    throw fail("truncated at byte " + std::to_string(t.offset) + " while reading " + t.what + " of the header");
+    throw fail("truncated at byte " + std::to_string(t.end) + " while reading " + t.what + " of the header");
   }
 
   // --- Records

@@ -1,5 +1,5 @@
 # saycan_bench: the benchmarks behind `saycan bench ...`.
-add_library(saycan_bench statistics.cpp motion_benchmark.cpp skill_benchmark.cpp lm_benchmark.cpp decision_benchmark.cpp subprocess.cpp)
+add_library(saycan_bench statistics.cpp motion_benchmark.cpp skill_benchmark.cpp lm_benchmark.cpp decision_benchmark.cpp)
 target_link_libraries(saycan_bench PUBLIC saycan_sim saycan_skills saycan_lm saycan_affordance saycan_planner nlohmann_json::nlohmann_json)
 
 # Micro-benchmarks of the inner loops, with Google Benchmark.

@@ -2,7 +2,7 @@
 
 #include "bench/resident_memory.hpp"
 #include "bench/statistics.hpp"
-#include "bench/subprocess.hpp"
+#include "base/child_process.hpp"
 #include "lm/session.hpp"
 #include "planner/prompt.hpp"
 
@@ -67,7 +67,7 @@ PeerFigures run_peer_benchmark(const std::filesystem::path& program, const std::
     for (const auto& c : input.candidates) write_tokens(candidates, c);
     if (!prompt || !candidates) throw std::runtime_error("cannot write the peer's token files in " + scratch.path().string());
   }
-  const std::string text = run_program({program.string(), "bench", model_file.string(), "--prompt-tokens", prompt_file.string(), "--candidates",
+  const std::string text = base::run_program({program.string(), "bench", model_file.string(), "--prompt-tokens", prompt_file.string(), "--candidates",
                                         candidates_file.string(), "--threads", std::to_string(options.threads), "--repeats",
                                         std::to_string(options.repeats), "--naive-repeats", std::to_string(options.naive_repeats)});
   try {

@@ -1,6 +1,6 @@
 #include "cli/plugin_vetting.hpp"
 
-#include "bench/subprocess.hpp"
+#include "base/child_process.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -15,9 +15,9 @@ skills::PluginVetter child_process_vetter(const Args& args) {
     // This very executable, even when a rebuild has replaced its file since it started.
     std::vector<std::string> argv = {"/proc/self/exe", "plugin-check", file.string(), "--json"};
     if (scene) argv.insert(argv.end(), {"--scene", *scene});
-    bench::ProgramRun run;
+    base::ProgramRun run;
     try {
-      run = bench::run_program_within(argv, kPluginCheckTimeout);
+      run = base::run_program_within(argv, kPluginCheckTimeout);
     } catch (const std::runtime_error& e) {
       return std::string("no check process could be run (") + e.what() + "); skipped";
     }

@@ -39,7 +39,7 @@ set(SAYCAN_LM_INFERENCE_SOURCES
 add_library(saycan_lm ${SAYCAN_LM_SOURCES} ${SAYCAN_LM_TOKENIZER_SOURCES} ${SAYCAN_LM_INFERENCE_SOURCES})
 target_include_directories(saycan_lm PUBLIC ${SAYCAN_SOURCE_ROOT})
 find_package(Threads REQUIRED)
-target_link_libraries(saycan_lm PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(saycan_lm PUBLIC saycan_base Eigen3::Eigen Threads::Threads)
 # Inference is compiled for the building machine's vector instructions (AVX2, AVX-512), as
 # llama.cpp is by default; lm/eigen.hpp keeps Eigen's kernels apart from the other parts'.
 # Turn it off for a binary that must run on other x86-64 machines.

@@ -6,7 +6,7 @@
 #include <limits>
 #include <system_error>
 
-#include "lm/byte_reader.hpp"
+#include "lm/gguf_reader.hpp"
 #include "lm/gguf_error.hpp"
 
 namespace saycan::lm {
@@ -47,11 +47,11 @@ std::string printable(std::span<const std::byte> bytes) {
 
 class Parser {
  public:
-  Parser(ByteReader& reader, const GgufLimits& limits) : reader_(reader), limits_(limits) {}
+  Parser(GgufReader& reader, const GgufLimits& limits) : reader_(reader), limits_(limits) {}
 
   GgufValueType read_type(const char* what) {
     const std::uint64_t at = reader_.offset();
-    const auto id = reader_.read<std::uint32_t>(what);
+    const auto id = reader_.u32(what);
     if (!is_gguf_value_type(id)) reader_.fail_at(at, "unknown value type id " + std::to_string(id));
     return static_cast<GgufValueType>(id);
   }
@@ -72,7 +72,7 @@ class Parser {
     GgufArray array;
     array.element_type = read_type("array element type");
     const std::uint64_t at = reader_.offset();
-    array.size = reader_.read<std::uint64_t>("array length");
+    array.size = reader_.u64("array length");
     // Bounding the count by the bytes left bounds every allocation below by the file size.
     const std::uint64_t min_bytes = min_value_bytes(array.element_type);
     if (array.size > limits_.max_array_elements || array.size > reader_.remaining() / min_bytes) {
@@ -97,11 +97,11 @@ class Parser {
     return array;
   }
 
-  ByteReader& reader_;
+  GgufReader& reader_;
   const GgufLimits& limits_;
 };
 
-std::uint64_t checked_mul(std::uint64_t a, std::uint64_t b, const ByteReader& reader, std::uint64_t at,
+std::uint64_t checked_mul(std::uint64_t a, std::uint64_t b, const GgufReader& reader, std::uint64_t at,
                           const char* what) {
   std::uint64_t result = 0;
   if (__builtin_mul_overflow(a, b, &result)) reader.fail_at(at, std::string(what) + " overflows 64 bits");
@@ -110,7 +110,7 @@ std::uint64_t checked_mul(std::uint64_t a, std::uint64_t b, const ByteReader& re
 
 // Two tensors sharing bytes would alias weights that ggml's writers never alias; such a file
 // was made by hand or damaged.
-void refuse_overlaps(const std::vector<GgufTensor>& tensors, ByteReader& reader) {
+void refuse_overlaps(const std::vector<GgufTensor>& tensors, GgufReader& reader) {
   std::vector<const GgufTensor*> by_offset;
   by_offset.reserve(tensors.size());
   for (const GgufTensor& tensor : tensors) {
@@ -157,7 +157,7 @@ GgufFile GgufFile::from_bytes(std::span<const std::byte> bytes, std::string sour
 }
 
 void GgufFile::parse(const GgufLimits& limits) {
-  ByteReader reader(bytes_, source_);
+  GgufReader reader(bytes_, source_);
   Parser parser(reader, limits);
 
   // --- header ---
@@ -165,7 +165,7 @@ void GgufFile::parse(const GgufLimits& limits) {
   if (std::memcmp(magic.data(), "GGUF", 4) != 0) {
     reader.fail_at(0, "not a GGUF file: magic is \"" + printable(magic) + "\", expected \"GGUF\"");
   }
-  version_ = reader.read<std::uint32_t>("version");
+  version_ = reader.u32("version");
   if (version_ != 2 && version_ != 3) {
     std::string message = "unsupported GGUF version " + std::to_string(version_) + " (supported: 2, 3)";
     if (version_ == 1) message += "; version 1 files must be converted with a newer llama.cpp";
@@ -174,9 +174,9 @@ void GgufFile::parse(const GgufLimits& limits) {
     reader.fail_at(4, message);
   }
   const std::uint64_t tensor_count_at = reader.offset();
-  const auto tensor_count = reader.read<std::uint64_t>("tensor count");
+  const auto tensor_count = reader.u64("tensor count");
   const std::uint64_t metadata_count_at = reader.offset();
-  const auto metadata_count = reader.read<std::uint64_t>("metadata count");
+  const auto metadata_count = reader.u64("metadata count");
   if (metadata_count > limits.max_metadata || metadata_count > reader.remaining() / kMinEntryBytes) {
     reader.fail_at(metadata_count_at, "metadata count " + std::to_string(metadata_count) +
                                           " is more than the file can hold (limit " +
@@ -218,7 +218,7 @@ void GgufFile::parse(const GgufLimits& limits) {
     reader.set_context("tensor '" + std::string(tensor.name) + "'");
     if (tensor_index_.contains(tensor.name)) reader.fail_at(tensor.info_offset, "duplicate tensor name");
     const std::uint64_t dims_at = reader.offset();
-    tensor.n_dims = reader.read<std::uint32_t>("dimension count");
+    tensor.n_dims = reader.u32("dimension count");
     if (tensor.n_dims > kGgufMaxDims) {
       reader.fail_at(dims_at, std::to_string(tensor.n_dims) + " dimensions (at most " +
                                   std::to_string(kGgufMaxDims) + ")");
@@ -226,7 +226,7 @@ void GgufFile::parse(const GgufLimits& limits) {
     tensor.n_elements = 1;
     for (std::uint32_t d = 0; d < tensor.n_dims; ++d) {
       const std::uint64_t at = reader.offset();
-      tensor.dims[d] = reader.read<std::uint64_t>("dimension");
+      tensor.dims[d] = reader.u64("dimension");
       // ggml counts elements in int64.
       tensor.n_elements = checked_mul(tensor.n_elements, tensor.dims[d], reader, at, "element count");
       if (tensor.n_elements > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
@@ -234,7 +234,7 @@ void GgufFile::parse(const GgufLimits& limits) {
       }
     }
     const std::uint64_t type_at = reader.offset();
-    const auto type_id = reader.read<std::uint32_t>("type");
+    const auto type_id = reader.u32("type");
     const std::optional<GgmlType> type = ggml_type_from_id(type_id);
     if (!type) reader.fail_at(type_at, "unknown tensor type id " + std::to_string(type_id));
     tensor.type = *type;
@@ -246,7 +246,7 @@ void GgufFile::parse(const GgufLimits& limits) {
     }
     tensor.n_bytes = checked_mul(tensor.n_elements / traits.block_size, traits.bytes_per_block, reader,
                                  dims_at, "byte size");
-    tensor.offset = reader.read<std::uint64_t>("data offset");
+    tensor.offset = reader.u64("data offset");
     tensors_.push_back(tensor);
     tensor_index_.emplace(tensor.name, tensors_.size() - 1);
   }

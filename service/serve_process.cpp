@@ -1,55 +1,29 @@
 #include "service/serve_process.hpp"
 
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <fcntl.h>
-
 #include <cerrno>
-#include <cstring>
 #include <stdexcept>
 
-extern char** environ;
-
 namespace saycan::service {
+namespace {
 
-ServeProcess::ServeProcess(const std::string& saycan, const std::vector<std::string>& options, std::chrono::milliseconds timeout) {
+std::vector<std::string> serve_argv(const std::string& saycan, const std::vector<std::string>& options) {
   std::vector<std::string> argv = {saycan, "serve"};
   argv.insert(argv.end(), options.begin(), options.end());
-  std::vector<char*> c_argv;
-  for (auto& a : argv) c_argv.push_back(a.data());
-  c_argv.push_back(nullptr);
+  return argv;
+}
 
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-  posix_spawn_file_actions_addclose(&actions, fds[0]);
-  posix_spawn_file_actions_addclose(&actions, fds[1]);
-  // The child starts with no signal blocked, whatever this process blocks.
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attributes, &none);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
-  const int error = posix_spawn(&pid_, saycan.c_str(), &actions, &attributes, c_argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
-  ::close(fds[1]);
-  if (error != 0) {
-    ::close(fds[0]);
-    throw std::runtime_error(saycan + ": cannot be started: " + std::strerror(error));
-  }
-  out_fd_ = fds[0];
+}  // namespace
+
+ServeProcess::ServeProcess(const std::string& saycan, const std::vector<std::string>& options, std::chrono::milliseconds timeout)
+    : child_(serve_argv(saycan, options), base::ChildProcess::Stderr::into_output) {
   reader_ = std::thread([this] {
     char buffer[4096];
     for (;;) {
-      const ssize_t n = ::read(out_fd_, buffer, sizeof buffer);
+      const ssize_t n = ::read(child_.output(), buffer, sizeof buffer);
       if (n < 0 && errno == EINTR) continue;
       std::lock_guard lock(mutex_);
       if (n <= 0) {
@@ -73,31 +47,24 @@ ServeProcess::ServeProcess(const std::string& saycan, const std::vector<std::str
 }
 
 ServeProcess::~ServeProcess() {
-  if (pid_ > 0) signal_and_reap(SIGTERM);
+  if (child_.pid() > 0) signal_and_reap(SIGTERM);
 }
 
 int ServeProcess::stop() { return signal_and_reap(SIGTERM); }
 
 void ServeProcess::kill() { signal_and_reap(SIGKILL); }
 
-void ServeProcess::send_signal(int signal) const {
-  if (pid_ > 0) ::kill(pid_, signal);
-}
+void ServeProcess::send_signal(int signal) const { child_.signal(signal); }
 
 int ServeProcess::signal_and_reap(int signal) {
-  if (pid_ > 0) {
-    ::kill(pid_, signal);
-    // A service that does not stop within 20 s is killed: the caller must not hang.
-    for (int waited_ms = 0; ::waitpid(pid_, &status_, WNOHANG) == 0; waited_ms += 10) {
-      if (waited_ms == 20000) ::kill(pid_, SIGKILL);
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    pid_ = -1;
-  }
+  child_.signal(signal);
+  // A service that does not stop within 20 s is killed: the caller must not hang.
+  const int status = child_.reap(std::chrono::steady_clock::now() + std::chrono::seconds(20));
+  // The reader ends at the end of the output, once the service (and any child of its that
+  // shares its stderr) has gone.
   if (reader_.joinable()) reader_.join();
-  if (out_fd_ >= 0) ::close(out_fd_);
-  out_fd_ = -1;
-  return WIFSIGNALED(status_) ? 128 + WTERMSIG(status_) : WEXITSTATUS(status_);
+  child_.close_output();
+  return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
 }
 
 std::string ServeProcess::output() const {

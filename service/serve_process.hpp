@@ -3,6 +3,8 @@
 // killed) and reaped with the object. What it prints (stdout and stderr) is kept.
 #pragma once
 
+#include "base/child_process.hpp"
+
 #include <sys/types.h>
 
 #include <chrono>
@@ -32,7 +34,7 @@ class ServeProcess {
   void send_signal(int signal) const;
 
   // Its process id; -1 once it has been reaped.
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return child_.pid(); }
 
   // Everything printed so far.
   std::string output() const;
@@ -42,9 +44,7 @@ class ServeProcess {
  private:
   int signal_and_reap(int signal);
 
-  pid_t pid_ = -1;
-  int status_ = 0;
-  int out_fd_ = -1;
+  base::ChildProcess child_;
   mutable std::mutex mutex_;
   mutable std::condition_variable grew_;
   std::string output_;

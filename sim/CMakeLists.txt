@@ -33,7 +33,7 @@ add_library(saycan_sim
 target_include_directories(saycan_sim PUBLIC ${SAYCAN_SOURCE_ROOT} ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(saycan_sim PRIVATE SAYCAN_DEFAULT_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
 target_link_libraries(saycan_sim
-  PUBLIC Eigen3::Eigen fcl ${OMPL_LIBRARIES} nlohmann_json::nlohmann_json
+  PUBLIC saycan_base Eigen3::Eigen fcl ${OMPL_LIBRARIES} nlohmann_json::nlohmann_json
   PRIVATE ${urdfdom_LIBRARIES} ccd assimp::assimp)
 
 # libFuzzer targets for the files this part reads (scripts/fuzz; seeds in fuzz/corpus/).

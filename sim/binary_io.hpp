@@ -1,7 +1,8 @@
 // The byte-level pieces the project's binary files share (the self-collision cache here, the
 // affordance model and rollout files above): little-endian encoding that does not depend on
-// the host's byte order, a bounds-checked reader, FNV-1a 64 and an atomic whole-file write.
-// It lives at the bottom layer so that every part above can use the one copy.
+// the host's byte order, FNV-1a 64 and an atomic whole-file write; they read what they wrote
+// with base/byte_reader.hpp. It lives at the bottom layer of the robot's parts so that every
+// part above can use the one copy.
 #pragma once
 
 #include <bit>
@@ -48,68 +49,6 @@ class ByteWriter {
 
  private:
   std::vector<std::uint8_t> bytes_;
-};
-
-// Thrown by ByteReader when fewer bytes remain than a field needs; each format turns it into
-// its own error ("truncated at byte N while reading X").
-struct TruncatedRead {
-  std::size_t offset;
-  std::string what;
-};
-
-class ByteReader {
- public:
-  explicit ByteReader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
-
-  std::size_t offset() const { return pos_; }
-  std::size_t remaining() const { return bytes_.size() - pos_; }
-  void need(std::size_t n, const std::string& what) const {
-    if (n > remaining()) throw TruncatedRead{bytes_.size(), what};
-  }
-
-  std::uint8_t u8(const std::string& what) {
-    need(1, what);
-    return bytes_[pos_++];
-  }
-  std::uint32_t u32(const std::string& what) {
-    need(4, what);
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(bytes_[pos_++]) << (8 * i);
-    return v;
-  }
-  std::uint64_t u64(const std::string& what) {
-    need(8, what);
-    std::uint64_t v = 0;
-    for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(bytes_[pos_++]) << (8 * i);
-    return v;
-  }
-  std::int32_t i32(const std::string& what) { return static_cast<std::int32_t>(u32(what)); }
-  std::int64_t i64(const std::string& what) { return static_cast<std::int64_t>(u64(what)); }
-  float f32(const std::string& what) { return std::bit_cast<float>(u32(what)); }
-  // `n` floats; the caller has checked need(4 n) (with a better name for the whole block).
-  void f32s(float* out, std::size_t n, const std::string& what) {
-    need(4 * n, what);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t v = 0;
-      for (int b = 0; b < 4; ++b) v |= static_cast<std::uint32_t>(bytes_[pos_++]) << (8 * b);
-      out[i] = std::bit_cast<float>(v);
-    }
-  }
-  std::string raw(std::size_t n, const std::string& what) {
-    need(n, what);
-    std::string s(reinterpret_cast<const char*>(bytes_.data() + pos_), n);
-    pos_ += n;
-    return s;
-  }
-  std::string string(const std::string& what) {
-    const std::uint32_t n = u32("the length of " + what);
-    return raw(n, what);
-  }
-  std::span<const std::uint8_t> consumed() const { return bytes_.first(pos_); }
-
- private:
-  std::span<const std::uint8_t> bytes_;
-  std::size_t pos_ = 0;
 };
 
 // The whole of a regular file of at most `max_bytes` (sim/regular_file.hpp) whose first bytes

@@ -1,5 +1,6 @@
 #include "sim/self_collision_cache.hpp"
 
+#include "base/byte_reader.hpp"
 #include "sim/binary_io.hpp"
 #include "sim/regular_file.hpp"
 #include "sim/shape.hpp"
@@ -105,7 +106,7 @@ std::optional<SelfCollisionMatrix> decode(std::span<const std::uint8_t> bytes, c
   const std::size_t g = with_geometry.size();
   if (bytes.size() != file_size_for(model)) return std::nullopt;
   try {
-    ByteReader r(bytes);
+    base::ByteReader r(bytes);
     if (r.raw(kMagic.size(), "magic") != kMagic || r.u32("format version") != kFormatVersion || r.u64("digest") != digest ||
         r.i32("link count") != links || r.u32("pair count") != pair_count(g)) {
       return std::nullopt;
@@ -127,7 +128,7 @@ std::optional<SelfCollisionMatrix> decode(std::span<const std::uint8_t> bytes, c
     const std::uint64_t computed = fnv1a64(r.consumed());
     if (r.u64("checksum") != computed) return std::nullopt;
     return SelfCollisionMatrix::from_pairs(links, std::move(pairs));
-  } catch (const TruncatedRead&) {
+  } catch (const base::TruncatedRead&) {
     return std::nullopt;
   }
 }

@@ -3,7 +3,7 @@
 // shipped model when it is there: f32 to a relative 1e-4 of the largest logit with the same
 // argmax everywhere, q8_0 (where llama.cpp also quantises the activations) with a mean KL
 // divergence under 1e-3. Built only with SAYCAN_PEER_DIR; CTest label `peer`.
-#include "bench/subprocess.hpp"
+#include "base/child_process.hpp"
 #include "distributions.hpp"
 #include "lm/language_model.hpp"
 #include "lm/session.hpp"
@@ -32,7 +32,7 @@ constexpr const char* kText =
 std::vector<std::vector<float>> peer_logits(const std::filesystem::path& model, std::span<const Token> tokens) {
   std::vector<std::string> argv = {SAYCAN_LLAMA_PEER, "logits", model.string()};
   for (const Token t : tokens) argv.push_back(std::to_string(t));
-  const auto out = nlohmann::json::parse(bench::run_program(argv));
+  const auto out = nlohmann::json::parse(base::run_program(argv));
   return out.at("logits").get<std::vector<std::vector<float>>>();
 }
 

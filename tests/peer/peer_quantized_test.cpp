@@ -11,7 +11,7 @@
 // so that weights read wrong cannot pass. A candidate's summed log-probability may differ by
 // 1 % of itself (0.4 % at most measured). Built only with SAYCAN_PEER_DIR; CTest label `peer`.
 #include "bench/lm_benchmark.hpp"
-#include "bench/subprocess.hpp"
+#include "base/child_process.hpp"
 #include "distributions.hpp"
 #include "lm/gguf_file.hpp"
 #include "lm/language_model.hpp"
@@ -72,7 +72,7 @@ TEST_P(PeerQuantized, AgreesWithLlamaCpp) {
   const auto f32_file = dir / "random-f32.gguf";
   const auto file = dir / (std::string("random-") + c.preset + ".gguf");
   std::ofstream(f32_file, std::ios::binary).write(reinterpret_cast<const char*>(random.bytes.data()), static_cast<std::streamsize>(random.bytes.size()));
-  bench::run_program({SAYCAN_LLAMA_QUANTIZE, f32_file.string(), file.string(), c.preset, "2"});
+  base::run_program({SAYCAN_LLAMA_QUANTIZE, f32_file.string(), file.string(), c.preset, "2"});
 
   const auto model = LanguageModel::load(file);
   std::set<std::string> types;
@@ -87,7 +87,7 @@ TEST_P(PeerQuantized, AgreesWithLlamaCpp) {
   const auto ours = session.logits_all(tokens);
   std::vector<std::string> argv = {SAYCAN_LLAMA_PEER, "logits", file.string()};
   for (const Token t : tokens) argv.push_back(std::to_string(t));
-  const auto peer = nlohmann::json::parse(bench::run_program(argv)).at("logits").get<std::vector<std::vector<float>>>();
+  const auto peer = nlohmann::json::parse(base::run_program(argv)).at("logits").get<std::vector<std::vector<float>>>();
   const std::size_t n_vocab = model.config().n_vocab;
   ASSERT_EQ(peer.size(), tokens.size());
   double kl_sum = 0.0, kl_max = 0.0;
