@@ -26,12 +26,8 @@ void for_each_json_line(
     nlohmann::json value;
     try {
       value = sim::parse_json(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw BenchmarkError(where + ": invalid JSON at column " + std::to_string(e.byte) + ": " + sim::json_complaint(e));
-    } catch (const nlohmann::json::exception& e) {  // out_of_range for 1e999
-      throw BenchmarkError(where + ": invalid JSON: " + sim::json_complaint(e));
-    } catch (const sim::SimError& e) {  // nested past the depth limit
-      throw BenchmarkError(where + ": invalid JSON: " + e.what());
+    } catch (const sim::NotJsonError& e) {
+      throw BenchmarkError(where + ": invalid JSON" + (e.byte ? " at column " + std::to_string(*e.byte) : "") + ": " + e.what());
     }
     each(value, line, where);
   }

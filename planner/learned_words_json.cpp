@@ -32,12 +32,8 @@ class WordsReader {
     json parsed;
     try {
       parsed = sim::parse_json(text);
-    } catch (const sim::SimError& e) {  // nested past the depth limit
-      fail("not JSON: " + std::string(e.what()));
-    } catch (const json::parse_error& e) {
-      fail("not JSON: " + sim::json_complaint(e) + " (at byte " + std::to_string(e.byte) + ")");
-    } catch (const json::exception& e) {  // out_of_range for 1e999
-      fail("not JSON: " + sim::json_complaint(e));
+    } catch (const sim::NotJsonError& e) {
+      fail("not JSON: " + std::string(e.what()) + (e.byte ? " (at byte " + std::to_string(*e.byte) + ")" : ""));
     }
     const json& doc = parsed;
     const std::string expected = std::string("(expected an object with \"format\": \"") + kWordsFormat + "\")";

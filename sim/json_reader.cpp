@@ -2,9 +2,26 @@
 
 #include "sim/regular_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace saycan::sim {
+
+namespace {
+
+std::string complaint(const nlohmann::json::exception& e) {
+  std::string why = e.what();
+  if (why.starts_with("[json.exception.")) {
+    if (const auto end = why.find("] "); end != std::string::npos) why.erase(0, end + 2);
+  }
+  // "parse error at line L, column C: ", "parse error at byte B: " or "parse error: ".
+  if (why.starts_with("parse error")) {
+    if (const auto colon = why.find(": "); colon != std::string::npos) why.erase(0, colon + 2);
+  }
+  return why;
+}
+
+}  // namespace
 
 nlohmann::json parse_json(std::string_view text) {
   // A scan of its own, before the parser: nlohmann's callback for the depth makes its
@@ -22,34 +39,28 @@ nlohmann::json parse_json(std::string_view text) {
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth) {
-        throw SimError("arrays and objects nested more than " + std::to_string(kMaxJsonDepth) + " deep (the limit for JSON)");
+        throw NotJsonError("arrays and objects nested more than " + std::to_string(kMaxJsonDepth) + " deep (the limit for JSON)",
+                           std::nullopt);
       }
     } else if (c == ']' || c == '}') {
       --depth;
     }
   }
-  return nlohmann::json::parse(text);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw NotJsonError(complaint(e), std::max<std::size_t>(e.byte, 1));
+  } catch (const nlohmann::json::exception& e) {  // out_of_range for 1e999
+    throw NotJsonError(complaint(e), std::nullopt);
+  }
 }
 
 std::optional<nlohmann::json> try_parse_json(std::string_view text) {
   try {
     return parse_json(text);
-  } catch (const nlohmann::json::exception&) {
-  } catch (const SimError&) {
+  } catch (const NotJsonError&) {
+    return std::nullopt;
   }
-  return std::nullopt;
-}
-
-std::string json_complaint(const nlohmann::json::exception& e) {
-  std::string why = e.what();
-  if (why.starts_with("[json.exception.")) {
-    if (const auto end = why.find("] "); end != std::string::npos) why.erase(0, end + 2);
-  }
-  // "parse error at line L, column C: ", "parse error at byte B: " or "parse error: ".
-  if (why.starts_with("parse error")) {
-    if (const auto colon = why.find(": "); colon != std::string::npos) why.erase(0, colon + 2);
-  }
-  return why;
 }
 
 nlohmann::json JsonReader::parse_file(const std::filesystem::path& file, std::uint64_t max_bytes,
@@ -57,10 +68,8 @@ nlohmann::json JsonReader::parse_file(const std::filesystem::path& file, std::ui
   const std::string text = read_regular_file(file, max_bytes, what);
   try {
     return parse_json(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
-    throw SimError("'" + file.string() + "' is not valid JSON: " + e.what());
-  } catch (const SimError& e) {
-    throw SimError("'" + file.string() + "' is not valid JSON: " + e.what());
+  } catch (const NotJsonError& e) {
+    throw SimError("'" + file.string() + "' is not valid JSON: " + e.what() + (e.byte ? " (at byte " + std::to_string(*e.byte) + ")" : ""));
   }
 }
 

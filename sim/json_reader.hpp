@@ -22,15 +22,23 @@ namespace saycan::sim {
 // manifest's line tracking, the success predicates) from going as deep as a hostile file.
 inline constexpr int kMaxJsonDepth = 64;
 
-// nlohmann::json::parse, refusing nesting deeper than kMaxJsonDepth with a SimError that names
-// the limit (the caller adds the file). Other errors are nlohmann's own exceptions.
+// Why a text is not JSON, for a reader that names its file (and, from `byte`, the line)
+// itself: nlohmann's message without its "[json.exception.parse_error.101] parse error at line
+// L, column C: " prefix ("syntax error while parsing value - unexpected end of input; ...",
+// "number overflow parsing '1e999'"), or the depth limit's.
+class NotJsonError : public SimError {
+ public:
+  NotJsonError(const std::string& why, std::optional<std::size_t> byte) : SimError(why), byte(byte) {}
+  // Where a syntax error is, counted from 1 as nlohmann counts; none for a number past a
+  // double or nesting past the limit, which have no one place.
+  std::optional<std::size_t> byte;
+};
+
+// nlohmann::json::parse, refusing nesting deeper than kMaxJsonDepth; every way the text can
+// fail to be JSON is one NotJsonError, so that a reader has one thing to catch.
 nlohmann::json parse_json(std::string_view text);
 // The same, or none for text that is not JSON or nests too deeply.
 std::optional<nlohmann::json> try_parse_json(std::string_view text);
-// nlohmann's message without its "[json.exception.parse_error.101] parse error at line L,
-// column C: " prefix, for a reader that names the file and the line itself: "syntax error
-// while parsing value - unexpected end of input; ...", "number overflow parsing '1e999'".
-std::string json_complaint(const nlohmann::json::exception& e);
 
 class JsonReader {
  public:

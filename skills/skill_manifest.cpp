@@ -36,13 +36,10 @@ class ManifestReader {
   std::vector<Declared> read() {
     try {
       document_ = sim::parse_json(text_);
-    } catch (const sim::SimError& e) {
-      throw ManifestError(file_ + ": invalid JSON: " + e.what());
-    } catch (const json::parse_error& e) {
+    } catch (const sim::NotJsonError& e) {
       // The line leads ours, and the column adds nothing a person fixing a manifest needs.
-      fail_at(JsonLines::line_at(text_, e.byte == 0 ? 0 : e.byte - 1), "invalid JSON: " + sim::json_complaint(e));
-    } catch (const json::exception& e) {  // out_of_range for 1e999
-      throw ManifestError(file_ + ": invalid JSON: " + sim::json_complaint(e));
+      if (e.byte) fail_at(JsonLines::line_at(text_, *e.byte - 1), std::string("invalid JSON: ") + e.what());
+      throw ManifestError(file_ + ": invalid JSON: " + e.what());
     }
     lines_.emplace(text_);
 

@@ -27,13 +27,9 @@ std::vector<SkillPhrasings> parse_phrasings(const std::string& text, const std::
   json document;
   try {
     document = sim::parse_json(text);
-  } catch (const sim::SimError& e) {  // nested past the depth limit
-    throw PhrasingsError(file + ": invalid JSON: " + e.what());
-  } catch (const json::parse_error& e) {
-    throw PhrasingsError(file + ":" + std::to_string(JsonLines::line_at(text, e.byte == 0 ? 0 : e.byte - 1)) +
-                         ": invalid JSON: " + sim::json_complaint(e));
-  } catch (const json::exception& e) {  // out_of_range for 1e999
-    throw PhrasingsError(file + ": invalid JSON: " + sim::json_complaint(e));
+  } catch (const sim::NotJsonError& e) {
+    const std::string line = e.byte ? ":" + std::to_string(JsonLines::line_at(text, *e.byte - 1)) : "";
+    throw PhrasingsError(file + line + ": invalid JSON: " + e.what());
   }
   const JsonLines lines(text);
   const auto fail = [&](const json::json_pointer& at, const std::string& what) {

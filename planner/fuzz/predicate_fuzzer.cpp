@@ -14,9 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   nlohmann::json json;
   try {
     json = saycan::sim::parse_json(std::string_view(reinterpret_cast<const char*>(data), size));
-  } catch (const nlohmann::json::exception&) {
-    return 0;
-  } catch (const saycan::sim::SimError&) {
+  } catch (const saycan::sim::NotJsonError&) {
     return 0;
   }
   try {
