@@ -18,7 +18,8 @@ nlohmann::json to_json(const SkillList& skills);
 // {"robot_id", "robot_at", "holding", "drawer", "objects", "base": [x, y, theta]}, as `saycan world`
 nlohmann::json to_json(const World& world);
 
-// Text from the wire need not be valid UTF-8: what is not is replaced, never a failure.
+// Text from the wire need not be valid UTF-8: what is not is replaced, never a failure. An
+// indent of -1 is one line, as the run log and `serve --json` write.
 std::string dumped(const nlohmann::json& j, int indent = 2);
 
 }  // namespace saycan::service

@@ -3,6 +3,7 @@
 #include "planner/instruction.hpp"
 #include "planner/run_json.hpp"
 #include "service/host_name.hpp"
+#include "service/message_json.hpp"
 #include "sim/binary_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -55,15 +56,13 @@ void put(nlohmann::json& j, const std::string& key, const std::string& text, std
   }
 }
 
-std::string line_of(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
-
 std::string status_line(const Status& status) {
   nlohmann::json j{{"time", now_utc()}, {"event", "status"}};
   put(j, "request_id", status.request_id, kMaxRequestIdBytes);
   j["state"] = state_name(status.state);
   j["step"] = status.step;
   put(j, "message", status.message, kMaxLoggedMessageBytes);
-  return line_of(j);
+  return dumped(j, -1);
 }
 
 // What the lines of a log say of each request, file after file.
@@ -198,7 +197,7 @@ void RunLog::request(const Instruction& instruction) {
   put(j, "instruction", instruction.text, planner::kMaxInstructionBytes);
   put(j, "mode", instruction.mode, kMaxLoggedModeBytes);
   j["step_limit"] = instruction.step_limit;
-  const auto line = line_of(j);
+  const auto line = dumped(j, -1);
   std::lock_guard lock(mutex_);
   // Known as open before the line is written: a rotation that the line sets off carries it over.
   if (instruction.request_id.size() <= kMaxRequestIdBytes) open_[instruction.request_id] = {line, ""};
@@ -209,7 +208,7 @@ void RunLog::step(const std::string& request_id, const planner::StepRecord& step
   nlohmann::json j{{"time", now_utc()}, {"event", "step"}};
   put(j, "request_id", request_id, kMaxRequestIdBytes);
   j["step"] = planner::to_json(step);
-  const auto line = line_of(j);
+  const auto line = dumped(j, -1);
   std::lock_guard lock(mutex_);
   append(line);
 }
@@ -227,7 +226,7 @@ void RunLog::status(const Status& status) {
 void RunLog::append(const std::string& line) {
   std::string text = line;
   if (text.size() > kMaxLogLineBytes) {
-    text = line_of({{"time", now_utc()}, {"event", "omitted"}, {"line_bytes", line.size()}, {"line_fnv1a64", digest(line)}});
+    text = dumped({{"time", now_utc()}, {"event", "omitted"}, {"line_bytes", line.size()}, {"line_fnv1a64", digest(line)}}, -1);
   }
   text += '\n';
   if (std::fwrite(text.data(), 1, text.size(), file_.get()) != text.size() || std::fflush(file_.get()) != 0) {

@@ -4,6 +4,7 @@
 #include "cli/domain_options.hpp"
 #include "cli/planner_loading.hpp"
 #include "cli/world_loading.hpp"
+#include "service/message_json.hpp"
 #include "service/planning_service.hpp"
 #include "service/plain_name.hpp"
 #include "service/terminal_text.hpp"
@@ -25,8 +26,6 @@ std::string checked_robot_id(const std::string& id) {
   if (!service::is_plain_name(id)) throw UsageError(std::string("--robot-id expects ") + service::kPlainNameRule + ", got '" + id + "'");
   return id;
 }
-
-std::string json_line(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
 
 // The skills of --plugins DIR, the affordance model over them and the language models with
 // the words learned for them, read now. At the start a plugin or manifest that is skipped is
@@ -76,8 +75,8 @@ int run(const Args& args) {
   service_options.on_final = [&](const service::Status& s) {
     std::lock_guard lock(out_mutex);
     if (json) {
-      std::cout << json_line({{"event", "final"}, {"request_id", service::terminal_text(s.request_id)}, {"state", service::state_name(s.state)},
-                              {"step", s.step}, {"message", service::terminal_text(s.message)}})
+      std::cout << service::dumped({{"event", "final"}, {"request_id", service::terminal_text(s.request_id)}, {"state", service::state_name(s.state)},
+                              {"step", s.step}, {"message", service::terminal_text(s.message)}}, -1)
                 << std::endl;
     } else {
       std::cout << service::terminal_text(s.request_id) << " " << service::terminal_text(service::status_text(s)) << std::endl;
@@ -95,8 +94,8 @@ int run(const Args& args) {
     std::lock_guard lock(out_mutex);
     const std::string domain = args.value("domain") ? *args.value("domain") : "default";
     if (json) {
-      std::cout << json_line({{"event", "ready"}, {"robot_id", service_options.robot_id}, {"domain", domain}, {"skills", skill_count},
-                              {"queue", service_options.queue_limit}, {"log", log ? nlohmann::json(log->string()) : nlohmann::json()}})
+      std::cout << service::dumped({{"event", "ready"}, {"robot_id", service_options.robot_id}, {"domain", domain}, {"skills", skill_count},
+                              {"queue", service_options.queue_limit}, {"log", log ? nlohmann::json(log->string()) : nlohmann::json()}}, -1)
                 << std::endl;
     } else {
       std::cout << "saycan serve: robot " << service_options.robot_id << " ready on DDS domain " << domain << ", " << skill_count
@@ -115,7 +114,7 @@ int run(const Args& args) {
       service.replace_skills(std::move(reloaded));
       std::lock_guard lock(out_mutex);
       if (json) {
-        std::cout << json_line({{"event", "reloaded"}, {"skills", n}}) << std::endl;
+        std::cout << service::dumped({{"event", "reloaded"}, {"skills", n}}, -1) << std::endl;
       } else {
         std::cout << "saycan serve: reloaded, " << n << " skills from the next request on" << std::endl;
       }
