@@ -1,0 +1,2 @@
+# /<robot>/saycan/cancel: stop a request, queued or running.
+string request_id

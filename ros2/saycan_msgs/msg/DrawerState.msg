@@ -1,0 +1,3 @@
+# Whether one drawer is open.
+string drawer
+bool open

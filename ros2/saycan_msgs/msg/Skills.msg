@@ -1,0 +1,2 @@
+# /<robot>/saycan/skills: every skill the robot has.
+Skill[] skills
