@@ -4,6 +4,7 @@ add_library(saycan_service
   topics.cpp
   messages.cpp
   wire.cpp
+  ros2_mirror.cpp
   message_json.cpp
   terminal_text.cpp
   request_id.cpp

@@ -2,6 +2,7 @@
 
 #include "planner/instruction.hpp"
 #include "planner/step_limit.hpp"
+#include "service/ros2_names.hpp"
 #include "service/security_documents.hpp"
 #include "service/terminal_text.hpp"
 #include "service/wire.hpp"
@@ -25,7 +26,7 @@ dds::Qos robot_partition_qos(bool secured, const std::string& robot_id) {
   return secured ? dds::Qos().partitions({robot_partition(robot_id)}) : dds::Qos();
 }
 
-constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3;
+constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3, kRos2InstructionToken = 4, kRos2CancelToken = 5;
 
 // Why a request id cannot be used, or "" when it can: it keys the request's status.
 std::string request_id_problem(const std::string& id) {
@@ -65,6 +66,14 @@ PlanningService::PlanningService(ServiceOptions options, std::shared_ptr<const S
   waitset_.attach(instruction_ready_, kInstructionToken);
   waitset_.attach(cancel_ready_, kCancelToken);
   waitset_.attach(stop_, kStopToken);
+  if (is_ros2_name_token(options_.robot_id)) {
+    ros2_.emplace(participant_, cancel_subscriber_, options_.robot_id);
+    ros2_->attach(waitset_, kRos2InstructionToken, kRos2CancelToken);
+    ros2_->publish(claim_.owner());
+  } else if (options_.on_note) {
+    options_.on_note("robot id '" + options_.robot_id + "' is not a ROS 2 name token (" + kRos2NameTokenRule + "), so it has no ROS 2 topics " +
+                     ros2_topic(options_.robot_id, "...") + "; it is served on rt/saycan/... only");
+  }
 
   if (options_.log_dir) {
     log_.emplace(*options_.log_dir, options_.robot_id, options_.log_max_bytes);
@@ -114,6 +123,7 @@ void PlanningService::stop() {
   for (const auto& r : queue_.close()) publish({r.id, options_.robot_id, RequestState::canceled, 0, "the service stopped before it ran", r.text});
   worker_.join();
   status_writer_.wait_for_acks(1s);
+  if (ros2_) ros2_->wait_for_acks(1s);
 }
 
 void PlanningService::receive() {
@@ -122,20 +132,28 @@ void PlanningService::receive() {
       if (token == kStopToken) return;
     }
     // Each sample on its own: one that cannot be handled is reported, the rest still are.
-    instruction_reader_.take_with_info([&](const saycan_msg_dds__Instruction_& s, const dds_sample_info_t& info) {
+    const auto answered = [&](const char* what, auto&& answer) {
       try {
-        on_instruction(from_sample(s), sender_of(instruction_reader_.handle(), info));
+        answer();
       } catch (const std::exception& e) {
-        if (options_.on_note) options_.on_note(std::string("cannot answer an instruction: ") + e.what());
+        if (options_.on_note) options_.on_note(std::string("cannot answer ") + what + ": " + e.what());
       }
+    };
+    instruction_reader_.take_with_info([&](const saycan_msg_dds__Instruction_& s, const dds_sample_info_t& info) {
+      answered("an instruction", [&] { on_instruction(from_sample(s), sender_of(instruction_reader_.handle(), info)); });
     });
     cancel_reader_.take_with_info([&](const saycan_msg_dds__Cancel_& s, const dds_sample_info_t& info) {
-      try {
-        on_cancel(from_sample(s), sender_of(cancel_reader_.handle(), info));
-      } catch (const std::exception& e) {
-        if (options_.on_note) options_.on_note(std::string("cannot answer a cancel: ") + e.what());
-      }
+      answered("a cancel", [&] { on_cancel(from_sample(s), sender_of(cancel_reader_.handle(), info)); });
     });
+    if (ros2_) {
+      ros2_->take(
+          [&](const Instruction& in, dds_entity_t reader, const dds_sample_info_t& info) {
+            answered("an instruction", [&] { on_instruction(in, sender_of(reader, info)); });
+          },
+          [&](const CancelRequest& cancel, dds_entity_t reader, const dds_sample_info_t& info) {
+            answered("a cancel", [&] { on_cancel(cancel, sender_of(reader, info)); });
+          });
+    }
   }
 }
 
@@ -284,6 +302,7 @@ void PlanningService::publish_skills() {
   SkillList list{options_.robot_id, {}};
   for (const auto& e : skills_->registry.entries()) list.skills.push_back({e.skill->text(), e.skill->family(), e.origin});
   write(skills_writer_, list);
+  if (ros2_) ros2_->publish(list);
 }
 
 planner::Planner& PlanningService::planner_for(const Request& request) {
@@ -301,7 +320,9 @@ void PlanningService::execute(const Request& request) {
   publish(status);
   const auto on_step = [&](const planner::StepRecord& step) {
     if (log_) log_->step(request.id, step);
-    write(score_table_writer_, ScoreTable{request.id, options_.robot_id, request.mode, step});
+    const ScoreTable table{request.id, options_.robot_id, request.mode, step};
+    write(score_table_writer_, table);
+    if (ros2_) ros2_->publish(table);
     publish_world();
     status.step = step.index;
     status.message = step.chosen + (step.ok ? ": ok" : ": failed: " + step.reason);
@@ -340,6 +361,7 @@ void PlanningService::publish_locked(const Status& status, bool logged) {
   // Logged before it is published: what a client heard of, a restarted service knows of.
   if (logged && log_) log_->status(status);
   write(status_writer_, status);
+  if (ros2_) ros2_->publish(status);
   if (const auto it = seen_.find(status.request_id); it != seen_.end()) {
     it->second.state = status.state;
     it->second.step = status.step;
@@ -358,11 +380,15 @@ void PlanningService::publish_once(const Status& status) {
   if (log_) log_->status(status);
   write(status_writer_, status);
   unregister(status_writer_, status);
+  // A keyless topic has one instance, nothing to unregister; it keeps the last few anyway.
+  if (ros2_) ros2_->publish(status);
   if (options_.on_final) options_.on_final(status);
 }
 
 void PlanningService::publish_world() {
-  write(world_writer_, World{options_.robot_id, kitchen_.symbolic(), kitchen_.sim().state().base});
+  const World world{options_.robot_id, kitchen_.symbolic(), kitchen_.sim().state().base};
+  write(world_writer_, world);
+  if (ros2_) ros2_->publish(world);
 }
 
 }  // namespace saycan::service

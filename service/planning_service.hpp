@@ -19,6 +19,10 @@
 // It starts only when no other live service answers for its robot id on the domain
 // (RobotClaim), and with a log only when no other service writes to that directory.
 //
+// It serves its robot on the ROS 2 topics rt/<robot id>/saycan/... too (Ros2Mirror), when the
+// robot id is a ROS 2 name token; otherwise it says so through on_note and serves the keyed
+// topics only.
+//
 // With a DDS Security identity (ServiceOptions::security, or CYCLONEDDS_URI's) it publishes in its robot's partition,
 // which its permissions name (service/security_documents.hpp), and binds each request to the
 // identity that sent it: a cancel is honoured only from that identity, or written in the
@@ -47,6 +51,7 @@
 #include "service/messages.hpp"
 #include "service/request_queue.hpp"
 #include "service/robot_claim.hpp"
+#include "service/ros2_mirror.hpp"
 #include "service/run_log.hpp"
 #include "service/security_identity.hpp"
 #include "service/topics.hpp"
@@ -159,6 +164,7 @@ class PlanningService {
   dds::Publisher robot_publisher_;
   dds::Subscriber robot_subscriber_, cancel_subscriber_;
   RobotClaim claim_;
+  std::optional<Ros2Mirror> ros2_;  // when the robot id is a ROS 2 name token
   dds::Reader<saycan_msg_dds__Instruction_> instruction_reader_;
   dds::Reader<saycan_msg_dds__Cancel_> cancel_reader_;
   dds::Writer<saycan_msg_dds__Status_> status_writer_;

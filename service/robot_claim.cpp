@@ -66,12 +66,12 @@ RobotClaim::RobotClaim(const dds::Entity& publisher, const dds::Entity& subscrib
                        std::chrono::milliseconds listen)
     : writer_(publisher, topics.owner, state_qos(1)) {
   const dds::Reader<saycan_msg_dds__Owner_> reader(subscriber, topics.owner, state_qos(kAnnouncementsKept));
-  const Owner self{robot_id, host_name(), static_cast<int>(::getpid()),
-                   std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count()};
-  write(writer_, self);
+  self_ = {robot_id, host_name(), static_cast<int>(::getpid()),
+           std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count()};
+  write(writer_, self_);
   const auto deadline = std::chrono::steady_clock::now() + listen;
   for (;;) {
-    if (const auto other = earlier_owner(reader, self)) {
+    if (const auto other = earlier_owner(reader, self_)) {
       throw std::runtime_error("robot id '" + robot_id + "' is already served on this DDS domain by saycan serve on host " + terminal_text(other->host) +
                                ", pid " + std::to_string(other->pid) + ", since " + since(other->started_ns) +
                                "; stop it first or give this one another --robot-id");

@@ -12,6 +12,7 @@
 
 #include "service/dds/participant.hpp"
 #include "service/dds/writer.hpp"
+#include "service/messages.hpp"
 #include "service/topics.hpp"
 
 #include <chrono>
@@ -31,8 +32,12 @@ class RobotClaim {
   RobotClaim(const dds::Entity& publisher, const dds::Entity& subscriber, const Topics& topics, const std::string& robot_id,
              std::chrono::milliseconds listen = kClaimListen);
 
+  // This service's announcement.
+  const Owner& owner() const { return self_; }
+
  private:
   dds::Writer<saycan_msg_dds__Owner_> writer_;
+  Owner self_;
 };
 
 }  // namespace saycan::service

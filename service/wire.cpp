@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace saycan::service {
@@ -23,15 +24,98 @@ Sequence sequence_of(std::vector<Element>& elements) {
   return seq;
 }
 
-saycan_msg_dds__Status_ status_sample(const Status& m, const std::string& state) {
-  saycan_msg_dds__Status_ s{};
+// The service's keyed types and the keyless ones of its ROS 2 topics (idl/ros2/saycan_msgs.idl)
+// have the same fields but robot_id, which a ROS 2 topic holds in its name: one conversion
+// serves both.
+template <class Sample>
+void set_robot_id(Sample& s, const std::string& robot_id) {
+  if constexpr (requires { s.robot_id; }) s.robot_id = c_str(robot_id);
+}
+
+template <class Sequence>
+using Element = std::remove_pointer_t<decltype(Sequence::_buffer)>;
+
+template <class Sample>
+Sample status_sample(const Status& m, const std::string& state) {
+  Sample s{};
   s.request_id = c_str(m.request_id);
-  s.robot_id = c_str(m.robot_id);
+  set_robot_id(s, m.robot_id);
   s.state = c_str(state);
   s.step = m.step;
   s.message = c_str(m.message);
   s.instruction = c_str(m.instruction);
   return s;
+}
+
+template <class Sample>
+void write_status(const dds::Writer<Sample>& writer, const Status& m) {
+  const std::string state = state_name(m.state);
+  writer.write(status_sample<Sample>(m, state));
+}
+
+template <class Sample>
+void write_score_table(const dds::Writer<Sample>& writer, const ScoreTable& m) {
+  using Rows = decltype(Sample::rows);
+  std::vector<Element<Rows>> rows;
+  rows.reserve(m.step.rows.size());
+  for (const auto& r : m.step.rows) rows.push_back({c_str(r.skill), r.lm, r.affordance, r.combined, r.rank, r.excluded});
+  const std::string mode = planner::mode_name(m.mode);
+  Sample s{};
+  s.request_id = c_str(m.request_id);
+  set_robot_id(s, m.robot_id);
+  s.step = m.step.index;
+  s.mode = c_str(mode);
+  s.rows = sequence_of<Rows>(rows);
+  s.chosen = c_str(m.step.chosen);
+  s.ok = m.step.ok;
+  s.reason = c_str(m.step.reason);
+  s.decision_ms = m.step.decision_ms;
+  s.duration_s = m.step.duration_s;
+  writer.write(s);
+}
+
+template <class Sample>
+void write_skills(const dds::Writer<Sample>& writer, const SkillList& m) {
+  using Skills = decltype(Sample::skills);
+  std::vector<Element<Skills>> skills;
+  skills.reserve(m.skills.size());
+  for (const auto& k : m.skills) skills.push_back({c_str(k.text), c_str(k.family), c_str(k.origin)});
+  Sample s{};
+  set_robot_id(s, m.robot_id);
+  s.skills = sequence_of<Skills>(skills);
+  writer.write(s);
+}
+
+template <class Sample>
+void write_world(const dds::Writer<Sample>& writer, const World& m) {
+  using Drawers = decltype(Sample::drawers);
+  using Objects = decltype(Sample::objects);
+  std::vector<Element<Drawers>> drawers;
+  for (const auto& [name, open] : m.state.drawers_open) drawers.push_back({c_str(name), open});
+  std::vector<Element<Objects>> objects;
+  for (const auto& [object, place] : m.state.objects) objects.push_back({c_str(object), c_str(place)});
+  const std::string robot_at = m.state.robot_at.value_or("");
+  const std::string holding = m.state.holding.value_or("");
+  Sample s{};
+  set_robot_id(s, m.robot_id);
+  s.robot_at = c_str(robot_at);
+  s.holding = c_str(holding);
+  s.base_x = m.base.x;
+  s.base_y = m.base.y;
+  s.base_theta = m.base.theta;
+  s.drawers = sequence_of<Drawers>(drawers);
+  s.objects = sequence_of<Objects>(objects);
+  writer.write(s);
+}
+
+template <class Sample>
+void write_owner(const dds::Writer<Sample>& writer, const Owner& m) {
+  Sample s{};
+  set_robot_id(s, m.robot_id);
+  s.host = c_str(m.host);
+  s.pid = m.pid;
+  s.started_ns = m.started_ns;
+  writer.write(s);
 }
 
 }  // namespace
@@ -53,69 +137,34 @@ void write(const dds::Writer<saycan_msg_dds__Cancel_>& writer, const CancelReque
   writer.write(s);
 }
 
-void write(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status& m) {
-  const std::string state = state_name(m.state);
-  writer.write(status_sample(m, state));
-}
+void write(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status& m) { write_status(writer, m); }
+void write(const dds::Writer<saycan_msgs_msg_dds__Status_>& writer, const Status& m) { write_status(writer, m); }
 
 void unregister(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status& m) {
   const std::string state = state_name(m.state);
-  writer.unregister(status_sample(m, state));
+  writer.unregister(status_sample<saycan_msg_dds__Status_>(m, state));
 }
 
-void write(const dds::Writer<saycan_msg_dds__ScoreTable_>& writer, const ScoreTable& m) {
-  std::vector<saycan_msg_dds__ScoreRow_> rows;
-  rows.reserve(m.step.rows.size());
-  for (const auto& r : m.step.rows) rows.push_back({c_str(r.skill), r.lm, r.affordance, r.combined, r.rank, r.excluded});
-  const std::string mode = planner::mode_name(m.mode);
-  saycan_msg_dds__ScoreTable_ s{};
-  s.request_id = c_str(m.request_id);
-  s.robot_id = c_str(m.robot_id);
-  s.step = m.step.index;
-  s.mode = c_str(mode);
-  s.rows = sequence_of<dds_sequence_saycan_msg_dds__ScoreRow_>(rows);
-  s.chosen = c_str(m.step.chosen);
-  s.ok = m.step.ok;
-  s.reason = c_str(m.step.reason);
-  s.decision_ms = m.step.decision_ms;
-  s.duration_s = m.step.duration_s;
-  writer.write(s);
-}
-
-void write(const dds::Writer<saycan_msg_dds__Skills_>& writer, const SkillList& m) {
-  std::vector<saycan_msg_dds__Skill_> skills;
-  skills.reserve(m.skills.size());
-  for (const auto& k : m.skills) skills.push_back({c_str(k.text), c_str(k.family), c_str(k.origin)});
-  saycan_msg_dds__Skills_ s{};
-  s.robot_id = c_str(m.robot_id);
-  s.skills = sequence_of<dds_sequence_saycan_msg_dds__Skill_>(skills);
-  writer.write(s);
-}
-
-void write(const dds::Writer<saycan_msg_dds__World_>& writer, const World& m) {
-  std::vector<saycan_msg_dds__DrawerState_> drawers;
-  for (const auto& [name, open] : m.state.drawers_open) drawers.push_back({c_str(name), open});
-  std::vector<saycan_msg_dds__ObjectPlace_> objects;
-  for (const auto& [object, place] : m.state.objects) objects.push_back({c_str(object), c_str(place)});
-  const std::string robot_at = m.state.robot_at.value_or("");
-  const std::string holding = m.state.holding.value_or("");
-  saycan_msg_dds__World_ s{};
-  s.robot_id = c_str(m.robot_id);
-  s.robot_at = c_str(robot_at);
-  s.holding = c_str(holding);
-  s.base_x = m.base.x;
-  s.base_y = m.base.y;
-  s.base_theta = m.base.theta;
-  s.drawers = sequence_of<dds_sequence_saycan_msg_dds__DrawerState_>(drawers);
-  s.objects = sequence_of<dds_sequence_saycan_msg_dds__ObjectPlace_>(objects);
-  writer.write(s);
-}
+void write(const dds::Writer<saycan_msg_dds__ScoreTable_>& writer, const ScoreTable& m) { write_score_table(writer, m); }
+void write(const dds::Writer<saycan_msgs_msg_dds__ScoreTable_>& writer, const ScoreTable& m) { write_score_table(writer, m); }
+void write(const dds::Writer<saycan_msg_dds__Skills_>& writer, const SkillList& m) { write_skills(writer, m); }
+void write(const dds::Writer<saycan_msgs_msg_dds__Skills_>& writer, const SkillList& m) { write_skills(writer, m); }
+void write(const dds::Writer<saycan_msg_dds__World_>& writer, const World& m) { write_world(writer, m); }
+void write(const dds::Writer<saycan_msgs_msg_dds__World_>& writer, const World& m) { write_world(writer, m); }
+void write(const dds::Writer<saycan_msg_dds__Owner_>& writer, const Owner& m) { write_owner(writer, m); }
+void write(const dds::Writer<saycan_msgs_msg_dds__Owner_>& writer, const Owner& m) { write_owner(writer, m); }
 
 Instruction from_sample(const saycan_msg_dds__Instruction_& s) {
   return {text(s.request_id), text(s.robot_id), text(s.text), text(s.mode), s.step_limit};
 }
 
 CancelRequest from_sample(const saycan_msg_dds__Cancel_& s) { return {text(s.request_id), text(s.robot_id)}; }
+
+Instruction from_sample(const saycan_msgs_msg_dds__Instruction_& s, const std::string& robot_id) {
+  return {text(s.request_id), robot_id, text(s.text), text(s.mode), s.step_limit};
+}
+
+CancelRequest from_sample(const saycan_msgs_msg_dds__Cancel_& s, const std::string& robot_id) { return {text(s.request_id), robot_id}; }
 
 std::optional<Status> from_sample(const saycan_msg_dds__Status_& s) {
   const auto state = parse_state(text(s.state));
@@ -163,15 +212,6 @@ World from_sample(const saycan_msg_dds__World_& s) {
   for (std::uint32_t i = 0; i < s.objects._length; ++i) m.state.objects[text(s.objects._buffer[i].object)] = text(s.objects._buffer[i].place);
   m.base = {s.base_x, s.base_y, s.base_theta};
   return m;
-}
-
-void write(const dds::Writer<saycan_msg_dds__Owner_>& writer, const Owner& m) {
-  saycan_msg_dds__Owner_ s{};
-  s.robot_id = c_str(m.robot_id);
-  s.host = c_str(m.host);
-  s.pid = m.pid;
-  s.started_ns = m.started_ns;
-  writer.write(s);
 }
 
 Owner from_sample(const saycan_msg_dds__Owner_& s) { return {text(s.robot_id), text(s.host), s.pid, s.started_ns}; }

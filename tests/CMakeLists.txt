@@ -173,3 +173,14 @@ gtest_discover_tests(bench_plugin_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "bench_
 if(TARGET llama_peer)
   add_subdirectory(peer)
 endif()
+
+# ROS 2 compatibility without ROS 2: the committed IDL agrees with the interface package's .msg
+# files, and a node of those keyless types and ROS 2's default QoS is served by `saycan serve`.
+add_test(NAME ros2_msgs_idl COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros2/check_msgs_idl.py
+  ${SAYCAN_SOURCE_ROOT}/ros2/saycan_msgs ${SAYCAN_SOURCE_ROOT}/idl/ros2/saycan_msgs.idl)
+add_executable(ros2_wire_test ros2/ros2_wire_test.cpp)
+target_link_libraries(ros2_wire_test PRIVATE saycan_idl)
+add_dependencies(ros2_wire_test saycan)
+add_test(NAME ros2_wire COMMAND ros2_wire_test $<TARGET_FILE:saycan> ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf 151)
+set_tests_properties(ros2_wire PROPERTIES TIMEOUT 180
+  ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
