@@ -1,5 +1,7 @@
 #include "service/security_documents.hpp"
 
+#include "service/ros2_names.hpp"
+
 #include <ctime>
 #include <stdexcept>
 #include <vector>
@@ -12,6 +14,15 @@ using Names = std::vector<std::string>;
 const Names kCommandTopics = {"rt/saycan/instruction", "rt/saycan/cancel"};
 const Names kStateTopics = {"rt/saycan/status", "rt/saycan/score_table", "rt/saycan/skills", "rt/saycan/world"};
 const std::string kOwnerTopic = "rt/saycan/owner";
+
+// The ROS 2 topics of one robot (service/ros2_mirror.hpp), or of every robot for "*".
+Names ros2_topics(const std::string& robot_id, const Names& names) {
+  Names topics;
+  for (const auto& n : names) topics.push_back(ros2_topic(robot_id, n));
+  return topics;
+}
+const Names kRos2Commands = {"instruction", "cancel"};
+const Names kRos2State = {"status", "score_table", "skills", "world", "owner"};
 
 // Every domain the access control plugin accepts in a document (0 to 230; DDS allows 232).
 constexpr const char* kDomains = "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
@@ -81,6 +92,7 @@ std::string governance_xml() {
       "      <rtps_protection_kind>NONE</rtps_protection_kind>\n"
       "      <topic_access_rules>\n";
   for (const auto& t : kCommandTopics) xml += topic_rule(t, "ENCRYPT");
+  for (const auto& t : ros2_topics("*", kRos2Commands)) xml += topic_rule(t, "ENCRYPT");
   // Everything else is readable by any permitted reader, but only its permitted writers can
   // have written it.
   xml += topic_rule("*", "SIGN");
@@ -100,6 +112,10 @@ std::string permissions_xml(const Grant& grant) {
     auto read = kCommandTopics;
     read.insert(read.end(), kStateTopics.begin(), kStateTopics.end());
     read.push_back(kOwnerTopic);
+    for (const auto& names : {kRos2Commands, kRos2State}) {
+      const auto every_robot = ros2_topics("*", names);
+      read.insert(read.end(), every_robot.begin(), every_robot.end());
+    }
     rules += criteria("subscribe", read, {"*"});
   };
   switch (grant.role) {
@@ -110,11 +126,15 @@ std::string permissions_xml(const Grant& grant) {
       rules += criteria("publish", published, {own});
       rules += criteria("subscribe", {kOwnerTopic}, {own});
       rules += criteria("subscribe", kCommandTopics, {"", kCancelAnyPartition});
+      // Its ROS 2 topics name its robot, so they need no partition of their own to bind it.
+      rules += criteria("publish", ros2_topics(grant.robot_id, kRos2State), {""});
+      rules += criteria("subscribe", ros2_topics(grant.robot_id, kRos2Commands), {"", kCancelAnyPartition});
       break;
     }
     case Role::operator_:
       rules += criteria("publish", kCommandTopics, {""});
-      if (grant.cancel_any) rules += criteria("publish", {kCommandTopics[1]}, {kCancelAnyPartition});
+      rules += criteria("publish", ros2_topics("*", kRos2Commands), {""});
+      if (grant.cancel_any) rules += criteria("publish", {kCommandTopics[1], ros2_topic("*", "cancel")}, {kCancelAnyPartition});
       read_all();
       break;
     case Role::observer: read_all(); break;

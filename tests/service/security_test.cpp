@@ -1,10 +1,11 @@
 // DDS Security over real DDS on loopback: identities issued by the code `saycan security` runs,
 // a secured `saycan serve`, and clients in this process with identities of their own (each on a
-// domain of its own, 100 to 106).
+// domain of its own, 100 to 106, 152 and 153).
 #include "service/security_authority.hpp"
 #include "service/security_documents.hpp"
 #include "service/security_files.hpp"
 #include "service/security_identity.hpp"
+#include "service/ros2_names.hpp"
 #include "service/wire.hpp"
 #include "service_fixture.hpp"
 #include "support/program_run.hpp"
@@ -12,6 +13,8 @@
 
 #include <dds/security/dds_security_api_defs.h>
 #include <nlohmann/json.hpp>
+
+#include <thread>
 
 namespace saycan::service::test {
 namespace {
@@ -51,9 +54,17 @@ class Secured : public ::testing::Test {
   }
 
   std::filesystem::path dir_;
-  const std::string robot_ = robot_id("secured");
-  const std::string other_robot_ = robot_id("other");
+  // ROS 2 name tokens, so that the service serves its ROS 2 topics too, under its permissions.
+  const std::string robot_ = "secured_" + std::to_string(::getpid());
+  const std::string other_robot_ = "other_" + std::to_string(::getpid());
 };
+
+// A topic of the robot's ROS 2 topics (service/ros2_mirror.hpp), as a ROS 2 node has it.
+template <class Sample>
+dds::Topic<Sample> ros2_topic_of(const dds::Participant& participant, const dds_topic_descriptor_t& descriptor, const std::string& robot,
+                                 const std::string& name) {
+  return dds::Topic<Sample>(participant, descriptor, ros2_topic(robot, name), command_qos());
+}
 
 bool refused_by_security(const std::function<void()>& create) {
   try {
@@ -207,6 +218,46 @@ TEST_F(Secured, AnIdentityInCycloneddsUriIsHeldToItsRoleAsOneGivenBySecurity) {
     c_client = run({SAYCAN_C_CLIENT, "-d", "105", "-r", robot_, "go to the table"});
   }
   EXPECT_NE(c_client.out.find("SUCCEEDED"), std::string::npos) << c_client.out << c_client.err;
+}
+
+TEST_F(Secured, AnOperatorIsServedOnTheRos2TopicsButHasNoWriterToForgeAStatusThere) {
+  SAYCAN_REQUIRE_MODEL();
+  auto service = secured_service(152);
+  const dds::Participant bob(152, participant_qos(id("bob")));
+  const auto status = ros2_topic_of<saycan_msgs_msg_dds__Status_>(bob, saycan_msgs_msg_dds__Status__desc, robot_, "status");
+  const auto instruction = ros2_topic_of<saycan_msgs_msg_dds__Instruction_>(bob, saycan_msgs_msg_dds__Instruction__desc, robot_, "instruction");
+  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msgs_msg_dds__Status_>(bob, status, state_qos(1)); }));
+
+  const dds::Reader<saycan_msgs_msg_dds__Status_> statuses(bob, status, command_qos());
+  const dds::Writer<saycan_msgs_msg_dds__Instruction_> writer(bob, instruction, command_qos());
+  saycan_msgs_msg_dds__Instruction_ sample{};
+  const std::string request = new_request_id();
+  sample.request_id = const_cast<char*>(request.c_str());
+  sample.text = const_cast<char*>("go to the table");
+  sample.mode = const_cast<char*>("");
+  sample.step_limit = 2;
+  std::string final_state;
+  const auto deadline = Clock::now() + 60s;
+  while (final_state.empty() && Clock::now() < deadline) {
+    if (writer.matched_readers() > 0) writer.write(sample);  // a resend runs once
+    std::this_thread::sleep_for(500ms);
+    statuses.take([&](const saycan_msgs_msg_dds__Status_& s) {
+      if (s.request_id != request) return;
+      if (const auto state = parse_state(s.state); state && is_final(*state)) final_state = s.state;
+    });
+  }
+  EXPECT_FALSE(final_state.empty()) << "no final status of " << request << " on " << ros2_topic(robot_, "status");
+}
+
+// Alone in its process, as above. Another robot's topic is not even one it may create.
+TEST_F(Secured, AServiceMayWriteOnlyItsOwnRobotsRos2Topics) {
+  const dds::Participant other(153, participant_qos(id("other-svc")));
+  EXPECT_TRUE(refused_by_security([&] {
+    const auto this_robot = ros2_topic_of<saycan_msgs_msg_dds__Status_>(other, saycan_msgs_msg_dds__Status__desc, robot_, "status");
+    dds::Writer<saycan_msgs_msg_dds__Status_>(other, this_robot, state_qos(1));
+  }));
+  const auto own_robot = ros2_topic_of<saycan_msgs_msg_dds__Status_>(other, saycan_msgs_msg_dds__Status__desc, other_robot_, "status");
+  EXPECT_NO_THROW(dds::Writer<saycan_msgs_msg_dds__Status_>(other, own_robot, state_qos(1)));
 }
 
 TEST_F(Secured, AnExpiredOrWronglySignedCertificateIsRefusedNamingTheCause) {
