@@ -9,7 +9,8 @@
 //   rt/saycan/world         World_         reliable, transient-local, keep last 1 per robot
 //   rt/saycan/owner         Owner_         reliable, transient-local, keep last 1 per robot
 //
-// The names follow ROS 2's: a ROS 2 node sees these topics as /saycan/instruction, ...
+// The names follow ROS 2's, but the types are keyed and so match no ROS 2 type: a ROS 2 node
+// uses the robot's own topics, rt/<robot id>/saycan/... (service/ros2_mirror.hpp).
 #pragma once
 
 #include "idl/saycan.h"

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -103,8 +104,8 @@ struct Status {
 // What the node heard, per request id.
 struct Heard {
   std::map<std::string, std::vector<Status>> statuses;
-  std::map<std::string, int> tables;  // score tables with at least one row
-  int worlds = 0;
+  std::map<std::string, int> tables;  // whole score tables: rows, one of rank 1, the chosen skill named
+  int worlds = 0;                      // with objects in places
 
   template <class Sample, class Each>
   static void take(dds_entity_t reader, Each&& each) {
@@ -125,9 +126,13 @@ struct Heard {
       statuses[s.request_id].push_back({s.state, s.message, s.step});
     });
     take<saycan_msgs_msg_dds__ScoreTable_>(node.score_table, [&](const saycan_msgs_msg_dds__ScoreTable_& t) {
-      if (t.rows._length > 0) ++tables[t.request_id];
+      int first = 0;
+      for (std::uint32_t i = 0; i < t.rows._length; ++i) first += t.rows._buffer[i].rank == 1 ? 1 : 0;
+      if (t.rows._length > 0 && first == 1 && *t.chosen != '\0') ++tables[t.request_id];
     });
-    take<saycan_msgs_msg_dds__World_>(node.world, [&](const saycan_msgs_msg_dds__World_&) { ++worlds; });
+    take<saycan_msgs_msg_dds__World_>(node.world, [&](const saycan_msgs_msg_dds__World_& w) {
+      if (w.objects._length > 0 && *w.objects._buffer[0].place != '\0') ++worlds;
+    });
   }
 
   const Status* last(const std::string& id) const {
