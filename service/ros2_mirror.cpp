@@ -5,12 +5,15 @@
 
 namespace saycan::service {
 
-Ros2Mirror::Ros2Mirror(const dds::Participant& participant, const dds::Subscriber& cancel_subscriber, const std::string& robot_id)
+Ros2Mirror::Ros2Mirror(const dds::Participant& participant, const dds::Subscriber& cancel_subscriber,
+                       const std::string& robot_id)
     : robot_id_(robot_id),
-      instruction_(participant, saycan_msgs_msg_dds__Instruction__desc, ros2_topic(robot_id, "instruction"), command_qos()),
+      instruction_(participant, saycan_msgs_msg_dds__Instruction__desc, ros2_topic(robot_id, "instruction"),
+                   command_qos()),
       cancel_(participant, saycan_msgs_msg_dds__Cancel__desc, ros2_topic(robot_id, "cancel"), command_qos()),
       status_(participant, saycan_msgs_msg_dds__Status__desc, ros2_topic(robot_id, "status"), state_qos(kRos2Depth)),
-      score_table_(participant, saycan_msgs_msg_dds__ScoreTable__desc, ros2_topic(robot_id, "score_table"), state_qos(kRos2Depth)),
+      score_table_(participant, saycan_msgs_msg_dds__ScoreTable__desc, ros2_topic(robot_id, "score_table"),
+                   state_qos(kRos2Depth)),
       skills_(participant, saycan_msgs_msg_dds__Skills__desc, ros2_topic(robot_id, "skills"), state_qos(1)),
       world_(participant, saycan_msgs_msg_dds__World__desc, ros2_topic(robot_id, "world"), state_qos(1)),
       owner_(participant, saycan_msgs_msg_dds__Owner__desc, ros2_topic(robot_id, "owner"), state_qos(1)),

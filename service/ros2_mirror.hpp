@@ -37,7 +37,8 @@ class Ros2Mirror {
  public:
   // `cancel_subscriber`: where the keyed cancels are read, whose partitions the cancels here are
   // read in too. robot_id must be a ROS 2 name token (service/ros2_names.hpp).
-  Ros2Mirror(const dds::Participant& participant, const dds::Subscriber& cancel_subscriber, const std::string& robot_id);
+  Ros2Mirror(const dds::Participant& participant, const dds::Subscriber& cancel_subscriber,
+             const std::string& robot_id);
 
   // Wakes `waitset` when an instruction or a cancel arrives.
   void attach(dds::WaitSet& waitset, dds_attach_t instruction_token, dds_attach_t cancel_token) const;

@@ -17,6 +17,8 @@ inline bool is_ros2_name_token(const std::string& name) {
 }
 
 // "rt/<robot_id>/saycan/<name>"; robot_id may be a DDS Security topic expression's "*".
-inline std::string ros2_topic(const std::string& robot_id, const std::string& name) { return "rt/" + robot_id + "/saycan/" + name; }
+inline std::string ros2_topic(const std::string& robot_id, const std::string& name) {
+  return "rt/" + robot_id + "/saycan/" + name;
+}
 
 }  // namespace saycan::service

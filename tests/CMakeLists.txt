@@ -179,7 +179,7 @@ endif()
 add_test(NAME ros2_msgs_idl COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros2/check_msgs_idl.py
   ${SAYCAN_SOURCE_ROOT}/ros2/saycan_msgs ${SAYCAN_SOURCE_ROOT}/idl/ros2/saycan_msgs.idl)
 add_executable(ros2_wire_test ros2/ros2_wire_test.cpp)
-target_link_libraries(ros2_wire_test PRIVATE saycan_idl)
+target_link_libraries(ros2_wire_test PRIVATE saycan_idl saycan_base)
 add_dependencies(ros2_wire_test saycan)
 add_test(NAME ros2_wire COMMAND ros2_wire_test $<TARGET_FILE:saycan> ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf 151)
 set_tests_properties(ros2_wire PROPERTIES TIMEOUT 180

@@ -8,11 +8,11 @@
 //   ros2_wire_test SAYCAN MODEL DOMAIN
 //
 // Exit status 0 when every check held; otherwise what failed is on stderr.
+#include "base/child_process.hpp"
 #include "idl/saycan_msgs.h"
 
 #include <dds/dds.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,8 +25,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace {
 
@@ -70,13 +68,21 @@ struct Node {
     dds_delete_qos(participant_qos);
     dds_qos_t* qos = ros2_default_qos();
     const auto topic = [&](const dds_topic_descriptor_t* desc, const char* name) {
-      return checked(dds_create_topic(participant, desc, ("rt/" + robot + "/saycan/" + name).c_str(), nullptr, nullptr), name);
+      return checked(dds_create_topic(participant, desc, ("rt/" + robot + "/saycan/" + name).c_str(), nullptr, nullptr),
+                     name);
     };
-    instruction = checked(dds_create_writer(participant, topic(&saycan_msgs_msg_dds__Instruction__desc, "instruction"), qos, nullptr), "instruction writer");
-    cancel = checked(dds_create_writer(participant, topic(&saycan_msgs_msg_dds__Cancel__desc, "cancel"), qos, nullptr), "cancel writer");
-    status = checked(dds_create_reader(participant, topic(&saycan_msgs_msg_dds__Status__desc, "status"), qos, nullptr), "status reader");
-    score_table = checked(dds_create_reader(participant, topic(&saycan_msgs_msg_dds__ScoreTable__desc, "score_table"), qos, nullptr), "score_table reader");
-    world = checked(dds_create_reader(participant, topic(&saycan_msgs_msg_dds__World__desc, "world"), qos, nullptr), "world reader");
+    instruction = checked(
+        dds_create_writer(participant, topic(&saycan_msgs_msg_dds__Instruction__desc, "instruction"), qos, nullptr),
+        "instruction writer");
+    cancel = checked(dds_create_writer(participant, topic(&saycan_msgs_msg_dds__Cancel__desc, "cancel"), qos, nullptr),
+                     "cancel writer");
+    status = checked(dds_create_reader(participant, topic(&saycan_msgs_msg_dds__Status__desc, "status"), qos, nullptr),
+                     "status reader");
+    score_table = checked(
+        dds_create_reader(participant, topic(&saycan_msgs_msg_dds__ScoreTable__desc, "score_table"), qos, nullptr),
+        "score_table reader");
+    world = checked(dds_create_reader(participant, topic(&saycan_msgs_msg_dds__World__desc, "world"), qos, nullptr),
+                    "world reader");
     dds_delete_qos(qos);
   }
   ~Node() { dds_delete(participant); }
@@ -105,7 +111,7 @@ struct Status {
 struct Heard {
   std::map<std::string, std::vector<Status>> statuses;
   std::map<std::string, int> tables;  // whole score tables: rows, one of rank 1, the chosen skill named
-  int worlds = 0;                      // with objects in places
+  int worlds = 0;                     // with objects in places
 
   template <class Sample, class Each>
   static void take(dds_entity_t reader, Each&& each) {
@@ -149,7 +155,9 @@ struct Heard {
   }
 };
 
-bool is_final(const std::string& state) { return state == "SUCCEEDED" || state == "FAILED" || state == "REJECTED" || state == "CANCELED"; }
+bool is_final(const std::string& state) {
+  return state == "SUCCEEDED" || state == "FAILED" || state == "REJECTED" || state == "CANCELED";
+}
 
 bool until(Heard& heard, const Node& node, std::chrono::seconds timeout, const std::function<bool()>& done) {
   const auto deadline = Clock::now() + timeout;
@@ -185,15 +193,10 @@ int main(int argc, char** argv) {
   }
   const std::string robot = "ros2_wire_" + std::to_string(::getpid());
   const std::string domain = argv[3];
-  std::vector<std::string> args = {argv[1], "serve", "--domain", domain, "--robot", robot, "--model", argv[2], "--step-pause", "0.5"};
-  std::vector<char*> c_args;
-  for (auto& a : args) c_args.push_back(a.data());
-  c_args.push_back(nullptr);
-  pid_t serve = 0;
-  if (posix_spawn(&serve, c_args[0], nullptr, nullptr, c_args.data(), environ) != 0) {
-    std::perror("cannot start saycan serve");
-    return 2;
-  }
+  // Of the saycan code, only what starts the service as a child is used here.
+  saycan::base::ChildProcess serve(
+      {argv[1], "serve", "--domain", domain, "--robot-id", robot, "--model", argv[2], "--step-pause", "0.5"},
+      saycan::base::ChildProcess::Stderr::inherited);
 
   {
     const Node node(static_cast<dds_domainid_t>(std::stoi(domain)), robot);
@@ -202,10 +205,11 @@ int main(int argc, char** argv) {
     expect(matched, "the service's ROS 2 topics /" + robot + "/saycan/... matched a node of ROS 2's default QoS");
     if (matched) {
       expect(send(heard, node, "ros2-a", "bring me the apple", 3), "request ros2-a was answered");
-      expect(until(heard, node, 60s, [&] {
-               const auto* s = heard.last("ros2-a");
-               return s != nullptr && is_final(s->state);
-             }),
+      expect(until(heard, node, 60s,
+                   [&] {
+                     const auto* s = heard.last("ros2-a");
+                     return s != nullptr && is_final(s->state);
+                   }),
              "request ros2-a reached a final status");
       expect(heard.has("ros2-a", "ACCEPTED"), "request ros2-a was ACCEPTED");
       expect(heard.has("ros2-a", "RUNNING"), "request ros2-a was RUNNING");
@@ -213,7 +217,8 @@ int main(int argc, char** argv) {
       expect(heard.worlds >= 1, "the world arrived");
 
       expect(send(heard, node, "ros2-bad", "", 0), "request ros2-bad was answered");
-      expect(until(heard, node, 10s, [&] { return heard.has("ros2-bad", "REJECTED"); }), "an empty instruction was REJECTED");
+      expect(until(heard, node, 10s, [&] { return heard.has("ros2-bad", "REJECTED"); }),
+             "an empty instruction was REJECTED");
       if (const auto* s = heard.last("ros2-bad")) expect(!s->message.empty(), "the rejection says why");
 
       expect(send(heard, node, "ros2-b", "bring me the apple", 20), "request ros2-b was answered");
@@ -221,19 +226,21 @@ int main(int argc, char** argv) {
       saycan_msgs_msg_dds__Cancel_ cancel{};
       cancel.request_id = const_cast<char*>("ros2-b");
       checked(dds_write(node.cancel, &cancel), "write a cancel");
-      expect(until(heard, node, 30s, [&] {
-               const auto* s = heard.last("ros2-b");
-               return s != nullptr && is_final(s->state);
-             }),
+      expect(until(heard, node, 30s,
+                   [&] {
+                     const auto* s = heard.last("ros2-b");
+                     return s != nullptr && is_final(s->state);
+                   }),
              "request ros2-b reached a final status");
-      if (const auto* s = heard.last("ros2-b")) expect(s->state == "CANCELED", "request ros2-b was CANCELED, not " + s->state);
+      if (const auto* s = heard.last("ros2-b"))
+        expect(s->state == "CANCELED", "request ros2-b was CANCELED, not " + s->state);
     }
   }
 
-  kill(serve, SIGTERM);
-  int status = 0;
-  waitpid(serve, &status, 0);
+  serve.signal(SIGTERM);
+  const int status = serve.reap(Clock::now() + 10s);
   expect(WIFEXITED(status) && WEXITSTATUS(status) == 0, "saycan serve exited cleanly");
-  if (failures == 0) std::printf("a node of ROS 2's default QoS and types was served on /%s/saycan/...\n", robot.c_str());
+  if (failures == 0)
+    std::printf("a node of ROS 2's default QoS and types was served on /%s/saycan/...\n", robot.c_str());
   return failures == 0 ? 0 : 1;
 }
