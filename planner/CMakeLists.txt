@@ -16,6 +16,9 @@ add_library(saycan_planner
   run_result.cpp
   run_json.cpp
   step_text.cpp
+  html_text.cpp
+  kitchen_drawing.cpp
+  score_bars.cpp
   run_html.cpp
   request_context.cpp
   relevance.cpp

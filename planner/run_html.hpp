@@ -3,15 +3,16 @@
 // combined scores of every skill over the steps, and each step's whole table.
 #pragma once
 
+#include "planner/kitchen_drawing.hpp"
 #include "planner/run_result.hpp"
-#include "sim/kitchen.hpp"
+#include "sim/scene.hpp"
 
 #include <string>
 
 namespace saycan::planner {
 
-// `start` is the kitchen as the run began (a copy taken before it): its furniture, drawers
-// and objects are drawn where they stood.
-std::string run_html(const RunResult& run, sim::Kitchen& start);
+// `start` is where the drawers and objects of `scene` stood as the run began: they are drawn
+// there.
+std::string run_html(const RunResult& run, const sim::Scene& scene, const KitchenLayout& start);
 
 }  // namespace saycan::planner

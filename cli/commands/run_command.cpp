@@ -51,7 +51,7 @@ int run(const Args& args) {
   sim::Kitchen kitchen(robot, scene, static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 62)));
   if (args.value("seed")) kitchen.randomize();
   kitchen.noise.enabled = args.flag("noise");
-  sim::Kitchen start = kitchen;
+  const auto start = planner::layout_of(kitchen);
   const auto initial = kitchen.symbolic();
   const bool json = args.flag("json");
   const std::size_t top = args.flag("all") ? 0 : kTableRows;
@@ -74,7 +74,7 @@ int run(const Args& args) {
 
   if (const auto html = args.value("html")) {
     std::ofstream out(*html, std::ios::binary);
-    out << planner::run_html(result, start);
+    out << planner::run_html(result, kitchen.scene(), start);
     if (!out.flush()) throw std::runtime_error("cannot write " + *html);
   }
   if (json) {

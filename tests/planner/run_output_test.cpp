@@ -113,7 +113,7 @@ TEST(StepText, ALoweredValueSaysWhy) {
   RunResult run = two_step_run();
   run.steps[1] = step;
   sim::Kitchen kitchen(test::shipped_robot(), test::shipped_scene());
-  const std::string html = run_html(run, kitchen);
+  const std::string html = run_html(run, kitchen.scene(), layout_of(kitchen));
   EXPECT_NE(html.find("pick up the apple <em>(failed here once: V halved)</em>"), std::string::npos);
   EXPECT_NE(html.find("done <em>(failed here twice: ruled out)</em>"), std::string::npos);
 }
@@ -155,7 +155,7 @@ TEST(StepText, TopRowsAlignedWithTheChosenMarked) {
 
 TEST(RunHtml, OnePageWithTheDrawingTheHeatMapAndATablePerStep) {
   sim::Kitchen kitchen(test::shipped_robot(), test::shipped_scene());
-  const std::string html = run_html(two_step_run(), kitchen);
+  const std::string html = run_html(two_step_run(), kitchen.scene(), layout_of(kitchen));
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(html.find("bring me &lt;the&gt; &quot;apple&quot;"), std::string::npos);
   EXPECT_EQ(html.find("<the>"), std::string::npos);
