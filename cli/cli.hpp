@@ -92,5 +92,6 @@ Command run_command();
 Command eval_command();
 Command eval_lm_command();
 Command plugin_check_command();
+Command dashboard_command();
 
 }  // namespace saycan::cli

@@ -24,6 +24,18 @@ add_executable(cli_tests ${CLI_TEST_SOURCES})
 target_link_libraries(cli_tests PRIVATE saycan_cli GTest::gtest_main)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cli.")
 
+# The dashboard's parts without a network: addresses, tokens, bodies, the event stream, the
+# robots' state; and in a real browser against real services (below).
+file(GLOB DASHBOARD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/*_test.cpp)
+add_executable(dashboard_tests ${DASHBOARD_TEST_SOURCES})
+target_link_libraries(dashboard_tests PRIVATE saycan_dashboard GTest::gtest_main)
+target_compile_definitions(dashboard_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
+gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "dashboard.")
+add_test(NAME dashboard_browser COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/browser_test.py $<TARGET_FILE:saycan>
+  ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf 131 ${CMAKE_CURRENT_BINARY_DIR}/dashboard)
+set_tests_properties(dashboard_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+  ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
+
 # The headline figures, each held to a floor just under what it measures today.
 add_subdirectory(floors)
 

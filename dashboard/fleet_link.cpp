@@ -1,0 +1,110 @@
+#include "dashboard/fleet_link.hpp"
+
+#include "service/request_id.hpp"
+
+namespace saycan::dashboard {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = service::ServiceClient::Clock;
+
+// How often the thread looks at the outgoing instructions between samples, and how long it
+// resends one that no service answered yet: as `saycan send`, since a sample written before
+// the reader matched is lost, and the service runs a request id once however often it comes.
+constexpr auto kWake = 50ms;
+constexpr auto kResendFor = 10s;
+
+}  // namespace
+
+FleetLink::FleetLink(dds_domainid_t domain, const sim::Scene& scene, EventStream& events)
+    : fleet_(scene), events_(events), client_(domain), thread_([this] { run(); }) {}
+
+FleetLink::~FleetLink() {
+  stop_ = true;
+  thread_.join();
+}
+
+void FleetLink::apply(const Events& events) {
+  for (const auto& e : events) events_.publish(sse_event(e.name, e.data));
+}
+
+void FleetLink::run() {
+  service::ServiceClient::Handlers handlers;
+  // Each handler holds the lock while it publishes, so that a new subscriber's snapshot and
+  // the events after it come in order.
+  handlers.status = [this](const service::Status& s) {
+    std::lock_guard lock(mutex_);
+    apply(fleet_.on_status(s));
+  };
+  handlers.score_table = [this](const service::ScoreTable& t) {
+    std::lock_guard lock(mutex_);
+    apply(fleet_.on_score_table(t));
+  };
+  handlers.skills = [this](const service::SkillList& l) {
+    std::lock_guard lock(mutex_);
+    apply(fleet_.on_skills(l));
+  };
+  handlers.world = [this](const service::World& w) {
+    std::lock_guard lock(mutex_);
+    apply(fleet_.on_world(w));
+  };
+  handlers.service_gone = [this](const std::string& robot) {
+    std::lock_guard lock(mutex_);
+    apply(fleet_.on_gone(robot));
+  };
+  while (!stop_) {
+    client_.poll(Clock::now() + kWake, handlers);
+    write_outgoing();
+  }
+}
+
+void FleetLink::write_outgoing() {
+  std::vector<service::Instruction> instructions;
+  std::vector<service::CancelRequest> cancels;
+  {
+    std::lock_guard lock(mutex_);
+    const auto now = Clock::now();
+    std::erase_if(outgoing_, [&](const auto& o) { return fleet_.heard_of(o.first) || now > o.second.give_up; });
+    for (const auto& [id, o] : outgoing_) instructions.push_back(o.instruction);
+    cancels.swap(cancels_);
+  }
+  // Every wake while unanswered: a service ignores a request id it has already seen.
+  for (const auto& i : instructions) client_.send(i);
+  for (const auto& c : cancels) client_.cancel(c);
+}
+
+nlohmann::json FleetLink::robots() const {
+  std::lock_guard lock(mutex_);
+  return fleet_.robots_json();
+}
+
+std::shared_ptr<EventStream::Subscription> FleetLink::subscribe() {
+  std::lock_guard lock(mutex_);
+  std::string first;
+  for (const auto& e : fleet_.snapshot()) first += sse_event(e.name, e.data);
+  return events_.subscribe(first);
+}
+
+std::optional<std::string> FleetLink::report(const std::string& request_id) const {
+  std::lock_guard lock(mutex_);
+  return fleet_.report(request_id);
+}
+
+std::optional<std::string> FleetLink::send(const std::string& robot_id, const InstructionBody& body) {
+  std::lock_guard lock(mutex_);
+  if (!fleet_.has_robot(robot_id)) return std::nullopt;
+  const service::Instruction instruction{service::new_request_id(), robot_id, body.text, body.mode, body.step_limit};
+  outgoing_[instruction.request_id] = {instruction, Clock::now() + kResendFor};
+  apply(fleet_.on_sent(instruction));
+  return instruction.request_id;
+}
+
+bool FleetLink::cancel(const std::string& request_id) {
+  std::lock_guard lock(mutex_);
+  const auto robot = fleet_.robot_of(request_id);
+  if (!robot) return false;
+  cancels_.push_back({request_id, *robot});
+  return true;
+}
+
+}  // namespace saycan::dashboard
