@@ -100,7 +100,8 @@ Events Fleet::on_score_table(const service::ScoreTable& table) {
   if (!has_robot(table.robot_id) && robots_.size() >= kMaxRobots) return {};
   auto& q = request(table.request_id, table.robot_id);
   auto& r = robot(table.robot_id);
-  if (q.finished || table.step.index < 1 || table.step.index > planner::kMaxStepLimit) return {};
+  // A request's last table may come after its final status: the client takes statuses first.
+  if (table.step.index < 1 || table.step.index > planner::kMaxStepLimit) return {};
   q.run.mode = table.mode;
   auto& steps = q.run.steps;
   if (!steps.empty() && table.step.index <= steps.back().index) return {};  // heard already
@@ -111,6 +112,11 @@ Events Fleet::on_score_table(const service::ScoreTable& table) {
   }
   steps.push_back(table.step);
   if (r.world) steps.back().base = r.world->base;  // until the world after the step comes
+  if (q.finished) {
+    ++finished_steps_;
+    forget_old();
+    if (requests_.count(table.request_id) == 0) return {};
+  }
   r.latest_table = q.id;
   Events out;
   if (auto t = table_event(r)) out.push_back(std::move(*t));
@@ -123,8 +129,10 @@ Events Fleet::on_world(const service::World& world) {
   auto& r = robot(world.robot_id);
   r.world = world;
   // The service publishes its world right after each step's table: where that step left the base.
-  if (const auto it = requests_.find(r.latest_table); it != requests_.end() && !it->second.finished && !it->second.run.steps.empty()) {
+  // It may come after the request's final status (the client takes statuses first).
+  if (const auto it = requests_.find(r.latest_table); it != requests_.end() && !it->second.run.steps.empty()) {
     it->second.run.steps.back().base = world.base;
+    if (it->second.finished) it->second.run.final_state = world.state;
   }
   Events out;
   if (auto w = world_event(r)) out.push_back(std::move(*w));

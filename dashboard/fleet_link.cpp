@@ -29,29 +29,20 @@ void FleetLink::apply(const Events& events) {
 }
 
 void FleetLink::run() {
-  service::ServiceClient::Handlers handlers;
   // Each handler holds the lock while it publishes, so that a new subscriber's snapshot and
   // the events after it come in order.
-  handlers.status = [this](const service::Status& s) {
-    std::lock_guard lock(mutex_);
-    apply(fleet_.on_status(s));
+  const auto locked = [this](auto on) {
+    return [this, on](const auto& message) {
+      std::lock_guard lock(mutex_);
+      apply((fleet_.*on)(message));
+    };
   };
-  handlers.score_table = [this](const service::ScoreTable& t) {
-    std::lock_guard lock(mutex_);
-    apply(fleet_.on_score_table(t));
-  };
-  handlers.skills = [this](const service::SkillList& l) {
-    std::lock_guard lock(mutex_);
-    apply(fleet_.on_skills(l));
-  };
-  handlers.world = [this](const service::World& w) {
-    std::lock_guard lock(mutex_);
-    apply(fleet_.on_world(w));
-  };
-  handlers.service_gone = [this](const std::string& robot) {
-    std::lock_guard lock(mutex_);
-    apply(fleet_.on_gone(robot));
-  };
+  service::ServiceClient::Handlers handlers;
+  handlers.status = locked(&Fleet::on_status);
+  handlers.score_table = locked(&Fleet::on_score_table);
+  handlers.skills = locked(&Fleet::on_skills);
+  handlers.world = locked(&Fleet::on_world);
+  handlers.service_gone = locked(&Fleet::on_gone);
   while (!stop_) {
     client_.poll(Clock::now() + kWake, handlers);
     write_outgoing();

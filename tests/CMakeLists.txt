@@ -31,9 +31,19 @@ add_executable(dashboard_tests ${DASHBOARD_TEST_SOURCES})
 target_link_libraries(dashboard_tests PRIVATE saycan_dashboard GTest::gtest_main)
 target_compile_definitions(dashboard_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
 gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "dashboard.")
+# What the dashboard's figures are measured over: robots' traffic on the wire (dashboard_figures.py).
+add_executable(dashboard_traffic dashboard/traffic_publisher.cpp)
+target_link_libraries(dashboard_traffic PRIVATE saycan_service)
 add_test(NAME dashboard_browser COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/browser_test.py $<TARGET_FILE:saycan>
   ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf 131 ${CMAKE_CURRENT_BINARY_DIR}/dashboard)
 set_tests_properties(dashboard_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+  ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
+# The dashboard's targets over 30 s of four robots' traffic (README, "Watch it in a browser"):
+# a table on the page within 250 ms of its publication (p95), at most 60 MB resident, a page of
+# at most 300 KB. Timed, so it has both of CTest's slots.
+add_test(NAME dashboard_targets COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/dashboard_figures.py
+  $<TARGET_FILE:saycan> $<TARGET_FILE:dashboard_traffic> ${SAYCAN_SOURCE_ROOT}/models/scenes/kitchen.json 132 --seconds 30 --check)
+set_tests_properties(dashboard_targets PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 PROCESSORS 2
   ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
 
 # The headline figures, each held to a floor just under what it measures today.

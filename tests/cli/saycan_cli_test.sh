@@ -187,6 +187,12 @@ expect 1 "no identity certificate $work/ca/nobody.pem" -- status --security "$wo
 expect 2 "option --step-limit expects a whole number from 0 to 100, got '101'" -- send "bring me a snack" --step-limit 101
 expect 2 "option --step-limit expects a whole number from 1 to 100, got '101'" -- run "bring me a snack" --step-limit 101
 expect 2 "give one instruction" -- run bring me a snack
+expect 0 "usage: saycan dashboard" -- dashboard --help
+expect 2 "--listen 0.0.0.0 reaches beyond this machine: give the writes' token with --token-file FILE" -- dashboard --listen 0.0.0.0:0
+expect 2 "--listen '8080' is not HOST:PORT" -- dashboard --listen 8080
+expect 2 "the port must be a number from 0 to 65535" -- dashboard --listen 127.0.0.1:70000
+printf 'short\n' >"$work/token"
+expect 1 "a token must be 16 to 256 characters, not 5" -- dashboard --listen 127.0.0.1:0 --token-file "$work/token"
 expect 1 "none.gguf: cannot open" -- run "bring me a snack" --model "$work/none.gguf"
 expect 2 "give the benchmark file" -- eval
 expect 1 "none.jsonl: cannot be opened" -- eval "$work/none.jsonl"

@@ -100,11 +100,12 @@ class Browser:
 
 
 class Page:
-    def __init__(self, browser, width, height, mobile=False):
+    def __init__(self, browser, width, height, mobile=False, network=True):
         self.browser = browser
         target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
         self.session = browser.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
-        for domain in ("Runtime", "Log", "Page", "Network"):
+        # Network's events come with every chunk of the event stream: only when asked for.
+        for domain in ("Runtime", "Log", "Page") + (("Network",) if network else ()):
             self.call(domain + ".enable")
         self.resize(width, height, mobile)
 

@@ -96,6 +96,16 @@ TEST(Fleet, KeepsABoundedHistoryAndRobotCount) {
   EXPECT_EQ(fleet.robots_json()["robots"].size(), kMaxRobots);
 }
 
+TEST(Fleet, ALastTableAfterTheFinalStatusIsStillShown) {
+  Fleet fleet(kitchen());
+  fleet.on_status({"r1", "a", RequestState::running, 0, "", "x"});
+  fleet.on_status({"r1", "a", RequestState::succeeded, 1, "done after 1 steps", "x"});
+  const auto events = fleet.on_score_table(table("r1", "a", 1, "done"));
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events[0].name, "table");
+  EXPECT_NE(fleet.report("r1")->find("Step 1: done"), std::string::npos);
+}
+
 TEST(Fleet, ALateCopyOfATableIsNotAStepAgain) {
   Fleet fleet(kitchen());
   fleet.on_status({"r1", "a", RequestState::running, 0, "", "x"});
