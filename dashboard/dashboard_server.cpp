@@ -127,12 +127,13 @@ void DashboardServer::route() {
         },
         [subscription](bool) { subscription->close(); });
   });
-  s.Get(R"(/requests/([^/]+)/report)", [this](const httplib::Request& req, httplib::Response& res) {
+  // Ids and robot names may hold any printable character, a '/' too once the path is decoded.
+  s.Get(R"(/requests/(.+)/report)", [this](const httplib::Request& req, httplib::Response& res) {
     const auto page = fleet_.report(req.matches[1]);
     if (!page) return fail(res, 404, "no request " + std::string(req.matches[1]).substr(0, 64) + " is known here");
     res.set_content(*page, "text/html; charset=utf-8");
   });
-  s.Post(R"(/api/robots/([^/]+)/instructions)", [this](const httplib::Request& req, httplib::Response& res) {
+  s.Post(R"(/api/robots/(.+)/instructions)", [this](const httplib::Request& req, httplib::Response& res) {
     if (!authorizes(req.get_header_value("Authorization"), token_)) return fail(res, 401, "writes need Authorization: Bearer TOKEN");
     InstructionBody body;
     try {
@@ -145,7 +146,7 @@ void DashboardServer::route() {
     if (!id) return fail(res, 404, "no service of robot '" + robot.substr(0, 64) + "' is on the domain");
     reply(res, 202, {{"request_id", *id}, {"robot_id", robot}});
   });
-  s.Post(R"(/api/requests/([^/]+)/cancel)", [this](const httplib::Request& req, httplib::Response& res) {
+  s.Post(R"(/api/requests/(.+)/cancel)", [this](const httplib::Request& req, httplib::Response& res) {
     if (!authorizes(req.get_header_value("Authorization"), token_)) return fail(res, 401, "writes need Authorization: Bearer TOKEN");
     const std::string id = req.matches[1];
     if (!fleet_.cancel(id)) return fail(res, 404, "no request " + id.substr(0, 64) + " is known here");

@@ -7,6 +7,8 @@
 #include "service/message_json.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 
 namespace saycan::dashboard {
 namespace {
@@ -22,6 +24,21 @@ planner::RunEnd end_of(service::RequestState state, const std::string& message) 
     case service::RequestState::rejected: return planner::RunEnd::refused;
     default: return message.rfind("cannot do this here", 0) == 0 ? planner::RunEnd::infeasible : planner::RunEnd::step_limit;
   }
+}
+
+// A request id as one segment of a path: any printable ASCII may be in one (a '/', a '?').
+std::string path_segment(const std::string& text) {
+  std::string out;
+  for (const unsigned char c : text) {
+    if (std::isalnum(c) || c == '-' || c == '_' || c == '.') {
+      out += static_cast<char>(c);
+    } else {
+      char buffer[4];
+      std::snprintf(buffer, sizeof buffer, "%%%02X", c);
+      out += buffer;
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -166,7 +183,7 @@ nlohmann::json Fleet::request_json(const Request& q) const {
   for (const auto& s : q.run.steps) steps.push_back({{"index", s.index}, {"skill", s.chosen}, {"ok", s.ok}, {"reason", s.reason}});
   nlohmann::json j = {{"request_id", q.id},   {"robot_id", q.robot_id}, {"instruction", q.run.instruction}, {"state", q.state},
                       {"message", q.message}, {"finished", q.finished}, {"steps", std::move(steps)}};
-  if (q.finished) j["report"] = "/requests/" + q.id + "/report";
+  if (q.finished) j["report"] = "/requests/" + path_segment(q.id) + "/report";
   return j;
 }
 

@@ -20,7 +20,7 @@ table.scores { border-collapse: collapse; font-size: 12px; }
 table.scores td, table.scores th { padding: 1px 6px; text-align: left; }
 table.scores td:first-child, table.scores td.skill { white-space: nowrap; }
 table.scores td.num { text-align: right; font-variant-numeric: tabular-nums; }
-table.scores td.bar { width: 90px; } table.scores td.bar div { height: 9px; background: #0072B2; }
+table.scores td.bar { width: 90px; min-width: 60px; } table.scores td.bar div { height: 9px; background: #0072B2; }
 table.scores tr.chosen { background: #F0E442; font-weight: bold; }
 )";
 

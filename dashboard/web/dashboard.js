@@ -9,13 +9,17 @@ function token() {
   return document.getElementById('token').value.trim();
 }
 
-// A token given in the address (#token=...) fills the field and leaves the address bar.
-function takeTokenFromAddress() {
+// A token given in the address (#token=...) fills the field and leaves the address bar; the
+// tab keeps it over a reload (sessionStorage), never beyond.
+function takeToken() {
+  const field = document.getElementById('token');
   const match = /(?:^#|&)token=([^&]+)/.exec(location.hash);
   if (match) {
-    document.getElementById('token').value = decodeURIComponent(match[1]);
+    sessionStorage.setItem('token', decodeURIComponent(match[1]));
     history.replaceState(null, '', location.pathname);
   }
+  field.value = sessionStorage.getItem('token') || '';
+  field.addEventListener('change', () => sessionStorage.setItem('token', field.value.trim()));
 }
 
 async function post(path, body) {
@@ -150,6 +154,6 @@ function connect() {
   handle('gone', onGone);
 }
 
-takeTokenFromAddress();
+takeToken();
 document.getElementById('token-form').addEventListener('submit', (event) => event.preventDefault());
 connect();

@@ -86,6 +86,7 @@ def test(dashboard, page, a, b):
     request = page.eval(f"{card(a, '.answer')}.textContent.split(' ').pop()")
     page.wait_for(f"{card(a, '.table')}.dataset.request === '{request}' && {card(a, '.table table.scores')}", 30,
                   "the request's first score table on the page")
+    check(True, "the request sent from the page has its score table on the page")
     page.wait_for(f"{item(a, request)}?.dataset.state === 'SUCCEEDED'", 60,
                   "the request's success on the page")
     tables = published_tables(a, request)
@@ -118,10 +119,14 @@ def test(dashboard, page, a, b):
     button = card(b, '.requests li[data-request="' + long_request + '"] button.cancel')
     page.wait_for(f"{item(b, long_request)}?.dataset.state === 'RUNNING' && {button}", 30,
                   "robot b's request running, with its cancel button")
+    check(True, "robot b's running request has a cancel button")
+    page.wait_for(f"{card(b, '.table')}.dataset.request === '{long_request}'", 30, "robot b's first score table")
+    check(page.eval(f"{item(b, long_request)}.dataset.state") == "RUNNING", "robot b's score table is shown while its request runs")
     page.eval(f"{button}.focus()")
     page.key("Enter", "Enter", "\r", 13)
     page.wait_for(f"{item(b, long_request)}?.dataset.state === 'CANCELED'", 30,
                   "the canceled request shown as CANCELED")
+    check(True, "the cancel from the page canceled the request")
 
     # The keyboard reaches the token, each robot's instruction and its send button, in order.
     page.eval("document.activeElement.blur(); window.scrollTo(0, 0)")

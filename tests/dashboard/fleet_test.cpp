@@ -96,6 +96,12 @@ TEST(Fleet, KeepsABoundedHistoryAndRobotCount) {
   EXPECT_EQ(fleet.robots_json()["robots"].size(), kMaxRobots);
 }
 
+TEST(Fleet, AReportLinkHoldsTheRequestIdAsOnePathSegment) {
+  Fleet fleet(kitchen());
+  fleet.on_status({"a/b?c", "a", RequestState::succeeded, 0, "", "x"});
+  EXPECT_EQ(fleet.robots_json()["robots"][0]["requests"][0]["report"], "/requests/a%2Fb%3Fc/report");
+}
+
 TEST(Fleet, ALastTableAfterTheFinalStatusIsStillShown) {
   Fleet fleet(kitchen());
   fleet.on_status({"r1", "a", RequestState::running, 0, "", "x"});
