@@ -10,9 +10,9 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
   COMMENT "Embedding the dashboard's page")
 
 # Debian builds cpp-httplib as a library (libcpp-httplib-dev), with the definitions its header
-# must be read with: pkg-config gives both.
+# must be read with: pkg-config gives both (GLOBAL: the tests use its client too).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 find_package(Threads REQUIRED)
 
 add_library(saycan_dashboard

@@ -28,9 +28,10 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cli.")
 # robots' state; and in a real browser against real services (below).
 file(GLOB DASHBOARD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/*_test.cpp)
 add_executable(dashboard_tests ${DASHBOARD_TEST_SOURCES})
-target_link_libraries(dashboard_tests PRIVATE saycan_dashboard GTest::gtest_main)
+target_link_libraries(dashboard_tests PRIVATE saycan_dashboard GTest::gtest_main PkgConfig::HTTPLIB)
 target_compile_definitions(dashboard_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
-gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "dashboard.")
+gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "dashboard."
+  PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
 # What the dashboard's figures are measured over: robots' traffic on the wire (dashboard_figures.py).
 add_executable(dashboard_traffic dashboard/traffic_publisher.cpp)
 target_link_libraries(dashboard_traffic PRIVATE saycan_service)

@@ -127,12 +127,16 @@ class Page:
 
     def wait_for(self, expression, timeout, what):
         deadline = time.monotonic() + timeout
+        last_error = None
         while time.monotonic() < deadline:
-            # As a boolean: an element found comes back by value as {}, which Python holds false.
-            if self.eval(f"!!({expression})"):
-                return
+            try:
+                # As a boolean: an element found comes back by value as {}, which Python holds false.
+                if self.eval(f"!!({expression})"):
+                    return
+            except RuntimeError as e:  # the page is still loading
+                last_error = e
             time.sleep(0.05)
-        raise AssertionError(f"timed out after {timeout} s waiting for {what}")
+        raise AssertionError(f"timed out after {timeout} s waiting for {what}" + (f" ({last_error})" if last_error else ""))
 
     def key(self, key, code, text=None, key_code=0):
         """Presses and releases a key, as a person at the keyboard does."""
