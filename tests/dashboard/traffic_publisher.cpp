@@ -1,6 +1,7 @@
 // Traffic for the dashboard's figures: ROBOTS robots' services as seen on the wire (their
 // skills, then request after request of five steps: RUNNING, a 53-row score table, the world
-// and a status per step, SUCCEEDED), one step every STEP_MS per robot, for SECONDS. Prints
+// and a status per step, SUCCEEDED, the last 100 final statuses kept on the topic as a service
+// keeps them), one step every STEP_MS per robot, for SECONDS. Prints
 // "table REQUEST STEP EPOCH_MS" as each table is written, for timing its way to the page.
 //
 // usage: dashboard_traffic DOMAIN ROBOTS SECONDS STEP_MS SCENE
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,6 +26,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 constexpr int kSkills = 53, kSteps = 5;
+constexpr std::size_t kRetainedStatuses = 100;
 
 planner::StepRecord step_record(int index) {
   planner::StepRecord step;
@@ -76,6 +79,7 @@ int main(int argc, char** argv) {
   std::this_thread::sleep_for(std::chrono::seconds(2));  // the dashboard matches the writers
 
   std::vector<std::string> requests(ids.size());
+  std::deque<service::Status> retained;
   int step = 0;
   while (Clock::now() < until) {
     step = step % kSteps + 1;
@@ -89,8 +93,17 @@ int main(int argc, char** argv) {
       service::write(tables, service::ScoreTable{requests[r], ids[r], planner::Mode::saycan, step_record(step)});
       service::write(world, service::World{ids[r], state, locations[static_cast<std::size_t>(step) % locations.size()].nav});
       const bool last = step == kSteps;
-      service::write(status, service::Status{requests[r], ids[r], last ? service::RequestState::succeeded : service::RequestState::running, step,
-                                             last ? "done after 5 steps" : "ok", "bring me a snack"});
+      const service::Status s{requests[r], ids[r], last ? service::RequestState::succeeded : service::RequestState::running, step,
+                              last ? "done after 5 steps" : "ok", "bring me a snack"};
+      service::write(status, s);
+      if (last) {
+        // As a service does: the last 100 final statuses stay on the topic, older ones go.
+        retained.push_back(s);
+        if (retained.size() > kRetainedStatuses) {
+          service::unregister(status, retained.front());
+          retained.pop_front();
+        }
+      }
     }
     std::this_thread::sleep_for(step_pause);
   }
