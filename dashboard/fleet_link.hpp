@@ -1,7 +1,8 @@
 // The dashboard's one connection to the DDS domain: a thread that hands everything the
 // services publish to the Fleet and its events to the EventStream, and that writes the
 // instructions and cancels the HTTP side asks for. Its participant is a ServiceClient's, made
-// as every client makes it.
+// as every client makes it: with a DDS Security identity it joins, sends and cancels as that
+// identity.
 #pragma once
 
 #include "dashboard/event_stream.hpp"
@@ -22,7 +23,7 @@ namespace saycan::dashboard {
 
 class FleetLink {
  public:
-  FleetLink(dds_domainid_t domain, const sim::Scene& scene, EventStream& events);
+  FleetLink(dds_domainid_t domain, const std::optional<service::SecurityIdentity>& security, const sim::Scene& scene, EventStream& events);
   ~FleetLink();
   FleetLink(const FleetLink&) = delete;
   FleetLink& operator=(const FleetLink&) = delete;

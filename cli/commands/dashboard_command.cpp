@@ -21,7 +21,7 @@ namespace saycan::cli {
 namespace {
 
 int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, {"domain", "listen", "token-file", "scene"});
+  const Args args(words, {"json"}, {"domain", "security", "listen", "token-file", "scene"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
   dashboard::ListenAddress address;
   try {
@@ -35,6 +35,7 @@ int run(const std::vector<std::string>& words) {
   }
   const std::string token = token_file ? dashboard::read_access_token(*token_file) : dashboard::new_access_token();
   const auto scene = load_scene(args);
+  const auto security = security_of(args);
 
   // SIGINT and SIGTERM go to this thread alone (sigwait below): blocked before DDS's threads
   // and the server's exist.
@@ -45,7 +46,7 @@ int run(const std::vector<std::string>& words) {
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
   dashboard::EventStream events(dashboard::kMaxEventClients, dashboard::kMaxQueuedEventBytes);
-  dashboard::FleetLink fleet(domain_of(args), scene, events);
+  dashboard::FleetLink fleet(domain_of(args), security, scene, events);
   dashboard::DashboardServer server(fleet, events, token);
   const int port = server.bind(address);
   const std::string host = address.host.find(':') == std::string::npos ? address.host : "[" + address.host + "]";

@@ -23,7 +23,7 @@ const sim::Scene& kitchen() {
 
 class DashboardServerTest : public ::testing::Test {
  protected:
-  DashboardServerTest() : fleet_(kDomain, kitchen(), events_), server_(fleet_, events_, kToken) {
+  DashboardServerTest() : fleet_(kDomain, std::nullopt, kitchen(), events_), server_(fleet_, events_, kToken) {
     port_ = server_.bind({"127.0.0.1", 0});
     serving_ = std::thread([this] { server_.serve(); });
   }
