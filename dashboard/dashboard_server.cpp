@@ -142,7 +142,12 @@ void DashboardServer::route() {
       return fail(res, 400, e.what());
     }
     const std::string robot = req.matches[1];
-    const auto id = fleet_.send(robot, body);
+    std::optional<std::string> id;
+    try {
+      id = fleet_.send(robot, body);
+    } catch (const std::runtime_error& e) {
+      return fail(res, 403, e.what());
+    }
     if (!id) return fail(res, 404, "no service of robot '" + robot.substr(0, 64) + "' is on the domain");
     reply(res, 202, {{"request_id", *id}, {"robot_id", robot}});
   });

@@ -88,6 +88,13 @@ Events Fleet::on_sent(const service::Instruction& instruction) {
   return {robot_event(robot(instruction.robot_id))};
 }
 
+Events Fleet::on_cancel_refused(const std::string& request_id, const std::string& reason) {
+  const auto it = requests_.find(request_id);
+  if (it == requests_.end()) return {};
+  it->second.message = "not canceled: " + reason;
+  return {robot_event(robot(it->second.robot_id))};
+}
+
 Events Fleet::on_status(const service::Status& status) {
   if (!has_robot(status.robot_id) && robots_.size() >= kMaxRobots) return {};
   auto& q = request(status.request_id, status.robot_id);

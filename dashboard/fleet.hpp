@@ -42,6 +42,8 @@ class Fleet {
   Events on_gone(const std::string& robot_id);
   // An instruction the dashboard sent, before its service answers.
   Events on_sent(const service::Instruction& instruction);
+  // A cancel that this identity may not write.
+  Events on_cancel_refused(const std::string& request_id, const std::string& reason);
 
   bool has_robot(const std::string& robot_id) const { return robots_.count(robot_id) != 0; }
   // The robot a request is for, when it is one the dashboard knows of.

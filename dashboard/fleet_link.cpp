@@ -60,9 +60,22 @@ void FleetLink::write_outgoing() {
     for (const auto& [id, o] : outgoing_) instructions.push_back(o.instruction);
     cancels.swap(cancels_);
   }
-  // Every wake while unanswered: a service ignores a request id it has already seen.
-  for (const auto& i : instructions) client_.send(i);
-  for (const auto& c : cancels) client_.cancel(c);
+  // Every wake while unanswered: a service ignores a request id it has already seen. The first
+  // write succeeded (send() made it), so these fail only as DDS fails.
+  for (const auto& i : instructions) {
+    try {
+      client_.send(i);
+    } catch (const std::exception&) {
+    }
+  }
+  for (const auto& c : cancels) {
+    try {
+      client_.cancel(c);
+    } catch (const std::exception& e) {  // this identity may not cancel: the page says so
+      std::lock_guard lock(mutex_);
+      apply(fleet_.on_cancel_refused(c.request_id, e.what()));
+    }
+  }
 }
 
 nlohmann::json FleetLink::robots() const {
@@ -86,6 +99,8 @@ std::optional<std::string> FleetLink::send(const std::string& robot_id, const In
   std::lock_guard lock(mutex_);
   if (!fleet_.has_robot(robot_id)) return std::nullopt;
   const service::Instruction instruction{service::new_request_id(), robot_id, body.text, body.mode, body.step_limit};
+  // Written here first, so that an identity that may not send is told at once.
+  client_.send(instruction);
   outgoing_[instruction.request_id] = {instruction, Clock::now() + kResendFor};
   apply(fleet_.on_sent(instruction));
   return instruction.request_id;

@@ -32,7 +32,8 @@ class FleetLink {
   // A subscription that starts with the whole state; null when there are too many.
   std::shared_ptr<EventStream::Subscription> subscribe();
   std::optional<std::string> report(const std::string& request_id) const;
-  // The new request's id; none when no service of that robot is known.
+  // The new request's id; none when no service of that robot is known. Throws
+  // std::runtime_error saying why when this identity may not send.
   std::optional<std::string> send(const std::string& robot_id, const InstructionBody& body);
   // False when the request is not one the dashboard knows of.
   bool cancel(const std::string& request_id);
@@ -48,7 +49,7 @@ class FleetLink {
 
   Fleet fleet_;
   EventStream& events_;
-  service::ServiceClient client_;  // its poll() on the thread alone; its writers from there too
+  service::ServiceClient client_;  // its poll() and cancel() on the thread alone; send() under mutex_
   mutable std::mutex mutex_;       // the fleet, the outgoing instructions and cancels
   std::map<std::string, Outgoing> outgoing_;
   std::vector<service::CancelRequest> cancels_;

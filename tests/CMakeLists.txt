@@ -39,6 +39,11 @@ add_test(NAME dashboard_browser COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
   ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf 131 ${CMAKE_CURRENT_BINARY_DIR}/dashboard)
 set_tests_properties(dashboard_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
   ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
+# On a DDS Security domain the dashboard acts with its identity: an operator's sends, an observer's may not.
+add_test(NAME dashboard_secured COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/secured_test.py $<TARGET_FILE:saycan>
+  ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf 134)
+set_tests_properties(dashboard_secured PROPERTIES TIMEOUT 300
+  ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
 # The dashboard's targets over 30 s of four robots' traffic (README, "Watch it in a browser"):
 # a table on the page within 250 ms of its publication (p95), at most 60 MB resident, a page of
 # at most 300 KB. Timed, so it has both of CTest's slots.
