@@ -20,8 +20,7 @@
 namespace saycan::cli {
 namespace {
 
-int run(const std::vector<std::string>& words) {
-  const Args args(words, {"json"}, {"domain", "security", "listen", "token-file", "scene"});
+int run(const Args& args) {
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
   dashboard::ListenAddress address;
   try {

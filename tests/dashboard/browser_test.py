@@ -20,7 +20,6 @@ from dashboard_process import Dashboard, serve  # noqa: E402
 from devtools import Browser, Page, chromium_path  # noqa: E402
 
 saycan, model, domain, out_dir = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
-robot_option = "--robot"  # the DDS commands' robot-id option
 
 
 def check(condition, what):
@@ -40,7 +39,7 @@ def item(robot, request):
 
 
 def published_tables(robot, request):
-    out = subprocess.run([saycan, "scores", "--domain", str(domain), robot_option, robot, "--request", request, "--all", "--json"],
+    out = subprocess.run([saycan, "scores", "--domain", str(domain), "--robot-id", robot, "--request", request, "--all", "--json"],
                          check=True, capture_output=True, text=True, timeout=60).stdout
     return json.loads(out)["tables"]
 

@@ -38,7 +38,7 @@ class Child:
 
 
 def serve(saycan, domain, robot, model, extra=()):
-    return Child([saycan, "serve", "--domain", str(domain), "--robot", robot, "--model", model, *extra],
+    return Child([saycan, "serve", "--domain", str(domain), "--robot-id", robot, "--model", model, *extra],
                  lambda line: " ready on DDS domain " in line)
 
 
