@@ -4,6 +4,7 @@
 #include "dashboard/instruction_body.hpp"
 #include "dashboard/web_assets.hpp"
 #include "planner/score_bars.hpp"
+#include "service/message_json.hpp"
 
 #include <httplib.h>
 
@@ -21,15 +22,12 @@ constexpr auto kKeepAlive = 15s;
 constexpr const char* kContentPolicy =
     "default-src 'self'; img-src 'self' data:; style-src 'self' 'unsafe-inline'; frame-ancestors 'none'; form-action 'self'";
 
-void fail(httplib::Response& res, int status, const std::string& message) {
-  res.status = status;
-  res.set_content(nlohmann::json{{"error", message}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
-}
-
 void reply(httplib::Response& res, int status, const nlohmann::json& body) {
   res.status = status;
-  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
+  res.set_content(service::dumped(body, -1), "application/json");
 }
+
+void fail(httplib::Response& res, int status, const std::string& message) { reply(res, status, {{"error", message}}); }
 
 // "127.0.0.1:8080", "localhost", "[::1]:8080": the Host header's name part.
 bool loopback_host(const std::string& host) {

@@ -1,12 +1,14 @@
 #include "dashboard/event_stream.hpp"
 
+#include "service/message_json.hpp"
+
 #include <algorithm>
 
 namespace saycan::dashboard {
 
 std::string sse_event(const std::string& name, const nlohmann::json& data) {
-  // dump() writes no raw newline, so the data is one SSE line; what is not UTF-8 is replaced.
-  return "event: " + name + "\ndata: " + data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n\n";
+  // On one line, so the data is one SSE line.
+  return "event: " + name + "\ndata: " + service::dumped(data, -1) + "\n\n";
 }
 
 std::optional<std::string> EventStream::Subscription::next(std::chrono::milliseconds idle) {
