@@ -22,7 +22,8 @@ AffordanceScorer::AffordanceScorer(UvfaModel model, FeatureLayout layout, const 
     const auto features = layout_.goal(goal);
     model_.embed_goal(features.data(), psi);
     if (auto it = learned.find(entries[i].skill->text()); it != learned.end()) {
-      if (it->second.size() != psi.size()) throw std::invalid_argument("the learned embedding of '" + it->first + "' has the wrong size");
+      if (it->second.size() != psi.size())
+        throw std::invalid_argument("the learned embedding of '" + it->first + "' has the wrong size");
       psi = it->second;
     }
     goal_embeddings_.row(static_cast<Eigen::Index>(i)) = psi.transpose();
@@ -40,7 +41,8 @@ const Eigen::VectorXf& AffordanceScorer::score(sim::Kitchen& kitchen) {
   // [slots × state] -> [slots × k]: one batched pass of the state stream.
   const Eigen::MatrixXf phi = model_.state_stream().forward(state_inputs_);
   for (Eigen::Index i = 0; i < values_.size(); ++i) {
-    const float logit = phi.row(slot_of_skill_[static_cast<std::size_t>(i)]).dot(goal_embeddings_.row(i)) + model_.bias();
+    const float logit =
+        phi.row(slot_of_skill_[static_cast<std::size_t>(i)]).dot(goal_embeddings_.row(i)) + model_.bias();
     values_[i] = 1.0f / (1.0f + std::exp(-logit));
   }
   return values_;

@@ -34,8 +34,8 @@ class AffordanceScorer {
   FeatureLayout layout_;
   std::vector<std::optional<std::string>> slots_;  // the objects (and none) the skills act on
   std::vector<int> slot_of_skill_;
-  Eigen::MatrixXf goal_embeddings_;   // skills × k
-  Eigen::MatrixXf state_inputs_;      // slots × state features
+  Eigen::MatrixXf goal_embeddings_;  // skills × k
+  Eigen::MatrixXf state_inputs_;     // slots × state features
   Eigen::VectorXf values_;
 };
 

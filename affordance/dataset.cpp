@@ -13,8 +13,8 @@ void Dataset::check_consistent() const {
   const auto n = labels.size();
   auto check = [n](const char* what, Eigen::Index rows) {
     if (rows != n)
-      throw std::invalid_argument(std::string("dataset: ") + what + " has " + std::to_string(rows) +
-                                  " rows, labels " + std::to_string(n));
+      throw std::invalid_argument(std::string("dataset: ") + what + " has " + std::to_string(rows) + " rows, labels " +
+                                  std::to_string(n));
   };
   check("states", states.rows());
   check("goals", goals.rows());

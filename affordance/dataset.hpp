@@ -13,9 +13,9 @@
 namespace saycan::affordance {
 
 struct Dataset {
-  Eigen::MatrixXf states;   // n × state_dim
-  Eigen::MatrixXf goals;    // n × goal_dim
-  Eigen::VectorXf labels;   // n, 1 = the skill succeeded
+  Eigen::MatrixXf states;     // n × state_dim
+  Eigen::MatrixXf goals;      // n × goal_dim
+  Eigen::VectorXf labels;     // n, 1 = the skill succeeded
   Eigen::VectorXf durations;  // n, simulated seconds
   std::vector<std::int32_t> goal_ids;
   std::vector<std::int64_t> state_ids;

@@ -14,7 +14,8 @@ constexpr double kClutterRadius = 0.10;  // m: other objects this near crowd a g
 
 void one_hot(std::vector<float>& out, const std::vector<std::string>& vocabulary, const std::string& value) {
   const auto it = std::find(vocabulary.begin(), vocabulary.end(), value);
-  for (std::size_t i = 0; i < vocabulary.size(); ++i) out.push_back(it != vocabulary.end() && it - vocabulary.begin() == static_cast<long>(i) ? 1.0f : 0.0f);
+  for (std::size_t i = 0; i < vocabulary.size(); ++i)
+    out.push_back(it != vocabulary.end() && it - vocabulary.begin() == static_cast<long>(i) ? 1.0f : 0.0f);
   // A value outside the vocabulary lands on its last entry, "other", when it has one.
   if (it == vocabulary.end() && !vocabulary.empty() && vocabulary.back() == "other") out[out.size() - 1] = 1.0f;
 }
@@ -39,8 +40,9 @@ FeatureLayout::FeatureLayout(const sim::Scene& scene) : floor_min_(scene.floor_m
   places_.push_back("gripper");
   places_.push_back("floor");
   for (const auto& o : scene.objects()) categories.insert(o.category);
-  families_ = {skills::family::kFind,       skills::family::kGoTo,        skills::family::kPick, skills::family::kPutDown,
-               skills::family::kOpenDrawer, skills::family::kCloseDrawer, skills::family::kDone, "other"};
+  families_ = {
+      skills::family::kFind,       skills::family::kGoTo,        skills::family::kPick, skills::family::kPutDown,
+      skills::family::kOpenDrawer, skills::family::kCloseDrawer, skills::family::kDone, "other"};
   categories_ = with_other(categories);
   shapes_ = {"box", "cylinder", "sphere", "other"};
   kinds_ = with_other(kinds);
@@ -48,7 +50,8 @@ FeatureLayout::FeatureLayout(const sim::Scene& scene) : floor_min_(scene.floor_m
 
 int FeatureLayout::global_size() const {
   // location (+ none), holding, held category, held size, drawers, base pose, crowd here
-  return static_cast<int>(locations_.size()) + 1 + 1 + static_cast<int>(categories_.size()) + 3 + static_cast<int>(drawers_.size()) + 4 + 1;
+  return static_cast<int>(locations_.size()) + 1 + 1 + static_cast<int>(categories_.size()) + 3 +
+         static_cast<int>(drawers_.size()) + 4 + 1;
 }
 
 int FeatureLayout::object_size() const {
@@ -59,8 +62,8 @@ int FeatureLayout::object_size() const {
 
 int FeatureLayout::goal_size() const {
   // family, has object, category, shape, size, mass, has location, location kind
-  return static_cast<int>(families_.size()) + 1 + static_cast<int>(categories_.size()) + static_cast<int>(shapes_.size()) + 3 + 1 + 1 +
-         static_cast<int>(kinds_.size());
+  return static_cast<int>(families_.size()) + 1 + static_cast<int>(categories_.size()) +
+         static_cast<int>(shapes_.size()) + 3 + 1 + 1 + static_cast<int>(kinds_.size());
 }
 
 std::string FeatureLayout::describe() const {
@@ -92,7 +95,8 @@ std::vector<float> FeatureLayout::state(sim::Kitchen& kitchen, const std::option
   return std::vector<float>(rows.data(), rows.data() + rows.size());
 }
 
-void FeatureLayout::states(sim::Kitchen& kitchen, const std::vector<std::optional<std::string>>& objects, Eigen::MatrixXf& out) const {
+void FeatureLayout::states(sim::Kitchen& kitchen, const std::vector<std::optional<std::string>>& objects,
+                           Eigen::MatrixXf& out) const {
   // What every row shares is computed once: the whole state, the arm's pose, every place.
   std::vector<float> g;
   g.reserve(static_cast<std::size_t>(global_size()));
@@ -131,14 +135,16 @@ void FeatureLayout::states(sim::Kitchen& kitchen, const std::vector<std::optiona
   const Eigen::Isometry3d to_arm = world.link_poses_world()[kitchen.robot().arm->base_link()].inverse();
   std::vector<std::optional<Eigen::Vector3d>> positions(scene_objects.size());
   for (std::size_t i = 0; i < scene_objects.size(); ++i) {
-    if (world.has_obstacle(scene_objects[i].name) || held == scene_objects[i].name) positions[i] = kitchen.object_pose(scene_objects[i].name).translation();
+    if (world.has_obstacle(scene_objects[i].name) || held == scene_objects[i].name)
+      positions[i] = kitchen.object_pose(scene_objects[i].name).translation();
   }
 
   out.setZero(static_cast<Eigen::Index>(objects.size()), state_size());
   for (std::size_t row = 0; row < objects.size(); ++row) {
     std::vector<float> f = g;
     std::size_t index = scene_objects.size();
-    for (std::size_t i = 0; i < scene_objects.size(); ++i) index = objects[row] && scene_objects[i].name == *objects[row] ? i : index;
+    for (std::size_t i = 0; i < scene_objects.size(); ++i)
+      index = objects[row] && scene_objects[i].name == *objects[row] ? i : index;
     if (index == scene_objects.size()) {
       f.resize(static_cast<std::size_t>(state_size()), 0.0f);  // a skill on no object: the whole state alone
     } else {
@@ -164,7 +170,8 @@ void FeatureLayout::states(sim::Kitchen& kitchen, const std::vector<std::optiona
           const Eigen::Vector2d nav(loc->nav.x, loc->nav.y);
           double lo = 1e9, hi = -1e9;
           const auto& s = *loc->surface;
-          for (const Eigen::Vector2d& c : {s.min, s.max, Eigen::Vector2d(s.min.x(), s.max.y()), Eigen::Vector2d(s.max.x(), s.min.y())}) {
+          for (const Eigen::Vector2d& c :
+               {s.min, s.max, Eigen::Vector2d(s.min.x(), s.max.y()), Eigen::Vector2d(s.max.x(), s.min.y())}) {
             lo = std::min(lo, (c - nav).dot(facing));
             hi = std::max(hi, (c - nav).dot(facing));
           }

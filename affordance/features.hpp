@@ -31,7 +31,8 @@ class FeatureLayout {
   // The state as seen for `object` (nullopt: for a skill that acts on no object).
   std::vector<float> state(sim::Kitchen& kitchen, const std::optional<std::string>& object) const;
   // The same for several objects at once, one row each: what they share is computed once.
-  void states(sim::Kitchen& kitchen, const std::vector<std::optional<std::string>>& objects, Eigen::MatrixXf& out) const;
+  void states(sim::Kitchen& kitchen, const std::vector<std::optional<std::string>>& objects,
+              Eigen::MatrixXf& out) const;
   std::vector<float> goal(const skills::GoalDescriptor& goal) const;
 
   // The object a skill's value is read for: its goal's object, if any.
@@ -47,7 +48,7 @@ class FeatureLayout {
   std::vector<std::string> families_;    // the built-in ones; anything else is "other"
   std::vector<std::string> categories_;  // of the scene's objects, and "other"
   std::vector<std::string> shapes_;
-  std::vector<std::string> kinds_;       // of the scene's locations, and "other"
+  std::vector<std::string> kinds_;  // of the scene's locations, and "other"
   Eigen::Vector2d floor_min_, floor_max_;
 };
 

@@ -20,6 +20,7 @@ Eigen::VectorXf fit_goal_embedding(const Eigen::MatrixXf& state_embeddings, cons
 // metadata holds none or is not JSON.
 std::map<std::string, Eigen::VectorXf> learned_embeddings(const std::string& metadata);
 // The metadata with `embedding` recorded for `text` (replacing an earlier one).
-std::string with_learned_embedding(const std::string& metadata, const std::string& text, const Eigen::VectorXf& embedding);
+std::string with_learned_embedding(const std::string& metadata, const std::string& text,
+                                   const Eigen::VectorXf& embedding);
 
 }  // namespace saycan::affordance

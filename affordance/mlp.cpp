@@ -111,7 +111,7 @@ void Mlp::backward(const MlpActivations& acts, const Eigen::MatrixXf& d_output, 
   Eigen::MatrixXf delta = d_output;  // dL/d(pre-activation of layer l), batch × out_l
   for (std::size_t l = layers_.size(); l-- > 0;) {
     const auto& layer = layers_[l];
-    const Eigen::MatrixXf& input = acts.values[l];  // batch × in_l
+    const Eigen::MatrixXf& input = acts.values[l];                 // batch × in_l
     grads.layers[l].weight.noalias() = delta.transpose() * input;  // out × in
     grads.layers[l].bias = delta.colwise().sum().transpose();
     if (l == 0 && d_input == nullptr) break;

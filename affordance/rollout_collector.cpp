@@ -19,7 +19,8 @@ CollectReport collect_rollouts(const sim::Robot& robot, const sim::Scene& scene,
                                const std::function<void(long long done)>& progress) {
   const auto began = std::chrono::steady_clock::now();
   std::map<const skills::Skill*, int> ids;
-  for (std::size_t i = 0; i < registry.entries().size(); ++i) ids[registry.entries()[i].skill.get()] = static_cast<int>(i);
+  for (std::size_t i = 0; i < registry.entries().size(); ++i)
+    ids[registry.entries()[i].skill.get()] = static_cast<int>(i);
   const auto allowed = [&](const skills::Skill& s) {
     return !s.goal().object || options.excluded_objects.count(s.goal().object->name) == 0;
   };
@@ -35,7 +36,8 @@ CollectReport collect_rollouts(const sim::Robot& robot, const sim::Scene& scene,
       const std::uint64_t seed = options.seed * 1000003ULL + static_cast<std::uint64_t>(k);
       auto drawn = std::make_unique<sim::Kitchen>(robot, scene, seed);
       drawn->randomize();
-      if (options.only != nullptr && std::uniform_real_distribution<double>(0, 1)(drawn->rng()) < options.feasible_share) {
+      if (options.only != nullptr &&
+          std::uniform_real_distribution<double>(0, 1)(drawn->rng()) < options.feasible_share) {
         for (std::uint64_t attempt = 1; attempt <= kFeasibleDraws; ++attempt) {
           auto probe = drawn->symbolic();
           if (options.only->apply_ideal(probe)) break;
@@ -48,7 +50,9 @@ CollectReport collect_rollouts(const sim::Robot& robot, const sim::Scene& scene,
       const auto symbolic = base.symbolic();
       for (int j = 0; j < per_state && k * per_state + j < options.rollouts; ++j) {
         sim::Kitchen kitchen = base;
-        const auto& skill = options.only != nullptr ? *options.only : skills::sample_skill(registry, symbolic, kitchen.rng(), options.possible_share, allowed);
+        const auto& skill = options.only != nullptr ? *options.only
+                                                    : skills::sample_skill(registry, symbolic, kitchen.rng(),
+                                                                           options.possible_share, allowed);
         RolloutSample sample;
         sample.state = layout.state(kitchen, FeatureLayout::object_of(skill.goal()));
         sample.goal = layout.goal(skill.goal());
@@ -70,7 +74,8 @@ CollectReport collect_rollouts(const sim::Robot& robot, const sim::Scene& scene,
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, options.threads); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  return {done.load(), successes.load(), std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count()};
+  return {done.load(), successes.load(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count()};
 }
 
 }  // namespace saycan::affordance

@@ -18,9 +18,9 @@ struct RolloutSample {
   std::vector<float> state;
   std::vector<float> goal;
   bool success = false;
-  double duration = 0.0;     // simulated seconds
-  int goal_id = 0;           // the skill's index in the registry
-  std::int64_t state_id = 0; // the random kitchen it started from
+  double duration = 0.0;      // simulated seconds
+  int goal_id = 0;            // the skill's index in the registry
+  std::int64_t state_id = 0;  // the random kitchen it started from
 };
 
 struct CollectOptions {
@@ -28,7 +28,7 @@ struct CollectOptions {
   std::uint64_t seed = 1;
   int threads = 2;
   bool noise = true;
-  int skills_per_state = 4;                // each tried on its own copy of the kitchen
+  int skills_per_state = 4;  // each tried on its own copy of the kitchen
   // The share of attempts drawn among the skills whose ideal effect is possible; the others are
   // drawn among all, so that the model also learns what cannot work.
   double possible_share = 0.8;

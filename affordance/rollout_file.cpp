@@ -25,7 +25,7 @@ using sim::write_all;
 namespace {
 
 constexpr std::string_view kRecordMarker{"RREC", 4};
-constexpr std::size_t kRecordFraming = 4 + 4 + 8;  // marker, length, checksum
+constexpr std::size_t kRecordFraming = 4 + 4 + 8;     // marker, length, checksum
 constexpr std::size_t kFixedPayload = 1 + 4 + 4 + 8;  // success, duration, goal id, state id
 // A real layout is a few kilobytes; a larger length means the header is not one.
 constexpr std::uint32_t kMaxLayoutBytes = 16u << 20;
@@ -80,10 +80,11 @@ RolloutWriter::RolloutWriter(const std::filesystem::path& path, std::string_view
   if (mode == Mode::resume && std::filesystem::exists(path, ec)) {
     const RolloutReader existing(path);
     const std::string difference = describe_layout_difference(existing.layout(), layout);
-    if (!difference.empty()) throw RolloutFileError(path, "cannot resume: the file has another feature layout: " + difference);
+    if (!difference.empty())
+      throw RolloutFileError(path, "cannot resume: the file has another feature layout: " + difference);
     if (existing.state_dim() != state_dim || existing.goal_dim() != goal_dim)
-      throw RolloutFileError(path, "cannot resume: the file has " + std::to_string(existing.state_dim()) + " state and " +
-                                       std::to_string(existing.goal_dim()) + " goal features, not " +
+      throw RolloutFileError(path, "cannot resume: the file has " + std::to_string(existing.state_dim()) +
+                                       " state and " + std::to_string(existing.goal_dim()) + " goal features, not " +
                                        std::to_string(state_dim) + " and " + std::to_string(goal_dim));
     // O_APPEND: every write lands at the end, whatever else moves the offset.
     fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
@@ -184,7 +185,8 @@ RolloutReader::RolloutReader(const std::filesystem::path& path) : path_(path) {
                  std::to_string(kRolloutFileVersion));
     const std::uint32_t layout_size = r.u32("the length of the feature layout");
     if (layout_size > kMaxLayoutBytes)
-      throw fail("the header's layout length " + std::to_string(layout_size) + " is impossible (the header is damaged)");
+      throw fail("the header's layout length " + std::to_string(layout_size) +
+                 " is impossible (the header is damaged)");
     layout_ = r.raw(layout_size, "the feature layout");
     const std::uint32_t sd = r.u32("the state size"), gd = r.u32("the goal size");
     const std::uint64_t computed = fnv1a64(r.consumed());
@@ -268,7 +270,8 @@ void RolloutReader::require_layout(std::string_view expected_layout) const {
 }
 
 RolloutRecord RolloutReader::record(std::size_t index) const {
-  if (index >= records()) throw std::out_of_range("rollout record " + std::to_string(index) + " of " + std::to_string(records()));
+  if (index >= records())
+    throw std::out_of_range("rollout record " + std::to_string(index) + " of " + std::to_string(records()));
   const auto i = static_cast<Eigen::Index>(index);
   RolloutRecord r;
   r.state.assign(data_.states.row(i).begin(), data_.states.row(i).end());

@@ -43,8 +43,7 @@ class SeededRandom {
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
   }
 
-  template <class T>
-  void shuffle(std::vector<T>& v) {
+  template <class T> void shuffle(std::vector<T>& v) {
     for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[below(i)]);
   }
 

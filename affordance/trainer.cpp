@@ -21,8 +21,8 @@ std::span<const float> as_span(const Eigen::VectorXf& v) { return {v.data(), sta
 void check_data(const UvfaModel& model, const Dataset& data, const char* which) {
   data.check_consistent();
   if (data.state_dim() != model.state_dim() || data.goal_dim() != model.goal_dim())
-    throw std::invalid_argument(std::string(which) + " data has " + std::to_string(data.state_dim()) +
-                                " state and " + std::to_string(data.goal_dim()) + " goal features, the model " +
+    throw std::invalid_argument(std::string(which) + " data has " + std::to_string(data.state_dim()) + " state and " +
+                                std::to_string(data.goal_dim()) + " goal features, the model " +
                                 std::to_string(model.state_dim()) + " and " + std::to_string(model.goal_dim()));
 }
 
@@ -146,8 +146,7 @@ TrainResult train_bce_phase(UvfaModel& model, const Dataset& train, const Datase
 }
 
 // Distinct ids in order of first appearance, and each sample's index into them.
-template <class Id>
-std::pair<std::vector<Id>, std::vector<Eigen::Index>> index_ids(const std::vector<Id>& ids) {
+template <class Id> std::pair<std::vector<Id>, std::vector<Eigen::Index>> index_ids(const std::vector<Id>& ids) {
   std::unordered_map<Id, Eigen::Index> index;
   std::vector<Id> distinct;
   std::vector<Eigen::Index> of_sample;
@@ -296,33 +295,33 @@ TwoStageResult train_two_stage(UvfaModel& model, const Dataset& train, const Dat
   MlpActivations acts_s, acts_g;
   MlpGradients grad_s, grad_g;
   const float k = static_cast<float>(model.embedding_size());
-  result.regression = run_epochs(model, train, validation, o.regression, "regression",
-                                 [&](std::span<const Eigen::Index> rows) {
-    gather_rows(train.states, rows, s);
-    gather_rows(train.goals, rows, g);
-    ts_rows.clear();
-    tg_rows.clear();
-    for (auto r : rows) {
-      ts_rows.push_back(state_target[static_cast<std::size_t>(r)]);
-      tg_rows.push_back(goal_target[static_cast<std::size_t>(r)]);
-    }
-    gather_rows(f.state_embeddings, ts_rows, ts);
-    gather_rows(f.goal_embeddings, tg_rows, tg);
-    const auto m = static_cast<float>(rows.size());
-    // Loss per sample: mean squared error over the k coordinates, of each stream, summed.
-    d_phi = model.state_stream().forward(s, acts_s) - ts;  // m × k
-    d_psi = model.goal_stream().forward(g, acts_g) - tg;
-    const double loss = (d_phi.squaredNorm() + d_psi.squaredNorm()) / k;
-    d_phi *= 2.0f / (m * k);
-    d_psi *= 2.0f / (m * k);
-    model.state_stream().backward(acts_s, d_phi, grad_s);
-    model.goal_stream().backward(acts_g, d_psi, grad_g);
-    auto blocks = grad_s.blocks();
-    const auto goal_blocks = grad_g.blocks();
-    blocks.insert(blocks.end(), goal_blocks.begin(), goal_blocks.end());
-    adam.step(blocks);
-    return loss;
-  });
+  result.regression =
+      run_epochs(model, train, validation, o.regression, "regression", [&](std::span<const Eigen::Index> rows) {
+        gather_rows(train.states, rows, s);
+        gather_rows(train.goals, rows, g);
+        ts_rows.clear();
+        tg_rows.clear();
+        for (auto r : rows) {
+          ts_rows.push_back(state_target[static_cast<std::size_t>(r)]);
+          tg_rows.push_back(goal_target[static_cast<std::size_t>(r)]);
+        }
+        gather_rows(f.state_embeddings, ts_rows, ts);
+        gather_rows(f.goal_embeddings, tg_rows, tg);
+        const auto m = static_cast<float>(rows.size());
+        // Loss per sample: mean squared error over the k coordinates, of each stream, summed.
+        d_phi = model.state_stream().forward(s, acts_s) - ts;  // m × k
+        d_psi = model.goal_stream().forward(g, acts_g) - tg;
+        const double loss = (d_phi.squaredNorm() + d_psi.squaredNorm()) / k;
+        d_phi *= 2.0f / (m * k);
+        d_psi *= 2.0f / (m * k);
+        model.state_stream().backward(acts_s, d_phi, grad_s);
+        model.goal_stream().backward(acts_g, d_psi, grad_g);
+        auto blocks = grad_s.blocks();
+        const auto goal_blocks = grad_g.blocks();
+        blocks.insert(blocks.end(), goal_blocks.begin(), goal_blocks.end());
+        adam.step(blocks);
+        return loss;
+      });
 
   if (o.fine_tune) result.fine_tuning = train_bce_phase(model, train, validation, o.fine_tuning, "fine-tune");
   return result;

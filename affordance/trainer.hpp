@@ -28,7 +28,7 @@ struct EpochReport {
   double train_loss = 0;   // mean over the epoch's minibatches: BCE, or MSE to the embeddings
   double val_loss = 0;     // always BCE of the whole model, so phases compare
   double val_auc = 0;
-  bool best = false;       // the parameters the model will end with, so far
+  bool best = false;  // the parameters the model will end with, so far
 };
 using EpochCallback = std::function<void(const EpochReport&)>;
 
@@ -36,10 +36,10 @@ struct TrainOptions {
   int max_epochs = 100;
   int batch_size = 256;
   AdamOptions adam{};
-  int patience = 10;               // epochs without a validation improvement before stopping
-  double min_improvement = 1e-4;   // what counts as one, in validation BCE
-  std::uint64_t seed = 1;          // minibatch order
-  EpochCallback on_epoch;          // may be empty
+  int patience = 10;              // epochs without a validation improvement before stopping
+  double min_improvement = 1e-4;  // what counts as one, in validation BCE
+  std::uint64_t seed = 1;         // minibatch order
+  EpochCallback on_epoch;         // may be empty
 };
 
 struct TrainResult {

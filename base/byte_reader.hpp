@@ -47,7 +47,8 @@ class ByteReader {
   // `n` floats, checked as one block named `what`.
   void f32s(float* out, std::size_t n, const std::string& what) {
     const auto block = take(4 * n, what);
-    for (std::size_t i = 0; i < n; ++i) out[i] = std::bit_cast<float>(little_endian<std::uint32_t>(block.subspan(4 * i, 4)));
+    for (std::size_t i = 0; i < n; ++i)
+      out[i] = std::bit_cast<float>(little_endian<std::uint32_t>(block.subspan(4 * i, 4)));
   }
   std::string raw(std::size_t n, const std::string& what) {
     const auto bytes = take(n, what);
@@ -61,8 +62,7 @@ class ByteReader {
   std::span<const std::uint8_t> consumed() const { return bytes_.first(pos_); }
 
  private:
-  template <class T>
-  static T little_endian(std::span<const std::uint8_t> bytes) {
+  template <class T> static T little_endian(std::span<const std::uint8_t> bytes) {
     T v = 0;
     for (std::size_t i = 0; i < sizeof(T); ++i) v |= static_cast<T>(bytes[i]) << (8 * i);
     return v;

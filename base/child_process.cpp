@@ -25,7 +25,8 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, Stderr stderr_g
 
   // Close-on-exec, so that no other child started meanwhile holds the write end open.
   int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
@@ -94,7 +95,8 @@ ProgramRun run_program_within(const std::vector<std::string>& argv, std::optiona
   char buffer[1 << 16];
   for (;;) {
     if (timeout) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       pollfd ready{child.output(), POLLIN, 0};
       const int polled = left.count() > 0 ? ::poll(&ready, 1, static_cast<int>(left.count())) : 0;
       if (polled < 0 && errno == EINTR) continue;
@@ -122,7 +124,8 @@ ProgramRun run_program_within(const std::vector<std::string>& argv, std::optiona
 std::string run_program(const std::vector<std::string>& argv) {
   ProgramRun run = run_program_within(argv, std::nullopt);
   if (run.signal != 0) throw std::runtime_error(argv[0] + " was killed by signal " + std::to_string(run.signal));
-  if (run.exit_status != 0) throw std::runtime_error(argv[0] + " exited with status " + std::to_string(run.exit_status));
+  if (run.exit_status != 0)
+    throw std::runtime_error(argv[0] + " exited with status " + std::to_string(run.exit_status));
   return std::move(run.output);
 }
 

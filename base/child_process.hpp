@@ -25,7 +25,7 @@ class ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
-  pid_t pid() const { return pid_; }  // -1 once reaped
+  pid_t pid() const { return pid_; }      // -1 once reaped
   int output() const { return out_fd_; }  // the read end of its output, -1 once closed
   void close_output();
   void signal(int signal) const;

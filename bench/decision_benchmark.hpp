@@ -24,9 +24,10 @@ namespace saycan::bench {
 // The composite skills' texts and steps come from these templates, each filled with every
 // object and location of the scene: for 15 objects and 5 locations, 75 skills a template.
 inline constexpr const char* kCompositeTemplates[] = {
-    "bring the {o} to the {l}",  "move the {o} to the {l}",  "take the {o} over to the {l}", "carry the {o} to the {l}",
-    "put the {o} by the {l}",    "leave the {o} at the {l}", "deliver the {o} to the {l}",   "drop the {o} off at the {l}",
-    "set the {o} at the {l}",    "get the {o} to the {l}",
+    "bring the {o} to the {l}",   "move the {o} to the {l}",     "take the {o} over to the {l}",
+    "carry the {o} to the {l}",   "put the {o} by the {l}",      "leave the {o} at the {l}",
+    "deliver the {o} to the {l}", "drop the {o} off at the {l}", "set the {o} at the {l}",
+    "get the {o} to the {l}",
 };
 
 // Adds composite skills to `registry` until it holds `total`, and returns how many it added.
@@ -56,7 +57,8 @@ struct DecisionBenchmarkOptions {
 // the extended one. `affordance_for` makes the value function over a registry. on_run is called
 // after each run with how many of the 2 × instructions are done.
 DecisionBenchmarkResult run_decision_benchmark(
-    std::span<const lm::LanguageModel> models, const std::function<affordance::AffordanceScorer(const skills::SkillRegistry&)>& affordance_for,
+    std::span<const lm::LanguageModel> models,
+    const std::function<affordance::AffordanceScorer(const skills::SkillRegistry&)>& affordance_for,
     const skills::SkillRegistry& registry, const sim::Robot& robot, const sim::Scene& scene,
     std::span<const planner::BenchmarkInstruction> instructions, const DecisionBenchmarkOptions& options,
     const std::function<void(std::size_t done)>& on_run = {});

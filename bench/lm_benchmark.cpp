@@ -1,13 +1,13 @@
 #include "bench/lm_benchmark.hpp"
 
+#include "base/child_process.hpp"
 #include "bench/resident_memory.hpp"
 #include "bench/statistics.hpp"
-#include "base/child_process.hpp"
 #include "lm/session.hpp"
 #include "planner/prompt.hpp"
 
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -55,8 +55,8 @@ double median_of(const nlohmann::json& peer, const char* key) {
 
 }  // namespace
 
-PeerFigures run_peer_benchmark(const std::filesystem::path& program, const std::filesystem::path& model_file, const LmBenchmarkInput& input,
-                               const LmBenchmarkOptions& options) {
+PeerFigures run_peer_benchmark(const std::filesystem::path& program, const std::filesystem::path& model_file,
+                               const LmBenchmarkInput& input, const LmBenchmarkOptions& options) {
   const ScratchDir scratch;
   const auto prompt_file = scratch.path() / "prompt.txt";
   const auto candidates_file = scratch.path() / "candidates.txt";
@@ -65,11 +65,13 @@ PeerFigures run_peer_benchmark(const std::filesystem::path& program, const std::
     write_tokens(prompt, input.prompt);
     std::ofstream candidates(candidates_file);
     for (const auto& c : input.candidates) write_tokens(candidates, c);
-    if (!prompt || !candidates) throw std::runtime_error("cannot write the peer's token files in " + scratch.path().string());
+    if (!prompt || !candidates)
+      throw std::runtime_error("cannot write the peer's token files in " + scratch.path().string());
   }
-  const std::string text = base::run_program({program.string(), "bench", model_file.string(), "--prompt-tokens", prompt_file.string(), "--candidates",
-                                        candidates_file.string(), "--threads", std::to_string(options.threads), "--repeats",
-                                        std::to_string(options.repeats), "--naive-repeats", std::to_string(options.naive_repeats)});
+  const std::string text = base::run_program(
+      {program.string(), "bench", model_file.string(), "--prompt-tokens", prompt_file.string(), "--candidates",
+       candidates_file.string(), "--threads", std::to_string(options.threads), "--repeats",
+       std::to_string(options.repeats), "--naive-repeats", std::to_string(options.naive_repeats)});
   try {
     const auto peer = nlohmann::json::parse(text);
     PeerFigures f;
@@ -80,7 +82,8 @@ PeerFigures run_peer_benchmark(const std::filesystem::path& program, const std::
     f.sum_logprob = peer.at("sum_logprob_batched").get<std::vector<double>>();
     f.sum_logprob_naive = peer.at("sum_logprob_naive").get<std::vector<double>>();
     if (f.sum_logprob.size() != input.candidates.size() || f.sum_logprob_naive.size() != input.candidates.size()) {
-      throw std::runtime_error("scored " + std::to_string(f.sum_logprob.size()) + " candidates, not " + std::to_string(input.candidates.size()));
+      throw std::runtime_error("scored " + std::to_string(f.sum_logprob.size()) + " candidates, not " +
+                               std::to_string(input.candidates.size()));
     }
     return f;
   } catch (const nlohmann::json::exception& e) {
@@ -101,23 +104,37 @@ LmBenchmarkInput planner_step_input(const lm::Tokenizer& tokenizer, std::span<co
   // the prompt nearest kPromptTokens in this model's tokenizer: tokenizers differ by half on
   // these texts (a SentencePiece vocabulary trained on them against LLaMA's, say).
   static const std::vector<planner::Dialogue> more_dialogues = {
-      {"Scene: at the close counter, holding nothing, drawer closed.", "leave the rice chips over at the far counter",
+      {"Scene: at the close counter, holding nothing, drawer closed.",
+       "leave the rice chips over at the far counter",
        {{"find a rice chips"}, {"pick up the rice chips"}, {"go to the far counter"}, {"put down the rice chips"}}},
-      {"Scene: at the table, holding the pepsi can, drawer closed.", "this one goes in the trash can",
+      {"Scene: at the table, holding the pepsi can, drawer closed.",
+       "this one goes in the trash can",
        {{"go to the trash can"}, {"put down the pepsi can"}}},
-      {"Scene: at the far counter, holding nothing, drawer closed.", "I spilled my drink, can you help",
+      {"Scene: at the far counter, holding nothing, drawer closed.",
+       "I spilled my drink, can you help",
        {{"find a sponge"}, {"pick up the sponge"}, {"go to the user"}, {"put down the sponge"}}},
-      {"Scene: at the trash can, holding nothing, drawer open.", "close the drawer and bring me a water bottle",
-       {{"go to the close counter"}, {"close the drawer"}, {"find a water bottle"}, {"pick up the water bottle"}, {"go to the user"},
+      {"Scene: at the trash can, holding nothing, drawer open.",
+       "close the drawer and bring me a water bottle",
+       {{"go to the close counter"},
+        {"close the drawer"},
+        {"find a water bottle"},
+        {"pick up the water bottle"},
+        {"go to the user"},
         {"put down the water bottle"}}},
-      {"Scene: at the user, holding the orange, drawer closed.", "put the orange on the table and hand me the tea bottle",
-       {{"go to the table"}, {"put down the orange"}, {"find a tea bottle"}, {"pick up the tea bottle"}, {"go to the user"},
+      {"Scene: at the user, holding the orange, drawer closed.",
+       "put the orange on the table and hand me the tea bottle",
+       {{"go to the table"},
+        {"put down the orange"},
+        {"find a tea bottle"},
+        {"pick up the tea bottle"},
+        {"go to the user"},
         {"put down the tea bottle"}}},
   };
   constexpr std::size_t kPromptTokens = 300;
   // Step 2 of a two-part errand.
-  const planner::Dialogue so_far = {
-      "Scene: at the table, holding nothing, drawer closed.", "bring me an energy bar and throw away the coke can", {{"find an energy bar"}}};
+  const planner::Dialogue so_far = {"Scene: at the table, holding nothing, drawer closed.",
+                                    "bring me an energy bar and throw away the coke can",
+                                    {{"find an energy bar"}}};
   LmBenchmarkInput input;
   std::string header = planner::few_shot_header();
   for (std::size_t more = 0;; ++more) {
@@ -128,24 +145,31 @@ LmBenchmarkInput planner_step_input(const lm::Tokenizer& tokenizer, std::span<co
     if (more == more_dialogues.size()) break;
     header += planner::dialogue_text(more_dialogues[more]) + "\n";
   }
-  for (const auto& skill : skills) input.candidates.push_back(tokenizer.encode_continuation(planner::candidate_text(skill)));
+  for (const auto& skill : skills)
+    input.candidates.push_back(tokenizer.encode_continuation(planner::candidate_text(skill)));
   return input;
 }
 
-double LmBenchmarkResult::prompt_ratio_vs_peer() const { return peer ? prompt_tokens_per_s / peer->prompt_tokens_per_s : NAN; }
-double LmBenchmarkResult::ratio_vs_peer_batched() const { return peer ? peer->score_step_ms_batched / score_step_ms : NAN; }
+double LmBenchmarkResult::prompt_ratio_vs_peer() const {
+  return peer ? prompt_tokens_per_s / peer->prompt_tokens_per_s : NAN;
+}
+double LmBenchmarkResult::ratio_vs_peer_batched() const {
+  return peer ? peer->score_step_ms_batched / score_step_ms : NAN;
+}
 double LmBenchmarkResult::ratio_vs_peer_naive() const { return peer ? peer->score_step_ms_naive / score_step_ms : NAN; }
 
 double LmBenchmarkResult::max_abs_logprob_diff() const {
   if (!peer) return NAN;
   double diff = 0.0;
-  for (std::size_t k = 0; k < sum_logprob.size(); ++k) diff = std::max(diff, std::abs(sum_logprob[k] - peer->sum_logprob[k]));
+  for (std::size_t k = 0; k < sum_logprob.size(); ++k)
+    diff = std::max(diff, std::abs(sum_logprob[k] - peer->sum_logprob[k]));
   return diff;
 }
 
 LmBenchmarkResult run_lm_benchmark(const std::filesystem::path& model_file, const lm::LanguageModel& model,
                                    const LmBenchmarkInput& input, const LmBenchmarkOptions& options) {
-  if (input.prompt.empty() || input.candidates.empty()) throw std::invalid_argument("the LM benchmark needs a prompt and candidates");
+  if (input.prompt.empty() || input.candidates.empty())
+    throw std::invalid_argument("the LM benchmark needs a prompt and candidates");
   lm::SessionOptions session_options;
   session_options.threads = options.threads;
 

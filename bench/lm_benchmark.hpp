@@ -43,8 +43,8 @@ struct PeerFigures {
 
 // llama.cpp's figures on `input`, from the llama_peer program at `program`, run on the same
 // model file with the same threads and repeats. Throws std::runtime_error naming the program.
-PeerFigures run_peer_benchmark(const std::filesystem::path& program, const std::filesystem::path& model_file, const LmBenchmarkInput& input,
-                               const LmBenchmarkOptions& options);
+PeerFigures run_peer_benchmark(const std::filesystem::path& program, const std::filesystem::path& model_file,
+                               const LmBenchmarkInput& input, const LmBenchmarkOptions& options);
 
 struct LmBenchmarkResult {
   std::size_t prompt_tokens = 0;
@@ -54,12 +54,12 @@ struct LmBenchmarkResult {
   double score_step_ms = 0.0;        // all candidates after the cached prompt, median
   // The same step as the planner scores it by default, among the candidates only, median
   double score_step_among_ms = 0.0;
-  double rss_mb = 0.0;               // resident memory after the runs
+  double rss_mb = 0.0;  // resident memory after the runs
   // The machine's 1-minute load average when the runs began: above its core count the
   // figures say more about the other processes than about either engine (llama.cpp's threads
   // spin while they wait for each other, and lose most when a core is taken from them).
   double load_average = 0.0;
-  std::vector<double> sum_logprob;   // per candidate
+  std::vector<double> sum_logprob;  // per candidate
   std::optional<PeerFigures> peer;
 
   // Only with a peer: ours / peer for prompt speed, peer / ours for the score step times, and

@@ -66,7 +66,8 @@ MotionBenchmarkResult run_motion_benchmark(const sim::Robot& robot, const sim::S
       sim::RobotState start = tucked;
       start.base = scene.approach_pose(scene.location(object.place), object.pose.translation().head<2>());
       const double yaw = start.base.theta + std::uniform_real_distribution<double>(-0.4, 0.4)(rng);
-      const Eigen::Vector3d above = object.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * object.height() + kPregraspStandoff);
+      const Eigen::Vector3d above =
+          object.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * object.height() + kPregraspStandoff);
       const auto target = sim::top_down_pose(above, yaw);
       sim::ArmPlanner planner(home.world(), arm);
       sim::PlanStatus status;

@@ -13,7 +13,7 @@
 namespace saycan::bench {
 
 struct MotionBenchmarkOptions {
-  int queries = 50;          // arm plans and IK problems
+  int queries = 50;  // arm plans and IK problems
   std::uint64_t seed = 1;
   std::string planner = "RRTConnect";
   double check_seconds = 1.0;  // how long the validity-check loop runs

@@ -10,8 +10,9 @@
 
 namespace saycan::bench {
 
-SkillBenchmarkResult run_skill_benchmark(const sim::Robot& robot, const sim::Scene& scene, const skills::SkillRegistry& registry,
-                                         const SkillBenchmarkOptions& options, const std::function<void(int done)>& progress) {
+SkillBenchmarkResult run_skill_benchmark(const sim::Robot& robot, const sim::Scene& scene,
+                                         const skills::SkillRegistry& registry, const SkillBenchmarkOptions& options,
+                                         const std::function<void(int done)>& progress) {
   using Clock = std::chrono::steady_clock;
   struct Sample {
     std::string family;
@@ -34,7 +35,8 @@ SkillBenchmarkResult run_skill_benchmark(const sim::Robot& robot, const sim::Sce
       const auto& skill = skills::sample_skill(registry, kitchen.symbolic(), kitchen.rng());
       const auto t0 = Clock::now();
       const auto outcome = skill.execute(kitchen);
-      samples[static_cast<std::size_t>(k)] = {skill.family(), outcome.ok, std::chrono::duration<double, std::milli>(Clock::now() - t0).count()};
+      samples[static_cast<std::size_t>(k)] = {skill.family(), outcome.ok,
+                                              std::chrono::duration<double, std::milli>(Clock::now() - t0).count()};
       const int finished = ++done;
       if (finished % 25 == 0) {
         std::lock_guard lock(progress_mutex);

@@ -30,7 +30,8 @@ struct SkillBenchmarkResult {
   double wall_seconds = 0.0;
 };
 
-SkillBenchmarkResult run_skill_benchmark(const sim::Robot& robot, const sim::Scene& scene, const skills::SkillRegistry& registry,
-                                         const SkillBenchmarkOptions& options, const std::function<void(int done)>& progress);
+SkillBenchmarkResult run_skill_benchmark(const sim::Robot& robot, const sim::Scene& scene,
+                                         const skills::SkillRegistry& registry, const SkillBenchmarkOptions& options,
+                                         const std::function<void(int done)>& progress);
 
 }  // namespace saycan::bench

@@ -69,7 +69,8 @@ long long Args::integer_or(const std::string& name, long long fallback, long lon
   long long out = 0;
   const auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
   if (ec != std::errc() || end != v->data() + v->size() || out < min || out > max) {
-    throw UsageError("option --" + name + " expects a whole number from " + std::to_string(min) + " to " + std::to_string(max) + ", got '" + *v + "'");
+    throw UsageError("option --" + name + " expects a whole number from " + std::to_string(min) + " to " +
+                     std::to_string(max) + ", got '" + *v + "'");
   }
   return out;
 }

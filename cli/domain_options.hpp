@@ -29,13 +29,15 @@ inline const Options kServiceClientOptions =
     join({kDdsOptions, {{"robot-id", "ID", "the robot whose service to talk to (default robot)"}, kTimeoutOption}});
 
 // The commands that inspect the services of every robot on the domain, or of one.
-inline const Option kRobotIdFilterOption = {"robot-id", "ID", "only the service of this robot (default: every robot's)"};
+inline const Option kRobotIdFilterOption = {"robot-id", "ID",
+                                            "only the service of this robot (default: every robot's)"};
 inline const Options kServiceInspectOptions = join({kDdsOptions, {kRobotIdFilterOption, kTimeoutOption}});
 
 // For the commands that show the local view by default (skills, world): --service asks the
 // running services instead (--domain implies it).
 inline const Options kServiceQueryOptions =
-    join({{{"service", "", "ask the services running on the DDS domain instead (implied by --domain)"}}, kServiceInspectOptions});
+    join({{{"service", "", "ask the services running on the DDS domain instead (implied by --domain)"}},
+          kServiceInspectOptions});
 inline bool asks_service(const Args& args) { return args.flag("service") || args.value("domain").has_value(); }
 
 inline dds_domainid_t domain_of(const Args& args) {

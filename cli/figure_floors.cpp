@@ -47,7 +47,8 @@ std::string number_text(double x) {
 
 Option min_option(std::string_view example) {
   return {kMinOption, "KEY=VALUE",
-          "exit 1 when the figure KEY of --json (nested members joined by dots, e.g. " + std::string(example) + ") is below VALUE; repeatable"};
+          "exit 1 when the figure KEY of --json (nested members joined by dots, e.g. " + std::string(example) +
+              ") is below VALUE; repeatable"};
 }
 
 FigureFloors::FigureFloors(const Args& args) {

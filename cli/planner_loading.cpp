@@ -3,12 +3,12 @@
 #include "cli/plugin_vetting.hpp"
 
 #include "affordance/learned_skill.hpp"
-#include "planner/step_limit.hpp"
 #include "affordance/model_file.hpp"
 #include "planner/learned_words.hpp"
+#include "planner/step_limit.hpp"
+#include "sim/robot.hpp"
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
-#include "sim/robot.hpp"
 
 #include <iostream>
 
@@ -21,17 +21,22 @@ skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, con
   return registry;
 }
 
-skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, std::vector<skills::PluginLoadReport::Skipped>& skipped) {
+skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene,
+                                  std::vector<skills::PluginLoadReport::Skipped>& skipped) {
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
-  if (const auto dir = args.value("plugins")) skipped = skills::load_plugin_directory(*dir, registry, scene, child_process_vetter(args)).skipped;
+  if (const auto dir = args.value("plugins"))
+    skipped = skills::load_plugin_directory(*dir, registry, scene, child_process_vetter(args)).skipped;
   return registry;
 }
 
-affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene, const skills::SkillRegistry& registry) {
+affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene,
+                                             const skills::SkillRegistry& registry) {
   const affordance::FeatureLayout layout(scene);
-  auto file = affordance::load_model(args.value_or("affordance", (sim::models_dir() / "affordance.uvfa").string()), layout.describe());
-  return affordance::AffordanceScorer(std::move(file.model), layout, registry, affordance::learned_embeddings(file.metadata));
+  auto file = affordance::load_model(args.value_or("affordance", (sim::models_dir() / "affordance.uvfa").string()),
+                                     layout.describe());
+  return affordance::AffordanceScorer(std::move(file.model), layout, registry,
+                                      affordance::learned_embeddings(file.metadata));
 }
 
 std::vector<std::string> serve_child_words(const Args& args) {
@@ -67,7 +72,8 @@ std::vector<lm::LanguageModel> load_language_models(const Args& args) {
 }
 
 planner::SkillLikelihood skill_likelihood(const Args& args) {
-  if (args.flag("length-normalised") && args.flag("text-likelihood")) throw UsageError("--length-normalised and --text-likelihood exclude each other");
+  if (args.flag("length-normalised") && args.flag("text-likelihood"))
+    throw UsageError("--length-normalised and --text-likelihood exclude each other");
   if (args.flag("length-normalised")) return planner::SkillLikelihood::text_mean;
   if (args.flag("text-likelihood")) return planner::SkillLikelihood::text;
   return planner::SkillLikelihood::among_skills;

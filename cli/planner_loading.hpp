@@ -16,14 +16,16 @@
 namespace saycan::cli {
 
 // The --model of every command that reads language models.
-inline const Option kModelOption = {"model", "GGUF[,GGUF]",
-                                    "the language model, or several, an ensemble: p_LM is then the mean of their distributions "
-                                    "(default models/saycan-lm.gguf)"};
+inline const Option kModelOption = {
+    "model", "GGUF[,GGUF]",
+    "the language model, or several, an ensemble: p_LM is then the mean of their distributions "
+    "(default models/saycan-lm.gguf)"};
 inline const Option kPluginsOption = {"plugins", "DIR", "skill plugins and manifests to add to the built-in skills"};
 // How skills' texts are scored (planner/relevance.hpp), for every command that plans.
 inline const Options kLikelihoodOptions = {
     {"text-likelihood", "",
-     "rank skills by their texts' log-probability over the whole vocabulary (SayCan's), not renormalised among the skills' "
+     "rank skills by their texts' log-probability over the whole vocabulary (SayCan's), not renormalised among the "
+     "skills' "
      "texts at each token"},
     {"length-normalised", "", "the same, by the mean log-probability of their tokens, not the sum"},
 };
@@ -32,18 +34,22 @@ inline const Options kPlannerOptions = join({
     {{"mode", "M", "saycan (p_LM × V, default), no-affordance (p_LM alone) or affordance-only (V alone)"},
      kModelOption,
      {"prompt", "P",
-      "how the language model reads the dialogue: native (the shipped model's dialogues), few-shot (SayCan's prompt, in the "
-      "model's chat template when its file has one), or auto (default: native for a model trained by tools/lm, few-shot for "
+      "how the language model reads the dialogue: native (the shipped model's dialogues), few-shot (SayCan's prompt, "
+      "in the "
+      "model's chat template when its file has one), or auto (default: native for a model trained by tools/lm, "
+      "few-shot for "
       "any other)"},
      {"affordance", "MODEL", "the affordance model (default models/affordance.uvfa)"},
      kPluginsOption,
      {"step-limit", "N", "steps at most before giving up, 1 to 100 (default 16)"}},
     kLikelihoodOptions,
     {{"no-scene", "",
-      "leave the Scene line out of the prompt: the model is not told where the robot is, what it holds or the drawer, as in "
+      "leave the Scene line out of the prompt: the model is not told where the robot is, what it holds or the drawer, "
+      "as in "
       "SayCan; only the affordance knows"},
      {"as-typed", "",
-      "give the model the request as typed: not in lower case, no typing errors mended (\"Bring me a pepsy\" is otherwise "
+      "give the model the request as typed: not in lower case, no typing errors mended (\"Bring me a pepsy\" is "
+      "otherwise "
       "read as \"bring me a pepsi\")"}},
 });
 
@@ -60,8 +66,10 @@ std::vector<std::string> serve_child_words(const Args& args);
 // with its reason on stderr).
 skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, const std::string& command);
 // The same, with what was skipped in `skipped` instead of on stderr.
-skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, std::vector<skills::PluginLoadReport::Skipped>& skipped);
-affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene, const skills::SkillRegistry& registry);
+skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene,
+                                  std::vector<skills::PluginLoadReport::Skipped>& skipped);
+affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene,
+                                             const skills::SkillRegistry& registry);
 // The files of --model A.gguf[,B.gguf...] (several make an ensemble), or the shipped model's;
 // and those models loaded, each with the words `learn-skill` taught it for the skills of
 // --plugins DIR (DIR/<model>.words, planner/learned_words.hpp) when there are any. Words that

@@ -14,9 +14,11 @@ void await_service(service::ServiceClient& client, const std::function<bool()>& 
 }
 
 void await_service(service::ServiceClient& client, const std::optional<std::string>& robot,
-                   service::ServiceClient::Clock::time_point deadline, const service::ServiceClient::Handlers& handlers) {
+                   service::ServiceClient::Clock::time_point deadline,
+                   const service::ServiceClient::Handlers& handlers) {
   await_service(
-      client, [&] { return robot ? client.has_service(*robot) : !client.services().empty(); }, robot, deadline, handlers);
+      client, [&] { return robot ? client.has_service(*robot) : !client.services().empty(); }, robot, deadline,
+      handlers);
 }
 
 void settle(service::ServiceClient& client, const service::ServiceClient::Handlers& handlers) {

@@ -18,7 +18,8 @@ void await_service(service::ServiceClient& client, const std::function<bool()>& 
 
 // The same, where found means: the service of `robot` is known, or any service without one.
 void await_service(service::ServiceClient& client, const std::optional<std::string>& robot,
-                   service::ServiceClient::Clock::time_point deadline, const service::ServiceClient::Handlers& handlers);
+                   service::ServiceClient::Clock::time_point deadline,
+                   const service::ServiceClient::Handlers& handlers);
 
 // Reads on until nothing has arrived for 300 ms, for 2 s at most.
 void settle(service::ServiceClient& client, const service::ServiceClient::Handlers& handlers);

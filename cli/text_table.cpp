@@ -6,11 +6,13 @@
 
 namespace saycan::cli {
 
-std::string aligned_columns(const std::vector<std::string>& headings, const std::vector<std::vector<std::string>>& rows) {
+std::string aligned_columns(const std::vector<std::string>& headings,
+                            const std::vector<std::vector<std::string>>& rows) {
   std::vector<std::size_t> widths;
   for (const auto& h : headings) widths.push_back(planner::display_width(h));
   for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size() && c < widths.size(); ++c) widths[c] = std::max(widths[c], planner::display_width(row[c]));
+    for (std::size_t c = 0; c < row.size() && c < widths.size(); ++c)
+      widths[c] = std::max(widths[c], planner::display_width(row[c]));
   }
   std::string out;
   const auto add_row = [&](const std::vector<std::string>& row) {

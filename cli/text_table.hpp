@@ -7,6 +7,7 @@
 
 namespace saycan::cli {
 
-std::string aligned_columns(const std::vector<std::string>& headings, const std::vector<std::vector<std::string>>& rows);
+std::string aligned_columns(const std::vector<std::string>& headings,
+                            const std::vector<std::vector<std::string>>& rows);
 
 }  // namespace saycan::cli

@@ -8,7 +8,8 @@
 
 namespace saycan::cli {
 
-inline const Option kRobotOption = {"robot", "FILE", "robot profile (JSON beside its URDF; default models/robot/saycan_robot.json)"};
+inline const Option kRobotOption = {"robot", "FILE",
+                                    "robot profile (JSON beside its URDF; default models/robot/saycan_robot.json)"};
 inline const Option kSceneOption = {"scene", "FILE", "scene (default models/scenes/kitchen.json)"};
 // What every command that loads the robot and its scene takes.
 inline const Options kWorldOptions = {kRobotOption, kSceneOption};

@@ -30,10 +30,12 @@ std::string read_access_token(const std::filesystem::path& file) {
   const auto last = text.find_last_not_of(" \t\r\n");
   const std::string token = first == std::string::npos ? "" : text.substr(first, last - first + 1);
   if (token.size() < kMinTokenChars || token.size() > kMaxTokenChars) {
-    throw std::runtime_error(file.string() + ": a token must be 16 to 256 characters, not " + std::to_string(token.size()));
+    throw std::runtime_error(file.string() + ": a token must be 16 to 256 characters, not " +
+                             std::to_string(token.size()));
   }
   for (const char c : token) {
-    if (c <= ' ' || c > '~') throw std::runtime_error(file.string() + ": a token holds printable ASCII characters only, without spaces");
+    if (c <= ' ' || c > '~')
+      throw std::runtime_error(file.string() + ": a token holds printable ASCII characters only, without spaces");
   }
   return token;
 }

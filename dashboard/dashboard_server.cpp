@@ -20,7 +20,8 @@ constexpr std::size_t kThreads = kMaxEventClients + 6;
 constexpr auto kKeepAlive = 15s;
 // Only the page's own files, nothing from elsewhere; its bars set their widths inline.
 constexpr const char* kContentPolicy =
-    "default-src 'self'; img-src 'self' data:; style-src 'self' 'unsafe-inline'; frame-ancestors 'none'; form-action 'self'";
+    "default-src 'self'; img-src 'self' data:; style-src 'self' 'unsafe-inline'; frame-ancestors 'none'; form-action "
+    "'self'";
 
 void reply(httplib::Response& res, int status, const nlohmann::json& body) {
   res.status = status;
@@ -64,7 +65,8 @@ DashboardServer::~DashboardServer() = default;
 
 int DashboardServer::bind(const ListenAddress& address) {
   loopback_only_ = address.loopback();
-  const int port = address.port == 0 ? server_->bind_to_any_port(address.host) : (server_->bind_to_port(address.host, address.port) ? address.port : -1);
+  const int port = address.port == 0 ? server_->bind_to_any_port(address.host)
+                                     : (server_->bind_to_port(address.host, address.port) ? address.port : -1);
   if (port < 0) throw std::runtime_error("cannot listen on " + address.host + ":" + std::to_string(address.port));
   return port;
 }
@@ -114,7 +116,8 @@ void DashboardServer::route() {
   s.Get("/api/robots", [this](const httplib::Request&, httplib::Response& res) { reply(res, 200, fleet_.robots()); });
   s.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {
     auto subscription = fleet_.subscribe();
-    if (!subscription) return fail(res, 503, "too many event streams are open (" + std::to_string(kMaxEventClients) + ")");
+    if (!subscription)
+      return fail(res, 503, "too many event streams are open (" + std::to_string(kMaxEventClients) + ")");
     res.set_header("Cache-Control", "no-store");
     res.set_chunked_content_provider(
         "text/event-stream",
@@ -132,7 +135,8 @@ void DashboardServer::route() {
     res.set_content(*page, "text/html; charset=utf-8");
   });
   s.Post(R"(/api/robots/(.+)/instructions)", [this](const httplib::Request& req, httplib::Response& res) {
-    if (!authorizes(req.get_header_value("Authorization"), token_)) return fail(res, 401, "writes need Authorization: Bearer TOKEN");
+    if (!authorizes(req.get_header_value("Authorization"), token_))
+      return fail(res, 401, "writes need Authorization: Bearer TOKEN");
     InstructionBody body;
     try {
       body = parse_instruction_body(req.body);
@@ -150,7 +154,8 @@ void DashboardServer::route() {
     reply(res, 202, {{"request_id", *id}, {"robot_id", robot}});
   });
   s.Post(R"(/api/requests/(.+)/cancel)", [this](const httplib::Request& req, httplib::Response& res) {
-    if (!authorizes(req.get_header_value("Authorization"), token_)) return fail(res, 401, "writes need Authorization: Bearer TOKEN");
+    if (!authorizes(req.get_header_value("Authorization"), token_))
+      return fail(res, 401, "writes need Authorization: Bearer TOKEN");
     const std::string id = req.matches[1];
     if (!fleet_.cancel(id)) return fail(res, 404, "no request " + id.substr(0, 64) + " is known here");
     reply(res, 202, {{"request_id", id}});

@@ -69,7 +69,8 @@ void EventStream::close() {
 
 std::size_t EventStream::subscribers() const {
   std::lock_guard lock(mutex_);
-  return static_cast<std::size_t>(std::count_if(subscriptions_.begin(), subscriptions_.end(), [](const auto& s) { return !s->closed(); }));
+  return static_cast<std::size_t>(
+      std::count_if(subscriptions_.begin(), subscriptions_.end(), [](const auto& s) { return !s->closed(); }));
 }
 
 void EventStream::forget_closed() {

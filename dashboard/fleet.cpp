@@ -22,7 +22,8 @@ planner::RunEnd end_of(service::RequestState state, const std::string& message) 
     case service::RequestState::succeeded: return planner::RunEnd::done;
     case service::RequestState::canceled: return planner::RunEnd::canceled;
     case service::RequestState::rejected: return planner::RunEnd::refused;
-    default: return message.rfind("cannot do this here", 0) == 0 ? planner::RunEnd::infeasible : planner::RunEnd::step_limit;
+    default:
+      return message.rfind("cannot do this here", 0) == 0 ? planner::RunEnd::infeasible : planner::RunEnd::step_limit;
   }
 }
 
@@ -187,9 +188,11 @@ bool Fleet::heard_of(const std::string& request_id) const {
 
 nlohmann::json Fleet::request_json(const Request& q) const {
   nlohmann::json steps = nlohmann::json::array();
-  for (const auto& s : q.run.steps) steps.push_back({{"index", s.index}, {"skill", s.chosen}, {"ok", s.ok}, {"reason", s.reason}});
-  nlohmann::json j = {{"request_id", q.id},   {"robot_id", q.robot_id}, {"instruction", q.run.instruction}, {"state", q.state},
-                      {"message", q.message}, {"finished", q.finished}, {"steps", std::move(steps)}};
+  for (const auto& s : q.run.steps)
+    steps.push_back({{"index", s.index}, {"skill", s.chosen}, {"ok", s.ok}, {"reason", s.reason}});
+  nlohmann::json j = {{"request_id", q.id},       {"robot_id", q.robot_id}, {"instruction", q.run.instruction},
+                      {"state", q.state},         {"message", q.message},   {"finished", q.finished},
+                      {"steps", std::move(steps)}};
   if (q.finished) j["report"] = "/requests/" + path_segment(q.id) + "/report";
   return j;
 }
@@ -203,8 +206,12 @@ nlohmann::json Fleet::robot_json(const Robot& r) const {
     if (q.state == "ACCEPTED") ++queued;
     if (recent.size() < kRecentRequestsShown) recent.push_back(request_json(q));
   }
-  return {{"robot_id", r.id},           {"skills", r.skills}, {"state", current.is_null() ? "idle" : "running"},
-          {"queue", queued},            {"current", current}, {"requests", std::move(recent)},
+  return {{"robot_id", r.id},
+          {"skills", r.skills},
+          {"state", current.is_null() ? "idle" : "running"},
+          {"queue", queued},
+          {"current", current},
+          {"requests", std::move(recent)},
           {"world", r.world ? service::to_json(*r.world) : nlohmann::json(nullptr)}};
 }
 
@@ -215,7 +222,11 @@ std::optional<Event> Fleet::table_event(const Robot& r) const {
   if (it == requests_.end() || it->second.run.steps.empty()) return std::nullopt;
   const auto& q = it->second;
   const service::ScoreTable table{q.id, r.id, q.run.mode, q.run.steps.back()};
-  return Event{"table", {{"robot_id", r.id}, {"request_id", q.id}, {"table", service::to_json(table)}, {"html", planner::score_bars(table.step)}}};
+  return Event{"table",
+               {{"robot_id", r.id},
+                {"request_id", q.id},
+                {"table", service::to_json(table)},
+                {"html", planner::score_bars(table.step)}}};
 }
 
 std::optional<Event> Fleet::world_event(const Robot& r) const {
@@ -226,7 +237,10 @@ std::optional<Event> Fleet::world_event(const Robot& r) const {
   const auto it = requests_.find(r.latest_table);
   const planner::RunResult& run = it == requests_.end() ? empty : it->second.run;
   const auto layout = world_layout(scene_, r.world->state, r.world->base);
-  return Event{"world", {{"robot_id", r.id}, {"world", service::to_json(*r.world)}, {"svg", planner::kitchen_drawing(scene_, layout, run)}}};
+  return Event{"world",
+               {{"robot_id", r.id},
+                {"world", service::to_json(*r.world)},
+                {"svg", planner::kitchen_drawing(scene_, layout, run)}}};
 }
 
 nlohmann::json Fleet::robots_json() const {

@@ -27,9 +27,9 @@ using Events = std::vector<Event>;
 
 // What the dashboard keeps, so that a busy domain cannot make it grow without bound.
 inline constexpr std::size_t kMaxRobots = 64;
-inline constexpr std::size_t kMaxFinishedRequests = 200;   // over every robot, the oldest forgotten first
-inline constexpr std::size_t kMaxFinishedSteps = 2000;     // the steps of those, likewise
-inline constexpr std::size_t kRecentRequestsShown = 10;    // per robot, in its event
+inline constexpr std::size_t kMaxFinishedRequests = 200;  // over every robot, the oldest forgotten first
+inline constexpr std::size_t kMaxFinishedSteps = 2000;    // the steps of those, likewise
+inline constexpr std::size_t kRecentRequestsShown = 10;   // per robot, in its event
 
 class Fleet {
  public:
@@ -63,7 +63,7 @@ class Fleet {
     std::string state = "SENT";  // until its service answers: then the wire's state names
     std::string message;
     bool heard = false, finished = false;
-    planner::RunResult run;      // the instruction, the steps (with the base after each), the start
+    planner::RunResult run;  // the instruction, the steps (with the base after each), the start
     planner::KitchenLayout start_layout;
   };
   struct Robot {

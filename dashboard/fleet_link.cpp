@@ -16,8 +16,8 @@ constexpr auto kResendFor = 10s;
 
 }  // namespace
 
-FleetLink::FleetLink(dds_domainid_t domain, const std::optional<service::SecurityIdentity>& security, const sim::Scene& scene,
-                     EventStream& events)
+FleetLink::FleetLink(dds_domainid_t domain, const std::optional<service::SecurityIdentity>& security,
+                     const sim::Scene& scene, EventStream& events)
     : fleet_(scene), events_(events), client_(domain, security), thread_([this] { run(); }) {}
 
 FleetLink::~FleetLink() {

@@ -23,7 +23,8 @@ namespace saycan::dashboard {
 
 class FleetLink {
  public:
-  FleetLink(dds_domainid_t domain, const std::optional<service::SecurityIdentity>& security, const sim::Scene& scene, EventStream& events);
+  FleetLink(dds_domainid_t domain, const std::optional<service::SecurityIdentity>& security, const sim::Scene& scene,
+            EventStream& events);
   ~FleetLink();
   FleetLink(const FleetLink&) = delete;
   FleetLink& operator=(const FleetLink&) = delete;

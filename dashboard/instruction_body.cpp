@@ -38,7 +38,8 @@ InstructionBody parse_instruction_body(const std::string& body) {
   if (!j.contains("text")) throw std::invalid_argument("\"text\" is missing");
   if (out.text.empty()) throw std::invalid_argument("\"text\" is empty");
   if (out.text.size() > kMaxTextBytes) {
-    throw std::invalid_argument("\"text\" is " + std::to_string(out.text.size()) + " bytes, over the 1000 a service accepts");
+    throw std::invalid_argument("\"text\" is " + std::to_string(out.text.size()) +
+                                " bytes, over the 1000 a service accepts");
   }
   return out;
 }

@@ -33,11 +33,14 @@ ListenAddress parse_listen_address(const std::string& text) {
   const std::string port = text.substr(colon + 1);
   if (out.host.size() >= 2 && out.host.front() == '[' && out.host.back() == ']') {
     out.host = out.host.substr(1, out.host.size() - 2);
-    if (!is_ipv6(out.host)) throw std::invalid_argument("--listen '" + text + "': '" + out.host + "' is not an IPv6 address");
+    if (!is_ipv6(out.host))
+      throw std::invalid_argument("--listen '" + text + "': '" + out.host + "' is not an IPv6 address");
   } else if (out.host != "localhost" && !is_ipv4(out.host)) {
-    throw std::invalid_argument("--listen '" + text + "': '" + out.host + "' is not an IPv4 address, [IPv6] or localhost");
+    throw std::invalid_argument("--listen '" + text + "': '" + out.host +
+                                "' is not an IPv4 address, [IPv6] or localhost");
   }
-  if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos || std::stoi(port) > 65535) {
+  if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoi(port) > 65535) {
     throw std::invalid_argument("--listen '" + text + "': the port must be a number from 0 to 65535");
   }
   out.port = std::stoi(port);

@@ -23,7 +23,8 @@ const sim::Location* location_named(const sim::Scene& scene, const std::string& 
 
 }  // namespace
 
-planner::KitchenLayout world_layout(const sim::Scene& scene, const sim::SymbolicState& state, const sim::BasePose& base) {
+planner::KitchenLayout world_layout(const sim::Scene& scene, const sim::SymbolicState& state,
+                                    const sim::BasePose& base) {
   planner::KitchenLayout layout;
   for (const auto& d : scene.drawers()) {
     const auto it = state.drawers_open.find(d.name);
@@ -40,7 +41,8 @@ planner::KitchenLayout world_layout(const sim::Scene& scene, const sim::Symbolic
     } else if (place == "gripper") {
       xy = Eigen::Vector2d(base.x + 0.35 * std::cos(base.theta), base.y + 0.35 * std::sin(base.theta));
     } else if (const auto* d = drawer_named(scene, place)) {
-      const Eigen::Vector2d centre = 0.5 * (d->interior.min + d->interior.max) + (d->axis * layout.drawer_openings[d->name]).head<2>();
+      const Eigen::Vector2d centre =
+          0.5 * (d->interior.min + d->interior.max) + (d->axis * layout.drawer_openings[d->name]).head<2>();
       xy = centre + Eigen::Vector2d(0.0, kRowSpacing * moved_to[place]++);
     } else if (const auto* l = location_named(scene, place); l != nullptr && l->surface) {
       xy = 0.5 * (l->surface->min + l->surface->max) + Eigen::Vector2d(kRowSpacing * moved_to[place]++, 0.0);

@@ -12,6 +12,7 @@
 namespace saycan::dashboard {
 
 // Objects and places the scene does not know (another scene's service) are left out.
-planner::KitchenLayout world_layout(const sim::Scene& scene, const sim::SymbolicState& state, const sim::BasePose& base);
+planner::KitchenLayout world_layout(const sim::Scene& scene, const sim::SymbolicState& state,
+                                    const sim::BasePose& base);
 
 }  // namespace saycan::dashboard

@@ -4,8 +4,8 @@
 // merge of lowest rank (leftmost on ties) among adjacent pairs.
 #include <cstdint>
 #include <string>
-#include <utility>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "lm/string_map.hpp"

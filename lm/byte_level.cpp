@@ -37,9 +37,7 @@ const Alphabet& alphabet() {
 
 char32_t byte_to_codepoint(std::uint8_t byte) { return alphabet().codepoint[byte]; }
 
-std::optional<std::uint8_t> codepoint_to_byte(char32_t cpt) {
-  return cpt < kEnd ? alphabet().byte[cpt] : std::nullopt;
-}
+std::optional<std::uint8_t> codepoint_to_byte(char32_t cpt) { return cpt < kEnd ? alphabet().byte[cpt] : std::nullopt; }
 
 std::string byte_level_encode(std::string_view bytes) {
   const Alphabet& a = alphabet();

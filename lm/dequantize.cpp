@@ -17,10 +17,9 @@ using quant::load_u16;
 using quant::load_u32;
 using quant::u8;
 
-constexpr std::array kSupported{GgmlType::F32,  GgmlType::F16,  GgmlType::BF16, GgmlType::Q8_0,
-                                GgmlType::Q4_0, GgmlType::Q4_1, GgmlType::Q5_0, GgmlType::Q5_1,
-                                GgmlType::IQ4_NL, GgmlType::Q2_K, GgmlType::Q3_K, GgmlType::Q4_K,
-                                GgmlType::Q5_K, GgmlType::Q6_K};
+constexpr std::array kSupported{GgmlType::F32,  GgmlType::F16,  GgmlType::BF16, GgmlType::Q8_0,   GgmlType::Q4_0,
+                                GgmlType::Q4_1, GgmlType::Q5_0, GgmlType::Q5_1, GgmlType::IQ4_NL, GgmlType::Q2_K,
+                                GgmlType::Q3_K, GgmlType::Q4_K, GgmlType::Q5_K, GgmlType::Q6_K};
 
 constexpr std::size_t kQK = 32;  // weights in a block of the 32-weight types
 
@@ -44,8 +43,7 @@ void dequantize_q8_0(const std::byte* src, float* dst, std::size_t n_blocks) {
 // The 4- and 5-bit types of 32: byte j's low nibble is weight j, its high nibble weight
 // j + 16; q5's fifth bits are bit j of a 32-bit word. `offset` is 8 (q4_0) or 16 (q5_0) for
 // the types centred on zero, 0 for those with a min (q4_1, q5_1).
-template <bool kHasMin, bool kFiveBits>
-void dequantize_q4_q5(const std::byte* src, float* dst, std::size_t n_blocks) {
+template <bool kHasMin, bool kFiveBits> void dequantize_q4_q5(const std::byte* src, float* dst, std::size_t n_blocks) {
   constexpr std::size_t kBlockBytes = 2 + (kHasMin ? 2 : 0) + (kFiveBits ? 4 : 0) + kQK / 2;
   constexpr int kOffset = kHasMin ? 0 : (kFiveBits ? 16 : 8);
   for (std::size_t b = 0; b < n_blocks; ++b, src += kBlockBytes, dst += kQK) {
@@ -109,8 +107,7 @@ void dequantize(GgmlType type, std::span<const std::byte> src, std::span<float> 
   const GgmlTypeTraits& traits = ggml_type_traits(type);
   if (dst.size() % traits.block_size != 0) {
     throw GgufError("cannot dequantise " + std::to_string(dst.size()) + " " + std::string(traits.name) +
-                    " elements: not a whole number of " + std::to_string(traits.block_size) +
-                    "-element blocks");
+                    " elements: not a whole number of " + std::to_string(traits.block_size) + "-element blocks");
   }
   const std::size_t n_blocks = dst.size() / traits.block_size;
   if (src.size() / traits.bytes_per_block != n_blocks || src.size() % traits.bytes_per_block != 0) {
@@ -164,8 +161,7 @@ std::vector<float> dequantize(const GgufTensor& tensor) {
 void dequantize_row(const GgufTensor& tensor, std::uint64_t row, std::span<float> dst) {
   with_tensor_name(tensor, [&] {
     if (row >= tensor.n_rows()) {
-      throw GgufError("row " + std::to_string(row) + " out of range (" + std::to_string(tensor.n_rows()) +
-                      " rows)");
+      throw GgufError("row " + std::to_string(row) + " out of range (" + std::to_string(tensor.n_rows()) + " rows)");
     }
     if (dst.size() != tensor.row_length()) {
       throw GgufError("row buffer holds " + std::to_string(dst.size()) + " floats, a row has " +

@@ -126,20 +126,21 @@ std::span<const float> ForwardPass::run(const Batch& batch, KvCache& cache) {
   // logits = hidden · W_outᵀ (+ b)                 n_out × n_vocab
   logits_.resize(n_out * c.n_vocab);
   model_.weights().output.apply(hidden_.data(), n_out, logits_.data(), pool_);
-  if (model_.output_rows().width() == width) model_.output_rows().apply(features().data(), n_out, logits_.data(), c.n_vocab);
+  if (model_.output_rows().width() == width)
+    model_.output_rows().apply(features().data(), n_out, logits_.data(), c.n_vocab);
   return {logits_.data(), n_out * c.n_vocab};
 }
 
 // Tokens [begin, end) of the batch, in cache slots prefix + begin ..; the final hidden states
 // (after output_norm) of its logit rows go to hidden_out.
-void ForwardPass::run_chunk(const Batch& batch, std::size_t begin, std::size_t end, std::size_t prefix,
-                            KvCache& cache, float* hidden_out) {
+void ForwardPass::run_chunk(const Batch& batch, std::size_t begin, std::size_t end, std::size_t prefix, KvCache& cache,
+                            float* hidden_out) {
   const ModelConfig& c = model_.config();
   const ModelWeights& w = model_.weights();
   const std::size_t n = end - begin;  // tokens in this chunk
   const std::size_t d = c.n_embd, hd = c.head_dim, dq = c.n_embd_q(), dkv = c.n_embd_kv(), ff = c.n_ff;
   const std::size_t first_slot = prefix + begin;
-  const std::size_t n_keys = prefix + end;  // cache slots a query of this chunk may see
+  const std::size_t n_keys = prefix + end;           // cache slots a query of this chunk may see
   const std::size_t group = c.n_head / c.n_head_kv;  // query heads per key/value head
   const float kq_scale = 1.0f / std::sqrt(static_cast<float>(hd));
 
@@ -166,7 +167,8 @@ void ForwardPass::run_chunk(const Batch& batch, std::size_t begin, std::size_t e
   // the cached slots before the batch are visible to all       n × end
   std::fill(mask_.begin(), mask_.end(), -std::numeric_limits<float>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::int32_t a = static_cast<std::int32_t>(begin + i); a >= 0; a = batch.parents[static_cast<std::size_t>(a)]) {
+    for (std::int32_t a = static_cast<std::int32_t>(begin + i); a >= 0;
+         a = batch.parents[static_cast<std::size_t>(a)]) {
       mask_[i * end + static_cast<std::size_t>(a)] = 0.0f;
     }
   }

@@ -45,8 +45,8 @@ enum class GgmlType : std::uint32_t {
 };
 
 struct GgmlTypeTraits {
-  std::string_view name;        // as ggml_type_name() spells it: "f32", "q4_K", ...
-  std::uint32_t block_size;     // elements per block
+  std::string_view name;     // as ggml_type_name() spells it: "f32", "q4_K", ...
+  std::uint32_t block_size;  // elements per block
   std::uint32_t bytes_per_block;
 };
 

@@ -6,13 +6,12 @@
 #include <limits>
 #include <system_error>
 
-#include "lm/gguf_reader.hpp"
 #include "lm/gguf_error.hpp"
+#include "lm/gguf_reader.hpp"
 
 namespace saycan::lm {
 
-static_assert(std::endian::native == std::endian::little,
-              "the reader views GGUF's little-endian data in place");
+static_assert(std::endian::native == std::endian::little, "the reader views GGUF's little-endian data in place");
 
 namespace {
 
@@ -77,10 +76,9 @@ class Parser {
     const std::uint64_t min_bytes = min_value_bytes(array.element_type);
     if (array.size > limits_.max_array_elements || array.size > reader_.remaining() / min_bytes) {
       reader_.fail_at(at, "array of " + std::to_string(array.size) + " " +
-                              std::string(gguf_value_type_name(array.element_type)) +
-                              " elements cannot fit in the " + std::to_string(reader_.remaining()) +
-                              " bytes left (limit " + std::to_string(limits_.max_array_elements) +
-                              " elements)");
+                              std::string(gguf_value_type_name(array.element_type)) + " elements cannot fit in the " +
+                              std::to_string(reader_.remaining()) + " bytes left (limit " +
+                              std::to_string(limits_.max_array_elements) + " elements)");
     }
     switch (array.element_type) {
       case GgufValueType::String:
@@ -91,8 +89,7 @@ class Parser {
         array.arrays.reserve(array.size);
         for (std::uint64_t i = 0; i < array.size; ++i) array.arrays.push_back(read_array(depth + 1));
         break;
-      default:
-        array.scalars = reader_.take(array.size * min_bytes, "array elements");
+      default: array.scalars = reader_.take(array.size * min_bytes, "array elements");
     }
     return array;
   }
@@ -147,8 +144,7 @@ GgufFile GgufFile::open(const std::filesystem::path& path, const GgufLimits& lim
   return file;
 }
 
-GgufFile GgufFile::from_bytes(std::span<const std::byte> bytes, std::string source_name,
-                              const GgufLimits& limits) {
+GgufFile GgufFile::from_bytes(std::span<const std::byte> bytes, std::string source_name, const GgufLimits& limits) {
   GgufFile file;
   file.source_ = std::move(source_name);
   file.bytes_ = bytes;
@@ -184,8 +180,8 @@ void GgufFile::parse(const GgufLimits& limits) {
   }
   if (tensor_count > limits.max_tensors || tensor_count > reader.remaining() / kMinTensorInfoBytes) {
     reader.fail_at(tensor_count_at, "tensor count " + std::to_string(tensor_count) +
-                                        " is more than the file can hold (limit " +
-                                        std::to_string(limits.max_tensors) + ")");
+                                        " is more than the file can hold (limit " + std::to_string(limits.max_tensors) +
+                                        ")");
   }
 
   // --- metadata ---
@@ -220,8 +216,8 @@ void GgufFile::parse(const GgufLimits& limits) {
     const std::uint64_t dims_at = reader.offset();
     tensor.n_dims = reader.u32("dimension count");
     if (tensor.n_dims > kGgufMaxDims) {
-      reader.fail_at(dims_at, std::to_string(tensor.n_dims) + " dimensions (at most " +
-                                  std::to_string(kGgufMaxDims) + ")");
+      reader.fail_at(dims_at,
+                     std::to_string(tensor.n_dims) + " dimensions (at most " + std::to_string(kGgufMaxDims) + ")");
     }
     tensor.n_elements = 1;
     for (std::uint32_t d = 0; d < tensor.n_dims; ++d) {
@@ -241,11 +237,10 @@ void GgufFile::parse(const GgufLimits& limits) {
     const GgmlTypeTraits& traits = ggml_type_traits(tensor.type);
     if (tensor.dims[0] % traits.block_size != 0) {
       reader.fail_at(dims_at, "row length " + std::to_string(tensor.dims[0]) + " is not a multiple of " +
-                                  std::string(traits.name) + "'s block size " +
-                                  std::to_string(traits.block_size));
+                                  std::string(traits.name) + "'s block size " + std::to_string(traits.block_size));
     }
-    tensor.n_bytes = checked_mul(tensor.n_elements / traits.block_size, traits.bytes_per_block, reader,
-                                 dims_at, "byte size");
+    tensor.n_bytes =
+        checked_mul(tensor.n_elements / traits.block_size, traits.bytes_per_block, reader, dims_at, "byte size");
     tensor.offset = reader.u64("data offset");
     tensors_.push_back(tensor);
     tensor_index_.emplace(tensor.name, tensors_.size() - 1);
@@ -260,8 +255,7 @@ void GgufFile::parse(const GgufLimits& limits) {
     reader.set_context("tensor '" + std::string(tensor.name) + "'");
     if (tensor.offset % alignment_ != 0) {
       reader.fail_at(tensor.info_offset, "data offset " + std::to_string(tensor.offset) +
-                                             " is not a multiple of the alignment " +
-                                             std::to_string(alignment_));
+                                             " is not a multiple of the alignment " + std::to_string(alignment_));
     }
     if (tensor.offset > data_size || tensor.n_bytes > data_size - tensor.offset) {
       reader.fail_at(tensor.info_offset,
@@ -347,9 +341,9 @@ const GgufTensor& GgufFile::tensor(std::string_view name) const {
   return *found;
 }
 
-#define SAYCAN_GGUF_INSTANTIATE(T)                                              \
-  template T GgufFile::get<T>(std::string_view) const;                          \
-  template std::optional<T> GgufFile::get_optional<T>(std::string_view) const;  \
+#define SAYCAN_GGUF_INSTANTIATE(T)                                             \
+  template T GgufFile::get<T>(std::string_view) const;                         \
+  template std::optional<T> GgufFile::get_optional<T>(std::string_view) const; \
   template std::vector<T> GgufFile::get_array<T>(std::string_view) const;
 SAYCAN_GGUF_VALUE_TYPES(SAYCAN_GGUF_INSTANTIATE)
 #undef SAYCAN_GGUF_INSTANTIATE

@@ -44,8 +44,7 @@ class GgufFile {
   // Throws GgufError naming the path and what was wrong.
   static GgufFile open(const std::filesystem::path& path, const GgufLimits& limits = {});
   // Parses bytes the caller keeps alive for the object's lifetime (tests, the fuzzer).
-  static GgufFile from_bytes(std::span<const std::byte> bytes, std::string source_name,
-                             const GgufLimits& limits = {});
+  static GgufFile from_bytes(std::span<const std::byte> bytes, std::string source_name, const GgufLimits& limits = {});
 
   GgufFile(GgufFile&&) noexcept = default;
   GgufFile& operator=(GgufFile&&) noexcept = default;

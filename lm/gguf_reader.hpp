@@ -26,8 +26,12 @@ class GgufReader {
   // Named in every failure: "header", "metadata key 'general.name'", "tensor 'output.weight'".
   void set_context(std::string context) { context_ = std::move(context); }
 
-  std::uint32_t u32(const char* what) { return bounded([&] { return bytes_.u32(what); }); }
-  std::uint64_t u64(const char* what) { return bounded([&] { return bytes_.u64(what); }); }
+  std::uint32_t u32(const char* what) {
+    return bounded([&] { return bytes_.u32(what); });
+  }
+  std::uint64_t u64(const char* what) {
+    return bounded([&] { return bytes_.u64(what); });
+  }
   std::span<const std::byte> take(std::uint64_t count, const char* what) {
     const auto bytes = bounded([&] { return bytes_.take(count, what); });
     return {reinterpret_cast<const std::byte*>(bytes.data()), bytes.size()};
@@ -45,19 +49,17 @@ class GgufReader {
   }
 
   [[noreturn]] void fail_at(std::uint64_t at, const std::string& message) const {
-    throw GgufError(std::string(source_) + ": " + context_ + " at byte " + std::to_string(at) +
-                    ": " + message);
+    throw GgufError(std::string(source_) + ": " + context_ + " at byte " + std::to_string(at) + ": " + message);
   }
   [[noreturn]] void fail(const std::string& message) const { fail_at(offset(), message); }
 
  private:
-  template <class Read>
-  std::invoke_result_t<Read> bounded(Read read) {
+  template <class Read> std::invoke_result_t<Read> bounded(Read read) {
     try {
       return read();
     } catch (const base::TruncatedRead& t) {
-      fail_at(t.at, t.what + " needs " + std::to_string(t.needed) + " bytes but only " +
-                        std::to_string(t.end - t.at) + " remain (truncated file?)");
+      fail_at(t.at, t.what + " needs " + std::to_string(t.needed) + " bytes but only " + std::to_string(t.end - t.at) +
+                        " remain (truncated file?)");
     }
   }
 

@@ -18,10 +18,10 @@ struct GgufTensor {
   // ggml order: dims[0] is the fastest-varying (a row's length); unused dims are 1.
   std::array<std::uint64_t, kGgufMaxDims> dims{1, 1, 1, 1};
   GgmlType type = GgmlType::F32;
-  std::uint64_t offset = 0;       // from the start of the data section, as stored
+  std::uint64_t offset = 0;  // from the start of the data section, as stored
   std::uint64_t n_elements = 0;
   std::uint64_t n_bytes = 0;
-  std::uint64_t info_offset = 0;  // where its description starts in the file, for messages
+  std::uint64_t info_offset = 0;    // where its description starts in the file, for messages
   std::span<const std::byte> data;  // n_bytes, inside the file
 
   std::uint64_t row_length() const noexcept { return dims[0]; }

@@ -165,8 +165,8 @@ GgufValue GgufValue::array(GgufArray array) {
   return value;
 }
 
-#define SAYCAN_GGUF_INSTANTIATE(T)                          \
-  template T GgufValue::as<T>() const;                      \
+#define SAYCAN_GGUF_INSTANTIATE(T)     \
+  template T GgufValue::as<T>() const; \
   template std::vector<T> GgufValue::as_array<T>() const;
 SAYCAN_GGUF_VALUE_TYPES(SAYCAN_GGUF_INSTANTIATE)
 #undef SAYCAN_GGUF_INSTANTIATE

@@ -10,9 +10,11 @@
 
 // Every C++ type a metadata value can be read as, for the explicit instantiations of the
 // typed accessors (they live in the .cpp files, so that the header stays light).
+// clang-format off
 #define SAYCAN_GGUF_VALUE_TYPES(X)                                                               \
   X(std::uint8_t) X(std::int8_t) X(std::uint16_t) X(std::int16_t) X(std::uint32_t) X(std::int32_t) \
   X(float) X(bool) X(std::string_view) X(std::uint64_t) X(std::int64_t) X(double)
+// clang-format on
 
 namespace saycan::lm {
 
@@ -59,7 +61,7 @@ template <> constexpr GgufValueType gguf_type_of<double>() { return GgufValueTyp
 struct GgufArray {
   GgufValueType element_type = GgufValueType::Uint8;
   std::uint64_t size = 0;
-  std::span<const std::byte> scalars;    // size × gguf_scalar_size(element_type) bytes, little-endian
+  std::span<const std::byte> scalars;     // size × gguf_scalar_size(element_type) bytes, little-endian
   std::vector<std::string_view> strings;  // element_type == String
   std::vector<GgufArray> arrays;          // element_type == Array (nested)
 };
@@ -72,7 +74,7 @@ class GgufValue {
 
   // These throw GgufError "expected <T>, found <description>" on a mismatch; the file's
   // key-based accessors put the key in front.
-  template <class T> T as() const;                   // scalars and std::string_view
+  template <class T> T as() const;                     // scalars and std::string_view
   template <class T> std::vector<T> as_array() const;  // arrays of scalars or strings
   const GgufArray& array() const;
   // Any integer type whose value fits int64; writers disagree on widths (u32 vs i32 ids).

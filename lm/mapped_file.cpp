@@ -14,8 +14,7 @@ namespace saycan::lm {
 namespace {
 
 [[noreturn]] void throw_errno(const std::filesystem::path& path, const char* action) {
-  throw std::system_error(errno, std::generic_category(),
-                          path.string() + ": cannot " + action);
+  throw std::system_error(errno, std::generic_category(), path.string() + ": cannot " + action);
 }
 
 // Closes the descriptor on every path out of the constructor; the map outlives it.
@@ -36,8 +35,7 @@ MappedFile::MappedFile(const std::filesystem::path& path) : path_(path) {
   struct stat info {};
   if (::fstat(file.fd, &info) != 0) throw_errno(path, "stat");
   if (!S_ISREG(info.st_mode)) {
-    throw std::system_error(std::make_error_code(std::errc::invalid_argument),
-                            path.string() + ": not a regular file");
+    throw std::system_error(std::make_error_code(std::errc::invalid_argument), path.string() + ": not a regular file");
   }
   size_ = static_cast<std::size_t>(info.st_size);
   // mmap refuses a zero length; an empty file is still a file the parser should judge.
@@ -53,9 +51,7 @@ MappedFile::MappedFile(const std::filesystem::path& path) : path_(path) {
 MappedFile::~MappedFile() { release(); }
 
 MappedFile::MappedFile(MappedFile&& other) noexcept
-    : path_(std::move(other.path_)),
-      data_(std::exchange(other.data_, nullptr)),
-      size_(std::exchange(other.size_, 0)) {}
+    : path_(std::move(other.path_)), data_(std::exchange(other.data_, nullptr)), size_(std::exchange(other.size_, 0)) {}
 
 MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
   if (this != &other) {

@@ -122,20 +122,21 @@ ModelConfig ModelConfig::from_gguf(const GgufFile& file) {
   c.n_layer = r.count("block_count");
   // Checked before anything is sized by it: a layer's weights and its cache are per block.
   if (const std::size_t present = blocks_present(file); c.n_layer > present) {
-    r.fail("block_count", std::to_string(c.n_layer) + " blocks, but the file has tensors for " +
-                              (present == 0 ? std::string("none") : std::to_string(present) + " (blk.0 to blk." +
-                                                                         std::to_string(present - 1) + ")"));
+    r.fail("block_count",
+           std::to_string(c.n_layer) + " blocks, but the file has tensors for " +
+               (present == 0 ? std::string("none")
+                             : std::to_string(present) + " (blk.0 to blk." + std::to_string(present - 1) + ")"));
   }
   c.n_ff = r.count("feed_forward_length");
   c.n_head = r.count("attention.head_count");
   c.n_head_kv = r.count_or("attention.head_count_kv", c.n_head);
   if (c.n_head % c.n_head_kv != 0) {
-    r.fail("attention.head_count_kv", std::to_string(c.n_head_kv) + " does not divide the " +
-                                          std::to_string(c.n_head) + " query heads");
+    r.fail("attention.head_count_kv",
+           std::to_string(c.n_head_kv) + " does not divide the " + std::to_string(c.n_head) + " query heads");
   }
   if (!r.has("attention.key_length") && c.n_embd % c.n_head != 0) {
-    r.fail("attention.head_count", std::to_string(c.n_head) + " heads do not divide embedding_length " +
-                                       std::to_string(c.n_embd));
+    r.fail("attention.head_count",
+           std::to_string(c.n_head) + " heads do not divide embedding_length " + std::to_string(c.n_embd));
   }
   c.head_dim = r.count_or("attention.key_length", c.n_embd / c.n_head);
   if (r.count_or("attention.value_length", c.head_dim) != c.head_dim) {

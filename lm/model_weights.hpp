@@ -35,12 +35,12 @@ struct LayerWeights {
 };
 
 struct ModelWeights {
-  WeightMatrix token_embd;         // token_embd        n_vocab × n_embd
+  WeightMatrix token_embd;  // token_embd        n_vocab × n_embd
   std::vector<LayerWeights> layers;
   std::vector<float> output_norm;  // output_norm       [n_embd]
   Linear output;                   // output            n_embd → n_vocab; token_embd when absent (tied)
   bool output_tied = false;
-  std::vector<float> rope_freqs;   // rope_freqs        [head_dim/2] frequency divisors (Llama 3), or empty
+  std::vector<float> rope_freqs;  // rope_freqs        [head_dim/2] frequency divisors (Llama 3), or empty
 
   // Throws LmError naming the file and tensor for a missing tensor, a shape that does not
   // match `config`, or a type that cannot be dequantised.

@@ -9,8 +9,8 @@
 
 namespace saycan::lm {
 
-OutputRows::OutputRows(std::vector<Token> tokens, std::vector<float> rows, std::size_t n_embd, std::size_t context_width,
-                       std::vector<Token> shifted, std::vector<float> shifts)
+OutputRows::OutputRows(std::vector<Token> tokens, std::vector<float> rows, std::size_t n_embd,
+                       std::size_t context_width, std::vector<Token> shifted, std::vector<float> shifts)
     : tokens_(std::move(tokens)),
       shifted_(std::move(shifted)),
       rows_(std::move(rows)),
@@ -28,7 +28,8 @@ OutputRows::OutputRows(std::vector<Token> tokens, std::vector<float> rows, std::
   std::vector<Token> sorted = tokens_;
   sorted.insert(sorted.end(), shifted_.begin(), shifted_.end());
   std::sort(sorted.begin(), sorted.end());
-  if (!sorted.empty() && sorted.front() < 0) throw LmError("output rows: negative token id " + std::to_string(sorted.front()));
+  if (!sorted.empty() && sorted.front() < 0)
+    throw LmError("output rows: negative token id " + std::to_string(sorted.front()));
   if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end()) {
     throw LmError("output rows: token " + std::to_string(*twice) + " is given twice");
   }
@@ -54,7 +55,8 @@ void OutputRows::apply(const float* features, std::size_t n, float* logits, std:
   const RowMatrix shift = context * u.transpose();  // n × ks
   for (std::size_t r = 0; r < n; ++r) {
     for (Eigen::Index j = 0; j < ks; ++j) {
-      logits[r * n_vocab + static_cast<std::size_t>(shifted_[static_cast<std::size_t>(j)])] += shift(static_cast<Eigen::Index>(r), j);
+      logits[r * n_vocab + static_cast<std::size_t>(shifted_[static_cast<std::size_t>(j)])] +=
+          shift(static_cast<Eigen::Index>(r), j);
     }
   }
 }

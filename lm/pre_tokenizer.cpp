@@ -174,8 +174,7 @@ void scan_llama3(Scan& s, std::size_t pos, std::size_t max_digits) {
 
 // A regex of the form [class]+ or class{n} (match_at gives the length matched at a position,
 // 0 for none): every leftmost match is a piece of its own, and so is the text between.
-template <class MatchAt>
-void scan_matches(Scan& s, std::size_t pos, MatchAt match_at) {
+template <class MatchAt> void scan_matches(Scan& s, std::size_t pos, MatchAt match_at) {
   while (pos < s.end()) {
     if (const std::size_t n = match_at(s, pos)) {
       s.cut(pos);
@@ -187,8 +186,7 @@ void scan_matches(Scan& s, std::size_t pos, MatchAt match_at) {
   s.cut(s.end());
 }
 
-template <class Predicate>
-auto run_of(Predicate in_class) {
+template <class Predicate> auto run_of(Predicate in_class) {
   return [in_class](const Scan& s, std::size_t pos) {
     std::size_t n = 0;
     while (pos + n < s.end() && in_class(s.cpt(pos + n), s.flags(pos + n))) ++n;
@@ -212,8 +210,7 @@ std::size_t three_digits(const Scan& s, std::size_t pos) {
   return is_digit(s.cpt(pos)) && is_digit(s.cpt(pos + 1)) && is_digit(s.cpt(pos + 2)) ? 3 : 0;
 }
 
-template <class Scanner>
-void refine(Splitting& text, Scanner scanner) {
+template <class Scanner> void refine(Splitting& text, Scanner scanner) {
   std::vector<std::size_t> pieces;
   pieces.reserve(text.pieces.size());
   std::size_t begin = 0;
@@ -262,15 +259,9 @@ std::vector<std::string> pre_tokenize(std::string_view text, PreTokenizer kind) 
       refine(s, matches(kNumberRun));
       refine(s, matches(three_digits));
       break;
-    case PreTokenizer::gpt2:
-      refine(s, gpt2);
-      break;
-    case PreTokenizer::llama3:
-      refine(s, [](Scan& scan, std::size_t pos) { scan_llama3(scan, pos, 3); });
-      break;
-    case PreTokenizer::qwen2:
-      refine(s, [](Scan& scan, std::size_t pos) { scan_llama3(scan, pos, 1); });
-      break;
+    case PreTokenizer::gpt2: refine(s, gpt2); break;
+    case PreTokenizer::llama3: refine(s, [](Scan& scan, std::size_t pos) { scan_llama3(scan, pos, 3); }); break;
+    case PreTokenizer::qwen2: refine(s, [](Scan& scan, std::size_t pos) { scan_llama3(scan, pos, 1); }); break;
     case PreTokenizer::starcoder:
       refine(s, matches(one_number));
       refine(s, gpt2);

@@ -94,7 +94,8 @@ std::vector<float> Session::logits_all(std::span<const Token> tokens) {
   const std::size_t n_vocab = model_->config().n_vocab;
   tokens_.assign(tokens.begin(), tokens.end());
   last_logits_.assign(logits.end() - static_cast<std::ptrdiff_t>(n_vocab), logits.end());
-  last_features_.assign(pass_->features().end() - static_cast<std::ptrdiff_t>(pass_->feature_width()), pass_->features().end());
+  last_features_.assign(pass_->features().end() - static_cast<std::ptrdiff_t>(pass_->feature_width()),
+                        pass_->features().end());
   tokens_evaluated_ += tokens.size();
   return {logits.begin(), logits.end()};
 }
@@ -217,8 +218,9 @@ std::vector<double> Session::score_among(std::span<const std::vector<Token>> can
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::int32_t parent = nodes[i].parent;
     if (children[static_cast<std::size_t>(parent + 1)] < 2) continue;
-    const float* row = parent < 0 ? last_logits_.data()
-                                  : &logits[static_cast<std::size_t>(logit_row[static_cast<std::size_t>(parent)]) * n_vocab];
+    const float* row = parent < 0
+                           ? last_logits_.data()
+                           : &logits[static_cast<std::size_t>(logit_row[static_cast<std::size_t>(parent)]) * n_vocab];
     logit[i] = row[static_cast<std::size_t>(nodes[i].token)];
     double& norm = children_log_norm[static_cast<std::size_t>(parent + 1)];
     const double max = std::max(norm, logit[i]);

@@ -66,7 +66,9 @@ std::vector<Token> Tokenizer::encode(std::string_view text, bool add_bos, bool p
   return encode(text, add_bos, parse_special, true);
 }
 
-std::vector<Token> Tokenizer::encode_continuation(std::string_view text) const { return encode(text, false, false, false); }
+std::vector<Token> Tokenizer::encode_continuation(std::string_view text) const {
+  return encode(text, false, false, false);
+}
 
 std::vector<Token> Tokenizer::encode(std::string_view text, bool add_special, bool parse_special,
                                      bool space_prefix) const {

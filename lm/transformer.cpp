@@ -1,8 +1,8 @@
 #include "lm/transformer.hpp"
 
 #include <string>
-#include <vector>
 #include <utility>
+#include <vector>
 
 #include "lm/lm_error.hpp"
 

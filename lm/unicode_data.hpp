@@ -10,15 +10,15 @@
 namespace saycan::lm {
 
 struct CodepointFlags {
-  static constexpr std::uint16_t kUndefined = 1 << 0;  // unassigned (Cn); still a codepoint
-  static constexpr std::uint16_t kNumber = 1 << 1;     // \p{N}
-  static constexpr std::uint16_t kLetter = 1 << 2;     // \p{L}
-  static constexpr std::uint16_t kSeparator = 1 << 3;  // \p{Z}
-  static constexpr std::uint16_t kMark = 1 << 4;       // \p{M}
+  static constexpr std::uint16_t kUndefined = 1 << 0;    // unassigned (Cn); still a codepoint
+  static constexpr std::uint16_t kNumber = 1 << 1;       // \p{N}
+  static constexpr std::uint16_t kLetter = 1 << 2;       // \p{L}
+  static constexpr std::uint16_t kSeparator = 1 << 3;    // \p{Z}
+  static constexpr std::uint16_t kMark = 1 << 4;         // \p{M}
   static constexpr std::uint16_t kPunctuation = 1 << 5;  // \p{P}
-  static constexpr std::uint16_t kSymbol = 1 << 6;     // \p{S}
-  static constexpr std::uint16_t kControl = 1 << 7;    // \p{C}
-  static constexpr std::uint16_t kWhitespace = 1 << 8;  // \s
+  static constexpr std::uint16_t kSymbol = 1 << 6;       // \p{S}
+  static constexpr std::uint16_t kControl = 1 << 7;      // \p{C}
+  static constexpr std::uint16_t kWhitespace = 1 << 8;   // \s
 
   // 0 means "no codepoint": past the end of the text being split, or beyond U+10FFFF.
   std::uint16_t bits = 0;

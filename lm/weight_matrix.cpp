@@ -28,8 +28,8 @@ WeightMatrix WeightMatrix::view(const GgufTensor& tensor, std::string_view sourc
     throw LmError(std::string(source) + ": tensor '" + std::string(tensor.name) + "': " + message);
   };
   if (!can_dequantize(tensor.type)) {
-    fail("type " + std::string(ggml_type_name(tensor.type)) + " is not supported (supported: " +
-         dequantizable_type_names() + ")");
+    fail("type " + std::string(ggml_type_name(tensor.type)) +
+         " is not supported (supported: " + dequantizable_type_names() + ")");
   }
   const GgmlTypeTraits& traits = ggml_type_traits(tensor.type);
   if (tensor.row_length() % traits.block_size != 0) {
@@ -57,9 +57,10 @@ void WeightMatrix::row(std::size_t i, float* dst) const {
 
 void WeightMatrix::multiply(const float* x, std::size_t n, float* y, ThreadPool& pool) const {
   if (n == 0 || rows_ == 0) return;
-  std::size_t panel_rows = round_up((rows_ + kPanelsPerThread * pool.size() - 1) / (kPanelsPerThread * pool.size()),
-                                    kPanelRowMultiple);
-  if (f32_ == nullptr) panel_rows = std::min(panel_rows, round_up(std::max<std::size_t>(1, kPanelFloats / cols_), kPanelRowMultiple));
+  std::size_t panel_rows =
+      round_up((rows_ + kPanelsPerThread * pool.size() - 1) / (kPanelsPerThread * pool.size()), kPanelRowMultiple);
+  if (f32_ == nullptr)
+    panel_rows = std::min(panel_rows, round_up(std::max<std::size_t>(1, kPanelFloats / cols_), kPanelRowMultiple));
   const std::size_t n_panels = (rows_ + panel_rows - 1) / panel_rows;
 
   const ConstMatrixMap X(x, static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(cols_),

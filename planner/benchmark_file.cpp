@@ -23,20 +23,27 @@ BenchmarkInstruction read_instruction(const sim::JsonReader& j, const sim::Scene
   std::string instruction_class = j.has("class") ? non_empty(j.at("class")) : std::string();
   std::string instruction = non_empty(j.at("instruction"));
   InitialState initial = j.has("initial") ? read_initial(j.at("initial"), names) : InitialState{};
-  return {std::move(id),      std::move(family), std::move(instruction_class), std::move(instruction), std::move(initial),
-          SuccessPredicate::parse(j.at("success"), scene), j.path()};
+  return {std::move(id),
+          std::move(family),
+          std::move(instruction_class),
+          std::move(instruction),
+          std::move(initial),
+          SuccessPredicate::parse(j.at("success"), scene),
+          j.path()};
 }
 
 std::string where_not(const sim::SymbolicState& got, const sim::SymbolicState& wanted) {
   auto name = [](const std::optional<std::string>& s) { return s ? *s : std::string("nothing"); };
-  if (got.robot_at != wanted.robot_at) return "the robot is at " + name(got.robot_at) + ", not the " + name(wanted.robot_at);
+  if (got.robot_at != wanted.robot_at)
+    return "the robot is at " + name(got.robot_at) + ", not the " + name(wanted.robot_at);
   if (got.holding != wanted.holding) return "the gripper holds " + name(got.holding) + ", not " + name(wanted.holding);
   for (const auto& [object, place] : wanted.objects) {
     const auto it = got.objects.find(object);
     if (it == got.objects.end() || it->second != place) return "the " + object + " is not at the " + place;
   }
   for (const auto& [drawer, open] : wanted.drawers_open) {
-    if (got.drawers_open.count(drawer) == 0 || got.drawers_open.at(drawer) != open) return "the " + drawer + " is not " + (open ? "open" : "closed");
+    if (got.drawers_open.count(drawer) == 0 || got.drawers_open.at(drawer) != open)
+      return "the " + drawer + " is not " + (open ? "open" : "closed");
   }
   return "it differs from what was asked";
 }
@@ -90,7 +97,8 @@ void check_skills(const std::vector<BenchmarkInstruction>& instructions, const s
   for (const auto& i : instructions) {
     for (const auto& text : i.success.skills()) {
       if (registry.entry(text) == nullptr) {
-        throw BenchmarkError(i.where + ": success: did: no skill '" + text + "' (a plugged-in skill needs its plugin: --plugins DIR)");
+        throw BenchmarkError(i.where + ": success: did: no skill '" + text +
+                             "' (a plugged-in skill needs its plugin: --plugins DIR)");
       }
     }
   }

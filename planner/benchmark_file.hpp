@@ -13,9 +13,9 @@
 #include "planner/scene_names.hpp"
 #include "planner/success_predicate.hpp"
 #include "sim/kitchen.hpp"
-#include "skills/skill_registry.hpp"
 #include "sim/scene.hpp"
 #include "sim/symbolic_state.hpp"
+#include "skills/skill_registry.hpp"
 
 #include <filesystem>
 #include <map>
@@ -26,10 +26,10 @@
 namespace saycan::planner {
 
 struct InitialState {
-  std::optional<std::string> robot_at;          // a location
-  std::optional<std::string> holding;           // an object; none: the gripper is empty
-  std::map<std::string, std::string> objects;   // object -> a location or a drawer
-  std::optional<bool> drawer_open;              // the scene's one drawer
+  std::optional<std::string> robot_at;         // a location
+  std::optional<std::string> holding;          // an object; none: the gripper is empty
+  std::map<std::string, std::string> objects;  // object -> a location or a drawer
+  std::optional<bool> drawer_open;             // the scene's one drawer
 };
 
 struct BenchmarkInstruction {

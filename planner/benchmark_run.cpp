@@ -21,8 +21,8 @@ std::uint64_t run_seed(std::string_view instruction_id, std::uint64_t seed) {
   return (static_cast<std::uint64_t>(out[0]) << 32) | out[1];
 }
 
-bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial, const skills::SkillRegistry& registry,
-                         const SuccessPredicate& goal) {
+bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial,
+                         const skills::SkillRegistry& registry, const SuccessPredicate& goal) {
   std::set<std::string> did;
   for (const auto& step : steps) {
     if (registry.at(step.chosen).apply_ideal(initial)) did.insert(step.chosen);
@@ -30,8 +30,9 @@ bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicStat
   return goal.holds(initial, did);
 }
 
-BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::SkillRegistry& registry, const sim::Robot& robot,
-                                           const sim::Scene& scene, const BenchmarkInstruction& instruction, std::uint64_t seed,
+BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::SkillRegistry& registry,
+                                           const sim::Robot& robot, const sim::Scene& scene,
+                                           const BenchmarkInstruction& instruction, std::uint64_t seed,
                                            const std::function<void(const StepRecord&)>& on_step) {
   sim::Kitchen kitchen(robot, scene, run_seed(instruction.id, seed));
   set_up(kitchen, instruction);
@@ -43,7 +44,8 @@ BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::Skill
     observed.push_back({observed.empty() ? initial : observed.back().after, step.chosen, step.ok, kitchen.symbolic()});
     if (on_step) on_step(step);
   });
-  out.plan_success = out.run.end == RunEnd::done && ideal_effects_reach(out.run.steps, initial, registry, instruction.success);
+  out.plan_success =
+      out.run.end == RunEnd::done && ideal_effects_reach(out.run.steps, initial, registry, instruction.success);
   std::set<std::string> did;
   for (const auto& step : out.run.steps) {
     if (step.ok) did.insert(step.chosen);

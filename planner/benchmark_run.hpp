@@ -51,8 +51,8 @@ struct FailureTally {
 
 // Whether `steps`' skills, applied with ideal effects from `initial` (an impossible one
 // changes nothing and is not done), end where `goal` holds.
-bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial, const skills::SkillRegistry& registry,
-                         const SuccessPredicate& goal);
+bool ideal_effects_reach(const std::vector<StepRecord>& steps, sim::SymbolicState initial,
+                         const skills::SkillRegistry& registry, const SuccessPredicate& goal);
 
 // The kitchen seed of run `seed` of the instruction `instruction_id`. With the run number
 // alone as the seed, every instruction drew the same noise in run k (in one of five runs the
@@ -63,8 +63,9 @@ std::uint64_t run_seed(std::string_view instruction_id, std::uint64_t seed);
 // Run `seed` of `instruction`: the kitchen's noise and the free spots its objects are set at
 // come from run_seed; on_step is the planner's, called after every step. The kitchen's state
 // before and after every step judges retried_twice_failed.
-BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::SkillRegistry& registry, const sim::Robot& robot,
-                                           const sim::Scene& scene, const BenchmarkInstruction& instruction, std::uint64_t seed,
+BenchmarkOutcome run_benchmark_instruction(Planner& planner, const skills::SkillRegistry& registry,
+                                           const sim::Robot& robot, const sim::Scene& scene,
+                                           const BenchmarkInstruction& instruction, std::uint64_t seed,
                                            const std::function<void(const StepRecord&)>& on_step = {});
 
 }  // namespace saycan::planner

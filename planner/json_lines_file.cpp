@@ -27,7 +27,8 @@ void for_each_json_line(
     try {
       value = sim::parse_json(text);
     } catch (const sim::NotJsonError& e) {
-      throw BenchmarkError(where + ": invalid JSON" + (e.byte ? " at column " + std::to_string(*e.byte) : "") + ": " + e.what());
+      throw BenchmarkError(where + ": invalid JSON" + (e.byte ? " at column " + std::to_string(*e.byte) : "") + ": " +
+                           e.what());
     }
     each(value, line, where);
   }

@@ -26,7 +26,8 @@ double yaw_of(const Eigen::Isometry3d& pose) {
 }
 
 // A shape's footprint seen from above.
-std::string footprint(const Frame& f, const sim::Shape& shape, const Eigen::Isometry3d& pose, const std::string& style) {
+std::string footprint(const Frame& f, const sim::Shape& shape, const Eigen::Isometry3d& pose,
+                      const std::string& style) {
   const Eigen::Vector2d c = pose.translation().head<2>();
   if (shape.kind == sim::Shape::Kind::Box) {
     const double a = yaw_of(pose);
@@ -39,7 +40,8 @@ std::string footprint(const Frame& f, const sim::Shape& shape, const Eigen::Isom
     return "<polygon points=\"" + points + "\" " + style + "/>";
   }
   const double r = shape.kind == sim::Shape::Kind::Mesh ? shape.bounding_radius : shape.dimensions.x();
-  return "<circle cx=\"" + fixed(f.x(c.x()), 1) + "\" cy=\"" + fixed(f.y(c.y()), 1) + "\" r=\"" + fixed(r * f.scale, 1) + "\" " + style + "/>";
+  return "<circle cx=\"" + fixed(f.x(c.x()), 1) + "\" cy=\"" + fixed(f.y(c.y()), 1) + "\" r=\"" +
+         fixed(r * f.scale, 1) + "\" " + style + "/>";
 }
 
 std::string category_colour(const std::string& category) {
@@ -49,11 +51,13 @@ std::string category_colour(const std::string& category) {
   return it == colours.end() ? "#000000" : it->second;
 }
 
-std::string robot_marker(const Frame& f, const sim::BasePose& pose, const std::string& colour, const std::string& title) {
+std::string robot_marker(const Frame& f, const sim::BasePose& pose, const std::string& colour,
+                         const std::string& title) {
   const Eigen::Vector2d c(pose.x, pose.y), u(std::cos(pose.theta), std::sin(pose.theta)), v(-u.y(), u.x());
-  const std::string points = f.point(c + 0.28 * u) + " " + f.point(c - 0.18 * u + 0.2 * v) + " " + f.point(c - 0.18 * u - 0.2 * v);
-  return "<polygon class=\"robot\" points=\"" + points + "\" fill=\"" + colour + "\" stroke=\"#222\"><title>" + html_escaped(title) +
-         "</title></polygon>";
+  const std::string points =
+      f.point(c + 0.28 * u) + " " + f.point(c - 0.18 * u + 0.2 * v) + " " + f.point(c - 0.18 * u - 0.2 * v);
+  return "<polygon class=\"robot\" points=\"" + points + "\" fill=\"" + colour + "\" stroke=\"#222\"><title>" +
+         html_escaped(title) + "</title></polygon>";
 }
 
 std::string path_through(const Frame& f, const RunResult& run) {
@@ -75,7 +79,10 @@ std::string path_through(const Frame& f, const RunResult& run) {
   std::string svg = "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + kPathColour +
                     "\" stroke-width=\"2.5\" stroke-dasharray=\"6 4\"/>\n";
   svg += robot_marker(f, run.start, "#ffffff", "the robot at the start") + "\n";
-  if (!run.steps.empty()) svg += robot_marker(f, run.steps.back().base, kPathColour, "the robot after step " + std::to_string(run.steps.back().index)) + "\n";
+  if (!run.steps.empty())
+    svg += robot_marker(f, run.steps.back().base, kPathColour,
+                        "the robot after step " + std::to_string(run.steps.back().index)) +
+           "\n";
   for (std::size_t i = 0; i < stops.size(); ++i) {
     std::string label = i == 0 ? "start" : "";
     if (!stops[i].steps.empty()) label += (label.empty() ? "step " : ", step ") + stops[i].steps;
@@ -102,12 +109,17 @@ std::string kitchen_drawing(const sim::Scene& scene, const KitchenLayout& layout
   Frame f{scene.floor_min(), scene.floor_max(), kDrawingWidthPx / (scene.floor_max().x() - scene.floor_min().x())};
   const double height = (f.max.y() - f.min.y()) * f.scale;
   // Scaled to its box by the viewBox, so that a narrow screen shows it whole.
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"kitchen\" role=\"img\" aria-label=\"the kitchen from above\" viewBox=\"-10 -10 " +
-                    fixed(kDrawingWidthPx + 20, 0) + " " + fixed(height + 20, 0) + "\" width=\"" + fixed(kDrawingWidthPx, 0) + "\">\n";
-  svg += "<rect x=\"0\" y=\"0\" width=\"" + fixed(kDrawingWidthPx, 0) + "\" height=\"" + fixed(height, 0) + "\" fill=\"#fafaf5\" stroke=\"#999\"/>\n";
+  std::string svg =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"kitchen\" role=\"img\" aria-label=\"the kitchen from above\" "
+      "viewBox=\"-10 -10 " +
+      fixed(kDrawingWidthPx + 20, 0) + " " + fixed(height + 20, 0) + "\" width=\"" + fixed(kDrawingWidthPx, 0) +
+      "\">\n";
+  svg += "<rect x=\"0\" y=\"0\" width=\"" + fixed(kDrawingWidthPx, 0) + "\" height=\"" + fixed(height, 0) +
+         "\" fill=\"#fafaf5\" stroke=\"#999\"/>\n";
   for (const auto& furniture : scene.furniture()) {
     svg += "<g><title>" + html_escaped(furniture.name) + "</title>";
-    for (const auto& s : furniture.shapes) svg += footprint(f, s.shape, s.origin, "fill=\"#d9cbb3\" stroke=\"#8c7a5b\"");
+    for (const auto& s : furniture.shapes)
+      svg += footprint(f, s.shape, s.origin, "fill=\"#d9cbb3\" stroke=\"#8c7a5b\"");
     svg += "</g>\n";
   }
   for (const auto& d : scene.drawers()) {
@@ -115,22 +127,24 @@ std::string kitchen_drawing(const sim::Scene& scene, const KitchenLayout& layout
     const double opening = it == layout.drawer_openings.end() ? 0.0 : it->second;
     const Eigen::Isometry3d slide = d.pose(opening);
     svg += "<g><title>" + html_escaped(d.name) + (opening > 0.5 * d.travel ? " (open)" : " (closed)") + "</title>";
-    for (const auto& s : d.shapes) svg += footprint(f, s.shape, slide * s.origin, "fill=\"#b9a27c\" stroke=\"#6b5a3c\" fill-opacity=\"0.8\"");
+    for (const auto& s : d.shapes)
+      svg += footprint(f, s.shape, slide * s.origin, "fill=\"#b9a27c\" stroke=\"#6b5a3c\" fill-opacity=\"0.8\"");
     svg += "</g>\n";
   }
   for (const auto& loc : scene.locations()) {
-    const Eigen::Vector2d label = loc.surface ? Eigen::Vector2d(0.5 * (loc.surface->min + loc.surface->max))
+    const Eigen::Vector2d label = loc.surface   ? Eigen::Vector2d(0.5 * (loc.surface->min + loc.surface->max))
                                   : loc.release ? Eigen::Vector2d(loc.release->head<2>())
                                                 : Eigen::Vector2d(loc.nav.x, loc.nav.y);
     svg += "<text x=\"" + fixed(f.x(label.x()), 1) + "\" y=\"" + fixed(f.y(label.y()) + 4, 1) +
            "\" text-anchor=\"middle\" font-size=\"13\" fill=\"#333\">" + html_escaped(loc.name) + "</text>\n";
     svg += "<circle cx=\"" + fixed(f.x(loc.nav.x), 1) + "\" cy=\"" + fixed(f.y(loc.nav.y), 1) +
-           "\" r=\"3\" fill=\"none\" stroke=\"#888\"><title>where the robot stands at the " + html_escaped(loc.name) + "</title></circle>\n";
+           "\" r=\"3\" fill=\"none\" stroke=\"#888\"><title>where the robot stands at the " + html_escaped(loc.name) +
+           "</title></circle>\n";
   }
   for (const auto& o : layout.objects) {
-    svg += "<circle class=\"object\" cx=\"" + fixed(f.x(o.xy.x()), 1) + "\" cy=\"" + fixed(f.y(o.xy.y()), 1) + "\" r=\"5\" fill=\"" +
-           category_colour(o.category) + "\" stroke=\"#fff\"><title>" + html_escaped(o.name + " (" + o.category + ", " + o.place + ")") +
-           "</title></circle>\n";
+    svg += "<circle class=\"object\" cx=\"" + fixed(f.x(o.xy.x()), 1) + "\" cy=\"" + fixed(f.y(o.xy.y()), 1) +
+           "\" r=\"5\" fill=\"" + category_colour(o.category) + "\" stroke=\"#fff\"><title>" +
+           html_escaped(o.name + " (" + o.category + ", " + o.place + ")") + "</title></circle>\n";
   }
   return svg + path_through(f, run) + "</svg>\n";
 }

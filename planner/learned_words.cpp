@@ -35,7 +35,8 @@ void save_words(const std::filesystem::path& file, const lm::LanguageModel& mode
   const auto listed = [&](std::span<const lm::Token> tokens, std::span<const float> values, std::size_t d) {
     json out = json::array();
     for (std::size_t j = 0; j < tokens.size(); ++j) {
-      out.push_back({{"token", tokens[j]}, {"text", model.tokenizer().vocabulary().text(tokens[j])},
+      out.push_back({{"token", tokens[j]},
+                     {"text", model.tokenizer().vocabulary().text(tokens[j])},
                      {"row", std::vector<float>(values.begin() + static_cast<std::ptrdiff_t>(j * d),
                                                 values.begin() + static_cast<std::ptrdiff_t>((j + 1) * d))}});
     }

@@ -17,7 +17,8 @@ Mode parse_mode(std::string_view name) {
   for (const Mode m : {Mode::saycan, Mode::no_affordance, Mode::affordance_only}) {
     if (name == mode_name(m)) return m;
   }
-  throw std::invalid_argument("unknown mode '" + std::string(name) + "' (expected saycan, no-affordance or affordance-only)");
+  throw std::invalid_argument("unknown mode '" + std::string(name) +
+                              "' (expected saycan, no-affordance or affordance-only)");
 }
 
 }  // namespace saycan::planner

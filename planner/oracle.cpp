@@ -86,7 +86,8 @@ bool picks_up(const skills::Skill& skill, const std::string& object) {
 // shortest, and among those the ones with the fewest pick-ups (a grasp is what fails most).
 class Search {
  public:
-  Search(const skills::SkillRegistry& registry, const OracleOptions& options, const sim::SymbolicState& start, const SuccessPredicate& goal)
+  Search(const skills::SkillRegistry& registry, const OracleOptions& options, const sim::SymbolicState& start,
+         const SuccessPredicate& goal)
       : codec_(start), scratch_(start), goal_(goal), options_(options) {
     std::set<std::string> relevant = goal.objects();
     if (start.holding) relevant.insert(*start.holding);
@@ -182,7 +183,8 @@ class Search {
         continue;
       }
       const auto to = onward(id, k, *child);
-      if (to && (!found || is_goal(*to) || (!holding(id) && picks_before_moving(*to, *found)))) steps.push_back({k, *to});
+      if (to && (!found || is_goal(*to) || (!holding(id) && picks_before_moving(*to, *found))))
+        steps.push_back({k, *to});
     }
     return steps;
   }
@@ -207,7 +209,9 @@ class Search {
     const auto it = ids_.find(child);
     if (it == ids_.end()) return std::nullopt;
     const int to = it->second;
-    if (depth_[to] != depth_[id] + 1 || picks_to_goal_[to] == kNone || cost(k) + picks_to_goal_[to] != picks_to_goal_[id]) return std::nullopt;
+    if (depth_[to] != depth_[id] + 1 || picks_to_goal_[to] == kNone ||
+        cost(k) + picks_to_goal_[to] != picks_to_goal_[id])
+      return std::nullopt;
     return to;
   }
 
@@ -246,7 +250,8 @@ class Search {
     codec_.decode(*keys_[id], scratch_);
     if (!skills_[k]->apply_ideal(scratch_)) return std::nullopt;
     std::string child = codec_.encode(scratch_) + keys_[id]->substr(state_bytes_);
-    if (const auto it = std::find(did_.begin(), did_.end(), skills_[k]->text()); it != did_.end()) child[state_bytes_ + (it - did_.begin())] = 1;
+    if (const auto it = std::find(did_.begin(), did_.end(), skills_[k]->text()); it != did_.end())
+      child[state_bytes_ + (it - did_.begin())] = 1;
     for (const std::size_t b : fixed_bytes_) {
       if (child[b] != (*keys_[id])[b]) return std::nullopt;
     }
@@ -291,13 +296,16 @@ std::optional<OracleAnswer> Oracle::solve(const sim::SymbolicState& state, const
   const std::string* found = nullptr;
   while (!search.is_goal(id)) {
     std::vector<Search::Step> steps = search.next(id);
-    std::erase_if(steps, [&](const Search::Step& s) { return s.to == id && found && *object_of(search.skill(s.skill)) == *found; });
+    std::erase_if(steps, [&](const Search::Step& s) {
+      return s.to == id && found && *object_of(search.skill(s.skill)) == *found;
+    });
     const auto rank = [&](const Search::Step& s) {
       const skills::Skill& k = search.skill(s.skill);
       if (previous && object_of(*previous) && object_of(k) && *object_of(k) == *object_of(*previous)) return 0;
       return k.family() == skills::family::kPutDown ? 1 : 2;
     };
-    const auto chosen = std::min_element(steps.begin(), steps.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+    const auto chosen =
+        std::min_element(steps.begin(), steps.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
     previous = &search.skill(chosen->skill);
     if (previous->family() == skills::family::kFind) found = object_of(*previous);
     else if (search.robot_at(chosen->to) != search.robot_at(id)) found = nullptr;

@@ -10,8 +10,8 @@
 #pragma once
 
 #include "planner/success_predicate.hpp"
-#include "skills/skill_registry.hpp"
 #include "sim/symbolic_state.hpp"
+#include "skills/skill_registry.hpp"
 
 #include <cstddef>
 #include <optional>
@@ -21,7 +21,7 @@
 namespace saycan::planner {
 
 struct OracleOptions {
-  int max_length = 16;               // skills before "done"
+  int max_length = 16;  // skills before "done"
   std::size_t max_states = 2'000'000;
 };
 

@@ -23,10 +23,12 @@ ConstMatrixMap view(const std::vector<float>& v, std::size_t rows, std::size_t c
 }
 }  // namespace
 
-RowFitPositions::RowFitPositions(std::vector<Token> fitted, std::size_t width, std::vector<Token> shifted, std::size_t context_width)
+RowFitPositions::RowFitPositions(std::vector<Token> fitted, std::size_t width, std::vector<Token> shifted,
+                                 std::size_t context_width)
     : fitted_(std::move(fitted)), shifted_(std::move(shifted)), width_(width), context_width_(context_width) {
   if (context_width_ > width_) throw std::invalid_argument("RowFitPositions: a context wider than the features");
-  if (context_width_ == 0 && !shifted_.empty()) throw std::invalid_argument("RowFitPositions: shifted tokens without a context to shift them by");
+  if (context_width_ == 0 && !shifted_.empty())
+    throw std::invalid_argument("RowFitPositions: shifted tokens without a context to shift them by");
   for (Token t : shifted_) {
     if (std::find(fitted_.begin(), fitted_.end(), t) != fitted_.end()) {
       throw std::invalid_argument("RowFitPositions: token " + std::to_string(t) + " is both new and shifted");
@@ -59,14 +61,16 @@ void RowFitPositions::add(const float* features, const float* logits, std::size_
   target_logit_.push_back(target < 0 ? static_cast<double>(logits[static_cast<std::size_t>(next)]) : 0.0);
   weight_.push_back(weight);
   const float* context = features + (width_ - context_width_);
-  const bool same = !context_of_.empty() && std::equal(context, context + context_width_, contexts_.end() - static_cast<std::ptrdiff_t>(context_width_));
+  const bool same = !context_of_.empty() && std::equal(context, context + context_width_,
+                                                       contexts_.end() - static_cast<std::ptrdiff_t>(context_width_));
   if (!same) contexts_.insert(contexts_.end(), context, context + context_width_);
   context_of_.push_back(contexts_.size() / std::max<std::size_t>(1, context_width_) - (context_width_ == 0 ? 0 : 1));
 }
 
 std::size_t RowFitPositions::fitted_targets() const {
   const int k = static_cast<int>(fitted_.size());
-  return static_cast<std::size_t>(std::count_if(target_.begin(), target_.end(), [k](int t) { return t >= 0 && t < k; }));
+  return static_cast<std::size_t>(
+      std::count_if(target_.begin(), target_.end(), [k](int t) { return t >= 0 && t < k; }));
 }
 
 // The loss and its gradient over the rows and shifts, for one set of positions.
@@ -79,7 +83,8 @@ struct RowFitter {
       : p(positions),
         features(view(positions.features_, positions.size(), positions.width_)),
         shifted_logits(view(positions.shifted_logits_, positions.size(), positions.shifted_.size())),
-        contexts(view(positions.contexts_, positions.contexts_.size() / std::max<std::size_t>(1, positions.context_width_),
+        contexts(view(positions.contexts_,
+                      positions.contexts_.size() / std::max<std::size_t>(1, positions.context_width_),
                       positions.context_width_)),
         total_weight(std::accumulate(positions.weight_.begin(), positions.weight_.end(), 0.0)) {}
 
@@ -87,7 +92,7 @@ struct RowFitter {
   // gradients into `grad_w` and `grad_u` when given.
   double loss(const RowMatrix& w, const RowMatrix& u, RowMatrix* grad_w, RowMatrix* grad_u) const {
     const Eigen::Index k = w.rows(), ks = u.rows();
-    const Eigen::MatrixXf z = features * w.transpose();  // n × k
+    const Eigen::MatrixXf z = features * w.transpose();      // n × k
     const Eigen::MatrixXf shift = contexts * u.transpose();  // contexts × ks
     Eigen::MatrixXf g(z.rows(), k), gs = Eigen::MatrixXf::Zero(shift.rows(), ks);
     std::vector<double> all(static_cast<std::size_t>(k + ks));
@@ -107,7 +112,8 @@ struct RowFitter {
       const double weight = p.weight_[ui] / total_weight;
       loss += weight * (log_norm - (t >= 0 ? all[static_cast<std::size_t>(t)] : p.target_logit_[ui]));
       for (Eigen::Index j = 0; j < k + ks; ++j) {
-        const auto d = static_cast<float>(weight * (std::exp(all[static_cast<std::size_t>(j)] - log_norm) - (j == t ? 1.0 : 0.0)));
+        const auto d =
+            static_cast<float>(weight * (std::exp(all[static_cast<std::size_t>(j)] - log_norm) - (j == t ? 1.0 : 0.0)));
         if (j < k) {
           g(i, j) = d;
         } else {
@@ -121,15 +127,16 @@ struct RowFitter {
   }
 };
 
-RowFitResult fit_output_rows(const RowFitPositions& positions, const std::vector<float>& initial, RowFitOptions options) {
+RowFitResult fit_output_rows(const RowFitPositions& positions, const std::vector<float>& initial,
+                             RowFitOptions options) {
   const auto k = static_cast<Eigen::Index>(positions.fitted().size());
   const auto d = static_cast<Eigen::Index>(positions.width());
   const auto ks = static_cast<Eigen::Index>(positions.shifted().size());
   const auto dc = static_cast<Eigen::Index>(positions.context_width());
   if (positions.size() == 0) throw std::invalid_argument("fit_output_rows: no positions to fit on");
   if (initial.size() != positions.fitted().size() * positions.width()) {
-    throw std::invalid_argument("fit_output_rows: " + std::to_string(initial.size()) + " initial floats for " + std::to_string(k) +
-                                " rows of " + std::to_string(d));
+    throw std::invalid_argument("fit_output_rows: " + std::to_string(initial.size()) + " initial floats for " +
+                                std::to_string(k) + " rows of " + std::to_string(d));
   }
   const RowFitter fitter(positions);
   const RowMatrix w0 = Eigen::Map<const RowMatrix>(initial.data(), k, d);
@@ -138,13 +145,15 @@ RowFitResult fit_output_rows(const RowFitPositions& positions, const std::vector
   result.loss_before = fitter.loss(w, u, nullptr, nullptr);
   affordance::AdamOptions adam_options;
   adam_options.learning_rate = options.learning_rate;
-  affordance::Adam adam({{w.data(), static_cast<std::size_t>(w.size()), false}, {u.data(), static_cast<std::size_t>(u.size()), false}},
-                        adam_options);
+  affordance::Adam adam(
+      {{w.data(), static_cast<std::size_t>(w.size()), false}, {u.data(), static_cast<std::size_t>(u.size()), false}},
+      adam_options);
   for (int step = 1; step <= options.iterations; ++step) {
     fitter.loss(w, u, &grad_w, &grad_u);
     grad_w += 2.0f * options.pull * (w - w0);
     grad_u += 2.0f * options.pull * u;
-    adam.step({{grad_w.data(), static_cast<std::size_t>(grad_w.size()), false}, {grad_u.data(), static_cast<std::size_t>(grad_u.size()), false}});
+    adam.step({{grad_w.data(), static_cast<std::size_t>(grad_w.size()), false},
+               {grad_u.data(), static_cast<std::size_t>(grad_u.size()), false}});
   }
   result.loss_after = fitter.loss(w, u, nullptr, nullptr);
   result.rows.assign(w.data(), w.data() + w.size());

@@ -28,7 +28,8 @@ class RowFitPositions {
   // The new tokens' rows are fitted over features of `width` floats, whose last
   // `context_width` are the context; the shifted tokens' over the context alone. All distinct.
   // Throws std::invalid_argument for a context wider than the features or a token of both kinds.
-  RowFitPositions(std::vector<Token> fitted, std::size_t width, std::vector<Token> shifted = {}, std::size_t context_width = 0);
+  RowFitPositions(std::vector<Token> fitted, std::size_t width, std::vector<Token> shifted = {},
+                  std::size_t context_width = 0);
 
   // One position: its output features and the model's logits there (n_vocab), and the
   // token that comes next. The logits of the new tokens are not read: those come from the
@@ -75,6 +76,7 @@ struct RowFitResult {
 // Rows for positions.fitted(), starting from `initial` (fitted().size() × width floats: the
 // model's own rows, say, and zeros for the context), and shifts from zero. Throws
 // std::invalid_argument without positions or for a wrong initial size.
-RowFitResult fit_output_rows(const RowFitPositions& positions, const std::vector<float>& initial, RowFitOptions options = {});
+RowFitResult fit_output_rows(const RowFitPositions& positions, const std::vector<float>& initial,
+                             RowFitOptions options = {});
 
 }  // namespace saycan::planner

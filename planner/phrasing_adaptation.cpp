@@ -31,9 +31,9 @@ struct Example {
 
 }  // namespace
 
-PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skills::SkillRegistry& registry, const sim::Scene& scene,
-                                      std::span<const skills::SkillPhrasings> phrasings, std::span<const sim::SymbolicState> states,
-                                      RowFitOptions options) {
+PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skills::SkillRegistry& registry,
+                                      const sim::Scene& scene, std::span<const skills::SkillPhrasings> phrasings,
+                                      std::span<const sim::SymbolicState> states, RowFitOptions options) {
   if (states.empty()) throw std::invalid_argument("adapt_to_phrasings: no kitchen state to write Scene lines with");
   const lm::Tokenizer& tokenizer = model.tokenizer();
   std::set<std::string> phrased;
@@ -55,7 +55,8 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
     }
   }
   if (fitted.empty()) {
-    throw std::invalid_argument("the phrased skills' texts have no word the built-in skills lack: the model already says them");
+    throw std::invalid_argument(
+        "the phrased skills' texts have no word the built-in skills lack: the model already says them");
   }
 
   // Each request after the Scene lines of a few states, taken in turn from `states`, each
@@ -64,9 +65,11 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   const Oracle oracle(registry);
   std::vector<Example> examples;
   std::size_t next_state = 0;
-  const auto planned = [&](const std::string& request, const std::string& skill, std::size_t wanted, std::vector<Example>& out) {
+  const auto planned = [&](const std::string& request, const std::string& skill, std::size_t wanted,
+                           std::vector<Example>& out) {
     const std::size_t before = out.size();
-    const SuccessPredicate goal = SuccessPredicate::parse(sim::JsonReader(nlohmann::json{{"did", skill}}, "phrasings"), scene);
+    const SuccessPredicate goal =
+        SuccessPredicate::parse(sim::JsonReader(nlohmann::json{{"did", skill}}, "phrasings"), scene);
     std::size_t found = 0;
     for (std::size_t tried = 0; tried < kStatesTried && found < wanted; ++tried) {
       const sim::SymbolicState& state = states[next_state++ % states.size()];
@@ -91,14 +94,16 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
     requests.insert(requests.end(), p.requests.begin(), p.requests.end());
     for (const auto& request : requests) phrased_dialogues += planned(request, p.skill, kStatesPerRequest, examples);
   }
-  if (phrased_dialogues == 0) throw std::invalid_argument("no kitchen state given has a short plan for the phrased skills");
+  if (phrased_dialogues == 0)
+    throw std::invalid_argument("no kitchen state given has a short plan for the phrased skills");
   std::vector<Example> builtin;
   for (const auto& entry : registry.entries()) {
     const std::string& text = entry.skill->text();
     if (entry.origin == "built-in" && !phrased.count(text) && text != "done") planned(text, text, 1, builtin);
   }
   for (const auto& d : few_shot_dialogues()) builtin.push_back({d});
-  const float builtin_weight = static_cast<float>(phrased_dialogues) / static_cast<float>(std::max<std::size_t>(1, builtin.size()));
+  const float builtin_weight =
+      static_cast<float>(phrased_dialogues) / static_cast<float>(std::max<std::size_t>(1, builtin.size()));
   for (auto& e : builtin) {
     e.weight = builtin_weight;
     examples.push_back(std::move(e));
@@ -115,7 +120,8 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   for (const auto& entry : registry.entries()) {
     const auto tokens = tokenizer.encode_continuation(candidate_text(entry.skill->text()));
     const lm::Token t = tokens.front();
-    if (std::find(fitted.begin(), fitted.end(), t) == fitted.end() && std::find(shifted.begin(), shifted.end(), t) == shifted.end()) {
+    if (std::find(fitted.begin(), fitted.end(), t) == fitted.end() &&
+        std::find(shifted.begin(), shifted.end(), t) == shifted.end()) {
       shifted.push_back(t);
     }
   }
@@ -126,7 +132,8 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
     opening.steps.clear();
     const std::string prompt = step_prompt(header, opening);
     const std::string whole = header + dialogue_text(e.dialogue);
-    const std::vector<lm::Token> continuation = tokenizer.encode_continuation(std::string_view(whole).substr(prompt.size()));
+    const std::vector<lm::Token> continuation =
+        tokenizer.encode_continuation(std::string_view(whole).substr(prompt.size()));
     session.set_context(request_context(model, e.dialogue.instruction));
     session.set_prompt(tokenizer.encode(prompt, /*add_bos=*/true));
     const auto predicted = session.predict(continuation);
@@ -151,8 +158,8 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   return out;
 }
 
-std::vector<sim::SymbolicState> varied_states(const sim::SymbolicState& start, const sim::Scene& scene, std::size_t count,
-                                              std::uint64_t seed) {
+std::vector<sim::SymbolicState> varied_states(const sim::SymbolicState& start, const sim::Scene& scene,
+                                              std::size_t count, std::uint64_t seed) {
   sim::SymbolicState empty_handed = start;
   if (empty_handed.holding) empty_handed.objects.erase(*empty_handed.holding);
   empty_handed.holding.reset();

@@ -41,14 +41,14 @@ struct PhrasingAdaptation {
 // skill takes no short plan are passed over. Throws std::invalid_argument
 // when the phrased skills have no token that the built-in skills lack: then there is nothing
 // the rows could teach.
-PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skills::SkillRegistry& registry, const sim::Scene& scene,
-                                      std::span<const skills::SkillPhrasings> phrasings, std::span<const sim::SymbolicState> states,
-                                      RowFitOptions options = {});
+PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skills::SkillRegistry& registry,
+                                      const sim::Scene& scene, std::span<const skills::SkillPhrasings> phrasings,
+                                      std::span<const sim::SymbolicState> states, RowFitOptions options = {});
 
 // `count` kitchen states to learn from, drawn from `start` with `seed`: the robot at any
 // location, holding nothing half of the time and any one object otherwise, and half of the
 // time one other object moved to any location.
-std::vector<sim::SymbolicState> varied_states(const sim::SymbolicState& start, const sim::Scene& scene, std::size_t count,
-                                              std::uint64_t seed);
+std::vector<sim::SymbolicState> varied_states(const sim::SymbolicState& start, const sim::Scene& scene,
+                                              std::size_t count, std::uint64_t seed);
 
 }  // namespace saycan::planner

@@ -17,7 +17,8 @@ std::vector<std::string> kitchen_texts(std::vector<std::string> skills) {
 }
 
 // The skills chosen `max_repeats` times in a row up to now may not be chosen again.
-std::vector<bool> excluded_after(const std::vector<StepRecord>& steps, const std::vector<std::string>& skills, int max_repeats) {
+std::vector<bool> excluded_after(const std::vector<StepRecord>& steps, const std::vector<std::string>& skills,
+                                 int max_repeats) {
   std::vector<bool> out(skills.size(), false);
   if (max_repeats < 1 || steps.size() < static_cast<std::size_t>(max_repeats)) return out;
   const std::string& last = steps.back().chosen;
@@ -33,7 +34,8 @@ std::string best_candidates(const std::vector<ScoreRow>& rows, std::size_t count
   const auto ranked = by_rank(rows);
   for (std::size_t k = 0; k < std::min(count, ranked.size()); ++k) {
     char numbers[96];
-    std::snprintf(numbers, sizeof numbers, " (p_LM %.3g, V %.3g, combined %.3g)", ranked[k]->lm, ranked[k]->affordance, ranked[k]->combined);
+    std::snprintf(numbers, sizeof numbers, " (p_LM %.3g, V %.3g, combined %.3g)", ranked[k]->lm, ranked[k]->affordance,
+                  ranked[k]->combined);
     out += (k == 0 ? "" : ", ") + ranked[k]->skill + numbers;
   }
   return out;
@@ -47,19 +49,20 @@ std::string after_failure(const RunResult& run) {
 
 }  // namespace
 
-Planner::Planner(std::span<const lm::LanguageModel> lms, const affordance::AffordanceScorer& affordance, const skills::SkillRegistry& registry,
-                 PlannerOptions options)
+Planner::Planner(std::span<const lm::LanguageModel> lms, const affordance::AffordanceScorer& affordance,
+                 const skills::SkillRegistry& registry, PlannerOptions options)
     : registry_(registry),
       options_(options),
       skills_(registry.texts()),
       relevance_(lms, skills_, options.likelihood, options.prompt),
       spelling_(lms.front().tokenizer().vocabulary(), kitchen_texts(skills_)),
       affordance_(affordance) {
-  if (options_.step_limit < 1) throw std::invalid_argument("the step limit must be at least 1, not " + std::to_string(options_.step_limit));
+  if (options_.step_limit < 1)
+    throw std::invalid_argument("the step limit must be at least 1, not " + std::to_string(options_.step_limit));
 }
 
-RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, const std::function<void(const StepRecord&)>& on_step,
-                       const std::atomic<bool>* cancel) {
+RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen,
+                       const std::function<void(const StepRecord&)>& on_step, const std::atomic<bool>* cancel) {
   RunResult result;
   result.instruction = checked_instruction(instruction);
   relevance_.check_request(result.instruction);
@@ -78,15 +81,18 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
     if (k > options_.step_limit) {
       const int failures = failed_step_count(result);
       result.message = "no 'done' within the step limit of " + std::to_string(options_.step_limit) + "; " +
-                       (failures == 0 ? "none" : std::to_string(failures)) + " of its steps failed" + after_failure(result);
+                       (failures == 0 ? "none" : std::to_string(failures)) + " of its steps failed" +
+                       after_failure(result);
       break;
     }
     const auto began = std::chrono::steady_clock::now();
     const auto lm = relevance_.score(dialogue);
     if (!lm) {
-      const std::string context = "the language model's context of " + std::to_string(relevance_.context_tokens()) + " tokens";
+      const std::string context =
+          "the language model's context of " + std::to_string(relevance_.context_tokens()) + " tokens";
       if (k == 1) throw InstructionError("the instruction does not fit " + context);
-      result.message = "after " + std::to_string(k - 1) + " steps the dialogue no longer fits " + context + after_failure(result);
+      result.message =
+          "after " + std::to_string(k - 1) + " steps the dialogue no longer fits " + context + after_failure(result);
       break;
     }
     const sim::SymbolicState state = kitchen.symbolic();
@@ -97,15 +103,16 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen, cons
     for (const auto& skill : skills_) failures.push_back(failed.failures(state, skill));
     StepRecord step;
     step.index = k;
-    step.rows = score_table(skills_, *lm, affordance, options_.mode, excluded_after(result.steps, skills_, options_.max_repeats), failures);
+    step.rows = score_table(skills_, *lm, affordance, options_.mode,
+                            excluded_after(result.steps, skills_, options_.max_repeats), failures);
     const ScoreRow& best = *by_rank(step.rows).front();
     step.decision_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     if (!(best.combined > options_.floor)) {
       result.end = RunEnd::infeasible;
       char floor[32];
       std::snprintf(floor, sizeof floor, "%g", options_.floor);
-      result.message = "cannot do this here: no skill scores above " + std::string(floor) + " at step " + std::to_string(k) +
-                       after_failure(result) + "; the best were " + best_candidates(step.rows, 3);
+      result.message = "cannot do this here: no skill scores above " + std::string(floor) + " at step " +
+                       std::to_string(k) + after_failure(result) + "; the best were " + best_candidates(step.rows, 3);
       break;
     }
     const skills::Skill& skill = registry_.at(best.skill);

@@ -8,7 +8,11 @@ std::string opening(const Dialogue& d) {
   std::string out = d.scene.empty() ? "" : d.scene + "\n";
   out.append("Human: ").append(d.instruction).append("\nRobot:");
   for (std::size_t i = 0; i < d.steps.size(); ++i) {
-    out.append(" ").append(std::to_string(i + 1)).append(". ").append(d.steps[i].skill).append(d.steps[i].failed ? " (failed)," : ",");
+    out.append(" ")
+        .append(std::to_string(i + 1))
+        .append(". ")
+        .append(d.steps[i].skill)
+        .append(d.steps[i].failed ? " (failed)," : ",");
   }
   return out;
 }
@@ -39,8 +43,13 @@ const std::vector<Dialogue>& few_shot_dialogues() {
   static const std::vector<Dialogue> dialogues = {
       {"Scene: at the table, holding the rice chips, drawer closed.",
        "stash it in the drawer",
-       {{"put down the rice chips"}, {"go to the close counter"}, {"open the drawer"}, {"find a rice chips"}, {"pick up the rice chips"},
-        {"go to the close counter"}, {"put down the rice chips"}}},
+       {{"put down the rice chips"},
+        {"go to the close counter"},
+        {"open the drawer"},
+        {"find a rice chips"},
+        {"pick up the rice chips"},
+        {"go to the close counter"},
+        {"put down the rice chips"}}},
       {"Scene: at the close counter, holding nothing, drawer closed.",
        "fetch me the lime, thanks",
        {{"find a lime"}, {"pick up the lime", true}, {"pick up the lime"}, {"go to the user"}, {"put down the lime"}}},

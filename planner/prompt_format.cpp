@@ -2,7 +2,6 @@
 
 #include "planner/instruction.hpp"
 
-
 namespace saycan::planner {
 namespace {
 
@@ -38,16 +37,13 @@ std::optional<PromptStyle> parse_prompt_style(std::string_view name) {
 std::optional<ChatTurns> chat_turns(std::string_view jinja) {
   const auto has = [&](std::string_view marker) { return jinja.find(marker) != std::string_view::npos; };
   if (has("<|im_start|>")) {
-    return ChatTurns{"chatml", "<|im_start|>system\n", "<|im_end|>\n", "<|im_start|>user\n", "<|im_end|>\n",
-                     "<|im_start|>assistant\n", "<|im_end|>\n"};
+    return ChatTurns{"chatml",       "<|im_start|>system\n",    "<|im_end|>\n", "<|im_start|>user\n",
+                     "<|im_end|>\n", "<|im_start|>assistant\n", "<|im_end|>\n"};
   }
   if (has("<|start_header_id|>")) {
-    return ChatTurns{"llama3",
-                     "<|start_header_id|>system<|end_header_id|>\n\n",
-                     "<|eot_id|>",
-                     "<|start_header_id|>user<|end_header_id|>\n\n",
-                     "<|eot_id|>",
-                     "<|start_header_id|>assistant<|end_header_id|>\n\n",
+    return ChatTurns{"llama3",     "<|start_header_id|>system<|end_header_id|>\n\n",
+                     "<|eot_id|>", "<|start_header_id|>user<|end_header_id|>\n\n",
+                     "<|eot_id|>", "<|start_header_id|>assistant<|end_header_id|>\n\n",
                      "<|eot_id|>"};
   }
   if (has("<|assistant|>") && has("<|end|>")) {
@@ -57,7 +53,8 @@ std::optional<ChatTurns> chat_turns(std::string_view jinja) {
     return ChatTurns{"zephyr", "<|system|>\n", "</s>\n", "<|user|>\n", "</s>\n", "<|assistant|>\n", "</s>\n"};
   }
   if (has("<start_of_turn>")) {
-    return ChatTurns{"gemma", "", "", "<start_of_turn>user\n", "<end_of_turn>\n", "<start_of_turn>model\n", "<end_of_turn>\n"};
+    return ChatTurns{"gemma",          "", "", "<start_of_turn>user\n", "<end_of_turn>\n", "<start_of_turn>model\n",
+                     "<end_of_turn>\n"};
   }
   return std::nullopt;
 }
@@ -70,7 +67,8 @@ PromptFormat PromptFormat::native() {
 
 PromptFormat PromptFormat::for_model(const lm::LanguageModel& model, PromptStyle style) {
   const lm::GgufFile& file = model.transformer().file();
-  if (style == PromptStyle::automatic) style = file.has("saycan.generator_digest") ? PromptStyle::native : PromptStyle::few_shot;
+  if (style == PromptStyle::automatic)
+    style = file.has("saycan.generator_digest") ? PromptStyle::native : PromptStyle::few_shot;
   if (style == PromptStyle::native) return native();
   PromptFormat f;
   f.style_ = PromptStyle::few_shot;
@@ -106,7 +104,8 @@ void check_no_control_tokens(std::string_view request, const lm::LanguageModel& 
     if ((vocabulary.attributes(t) & lm::kAttrControl) == 0) continue;
     const std::string& text = vocabulary.text(t);
     if (!text.empty() && request.find(text) != std::string_view::npos) {
-      throw InstructionError("the instruction holds '" + text + "', a control token of the language model's chat template");
+      throw InstructionError("the instruction holds '" + text +
+                             "', a control token of the language model's chat template");
     }
   }
 }

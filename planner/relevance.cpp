@@ -31,8 +31,8 @@ std::vector<double> softmax(std::span<const double> log_likelihoods) {
 
 namespace saycan::planner {
 
-RelevanceScorer::RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, SkillLikelihood likelihood,
-                                 PromptStyle prompt, lm::SessionOptions options)
+RelevanceScorer::RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills,
+                                 SkillLikelihood likelihood, PromptStyle prompt, lm::SessionOptions options)
     : likelihood_(likelihood) {
   if (models.empty()) throw std::invalid_argument("the relevance of skills needs at least one language model");
   std::vector<std::string> candidates;
@@ -57,9 +57,11 @@ void RelevanceScorer::check_request(std::string_view request) const {
   }
 }
 
-std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member, const PromptFormat& format, const Dialogue& so_far) {
+std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member, const PromptFormat& format,
+                                                          const Dialogue& so_far) {
   // Words learned for plugged-in skills read the request (planner/phrasing_adaptation.hpp).
-  if (member.model().transformer().output_rows().context_width() > 0) member.set_context(request_context(member.model(), so_far.instruction));
+  if (member.model().transformer().output_rows().context_width() > 0)
+    member.set_context(request_context(member.model(), so_far.instruction));
   const std::string request = format.request(so_far);
   std::vector<lm::Token> tokens = member.encode(format.header() + request, format.control_tokens());
   if (!member.fits(tokens)) {
@@ -70,14 +72,16 @@ std::optional<std::vector<double>> RelevanceScorer::score(lm::TextScorer& member
   const auto scores = member.score(tokens);
   std::vector<double> log_likelihoods;
   log_likelihoods.reserve(scores.size());
-  for (const auto& s : scores) log_likelihoods.push_back(likelihood_ == SkillLikelihood::text ? s.sum_logprob : s.mean_logprob);
+  for (const auto& s : scores)
+    log_likelihoods.push_back(likelihood_ == SkillLikelihood::text ? s.sum_logprob : s.mean_logprob);
   return softmax(log_likelihoods);
 }
 
 std::optional<std::vector<double>> RelevanceScorer::score(const Dialogue& so_far) {
   if (members_.size() == 1) return score(members_.front(), formats_.front(), so_far);
   std::vector<std::optional<std::vector<double>>> p(members_.size());
-  member_threads_->for_each(members_.size(), [&](std::size_t m, std::size_t) { p[m] = score(members_[m], formats_[m], so_far); });
+  member_threads_->for_each(members_.size(),
+                            [&](std::size_t m, std::size_t) { p[m] = score(members_[m], formats_[m], so_far); });
   std::vector<double> mean(members_.front().candidates(), 0.0);
   for (const auto& member : p) {
     if (!member) return std::nullopt;

@@ -43,8 +43,9 @@ std::vector<double> softmax(std::span<const double> log_likelihoods);
 class RelevanceScorer {
  public:
   // The models must outlive the scorer; there must be at least one.
-  RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills, SkillLikelihood likelihood,
-                  PromptStyle prompt = PromptStyle::automatic, lm::SessionOptions options = {});
+  RelevanceScorer(std::span<const lm::LanguageModel> models, std::span<const std::string> skills,
+                  SkillLikelihood likelihood, PromptStyle prompt = PromptStyle::automatic,
+                  lm::SessionOptions options = {});
 
   // One probability per skill, in the order given to the constructor, as the next step of
   // the dialogue so far; none when the dialogue does not fit a model's context even without the header.

@@ -18,10 +18,10 @@ struct StepRecord {
   std::vector<ScoreRow> rows;  // every skill, in the registry's order
   std::string chosen;
   bool ok = false;
-  std::string reason;          // why it failed
-  double decision_ms = 0.0;    // wall time of the LM and affordance scoring and the choice
-  double duration_s = 0.0;     // simulated time the skill took
-  sim::BasePose base;          // where the base stood after it
+  std::string reason;        // why it failed
+  double decision_ms = 0.0;  // wall time of the LM and affordance scoring and the choice
+  double duration_s = 0.0;   // simulated time the skill took
+  sim::BasePose base;        // where the base stood after it
 };
 
 enum class RunEnd { done, step_limit, canceled, infeasible, refused };
@@ -30,14 +30,14 @@ enum class RunEnd { done, step_limit, canceled, infeasible, refused };
 std::string end_name(RunEnd end);
 
 struct RunResult {
-  std::string instruction;  // as the prompt wrote it, typing errors mended
+  std::string instruction;              // as the prompt wrote it, typing errors mended
   std::vector<Correction> corrections;  // the words mended, as typed and as read
   Mode mode = Mode::saycan;
   std::vector<StepRecord> steps;
   RunEnd end = RunEnd::done;
-  std::string message;      // how it ended, for a person (the best candidates when infeasible)
+  std::string message;  // how it ended, for a person (the best candidates when infeasible)
   sim::SymbolicState final_state;
-  sim::BasePose start;      // where the base stood before the first step
+  sim::BasePose start;  // where the base stood before the first step
 };
 
 // How many of the run's steps failed.

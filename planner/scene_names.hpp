@@ -16,7 +16,7 @@ struct SceneNames {
 
   std::string object(const sim::JsonReader& j) const;
   std::string location(const sim::JsonReader& j) const;
-  std::string place(const sim::JsonReader& j) const;  // a location, a drawer or "gripper"
+  std::string place(const sim::JsonReader& j) const;                         // a location, a drawer or "gripper"
   const std::vector<std::string>& category(const sim::JsonReader& j) const;  // its objects
   // The scene's one drawer, for {"drawer": "open"}; fails at `j` when it has none or several.
   std::string drawer(const sim::JsonReader& j) const;

@@ -26,16 +26,18 @@ table.scores tr.chosen { background: #F0E442; font-weight: bold; }
 
 std::string score_bars(const StepRecord& step) {
   std::string out = "<h3>Step " + std::to_string(step.index) + ": " + html_escaped(step.chosen) + " — " +
-                    (step.ok ? "ok" : "failed: " + html_escaped(step.reason)) + "</h3>\n<p class=\"meta\">" + fixed(step.duration_s, 1) +
-                    " s simulated, decided in " + fixed(step.decision_ms, 1) + " ms</p>\n";
+                    (step.ok ? "ok" : "failed: " + html_escaped(step.reason)) + "</h3>\n<p class=\"meta\">" +
+                    fixed(step.duration_s, 1) + " s simulated, decided in " + fixed(step.decision_ms, 1) + " ms</p>\n";
   out += "<table class=\"scores\" data-step=\"" + std::to_string(step.index) +
-         "\"><tr><th>#</th><th>skill</th><th colspan=\"2\">p_LM</th><th colspan=\"2\">V</th><th colspan=\"2\">combined</th></tr>\n";
+         "\"><tr><th>#</th><th>skill</th><th colspan=\"2\">p_LM</th><th colspan=\"2\">V</th><th "
+         "colspan=\"2\">combined</th></tr>\n";
   for (const ScoreRow* r : by_rank(step.rows)) {
     const bool chosen = r->skill == step.chosen;
-    out += std::string("<tr") + (chosen ? " class=\"chosen\"" : "") + "><td>" + (chosen ? "▶ " : "") + std::to_string(r->rank) +
-           "</td><td class=\"skill\">" + html_escaped(r->skill) + (r->excluded ? " <em>(excluded: chosen too often in a row)</em>" : "") +
-           (r->failures > 0 ? " <em>(" + failure_note(*r) + ")</em>" : "") + "</td>" + bar_cell(r->lm) + bar_cell(r->affordance) +
-           bar_cell(r->combined) + "</tr>\n";
+    out += std::string("<tr") + (chosen ? " class=\"chosen\"" : "") + "><td>" + (chosen ? "▶ " : "") +
+           std::to_string(r->rank) + "</td><td class=\"skill\">" + html_escaped(r->skill) +
+           (r->excluded ? " <em>(excluded: chosen too often in a row)</em>" : "") +
+           (r->failures > 0 ? " <em>(" + failure_note(*r) + ")</em>" : "") + "</td>" + bar_cell(r->lm) +
+           bar_cell(r->affordance) + bar_cell(r->combined) + "</tr>\n";
   }
   return out + "</table>\n";
 }

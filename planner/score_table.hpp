@@ -28,8 +28,9 @@ std::string failure_note(const ScoreRow& row);
 // Rows in the order of `skills`; `affordance` is V as the value function predicts it, and a
 // skill's V is lowered by its `failures` (value_after_failures). Throws std::invalid_argument
 // when the spans differ in length, a score is not finite or a failure count negative.
-std::vector<ScoreRow> score_table(std::span<const std::string> skills, std::span<const double> lm, std::span<const double> affordance,
-                                  Mode mode, const std::vector<bool>& excluded = {}, const std::vector<int>& failures = {});
+std::vector<ScoreRow> score_table(std::span<const std::string> skills, std::span<const double> lm,
+                                  std::span<const double> affordance, Mode mode, const std::vector<bool>& excluded = {},
+                                  const std::vector<int>& failures = {});
 
 // The rows from rank 1 down.
 std::vector<const ScoreRow*> by_rank(const std::vector<ScoreRow>& rows);

@@ -7,9 +7,9 @@
 namespace saycan::planner {
 namespace {
 
-constexpr std::size_t kShortest = 4;       // shorter words are left alone: "cam" may well be meant
-constexpr std::size_t kTwoEditsFrom = 7;   // "engery" -> "energy" is two edits, too many for short words
-constexpr std::size_t kLongest = 40;       // longer runs of letters are no word worth mending
+constexpr std::size_t kShortest = 4;      // shorter words are left alone: "cam" may well be meant
+constexpr std::size_t kTwoEditsFrom = 7;  // "engery" -> "energy" is two edits, too many for short words
+constexpr std::size_t kLongest = 40;      // longer runs of letters are no word worth mending
 
 bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
@@ -46,7 +46,8 @@ int edit_distance(std::string_view a, std::string_view b, int limit) {
       const auto J = static_cast<std::size_t>(j);
       const int cost = a[static_cast<std::size_t>(i - 1)] == b[J - 1] ? 0 : 1;
       int d = std::min({last[J] + 1, row[J - 1] + 1, last[J - 1] + cost});
-      if (i > 1 && j > 1 && a[static_cast<std::size_t>(i - 1)] == b[J - 2] && a[static_cast<std::size_t>(i - 2)] == b[J - 1]) {
+      if (i > 1 && j > 1 && a[static_cast<std::size_t>(i - 1)] == b[J - 2] &&
+          a[static_cast<std::size_t>(i - 2)] == b[J - 1]) {
         d = std::min(d, before[J - 2] + 1);
       }
       row[J] = d;
@@ -102,7 +103,8 @@ std::string SpellingCorrector::read_as(std::string_view typed) const {
   int best = limit + 1;
   std::string chosen;
   bool tied = false;
-  const std::size_t lo = typed.size() - static_cast<std::size_t>(limit), hi = typed.size() + static_cast<std::size_t>(limit);
+  const std::size_t lo = typed.size() - static_cast<std::size_t>(limit),
+                    hi = typed.size() + static_cast<std::size_t>(limit);
   for (std::size_t length = lo; length <= hi && length < kitchen_.size(); ++length) {
     for (const auto& word : kitchen_[length]) {
       const int d = edit_distance(typed, word, best);

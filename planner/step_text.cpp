@@ -39,7 +39,8 @@ std::string combined_heading(Mode mode) {
 }  // namespace
 
 std::size_t display_width(const std::string& text) {
-  return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+  return static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
 std::string bar(double value, int width) {
@@ -63,19 +64,20 @@ std::string step_text(const StepRecord& step, Mode mode, std::size_t top) {
   const std::size_t rank_width = std::to_string(step.rows.size()).size();
   const std::string column_gap = "  ";
   const std::size_t cell_width = 6 + kBarWidth;
-  out += "     " + std::string(rank_width - 1, ' ') + "#  " + padded("skill", skill_width) + column_gap + padded("p_LM", cell_width) +
-         column_gap + padded("V", cell_width) + column_gap + combined_heading(mode) + "\n";
+  out += "     " + std::string(rank_width - 1, ' ') + "#  " + padded("skill", skill_width) + column_gap +
+         padded("p_LM", cell_width) + column_gap + padded("V", cell_width) + column_gap + combined_heading(mode) + "\n";
   const auto ranked = by_rank(step.rows);
   const std::size_t shown = top == 0 ? ranked.size() : std::min(top, ranked.size());
   for (std::size_t k = 0; k < shown; ++k) {
     const ScoreRow& r = *ranked[k];
     const std::string rank = std::to_string(r.rank);
-    out += std::string(r.skill == step.chosen ? "  ▶ " : "    ") + std::string(rank_width - rank.size() + 1, ' ') + rank + "  " +
-           padded(r.skill, skill_width) + column_gap + cell(r.lm) + column_gap + cell(r.affordance) + column_gap +
-           (r.excluded ? "excluded (chosen too often in a row)" : trimmed(cell(r.combined))) +
+    out += std::string(r.skill == step.chosen ? "  ▶ " : "    ") + std::string(rank_width - rank.size() + 1, ' ') +
+           rank + "  " + padded(r.skill, skill_width) + column_gap + cell(r.lm) + column_gap + cell(r.affordance) +
+           column_gap + (r.excluded ? "excluded (chosen too often in a row)" : trimmed(cell(r.combined))) +
            (r.failures > 0 ? "  " + failure_note(r) : "") + "\n";
   }
-  if (shown < ranked.size()) out += "     " + std::string(rank_width + 2, ' ') + "... " + std::to_string(ranked.size() - shown) + " more\n";
+  if (shown < ranked.size())
+    out += "     " + std::string(rank_width + 2, ' ') + "... " + std::to_string(ranked.size() - shown) + " more\n";
   return out;
 }
 

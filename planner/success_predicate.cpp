@@ -13,13 +13,13 @@ namespace saycan::planner {
 struct SuccessPredicate::Node {
   enum class Kind { at, robot_at, holding, drawer, count, all, any, negation, did };
   Kind kind = Kind::all;
-  std::vector<std::string> objects;    // at: one; count: the category's members
-  std::optional<std::string> object;   // holding; none: nothing held
-  std::string place;                   // at, robot_at, count
-  std::string skill;                   // did: its text
-  bool open = false;                   // drawer
-  int min = 1;                         // count
-  std::vector<Node> children;          // all, any, not
+  std::vector<std::string> objects;   // at: one; count: the category's members
+  std::optional<std::string> object;  // holding; none: nothing held
+  std::string place;                  // at, robot_at, count
+  std::string skill;                  // did: its text
+  bool open = false;                  // drawer
+  int min = 1;                        // count
+  std::vector<Node> children;         // all, any, not
 };
 
 namespace {
@@ -33,10 +33,13 @@ class Parser {
 
   Node node(const sim::JsonReader& j, bool negated, std::size_t depth = 1) {
     if (depth > kMaxPredicateDepth) {
-      j.fail("predicates nested more than " + std::to_string(kMaxPredicateDepth) + " deep (the limit for a success predicate)");
+      j.fail("predicates nested more than " + std::to_string(kMaxPredicateDepth) +
+             " deep (the limit for a success predicate)");
     }
     if (!j.value().is_object() || j.value().size() != 1) {
-      j.fail("expected a predicate: an object with one key of at, robot_at, holding, drawer, some, count, all, any, not, did");
+      j.fail(
+          "expected a predicate: an object with one key of at, robot_at, holding, drawer, some, count, all, any, not, "
+          "did");
     }
     const std::string key = j.value().begin().key();
     const sim::JsonReader v = j.at(key);
@@ -72,9 +75,11 @@ class Parser {
       n.place = names_.place(v.at("at"));
       if (!some) {
         const sim::JsonReader min = v.at("min");
-        if (!min.value().is_number_integer() || min.value().get<long long>() < 1) min.fail("expected a whole number of at least 1");
+        if (!min.value().is_number_integer() || min.value().get<long long>() < 1)
+          min.fail("expected a whole number of at least 1");
         if (min.value().get<long long>() > static_cast<long long>(n.objects.size())) {
-          min.fail("the category has only " + std::to_string(n.objects.size()) + " objects (" + SceneNames::listed(n.objects) + ")");
+          min.fail("the category has only " + std::to_string(n.objects.size()) + " objects (" +
+                   SceneNames::listed(n.objects) + ")");
         }
         n.min = static_cast<int>(min.value().get<long long>());
       }
@@ -88,7 +93,8 @@ class Parser {
       n.children.push_back(node(v, !negated, depth + 1));
     } else if (key == "did") {
       n.kind = Node::Kind::did;
-      if (!v.value().is_string() || v.string().find_first_not_of(' ') == std::string::npos) v.fail("expected a skill's text");
+      if (!v.value().is_string() || v.string().find_first_not_of(' ') == std::string::npos)
+        v.fail("expected a skill's text");
       n.skill = v.string();
       skills_.insert(n.skill);
     } else {
@@ -119,7 +125,8 @@ bool evaluate(const Node& n, const sim::SymbolicState& s, const std::set<std::st
       return it != s.drawers_open.end() && it->second == n.open;
     }
     case Node::Kind::count:
-      return std::count_if(n.objects.begin(), n.objects.end(), [&](const std::string& o) { return place_in(s, o) == n.place; }) >= n.min;
+      return std::count_if(n.objects.begin(), n.objects.end(),
+                           [&](const std::string& o) { return place_in(s, o) == n.place; }) >= n.min;
     case Node::Kind::all:
       return std::all_of(n.children.begin(), n.children.end(), [&](const Node& c) { return evaluate(c, s, did); });
     case Node::Kind::any:
@@ -142,6 +149,8 @@ SuccessPredicate SuccessPredicate::parse(const sim::JsonReader& json, const sim:
   return p;
 }
 
-bool SuccessPredicate::holds(const sim::SymbolicState& state, const std::set<std::string>& did) const { return evaluate(*root_, state, did); }
+bool SuccessPredicate::holds(const sim::SymbolicState& state, const std::set<std::string>& did) const {
+  return evaluate(*root_, state, did);
+}
 
 }  // namespace saycan::planner

@@ -18,7 +18,8 @@ constexpr std::size_t kMaxHolderBytes = 512;
 std::string holder_of(int fd) {
   char text[kMaxHolderBytes] = {};
   const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
-  std::string out = n > 0 ? std::string(text, static_cast<std::size_t>(n)) : std::string("a process that did not say who it is");
+  std::string out =
+      n > 0 ? std::string(text, static_cast<std::size_t>(n)) : std::string("a process that did not say who it is");
   while (!out.empty() && out.back() == '\n') out.pop_back();
   return terminal_text(out);
 }
@@ -37,7 +38,8 @@ LogDirectoryLock::LogDirectoryLock(const std::filesystem::path& dir, const std::
     const std::string other = error == EWOULDBLOCK ? holder_of(fd_) : "";
     ::close(fd_);
     if (error == EWOULDBLOCK) {
-      throw std::runtime_error("the log directory " + dir.string() + " is in use by " + other + "; give this service another --log");
+      throw std::runtime_error("the log directory " + dir.string() + " is in use by " + other +
+                               "; give this service another --log");
     }
     throw std::runtime_error("cannot lock " + path.string() + ": " + std::strerror(error));
   }

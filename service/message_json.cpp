@@ -5,14 +5,17 @@
 namespace saycan::service {
 
 nlohmann::json to_json(const Status& s) {
-  return {{"request_id", s.request_id}, {"robot_id", s.robot_id}, {"state", state_name(s.state)},
-          {"step", s.step},             {"message", s.message},   {"instruction", s.instruction}};
+  return {{"request_id", s.request_id}, {"robot_id", s.robot_id},      {"state", state_name(s.state)}, {"step", s.step},
+          {"message", s.message},       {"instruction", s.instruction}};
 }
 
 nlohmann::json to_json(const ScoreTable& t) {
   auto step = planner::to_json(t.step);
   step.erase("base");
-  return {{"request_id", t.request_id}, {"robot_id", t.robot_id}, {"mode", planner::mode_name(t.mode)}, {"step", std::move(step)}};
+  return {{"request_id", t.request_id},
+          {"robot_id", t.robot_id},
+          {"mode", planner::mode_name(t.mode)},
+          {"step", std::move(step)}};
 }
 
 nlohmann::json to_json(const SkillList& list) {
@@ -28,6 +31,8 @@ nlohmann::json to_json(const World& w) {
   return j;
 }
 
-std::string dumped(const nlohmann::json& j, int indent) { return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace); }
+std::string dumped(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 }  // namespace saycan::service

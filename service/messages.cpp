@@ -33,6 +33,8 @@ std::optional<RequestState> parse_state(std::string_view name) {
 
 bool is_final(RequestState state) { return state != RequestState::accepted && state != RequestState::running; }
 
-std::string status_text(const Status& status) { return state_name(status.state) + (status.message.empty() ? "" : ": " + status.message); }
+std::string status_text(const Status& status) {
+  return state_name(status.state) + (status.message.empty() ? "" : ": " + status.message);
+}
 
 }  // namespace saycan::service

@@ -26,7 +26,8 @@ Bio read_file(const std::filesystem::path& file, const char* what) {
   if (!std::filesystem::exists(file)) throw std::runtime_error(std::string("no ") + what + " " + file.string());
   const auto text = sim::read_regular_file(file, 1 << 20, what);
   Bio in(BIO_new(BIO_s_mem()));
-  require(in && BIO_write(in.get(), text.data(), static_cast<int>(text.size())) == static_cast<int>(text.size()), "cannot read " + file.string());
+  require(in && BIO_write(in.get(), text.data(), static_cast<int>(text.size())) == static_cast<int>(text.size()),
+          "cannot read " + file.string());
   return in;
 }
 

@@ -14,8 +14,7 @@
 
 namespace saycan::service::openssl {
 
-template <class T, void (*Free)(T*)>
-struct Deleter {
+template <class T, void (*Free)(T*)> struct Deleter {
   void operator()(T* p) const { Free(p); }
 };
 

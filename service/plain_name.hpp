@@ -11,7 +11,8 @@ inline constexpr const char* kPlainNameRule = "1 to 64 letters, digits, '-', '_'
 
 inline bool is_plain_name(const std::string& name) {
   return !name.empty() && name.size() <= 64 && name.front() != '.' &&
-         name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.") == std::string::npos;
+         name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.") ==
+             std::string::npos;
 }
 
 }  // namespace saycan::service

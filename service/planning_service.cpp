@@ -26,13 +26,17 @@ dds::Qos robot_partition_qos(bool secured, const std::string& robot_id) {
   return secured ? dds::Qos().partitions({robot_partition(robot_id)}) : dds::Qos();
 }
 
-constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3, kRos2InstructionToken = 4, kRos2CancelToken = 5;
+constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3, kRos2InstructionToken = 4,
+                       kRos2CancelToken = 5;
 
 // Why a request id cannot be used, or "" when it can: it keys the request's status.
 std::string request_id_problem(const std::string& id) {
-  if (id.size() > kMaxRequestIdBytes) return "the request id is " + std::to_string(id.size()) + " bytes long; at most " + std::to_string(kMaxRequestIdBytes) + " are accepted";
+  if (id.size() > kMaxRequestIdBytes)
+    return "the request id is " + std::to_string(id.size()) + " bytes long; at most " +
+           std::to_string(kMaxRequestIdBytes) + " are accepted";
   for (const char c : id) {
-    if (c <= ' ' || c > '~') return "the request id '" + terminal_text(id) + "' holds a character other than printable ASCII";
+    if (c <= ' ' || c > '~')
+      return "the request id '" + terminal_text(id) + "' holds a character other than printable ASCII";
   }
   return "";
 }
@@ -71,8 +75,9 @@ PlanningService::PlanningService(ServiceOptions options, std::shared_ptr<const S
     ros2_->attach(waitset_, kRos2InstructionToken, kRos2CancelToken);
     ros2_->publish(claim_.owner());
   } else if (options_.on_note) {
-    options_.on_note("robot id '" + options_.robot_id + "' is not a ROS 2 name token (" + kRos2NameTokenRule + "), so it has no ROS 2 topics " +
-                     ros2_topic(options_.robot_id, "...") + "; it is served on rt/saycan/... only");
+    options_.on_note("robot id '" + options_.robot_id + "' is not a ROS 2 name token (" + kRos2NameTokenRule +
+                     "), so it has no ROS 2 topics " + ros2_topic(options_.robot_id, "...") +
+                     "; it is served on rt/saycan/... only");
   }
 
   if (options_.log_dir) {
@@ -96,7 +101,8 @@ PlanningService::PlanningService(ServiceOptions options, std::shared_ptr<const S
     // Nobody is running these any more: a client waiting for them hears it.
     for (auto s : past.unfinished) {
       s.robot_id = options_.robot_id;
-      s.message = s.state == RequestState::running ? "service restarted during execution" : "service restarted before it ran";
+      s.message =
+          s.state == RequestState::running ? "service restarted during execution" : "service restarted before it ran";
       s.state = RequestState::failed;
       publish(s);
     }
@@ -120,7 +126,8 @@ void PlanningService::stop() {
   if (stopped_.exchange(true)) return;
   stop_.trigger();
   receiver_.join();
-  for (const auto& r : queue_.close()) publish({r.id, options_.robot_id, RequestState::canceled, 0, "the service stopped before it ran", r.text});
+  for (const auto& r : queue_.close())
+    publish({r.id, options_.robot_id, RequestState::canceled, 0, "the service stopped before it ran", r.text});
   worker_.join();
   status_writer_.wait_for_acks(1s);
   if (ros2_) ros2_->wait_for_acks(1s);
@@ -140,7 +147,8 @@ void PlanningService::receive() {
       }
     };
     instruction_reader_.take_with_info([&](const saycan_msg_dds__Instruction_& s, const dds_sample_info_t& info) {
-      answered("an instruction", [&] { on_instruction(from_sample(s), sender_of(instruction_reader_.handle(), info)); });
+      answered("an instruction",
+               [&] { on_instruction(from_sample(s), sender_of(instruction_reader_.handle(), info)); });
     });
     cancel_reader_.take_with_info([&](const saycan_msg_dds__Cancel_& s, const dds_sample_info_t& info) {
       answered("a cancel", [&] { on_cancel(from_sample(s), sender_of(cancel_reader_.handle(), info)); });
@@ -186,10 +194,12 @@ void PlanningService::on_instruction(const Instruction& in, const std::optional<
   }
 
   // The text goes back in the status only if it is one a client can print.
-  const bool printable = in.text.size() <= planner::kMaxInstructionBytes && planner::invalid_utf8_at(in.text) == std::string::npos;
+  const bool printable =
+      in.text.size() <= planner::kMaxInstructionBytes && planner::invalid_utf8_at(in.text) == std::string::npos;
   Status status{in.request_id, options_.robot_id, RequestState::rejected, 0, "", printable ? in.text : ""};
   if (log_) log_->request(in);
-  Request request{in.request_id, "", options_.planner.mode, in.step_limit == 0 ? options_.planner.step_limit : in.step_limit};
+  Request request{in.request_id, "", options_.planner.mode,
+                  in.step_limit == 0 ? options_.planner.step_limit : in.step_limit};
   try {
     request.text = planner::checked_instruction(in.text);
     if (!in.mode.empty()) request.mode = planner::parse_mode(in.mode);
@@ -232,17 +242,21 @@ void PlanningService::on_cancel(const CancelRequest& cancel, const std::optional
   }
 }
 
-std::string PlanningService::cancel_refusal(const std::string& request_id, const std::optional<dds::Publication>& sender) const {
+std::string PlanningService::cancel_refusal(const std::string& request_id,
+                                            const std::optional<dds::Publication>& sender) const {
   if (!sender) return std::string(kCancelRefused) + "its sender left before its identity could be checked";
   for (const auto& p : sender->partitions) {
     if (p == kCancelAnyPartition) return "";  // access control let only a cancel-any operator write there
   }
   const auto& requester = seen_.at(request_id).sender;
   if (requester && *requester == sender->identity) return "";
-  return std::string(kCancelRefused) + "it came from another identity than the one that sent the request, and only that one or an operator holding cancel-any may cancel it";
+  return std::string(kCancelRefused) +
+         "it came from another identity than the one that sent the request, and only that one or an operator holding "
+         "cancel-any may cancel it";
 }
 
-void PlanningService::remember(const std::string& request_id, RequestState state, int step, std::optional<std::array<std::uint8_t, 6>> sender) {
+void PlanningService::remember(const std::string& request_id, RequestState state, int step,
+                               std::optional<std::array<std::uint8_t, 6>> sender) {
   const auto [it, added] = seen_.insert_or_assign(request_id, Seen{state, step, sender});
   if (!added) return;
   seen_order_.push_back(request_id);
@@ -258,8 +272,12 @@ std::optional<Status> PlanningService::answer_to_resend(const std::string& reque
   for (const auto& s : retained_) {
     if (s.request_id == request_id) return std::nullopt;  // still handed to every reader
   }
-  return Status{request_id, options_.robot_id, seen.state, seen.step,
-                "this request ended earlier (" + state_name(seen.state) + " after " + steps_text(static_cast<std::size_t>(seen.step)) +
+  return Status{request_id,
+                options_.robot_id,
+                seen.state,
+                seen.step,
+                "this request ended earlier (" + state_name(seen.state) + " after " +
+                    steps_text(static_cast<std::size_t>(seen.step)) +
                     "); its final status had expired, so only its state and step count are known now",
                 ""};
 }
@@ -300,7 +318,8 @@ void PlanningService::adopt_pending_skills() {
 
 void PlanningService::publish_skills() {
   SkillList list{options_.robot_id, {}};
-  for (const auto& e : skills_->registry.entries()) list.skills.push_back({e.skill->text(), e.skill->family(), e.origin});
+  for (const auto& e : skills_->registry.entries())
+    list.skills.push_back({e.skill->text(), e.skill->family(), e.origin});
   write(skills_writer_, list);
   if (ros2_) ros2_->publish(list);
 }
@@ -340,8 +359,10 @@ void PlanningService::execute(const Request& request) {
       case planner::RunEnd::infeasible: status.state = RequestState::failed; break;
     }
     status.message = result.message;
-    if (!result.corrections.empty()) status.message += "; " + planner::read_as_text(result.instruction, result.corrections);
-    if (result.end == planner::RunEnd::canceled && stopped_) status.message = "the service stopped after " + steps_text(result.steps.size());
+    if (!result.corrections.empty())
+      status.message += "; " + planner::read_as_text(result.instruction, result.corrections);
+    if (result.end == planner::RunEnd::canceled && stopped_)
+      status.message = "the service stopped after " + steps_text(result.steps.size());
   } catch (const planner::InstructionError& e) {
     status.state = RequestState::rejected;
     status.message = e.what();

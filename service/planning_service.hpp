@@ -39,13 +39,13 @@
 #include "lm/language_model.hpp"
 #include "planner/planner.hpp"
 #include "service/dds/guard_condition.hpp"
+#include "service/dds/participant.hpp"
 #include "service/dds/publication.hpp"
 #include "service/dds/publisher.hpp"
-#include "service/dds/security_state.hpp"
-#include "service/dds/subscriber.hpp"
-#include "service/dds/participant.hpp"
 #include "service/dds/read_condition.hpp"
 #include "service/dds/reader.hpp"
+#include "service/dds/security_state.hpp"
+#include "service/dds/subscriber.hpp"
 #include "service/dds/waitset.hpp"
 #include "service/dds/writer.hpp"
 #include "service/messages.hpp"
@@ -135,7 +135,8 @@ class PlanningService {
   std::optional<dds::Publication> sender_of(dds_entity_t reader, const dds_sample_info_t& info) const;
   void execute(const Request& request);
   // Remembers a request id with where it stands (with status_mutex_ held).
-  void remember(const std::string& request_id, RequestState state, int step, std::optional<std::array<std::uint8_t, 6>> sender = std::nullopt);
+  void remember(const std::string& request_id, RequestState state, int step,
+                std::optional<std::array<std::uint8_t, 6>> sender = std::nullopt);
   // What to answer to a request id seen before, if anything (with status_mutex_ held).
   std::optional<Status> answer_to_resend(const std::string& request_id) const;
   planner::Planner& planner_for(const Request& request);
@@ -190,7 +191,7 @@ class PlanningService {
   // keeps the prompt's common beginning evaluated from one request to the next.
   std::map<std::pair<planner::Mode, int>, planner::Planner> planners_;
   std::mutex status_mutex_;
-  std::deque<Status> retained_;           // final statuses still handed to late joiners
+  std::deque<Status> retained_;  // final statuses still handed to late joiners
   std::atomic<bool> stopped_{false};
   std::thread receiver_, worker_;
 };

@@ -13,7 +13,7 @@ std::string new_request_id() {
     std::random_device device;
     return (static_cast<std::uint64_t>(device()) << 32) ^ device();
   }());
-  const std::uint64_t hi = (rng() & ~0xF000ULL) | 0x4000ULL;                          // version 4
+  const std::uint64_t hi = (rng() & ~0xF000ULL) | 0x4000ULL;                         // version 4
   const std::uint64_t lo = (rng() & 0x3FFFFFFFFFFFFFFFULL) | 0x8000000000000000ULL;  // variant 10
   char text[37];
   std::snprintf(text, sizeof text, "%08llx-%04llx-%04llx-%04llx-%012llx", static_cast<unsigned long long>(hi >> 32),

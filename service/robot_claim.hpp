@@ -29,8 +29,8 @@ class RobotClaim {
   // Announces this process as the service of `robot_id` and listens for `listen`, writing and
   // reading in the partitions of `publisher` and `subscriber` (a participant: the default one). Throws
   // std::runtime_error naming the other service (its host, pid and start) when there is one.
-  RobotClaim(const dds::Entity& publisher, const dds::Entity& subscriber, const Topics& topics, const std::string& robot_id,
-             std::chrono::milliseconds listen = kClaimListen);
+  RobotClaim(const dds::Entity& publisher, const dds::Entity& subscriber, const Topics& topics,
+             const std::string& robot_id, std::chrono::milliseconds listen = kClaimListen);
 
   // This service's announcement.
   const Owner& owner() const { return self_; }

@@ -44,8 +44,7 @@ class Ros2Mirror {
   void attach(dds::WaitSet& waitset, dds_attach_t instruction_token, dds_attach_t cancel_token) const;
 
   // Takes what arrived: each(message, reader, info) for every instruction and every cancel.
-  template <class OnInstruction, class OnCancel>
-  void take(OnInstruction&& on_instruction, OnCancel&& on_cancel) const {
+  template <class OnInstruction, class OnCancel> void take(OnInstruction&& on_instruction, OnCancel&& on_cancel) const {
     instruction_reader_.take_with_info([&](const saycan_msgs_msg_dds__Instruction_& s, const dds_sample_info_t& info) {
       on_instruction(from_sample(s, robot_id_), instruction_reader_.handle(), info);
     });

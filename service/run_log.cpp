@@ -34,8 +34,8 @@ std::string now_utc() {
   std::tm tm{};
   gmtime_r(&t, &tm);
   char text[64];
-  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour,
-                tm.tm_min, tm.tm_sec, static_cast<int>(ms));
+  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+                tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms));
   return text;
 }
 
@@ -140,7 +140,9 @@ class PastReader {
   std::vector<std::string> order_;
 };
 
-std::filesystem::path rotated(const std::filesystem::path& path, int k) { return path.string() + "." + std::to_string(k); }
+std::filesystem::path rotated(const std::filesystem::path& path, int k) {
+  return path.string() + "." + std::to_string(k);
+}
 
 // Moves the bytes of `path` from `at` on to PATH.broken, and cuts them off.
 void move_aside(const std::filesystem::path& path, std::uintmax_t at) {
@@ -161,7 +163,8 @@ void move_aside(const std::filesystem::path& path, std::uintmax_t at) {
 }  // namespace
 
 RunLog::RunLog(const std::filesystem::path& dir, const std::string& robot_id, std::uintmax_t max_bytes)
-    : lock_(dir, "saycan serve of robot " + robot_id + " on host " + host_name() + ", pid " + std::to_string(::getpid())),
+    : lock_(dir,
+            "saycan serve of robot " + robot_id + " on host " + host_name() + ", pid " + std::to_string(::getpid())),
       path_(dir / (robot_id + ".jsonl")),
       max_bytes_(max_bytes),
       file_(nullptr, &std::fclose) {
@@ -174,8 +177,8 @@ RunLog::RunLog(const std::filesystem::path& dir, const std::string& robot_id, st
   if (broken) {
     const auto size = std::filesystem::file_size(path_) - broken->at;
     move_aside(path_, broken->at);
-    past_.moved_aside = "moved the broken last line of " + path_.string() + " (" + std::to_string(size) + " bytes: " + broken->why + ") to " +
-                        path_.string() + ".broken";
+    past_.moved_aside = "moved the broken last line of " + path_.string() + " (" + std::to_string(size) +
+                        " bytes: " + broken->why + ") to " + path_.string() + ".broken";
   }
   open_file();
   // A last line that was whole but for its newline gets one; what follows starts on a line of its own.
@@ -226,7 +229,8 @@ void RunLog::status(const Status& status) {
 void RunLog::append(const std::string& line) {
   std::string text = line;
   if (text.size() > kMaxLogLineBytes) {
-    text = dumped({{"time", now_utc()}, {"event", "omitted"}, {"line_bytes", line.size()}, {"line_fnv1a64", digest(line)}}, -1);
+    text = dumped(
+        {{"time", now_utc()}, {"event", "omitted"}, {"line_bytes", line.size()}, {"line_fnv1a64", digest(line)}}, -1);
   }
   text += '\n';
   if (std::fwrite(text.data(), 1, text.size(), file_.get()) != text.size() || std::fflush(file_.get()) != 0) {
@@ -241,7 +245,8 @@ void RunLog::rotate() {
   file_.reset();
   std::error_code ec;
   for (int k = kRotatedLogsKept - 1; k >= 1; --k) {
-    if (std::filesystem::exists(rotated(path_, k))) std::filesystem::rename(rotated(path_, k), rotated(path_, k + 1), ec);
+    if (std::filesystem::exists(rotated(path_, k)))
+      std::filesystem::rename(rotated(path_, k), rotated(path_, k + 1), ec);
   }
   std::filesystem::rename(path_, rotated(path_, 1), ec);
   if (ec) throw std::runtime_error("cannot rotate the run log " + path_.string() + ": " + ec.message());
@@ -256,7 +261,8 @@ void RunLog::rotate() {
       bytes_ += text.size();
     }
   }
-  if (std::fflush(file_.get()) != 0) throw std::runtime_error("cannot write the run log " + path_.string() + ": " + std::strerror(errno));
+  if (std::fflush(file_.get()) != 0)
+    throw std::runtime_error("cannot write the run log " + path_.string() + ": " + std::strerror(errno));
   carried_bytes_ = bytes_;
 }
 

@@ -44,11 +44,11 @@ inline constexpr std::size_t kMaxLogLineBytes = 1 << 20;
 class RunLog {
  public:
   struct Past {
-    std::vector<Status> unfinished;         // last status ACCEPTED or RUNNING
-    std::vector<Status> finished;           // in the order they ended
-    std::vector<std::string> request_ids;   // every request the log knows
-    std::vector<std::string> skipped;       // lines that could not be read, as "FILE:LINE: why"
-    std::string moved_aside;                // what was done with a broken last line, or ""
+    std::vector<Status> unfinished;        // last status ACCEPTED or RUNNING
+    std::vector<Status> finished;          // in the order they ended
+    std::vector<std::string> request_ids;  // every request the log knows
+    std::vector<std::string> skipped;      // lines that could not be read, as "FILE:LINE: why"
+    std::string moved_aside;               // what was done with a broken last line, or ""
   };
 
   // Locks DIR (making it), reads what the log holds (ROBOT.jsonl.1, then ROBOT.jsonl), then

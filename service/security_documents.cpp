@@ -28,14 +28,18 @@ const Names kRos2State = {"status", "score_table", "skills", "world", "owner"};
 constexpr const char* kDomains = "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
 
 std::string topic_rule(const std::string& expression, const char* protection) {
-  return std::string("        <topic_rule>\n") +
-         "          <topic_expression>" + expression + "</topic_expression>\n"
+  return std::string("        <topic_rule>\n") + "          <topic_expression>" + expression +
+         "</topic_expression>\n"
          "          <enable_discovery_protection>true</enable_discovery_protection>\n"
          "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
          "          <enable_read_access_control>true</enable_read_access_control>\n"
          "          <enable_write_access_control>true</enable_write_access_control>\n"
-         "          <metadata_protection_kind>" + protection + "</metadata_protection_kind>\n"
-         "          <data_protection_kind>" + protection + "</data_protection_kind>\n"
+         "          <metadata_protection_kind>" +
+         protection +
+         "</metadata_protection_kind>\n"
+         "          <data_protection_kind>" +
+         protection +
+         "</data_protection_kind>\n"
          "        </topic_rule>\n";
 }
 
@@ -84,7 +88,9 @@ std::string governance_xml() {
       "xsi:noNamespaceSchemaLocation=\"https://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd\">\n"
       "  <domain_access_rules>\n"
       "    <domain_rule>\n"
-      "      " + std::string(kDomains) + "\n"
+      "      " +
+      std::string(kDomains) +
+      "\n"
       "      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>\n"
       "      <enable_join_access_control>true</enable_join_access_control>\n"
       "      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>\n"
@@ -134,21 +140,29 @@ std::string permissions_xml(const Grant& grant) {
     case Role::operator_:
       rules += criteria("publish", kCommandTopics, {""});
       rules += criteria("publish", ros2_topics("*", kRos2Commands), {""});
-      if (grant.cancel_any) rules += criteria("publish", {kCommandTopics[1], ros2_topic("*", "cancel")}, {kCancelAnyPartition});
+      if (grant.cancel_any)
+        rules += criteria("publish", {kCommandTopics[1], ros2_topic("*", "cancel")}, {kCancelAnyPartition});
       read_all();
       break;
     case Role::observer: read_all(); break;
   }
   return "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
          "<dds xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
-         "xsi:noNamespaceSchemaLocation=\"https://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd\">\n"
+         "xsi:noNamespaceSchemaLocation=\"https://www.omg.org/spec/DDS-SECURITY/20170901/"
+         "omg_shared_ca_permissions.xsd\">\n"
          "  <permissions>\n"
-         "    <grant name=\"" + role_name(grant.role) + "\">\n"
-         "      <subject_name>" + grant.subject + "</subject_name>\n"
-         "      <validity><not_before>" + utc_text(grant.not_before) + "</not_before><not_after>" + utc_text(grant.not_after) +
+         "    <grant name=\"" +
+         role_name(grant.role) +
+         "\">\n"
+         "      <subject_name>" +
+         grant.subject +
+         "</subject_name>\n"
+         "      <validity><not_before>" +
+         utc_text(grant.not_before) + "</not_before><not_after>" + utc_text(grant.not_after) +
          "</not_after></validity>\n"
          "      <allow_rule>\n"
-         "        " + kDomains + "\n" + rules +
+         "        " +
+         kDomains + "\n" + rules +
          "      </allow_rule>\n"
          "      <default>DENY</default>\n"
          "    </grant>\n"

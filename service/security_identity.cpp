@@ -31,16 +31,20 @@ openssl::Store store_of(X509* ca) {
 
 void check_certificate(const path& file, X509* certificate, X509* ca, const path& ca_file) {
   if (X509_cmp_current_time(X509_get0_notAfter(certificate)) < 0) {
-    throw std::runtime_error("the certificate " + file.string() + " expired on " + time_text(X509_get0_notAfter(certificate)));
+    throw std::runtime_error("the certificate " + file.string() + " expired on " +
+                             time_text(X509_get0_notAfter(certificate)));
   }
   if (X509_cmp_current_time(X509_get0_notBefore(certificate)) > 0) {
-    throw std::runtime_error("the certificate " + file.string() + " is not valid before " + time_text(X509_get0_notBefore(certificate)));
+    throw std::runtime_error("the certificate " + file.string() + " is not valid before " +
+                             time_text(X509_get0_notBefore(certificate)));
   }
   const auto store = store_of(ca);
   openssl::StoreContext context(X509_STORE_CTX_new());
-  openssl::require(context && X509_STORE_CTX_init(context.get(), store.get(), certificate, nullptr) == 1, "cannot set up certificate verification");
+  openssl::require(context && X509_STORE_CTX_init(context.get(), store.get(), certificate, nullptr) == 1,
+                   "cannot set up certificate verification");
   if (X509_verify_cert(context.get()) != 1) {
-    throw std::runtime_error("the certificate " + file.string() + " is not signed by the identity CA " + ca_file.string() + ": " +
+    throw std::runtime_error("the certificate " + file.string() + " is not signed by the identity CA " +
+                             ca_file.string() + ": " +
                              X509_verify_cert_error_string(X509_STORE_CTX_get_error(context.get())));
   }
 }
@@ -48,7 +52,8 @@ void check_certificate(const path& file, X509* certificate, X509* ca, const path
 void check_key(const path& file, X509* certificate, const path& certificate_file) {
   const auto key = openssl::read_key(file, "private key");
   if (X509_check_private_key(certificate, key.get()) != 1) {
-    throw std::runtime_error("the key " + file.string() + " is not the key of the certificate " + certificate_file.string());
+    throw std::runtime_error("the key " + file.string() + " is not the key of the certificate " +
+                             certificate_file.string());
   }
 }
 
@@ -62,7 +67,8 @@ void check_signed(const path& file, const char* what, X509* ca, const path& ca_f
   openssl::require(signature != nullptr, file.string() + " is not an S/MIME signed document");
   const auto store = store_of(ca);
   if (PKCS7_verify(signature.get(), nullptr, store.get(), content, nullptr, PKCS7_TEXT) != 1) {
-    throw std::runtime_error(openssl::error_text("the " + std::string(what) + " " + file.string() + " is not signed by the permissions CA " + ca_file.string()));
+    throw std::runtime_error(openssl::error_text("the " + std::string(what) + " " + file.string() +
+                                                 " is not signed by the permissions CA " + ca_file.string()));
   }
 }
 
@@ -70,7 +76,9 @@ std::string file_uri(const path& file) { return "file:" + std::filesystem::absol
 
 path plugin(const char* library) {
   const auto file = path(kSecurityPluginDir) / library;
-  if (!std::filesystem::exists(file)) throw std::runtime_error("the DDS Security plugin " + file.string() + " is missing (Debian package libddsc0debian)");
+  if (!std::filesystem::exists(file))
+    throw std::runtime_error("the DDS Security plugin " + file.string() +
+                             " is missing (Debian package libddsc0debian)");
   return file;
 }
 
@@ -79,8 +87,11 @@ path plugin(const char* library) {
 SecurityIdentity SecurityIdentity::parse(const std::string& dir_name) {
   const path given(dir_name);
   const auto name = given.filename().string();
-  if (name.empty()) throw std::invalid_argument("--security expects DIR/NAME, an identity made by saycan security add, got '" + dir_name + "'");
-  if (const auto problem = identity_name_problem(name); !problem.empty()) throw std::invalid_argument("--security " + dir_name + ": " + problem);
+  if (name.empty())
+    throw std::invalid_argument("--security expects DIR/NAME, an identity made by saycan security add, got '" +
+                                dir_name + "'");
+  if (const auto problem = identity_name_problem(name); !problem.empty())
+    throw std::invalid_argument("--security " + dir_name + ": " + problem);
   return {given.has_parent_path() ? given.parent_path() : path("."), name};
 }
 
@@ -119,27 +130,48 @@ std::string cyclone_config_xml(const SecurityIdentity& identity) {
   const auto& dir = identity.dir;
   const auto& name = identity.name;
   const auto library = [](const char* file, const char* init, const char* finalize) {
-    return "<Library path=\"" + plugin(file).string() + "\" initFunction=\"" + init + "\" finalizeFunction=\"" + finalize + "\"/>";
+    return "<Library path=\"" + plugin(file).string() + "\" initFunction=\"" + init + "\" finalizeFunction=\"" +
+           finalize + "\"/>";
   };
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-         "<!-- The DDS Security identity " + name + " (saycan security add): add this file to CYCLONEDDS_URI. -->\n"
+         "<!-- The DDS Security identity " +
+         name +
+         " (saycan security add): add this file to CYCLONEDDS_URI. -->\n"
          "<CycloneDDS xmlns=\"https://cdds.io/config\">\n"
          "  <Domain id=\"any\">\n"
          "    <Security>\n"
          "      <Authentication>\n"
-         "        " + library("libdds_security_auth.so", "init_authentication", "finalize_authentication") + "\n"
-         "        <IdentityCA>" + file_uri(files::identity_ca(dir)) + "</IdentityCA>\n"
-         "        <IdentityCertificate>" + file_uri(files::certificate(dir, name)) + "</IdentityCertificate>\n"
-         "        <PrivateKey>" + file_uri(files::key(dir, name)) + "</PrivateKey>\n"
+         "        " +
+         library("libdds_security_auth.so", "init_authentication", "finalize_authentication") +
+         "\n"
+         "        <IdentityCA>" +
+         file_uri(files::identity_ca(dir)) +
+         "</IdentityCA>\n"
+         "        <IdentityCertificate>" +
+         file_uri(files::certificate(dir, name)) +
+         "</IdentityCertificate>\n"
+         "        <PrivateKey>" +
+         file_uri(files::key(dir, name)) +
+         "</PrivateKey>\n"
          "      </Authentication>\n"
          "      <Cryptographic>\n"
-         "        " + library("libdds_security_crypto.so", "init_crypto", "finalize_crypto") + "\n"
+         "        " +
+         library("libdds_security_crypto.so", "init_crypto", "finalize_crypto") +
+         "\n"
          "      </Cryptographic>\n"
          "      <AccessControl>\n"
-         "        " + library("libdds_security_ac.so", "init_access_control", "finalize_access_control") + "\n"
-         "        <PermissionsCA>" + file_uri(files::permissions_ca(dir)) + "</PermissionsCA>\n"
-         "        <Governance>" + file_uri(files::governance(dir)) + "</Governance>\n"
-         "        <Permissions>" + file_uri(files::permissions(dir, name)) + "</Permissions>\n"
+         "        " +
+         library("libdds_security_ac.so", "init_access_control", "finalize_access_control") +
+         "\n"
+         "        <PermissionsCA>" +
+         file_uri(files::permissions_ca(dir)) +
+         "</PermissionsCA>\n"
+         "        <Governance>" +
+         file_uri(files::governance(dir)) +
+         "</Governance>\n"
+         "        <Permissions>" +
+         file_uri(files::permissions(dir, name)) +
+         "</Permissions>\n"
          "      </AccessControl>\n"
          "    </Security>\n"
          "  </Domain>\n"

@@ -67,7 +67,8 @@ SendResult send_instruction(ServiceClient& client, const Instruction& instructio
     if (!answered) {
       if (Clock::now() >= deadline) {
         result.end = SendResult::End::no_answer;
-        result.problem = "the service of robot '" + instruction.robot_id + "' did not answer within " + seconds_text(timeout);
+        result.problem =
+            "the service of robot '" + instruction.robot_id + "' did not answer within " + seconds_text(timeout);
         break;
       }
       if (Clock::now() - sent >= kResendEvery) {

@@ -24,10 +24,10 @@ inline constexpr std::chrono::milliseconds kResendEvery{500};
 struct SendResult {
   enum class End { finished, no_service, no_answer, service_gone };
   End end = End::finished;
-  std::optional<Status> final;     // when finished
-  std::vector<ScoreTable> tables;  // the request's, in step order
+  std::optional<Status> final;              // when finished
+  std::vector<ScoreTable> tables;           // the request's, in step order
   ServiceClient::Clock::time_point sent{};  // when it was first sent
-  std::string problem;             // for a person, when not finished
+  std::string problem;                      // for a person, when not finished
 };
 
 struct SendWatch {

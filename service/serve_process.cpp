@@ -18,7 +18,8 @@ std::vector<std::string> serve_argv(const std::string& saycan, const std::vector
 
 }  // namespace
 
-ServeProcess::ServeProcess(const std::string& saycan, const std::vector<std::string>& options, std::chrono::milliseconds timeout)
+ServeProcess::ServeProcess(const std::string& saycan, const std::vector<std::string>& options,
+                           std::chrono::milliseconds timeout)
     : child_(serve_argv(saycan, options), base::ChildProcess::Stderr::into_output) {
   reader_ = std::thread([this] {
     char buffer[4096];
@@ -37,12 +38,14 @@ ServeProcess::ServeProcess(const std::string& saycan, const std::vector<std::str
   });
 
   std::unique_lock lock(mutex_);
-  const bool ready = grew_.wait_for(lock, timeout, [&] { return closed_ || output_.find(" ready on DDS domain ") != std::string::npos; });
+  const bool ready = grew_.wait_for(
+      lock, timeout, [&] { return closed_ || output_.find(" ready on DDS domain ") != std::string::npos; });
   if (!ready || closed_) {
     const std::string printed = output_;
     lock.unlock();
     signal_and_reap(SIGKILL);
-    throw std::runtime_error("saycan serve " + std::string(ready ? "exited" : "was not ready in time") + "; it printed:\n" + printed);
+    throw std::runtime_error("saycan serve " + std::string(ready ? "exited" : "was not ready in time") +
+                             "; it printed:\n" + printed);
   }
 }
 

@@ -19,7 +19,8 @@ namespace saycan::service {
 class ServeProcess {
  public:
   // Runs `saycan serve OPTIONS...` (saycan: the binary's path; no --json among the options)
-  // and waits up to `timeout` for its ready line. Throws std::runtime_error with what it printed when it exits or times out.
+  // and waits up to `timeout` for its ready line. Throws std::runtime_error with what it printed when it exits or times
+  // out.
   ServeProcess(const std::string& saycan, const std::vector<std::string>& options,
                std::chrono::milliseconds timeout = std::chrono::seconds(30));
   ~ServeProcess();

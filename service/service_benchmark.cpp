@@ -16,14 +16,18 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = ServiceClient::Clock;
 
-constexpr std::array<const char*, 6> kInstructions = {"bring me a snack",        "throw away the coke can", "bring me a fruit",
-                                                      "put the apple in the drawer", "I am thirsty",        "go to the table"};
+constexpr std::array<const char*, 6> kInstructions = {"bring me a snack", "throw away the coke can",
+                                                      "bring me a fruit", "put the apple in the drawer",
+                                                      "I am thirsty",     "go to the table"};
 
-double ms_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
 
 }  // namespace
 
-ServiceBenchmarkResult run_service_benchmark(dds_domainid_t domain, const std::string& robot_id, const ServiceBenchmarkOptions& options) {
+ServiceBenchmarkResult run_service_benchmark(dds_domainid_t domain, const std::string& robot_id,
+                                             const ServiceBenchmarkOptions& options) {
   ServiceBenchmarkResult result;
   std::mutex mutex;
   std::vector<std::string> sent;  // every request id the clients sent
@@ -50,10 +54,12 @@ ServiceBenchmarkResult run_service_benchmark(dds_domainid_t domain, const std::s
       ServiceClient client(domain, options.security);
       // Each client joins before the clock starts: found the service, and left it the time to
       // match this client in turn (a first sample sent sooner may have to be resent).
-      client.poll_until([&] { return client.has_service(robot_id) && client.services_matched() > 0; }, Clock::now() + options.timeout, {});
+      client.poll_until([&] { return client.has_service(robot_id) && client.services_matched() > 0; },
+                        Clock::now() + options.timeout, {});
       std::this_thread::sleep_for(250ms);
       for (int i = 0; i < options.requests_per_client; ++i) {
-        Instruction instruction{new_request_id(), robot_id, kInstructions[static_cast<std::size_t>(c + i) % kInstructions.size()], "",
+        Instruction instruction{new_request_id(), robot_id,
+                                kInstructions[static_cast<std::size_t>(c + i) % kInstructions.size()], "",
                                 options.step_limit};
         std::optional<Clock::time_point> accepted;
         SendWatch watch;

@@ -34,6 +34,7 @@ struct ServiceBenchmarkResult {
   double wall_s = 0.0;
 };
 
-ServiceBenchmarkResult run_service_benchmark(dds_domainid_t domain, const std::string& robot_id, const ServiceBenchmarkOptions& options);
+ServiceBenchmarkResult run_service_benchmark(dds_domainid_t domain, const std::string& robot_id,
+                                             const ServiceBenchmarkOptions& options);
 
 }  // namespace saycan::service

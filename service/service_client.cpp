@@ -14,7 +14,8 @@ namespace {
 
 // The writer when this identity's permissions allow it; without an identity, always.
 template <class Sample>
-std::optional<dds::Writer<Sample>> permitted_writer(bool secured, const dds::Entity& parent, const dds::Topic<Sample>& topic) {
+std::optional<dds::Writer<Sample>> permitted_writer(bool secured, const dds::Entity& parent,
+                                                    const dds::Topic<Sample>& topic) {
   if (!secured) return dds::Writer<Sample>(parent, topic, command_qos());
   try {
     return dds::Writer<Sample>(parent, topic, command_qos());
@@ -51,14 +52,18 @@ ServiceClient::ServiceClient(dds_domainid_t domain, const std::optional<Security
 }
 
 const dds::Writer<saycan_msg_dds__Instruction_>& ServiceClient::instruction_writer() const {
-  if (!instruction_writer_) throw std::runtime_error("this identity's permissions do not allow sending instructions (writing " + topics_.instruction.name() + ")");
+  if (!instruction_writer_)
+    throw std::runtime_error("this identity's permissions do not allow sending instructions (writing " +
+                             topics_.instruction.name() + ")");
   return *instruction_writer_;
 }
 
 void ServiceClient::send(const Instruction& instruction) const { write(instruction_writer(), instruction); }
 
 void ServiceClient::cancel(const CancelRequest& cancel) const {
-  if (!cancel_writer_) throw std::runtime_error("this identity's permissions do not allow canceling (writing " + topics_.cancel.name() + ")");
+  if (!cancel_writer_)
+    throw std::runtime_error("this identity's permissions do not allow canceling (writing " + topics_.cancel.name() +
+                             ")");
   write(*cancel_writer_, cancel);
 }
 
@@ -115,7 +120,8 @@ bool ServiceClient::poll(Clock::time_point deadline, const Handlers& handlers) {
   return got > 0;
 }
 
-bool ServiceClient::poll_until(const std::function<bool()>& done, Clock::time_point deadline, const Handlers& handlers) {
+bool ServiceClient::poll_until(const std::function<bool()>& done, Clock::time_point deadline,
+                               const Handlers& handlers) {
   while (!done()) {
     if (Clock::now() >= deadline) return false;
     poll(deadline, handlers);

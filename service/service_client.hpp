@@ -3,18 +3,18 @@
 // as it arrives, late-joiner history included. Every text it hands over has its control
 // characters escaped (service/terminal_text.hpp): whoever prints it prints no raw ones.
 //
-// With a DDS Security identity (its own, or CYCLONEDDS_URI's) it reads every robot's partition and drops any state sample whose
-// writer's partition is not its robot id's, so that a service permitted for one robot id cannot
-// speak for another; it has the writers its permissions allow (none for an observer), and
-// writes cancels in the cancel-any partition when they allow that.
+// With a DDS Security identity (its own, or CYCLONEDDS_URI's) it reads every robot's partition and drops any state
+// sample whose writer's partition is not its robot id's, so that a service permitted for one robot id cannot speak for
+// another; it has the writers its permissions allow (none for an observer), and writes cancels in the cancel-any
+// partition when they allow that.
 #pragma once
 
 #include "service/dds/participant.hpp"
 #include "service/dds/publisher.hpp"
-#include "service/dds/security_state.hpp"
-#include "service/dds/subscriber.hpp"
 #include "service/dds/read_condition.hpp"
 #include "service/dds/reader.hpp"
+#include "service/dds/security_state.hpp"
+#include "service/dds/subscriber.hpp"
 #include "service/dds/waitset.hpp"
 #include "service/dds/writer.hpp"
 #include "service/messages.hpp"

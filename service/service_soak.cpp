@@ -27,7 +27,7 @@ using namespace std::chrono_literals;
 using Clock = ServiceClient::Clock;
 
 constexpr auto kCancelEvery = 1s;
-constexpr auto kWarmUp = 5s;        // the first memory sample: the model loaded, a few runs done
+constexpr auto kWarmUp = 5s;  // the first memory sample: the model loaded, a few runs done
 constexpr auto kDuplicateGrace = 300ms;
 constexpr int kBurstPastQueue = 4;  // a burst is this many more than the queue holds
 
@@ -109,7 +109,12 @@ class Ledger {
 class SoakClient {
  public:
   SoakClient(int index, const SoakOptions& options, const std::string& robot, Ledger& ledger, std::atomic<int>& sent)
-      : options_(options), robot_(robot), ledger_(ledger), sent_(sent), client_(options.domain), rng_(options.seed * 7919 + static_cast<unsigned>(index)) {
+      : options_(options),
+        robot_(robot),
+        ledger_(ledger),
+        sent_(sent),
+        client_(options.domain),
+        rng_(options.seed * 7919 + static_cast<unsigned>(index)) {
     handlers_.status = [this](const Status& s) {
       ledger_.heard(s);
       const auto it = pending_.find(s.request_id);
@@ -122,7 +127,11 @@ class SoakClient {
   void run(Clock::time_point end) {
     while (Clock::now() < end) {
       const auto roll = rng_() % 100;
-      const Kind kind = roll < 50 ? Kind::valid : roll < 70 ? Kind::invalid : roll < 80 ? Kind::cancel : roll < 92 ? Kind::duplicate : Kind::burst;
+      const Kind kind = roll < 50   ? Kind::valid
+                        : roll < 70 ? Kind::invalid
+                        : roll < 80 ? Kind::cancel
+                        : roll < 92 ? Kind::duplicate
+                                    : Kind::burst;
       std::vector<Instruction> batch;
       if (kind == Kind::invalid) {
         batch.push_back(invalid_instruction(rng_, robot_));
@@ -130,7 +139,8 @@ class SoakClient {
         const int n = kind == Kind::burst ? options_.queue + kBurstPastQueue : 1;
         for (int i = 0; i < n; ++i) {
           const int steps = kind == Kind::cancel ? 3 : 1 + static_cast<int>(rng_() % 2);
-          batch.push_back({new_request_id(), robot_, kTexts[rng_() % kTexts.size()], kind == Kind::cancel ? "affordance-only" : "", steps});
+          batch.push_back({new_request_id(), robot_, kTexts[rng_() % kTexts.size()],
+                           kind == Kind::cancel ? "affordance-only" : "", steps});
         }
       }
       follow(batch, kind);
@@ -145,8 +155,7 @@ class SoakClient {
   };
 
   // A write fails when the service was killed with samples unacknowledged: sent again later.
-  template <class Message>
-  void try_send(const Message& m) {
+  template <class Message> void try_send(const Message& m) {
     try {
       if constexpr (std::is_same_v<Message, Instruction>) client_.send(m);
       else client_.cancel(m);
@@ -225,8 +234,9 @@ std::map<std::string, int> logged_finals(const std::filesystem::path& dir, const
 SoakResult run_soak(const SoakOptions& options) {
   SoakResult result;
   const std::string robot = "soak-" + std::to_string(::getpid());
-  std::vector<std::string> serve_options = {"--domain", std::to_string(options.domain), "--robot-id", robot, "--log", options.log_dir.string(),
-                                            "--queue", std::to_string(options.queue), "--log-max-mb", "4096"};
+  std::vector<std::string> serve_options = {
+      "--domain", std::to_string(options.domain), "--robot-id",   robot, "--log", options.log_dir.string(),
+      "--queue",  std::to_string(options.queue),  "--log-max-mb", "4096"};
   serve_options.insert(serve_options.end(), options.serve_options.begin(), options.serve_options.end());
   std::optional<ServeProcess> serve;
   serve.emplace(options.saycan, serve_options);
@@ -296,7 +306,8 @@ SoakResult run_soak(const SoakOptions& options) {
       note("no final status heard, " + std::to_string(n) + " in the log");
     } else if (e.finals.size() > 1 || n > 1) {
       ++result.duplicated;
-      note(std::to_string(e.finals.size()) + " different final states heard, " + std::to_string(n) + " final statuses in the log");
+      note(std::to_string(e.finals.size()) + " different final states heard, " + std::to_string(n) +
+           " final statuses in the log");
     }
   }
   return result;

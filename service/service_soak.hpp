@@ -40,9 +40,9 @@ struct SoakResult {
   int lost = 0;
   int duplicated = 0;
   int restarts = 0;
-  std::map<std::string, int> kinds;               // "valid", "invalid", "cancel", "duplicate", "burst"
-  std::map<std::string, int> final_states;        // the first final state heard, per request
-  std::map<int, int> logged_finals_per_request;   // final statuses in the log -> requests with that many
+  std::map<std::string, int> kinds;              // "valid", "invalid", "cancel", "duplicate", "burst"
+  std::map<std::string, int> final_states;       // the first final state heard, per request
+  std::map<int, int> logged_finals_per_request;  // final statuses in the log -> requests with that many
   // The first service's before its kill (after kWarmUp when never killed), the last one's at
   // the end, the most seen.
   double rss_start_mb = 0.0, rss_end_mb = 0.0, rss_max_mb = 0.0;

@@ -20,7 +20,8 @@ std::size_t sequence_length(unsigned char lead) {
 // Code points a terminal acts on rather than shows: C1, and the bidirectional embeddings,
 // overrides and isolates (U+200E, U+200F, U+202A..U+202E, U+2066..U+2069).
 bool is_control(char32_t c) {
-  return (c >= 0x80 && c <= 0x9F) || c == 0x200E || c == 0x200F || (c >= 0x202A && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069);
+  return (c >= 0x80 && c <= 0x9F) || c == 0x200E || c == 0x200F || (c >= 0x202A && c <= 0x202E) ||
+         (c >= 0x2066 && c <= 0x2069);
 }
 
 std::string escaped(const char* format, unsigned value) {
@@ -67,8 +68,7 @@ void escape(std::optional<std::string>& text) {
 }
 
 // A map's keys are escaped too, so its entries are rebuilt.
-template <class Value>
-void escape(std::map<std::string, Value>& entries) {
+template <class Value> void escape(std::map<std::string, Value>& entries) {
   std::map<std::string, Value> out;
   for (auto& [key, value] : entries) {
     Value v = std::move(value);

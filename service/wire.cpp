@@ -15,8 +15,7 @@ char* c_str(const std::string& s) { return const_cast<char*>(s.c_str()); }
 // leave a null.
 std::string text(const char* s) { return s != nullptr ? std::string(s) : std::string(); }
 
-template <class Sequence, class Element>
-Sequence sequence_of(std::vector<Element>& elements) {
+template <class Sequence, class Element> Sequence sequence_of(std::vector<Element>& elements) {
   Sequence seq{};
   seq._maximum = seq._length = static_cast<std::uint32_t>(elements.size());
   seq._buffer = elements.data();
@@ -27,16 +26,13 @@ Sequence sequence_of(std::vector<Element>& elements) {
 // The service's keyed types and the keyless ones of its ROS 2 topics (idl/ros2/saycan_msgs.idl)
 // have the same fields but robot_id, which a ROS 2 topic holds in its name: one conversion
 // serves both.
-template <class Sample>
-void set_robot_id(Sample& s, const std::string& robot_id) {
+template <class Sample> void set_robot_id(Sample& s, const std::string& robot_id) {
   if constexpr (requires { s.robot_id; }) s.robot_id = c_str(robot_id);
 }
 
-template <class Sequence>
-using Element = std::remove_pointer_t<decltype(Sequence::_buffer)>;
+template <class Sequence> using Element = std::remove_pointer_t<decltype(Sequence::_buffer)>;
 
-template <class Sample>
-Sample status_sample(const Status& m, const std::string& state) {
+template <class Sample> Sample status_sample(const Status& m, const std::string& state) {
   Sample s{};
   s.request_id = c_str(m.request_id);
   set_robot_id(s, m.robot_id);
@@ -47,18 +43,17 @@ Sample status_sample(const Status& m, const std::string& state) {
   return s;
 }
 
-template <class Sample>
-void write_status(const dds::Writer<Sample>& writer, const Status& m) {
+template <class Sample> void write_status(const dds::Writer<Sample>& writer, const Status& m) {
   const std::string state = state_name(m.state);
   writer.write(status_sample<Sample>(m, state));
 }
 
-template <class Sample>
-void write_score_table(const dds::Writer<Sample>& writer, const ScoreTable& m) {
+template <class Sample> void write_score_table(const dds::Writer<Sample>& writer, const ScoreTable& m) {
   using Rows = decltype(Sample::rows);
   std::vector<Element<Rows>> rows;
   rows.reserve(m.step.rows.size());
-  for (const auto& r : m.step.rows) rows.push_back({c_str(r.skill), r.lm, r.affordance, r.combined, r.rank, r.excluded});
+  for (const auto& r : m.step.rows)
+    rows.push_back({c_str(r.skill), r.lm, r.affordance, r.combined, r.rank, r.excluded});
   const std::string mode = planner::mode_name(m.mode);
   Sample s{};
   s.request_id = c_str(m.request_id);
@@ -74,8 +69,7 @@ void write_score_table(const dds::Writer<Sample>& writer, const ScoreTable& m) {
   writer.write(s);
 }
 
-template <class Sample>
-void write_skills(const dds::Writer<Sample>& writer, const SkillList& m) {
+template <class Sample> void write_skills(const dds::Writer<Sample>& writer, const SkillList& m) {
   using Skills = decltype(Sample::skills);
   std::vector<Element<Skills>> skills;
   skills.reserve(m.skills.size());
@@ -86,8 +80,7 @@ void write_skills(const dds::Writer<Sample>& writer, const SkillList& m) {
   writer.write(s);
 }
 
-template <class Sample>
-void write_world(const dds::Writer<Sample>& writer, const World& m) {
+template <class Sample> void write_world(const dds::Writer<Sample>& writer, const World& m) {
   using Drawers = decltype(Sample::drawers);
   using Objects = decltype(Sample::objects);
   std::vector<Element<Drawers>> drawers;
@@ -108,8 +101,7 @@ void write_world(const dds::Writer<Sample>& writer, const World& m) {
   writer.write(s);
 }
 
-template <class Sample>
-void write_owner(const dds::Writer<Sample>& writer, const Owner& m) {
+template <class Sample> void write_owner(const dds::Writer<Sample>& writer, const Owner& m) {
   Sample s{};
   set_robot_id(s, m.robot_id);
   s.host = c_str(m.host);
@@ -145,8 +137,12 @@ void unregister(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status
   writer.unregister(status_sample<saycan_msg_dds__Status_>(m, state));
 }
 
-void write(const dds::Writer<saycan_msg_dds__ScoreTable_>& writer, const ScoreTable& m) { write_score_table(writer, m); }
-void write(const dds::Writer<saycan_msgs_msg_dds__ScoreTable_>& writer, const ScoreTable& m) { write_score_table(writer, m); }
+void write(const dds::Writer<saycan_msg_dds__ScoreTable_>& writer, const ScoreTable& m) {
+  write_score_table(writer, m);
+}
+void write(const dds::Writer<saycan_msgs_msg_dds__ScoreTable_>& writer, const ScoreTable& m) {
+  write_score_table(writer, m);
+}
 void write(const dds::Writer<saycan_msg_dds__Skills_>& writer, const SkillList& m) { write_skills(writer, m); }
 void write(const dds::Writer<saycan_msgs_msg_dds__Skills_>& writer, const SkillList& m) { write_skills(writer, m); }
 void write(const dds::Writer<saycan_msg_dds__World_>& writer, const World& m) { write_world(writer, m); }
@@ -164,7 +160,9 @@ Instruction from_sample(const saycan_msgs_msg_dds__Instruction_& s, const std::s
   return {text(s.request_id), robot_id, text(s.text), text(s.mode), s.step_limit};
 }
 
-CancelRequest from_sample(const saycan_msgs_msg_dds__Cancel_& s, const std::string& robot_id) { return {text(s.request_id), robot_id}; }
+CancelRequest from_sample(const saycan_msgs_msg_dds__Cancel_& s, const std::string& robot_id) {
+  return {text(s.request_id), robot_id};
+}
 
 std::optional<Status> from_sample(const saycan_msg_dds__Status_& s) {
   const auto state = parse_state(text(s.state));
@@ -208,8 +206,10 @@ World from_sample(const saycan_msg_dds__World_& s) {
   m.robot_id = text(s.robot_id);
   if (const auto at = text(s.robot_at); !at.empty()) m.state.robot_at = at;
   if (const auto held = text(s.holding); !held.empty()) m.state.holding = held;
-  for (std::uint32_t i = 0; i < s.drawers._length; ++i) m.state.drawers_open[text(s.drawers._buffer[i].drawer)] = s.drawers._buffer[i].open;
-  for (std::uint32_t i = 0; i < s.objects._length; ++i) m.state.objects[text(s.objects._buffer[i].object)] = text(s.objects._buffer[i].place);
+  for (std::uint32_t i = 0; i < s.drawers._length; ++i)
+    m.state.drawers_open[text(s.drawers._buffer[i].drawer)] = s.drawers._buffer[i].open;
+  for (std::uint32_t i = 0; i < s.objects._length; ++i)
+    m.state.objects[text(s.objects._buffer[i].object)] = text(s.objects._buffer[i].place);
   m.base = {s.base_x, s.base_y, s.base_theta};
   return m;
 }

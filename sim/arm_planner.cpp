@@ -78,8 +78,10 @@ ArmPlan ArmPlanner::plan_to_joints(const RobotState& start, const Eigen::VectorX
   return plan(start, {goal}, options);
 }
 
-std::vector<Eigen::VectorXd> ArmPlanner::goal_configurations(const RobotState& start, const Eigen::Isometry3d& tip_in_world,
-                                                            int count, std::uint64_t seed, PlanStatus& status, std::string& reason) {
+std::vector<Eigen::VectorXd> ArmPlanner::goal_configurations(const RobotState& start,
+                                                             const Eigen::Isometry3d& tip_in_world, int count,
+                                                             std::uint64_t seed, PlanStatus& status,
+                                                             std::string& reason) {
   world_.pose(start);
   const Eigen::Isometry3d target = world_.link_poses_world()[arm_.base_link()].inverse() * tip_in_world;
   IkSolver ik(arm_);
@@ -101,18 +103,21 @@ std::vector<Eigen::VectorXd> ArmPlanner::goal_configurations(const RobotState& s
       last_contact = contact;
       continue;
     }
-    const bool duplicate = std::any_of(found.begin(), found.end(), [&](const auto& f) { return (f - q).cwiseAbs().maxCoeff() < 0.05; });
+    const bool duplicate =
+        std::any_of(found.begin(), found.end(), [&](const auto& f) { return (f - q).cwiseAbs().maxCoeff() < 0.05; });
     if (!duplicate) found.push_back(q);
   }
   if (found.empty()) {
     status = solved == 0 ? PlanStatus::GoalUnreachable : PlanStatus::GoalInCollision;
     reason = solved == 0 ? "goal unreachable (IK failed)" : "goal in collision (" + describe(last_contact) + ")";
   }
-  std::sort(found.begin(), found.end(), [&](const auto& a, const auto& b) { return (a - from).norm() < (b - from).norm(); });
+  std::sort(found.begin(), found.end(),
+            [&](const auto& a, const auto& b) { return (a - from).norm() < (b - from).norm(); });
   return found;
 }
 
-ArmPlan ArmPlanner::plan_to_pose(const RobotState& start, const Eigen::Isometry3d& tip_in_world, const MotionOptions& options) {
+ArmPlan ArmPlanner::plan_to_pose(const RobotState& start, const Eigen::Isometry3d& tip_in_world,
+                                 const MotionOptions& options) {
   require_planner(options.planner);
   const auto began = std::chrono::steady_clock::now();
   ArmPlan failed;
@@ -130,7 +135,8 @@ ArmPlan ArmPlanner::plan_to_pose(const RobotState& start, const Eigen::Isometry3
 bool ArmPlanner::start_is_valid(const RobotState& start, ArmPlan& failure) {
   if (start.q.size() != world_.robot().variable_count()) {
     failure.status = PlanStatus::InvalidRequest;
-    failure.reason = "start state has " + std::to_string(start.q.size()) + " joint values for a robot of " + std::to_string(world_.robot().variable_count());
+    failure.reason = "start state has " + std::to_string(start.q.size()) + " joint values for a robot of " +
+                     std::to_string(world_.robot().variable_count());
     return false;
   }
   if (const auto contact = world_.check(start); contact.collision) {
@@ -141,7 +147,8 @@ bool ArmPlanner::start_is_valid(const RobotState& start, ArmPlan& failure) {
   return true;
 }
 
-ArmPlan ArmPlanner::plan(const RobotState& start, const std::vector<Eigen::VectorXd>& goals, const MotionOptions& options) {
+ArmPlan ArmPlanner::plan(const RobotState& start, const std::vector<Eigen::VectorXd>& goals,
+                         const MotionOptions& options) {
   ArmPlan result;
   if (!start_is_valid(start, result)) return result;
   RobotState probe = start;
@@ -191,7 +198,8 @@ ArmPlan ArmPlanner::plan_cartesian(const RobotState& start, const Eigen::Isometr
   const Eigen::Quaterniond r0(from.linear()), r1(target.linear());
   const double distance = (target.translation() - from.translation()).norm();
   const double turn = r0.angularDistance(r1);
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(distance / kCartesianStep, turn / kCartesianTurn))));
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::max(distance / kCartesianStep, turn / kCartesianTurn))));
 
   IkSolver ik(arm_);
   result.waypoints.push_back(q);
@@ -203,12 +211,14 @@ ArmPlan ArmPlanner::plan_cartesian(const RobotState& start, const Eigen::Isometr
     double pe = 0.0, oe = 0.0;
     const int percent = static_cast<int>(100.0 * s);
     if (!ik.descend(pose, q, pe, oe)) {
-      return finish(PlanStatus::GoalUnreachable, "straight-line motion impossible (IK failed at " + std::to_string(percent) + "%)");
+      return finish(PlanStatus::GoalUnreachable,
+                    "straight-line motion impossible (IK failed at " + std::to_string(percent) + "%)");
     }
     // A straight line of the tool is a short walk in joint space; a jump means IK switched
     // branches and the arm would swing through space nobody checked as a line.
     if ((q - result.waypoints.back()).cwiseAbs().maxCoeff() > kCartesianJointJump) {
-      return finish(PlanStatus::GoalUnreachable, "straight-line motion impossible (the arm would swing at " + std::to_string(percent) + "%)");
+      return finish(PlanStatus::GoalUnreachable,
+                    "straight-line motion impossible (the arm would swing at " + std::to_string(percent) + "%)");
     }
     result.waypoints.push_back(q);
   }
@@ -219,7 +229,8 @@ ArmPlan ArmPlanner::plan_cartesian(const RobotState& start, const Eigen::Isometr
     RobotState probe = start;
     arm_.insert(result.waypoints[static_cast<std::size_t>(bad)], probe.q);
     const auto contact = world_.check(probe);
-    return finish(PlanStatus::InvalidPath, "straight-line motion blocked" + (contact.collision ? " (" + describe(contact) + ")" : std::string()));
+    return finish(PlanStatus::InvalidPath, "straight-line motion blocked" +
+                                               (contact.collision ? " (" + describe(contact) + ")" : std::string()));
   }
   return finish(PlanStatus::Success, "");
 }

@@ -13,9 +13,9 @@ namespace saycan::sim {
 
 using ArmPlan = Plan<Eigen::VectorXd>;  // chain joint values
 
-inline constexpr double kCartesianStep = 0.005;       // m of tool travel between IK solutions
-inline constexpr double kCartesianTurn = 0.02;        // rad of tool rotation between them
-inline constexpr double kCartesianJointJump = 0.25;   // rad: more between two steps is a branch switch
+inline constexpr double kCartesianStep = 0.005;      // m of tool travel between IK solutions
+inline constexpr double kCartesianTurn = 0.02;       // rad of tool rotation between them
+inline constexpr double kCartesianJointJump = 0.25;  // rad: more between two steps is a branch switch
 
 class ArmPlanner {
  public:
@@ -30,7 +30,8 @@ class ArmPlanner {
   // Collision-free IK solutions for a tip pose in the world at the base pose of `start`, at
   // most `count`, the one nearest the start first. Empty with `reason` set when there is none.
   std::vector<Eigen::VectorXd> goal_configurations(const RobotState& start, const Eigen::Isometry3d& tip_in_world,
-                                                   int count, std::uint64_t seed, PlanStatus& status, std::string& reason);
+                                                   int count, std::uint64_t seed, PlanStatus& status,
+                                                   std::string& reason);
 
  private:
   ArmPlan plan(const RobotState& start, const std::vector<Eigen::VectorXd>& goals, const MotionOptions& options);

@@ -73,8 +73,11 @@ BasePlan BasePlanner::plan(const RobotState& start, const BasePose& goal, const 
     probe.base = pose_of(s);
     return !world_.in_collision(probe);
   };
-  problem.segments = [&](const ob::State* a, const ob::State* b) { return base_segments(pose_of(a), pose_of(b), radius); };
-  const auto solved = solve_ompl(problem, {start.base.x, start.base.y, start.base.theta}, {{goal.x, goal.y, goal.theta}}, options);
+  problem.segments = [&](const ob::State* a, const ob::State* b) {
+    return base_segments(pose_of(a), pose_of(b), radius);
+  };
+  const auto solved =
+      solve_ompl(problem, {start.base.x, start.base.y, start.base.theta}, {{goal.x, goal.y, goal.theta}}, options);
   result.status = solved.status;
   result.reason = solved.reason;
   result.planning_seconds = solved.planning_seconds;

@@ -2,8 +2,8 @@
 
 #include "sim/error.hpp"
 
-#include <fcl/narrowphase/collision.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
@@ -75,7 +75,8 @@ struct CollisionWorld::Query {
   // answer is the distance between two points of the shapes, so it is never too small: the
   // least of both solvers in both orders is right wherever one of them is.
   double distance(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const {
-    const auto once = [](const fcl::CollisionObjectd* x, const fcl::CollisionObjectd* y, const fcl::DistanceRequestd& request) {
+    const auto once = [](const fcl::CollisionObjectd* x, const fcl::CollisionObjectd* y,
+                         const fcl::DistanceRequestd& request) {
       fcl::DistanceResultd result;
       fcl::distance(x, y, request, result);
       return result.min_distance;
@@ -85,7 +86,8 @@ struct CollisionWorld::Query {
     if (a->getObjectType() == fcl::OT_BVH && b->getObjectType() == fcl::OT_BVH) return d;  // triangles only, no GJK
     fcl::DistanceRequestd independent = distance_request;
     independent.gjk_solver_type = fcl::GST_INDEP;
-    for (double other : {once(b, a, distance_request), once(a, b, independent), once(b, a, independent)}) d = std::min(d, other);
+    for (double other : {once(b, a, distance_request), once(a, b, independent), once(b, a, independent)})
+      d = std::min(d, other);
     return d;
   }
 };
@@ -103,7 +105,8 @@ bool CollisionWorld::on_distance(fcl::CollisionObjectd* a, fcl::CollisionObjectd
   return false;
 }
 
-CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot, std::shared_ptr<const SelfCollisionMatrix> self_collision)
+CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot,
+                               std::shared_ptr<const SelfCollisionMatrix> self_collision)
     : robot_(std::move(robot)),
       self_collision_(std::move(self_collision)),
       bodies_(*robot_),
@@ -168,11 +171,14 @@ CollisionWorld::CollisionWorld(const CollisionWorld& other)
 
 CollisionWorld::~CollisionWorld() = default;
 
-void CollisionWorld::add_obstacle(const std::string& name, const std::vector<PlacedShape>& shapes, const Eigen::Isometry3d& pose) {
-  if (has_obstacle(name) || held_name_ == name) throw SimError("the collision world already has an obstacle named '" + name + "'");
+void CollisionWorld::add_obstacle(const std::string& name, const std::vector<PlacedShape>& shapes,
+                                  const Eigen::Isometry3d& pose) {
+  if (has_obstacle(name) || held_name_ == name)
+    throw SimError("the collision world already has an obstacle named '" + name + "'");
   if (shapes.empty()) throw SimError("obstacle '" + name + "' has no shapes");
   for (const auto& s : shapes) {
-    if (!s.shape.geometry) throw SimError("obstacle '" + name + "' has a shape without geometry (build it with Shape::box and the like)");
+    if (!s.shape.geometry)
+      throw SimError("obstacle '" + name + "' has a shape without geometry (build it with Shape::box and the like)");
   }
   auto o = std::make_unique<Obstacle>();
   o->tag.name = name;
@@ -187,7 +193,6 @@ void CollisionWorld::add_obstacle(const std::string& name, const std::vector<Pla
   for (auto& obj : o->objects) environment_->registerObject(obj.get());
   obstacles_[name] = std::move(o);
 }
-
 
 void CollisionWorld::set_obstacle_pose(const std::string& name, const Eigen::Isometry3d& pose) {
   auto it = obstacles_.find(name);

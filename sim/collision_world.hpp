@@ -23,7 +23,7 @@ namespace saycan::sim {
 
 struct CollisionReport {
   bool collision = false;
-  std::string first;   // "link upper_arm_link", "table", "held apple"
+  std::string first;  // "link upper_arm_link", "table", "held apple"
   std::string second;
 };
 

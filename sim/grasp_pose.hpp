@@ -26,6 +26,7 @@ Eigen::Isometry3d top_down_grasp(const SceneObject& object, const Eigen::Isometr
 // grasp turned half a turn about the vertical (the fingers are symmetric, the arm
 // configuration is not), and for a round shape, as wide every way, the quarter turns too,
 // which close the fingers along the other axis, clear of a neighbour beside it.
-std::vector<Eigen::Isometry3d> top_down_grasps(const SceneObject& object, const Eigen::Isometry3d& pose, double heading);
+std::vector<Eigen::Isometry3d> top_down_grasps(const SceneObject& object, const Eigen::Isometry3d& pose,
+                                               double heading);
 
 }  // namespace saycan::sim

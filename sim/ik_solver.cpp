@@ -68,7 +68,8 @@ bool IkSolver::descend(const Eigen::Isometry3d& target, Eigen::VectorXd& q, doub
 std::optional<IkSolution> IkSolver::solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
                                           std::mt19937_64& rng) const {
   if (seed.size() != chain_.dof()) {
-    throw SimError("IK seed has " + std::to_string(seed.size()) + " joint values, the chain " + std::to_string(chain_.dof()));
+    throw SimError("IK seed has " + std::to_string(seed.size()) + " joint values, the chain " +
+                   std::to_string(chain_.dof()));
   }
   IkSolution s;
   for (int attempt = 0; attempt <= options_.restarts; ++attempt) {

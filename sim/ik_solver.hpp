@@ -31,9 +31,11 @@ class IkSolver {
 
   // `target` is the tip pose in the chain's base frame. Returns nothing when no attempt met
   // the tolerances: the pose is out of reach or beyond the limits.
-  std::optional<IkSolution> solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed, std::mt19937_64& rng) const;
+  std::optional<IkSolution> solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
+                                  std::mt19937_64& rng) const;
   // One descent from `q`, which it updates; true when it converged.
-  bool descend(const Eigen::Isometry3d& target, Eigen::VectorXd& q, double& position_error, double& orientation_error) const;
+  bool descend(const Eigen::Isometry3d& target, Eigen::VectorXd& q, double& position_error,
+               double& orientation_error) const;
 
   Eigen::VectorXd random_configuration(std::mt19937_64& rng) const;
   const KinematicChain& chain() const { return chain_; }

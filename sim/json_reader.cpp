@@ -39,8 +39,9 @@ nlohmann::json parse_json(std::string_view text) {
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth) {
-        throw NotJsonError("arrays and objects nested more than " + std::to_string(kMaxJsonDepth) + " deep (the limit for JSON)",
-                           std::nullopt);
+        throw NotJsonError(
+            "arrays and objects nested more than " + std::to_string(kMaxJsonDepth) + " deep (the limit for JSON)",
+            std::nullopt);
       }
     } else if (c == ']' || c == '}') {
       --depth;
@@ -69,7 +70,8 @@ nlohmann::json JsonReader::parse_file(const std::filesystem::path& file, std::ui
   try {
     return parse_json(text);
   } catch (const NotJsonError& e) {
-    throw SimError("'" + file.string() + "' is not valid JSON: " + e.what() + (e.byte ? " (at byte " + std::to_string(*e.byte) + ")" : ""));
+    throw SimError("'" + file.string() + "' is not valid JSON: " + e.what() +
+                   (e.byte ? " (at byte " + std::to_string(*e.byte) + ")" : ""));
   }
 }
 

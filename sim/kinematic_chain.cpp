@@ -11,7 +11,8 @@ namespace {
 // Eigen does not check indices in a release build: a short vector would be read past its end.
 void require_size(const Eigen::VectorXd& q, Eigen::Index size, const char* what) {
   if (q.size() != size) {
-    throw SimError(std::string(what) + " needs a vector of " + std::to_string(size) + " joint values, got " + std::to_string(q.size()));
+    throw SimError(std::string(what) + " needs a vector of " + std::to_string(size) + " joint values, got " +
+                   std::to_string(q.size()));
   }
 }
 
@@ -23,7 +24,8 @@ KinematicChain::KinematicChain(std::shared_ptr<const RobotModel> model, std::str
   base_ = model_->link_index(base_link);
   tip_ = model_->link_index(tip_link);
   if (!model_->is_ancestor(base_, tip_)) {
-    throw SimError("link '" + std::string(tip_link) + "' does not descend from '" + std::string(base_link) + "', so they do not bound a chain");
+    throw SimError("link '" + std::string(tip_link) + "' does not descend from '" + std::string(base_link) +
+                   "', so they do not bound a chain");
   }
   for (int l = tip_; l != base_;) {
     const int j = model_->links()[l].parent_joint;
@@ -33,7 +35,8 @@ KinematicChain::KinematicChain(std::shared_ptr<const RobotModel> model, std::str
   std::reverse(path_.begin(), path_.end());
   for (int j : path_) {
     const Joint& joint = model_->joints()[j];
-    if (joint.mimic_of >= 0) throw SimError("joint '" + joint.name + "' on the chain is a mimic joint, which a chain cannot drive");
+    if (joint.mimic_of >= 0)
+      throw SimError("joint '" + joint.name + "' on the chain is a mimic joint, which a chain cannot drive");
     if (joint.moves()) moving_.push_back(j);
   }
   lower_.resize(dof());
@@ -72,7 +75,8 @@ Eigen::Isometry3d KinematicChain::tip_pose(const Eigen::VectorXd& q) const {
   return pose;
 }
 
-void KinematicChain::tip_pose_and_jacobian(const Eigen::VectorXd& q, Eigen::Isometry3d& pose, Jacobian& jacobian) const {
+void KinematicChain::tip_pose_and_jacobian(const Eigen::VectorXd& q, Eigen::Isometry3d& pose,
+                                           Jacobian& jacobian) const {
   require_size(q, dof(), "KinematicChain::tip_pose_and_jacobian");
   // Forward pass keeps each moving joint's axis and origin in the base frame; a second pass
   // needs the tip position, known only at the end.

@@ -51,7 +51,8 @@ std::optional<std::string> Kitchen::robot_location() {
 
 Eigen::Isometry3d Kitchen::object_pose(const std::string& object) {
   if (world().held() == object) return world().held_pose(sim_.state());
-  if (!world().has_obstacle(object)) throw SimError("the " + object + " is not in the world (it is at the " + place_of(object) + ")");
+  if (!world().has_obstacle(object))
+    throw SimError("the " + object + " is not in the world (it is at the " + place_of(object) + ")");
   return world().obstacle_pose(object);
 }
 
@@ -66,10 +67,13 @@ std::string Kitchen::place_of(const std::string& object) {
     Surface floor = d.interior;
     floor.min += slide.head<2>();
     floor.max += slide.head<2>();
-    if (floor.contains(p.head<2>()) && std::abs(bottom - (d.interior.height + slide.z())) < kOnSurfaceTolerance) return d.name;
+    if (floor.contains(p.head<2>()) && std::abs(bottom - (d.interior.height + slide.z())) < kOnSurfaceTolerance)
+      return d.name;
   }
   for (const auto& loc : scene().locations()) {
-    if (loc.surface && loc.surface->contains(p.head<2>()) && std::abs(bottom - loc.surface->height) < kOnSurfaceTolerance) return loc.name;
+    if (loc.surface && loc.surface->contains(p.head<2>()) &&
+        std::abs(bottom - loc.surface->height) < kOnSurfaceTolerance)
+      return loc.name;
   }
   return "floor";
 }
@@ -131,7 +135,8 @@ MotionReport Kitchen::slide_drawer(const std::string& drawer, double opening) {
   // drawer, held like an object, does not collide with its own contents.
   std::vector<std::pair<std::string, Eigen::Isometry3d>> contents;
   for (const auto& o : scene().objects()) {
-    if (world().has_obstacle(o.name) && place_of(o.name) == drawer) contents.emplace_back(o.name, world().obstacle_pose(o.name));
+    if (world().has_obstacle(o.name) && place_of(o.name) == drawer)
+      contents.emplace_back(o.name, world().obstacle_pose(o.name));
   }
   for (const auto& [name, pose] : contents) world().remove_obstacle(name);
 
@@ -224,17 +229,22 @@ bool Kitchen::place_object(const SceneObject& object, const std::string& place, 
   if (surface == nullptr) return false;
   std::vector<std::string> neighbours;
   for (const auto& o : scene().objects()) {
-    if (o.name != object.name && world().has_obstacle(o.name) && place_of(o.name) == place) neighbours.push_back(o.name);
+    if (o.name != object.name && world().has_obstacle(o.name) && place_of(o.name) == place)
+      neighbours.push_back(o.name);
   }
   for (int attempt = 0; attempt < 40; ++attempt) {
     Eigen::Vector2d xy;
     if (!neighbours.empty() && unit(rng_) < 1.0 / 3.0) {
       const auto& n = neighbours[std::uniform_int_distribution<std::size_t>(0, neighbours.size() - 1)(rng_)];
       const double angle = 2.0 * std::numbers::pi * unit(rng_);
-      xy = world().obstacle_pose(n).translation().head<2>() + (r + footprint_radius(scene().object(n)) + 0.01 + 0.04 * unit(rng_)) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      xy = world().obstacle_pose(n).translation().head<2>() +
+           (r + footprint_radius(scene().object(n)) + 0.01 + 0.04 * unit(rng_)) *
+               Eigen::Vector2d(std::cos(angle), std::sin(angle));
     } else {
-      xy = Eigen::Vector2d(surface->min.x() + half.x() + (surface->max.x() - surface->min.x() - 2 * half.x()) * unit(rng_),
-                           surface->min.y() + half.y() + (surface->max.y() - surface->min.y() - 2 * half.y()) * unit(rng_)) + shift;
+      xy = Eigen::Vector2d(
+               surface->min.x() + half.x() + (surface->max.x() - surface->min.x() - 2 * half.x()) * unit(rng_),
+               surface->min.y() + half.y() + (surface->max.y() - surface->min.y() - 2 * half.y()) * unit(rng_)) +
+           shift;
     }
     Surface shifted = *surface;
     shifted.min += shift + half;
@@ -246,7 +256,8 @@ bool Kitchen::place_object(const SceneObject& object, const std::string& place, 
     }
     bool free = true;
     for (const auto& n : neighbours) {
-      const double gap = (world().obstacle_pose(n).translation().head<2>() - xy).norm() - r - footprint_radius(scene().object(n));
+      const double gap =
+          (world().obstacle_pose(n).translation().head<2>() - xy).norm() - r - footprint_radius(scene().object(n));
       free = free && gap > 0.005;
     }
     if (!free) continue;
@@ -295,9 +306,11 @@ void Kitchen::randomize() {
                          loc.surface->min.y() + (loc.surface->max.y() - loc.surface->min.y()) * unit(rng_));
       std::vector<Eigen::Vector2d> there;
       for (const auto& o : scene().objects()) {
-        if (world().has_obstacle(o.name) && place_of(o.name) == loc.name) there.push_back(world().obstacle_pose(o.name).translation().head<2>());
+        if (world().has_obstacle(o.name) && place_of(o.name) == loc.name)
+          there.push_back(world().obstacle_pose(o.name).translation().head<2>());
       }
-      if (!there.empty() && unit(rng_) < 0.5) xy = there[std::uniform_int_distribution<std::size_t>(0, there.size() - 1)(rng_)];
+      if (!there.empty() && unit(rng_) < 0.5)
+        xy = there[std::uniform_int_distribution<std::size_t>(0, there.size() - 1)(rng_)];
       s.base = scene().approach_pose(loc, xy);
     }
     if (!world().in_collision(s)) {
@@ -310,15 +323,18 @@ void Kitchen::randomize() {
   if (unit(rng_) < 0.25) {
     std::vector<const SceneObject*> candidates;
     for (const auto& o : scene().objects()) {
-      if (world().has_obstacle(o.name) && grasp_width(o) <= robot().profile.gripper_max_opening) candidates.push_back(&o);
+      if (world().has_obstacle(o.name) && grasp_width(o) <= robot().profile.gripper_max_opening)
+        candidates.push_back(&o);
     }
-    if (!candidates.empty()) hold(candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng_)]->name);
+    if (!candidates.empty())
+      hold(candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng_)]->name);
   }
 }
 
 void Kitchen::place(const std::string& object, const std::string& place) {
   const auto& o = scene().object(object);
-  if (world().held() == object) throw SimError("the " + object + " is in the gripper and cannot be placed at the " + place);
+  if (world().held() == object)
+    throw SimError("the " + object + " is in the gripper and cannot be placed at the " + place);
   const Location* location = nullptr;
   bool drawer = false;
   for (const auto& loc : scene().locations()) location = loc.name == place ? &loc : location;
@@ -349,7 +365,8 @@ void Kitchen::stand_at(const std::string& location) {
 
 bool Kitchen::hold(const std::string& object) {
   const auto& o = scene().object(object);
-  if (world().held() || !world().has_obstacle(object) || grasp_width(o) > robot().profile.gripper_max_opening) return false;
+  if (world().held() || !world().has_obstacle(object) || grasp_width(o) > robot().profile.gripper_max_opening)
+    return false;
   const Eigen::Isometry3d before = world().obstacle_pose(object);
   const RobotState empty_handed = sim_.state();
   if (robot().profile.arm_poses.count("carry")) {
@@ -364,7 +381,9 @@ bool Kitchen::hold(const std::string& object) {
   held.translation() = tool.translation() + tool.linear().col(2) * (0.5 * o.height() - grasp_depth(o));
   const Eigen::Vector3d x = tool.linear().col(0);
   const double narrow_across = o.shape.dimensions.x() <= o.shape.dimensions.y() ? std::numbers::pi / 2 : 0.0;
-  held.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()) + (o.shape.kind == Shape::Kind::Box ? narrow_across : 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  held.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()) + (o.shape.kind == Shape::Kind::Box ? narrow_across : 0.0),
+                                    Eigen::Vector3d::UnitZ())
+                      .toRotationMatrix();
   world().set_obstacle_pose(object, held);
   sim_.grasp(object);
   if (world().in_collision(sim_.state())) {

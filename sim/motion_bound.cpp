@@ -24,9 +24,7 @@ double reach_below(const RobotModel& model, int link) {
 
 }  // namespace
 
-double angle_difference(double to, double from) {
-  return std::remainder(to - from, 2.0 * std::numbers::pi);
-}
+double angle_difference(double to, double from) { return std::remainder(to - from, 2.0 * std::numbers::pi); }
 
 ArmMotionBound::ArmMotionBound(const KinematicChain& chain, double held_reach) : lever_(chain.dof()) {
   const auto& model = chain.model();

@@ -36,7 +36,8 @@ constexpr double kInstrumentedSlowdown = 1.0;
 // middle of a long step is found after a few checks instead of after half of them.
 class DenseMotionValidator : public ob::MotionValidator {
  public:
-  DenseMotionValidator(const ob::SpaceInformationPtr& si, std::function<int(const ob::State*, const ob::State*)> segments)
+  DenseMotionValidator(const ob::SpaceInformationPtr& si,
+                       std::function<int(const ob::State*, const ob::State*)> segments)
       : ob::MotionValidator(si), segments_(std::move(segments)) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {

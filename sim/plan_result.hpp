@@ -7,12 +7,19 @@
 
 namespace saycan::sim {
 
-enum class PlanStatus { Success, StartInCollision, GoalInCollision, GoalUnreachable, Timeout, InvalidPath, InvalidRequest };
+enum class PlanStatus {
+  Success,
+  StartInCollision,
+  GoalInCollision,
+  GoalUnreachable,
+  Timeout,
+  InvalidPath,
+  InvalidRequest
+};
 
 const char* to_string(PlanStatus status);
 
-template <class Waypoint>
-struct Plan {
+template <class Waypoint> struct Plan {
   PlanStatus status = PlanStatus::InvalidRequest;
   std::string reason;
   std::vector<Waypoint> waypoints;  // start first, goal last; checked densely

@@ -22,19 +22,23 @@ namespace {
 
 using Maker = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr&)>;
 
-template <class P>
-Maker maker() {
+template <class P> Maker maker() {
   return [](const ompl::base::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
 }
 
 const std::map<std::string, Maker>& makers() {
   namespace og = ompl::geometric;
   static const std::map<std::string, Maker> table = {
-      {"RRTConnect", maker<og::RRTConnect>()}, {"RRT", maker<og::RRT>()},
-      {"RRTstar", maker<og::RRTstar>()},       {"PRM", maker<og::PRM>()},
-      {"PRMstar", maker<og::PRMstar>()},       {"BITstar", maker<og::BITstar>()},
-      {"KPIECE1", maker<og::KPIECE1>()},       {"BKPIECE1", maker<og::BKPIECE1>()},
-      {"LBKPIECE1", maker<og::LBKPIECE1>()},   {"EST", maker<og::EST>()},
+      {"RRTConnect", maker<og::RRTConnect>()},
+      {"RRT", maker<og::RRT>()},
+      {"RRTstar", maker<og::RRTstar>()},
+      {"PRM", maker<og::PRM>()},
+      {"PRMstar", maker<og::PRMstar>()},
+      {"BITstar", maker<og::BITstar>()},
+      {"KPIECE1", maker<og::KPIECE1>()},
+      {"BKPIECE1", maker<og::BKPIECE1>()},
+      {"LBKPIECE1", maker<og::LBKPIECE1>()},
+      {"EST", maker<og::EST>()},
       {"SBL", maker<og::SBL>()},
   };
   return table;

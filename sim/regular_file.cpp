@@ -40,8 +40,7 @@ RegularFile::RegularFile(const std::filesystem::path& path, std::string_view wha
 
 RegularFile::~RegularFile() { ::close(fd_); }
 
-template <class Buffer>
-Buffer RegularFile::read_up_to(std::uint64_t n) const {
+template <class Buffer> Buffer RegularFile::read_up_to(std::uint64_t n) const {
   Buffer bytes;
   // The size from fstat is a hint (a file in /proc says 0): read until the end or `n`.
   bytes.resize(static_cast<std::size_t>(std::min<std::uint64_t>(n, std::max<std::uint64_t>(size_ + 1, 4096))));
@@ -60,8 +59,7 @@ Buffer RegularFile::read_up_to(std::uint64_t n) const {
 
 std::string RegularFile::read_prefix(std::size_t n) const { return read_up_to<std::string>(n); }
 
-template <class Buffer>
-Buffer RegularFile::read_within(std::uint64_t max_bytes) const {
+template <class Buffer> Buffer RegularFile::read_within(std::uint64_t max_bytes) const {
   const auto too_big = [&] {
     return FileReadError(path_, "holds more than " + byte_count_text(max_bytes) + ", the limit for " + what_);
   };

@@ -47,10 +47,8 @@ class RegularFile {
   std::vector<std::uint8_t> read_all_bytes(std::uint64_t max_bytes) const;
 
  private:
-  template <class Buffer>
-  Buffer read_up_to(std::uint64_t n) const;
-  template <class Buffer>
-  Buffer read_within(std::uint64_t max_bytes) const;
+  template <class Buffer> Buffer read_up_to(std::uint64_t n) const;
+  template <class Buffer> Buffer read_within(std::uint64_t max_bytes) const;
 
   std::string path_;
   std::string what_;

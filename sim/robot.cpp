@@ -49,7 +49,8 @@ Robot make_robot(RobotProfile profile, const std::filesystem::path& profile_file
   auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(profile.urdf));
   r.arm = std::make_shared<KinematicChain>(model, profile.arm_base_link, profile.arm_tip_link);
   check_profile(profile, profile_file, *model, *r.arm);
-  r.self_collision = std::make_shared<SelfCollisionMatrix>(cached_self_collision_matrix(*model, profile.urdf, profile_file, cache_dir()));
+  r.self_collision = std::make_shared<SelfCollisionMatrix>(
+      cached_self_collision_matrix(*model, profile.urdf, profile_file, cache_dir()));
   r.model = std::move(model);
   r.profile = std::move(profile);
   return r;

@@ -27,10 +27,10 @@ struct RobotProfile {
   std::string finger_joint;
   double gripper_open = 0.0;
   double gripper_closed = 0.0;
-  double gripper_max_opening = 0.0;  // m between the open fingers: the widest graspable object
+  double gripper_max_opening = 0.0;                  // m between the open fingers: the widest graspable object
   std::map<std::string, Eigen::VectorXd> arm_poses;  // chain-ordered joint values
-  double base_max_linear_velocity = 0.5;   // m/s
-  double base_max_angular_velocity = 1.0;  // rad/s
+  double base_max_linear_velocity = 0.5;             // m/s
+  double base_max_angular_velocity = 1.0;            // rad/s
 
   // Throws SimError naming the file and entry; the URDF path is resolved against the file's folder.
   // What the profile says about the URDF is checked when the robot is made from it.

@@ -48,9 +48,8 @@ class HandlerScope {
 Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   return t;
 }
 
@@ -127,8 +126,7 @@ PlacedShape convert_collision(const urdf::Collision& c, const std::string& link,
         }
         break;
       }
-      default:
-        throw SimError("unsupported geometry type");
+      default: throw SimError("unsupported geometry type");
     }
   } catch (const SimError& e) {
     throw SimError(where + ": " + e.what());
@@ -161,7 +159,8 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
     if (first == std::string_view::npos) throw SimError("not a valid URDF: the document is empty");
     if (text[first] != '<') throw SimError("not a valid URDF: the document is not XML (it does not begin with '<')");
     if (xml_nesting_depth(text, kMaxUrdfDepth) > kMaxUrdfDepth) {
-      throw SimError("not a valid URDF: elements nested more than " + std::to_string(kMaxUrdfDepth) + " deep (the limit for URDF)");
+      throw SimError("not a valid URDF: elements nested more than " + std::to_string(kMaxUrdfDepth) +
+                     " deep (the limit for URDF)");
     }
   }
   urdf::ModelInterfaceSharedPtr urdf_model;
@@ -187,7 +186,8 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
       throw SimError(std::string("not a valid URDF: ") + e.what());
     }
     if (!urdf_model || handler.saw_error) {
-      throw SimError("not a valid URDF: " + (handler.messages.empty() ? std::string("parse failed") : handler.messages));
+      throw SimError("not a valid URDF: " +
+                     (handler.messages.empty() ? std::string("parse failed") : handler.messages));
     }
   }
 
@@ -209,15 +209,19 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
     joint.name = name;
     auto parent = link_ids.find(j->parent_link_name);
     auto child = link_ids.find(j->child_link_name);
-    if (parent == link_ids.end()) throw SimError("joint '" + name + "' names parent link '" + j->parent_link_name + "', which does not exist");
-    if (child == link_ids.end()) throw SimError("joint '" + name + "' names child link '" + j->child_link_name + "', which does not exist");
+    if (parent == link_ids.end())
+      throw SimError("joint '" + name + "' names parent link '" + j->parent_link_name + "', which does not exist");
+    if (child == link_ids.end())
+      throw SimError("joint '" + name + "' names child link '" + j->child_link_name + "', which does not exist");
     joint.parent_link = parent->second;
     joint.child_link = child->second;
     // urdfdom accepts a link that is the child of two joints (a loop closed under a root),
     // and the walk from the root below would then go round that loop for ever.
-    if (joint.parent_link == joint.child_link) throw SimError("joint '" + name + "' connects link '" + j->child_link_name + "' to itself");
+    if (joint.parent_link == joint.child_link)
+      throw SimError("joint '" + name + "' connects link '" + j->child_link_name + "' to itself");
     if (const int other = model.links_[joint.child_link].parent_joint; other >= 0) {
-      throw SimError("link '" + j->child_link_name + "' is the child of both joint '" + model.joints_[other].name + "' and joint '" + name + "'; the joints must form a tree");
+      throw SimError("link '" + j->child_link_name + "' is the child of both joint '" + model.joints_[other].name +
+                     "' and joint '" + name + "'; the joints must form a tree");
     }
     joint.origin = to_isometry(j->parent_to_joint_origin_transform);
     switch (j->type) {
@@ -226,7 +230,8 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
       case urdf::Joint::CONTINUOUS: joint.type = JointType::Continuous; break;
       case urdf::Joint::PRISMATIC: joint.type = JointType::Prismatic; break;
       default:
-        throw SimError("joint '" + name + "' has a type this loader does not support (fixed, revolute, continuous, prismatic are)");
+        throw SimError("joint '" + name +
+                       "' has a type this loader does not support (fixed, revolute, continuous, prismatic are)");
     }
     if (joint.moves()) {
       joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
@@ -261,20 +266,23 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
     stack.pop_back();
     for (int j : model.links_[l].child_joints) {
       const int child = model.joints_[j].child_link;
-      if (visited[child]) throw SimError("the joints do not form a tree: link '" + model.links_[child].name + "' is reached twice");
+      if (visited[child])
+        throw SimError("the joints do not form a tree: link '" + model.links_[child].name + "' is reached twice");
       visited[child] = 1;
       model.fk_order_.push_back(j);
       stack.push_back(child);
     }
   }
-  if (model.fk_order_.size() != model.joints_.size()) throw SimError("the joints do not form a tree from the root link");
+  if (model.fk_order_.size() != model.joints_.size())
+    throw SimError("the joints do not form a tree from the root link");
 
   for (int j = 0; j < static_cast<int>(model.joints_.size()); ++j) {
     auto& joint = model.joints_[j];
     const auto mimic = urdf_model->joints_.at(joint.name)->mimic;
     if (joint.moves() && mimic) {
       joint.mimic_of = model.find_joint(mimic->joint_name);
-      if (joint.mimic_of < 0) throw SimError("joint '" + joint.name + "' mimics '" + mimic->joint_name + "', which does not exist");
+      if (joint.mimic_of < 0)
+        throw SimError("joint '" + joint.name + "' mimics '" + mimic->joint_name + "', which does not exist");
       joint.mimic_multiplier = mimic->multiplier;
       joint.mimic_offset = mimic->offset;
     } else if (joint.moves()) {
@@ -284,7 +292,8 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
   }
   for (const auto& joint : model.joints_) {
     if (joint.mimic_of >= 0 && model.joints_[joint.mimic_of].variable < 0) {
-      throw SimError("joint '" + joint.name + "' mimics '" + model.joints_[joint.mimic_of].name + "', which is not an independent moving joint");
+      throw SimError("joint '" + joint.name + "' mimics '" + model.joints_[joint.mimic_of].name +
+                     "', which is not an independent moving joint");
     }
   }
   return model;
@@ -346,7 +355,8 @@ Eigen::Isometry3d RobotModel::joint_transform(int joint, double value) const {
 void RobotModel::link_transforms(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& out) const {
   // Eigen does not check indices in a release build: a short vector would be read past its end.
   if (q.size() != variable_count()) {
-    throw SimError("robot '" + name_ + "' has " + std::to_string(variable_count()) + " joint variables, got a vector of " + std::to_string(q.size()));
+    throw SimError("robot '" + name_ + "' has " + std::to_string(variable_count()) +
+                   " joint variables, got a vector of " + std::to_string(q.size()));
   }
   out.resize(links_.size());
   out[root_] = Eigen::Isometry3d::Identity();

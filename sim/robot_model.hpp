@@ -62,10 +62,10 @@ class RobotModel {
   const std::vector<Joint>& joints() const { return joints_; }
   int root_link() const { return root_; }
 
-  int find_link(std::string_view name) const;   // -1 when absent
-  int find_joint(std::string_view name) const;  // -1 when absent
-  int link_index(std::string_view name) const;  // throws SimError naming the link
-  int joint_index(std::string_view name) const; // throws SimError naming the joint
+  int find_link(std::string_view name) const;    // -1 when absent
+  int find_joint(std::string_view name) const;   // -1 when absent
+  int link_index(std::string_view name) const;   // throws SimError naming the link
+  int joint_index(std::string_view name) const;  // throws SimError naming the joint
 
   // Variables come in the order of their joints' names, not along the tree: the arm's are not
   // contiguous. Go through Joint::variable, or a KinematicChain's extract() and insert().

@@ -28,15 +28,21 @@ std::string names(const RobotModel& model, const std::vector<int>& joints) {
 
 class Checker {
  public:
-  Checker(const RobotProfile& profile, const std::filesystem::path& file, const RobotModel& model, const KinematicChain& arm)
-      : profile_(profile), model_(model), arm_(arm), file_(file.filename().string()), urdf_(profile.urdf.filename().string()) {}
+  Checker(const RobotProfile& profile, const std::filesystem::path& file, const RobotModel& model,
+          const KinematicChain& arm)
+      : profile_(profile),
+        model_(model),
+        arm_(arm),
+        file_(file.filename().string()),
+        urdf_(profile.urdf.filename().string()) {}
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw SimError((file_.empty() ? "" : file_ + ": ") + key + ": " + what);
   }
 
   std::string limits(const Joint& joint) const {
-    return "the limits of " + joint.name + " in " + urdf_ + ", [" + number(joint.lower) + ", " + number(joint.upper) + "]";
+    return "the limits of " + joint.name + " in " + urdf_ + ", [" + number(joint.lower) + ", " + number(joint.upper) +
+           "]";
   }
 
   // A joint the gripper can open and close by: it moves, follows no other joint, is not one of
@@ -49,7 +55,8 @@ class Checker {
   }
 
   void gripper_link() const {
-    if (model_.find_link(profile_.gripper_link) < 0) fail("gripper.link", "'" + profile_.gripper_link + "' is not a link of " + urdf_);
+    if (model_.find_link(profile_.gripper_link) < 0)
+      fail("gripper.link", "'" + profile_.gripper_link + "' is not a link of " + urdf_);
   }
 
   void finger_joint() const {
@@ -58,7 +65,8 @@ class Checker {
     for (int j = 0; j < static_cast<int>(model_.joints().size()); ++j)
       if (is_gripper_joint(j)) allowed.push_back(j);
     const std::string expected = "expected a moving joint below gripper.link '" + profile_.gripper_link +
-                                 "' that is not on the arm and follows no other joint (in " + urdf_ + ": " + names(model_, allowed) + ")";
+                                 "' that is not on the arm and follows no other joint (in " + urdf_ + ": " +
+                                 names(model_, allowed) + ")";
     const int j = model_.find_joint(profile_.finger_joint);
     const std::string bad = "'" + profile_.finger_joint + "'";
     if (j < 0) fail(key, bad + " is not a joint of " + urdf_ + "; " + expected);
@@ -67,28 +75,34 @@ class Checker {
     if (!joint.moves()) fail(key, bad + " is a fixed joint; " + expected);
     if (std::find(chain.begin(), chain.end(), j) != chain.end()) fail(key, bad + " is a joint of the arm; " + expected);
     if (joint.mimic_of >= 0) fail(key, bad + " follows '" + model_.joints()[joint.mimic_of].name + "'; " + expected);
-    if (!is_gripper_joint(j)) fail(key, bad + " does not hang below gripper.link '" + profile_.gripper_link + "'; " + expected);
-    for (auto [name, value] : {std::pair{"open", profile_.gripper_open}, std::pair{"closed", profile_.gripper_closed}}) {
-      if (!(value >= joint.lower && value <= joint.upper)) fail(std::string("gripper.") + name, number(value) + " is outside " + limits(joint));
+    if (!is_gripper_joint(j))
+      fail(key, bad + " does not hang below gripper.link '" + profile_.gripper_link + "'; " + expected);
+    for (auto [name, value] :
+         {std::pair{"open", profile_.gripper_open}, std::pair{"closed", profile_.gripper_closed}}) {
+      if (!(value >= joint.lower && value <= joint.upper))
+        fail(std::string("gripper.") + name, number(value) + " is outside " + limits(joint));
     }
   }
 
   void poses() const {
     for (const char* name : kRequiredPoses) {
       if (!profile_.arm_poses.count(name)) {
-        fail(std::string("poses.") + name, "missing; expected " + std::to_string(arm_.dof()) + " joint values of the arm (" + names(model_, arm_.joints()) + ")");
+        fail(std::string("poses.") + name, "missing; expected " + std::to_string(arm_.dof()) +
+                                               " joint values of the arm (" + names(model_, arm_.joints()) + ")");
       }
     }
     for (const auto& [name, q] : profile_.arm_poses) {
       const std::string key = "poses." + name;
       if (q.size() != arm_.dof()) {
-        fail(key, std::to_string(q.size()) + " values; expected " + std::to_string(arm_.dof()) + ", one for each joint of the arm (" + names(model_, arm_.joints()) + ")");
+        fail(key, std::to_string(q.size()) + " values; expected " + std::to_string(arm_.dof()) +
+                      ", one for each joint of the arm (" + names(model_, arm_.joints()) + ")");
       }
       for (int i = 0; i < arm_.dof(); ++i) {
         // A continuous joint's value wraps: any angle is a pose it can take.
         if (arm_.is_continuous(i)) continue;
         const Joint& joint = model_.joints()[arm_.joints()[i]];
-        if (!(q[i] >= joint.lower && q[i] <= joint.upper)) fail(key + "[" + std::to_string(i) + "]", number(q[i]) + " is outside " + limits(joint));
+        if (!(q[i] >= joint.lower && q[i] <= joint.upper))
+          fail(key + "[" + std::to_string(i) + "]", number(q[i]) + " is outside " + limits(joint));
       }
     }
   }
@@ -100,7 +114,8 @@ class Checker {
       const Joint& joint = model_.joints()[j];
       if (!(std::isfinite(joint.max_velocity) && joint.max_velocity > 0)) {
         const char* unit = joint.type == JointType::Prismatic ? "m/s" : "rad/s";
-        fail("arm", "joint " + joint.name + " of " + urdf_ + " has velocity limit " + number(joint.max_velocity) + " (0 when none is given); expected a finite <limit velocity> above 0 " + unit);
+        fail("arm", "joint " + joint.name + " of " + urdf_ + " has velocity limit " + number(joint.max_velocity) +
+                        " (0 when none is given); expected a finite <limit velocity> above 0 " + unit);
       }
     }
   }
@@ -115,7 +130,8 @@ class Checker {
 
 }  // namespace
 
-void check_profile(const RobotProfile& profile, const std::filesystem::path& profile_file, const RobotModel& model, const KinematicChain& arm) {
+void check_profile(const RobotProfile& profile, const std::filesystem::path& profile_file, const RobotModel& model,
+                   const KinematicChain& arm) {
   const Checker check(profile, profile_file, model, arm);
   check.gripper_link();
   check.finger_joint();

@@ -15,6 +15,7 @@ namespace saycan::sim {
 // Throws SimError, e.g. "saycan_robot.json: gripper.closed: 0.2 is outside the limits of
 // left_finger_joint in saycan_robot.urdf, [0, 0.05]".
 // `profile_file` names the profile in the errors; empty for a profile made in code.
-void check_profile(const RobotProfile& profile, const std::filesystem::path& profile_file, const RobotModel& model, const KinematicChain& arm);
+void check_profile(const RobotProfile& profile, const std::filesystem::path& profile_file, const RobotModel& model,
+                   const KinematicChain& arm);
 
 }  // namespace saycan::sim

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <map>
+#include <numbers>
 #include <set>
 
 namespace saycan::sim {
@@ -218,7 +218,8 @@ Scene Scene::load(const std::filesystem::path& file) {
       drawer.handle = d.at("handle").numbers(3);
       const auto interior = d.at("interior");
       interior.require_object({"min", "max", "height"});
-      drawer.interior = {interior.at("min").numbers(2), interior.at("max").numbers(2), interior.at("height").positive()};
+      drawer.interior = {interior.at("min").numbers(2), interior.at("max").numbers(2),
+                         interior.at("height").positive()};
       scene.drawers_.push_back(std::move(drawer));
     }
   }
@@ -248,7 +249,8 @@ BasePose Scene::approach_pose(const Location& location, const Eigen::Vector2d& x
   const auto& s = *location.surface;
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
-  for (const Eigen::Vector2d& corner : {s.min, s.max, Eigen::Vector2d(s.min.x(), s.max.y()), Eigen::Vector2d(s.max.x(), s.min.y())}) {
+  for (const Eigen::Vector2d& corner :
+       {s.min, s.max, Eigen::Vector2d(s.min.x(), s.max.y()), Eigen::Vector2d(s.max.x(), s.min.y())}) {
     lo = std::min(lo, (corner - nav).dot(side));
     hi = std::max(hi, (corner - nav).dot(side));
   }
@@ -261,7 +263,8 @@ BasePose Scene::approach_pose(const Location& location, const Eigen::Vector2d& x
 void Scene::populate(CollisionWorld& world) const {
   for (const auto& f : furniture_) world.add_obstacle(f.name, f.shapes, Eigen::Isometry3d::Identity());
   for (const auto& d : drawers_) world.add_obstacle(d.name, d.shapes, d.pose(0.0));
-  for (const auto& o : objects_) world.add_obstacle(o.name, {PlacedShape{o.shape, Eigen::Isometry3d::Identity()}}, o.pose);
+  for (const auto& o : objects_)
+    world.add_obstacle(o.name, {PlacedShape{o.shape, Eigen::Isometry3d::Identity()}}, o.pose);
 }
 
 }  // namespace saycan::sim

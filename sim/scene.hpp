@@ -48,10 +48,10 @@ struct Drawer {
   std::string location;  // the location it belongs to
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   double travel = 0.0;
-  BasePose approach;     // where the base stands to pull or push it
+  BasePose approach;  // where the base stands to pull or push it
   std::vector<PlacedShape> shapes;
   Eigen::Vector3d handle = Eigen::Vector3d::Zero();
-  Surface interior;      // its floor, closed
+  Surface interior;  // its floor, closed
 
   Eigen::Isometry3d pose(double opening) const { return Eigen::Isometry3d(Eigen::Translation3d(axis * opening)); }
   // The heading of a box laid in the drawer: its long side across the pull axis, since opening
@@ -69,7 +69,7 @@ struct SceneObject {
   std::string category;
   Shape shape;  // upright, its origin at its centre
   double mass = 0.0;
-  std::string place;     // the location it stands on by default
+  std::string place;  // the location it stands on by default
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   double height() const;  // extent along z as it stands
   // Half-extents of its footprint along the world's x and y when turned by `heading` about z.

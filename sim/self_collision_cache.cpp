@@ -35,16 +35,20 @@ class Digest {
   }
   void add(std::string_view text) { add({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}); }
   // The robot's files, each read before by its own reader within its cap: a mesh's is the largest.
-  void add_file(const std::filesystem::path& file) { add(RegularFile(file, "a robot file").read_all_bytes(kMaxMeshBytes)); }
+  void add_file(const std::filesystem::path& file) {
+    add(RegularFile(file, "a robot file").read_all_bytes(kMaxMeshBytes));
+  }
   std::uint64_t value() const { return hash_; }
 
  private:
   std::uint64_t hash_ = fnv1a64({});
 };
 
-std::uint64_t digest_of(const RobotModel& model, const std::filesystem::path& urdf, const std::filesystem::path& profile) {
+std::uint64_t digest_of(const RobotModel& model, const std::filesystem::path& urdf,
+                        const std::filesystem::path& profile) {
   Digest d;
-  d.add(std::to_string(SelfCollisionMatrix::kAlgorithmVersion) + " " + std::to_string(kSamples) + " " + std::to_string(kSeed));
+  d.add(std::to_string(SelfCollisionMatrix::kAlgorithmVersion) + " " + std::to_string(kSamples) + " " +
+        std::to_string(kSeed));
   d.add_file(urdf);
   // The resolved path as well as the bytes: package:// may resolve elsewhere in another shell.
   std::set<std::string> meshes;
@@ -100,15 +104,16 @@ std::uintmax_t file_size_for(const RobotModel& model) {
 // The matrix, when the bytes are exactly what encode() wrote for this model and digest. The
 // pairs must be the model's pairs of links with geometry, in compute()'s order, so that a
 // matrix of another robot (or garbage that happens to checksum) is never taken for this one.
-std::optional<SelfCollisionMatrix> decode(std::span<const std::uint8_t> bytes, const RobotModel& model, std::uint64_t digest) {
+std::optional<SelfCollisionMatrix> decode(std::span<const std::uint8_t> bytes, const RobotModel& model,
+                                          std::uint64_t digest) {
   const int links = static_cast<int>(model.links().size());
   const std::vector<int> with_geometry = links_with_geometry(model);
   const std::size_t g = with_geometry.size();
   if (bytes.size() != file_size_for(model)) return std::nullopt;
   try {
     base::ByteReader r(bytes);
-    if (r.raw(kMagic.size(), "magic") != kMagic || r.u32("format version") != kFormatVersion || r.u64("digest") != digest ||
-        r.i32("link count") != links || r.u32("pair count") != pair_count(g)) {
+    if (r.raw(kMagic.size(), "magic") != kMagic || r.u32("format version") != kFormatVersion ||
+        r.u64("digest") != digest || r.i32("link count") != links || r.u32("pair count") != pair_count(g)) {
       return std::nullopt;
     }
     std::vector<SelfCollisionMatrix::Pair> pairs;
@@ -136,7 +141,8 @@ std::optional<SelfCollisionMatrix> decode(std::span<const std::uint8_t> bytes, c
 }  // namespace
 
 SelfCollisionMatrix cached_self_collision_matrix(const RobotModel& model, const std::filesystem::path& urdf,
-                                                 const std::filesystem::path& profile, const std::filesystem::path& dir) {
+                                                 const std::filesystem::path& profile,
+                                                 const std::filesystem::path& dir) {
   if (dir.empty()) return SelfCollisionMatrix::compute(model, kSamples, kSeed);
   std::filesystem::path file;
   std::uint64_t digest = 0;
@@ -146,7 +152,8 @@ SelfCollisionMatrix cached_self_collision_matrix(const RobotModel& model, const 
     std::error_code ec;
     // A file of another size than this robot's matrix is not read at all, however large.
     if (std::filesystem::is_regular_file(file, ec) && std::filesystem::file_size(file, ec) == file_size_for(model)) {
-      if (auto m = decode(RegularFile(file, "a self-collision cache").read_all_bytes(file_size_for(model)), model, digest)) {
+      if (auto m =
+              decode(RegularFile(file, "a self-collision cache").read_all_bytes(file_size_for(model)), model, digest)) {
         return std::move(*m);
       }
     }

@@ -17,6 +17,7 @@ namespace saycan::sim {
 // `model` must have been read from `urdf`; `profile` may be empty (a profile made in code).
 // An empty `dir` computes without a cache. Throws only what computing the matrix throws.
 SelfCollisionMatrix cached_self_collision_matrix(const RobotModel& model, const std::filesystem::path& urdf,
-                                                 const std::filesystem::path& profile, const std::filesystem::path& dir);
+                                                 const std::filesystem::path& profile,
+                                                 const std::filesystem::path& dir);
 
 }  // namespace saycan::sim

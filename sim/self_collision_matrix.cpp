@@ -120,7 +120,8 @@ SelfCollisionMatrix SelfCollisionMatrix::from_pairs(int link_count, std::vector<
   m.enabled_.assign(link_count, std::vector<char>(link_count, 0));
   for (const auto& p : pairs) {
     if (p.first < 0 || p.second < 0 || p.first >= link_count || p.second >= link_count || p.first == p.second) {
-      throw SimError("self-collision pair of links " + std::to_string(p.first) + " and " + std::to_string(p.second) + " in a robot of " + std::to_string(link_count) + " links");
+      throw SimError("self-collision pair of links " + std::to_string(p.first) + " and " + std::to_string(p.second) +
+                     " in a robot of " + std::to_string(link_count) + " links");
     }
     if (p.reason == Reason::Enabled) m.enabled_[p.first][p.second] = m.enabled_[p.second][p.first] = 1;
   }
@@ -132,7 +133,8 @@ bool SelfCollisionMatrix::enabled(int first, int second) const {
   // A matrix computed for another robot would otherwise be read out of bounds.
   const int n = static_cast<int>(enabled_.size());
   if (first < 0 || second < 0 || first >= n || second >= n) {
-    throw SimError("self-collision matrix of " + std::to_string(n) + " links asked about links " + std::to_string(first) + " and " + std::to_string(second));
+    throw SimError("self-collision matrix of " + std::to_string(n) + " links asked about links " +
+                   std::to_string(first) + " and " + std::to_string(second));
   }
   return enabled_[first][second] != 0;
 }

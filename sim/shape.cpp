@@ -3,7 +3,6 @@
 #include "sim/error.hpp"
 #include "sim/regular_file.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -12,6 +11,7 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <array>
@@ -72,7 +72,8 @@ MeshBuild build_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   // the file itself, so that a mesh finds the files it names beside it.
   try {
     if (RegularFile(path, "a mesh file").size() > kMaxMeshBytes) {
-      throw SimError("mesh file '" + path + "' holds more than " + byte_count_text(kMaxMeshBytes) + ", the limit for a mesh file");
+      throw SimError("mesh file '" + path + "' holds more than " + byte_count_text(kMaxMeshBytes) +
+                     ", the limit for a mesh file");
     }
   } catch (const FileReadError& e) {
     throw SimError("mesh file " + std::string(e.what()));
@@ -81,8 +82,8 @@ MeshBuild build_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   // Assimp turns a COLLADA file marked Z_UP into its own Y-up convention; URDF meshes are
   // authored Z-up and ROS tools show them as written, so a Z-up .dae would lie on its side.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw SimError("mesh file '" + path + "' could not be read: " + importer.GetErrorString());
   }
@@ -148,9 +149,9 @@ Shape Shape::mesh(const std::string& path, const Eigen::Vector3d& scale) {
   std::error_code size_error, time_error;
   const std::uintmax_t size = std::filesystem::file_size(path, size_error);
   const auto written = std::filesystem::last_write_time(path, time_error);
-  const auto key = std::make_tuple(path, std::array<double, 3>{scale.x(), scale.y(), scale.z()},
-                                   size_error ? std::uintmax_t{0} : size,
-                                   time_error ? std::int64_t{0} : static_cast<std::int64_t>(written.time_since_epoch().count()));
+  const auto key = std::make_tuple(
+      path, std::array<double, 3>{scale.x(), scale.y(), scale.z()}, size_error ? std::uintmax_t{0} : size,
+      time_error ? std::int64_t{0} : static_cast<std::int64_t>(written.time_since_epoch().count()));
   MeshBuild build;
   {
     std::lock_guard lock(cache_mutex);

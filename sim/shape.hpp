@@ -2,8 +2,8 @@
 // shared by every collision world that uses it (copying a world must not rebuild a BVH).
 #pragma once
 
-#include <Eigen/Geometry>
 #include <fcl/geometry/collision_geometry.h>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <memory>

@@ -43,7 +43,8 @@ MotionReport SimulatedRobot::move_base(const BasePose& goal, const MotionOptions
   BasePlanner planner(world_, scene_.floor_min(), scene_.floor_max());
   const auto plan = planner.plan(state_, goal, options);
   if (!plan.ok()) return execute(plan, BaseTrajectory{});
-  const auto trajectory = time_parameterize(plan.waypoints, robot_.profile.base_max_linear_velocity, robot_.profile.base_max_angular_velocity);
+  const auto trajectory = time_parameterize(plan.waypoints, robot_.profile.base_max_linear_velocity,
+                                            robot_.profile.base_max_angular_velocity);
   state_.base = trajectory.points.back();
   return execute(plan, trajectory);
 }

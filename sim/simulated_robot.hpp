@@ -16,9 +16,9 @@ namespace saycan::sim {
 
 struct MotionReport {
   bool ok = false;
-  std::string reason;            // why it failed, for a person
-  double planning_seconds = 0.0; // wall time spent planning
-  double duration = 0.0;         // simulated seconds the motion took
+  std::string reason;             // why it failed, for a person
+  double planning_seconds = 0.0;  // wall time spent planning
+  double duration = 0.0;          // simulated seconds the motion took
   std::size_t waypoints = 0;
 };
 
@@ -49,8 +49,7 @@ class SimulatedRobot {
   Eigen::Isometry3d tip_pose();  // the arm tip in the world at the current state
 
  private:
-  template <class Waypoint>
-  MotionReport execute(const Plan<Waypoint>& plan, const Trajectory<Waypoint>& trajectory);
+  template <class Waypoint> MotionReport execute(const Plan<Waypoint>& plan, const Trajectory<Waypoint>& trajectory);
   MotionReport execute_arm(const ArmPlan& plan);
   void set_fingers(double value);
 

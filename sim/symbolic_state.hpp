@@ -12,10 +12,10 @@
 namespace saycan::sim {
 
 struct SymbolicState {
-  std::optional<std::string> robot_at;             // a location, or none when between them
-  std::optional<std::string> holding;              // the object in the gripper
-  std::map<std::string, std::string> objects;      // object -> place: a location, "drawer", "gripper", ...
-  std::map<std::string, bool> drawers_open;        // drawer -> open
+  std::optional<std::string> robot_at;         // a location, or none when between them
+  std::optional<std::string> holding;          // the object in the gripper
+  std::map<std::string, std::string> objects;  // object -> place: a location, "drawer", "gripper", ...
+  std::map<std::string, bool> drawers_open;    // drawer -> open
 
   bool operator==(const SymbolicState&) const = default;
   // {"robot_at", "holding", "drawer": "open"|"closed" (one per drawer, by its name), "objects"}

@@ -9,7 +9,8 @@ namespace saycan::sim {
 Eigen::VectorXd interpolate(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s) { return a + s * (b - a); }
 
 BasePose interpolate(const BasePose& a, const BasePose& b, double s) {
-  return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), std::remainder(a.theta + s * angle_difference(b.theta, a.theta), 2.0 * M_PI)};
+  return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y),
+          std::remainder(a.theta + s * angle_difference(b.theta, a.theta), 2.0 * M_PI)};
 }
 
 ArmTrajectory time_parameterize(const std::vector<Eigen::VectorXd>& path, const Eigen::VectorXd& max_velocity) {

@@ -14,8 +14,7 @@ namespace saycan::sim {
 Eigen::VectorXd interpolate(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s);
 BasePose interpolate(const BasePose& a, const BasePose& b, double s);  // the shorter way round
 
-template <class Waypoint>
-struct Trajectory {
+template <class Waypoint> struct Trajectory {
   std::vector<double> times;  // s from the start, one per point, increasing
   std::vector<Waypoint> points;
 

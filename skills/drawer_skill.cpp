@@ -24,7 +24,8 @@ Eigen::Isometry3d handle_grip(const sim::Drawer& d, double opening) {
 }  // namespace
 
 DrawerSkill::DrawerSkill(const sim::Drawer& drawer, const sim::Location& location, bool open)
-    : Skill((open ? "open the " : "close the ") + drawer.name, {open ? family::kOpenDrawer : family::kCloseDrawer, std::nullopt, attributes_of(location)}),
+    : Skill((open ? "open the " : "close the ") + drawer.name,
+            {open ? family::kOpenDrawer : family::kCloseDrawer, std::nullopt, attributes_of(location)}),
       drawer_(drawer.name),
       location_(location.name),
       open_(open) {}
@@ -38,7 +39,8 @@ SkillOutcome DrawerSkill::execute(sim::Kitchen& kitchen) const {
   if (const auto& held = sim.held()) return run.fail("the gripper holds the " + *held + " and cannot take the handle");
   const double opening = kitchen.drawer_opening(drawer_);
   const double target = open_ ? drawer->travel : 0.0;
-  if (std::abs(opening - target) < 1e-3) return run.fail("the " + drawer_ + " is already " + (open_ ? "open" : "closed"));
+  if (std::abs(opening - target) < 1e-3)
+    return run.fail("the " + drawer_ + " is already " + (open_ ? "open" : "closed"));
   const auto& base = sim.state().base;
   if (std::hypot(base.x - drawer->approach.x, base.y - drawer->approach.y) > kOperatingDistance) {
     return run.fail("the " + drawer_ + " is out of reach from here (it is at the " + location_ + ")");
@@ -47,11 +49,13 @@ SkillOutcome DrawerSkill::execute(sim::Kitchen& kitchen) const {
   const Eigen::Translation3d clear_of_handle(drawer->axis * kApproachDistance);
   const Eigen::Isometry3d grip = handle_grip(*drawer, opening);
   const Eigen::Isometry3d before = clear_of_handle * grip;
-  if (!run.reach(before, "cannot reach the " + drawer_ + " handle") || !run.straight(grip, "cannot take the " + drawer_ + " handle")) {
+  if (!run.reach(before, "cannot reach the " + drawer_ + " handle") ||
+      !run.straight(grip, "cannot take the " + drawer_ + " handle")) {
     run.recover();
     return run.outcome();
   }
-  run.step(kitchen.slide_drawer(drawer_, target), open_ ? "cannot pull the " + drawer_ + " open" : "cannot push the " + drawer_ + " closed");
+  run.step(kitchen.slide_drawer(drawer_, target),
+           open_ ? "cannot pull the " + drawer_ + " open" : "cannot push the " + drawer_ + " closed");
   const Eigen::Isometry3d away = clear_of_handle * handle_grip(*drawer, kitchen.drawer_opening(drawer_));
   // Where the base stopped a little off, the arm may not follow the straight line back off the
   // handle; the base then backs away along the slide, carrying the open gripper off the handle
@@ -68,7 +72,8 @@ SkillOutcome DrawerSkill::execute(sim::Kitchen& kitchen) const {
 
 bool DrawerSkill::apply_ideal(sim::SymbolicState& state) const {
   auto it = state.drawers_open.find(drawer_);
-  if (it == state.drawers_open.end() || it->second == open_ || state.holding || state.robot_at != location_) return false;
+  if (it == state.drawers_open.end() || it->second == open_ || state.holding || state.robot_at != location_)
+    return false;
   it->second = open_;
   return true;
 }

@@ -23,8 +23,7 @@ bool within(std::uint64_t offset, std::uint64_t size, std::uint64_t file_size) {
   return offset <= file_size && size <= file_size - offset;
 }
 
-template <class T>
-T read_at(const std::vector<std::uint8_t>& bytes, std::uint64_t offset) {
+template <class T> T read_at(const std::vector<std::uint8_t>& bytes, std::uint64_t offset) {
   T value;
   std::memcpy(&value, bytes.data() + offset, sizeof value);
   return value;

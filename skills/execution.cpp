@@ -16,7 +16,9 @@ bool Execution::step(const sim::MotionReport& report, const std::string& what) {
 bool Execution::navigate(const sim::BasePose& goal, const std::string& what) {
   const auto& here = kitchen_.sim().state().base;
   // Already there: a plan of no length is no motion, and the noise of a drive does not apply.
-  if (std::hypot(goal.x - here.x, goal.y - here.y) < 1e-3 && std::abs(sim::angle_difference(goal.theta, here.theta)) < 1e-3) return true;
+  if (std::hypot(goal.x - here.x, goal.y - here.y) < 1e-3 &&
+      std::abs(sim::angle_difference(goal.theta, here.theta)) < 1e-3)
+    return true;
   if (!step(kitchen_.sim().move_base(goal), what)) return false;
   kitchen_.perturb_base();
   return true;
@@ -51,7 +53,8 @@ SkillOutcome Execution::fail(std::string reason) {
 SkillOutcome Execution::outcome() const { return {ok_, reason_, kitchen_.sim().clock() - started_}; }
 
 std::string with_article(const std::string& noun) {
-  const bool vowel = !noun.empty() && std::string("aeiou").find(static_cast<char>(std::tolower(noun[0]))) != std::string::npos;
+  const bool vowel =
+      !noun.empty() && std::string("aeiou").find(static_cast<char>(std::tolower(noun[0]))) != std::string::npos;
   return (vowel ? "an " : "a ") + noun;
 }
 

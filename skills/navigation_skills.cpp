@@ -19,7 +19,8 @@ SkillOutcome FindSkill::execute(sim::Kitchen& kitchen) const {
   const auto& loc = kitchen.scene().location(*location);
   // On a surface the robot stops in front of the object; anywhere else at the location.
   sim::BasePose goal = loc.nav;
-  if (place == loc.name && loc.surface) goal = kitchen.scene().approach_pose(loc, kitchen.object_pose(object_).translation().head<2>());
+  if (place == loc.name && loc.surface)
+    goal = kitchen.scene().approach_pose(loc, kitchen.object_pose(object_).translation().head<2>());
   run.navigate(goal, "cannot drive to the " + loc.name);
   return run.outcome();
 }
@@ -35,7 +36,8 @@ bool FindSkill::apply_ideal(sim::SymbolicState& state) const {
 }
 
 GoToSkill::GoToSkill(const sim::Location& location)
-    : Skill("go to the " + location.name, {family::kGoTo, std::nullopt, attributes_of(location)}), location_(location.name) {}
+    : Skill("go to the " + location.name, {family::kGoTo, std::nullopt, attributes_of(location)}),
+      location_(location.name) {}
 
 SkillOutcome GoToSkill::execute(sim::Kitchen& kitchen) const {
   Execution run(kitchen);

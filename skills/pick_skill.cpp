@@ -29,26 +29,31 @@ std::string place_phrase(const std::string& place) {
 }
 
 PickSkill::PickSkill(const sim::SceneObject& object, KitchenLayout layout)
-    : Skill("pick up the " + object.name, {family::kPick, attributes_of(object), std::nullopt}), object_(object.name), layout_(std::move(layout)) {}
+    : Skill("pick up the " + object.name, {family::kPick, attributes_of(object), std::nullopt}),
+      object_(object.name),
+      layout_(std::move(layout)) {}
 
 SkillOutcome PickSkill::execute(sim::Kitchen& kitchen) const {
   Execution run(kitchen);
   auto& sim = kitchen.sim();
   if (const auto& held = sim.held()) return run.fail("the gripper already holds the " + *held);
   const std::string place = kitchen.place_of(object_);
-  if (!kitchen.world().has_obstacle(object_)) return run.fail("the " + object_ + " is not here (it is " + place_phrase(place) + ")");
+  if (!kitchen.world().has_obstacle(object_))
+    return run.fail("the " + object_ + " is not here (it is " + place_phrase(place) + ")");
   const auto& object = kitchen.scene().object(object_);
   const double width = sim::grasp_width(object);
   if (width > kitchen.robot().profile.gripper_max_opening) {
     std::ostringstream why;
-    why << "the " << object_ << " is too wide for the gripper (" << std::fixed << std::setprecision(1) << width * 100 << " cm)";
+    why << "the " << object_ << " is too wide for the gripper (" << std::fixed << std::setprecision(1) << width * 100
+        << " cm)";
     return run.fail(why.str());
   }
   const Eigen::Isometry3d pose = kitchen.object_pose(object_);
   const double reach = horizontal_reach(kitchen, pose.translation());
   if (reach > kHopelessReach) {
     std::ostringstream why;
-    why << "the " << object_ << " is not within reach (it is " << place_phrase(place) << ", " << std::fixed << std::setprecision(1) << reach << " m away)";
+    why << "the " << object_ << " is not within reach (it is " << place_phrase(place) << ", " << std::fixed
+        << std::setprecision(1) << reach << " m away)";
     return run.fail(why.str());
   }
 

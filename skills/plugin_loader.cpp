@@ -82,7 +82,8 @@ std::size_t load_plugin(const std::filesystem::path& file, SkillRegistry& regist
   const auto* abi = static_cast<const int*>(library->symbol("saycan_skill_plugin_abi"));
   if (abi == nullptr) throw error("does not export saycan_skill_plugin_abi (not a saycan skill plugin?)");
   if (*abi != SAYCAN_SKILL_PLUGIN_ABI) {
-    throw error("was built for skill plugin ABI " + std::to_string(*abi) + ", this saycan has ABI " + std::to_string(SAYCAN_SKILL_PLUGIN_ABI));
+    throw error("was built for skill plugin ABI " + std::to_string(*abi) + ", this saycan has ABI " +
+                std::to_string(SAYCAN_SKILL_PLUGIN_ABI));
   }
   const auto entry = reinterpret_cast<RegisterSkills>(library->symbol("saycan_register_skills"));
   if (entry == nullptr) throw error("does not export saycan_register_skills");
@@ -104,9 +105,10 @@ std::size_t load_plugin(const std::filesystem::path& file, SkillRegistry& regist
   return count;
 }
 
-PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry, const sim::Scene& scene,
-                                       const PluginVetter& vet) {
-  if (!std::filesystem::is_directory(directory)) throw std::runtime_error("the plugin directory '" + directory.string() + "' is not a directory");
+PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry,
+                                       const sim::Scene& scene, const PluginVetter& vet) {
+  if (!std::filesystem::is_directory(directory))
+    throw std::runtime_error("the plugin directory '" + directory.string() + "' is not a directory");
   PluginLoadReport report;
   for (const auto& file : plugin_files(directory, ".so")) {
     if (vet) {

@@ -54,7 +54,7 @@ using PluginVetter = std::function<std::optional<std::string>(const std::filesys
 
 // Throws std::runtime_error when `directory` is not a directory. Each `*.so` goes through
 // `vet` first, when there is one.
-PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry, const sim::Scene& scene,
-                                       const PluginVetter& vet = {});
+PluginLoadReport load_plugin_directory(const std::filesystem::path& directory, SkillRegistry& registry,
+                                       const sim::Scene& scene, const PluginVetter& vet = {});
 
 }  // namespace saycan::skills

@@ -11,10 +11,10 @@
 namespace saycan::skills {
 namespace {
 
-constexpr int kSpotSamples = 200;      // candidate spots drawn on the surface
-constexpr int kSpotAttempts = 6;       // of those, how many are tried with the arm
-constexpr double kComfortReach = 0.62; // m from the arm's base: spots beyond are not tried
-constexpr double kNearestSpot = 0.3;   // m: nearer, the arm would fold onto the robot
+constexpr int kSpotSamples = 200;       // candidate spots drawn on the surface
+constexpr int kSpotAttempts = 6;        // of those, how many are tried with the arm
+constexpr double kComfortReach = 0.62;  // m from the arm's base: spots beyond are not tried
+constexpr double kNearestSpot = 0.3;    // m: nearer, the arm would fold onto the robot
 constexpr double kSpotClearance = 0.01;
 
 double footprint(const sim::SceneObject& o) {
@@ -25,7 +25,9 @@ double footprint(const sim::SceneObject& o) {
 }  // namespace
 
 PutDownSkill::PutDownSkill(const sim::SceneObject& object, KitchenLayout layout)
-    : Skill("put down the " + object.name, {family::kPutDown, attributes_of(object), std::nullopt}), object_(object.name), layout_(std::move(layout)) {}
+    : Skill("put down the " + object.name, {family::kPutDown, attributes_of(object), std::nullopt}),
+      object_(object.name),
+      layout_(std::move(layout)) {}
 
 SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   Execution run(kitchen);
@@ -73,8 +75,9 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   return run.outcome();
 }
 
-SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const Placement& placement,
-                                    const std::string& where, const sim::Location* location) const {
+SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
+                                    const Placement& placement, const std::string& where,
+                                    const sim::Location* location) const {
   std::string last_failure;
   const auto placed = place_within_reach(kitchen, run, surface, placement, last_failure);
   if (placed) return *placed;
@@ -89,7 +92,8 @@ SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const
       if (const auto again = place_within_reach(kitchen, run, surface, placement, last_failure)) return *again;
     }
   }
-  run.fail("cannot put the " + object_ + " down on " + where + ": " + (last_failure.empty() ? "no free spot within reach" : last_failure));
+  run.fail("cannot put the " + object_ + " down on " + where + ": " +
+           (last_failure.empty() ? "no free spot within reach" : last_failure));
   run.recover();
   return run.outcome();
 }
@@ -97,21 +101,25 @@ SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const
 std::vector<std::pair<Eigen::Vector2d, double>> PutDownSkill::others_on(sim::Kitchen& kitchen) const {
   std::vector<std::pair<Eigen::Vector2d, double>> others;
   for (const auto& o : kitchen.scene().objects()) {
-    if (o.name != object_ && kitchen.world().has_obstacle(o.name)) others.emplace_back(kitchen.world().obstacle_pose(o.name).translation().head<2>(), footprint(o));
+    if (o.name != object_ && kitchen.world().has_obstacle(o.name))
+      others.emplace_back(kitchen.world().obstacle_pose(o.name).translation().head<2>(), footprint(o));
   }
   return others;
 }
 
 bool PutDownSkill::clear_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others, const sim::Surface& surface,
                             const Eigen::Vector2d& xy, const Eigen::Vector2d& half, double radius) {
-  if ((xy.array() < surface.min.array() + half.array()).any() || (xy.array() > surface.max.array() - half.array()).any()) return false;
+  if ((xy.array() < surface.min.array() + half.array()).any() ||
+      (xy.array() > surface.max.array() - half.array()).any())
+    return false;
   for (const auto& [p, r] : others) {
     if ((p - xy).norm() <= r + radius + kSpotClearance) return false;
   }
   return true;
 }
 
-std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, const sim::Surface& surface, const Placement& placement) const {
+std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, const sim::Surface& surface,
+                                                       const Placement& placement) const {
   const double radius = footprint(kitchen.scene().object(object_));
   const auto others = others_on(kitchen);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -123,8 +131,9 @@ std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, co
   return std::nullopt;
 }
 
-std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
-                                                             const Placement& placement, std::string& last_failure) const {
+std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitchen, Execution& run,
+                                                             const sim::Surface& surface, const Placement& placement,
+                                                             std::string& last_failure) const {
   auto& sim = kitchen.sim();
   auto& world = kitchen.world();
   const auto& object = kitchen.scene().object(object_);
@@ -176,7 +185,8 @@ bool PutDownSkill::apply_ideal(sim::SymbolicState& state) const {
   if (state.holding != object_ || !state.robot_at) return false;
   std::string destination = *state.robot_at;
   if (auto d = layout_.location_drawer.find(*state.robot_at); d != layout_.location_drawer.end()) {
-    if (auto open = state.drawers_open.find(d->second); open != state.drawers_open.end() && open->second) destination = d->second;
+    if (auto open = state.drawers_open.find(d->second); open != state.drawers_open.end() && open->second)
+      destination = d->second;
   }
   state.objects[object_] = destination;
   state.holding.reset();

@@ -35,7 +35,8 @@ class PutDownSkill : public Skill {
   // then says why the last try with the arm failed, or stays empty when no spot was free.
   std::optional<SkillOutcome> place_within_reach(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
                                                  const Placement& placement, std::string& last_failure) const;
-  std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface, const Placement& placement) const;
+  std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface,
+                                           const Placement& placement) const;
   // Where the other objects stand, with their footprint radii.
   std::vector<std::pair<Eigen::Vector2d, double>> others_on(sim::Kitchen& kitchen) const;
   static bool clear_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others, const sim::Surface& surface,

@@ -18,8 +18,6 @@ SharedLibrary::SharedLibrary(const std::filesystem::path& file) {
 
 SharedLibrary::~SharedLibrary() { dlclose(handle_); }
 
-void* SharedLibrary::symbol(const char* name) const {
-  return dlsym(handle_, name);
-}
+void* SharedLibrary::symbol(const char* name) const { return dlsym(handle_, name); }
 
 }  // namespace saycan::skills

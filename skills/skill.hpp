@@ -20,10 +20,10 @@ namespace saycan::skills {
 // on, never its identity alone, so that a new object or location still gets a value.
 struct ObjectAttributes {
   std::string name;
-  std::string category;       // drink, fruit, snack, cleaning, ...
-  std::string shape;          // box, cylinder, sphere
+  std::string category;                            // drink, fruit, snack, cleaning, ...
+  std::string shape;                               // box, cylinder, sphere
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // bounding box, m
-  double mass = 0.0;          // kg
+  double mass = 0.0;                               // kg
 };
 
 struct LocationAttributes {

@@ -46,7 +46,8 @@ class ManifestReader {
     const pointer root;
     if (!document_.is_object()) fail(root, "expected an object {\"skills\": [...]}");
     for (const auto& item : document_.items()) {
-      if (item.key() != "skills") fail(root / item.key(), "unknown key '" + item.key() + "' (a manifest has only \"skills\")");
+      if (item.key() != "skills")
+        fail(root / item.key(), "unknown key '" + item.key() + "' (a manifest has only \"skills\")");
     }
     if (!document_.contains("skills")) fail(root, "missing \"skills\"");
     const pointer skills = root / "skills";
@@ -75,12 +76,15 @@ class ManifestReader {
     if (!s.contains("text")) fail(at, name + ": missing \"text\"");
     if (!s.contains("steps")) fail(at, name + ": missing \"steps\"");
     const json& text = s.at("text");
-    if (!text.is_string() || text.get_ref<const std::string&>().empty()) fail(at / "text", name + ".text must be a non-empty string");
+    if (!text.is_string() || text.get_ref<const std::string&>().empty())
+      fail(at / "text", name + ".text must be a non-empty string");
     Declared d{text.get<std::string>(), {}, at};
     const json& steps = s.at("steps");
-    if (!steps.is_array() || steps.empty()) fail(at / "steps", name + ".steps must be a non-empty array of skill texts");
+    if (!steps.is_array() || steps.empty())
+      fail(at / "steps", name + ".steps must be a non-empty array of skill texts");
     for (std::size_t j = 0; j < steps.size(); ++j) {
-      if (!steps[j].is_string()) fail(at / "steps" / j, name + ".steps[" + std::to_string(j) + "] must be a skill text");
+      if (!steps[j].is_string())
+        fail(at / "steps" / j, name + ".steps[" + std::to_string(j) + "] must be a skill text");
       d.steps.push_back(steps[j].get<std::string>());
     }
     return d;
@@ -107,7 +111,8 @@ std::size_t load_manifest(const std::filesystem::path& file, SkillRegistry& regi
       reader.fail(d.at / "text", "skill " + in_quotes(d.text) + " is already registered (" + e->origin + ")");
     }
     if (const auto [it, fresh] = local.emplace(d.text, i); !fresh) {
-      reader.fail(d.at / "text", "skill " + in_quotes(d.text) + " is declared twice (first as skills[" + std::to_string(it->second) + "])");
+      reader.fail(d.at / "text", "skill " + in_quotes(d.text) + " is declared twice (first as skills[" +
+                                     std::to_string(it->second) + "])");
     }
   }
   for (const Declared& d : declared) {
@@ -142,8 +147,9 @@ std::size_t load_manifest(const std::filesystem::path& file, SkillRegistry& regi
                                       std::to_string(kMaxCompositeDepth) + " deep (the limit for a manifest)");
     }
     if (skill->expanded_steps() > kMaxCompositeSteps) {
-      reader.fail(d.at / "steps", "skill " + in_quotes(d.text) + " expands to more than " + std::to_string(kMaxCompositeSteps) +
-                                      " steps, counting each shared step every time it runs (the limit for a manifest)");
+      reader.fail(d.at / "steps",
+                  "skill " + in_quotes(d.text) + " expands to more than " + std::to_string(kMaxCompositeSteps) +
+                      " steps, counting each shared step every time it runs (the limit for a manifest)");
     }
     built[i] = std::move(skill);
     marks[i] = Mark::done;
@@ -167,8 +173,10 @@ std::size_t load_manifest(const std::filesystem::path& file, SkillRegistry& regi
       if (marks[k] == Mark::on_path) {
         std::string through;
         auto on = std::find_if(path.begin(), path.end(), [&](const Visit& v) { return v.skill == k; });
-        for (++on; on != path.end(); ++on) through += (through.empty() ? "" : " -> ") + in_quotes(declared[on->skill].text);
-        reader.fail(d.at / "steps" / j, "skill " + in_quotes(d.steps[j]) + " refers to itself" + (through.empty() ? "" : " through " + through));
+        for (++on; on != path.end(); ++on)
+          through += (through.empty() ? "" : " -> ") + in_quotes(declared[on->skill].text);
+        reader.fail(d.at / "steps" / j, "skill " + in_quotes(d.steps[j]) + " refers to itself" +
+                                            (through.empty() ? "" : " through " + through));
       }
       if (marks[k] == Mark::unseen) {
         marks[k] = Mark::on_path;

@@ -1,7 +1,8 @@
 // Skill manifests: new skills declared in JSON as sequences of skills that already exist,
 //
 //   {"skills": [{"text": "throw away the coke can",
-//                "steps": ["find a coke can", "pick up the coke can", "go to the trash can", "put down the coke can"]}]}
+//                "steps": ["find a coke can", "pick up the coke can", "go to the trash can", "put down the coke
+//                can"]}]}
 //
 // A step names a registered skill (built-in, from a plugin, from an earlier manifest) or a
 // skill of the same manifest, before or after it. A manifest loads whole or not at all.

@@ -23,7 +23,8 @@ std::vector<SkillPhrasings> load_phrasings(const std::filesystem::path& file, co
   return parse_phrasings(text, file.string(), registry);
 }
 
-std::vector<SkillPhrasings> parse_phrasings(const std::string& text, const std::string& file, const SkillRegistry& registry) {
+std::vector<SkillPhrasings> parse_phrasings(const std::string& text, const std::string& file,
+                                            const SkillRegistry& registry) {
   json document;
   try {
     document = sim::parse_json(text);
@@ -36,25 +37,32 @@ std::vector<SkillPhrasings> parse_phrasings(const std::string& text, const std::
     throw PhrasingsError(file + ":" + std::to_string(lines.line(at)) + ": " + what);
   };
   const json::json_pointer root;
-  if (!document.is_object() || document.size() != 1 || !document.contains("phrasings") || !document["phrasings"].is_object()) {
+  if (!document.is_object() || document.size() != 1 || !document.contains("phrasings") ||
+      !document["phrasings"].is_object()) {
     fail(root, "expected {\"phrasings\": {\"SKILL\": [\"REQUEST\", ...], ...}}");
   }
   const json& skills = document["phrasings"];
-  if (skills.size() > kPhrasedSkills) fail(root / "phrasings", "phrasings of " + std::to_string(skills.size()) + " skills, more than the limit of " + std::to_string(kPhrasedSkills));
+  if (skills.size() > kPhrasedSkills)
+    fail(root / "phrasings", "phrasings of " + std::to_string(skills.size()) + " skills, more than the limit of " +
+                                 std::to_string(kPhrasedSkills));
   std::vector<SkillPhrasings> out;
   for (const auto& [skill, requests] : skills.items()) {
     const auto at = root / "phrasings" / skill;
     if (registry.find(skill) == nullptr) fail(at, "unknown skill '" + skill + "'");
-    if (!requests.is_array() || requests.empty()) fail(at, "the phrasings of '" + skill + "' must be a non-empty array of requests");
+    if (!requests.is_array() || requests.empty())
+      fail(at, "the phrasings of '" + skill + "' must be a non-empty array of requests");
     if (requests.size() > kPhrasingsPerSkill) {
-      fail(at, std::to_string(requests.size()) + " phrasings of '" + skill + "', more than the limit of " + std::to_string(kPhrasingsPerSkill));
+      fail(at, std::to_string(requests.size()) + " phrasings of '" + skill + "', more than the limit of " +
+                   std::to_string(kPhrasingsPerSkill));
     }
     SkillPhrasings p{skill, {}};
     for (std::size_t i = 0; i < requests.size(); ++i) {
       const json& r = requests[i];
-      if (!r.is_string() || r.get_ref<const std::string&>().empty()) fail(at / i, "a phrasing of '" + skill + "' must be a non-empty string");
+      if (!r.is_string() || r.get_ref<const std::string&>().empty())
+        fail(at / i, "a phrasing of '" + skill + "' must be a non-empty string");
       if (r.get_ref<const std::string&>().size() > kPhrasingBytes) {
-        fail(at / i, "a phrasing of '" + skill + "' longer than the limit of " + std::to_string(kPhrasingBytes) + " bytes");
+        fail(at / i,
+             "a phrasing of '" + skill + "' longer than the limit of " + std::to_string(kPhrasingBytes) + " bytes");
       }
       p.requests.push_back(r.get<std::string>());
     }

@@ -42,6 +42,7 @@ std::vector<SkillPhrasings> load_phrasings(const std::filesystem::path& file, co
 // The phrasings of `text`, the content of `file` (which only names it in errors); throws
 // PhrasingsError when it is not JSON, nests deeper than the JSON limit, is not of the form
 // above, breaks a limit or names a skill `registry` lacks.
-std::vector<SkillPhrasings> parse_phrasings(const std::string& text, const std::string& file, const SkillRegistry& registry);
+std::vector<SkillPhrasings> parse_phrasings(const std::string& text, const std::string& file,
+                                            const SkillRegistry& registry);
 
 }  // namespace saycan::skills

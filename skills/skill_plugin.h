@@ -36,13 +36,13 @@
 // The two entry points around a registration body that takes `PluginContext& context_name`
 // (as BehaviorTree.CPP's BT_REGISTER_NODES does for node plugins). The body returns nothing:
 // an exception it lets out rejects the plugin, as a non-zero return would.
-#define SAYCAN_SKILL_PLUGIN(context_name)                                                           \
-  static void saycan_plugin_register_skills(saycan::skills::PluginContext& context_name);          \
-  extern "C" const int saycan_skill_plugin_abi = SAYCAN_SKILL_PLUGIN_ABI;                          \
-  extern "C" int saycan_register_skills(saycan::skills::PluginContext* saycan_context) {           \
-    saycan_plugin_register_skills(*saycan_context);                                                \
-    return 0;                                                                                      \
-  }                                                                                                \
+#define SAYCAN_SKILL_PLUGIN(context_name)                                                 \
+  static void saycan_plugin_register_skills(saycan::skills::PluginContext& context_name); \
+  extern "C" const int saycan_skill_plugin_abi = SAYCAN_SKILL_PLUGIN_ABI;                 \
+  extern "C" int saycan_register_skills(saycan::skills::PluginContext* saycan_context) {  \
+    saycan_plugin_register_skills(*saycan_context);                                       \
+    return 0;                                                                             \
+  }                                                                                       \
   static void saycan_plugin_register_skills(saycan::skills::PluginContext& context_name)
 
 namespace saycan::skills {

@@ -59,6 +59,9 @@ add_subdirectory(floors)
 add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_include_layers.py
   ${SAYCAN_SOURCE_ROOT})
 
+# Every C and C++ file is laid out as .clang-format says.
+add_test(NAME source_format COMMAND ${SAYCAN_SOURCE_ROOT}/scripts/format-check)
+
 # The installed SDK: a plugin built outside the tree with find_package(saycan), loaded into the
 # installed `saycan serve` on a private loopback domain.
 add_test(NAME installed_sdk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/installed_sdk_test.sh ${PROJECT_BINARY_DIR}

@@ -90,7 +90,8 @@ void BM_ArmPlanToPregrasp(benchmark::State& state) {
   const auto& can = k.scene.object("coke can");
   RobotState start = k.sim.state();
   start.base = k.scene.approach_pose(k.scene.location(can.place), can.pose.translation().head<2>());
-  const auto target = top_down_pose(can.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * can.height() + 0.1), start.base.theta);
+  const auto target =
+      top_down_pose(can.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * can.height() + 0.1), start.base.theta);
   ArmPlanner planner(k.sim.world(), *k.robot.arm);
   MotionOptions options;
   for (auto _ : state) {

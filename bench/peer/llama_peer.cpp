@@ -45,7 +45,8 @@ class UsageError : public std::runtime_error {
 
 constexpr const char* kUsage =
     "usage: llama_peer logits MODEL TOKEN...\n"
-    "       llama_peer bench MODEL --prompt-tokens FILE --candidates FILE [--threads T] [--repeats N] [--naive-repeats N]\n";
+    "       llama_peer bench MODEL --prompt-tokens FILE --candidates FILE [--threads T] [--repeats N] [--naive-repeats "
+    "N]\n";
 
 // llama.cpp reports loading and context details at info level; only its errors reach stderr.
 void log_errors_only(ggml_log_level level, const char* text, void* /*user_data*/) {
@@ -74,7 +75,8 @@ class Batch {
   void clear() { batch_.n_tokens = 0; }
   // Appends `token` at `pos` of sequence `seq`; returns its index in the batch.
   int add(llama_token token, llama_pos pos, llama_seq_id seq, bool output) {
-    if (batch_.n_tokens >= capacity_) throw std::logic_error("batch of " + std::to_string(capacity_) + " tokens is full");
+    if (batch_.n_tokens >= capacity_)
+      throw std::logic_error("batch of " + std::to_string(capacity_) + " tokens is full");
     const int i = batch_.n_tokens++;
     batch_.token[i] = token;
     batch_.pos[i] = pos;
@@ -100,13 +102,15 @@ ModelPtr load_model(const std::string& path) {
 
 ContextPtr make_context(llama_model& model, llama_context_params params) {
   ContextPtr ctx(llama_init_from_model(&model, params));
-  if (!ctx) throw std::runtime_error("llama.cpp could not create a context of " + std::to_string(params.n_ctx) + " tokens");
+  if (!ctx)
+    throw std::runtime_error("llama.cpp could not create a context of " + std::to_string(params.n_ctx) + " tokens");
   return ctx;
 }
 
 void decode(llama_context& ctx, const Batch& batch) {
   if (const int status = llama_decode(&ctx, batch.get()); status != 0) {
-    throw std::runtime_error("llama_decode of " + std::to_string(batch.get().n_tokens) + " tokens failed with status " + std::to_string(status));
+    throw std::runtime_error("llama_decode of " + std::to_string(batch.get().n_tokens) + " tokens failed with status " +
+                             std::to_string(status));
   }
   llama_synchronize(&ctx);
 }
@@ -116,9 +120,11 @@ int n_vocab(const llama_model& model) { return llama_vocab_n_tokens(llama_model_
 llama_token parse_token(std::string_view word, int vocab_size, const std::string& where) {
   llama_token t = 0;
   const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), t);
-  if (ec != std::errc() || end != word.data() + word.size()) throw std::runtime_error(where + ": '" + std::string(word) + "' is not a token id");
+  if (ec != std::errc() || end != word.data() + word.size())
+    throw std::runtime_error(where + ": '" + std::string(word) + "' is not a token id");
   if (t < 0 || t >= vocab_size) {
-    throw std::runtime_error(where + ": token " + std::to_string(t) + " is outside the vocabulary of " + std::to_string(vocab_size));
+    throw std::runtime_error(where + ": token " + std::to_string(t) + " is outside the vocabulary of " +
+                             std::to_string(vocab_size));
   }
   return t;
 }
@@ -153,7 +159,8 @@ int run_logits(const std::vector<std::string>& args) {
   auto model = load_model(args[0]);
   const int vocab_size = n_vocab(*model);
   std::vector<llama_token> tokens;
-  for (std::size_t i = 1; i < args.size(); ++i) tokens.push_back(parse_token(args[i], vocab_size, "token " + std::to_string(i)));
+  for (std::size_t i = 1; i < args.size(); ++i)
+    tokens.push_back(parse_token(args[i], vocab_size, "token " + std::to_string(i)));
   const int n = static_cast<int>(tokens.size());
 
   llama_context_params params = llama_context_default_params();
@@ -178,7 +185,8 @@ int run_logits(const std::vector<std::string>& args) {
     if (row == nullptr) throw std::runtime_error("llama.cpp gave no logits for position " + std::to_string(i));
     out += i ? ",\n[" : "\n[";
     for (int v = 0; v < vocab_size; ++v) {
-      if (!std::isfinite(row[v])) throw std::runtime_error("llama.cpp gave a non-finite logit at position " + std::to_string(i));
+      if (!std::isfinite(row[v]))
+        throw std::runtime_error("llama.cpp gave a non-finite logit at position " + std::to_string(i));
       const auto end = std::to_chars(number, number + sizeof number, row[v]).ptr;
       if (v) out += ',';
       out.append(number, end);
@@ -204,7 +212,8 @@ BenchOptions parse_bench(const std::vector<std::string>& args) {
   const auto positive = [](const std::string& name, const std::string& value) {
     int v = 0;
     const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-    if (ec != std::errc() || end != value.data() + value.size() || v < 1) throw UsageError(name + " expects a whole number >= 1, got '" + value + "'");
+    if (ec != std::errc() || end != value.data() + value.size() || v < 1)
+      throw UsageError(name + " expects a whole number >= 1, got '" + value + "'");
     return v;
   };
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -223,7 +232,8 @@ BenchOptions parse_bench(const std::vector<std::string>& args) {
     else if (a == "--naive-repeats") o.naive_repeats = positive(a, v);
     else throw UsageError("unknown option " + a);
   }
-  if (o.model.empty() || o.prompt_file.empty() || o.candidates_file.empty()) throw UsageError("bench needs MODEL, --prompt-tokens and --candidates");
+  if (o.model.empty() || o.prompt_file.empty() || o.candidates_file.empty())
+    throw UsageError("bench needs MODEL, --prompt-tokens and --candidates");
   if (o.naive_repeats < 0) o.naive_repeats = o.repeats;
   return o;
 }
@@ -256,8 +266,8 @@ int run_bench(const std::vector<std::string>& args) {
   }
   // Sequence 0 holds the prompt; candidate k is sequence k + 1.
   if (n_candidates + 1 > static_cast<int>(llama_max_parallel_sequences())) {
-    throw std::runtime_error(std::to_string(n_candidates) + " candidates: llama.cpp runs at most " + std::to_string(llama_max_parallel_sequences() - 1) +
-                             " beside the prompt");
+    throw std::runtime_error(std::to_string(n_candidates) + " candidates: llama.cpp runs at most " +
+                             std::to_string(llama_max_parallel_sequences() - 1) + " beside the prompt");
   }
 
   // One unified KV cache: the candidates' sequences share the prompt's cells (the layout
@@ -316,7 +326,8 @@ int run_bench(const std::vector<std::string>& args) {
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       const auto& c = candidates[k];
       double sum = log_prob(after_prompt.data(), vocab_size, c[0]);
-      for (std::size_t j = 1; j < c.size(); ++j) sum += log_prob(llama_get_logits_ith(ctx.get(), rows[k][j - 1]), vocab_size, c[j]);
+      for (std::size_t j = 1; j < c.size(); ++j)
+        sum += log_prob(llama_get_logits_ith(ctx.get(), rows[k][j - 1]), vocab_size, c[j]);
       batched_sums[k] = sum;
     }
     const double ms = ms_since(t0);

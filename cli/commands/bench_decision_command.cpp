@@ -29,19 +29,21 @@ int run(const Args& args) {
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
   auto instructions = planner::read_benchmark(args.positional().front(), scene);
-  if (instructions.size() > count) instructions.erase(instructions.begin() + static_cast<std::ptrdiff_t>(count), instructions.end());
+  if (instructions.size() > count)
+    instructions.erase(instructions.begin() + static_cast<std::ptrdiff_t>(count), instructions.end());
   const auto registry = load_skills(args, scene, "bench decision");
   if (options_.skills < registry.size()) {
-    throw UsageError("--skills " + std::to_string(options_.skills) + " is fewer than the " + std::to_string(registry.size()) +
-                     " skills there are already");
+    throw UsageError("--skills " + std::to_string(options_.skills) + " is fewer than the " +
+                     std::to_string(registry.size()) + " skills there are already");
   }
   planner::check_skills(instructions, registry);
   const auto models = load_language_models(args);
   const bool quiet = args.flag("quiet");
   const std::size_t runs = 2 * instructions.size();
   const auto result = bench::run_decision_benchmark(
-      models, [&](const skills::SkillRegistry& r) { return load_affordance(args, scene, r); }, registry, robot, scene, instructions,
-      options_, [&](std::size_t done) {
+      models, [&](const skills::SkillRegistry& r) { return load_affordance(args, scene, r); }, registry, robot, scene,
+      instructions, options_,
+      [&](std::size_t done) {
         if (!quiet) std::cerr << "\r\033[Kbench decision " << done << "/" << runs << std::flush;
       });
   if (!quiet) std::cerr << "\r\033[K";
@@ -57,7 +59,8 @@ int run(const Args& args) {
     return 0;
   }
   for (const auto* t : {&result.base, &result.extended}) {
-    std::printf("%5zu skills: decision median %6.1f ms, p90 %6.1f ms over %zu steps\n", t->skills, t->median_ms, t->p90_ms, t->ms.size());
+    std::printf("%5zu skills: decision median %6.1f ms, p90 %6.1f ms over %zu steps\n", t->skills, t->median_ms,
+                t->p90_ms, t->ms.size());
   }
   std::printf("%.2fx the time for %.2fx the skills\n", result.ratio,
               static_cast<double>(result.extended.skills) / static_cast<double>(result.base.skills));
@@ -81,15 +84,16 @@ Command bench_decision_command() {
           "as a real skill library's do. Both run in one process, one after the other; medians\n"
           "and 90th percentiles over the steps.\n",
           join({{
-              {"skills", "N", "skills in all with the composites (default 551)"},
-              {"count", "K", "how many instructions, from the first (default 10)"},
-              {"json", "",
-               "{\"base\": {\"skills\", \"steps\", \"median_ms\", \"p90_ms\"}, \"extended\": {...}, \"ratio\", "
-               "\"instructions\", \"mode\"}"},
-              kQuietOption,
-              min_option("ratio"),
-           },
-           kPlannerOptions, kWorldOptions}),
+                    {"skills", "N", "skills in all with the composites (default 551)"},
+                    {"count", "K", "how many instructions, from the first (default 10)"},
+                    {"json", "",
+                     "{\"base\": {\"skills\", \"steps\", \"median_ms\", \"p90_ms\"}, \"extended\": {...}, \"ratio\", "
+                     "\"instructions\", \"mode\"}"},
+                    kQuietOption,
+                    min_option("ratio"),
+                },
+                kPlannerOptions,
+                kWorldOptions}),
           run};
 }
 

@@ -19,7 +19,8 @@ namespace {
 std::filesystem::path model_path(const Args& args) {
   if (const auto given = args.value("model")) return *given;
   const auto shipped = sim::models_dir() / "saycan-lm.gguf";
-  if (!std::filesystem::exists(shipped)) throw UsageError("no model: " + shipped.string() + " is not there, give --model GGUF");
+  if (!std::filesystem::exists(shipped))
+    throw UsageError("no model: " + shipped.string() + " is not there, give --model GGUF");
   return shipped;
 }
 
@@ -31,7 +32,8 @@ std::optional<std::filesystem::path> find_peer(const Args& args, std::string& ab
     return std::nullopt;
   }
   if (const auto given = args.value("peer")) {
-    if (!std::filesystem::is_regular_file(*given)) throw std::runtime_error("peer program '" + *given + "' is not there");
+    if (!std::filesystem::is_regular_file(*given))
+      throw std::runtime_error("peer program '" + *given + "' is not there");
     return *given;
   }
   std::error_code ec;
@@ -41,33 +43,40 @@ std::optional<std::filesystem::path> find_peer(const Args& args, std::string& ab
   return std::nullopt;
 }
 
-void print_text(const std::filesystem::path& model, const bench::LmBenchmarkOptions& options, const bench::LmBenchmarkResult& r,
-                const std::string& absent) {
+void print_text(const std::filesystem::path& model, const bench::LmBenchmarkOptions& options,
+                const bench::LmBenchmarkResult& r, const std::string& absent) {
   std::cout << "model      " << model.string() << "\n"
-            << "prompt     " << r.prompt_tokens << " tokens; " << r.candidates << " candidates, " << r.candidate_tokens << " tokens; "
-            << options.threads << (options.threads == 1 ? " thread" : " threads") << "; medians of " << options.repeats << " runs\n\n";
+            << "prompt     " << r.prompt_tokens << " tokens; " << r.candidates << " candidates, " << r.candidate_tokens
+            << " tokens; " << options.threads << (options.threads == 1 ? " thread" : " threads") << "; medians of "
+            << options.repeats << " runs\n\n";
   std::cout << std::fixed << std::left << std::setw(26) << "" << std::right << std::setw(10) << "ours";
   if (r.peer) std::cout << std::setw(12) << "llama.cpp" << std::setw(9) << "ratio" << std::setw(10) << "target";
   std::cout << "\n";
-  const auto row = [&](const std::string& what, double ours, double peer, double ratio, const std::string& target, int digits) {
+  const auto row = [&](const std::string& what, double ours, double peer, double ratio, const std::string& target,
+                       int digits) {
     std::cout << std::left << std::setw(26) << what << std::right << std::setprecision(digits);
     if (std::isnan(ours)) std::cout << std::setw(10) << "-";
     else std::cout << std::setw(10) << ours;
-    if (r.peer) std::cout << std::setw(12) << peer << std::setprecision(2) << std::setw(9) << ratio << std::setw(10) << target;
+    if (r.peer)
+      std::cout << std::setw(12) << peer << std::setprecision(2) << std::setw(9) << ratio << std::setw(10) << target;
     std::cout << "\n";
   };
   const auto& p = r.peer;
-  row("prompt tokens/s", r.prompt_tokens_per_s, p ? p->prompt_tokens_per_s : NAN, r.prompt_ratio_vs_peer(), ">= 0.8", 1);
-  row("score step ms, batched", r.score_step_ms, p ? p->score_step_ms_batched : NAN, r.ratio_vs_peer_batched(), ">= 1.5", 2);
+  row("prompt tokens/s", r.prompt_tokens_per_s, p ? p->prompt_tokens_per_s : NAN, r.prompt_ratio_vs_peer(), ">= 0.8",
+      1);
+  row("score step ms, batched", r.score_step_ms, p ? p->score_step_ms_batched : NAN, r.ratio_vs_peer_batched(),
+      ">= 1.5", 2);
   if (p) row("score step ms, naive", NAN, p->score_step_ms_naive, r.ratio_vs_peer_naive(), ">= 10", 2);
-  std::cout << std::left << std::setw(26) << "score step ms, among" << std::right << std::setprecision(2) << std::setw(10)
-            << r.score_step_among_ms << (r.peer ? "  (the planner's: candidates among themselves)" : "") << "\n";
-  std::cout << std::left << std::setw(26) << "resident MB" << std::right << std::setprecision(1) << std::setw(10) << r.rss_mb;
+  std::cout << std::left << std::setw(26) << "score step ms, among" << std::right << std::setprecision(2)
+            << std::setw(10) << r.score_step_among_ms
+            << (r.peer ? "  (the planner's: candidates among themselves)" : "") << "\n";
+  std::cout << std::left << std::setw(26) << "resident MB" << std::right << std::setprecision(1) << std::setw(10)
+            << r.rss_mb;
   if (p) std::cout << std::setw(12) << p->rss_mb;
   std::cout << "\n\n";
   if (r.load_average > std::thread::hardware_concurrency()) {
-    std::cout << "Warning: the load average was " << std::setprecision(1) << r.load_average << " on " << std::thread::hardware_concurrency()
-              << " cores; these figures are not representative.\n";
+    std::cout << "Warning: the load average was " << std::setprecision(1) << r.load_average << " on "
+              << std::thread::hardware_concurrency() << " cores; these figures are not representative.\n";
   }
   if (p) {
     std::cout << "Ratios: our prompt speed / llama.cpp's; llama.cpp's step time / ours. Largest difference of a\n"
@@ -78,8 +87,8 @@ void print_text(const std::filesystem::path& model, const bench::LmBenchmarkOpti
   }
 }
 
-nlohmann::json to_json(const std::filesystem::path& model, const bench::LmBenchmarkOptions& options, const bench::LmBenchmarkResult& r,
-                       const std::string& absent) {
+nlohmann::json to_json(const std::filesystem::path& model, const bench::LmBenchmarkOptions& options,
+                       const bench::LmBenchmarkResult& r, const std::string& absent) {
   nlohmann::json out = {{"model", model.string()},
                         {"threads", options.threads},
                         {"repeats", options.repeats},
@@ -159,20 +168,21 @@ Command bench_lm_command() {
           ">= 10 naive). A build configured with -DSAYCAN_PEER_DIR puts llama_peer beside saycan, where\n"
           "it is found; scripts/peer-check makes one. Without it, ours alone is measured, and said so.\n",
           join({{
-              {"model", "GGUF", "the model (default models/saycan-lm.gguf)"},
-              {"peer", "PATH", "the llama_peer program (default: beside saycan, if there)"},
-              {"no-peer", "", "measure ours alone"},
-              {"repeats", "N", "timed runs of each measurement, after one warm-up (default 5)"},
-              {"naive-repeats", "N", "timed runs of llama.cpp's naive scoring, the slow one (default 1)"},
-              {"threads", "T", "threads, for ours and llama.cpp (default 2)"},
-              {"json", "",
-               "{\"prompt_tokens_per_s\", \"score_step_ms\", \"score_step_among_ms\", \"rss_mb\", \"peer\", \"peer_prompt_tokens_per_s\", "
-               "\"peer_score_step_ms_batched\", \"peer_score_step_ms_naive\", \"prompt_ratio_vs_peer\", "
-               "\"ratio_vs_peer_batched\", \"ratio_vs_peer_naive\", \"load_average\", ...}; \"peer\": null and "
-               "\"peer_absent\" (why) without llama.cpp"},
-              min_option("ratio_vs_peer_batched"),
-           },
-           kWorldOptions}),
+                    {"model", "GGUF", "the model (default models/saycan-lm.gguf)"},
+                    {"peer", "PATH", "the llama_peer program (default: beside saycan, if there)"},
+                    {"no-peer", "", "measure ours alone"},
+                    {"repeats", "N", "timed runs of each measurement, after one warm-up (default 5)"},
+                    {"naive-repeats", "N", "timed runs of llama.cpp's naive scoring, the slow one (default 1)"},
+                    {"threads", "T", "threads, for ours and llama.cpp (default 2)"},
+                    {"json", "",
+                     "{\"prompt_tokens_per_s\", \"score_step_ms\", \"score_step_among_ms\", \"rss_mb\", \"peer\", "
+                     "\"peer_prompt_tokens_per_s\", "
+                     "\"peer_score_step_ms_batched\", \"peer_score_step_ms_naive\", \"prompt_ratio_vs_peer\", "
+                     "\"ratio_vs_peer_batched\", \"ratio_vs_peer_naive\", \"load_average\", ...}; \"peer\": null and "
+                     "\"peer_absent\" (why) without llama.cpp"},
+                    min_option("ratio_vs_peer_batched"),
+                },
+                kWorldOptions}),
           run};
 }
 

@@ -72,14 +72,14 @@ Command bench_motion_command() {
           "thread), arm plans from the tucked pose to pre-grasp poses above the objects, IK on\n"
           "reachable poses, and base plans between every pair of named locations.\n",
           join({{
-              {"queries", "N", "arm plans to time (default 50; IK uses ten times as many problems)"},
-              {"seed", "S", "seed of the queries and planners (default 1)"},
-              {"planner", "NAME", "OMPL planner for the arm (default RRTConnect)"},
-              {"json", "", "print one JSON object with the figures"},
-              kQuietOption,
-              min_option("plan_success_rate"),
-           },
-           kWorldOptions}),
+                    {"queries", "N", "arm plans to time (default 50; IK uses ten times as many problems)"},
+                    {"seed", "S", "seed of the queries and planners (default 1)"},
+                    {"planner", "NAME", "OMPL planner for the arm (default RRTConnect)"},
+                    {"json", "", "print one JSON object with the figures"},
+                    kQuietOption,
+                    min_option("plan_success_rate"),
+                },
+                kWorldOptions}),
           run};
 }
 

@@ -1,11 +1,11 @@
 // saycan bench service: a service under concurrent clients, over real DDS.
 #include "bench/statistics.hpp"
 #include "cli/cli.hpp"
-#include "cli/planner_loading.hpp"
 #include "cli/figure_floors.hpp"
+#include "cli/planner_loading.hpp"
 #include "planner/step_limit.hpp"
-#include "service/serve_process.hpp"
 #include "service/security_authority.hpp"
+#include "service/serve_process.hpp"
 #include "service/service_benchmark.hpp"
 
 #include <nlohmann/json.hpp>
@@ -22,8 +22,8 @@ namespace {
 
 // One benchmark: `saycan serve` as a process of its own, as it runs, under a robot id no other
 // service on the domain has, with `service_identity` when secured.
-nlohmann::json measure(const Args& args, const service::ServiceBenchmarkOptions& options, dds_domainid_t domain, const std::string& robot_id,
-                       const std::optional<service::SecurityIdentity>& service_identity) {
+nlohmann::json measure(const Args& args, const service::ServiceBenchmarkOptions& options, dds_domainid_t domain,
+                       const std::string& robot_id, const std::optional<service::SecurityIdentity>& service_identity) {
   std::vector<std::string> serve_options = {"--domain", std::to_string(domain), "--robot-id", robot_id};
   const auto passed = serve_child_words(args);
   serve_options.insert(serve_options.end(), passed.begin(), passed.end());
@@ -51,13 +51,15 @@ nlohmann::json measure(const Args& args, const service::ServiceBenchmarkOptions&
 }
 
 void print(const nlohmann::json& out, const char* heading) {
-  std::cout << heading << std::fixed << std::setprecision(1) << out["requests"].get<int>() << " requests from " << out["clients"].get<int>()
-            << " clients in " << out["wall_s"].get<double>() << " s: " << out["lost"].get<int>() << " lost, " << out["duplicated"].get<int>()
-            << " duplicated; " << out["succeeded"].get<int>() << " succeeded, " << out["failed"].get<int>() << " failed, "
+  std::cout << heading << std::fixed << std::setprecision(1) << out["requests"].get<int>() << " requests from "
+            << out["clients"].get<int>() << " clients in " << out["wall_s"].get<double>()
+            << " s: " << out["lost"].get<int>() << " lost, " << out["duplicated"].get<int>() << " duplicated; "
+            << out["succeeded"].get<int>() << " succeeded, " << out["failed"].get<int>() << " failed, "
             << out["rejected"].get<int>() << " rejected, " << out["canceled"].get<int>() << " canceled\n"
-            << std::setprecision(2) << "send -> ACCEPTED  median " << out["accepted_median_ms"].get<double>() << " ms, p95 "
-            << out["accepted_p95_ms"].get<double>() << " ms\n"
-            << "send -> final     median " << out["final_median_ms"].get<double>() << " ms, p95 " << out["final_p95_ms"].get<double>() << " ms\n";
+            << std::setprecision(2) << "send -> ACCEPTED  median " << out["accepted_median_ms"].get<double>()
+            << " ms, p95 " << out["accepted_p95_ms"].get<double>() << " ms\n"
+            << "send -> final     median " << out["final_median_ms"].get<double>() << " ms, p95 "
+            << out["final_p95_ms"].get<double>() << " ms\n";
 }
 
 bool intact(const nlohmann::json& out) { return out["lost"].get<int>() == 0 && out["duplicated"].get<int>() == 0; }
@@ -69,7 +71,8 @@ int run(const Args& args) {
   options.clients = static_cast<int>(args.integer_or("clients", options.clients, 1, 64));
   options.requests_per_client = static_cast<int>(args.integer_or("requests", options.requests_per_client, 1, 100000));
   options.step_limit = static_cast<int>(args.integer_or("step-limit", options.step_limit, 1, planner::kMaxStepLimit));
-  options.timeout = std::chrono::milliseconds(static_cast<long long>(args.number_or("timeout", 10.0, 0.1, 3600.0) * 1000.0));
+  options.timeout =
+      std::chrono::milliseconds(static_cast<long long>(args.number_or("timeout", 10.0, 0.1, 3600.0) * 1000.0));
   const auto domain = static_cast<dds_domainid_t>(args.integer_or("domain", 0, 0, 232));
   const std::string robot_id = "bench-" + std::to_string(::getpid());
 
@@ -85,8 +88,10 @@ int run(const Args& args) {
     std::filesystem::remove_all(dir);
     service::init_authority(dir, std::chrono::days(1));
     const auto now = std::chrono::system_clock::now();
-    service::add_identity(dir, {"bench-service", service::Role::service, robot_id, false, now - std::chrono::minutes(5), now + std::chrono::days(1)});
-    service::add_identity(dir, {"bench-operator", service::Role::operator_, "", false, now - std::chrono::minutes(5), now + std::chrono::days(1)});
+    service::add_identity(dir, {"bench-service", service::Role::service, robot_id, false, now - std::chrono::minutes(5),
+                                now + std::chrono::days(1)});
+    service::add_identity(dir, {"bench-operator", service::Role::operator_, "", false, now - std::chrono::minutes(5),
+                                now + std::chrono::days(1)});
     auto secured_options = options;
     secured_options.security = service::SecurityIdentity{dir, "bench-operator"};
     auto secured = measure(args, secured_options, domain, robot_id, service::SecurityIdentity{dir, "bench-service"});
@@ -105,7 +110,8 @@ int run(const Args& args) {
   } else if (args.flag("secure")) {
     print(out["unsecured"], "unsecured: ");
     print(out, "secured:   ");
-    std::cout << "secured / unsecured p95: ACCEPTED " << out["accepted_p95_ratio"].get<double>() << "x, final " << out["final_p95_ratio"].get<double>() << "x\n";
+    std::cout << "secured / unsecured p95: ACCEPTED " << out["accepted_p95_ratio"].get<double>() << "x, final "
+              << out["final_p95_ratio"].get<double>() << "x\n";
   } else {
     print(out, "");
   }
@@ -128,21 +134,21 @@ Command bench_service_command() {
           "percentile of the time from sending to ACCEPTED and to the final status. Exits 1 when any\n"
           "request was lost or duplicated.\n",
           join({{
-              {"clients", "N", "client threads (default 8)"},
-              {"requests", "N", "instructions per client (default 25)"},
-              {"step-limit", "N", "steps per run (default 2: short runs, so the figures are the service's)"},
-              {"domain", "N", "DDS domain id (default 0)"},
-              {"timeout", "S", "seconds a request may go unanswered (default 10)"},
-              {"secure", "",
-               "then the same with DDS Security (a CA and identities made for the run): the secured figures, "
-               "\"unsecured\": the first run's, and \"accepted_p95_ratio\", \"final_p95_ratio\" (secured over "
-               "unsecured); exits 1 when either run lost any"},
-              {"json", "",
-               "{\"requests\", \"lost\", \"duplicated\", \"accepted_median_ms\", \"accepted_p95_ms\", "
-               "\"final_median_ms\", \"final_p95_ms\", \"requests_per_second\", ...}"},
-              min_option("requests_per_second"),
-           },
-           kServeChildOptions}),
+                    {"clients", "N", "client threads (default 8)"},
+                    {"requests", "N", "instructions per client (default 25)"},
+                    {"step-limit", "N", "steps per run (default 2: short runs, so the figures are the service's)"},
+                    {"domain", "N", "DDS domain id (default 0)"},
+                    {"timeout", "S", "seconds a request may go unanswered (default 10)"},
+                    {"secure", "",
+                     "then the same with DDS Security (a CA and identities made for the run): the secured figures, "
+                     "\"unsecured\": the first run's, and \"accepted_p95_ratio\", \"final_p95_ratio\" (secured over "
+                     "unsecured); exits 1 when either run lost any"},
+                    {"json", "",
+                     "{\"requests\", \"lost\", \"duplicated\", \"accepted_median_ms\", \"accepted_p95_ms\", "
+                     "\"final_median_ms\", \"final_p95_ms\", \"requests_per_second\", ...}"},
+                    min_option("requests_per_second"),
+                },
+                kServeChildOptions}),
           run};
 }
 

@@ -19,7 +19,8 @@ int run(const Args& args) {
   bench::SkillBenchmarkOptions options;
   options.rollouts = static_cast<int>(args.integer_or("rollouts", options.rollouts, 1, 10000000));
   options.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 40));
-  options.threads = static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
+  options.threads =
+      static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
   options.noise = !args.flag("no-noise");
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
@@ -33,19 +34,25 @@ int run(const Args& args) {
 
   nlohmann::json families = nlohmann::json::object();
   for (const auto& [name, f] : r.families) {
-    families[name] = {{"median_ms", f.median_ms}, {"success_median_ms", f.success_median_ms}, {"success_rate", static_cast<double>(f.succeeded) / f.rollouts}, {"rollouts", f.rollouts}};
+    families[name] = {{"median_ms", f.median_ms},
+                      {"success_median_ms", f.success_median_ms},
+                      {"success_rate", static_cast<double>(f.succeeded) / f.rollouts},
+                      {"rollouts", f.rollouts}};
   }
-  const nlohmann::json out = {{"families", families}, {"rollouts_per_second", r.rollouts_per_second}, {"rollouts", options.rollouts},
-                              {"threads", options.threads}, {"noise", options.noise}, {"seed", options.seed}};
+  const nlohmann::json out = {{"families", families},         {"rollouts_per_second", r.rollouts_per_second},
+                              {"rollouts", options.rollouts}, {"threads", options.threads},
+                              {"noise", options.noise},       {"seed", options.seed}};
   if (args.flag("json")) {
     std::cout << out.dump(2) << "\n";
     floors.check(out);
     return 0;
   }
-  std::cout << std::left << std::setw(14) << "family" << std::right << std::setw(10) << "rollouts" << std::setw(12) << "success" << std::setw(12) << "median ms" << std::setw(16) << "when it works\n";
+  std::cout << std::left << std::setw(14) << "family" << std::right << std::setw(10) << "rollouts" << std::setw(12)
+            << "success" << std::setw(12) << "median ms" << std::setw(16) << "when it works\n";
   for (const auto& [name, f] : r.families) {
-    std::cout << std::left << std::setw(14) << name << std::right << std::setw(10) << f.rollouts << std::setw(12) << std::fixed
-              << std::setprecision(2) << static_cast<double>(f.succeeded) / f.rollouts << std::setw(12) << std::setprecision(2) << f.median_ms << std::setw(15) << f.success_median_ms << "\n";
+    std::cout << std::left << std::setw(14) << name << std::right << std::setw(10) << f.rollouts << std::setw(12)
+              << std::fixed << std::setprecision(2) << static_cast<double>(f.succeeded) / f.rollouts << std::setw(12)
+              << std::setprecision(2) << f.median_ms << std::setw(15) << f.success_median_ms << "\n";
   }
   std::cout << std::setprecision(1) << r.rollouts_per_second << " rollouts/s on " << options.threads << " threads"
             << (options.noise ? " (noise on)" : "") << "\n";
@@ -65,17 +72,17 @@ Command bench_skills_command() {
           "it. Prints per family the rollouts, the share that succeeded, the median wall time of an\n"
           "execution and that of the executions that succeeded (the whole skill carried out).\n",
           join({{
-              {"rollouts", "N", "how many (default 400)"},
-              {"seed", "S", "seed of the kitchens and skills (default 1)"},
-              {"threads", "T", "worker threads (default: one per core)"},
-              {"no-noise", "", "exact execution: no grasp slips, no base pose error"},
-              {"json", "",
-               "{\"families\": {NAME: {\"median_ms\", \"success_median_ms\", \"success_rate\", \"rollouts\"}}, "
-               "\"rollouts_per_second\"}"},
-              kQuietOption,
-              min_option("families.pick.success_rate"),
-           },
-           kWorldOptions}),
+                    {"rollouts", "N", "how many (default 400)"},
+                    {"seed", "S", "seed of the kitchens and skills (default 1)"},
+                    {"threads", "T", "worker threads (default: one per core)"},
+                    {"no-noise", "", "exact execution: no grasp slips, no base pose error"},
+                    {"json", "",
+                     "{\"families\": {NAME: {\"median_ms\", \"success_median_ms\", \"success_rate\", \"rollouts\"}}, "
+                     "\"rollouts_per_second\"}"},
+                    kQuietOption,
+                    min_option("families.pick.success_rate"),
+                },
+                kWorldOptions}),
           run};
 }
 

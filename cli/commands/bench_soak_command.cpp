@@ -19,19 +19,23 @@ int run(const Args& args) {
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
   service::SoakOptions options;
   options.saycan = std::filesystem::read_symlink("/proc/self/exe").string();
-  options.duration = std::chrono::milliseconds(static_cast<long long>(args.number_or("minutes", 2.0, 0.05, 24 * 60.0) * 60000.0));
+  options.duration =
+      std::chrono::milliseconds(static_cast<long long>(args.number_or("minutes", 2.0, 0.05, 24 * 60.0) * 60000.0));
   options.clients = static_cast<int>(args.integer_or("clients", options.clients, 1, 64));
   options.restart_every = static_cast<int>(args.integer_or("restart-every", options.restart_every, 0, 1000000));
   options.queue = static_cast<int>(args.integer_or("queue", options.queue, 1, 10000));
   options.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 62));
   options.domain = static_cast<dds_domainid_t>(args.integer_or("domain", 0, 0, 232));
-  options.timeout = std::chrono::milliseconds(static_cast<long long>(args.number_or("timeout", 120.0, 1.0, 3600.0) * 1000.0));
+  options.timeout =
+      std::chrono::milliseconds(static_cast<long long>(args.number_or("timeout", 120.0, 1.0, 3600.0) * 1000.0));
   options.serve_options = serve_child_words(args);
   // The log the restarts recover from: a fresh directory unless one is given.
   const bool own_log = !args.value("log");
   if (own_log) {
     std::string pattern = (std::filesystem::temp_directory_path() / "saycan-soak-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot make a directory for the soak's log in " + std::filesystem::temp_directory_path().string());
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw std::runtime_error("cannot make a directory for the soak's log in " +
+                               std::filesystem::temp_directory_path().string());
     options.log_dir = pattern;
   } else {
     options.log_dir = *args.value("log");
@@ -66,17 +70,17 @@ int run(const Args& args) {
                      .dump(2)
               << "\n";
   } else {
-    std::cout << std::fixed << std::setprecision(1) << r.requests << " requests from " << options.clients << " clients in " << r.wall_s
-              << " s, the service killed and restarted " << r.restarts << " times: " << r.lost << " lost, " << r.duplicated
-              << " duplicated\n  kinds:";
+    std::cout << std::fixed << std::setprecision(1) << r.requests << " requests from " << options.clients
+              << " clients in " << r.wall_s << " s, the service killed and restarted " << r.restarts
+              << " times: " << r.lost << " lost, " << r.duplicated << " duplicated\n  kinds:";
     for (const auto& [k, n] : r.kinds) std::cout << " " << k << " " << n;
     std::cout << "\n  final states:";
     for (const auto& [k, n] : r.final_states) std::cout << " " << k << " " << n;
     std::cout << "\n  final statuses per request in the log:";
     for (const auto& [n, requests] : r.logged_finals_per_request) std::cout << " " << n << ": " << requests;
-    std::cout << "\n  service resident memory: " << r.rss_start_mb << " MB (the first service, before its kill), " << r.rss_end_mb
-              << " MB (the last, at the end; "
-              << std::showpos << growth << std::noshowpos << " MB), at most " << r.rss_max_mb << " MB\n";
+    std::cout << "\n  service resident memory: " << r.rss_start_mb << " MB (the first service, before its kill), "
+              << r.rss_end_mb << " MB (the last, at the end; " << std::showpos << growth << std::noshowpos
+              << " MB), at most " << r.rss_max_mb << " MB\n";
     for (const auto& p : r.problems) std::cout << "  " << p << "\n";
   }
   return r.lost == 0 && r.duplicated == 0 && wrong_count == 0 ? 0 : 1;
@@ -85,7 +89,8 @@ int run(const Args& args) {
 }  // namespace
 
 Command bench_soak_command() {
-  return {"bench soak", "soak: mixed traffic for minutes, the service killed and restarted, lost and duplicated requests, memory",
+  return {"bench soak",
+          "soak: mixed traffic for minutes, the service killed and restarted, lost and duplicated requests, memory",
           "usage: saycan bench soak [--minutes N] [--clients N] [--restart-every K] [--domain N] [--json]\n"
           "\n"
           "Starts `saycan serve` as a process of its own with a run log and a small queue, then N\n"
@@ -98,22 +103,23 @@ Command bench_soak_command() {
           "the log, or two different final states heard), the final states, how many final statuses\n"
           "the log holds per request, and the service's resident memory: the first service's before\n"
           "its kill, the last one's at the end (a restarted service starts small again, so this shows\n"
-          "what later ones keep more of), the most seen. Exits 1 when any request was lost or duplicated or the log holds other than one\n"
+          "what later ones keep more of), the most seen. Exits 1 when any request was lost or duplicated or the log "
+          "holds other than one\n"
           "final status for it.\n",
           join({{
-              {"minutes", "N", "how long clients send (default 2; fractions allowed)"},
-              {"clients", "N", "client threads (default 4)"},
-              {"restart-every", "K", "requests between kills (default 50; 0: never)"},
-              {"queue", "N", "the service's queue (default 4, so that bursts of N+4 go past it)"},
-              {"seed", "N", "the traffic's random seed (default 1)"},
-              {"domain", "N", "DDS domain id (default 0)"},
-              {"timeout", "S", "seconds a request may wait for its final status (default 120)"},
-              {"log", "DIR", "keep the service's log there (default: a temporary directory, removed)"},
-              {"json", "",
-               "{\"requests\", \"lost\", \"duplicated\", \"restarts\", \"kinds\", \"final_states\", "
-               "\"logged_finals_per_request\", \"rss_start_mb\", \"rss_end_mb\", \"rss_growth_mb\", ...}"},
-           },
-           kServeChildOptions}),
+                    {"minutes", "N", "how long clients send (default 2; fractions allowed)"},
+                    {"clients", "N", "client threads (default 4)"},
+                    {"restart-every", "K", "requests between kills (default 50; 0: never)"},
+                    {"queue", "N", "the service's queue (default 4, so that bursts of N+4 go past it)"},
+                    {"seed", "N", "the traffic's random seed (default 1)"},
+                    {"domain", "N", "DDS domain id (default 0)"},
+                    {"timeout", "S", "seconds a request may wait for its final status (default 120)"},
+                    {"log", "DIR", "keep the service's log there (default: a temporary directory, removed)"},
+                    {"json", "",
+                     "{\"requests\", \"lost\", \"duplicated\", \"restarts\", \"kinds\", \"final_states\", "
+                     "\"logged_finals_per_request\", \"rss_start_mb\", \"rss_end_mb\", \"rss_growth_mb\", ...}"},
+                },
+                kServeChildOptions}),
           run};
 }
 

@@ -56,7 +56,8 @@ int run(const Args& args) {
     std::cout << id << " " << service::status_text(*latest) << "\n";
   }
   if (latest->state == service::RequestState::canceled) return 0;
-  std::cerr << "saycan cancel: request " << id << (was_final ? " had already ended " : " ended before the cancel took: ")
+  std::cerr << "saycan cancel: request " << id
+            << (was_final ? " had already ended " : " ended before the cancel took: ")
             << service::state_name(latest->state) << "\n";
   return 1;
 }
@@ -64,20 +65,21 @@ int run(const Args& args) {
 }  // namespace
 
 Command cancel_command() {
-  return {"cancel", "cancel a request, waiting or running, over DDS",
-          "usage: saycan cancel REQUEST_ID [--robot-id ID] [--domain N] [--json]\n"
-          "\n"
-          "Cancels the request: a waiting one leaves the queue at once, a running one stops after its\n"
-          "current step. Waits for its final status and prints it. Exit status 0 when it ended\n"
-          "CANCELED, 1 when it had ended otherwise (or did before the cancel took) or the service\n"
-          "refused the cancel (a secured service honours one only from the identity that sent the\n"
-          "request, or an operator holding cancel-any).\n",
-          join({{
-              {"json", "",
-               "the final status: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\"}"},
-           },
-           kServiceClientOptions}),
-          run};
+  return {
+      "cancel", "cancel a request, waiting or running, over DDS",
+      "usage: saycan cancel REQUEST_ID [--robot-id ID] [--domain N] [--json]\n"
+      "\n"
+      "Cancels the request: a waiting one leaves the queue at once, a running one stops after its\n"
+      "current step. Waits for its final status and prints it. Exit status 0 when it ended\n"
+      "CANCELED, 1 when it had ended otherwise (or did before the cancel took) or the service\n"
+      "refused the cancel (a secured service honours one only from the identity that sent the\n"
+      "request, or an operator holding cancel-any).\n",
+      join({{
+                {"json", "",
+                 "the final status: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\"}"},
+            },
+            kServiceClientOptions}),
+      run};
 }
 
 }  // namespace saycan::cli

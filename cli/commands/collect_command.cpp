@@ -21,7 +21,8 @@ int run(const Args& args) {
   affordance::CollectOptions options;
   options.rollouts = args.integer_or("rollouts", options.rollouts, 1, 1LL << 40);
   options.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 40));
-  options.threads = static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
+  options.threads =
+      static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
   options.skills_per_state = static_cast<int>(args.integer_or("skills-per-state", options.skills_per_state, 1, 53));
   options.possible_share = args.number_or("possible-share", options.possible_share, 0.0, 1.0);
   options.noise = !args.flag("no-noise");
@@ -33,8 +34,9 @@ int run(const Args& args) {
   skills::register_builtin_skills(registry, scene);
   const affordance::FeatureLayout layout(scene);
 
-  affordance::RolloutWriter writer(*out, layout.describe(), layout.state_size(), layout.goal_size(),
-                                   args.flag("resume") ? affordance::RolloutWriter::Mode::resume : affordance::RolloutWriter::Mode::create);
+  affordance::RolloutWriter writer(
+      *out, layout.describe(), layout.state_size(), layout.goal_size(),
+      args.flag("resume") ? affordance::RolloutWriter::Mode::resume : affordance::RolloutWriter::Mode::create);
   const auto already = static_cast<long long>(writer.records());
   if (already > 0) {
     // Continuing after an interruption: the states already drawn are not drawn again.
@@ -51,22 +53,27 @@ int run(const Args& args) {
       [&](long long done) {
         if (quiet) return;
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-        std::cerr << "\r\033[Kcollected " << done << "/" << options.rollouts << " (" << std::fixed << std::setprecision(0)
-                  << done / std::max(seconds, 1e-9) << " rollouts/s)" << std::flush;
+        std::cerr << "\r\033[Kcollected " << done << "/" << options.rollouts << " (" << std::fixed
+                  << std::setprecision(0) << done / std::max(seconds, 1e-9) << " rollouts/s)" << std::flush;
       });
   writer.close();
   if (!quiet) std::cerr << "\r\033[K";
   if (args.flag("json")) {
-    std::cout << nlohmann::json{{"rollouts", report.rollouts}, {"successes", report.successes}, {"seconds", report.seconds},
-                                {"rollouts_per_second", report.rollouts / std::max(report.seconds, 1e-9)}, {"threads", options.threads},
-                                {"records", writer.records()}, {"out", *out}}
+    std::cout << nlohmann::json{{"rollouts", report.rollouts},
+                                {"successes", report.successes},
+                                {"seconds", report.seconds},
+                                {"rollouts_per_second", report.rollouts / std::max(report.seconds, 1e-9)},
+                                {"threads", options.threads},
+                                {"records", writer.records()},
+                                {"out", *out}}
                      .dump(2)
               << "\n";
     return 0;
   }
-  std::cout << std::fixed << std::setprecision(1) << "collected " << report.rollouts << " rollouts in " << report.seconds << " s ("
-            << report.rollouts / std::max(report.seconds, 1e-9) << " rollouts/s on " << options.threads << " threads), "
-            << std::setprecision(0) << 100.0 * report.successes / std::max(1LL, report.rollouts) << "% succeeded; " << writer.records()
+  std::cout << std::fixed << std::setprecision(1) << "collected " << report.rollouts << " rollouts in "
+            << report.seconds << " s (" << report.rollouts / std::max(report.seconds, 1e-9) << " rollouts/s on "
+            << options.threads << " threads), " << std::setprecision(0)
+            << 100.0 * report.successes / std::max(1LL, report.rollouts) << "% succeeded; " << writer.records()
             << " records in " << *out << "\n";
   return 0;
 }
@@ -83,21 +90,21 @@ Command collect_command() {
           "file cut short by a kill stays readable up to its last whole record, and --resume\n"
           "continues it.\n",
           join({{
-              {"rollouts", "N", "attempts in all (default 1000)"},
-              {"out", "FILE", "the rollout file to write"},
-              {"seed", "S", "seed of the kitchens and the skills drawn (default 1)"},
-              {"threads", "T", "worker threads (default: one per core)"},
-              {"skills-per-state", "K", "attempts from each random kitchen (default 4)"},
-              {"possible-share", "F",
-               "the share of attempts drawn among the skills whose ideal effect is possible in the kitchen; the "
-               "others among all (default 0.8)"},
-              {"exclude", "OBJECTS", "comma-separated objects whose skills are never tried (held out)"},
-              {"no-noise", "", "exact execution"},
-              {"resume", "", "append to FILE after what it holds"},
-              {"json", "", "the summary as one JSON object"},
-              kQuietOption,
-           },
-           kWorldOptions}),
+                    {"rollouts", "N", "attempts in all (default 1000)"},
+                    {"out", "FILE", "the rollout file to write"},
+                    {"seed", "S", "seed of the kitchens and the skills drawn (default 1)"},
+                    {"threads", "T", "worker threads (default: one per core)"},
+                    {"skills-per-state", "K", "attempts from each random kitchen (default 4)"},
+                    {"possible-share", "F",
+                     "the share of attempts drawn among the skills whose ideal effect is possible in the kitchen; the "
+                     "others among all (default 0.8)"},
+                    {"exclude", "OBJECTS", "comma-separated objects whose skills are never tried (held out)"},
+                    {"no-noise", "", "exact execution"},
+                    {"resume", "", "append to FILE after what it holds"},
+                    {"json", "", "the summary as one JSON object"},
+                    kQuietOption,
+                },
+                kWorldOptions}),
           run};
 }
 

@@ -9,8 +9,8 @@
 #include "dashboard/fleet_link.hpp"
 #include "dashboard/listen_address.hpp"
 
-#include <nlohmann/json.hpp>
 #include <pthread.h>
+#include <nlohmann/json.hpp>
 
 #include <csignal>
 #include <iostream>
@@ -30,7 +30,8 @@ int run(const Args& args) {
   }
   const auto token_file = args.value("token-file");
   if (!address.loopback() && !token_file) {
-    throw UsageError("--listen " + address.host + " reaches beyond this machine: give the writes' token with --token-file FILE");
+    throw UsageError("--listen " + address.host +
+                     " reaches beyond this machine: give the writes' token with --token-file FILE");
   }
   const std::string token = token_file ? dashboard::read_access_token(*token_file) : dashboard::new_access_token();
   const auto scene = load_scene(args);
@@ -65,7 +66,8 @@ int run(const Args& args) {
   sigwait(&signals, &signal);
   server.stop();
   serving.join();
-  if (!args.flag("json")) std::cout << "saycan dashboard: stopped (" << (signal == SIGINT ? "SIGINT" : "SIGTERM") << ")" << std::endl;
+  if (!args.flag("json"))
+    std::cout << "saycan dashboard: stopped (" << (signal == SIGINT ? "SIGINT" : "SIGTERM") << ")" << std::endl;
   return 0;
 }
 
@@ -73,7 +75,8 @@ int run(const Args& args) {
 
 Command dashboard_command() {
   return {"dashboard", "a live web page of every robot on a DDS domain, and an HTTP API to send and cancel",
-          "usage: saycan dashboard [--listen HOST:PORT] [--token-file FILE] [--domain N] [--security DIR/NAME] [--scene FILE] [--json]\n"
+          "usage: saycan dashboard [--listen HOST:PORT] [--token-file FILE] [--domain N] [--security DIR/NAME] "
+          "[--scene FILE] [--json]\n"
           "\n"
           "Serves a page of every robot whose service is on the domain: its state and queue, the current\n"
           "request's steps, its latest score table as bars, the kitchen from above with the robot's path,\n"
@@ -85,12 +88,14 @@ Command dashboard_command() {
           "identity (an operator's, to send; cancel-any, to cancel others' requests). Runs until SIGINT\n"
           "or SIGTERM.\n",
           join({{
-              {"listen", "HOST:PORT", "where to listen (default 127.0.0.1:8080; port 0: any free one); an address beyond loopback needs --token-file"},
-              {"token-file", "FILE", "the writes' token: one line of 16 to 256 printable characters"},
-              kSceneOption,
-              {"json", "", "the ready line as {\"event\": \"ready\", \"url\", \"port\", \"domain\", \"token\"}"},
-           },
-           kDdsOptions}),
+                    {"listen", "HOST:PORT",
+                     "where to listen (default 127.0.0.1:8080; port 0: any free one); an address beyond loopback needs "
+                     "--token-file"},
+                    {"token-file", "FILE", "the writes' token: one line of 16 to 256 printable characters"},
+                    kSceneOption,
+                    {"json", "", "the ready line as {\"event\": \"ready\", \"url\", \"port\", \"domain\", \"token\"}"},
+                },
+                kDdsOptions}),
           run};
 }
 

@@ -15,11 +15,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <map>
 #include <numeric>
 #include <optional>
-#include <iomanip>
-#include <map>
-#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -35,7 +35,8 @@ constexpr float kNotRuledOut = 0.05f;  // a V above it can beat a skill the LM g
 // full hand, a put down of what it does not hold.
 bool ruled_out_by_the_hand(const skills::GoalDescriptor& goal, const std::optional<std::string>& held) {
   namespace family = skills::family;
-  if (goal.family == family::kPick || goal.family == family::kOpenDrawer || goal.family == family::kCloseDrawer) return held.has_value();
+  if (goal.family == family::kPick || goal.family == family::kOpenDrawer || goal.family == family::kCloseDrawer)
+    return held.has_value();
   if (goal.family == family::kPutDown) return !goal.object || held != goal.object->name;
   return false;
 }
@@ -70,7 +71,8 @@ int run(const Args& args) {
   affordance::CollectOptions options;
   options.rollouts = args.integer_or("rollouts", 4000, 10, 1LL << 40);
   options.seed = static_cast<std::uint64_t>(args.integer_or("seed", kEvaluationSeed, 0, 1LL << 40));
-  options.threads = static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
+  options.threads =
+      static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
   const bool quiet = args.flag("quiet");
   std::vector<float> seen_scores, seen_labels, unseen_scores, unseen_labels;
   std::map<std::string, std::pair<std::vector<float>, std::vector<float>>> by_family;  // seen goals only
@@ -106,10 +108,12 @@ int run(const Args& args) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto& values = scorer.score(kitchen);
     micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-    if (values.size() != static_cast<Eigen::Index>(registry.size())) throw std::logic_error("scorer returned the wrong number of values");
+    if (values.size() != static_cast<Eigen::Index>(registry.size()))
+      throw std::logic_error("scorer returned the wrong number of values");
     for (std::size_t i = 0; i < registry.size(); ++i) {
       const auto& goal = registry.entries()[i].skill->goal();
-      if (ruled_out_by_the_hand(goal, kitchen.sim().held())) ruled_out[goal.family].push_back(values[static_cast<Eigen::Index>(i)]);
+      if (ruled_out_by_the_hand(goal, kitchen.sim().held()))
+        ruled_out[goal.family].push_back(values[static_cast<Eigen::Index>(i)]);
     }
   }
 
@@ -119,7 +123,8 @@ int run(const Args& args) {
       {"brier", affordance::brier_score(seen_scores, seen_labels)},
       {"infer_us_all_skills", bench::median(micros)},
       {"rollouts_seen", seen_scores.size()},
-      {"success_rate_seen", seen_labels.empty() ? 0.0 : std::accumulate(seen_labels.begin(), seen_labels.end(), 0.0) / seen_labels.size()},
+      {"success_rate_seen",
+       seen_labels.empty() ? 0.0 : std::accumulate(seen_labels.begin(), seen_labels.end(), 0.0) / seen_labels.size()},
       {"seed", options.seed},
       {"model", *model_path},
   };
@@ -127,7 +132,8 @@ int run(const Args& args) {
   for (const auto& [family, sl] : by_family) {
     const auto& [scores, labels] = sl;
     const double positives = std::accumulate(labels.begin(), labels.end(), 0.0);
-    if (positives > 0 && positives < static_cast<double>(labels.size())) out["auc_by_family"][family] = affordance::roc_auc(scores, labels);
+    if (positives > 0 && positives < static_cast<double>(labels.size()))
+      out["auc_by_family"][family] = affordance::roc_auc(scores, labels);
   }
   std::vector<float> all_ruled_out;
   for (const auto& [family, values] : ruled_out) {
@@ -145,18 +151,24 @@ int run(const Args& args) {
     floors.check(out);
     return 0;
   }
-  std::cout << std::fixed << std::setprecision(3) << "auc_seen            " << out["auc_seen"].get<double>() << " (" << seen_scores.size() << " rollouts)\n";
-  if (!unseen.empty()) std::cout << "auc_unseen_goals    " << out["auc_unseen_goals"].get<double>() << " (" << unseen_scores.size() << " rollouts)\n";
-  std::cout << "ece                 " << out["ece"].get<double>() << "\nbrier               " << out["brier"].get<double>() << "\n"
+  std::cout << std::fixed << std::setprecision(3) << "auc_seen            " << out["auc_seen"].get<double>() << " ("
+            << seen_scores.size() << " rollouts)\n";
+  if (!unseen.empty())
+    std::cout << "auc_unseen_goals    " << out["auc_unseen_goals"].get<double>() << " (" << unseen_scores.size()
+              << " rollouts)\n";
+  std::cout << "ece                 " << out["ece"].get<double>() << "\nbrier               "
+            << out["brier"].get<double>() << "\n"
             << std::setprecision(1) << "infer_us_all_skills " << out["infer_us_all_skills"].get<double>() << "\n";
   if (out.contains("auc_by_family")) {
     std::cout << std::setprecision(3) << "auc by family      ";
-    for (const auto& [family, auc] : out["auc_by_family"].items()) std::cout << " " << family << " " << auc.get<double>();
+    for (const auto& [family, auc] : out["auc_by_family"].items())
+      std::cout << " " << family << " " << auc.get<double>();
     std::cout << "\n";
   }
   const auto share = [](const nlohmann::json& j) { return j["share_above"].get<double>(); };
-  std::cout << "ruled out by hand   " << share(out["ruled_out"]) << " of " << out["ruled_out"]["n"].get<std::size_t>() << " above V "
-            << std::setprecision(2) << kNotRuledOut << std::setprecision(3) << ", p99 " << out["ruled_out"]["p99"].get<double>() << "; by family";
+  std::cout << "ruled out by hand   " << share(out["ruled_out"]) << " of " << out["ruled_out"]["n"].get<std::size_t>()
+            << " above V " << std::setprecision(2) << kNotRuledOut << std::setprecision(3) << ", p99 "
+            << out["ruled_out"]["p99"].get<double>() << "; by family";
   for (const auto& [family, j] : out["ruled_out_by_family"].items()) std::cout << " " << family << " " << share(j);
   std::cout << "\n";
   floors.check(out);
@@ -176,20 +188,20 @@ Command eval_affordance_command() {
           "states, the values of the skills the gripper rules out (a pick or a drawer with a full\n"
           "hand, a put down of what it does not hold): the share above 0.05 and the 99th percentile.\n",
           join({{
-              {"model", "MODEL", "the .uvfa file"},
-              {"rollouts", "N", "evaluation rollouts (default 4000)"},
-              {"seed", "S", "their seed (default 7000001)"},
-              {"unseen", "OBJECTS",
-               "comma-separated objects the model was trained without: their skills are scored apart, as "
-               "auc_unseen_goals"},
-              {"threads", "T", "worker threads (default: one per core)"},
-              {"json", "",
-               "{\"auc_seen\", \"auc_unseen_goals\", \"ece\", \"brier\", \"infer_us_all_skills\", \"ruled_out\": "
-               "{\"n\", \"share_above\", \"p99\"}, \"ruled_out_by_family\", ...}"},
-              kQuietOption,
-              min_option("auc_by_family.pick"),
-           },
-           kWorldOptions}),
+                    {"model", "MODEL", "the .uvfa file"},
+                    {"rollouts", "N", "evaluation rollouts (default 4000)"},
+                    {"seed", "S", "their seed (default 7000001)"},
+                    {"unseen", "OBJECTS",
+                     "comma-separated objects the model was trained without: their skills are scored apart, as "
+                     "auc_unseen_goals"},
+                    {"threads", "T", "worker threads (default: one per core)"},
+                    {"json", "",
+                     "{\"auc_seen\", \"auc_unseen_goals\", \"ece\", \"brier\", \"infer_us_all_skills\", \"ruled_out\": "
+                     "{\"n\", \"share_above\", \"p99\"}, \"ruled_out_by_family\", ...}"},
+                    kQuietOption,
+                    min_option("auc_by_family.pick"),
+                },
+                kWorldOptions}),
           run};
 }
 

@@ -59,7 +59,10 @@ int run(const Args& args) {
   if (tables && args.flag("json")) throw UsageError("--tables prints the score tables as text: leave out --json");
   const std::size_t top = args.flag("all") ? 0 : kTableRows;
   std::function<void(const planner::StepRecord&)> print_step;
-  if (tables) print_step = [&](const planner::StepRecord& step) { std::cout << planner::step_text(step, plan_options.mode, top) << "\n"; };
+  if (tables)
+    print_step = [&](const planner::StepRecord& step) {
+      std::cout << planner::step_text(step, plan_options.mode, top) << "\n";
+    };
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
   auto instructions = planner::read_benchmark(args.positional().front(), scene);
@@ -89,13 +92,14 @@ int run(const Args& args) {
       if (tables) {
         std::cout << "== " << instruction.id << " (seed " << seed << "): " << instruction.instruction << "\n";
       } else if (!args.flag("quiet")) {
-        std::cerr << "\r\033[Keval " << done << "/" << total << " " << instruction.id << " (seed " << seed << ")" << std::flush;
+        std::cerr << "\r\033[Keval " << done << "/" << total << " " << instruction.id << " (seed " << seed << ")"
+                  << std::flush;
       }
-      const auto outcome =
-          planner::run_benchmark_instruction(planner, registry, robot, scene, instruction, static_cast<std::uint64_t>(seed), print_step);
+      const auto outcome = planner::run_benchmark_instruction(planner, registry, robot, scene, instruction,
+                                                              static_cast<std::uint64_t>(seed), print_step);
       if (tables) {
-        std::cout << outcome.run.message << "; plan " << (outcome.plan_success ? "succeeded" : "failed") << ", execution "
-                  << (outcome.exec_success ? "succeeded" : "failed") << "\n\n";
+        std::cout << outcome.run.message << "; plan " << (outcome.plan_success ? "succeeded" : "failed")
+                  << ", execution " << (outcome.exec_success ? "succeeded" : "failed") << "\n\n";
       }
       families[instruction.family].add(outcome);
       if (!instruction.instruction_class.empty()) classes[instruction.instruction_class].add(outcome);
@@ -103,9 +107,13 @@ int run(const Args& args) {
       failure_tally.add(outcome);
       for (const auto& s : outcome.run.steps) decisions.push_back(s.decision_ms);
       if (!outcome.plan_success || !outcome.exec_success) {
-        nlohmann::json failure = {{"id", instruction.id}, {"seed", seed}, {"instruction", instruction.instruction},
-                                  {"plan_success", outcome.plan_success}, {"exec_success", outcome.exec_success},
-                                  {"end", planner::end_name(outcome.run.end)}, {"steps", plan_text(outcome.run)},
+        nlohmann::json failure = {{"id", instruction.id},
+                                  {"seed", seed},
+                                  {"instruction", instruction.instruction},
+                                  {"plan_success", outcome.plan_success},
+                                  {"exec_success", outcome.exec_success},
+                                  {"end", planner::end_name(outcome.run.end)},
+                                  {"steps", plan_text(outcome.run)},
                                   {"failed_steps", failed_steps(outcome.run)}};
         if (!instruction.instruction_class.empty()) failure["class"] = instruction.instruction_class;
         failures.push_back(std::move(failure));
@@ -139,13 +147,14 @@ int run(const Args& args) {
   for (const auto& [name, tally] : classes) width = std::max(width, name.size());
   const auto row = [&](const std::string& name, const Tally& t) {
     char line[160];
-    std::snprintf(line, sizeof line, "%-*s %5d %6.2f %6.2f %6.1f\n", static_cast<int>(width), name.c_str(), t.n, t.share(t.plan), t.share(t.exec),
-                  t.share(t.steps));
+    std::snprintf(line, sizeof line, "%-*s %5d %6.2f %6.2f %6.1f\n", static_cast<int>(width), name.c_str(), t.n,
+                  t.share(t.plan), t.share(t.exec), t.share(t.steps));
     std::cout << line;
   };
   const auto heading = [&](const char* what) {
     char line[160];
-    std::snprintf(line, sizeof line, "%-*s %5s %6s %6s %6s\n", static_cast<int>(width), what, "n", "plan", "exec", "steps");
+    std::snprintf(line, sizeof line, "%-*s %5s %6s %6s %6s\n", static_cast<int>(width), what, "n", "plan", "exec",
+                  "steps");
     std::cout << line;
   };
   heading("family");
@@ -156,8 +165,9 @@ int run(const Args& args) {
     for (const auto& [name, tally] : classes) row(name, tally);
   }
   char summary[160];
-  std::snprintf(summary, sizeof summary, "mode %s, %d seed%s, decision median %.1f ms, %.0f s\n", planner::mode_name(plan_options.mode).c_str(),
-                seeds, seeds == 1 ? "" : "s", bench::median(decisions), seconds);
+  std::snprintf(summary, sizeof summary, "mode %s, %d seed%s, decision median %.1f ms, %.0f s\n",
+                planner::mode_name(plan_options.mode).c_str(), seeds, seeds == 1 ? "" : "s", bench::median(decisions),
+                seconds);
   std::cout << summary << failure_tally.text() << "\n";
   floors.check(out);
   return 0;
@@ -181,18 +191,19 @@ Command eval_command() {
           "many runs retried a skill that had failed twice from the same unchanged state and how many\n"
           "ended right after a failed step.\n",
           join({{
-              {"seeds", "K", "runs per instruction, seeds 1..K (default 1)"},
-              {"only", "IDS", "only the instructions of these comma-separated ids (e.g. long-05,emb-08)"},
-              {"tables", "", "print each step's best rows as `saycan run` does, and each run's outcome"},
-              {"all", "", "with --tables, every skill's row"},
-              {"json", "",
-               "{\"families\": {name: {\"n\", \"plan_success\", \"exec_success\", \"mean_steps\"}}, \"classes\" "
-               "likewise when lines have a \"class\", \"n\", \"plan_success\", \"exec_success\", \"mean_steps\", "
-               "\"failures\": [...], \"retried_twice_failed_runs\", \"ended_after_failure_runs\", ...}"},
-              kQuietOption,
-              min_option("families.drawer.plan_success"),
-           },
-           kPlannerOptions, kWorldOptions}),
+                    {"seeds", "K", "runs per instruction, seeds 1..K (default 1)"},
+                    {"only", "IDS", "only the instructions of these comma-separated ids (e.g. long-05,emb-08)"},
+                    {"tables", "", "print each step's best rows as `saycan run` does, and each run's outcome"},
+                    {"all", "", "with --tables, every skill's row"},
+                    {"json", "",
+                     "{\"families\": {name: {\"n\", \"plan_success\", \"exec_success\", \"mean_steps\"}}, \"classes\" "
+                     "likewise when lines have a \"class\", \"n\", \"plan_success\", \"exec_success\", \"mean_steps\", "
+                     "\"failures\": [...], \"retried_twice_failed_runs\", \"ended_after_failure_runs\", ...}"},
+                    kQuietOption,
+                    min_option("families.drawer.plan_success"),
+                },
+                kPlannerOptions,
+                kWorldOptions}),
           run};
 }
 

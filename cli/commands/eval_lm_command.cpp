@@ -41,7 +41,8 @@ struct SetResult {
 
 class Forcer {
  public:
-  Forcer(std::span<const lm::LanguageModel> models, const skills::SkillRegistry& registry, planner::SkillLikelihood likelihood)
+  Forcer(std::span<const lm::LanguageModel> models, const skills::SkillRegistry& registry,
+         planner::SkillLikelihood likelihood)
       : skills_(registry.texts()), relevance_(models, skills_, likelihood) {}
 
   void force(const ForcedDialogue& d, SetResult& out) {
@@ -52,7 +53,9 @@ class Forcer {
       step_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count());
       // The first of equal probabilities, in registry order, as the planner breaks ties; a
       // dialogue too long for the context is a miss.
-      const std::string chosen = p ? skills_[static_cast<std::size_t>(std::max_element(p->begin(), p->end()) - p->begin())] : "(no room in the context)";
+      const std::string chosen =
+          p ? skills_[static_cast<std::size_t>(std::max_element(p->begin(), p->end()) - p->begin())]
+            : "(no room in the context)";
       const bool right = d.accept[i].count(chosen) != 0;
       ++out.steps;
       out.top1 += right;
@@ -60,7 +63,10 @@ class Forcer {
       ++family_steps;
       family_top1 += right;
       if (!right) {
-        out.misses.push_back({{"instruction", d.dialogue.instruction}, {"scene", d.dialogue.scene}, {"step", i + 1}, {"chose", chosen},
+        out.misses.push_back({{"instruction", d.dialogue.instruction},
+                              {"scene", d.dialogue.scene},
+                              {"step", i + 1},
+                              {"chose", chosen},
                               {"expected", std::vector<std::string>(d.accept[i].begin(), d.accept[i].end())}});
       }
       if (i < d.dialogue.steps.size()) so_far.steps.push_back(d.dialogue.steps[i]);
@@ -81,38 +87,43 @@ class Forcer {
 std::vector<ForcedDialogue> read_heldout(const std::filesystem::path& file, const sim::Scene& scene) {
   const planner::SceneNames names(scene);
   std::vector<ForcedDialogue> out;
-  planner::for_each_json_line(file, "a file of held-out dialogues", [&](const nlohmann::json& j, int, const std::string& where) {
-    const sim::JsonReader r(j, where);
-    ForcedDialogue d;
-    d.family = r.at("family").string();
-    d.dialogue.instruction = r.at("instruction").string();
-    std::set<std::size_t> failed;
-    if (r.has("failed")) {
-      for (std::size_t k = 0; k < r.at("failed").size(); ++k) failed.insert(static_cast<std::size_t>(r.at("failed").at(k).number()));
-    }
-    const auto plan = r.at("plan");
-    const auto accept = r.at("accept");
-    if (accept.size() != plan.size()) accept.fail("has " + std::to_string(accept.size()) + " steps, the plan " + std::to_string(plan.size()));
-    for (std::size_t k = 0; k < plan.size(); ++k) {
-      d.taken.push_back(plan.at(k).string());
-      std::set<std::string> right;
-      for (std::size_t a = 0; a < accept.at(k).size(); ++a) right.insert(accept.at(k).at(a).string());
-      d.accept.push_back(std::move(right));
-      if (k + 1 < plan.size()) d.dialogue.steps.push_back({d.taken.back(), failed.count(k) != 0});
-    }
-    if (d.taken.empty() || d.taken.back() != "done") plan.fail("must end in \"done\"");
-    if (r.has("initial")) {
-      d.dialogue.scene = planner::scene_line(planner::initial_state(planner::read_initial(r.at("initial"), names), planner::scene_state(scene)));
-    }
-    out.push_back(std::move(d));
-  });
+  planner::for_each_json_line(
+      file, "a file of held-out dialogues", [&](const nlohmann::json& j, int, const std::string& where) {
+        const sim::JsonReader r(j, where);
+        ForcedDialogue d;
+        d.family = r.at("family").string();
+        d.dialogue.instruction = r.at("instruction").string();
+        std::set<std::size_t> failed;
+        if (r.has("failed")) {
+          for (std::size_t k = 0; k < r.at("failed").size(); ++k)
+            failed.insert(static_cast<std::size_t>(r.at("failed").at(k).number()));
+        }
+        const auto plan = r.at("plan");
+        const auto accept = r.at("accept");
+        if (accept.size() != plan.size())
+          accept.fail("has " + std::to_string(accept.size()) + " steps, the plan " + std::to_string(plan.size()));
+        for (std::size_t k = 0; k < plan.size(); ++k) {
+          d.taken.push_back(plan.at(k).string());
+          std::set<std::string> right;
+          for (std::size_t a = 0; a < accept.at(k).size(); ++a) right.insert(accept.at(k).at(a).string());
+          d.accept.push_back(std::move(right));
+          if (k + 1 < plan.size()) d.dialogue.steps.push_back({d.taken.back(), failed.count(k) != 0});
+        }
+        if (d.taken.empty() || d.taken.back() != "done") plan.fail("must end in \"done\"");
+        if (r.has("initial")) {
+          d.dialogue.scene = planner::scene_line(
+              planner::initial_state(planner::read_initial(r.at("initial"), names), planner::scene_state(scene)));
+        }
+        out.push_back(std::move(d));
+      });
   return out;
 }
 
 // Benchmark instructions: the oracle's plan from the initial state, and at each of its steps
 // every correct next skill.
-std::vector<ForcedDialogue> oracle_dialogues(const std::vector<planner::BenchmarkInstruction>& instructions, const sim::Scene& scene,
-                                             const skills::SkillRegistry& registry, SetResult& result) {
+std::vector<ForcedDialogue> oracle_dialogues(const std::vector<planner::BenchmarkInstruction>& instructions,
+                                             const sim::Scene& scene, const skills::SkillRegistry& registry,
+                                             SetResult& result) {
   const planner::Oracle oracle(registry);
   std::vector<ForcedDialogue> out;
   for (const auto& b : instructions) {
@@ -127,7 +138,8 @@ std::vector<ForcedDialogue> oracle_dialogues(const std::vector<planner::Benchmar
     d.dialogue = {planner::scene_line(state), b.instruction, {}};
     for (const auto& skill : answer->plan) {
       const auto here = oracle.solve(state, b.success);
-      d.accept.emplace_back(here ? std::set<std::string>(here->next.begin(), here->next.end()) : std::set<std::string>{skill});
+      d.accept.emplace_back(here ? std::set<std::string>(here->next.begin(), here->next.end())
+                                 : std::set<std::string>{skill});
       d.taken.push_back(skill);
       if (skill != "done") d.dialogue.steps.push_back({skill, false});
       registry.at(skill).apply_ideal(state);
@@ -139,7 +151,8 @@ std::vector<ForcedDialogue> oracle_dialogues(const std::vector<planner::Benchmar
 
 nlohmann::json set_json(const SetResult& r) {
   nlohmann::json families = nlohmann::json::object();
-  for (const auto& [name, counts] : r.by_family) families[name] = {{"steps", counts.first}, {"top1", static_cast<double>(counts.second) / counts.first}};
+  for (const auto& [name, counts] : r.by_family)
+    families[name] = {{"steps", counts.first}, {"top1", static_cast<double>(counts.second) / counts.first}};
   nlohmann::json out = {{"top1", r.top1_share()}, {"steps", r.steps}, {"families", families}, {"misses", r.misses}};
   if (r.unsolved > 0) out["unsolved"] = r.unsolved;
   return out;
@@ -158,7 +171,7 @@ int run(const Args& args) {
   struct Set {
     std::string key;  // top1_<key>
     std::filesystem::path file;
-    bool generated;   // held-out generated dialogues, not benchmark instructions
+    bool generated;  // held-out generated dialogues, not benchmark instructions
   };
   const std::vector<Set> sets = {
       {"heldout", args.value_or("heldout", (bench_dir / "lm_heldout.jsonl").string()), true},
@@ -173,7 +186,9 @@ int run(const Args& args) {
       continue;
     }
     SetResult result;
-    const auto dialogues = set.generated ? read_heldout(set.file, scene) : oracle_dialogues(planner::read_benchmark(set.file, scene), scene, registry, result);
+    const auto dialogues = set.generated
+                               ? read_heldout(set.file, scene)
+                               : oracle_dialogues(planner::read_benchmark(set.file, scene), scene, registry, result);
     for (std::size_t k = 0; k < dialogues.size(); ++k) {
       if (!args.flag("quiet")) std::cerr << "\r\033[K" << set.key << " " << k << "/" << dialogues.size() << std::flush;
       forcer.force(dialogues[k], result);
@@ -196,12 +211,13 @@ int run(const Args& args) {
     if (out["top1_" + set.key].is_null()) {
       std::snprintf(line, sizeof line, "top1_%-11s -   (no %s)\n", set.key.c_str(), set.file.string().c_str());
     } else {
-      std::snprintf(line, sizeof line, "top1_%-11s %.3f  (%d steps", set.key.c_str(), out["top1_" + set.key].get<double>(),
-                    out[set.key]["steps"].get<int>());
+      std::snprintf(line, sizeof line, "top1_%-11s %.3f  (%d steps", set.key.c_str(),
+                    out["top1_" + set.key].get<double>(), out[set.key]["steps"].get<int>());
       std::cout << line;
       std::string families;
       for (const auto& [name, f] : out[set.key]["families"].items()) {
-        std::snprintf(line, sizeof line, "%s %s %.2f", families.empty() ? ";" : ",", name.c_str(), f["top1"].get<double>());
+        std::snprintf(line, sizeof line, "%s %s %.2f", families.empty() ? ";" : ",", name.c_str(),
+                      f["top1"].get<double>());
         families += line;
       }
       std::snprintf(line, sizeof line, "%s)\n", families.c_str());
@@ -209,7 +225,8 @@ int run(const Args& args) {
     std::cout << line;
   }
   char timing[120];
-  std::snprintf(timing, sizeof timing, "score_step_ms     %.1f  (all %zu skills, one step, median)\n", out["score_step_ms"].get<double>(), registry.size());
+  std::snprintf(timing, sizeof timing, "score_step_ms     %.1f  (all %zu skills, one step, median)\n",
+                out["score_step_ms"].get<double>(), registry.size());
   std::cout << timing;
   floors.check(out);
   return 0;
@@ -218,28 +235,31 @@ int run(const Args& args) {
 }  // namespace
 
 Command eval_lm_command() {
-  return {"eval-lm", "the language model alone: is the correct next skill ranked first?",
-          "usage: saycan eval-lm [--model GGUF] [--json] [--min KEY=VALUE]\n"
-          "\n"
-          "Teacher-forced: for each step of a correct plan, the prompt holds the instruction and the\n"
-          "correct steps before it, and the step counts as right when the skill the model ranks first\n"
-          "among all skills is a correct one there. Three sets: held-out generated dialogues (their\n"
-          "\"accept\" lists say what is correct), the benchmark's instructions and the hand-written\n"
-          "paraphrases (the symbolic oracle's plans, and at each step every skill that starts a\n"
-          "shortest plan from there). Also the median time to score every skill for one step.\n",
-          join({{
-              {"heldout", "FILE", "held-out dialogues (default bench/lm_heldout.jsonl)"},
-              {"bench", "FILE", "benchmark instructions (default bench/instructions.jsonl)"},
-              {"paraphrases", "FILE", "paraphrased instructions (default bench/paraphrases.jsonl)"},
-              kPluginsOption,
-              {"json", "",
-               "{\"top1_heldout\", \"top1_bench\", \"top1_paraphrase\", \"score_step_ms\", and per set {\"top1\", "
-               "\"steps\", \"families\", \"misses\": [...]}}"},
-              kQuietOption,
-              min_option("top1_heldout"),
-           },
-           {kModelOption}, kLikelihoodOptions, kWorldOptions}),
-          run};
+  return {
+      "eval-lm", "the language model alone: is the correct next skill ranked first?",
+      "usage: saycan eval-lm [--model GGUF] [--json] [--min KEY=VALUE]\n"
+      "\n"
+      "Teacher-forced: for each step of a correct plan, the prompt holds the instruction and the\n"
+      "correct steps before it, and the step counts as right when the skill the model ranks first\n"
+      "among all skills is a correct one there. Three sets: held-out generated dialogues (their\n"
+      "\"accept\" lists say what is correct), the benchmark's instructions and the hand-written\n"
+      "paraphrases (the symbolic oracle's plans, and at each step every skill that starts a\n"
+      "shortest plan from there). Also the median time to score every skill for one step.\n",
+      join({{
+                {"heldout", "FILE", "held-out dialogues (default bench/lm_heldout.jsonl)"},
+                {"bench", "FILE", "benchmark instructions (default bench/instructions.jsonl)"},
+                {"paraphrases", "FILE", "paraphrased instructions (default bench/paraphrases.jsonl)"},
+                kPluginsOption,
+                {"json", "",
+                 "{\"top1_heldout\", \"top1_bench\", \"top1_paraphrase\", \"score_step_ms\", and per set {\"top1\", "
+                 "\"steps\", \"families\", \"misses\": [...]}}"},
+                kQuietOption,
+                min_option("top1_heldout"),
+            },
+            {kModelOption},
+            kLikelihoodOptions,
+            kWorldOptions}),
+      run};
 }
 
 }  // namespace saycan::cli

@@ -34,20 +34,24 @@ nlohmann::json learn_value(const Args& args, const std::string& text, const sim:
   affordance::CollectOptions options;
   options.rollouts = args.integer_or("rollouts", 400, 20, 1LL << 30);
   options.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, 1LL << 40));
-  options.threads = static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
+  options.threads =
+      static_cast<int>(args.integer_or("threads", std::max(1U, std::thread::hardware_concurrency()), 1, 256));
   options.skills_per_state = 1;
   options.only = &skill;
   std::vector<affordance::RolloutSample> samples;
-  affordance::collect_rollouts(robot, scene, registry, layout, options, [&](const affordance::RolloutSample& s) { samples.push_back(s); },
-                               [&](long long done) {
-                                 if (!args.flag("quiet")) std::cerr << "\r\033[Krollouts of '" << text << "' " << done << "/" << options.rollouts << std::flush;
-                               });
+  affordance::collect_rollouts(
+      robot, scene, registry, layout, options, [&](const affordance::RolloutSample& s) { samples.push_back(s); },
+      [&](long long done) {
+        if (!args.flag("quiet"))
+          std::cerr << "\r\033[Krollouts of '" << text << "' " << done << "/" << options.rollouts << std::flush;
+      });
   if (!args.flag("quiet")) std::cerr << "\r\033[K";
 
   // Even start states fit the embedding, odd ones judge it: the same kitchens never do both.
   const int k = file.model.embedding_size();
   std::vector<Eigen::Index> fit, judge;
-  for (std::size_t i = 0; i < samples.size(); ++i) (samples[i].state_id % 2 == 0 ? fit : judge).push_back(static_cast<Eigen::Index>(i));
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    (samples[i].state_id % 2 == 0 ? fit : judge).push_back(static_cast<Eigen::Index>(i));
   auto embed = [&](const std::vector<Eigen::Index>& rows, Eigen::MatrixXf& phi, Eigen::VectorXf& labels) {
     phi.resize(static_cast<Eigen::Index>(rows.size()), k);
     labels.resize(static_cast<Eigen::Index>(rows.size()));
@@ -63,7 +67,8 @@ nlohmann::json learn_value(const Args& args, const std::string& text, const sim:
   embed(judge, phi_judge, y_judge);
   const double successes = y_fit.sum() + y_judge.sum();
   if (successes == 0 || successes == static_cast<double>(samples.size())) {
-    throw std::runtime_error("all " + std::to_string(samples.size()) + " rollouts of '" + text + "' " + (successes == 0 ? "failed" : "succeeded") +
+    throw std::runtime_error("all " + std::to_string(samples.size()) + " rollouts of '" + text + "' " +
+                             (successes == 0 ? "failed" : "succeeded") +
                              ": nothing to learn from (try more --rollouts)");
   }
   const auto features = layout.goal(skill.goal());
@@ -77,9 +82,13 @@ nlohmann::json learn_value(const Args& args, const std::string& text, const sim:
   const double before = auc(zero_shot), after = auc(learned);
 
   const std::string out = args.value_or("out", model_path);
-  affordance::save_model(out, file.model, file.layout, affordance::with_learned_embedding(file.metadata, text, learned));
-  return {{"auc_before", before}, {"auc_after", after}, {"held_out_rollouts", judge.size()},
-          {"success_rate", successes / static_cast<double>(samples.size())}, {"out", out}};
+  affordance::save_model(out, file.model, file.layout,
+                         affordance::with_learned_embedding(file.metadata, text, learned));
+  return {{"auc_before", before},
+          {"auc_after", after},
+          {"held_out_rollouts", judge.size()},
+          {"success_rate", successes / static_cast<double>(samples.size())},
+          {"out", out}};
 }
 
 bool has_phrasings(const std::vector<skills::SkillPhrasings>& phrasings, const std::string& skill) {
@@ -88,8 +97,8 @@ bool has_phrasings(const std::vector<skills::SkillPhrasings>& phrasings, const s
 
 // The language side: the words of every phrased skill of the plugin directory (and of this one,
 // and of those learned before), fitted together for each model and written beside the plugins.
-nlohmann::json learn_words(const Args& args, const std::string& text, const std::filesystem::path& dir, const sim::Robot& robot,
-                           const sim::Scene& scene, const skills::SkillRegistry& registry) {
+nlohmann::json learn_words(const Args& args, const std::string& text, const std::filesystem::path& dir,
+                           const sim::Robot& robot, const sim::Scene& scene, const skills::SkillRegistry& registry) {
   std::vector<skills::SkillPhrasings> phrasings;
   for (const auto& file : skills::plugin_files(dir, ".phrasings")) {
     for (auto& p : skills::load_phrasings(file, registry)) phrasings.push_back(std::move(p));
@@ -116,8 +125,13 @@ nlohmann::json learn_words(const Args& args, const std::string& text, const std:
     std::vector<std::string> skills;
     for (const auto& p : these) skills.push_back(p.skill);
     planner::save_words(file, model, adapted.rows, skills);
-    out.push_back({{"model", model_file}, {"words", adapted.words}, {"skills", skills}, {"dialogues", adapted.dialogues},
-                   {"positions", adapted.positions}, {"loss_before", adapted.loss_before}, {"loss_after", adapted.loss_after},
+    out.push_back({{"model", model_file},
+                   {"words", adapted.words},
+                   {"skills", skills},
+                   {"dialogues", adapted.dialogues},
+                   {"positions", adapted.positions},
+                   {"loss_before", adapted.loss_before},
+                   {"loss_after", adapted.loss_after},
                    {"out", file.string()}});
   }
   return out;
@@ -141,16 +155,18 @@ int run(const Args& args) {
   if (result.contains("value")) {
     const auto& v = result["value"];
     std::cout << std::fixed << std::setprecision(3) << "'" << text << "': AUC " << v["auc_before"].get<double>()
-              << " before (zero-shot from its features), " << v["auc_after"].get<double>() << " after, on " << v["held_out_rollouts"].get<std::size_t>()
-              << " held-out rollouts (" << std::setprecision(0) << 100.0 * v["success_rate"].get<double>() << "% of all succeeded); wrote "
-              << v["out"].get<std::string>() << "\n";
+              << " before (zero-shot from its features), " << v["auc_after"].get<double>() << " after, on "
+              << v["held_out_rollouts"].get<std::size_t>() << " held-out rollouts (" << std::setprecision(0)
+              << 100.0 * v["success_rate"].get<double>() << "% of all succeeded); wrote " << v["out"].get<std::string>()
+              << "\n";
   }
   if (result.contains("words")) {
     for (const auto& w : result["words"]) {
       std::cout << std::fixed << std::setprecision(3) << "words of " << w["skills"].size() << " plugged-in skills for "
-                << w["model"].get<std::string>() << ": " << w["words"].size() << " tokens fitted on " << w["positions"].get<std::size_t>()
-                << " positions of " << w["dialogues"].get<std::size_t>() << " dialogues, loss " << w["loss_before"].get<double>() << " -> "
-                << w["loss_after"].get<double>() << " nats; wrote " << w["out"].get<std::string>() << "\n";
+                << w["model"].get<std::string>() << ": " << w["words"].size() << " tokens fitted on "
+                << w["positions"].get<std::size_t>() << " positions of " << w["dialogues"].get<std::size_t>()
+                << " dialogues, loss " << w["loss_before"].get<double>() << " -> " << w["loss_after"].get<double>()
+                << " nats; wrote " << w["out"].get<std::string>() << "\n";
     }
   }
   return 0;
@@ -174,17 +190,18 @@ Command learn_skill_command() {
           "tokens are fitted; they are written to DIR/<model>.words, which every command planning\n"
           "with that model and --plugins DIR applies.\n",
           join({{
-              {"plugins", "DIR", "plugin directory that provides the skill (and gets the words)"},
-              {"rollouts", "N", "rollouts of the skill (default 400)"},
-              {"affordance", "MODEL", "the value model to start from (default models/affordance.uvfa)"},
-              {"out", "MODEL", "where to write it (default: MODEL itself, replaced atomically)"},
-              {"words-only", "", "only the words: no rollouts, the value model untouched"},
-              {"seed", "S", "seed of the kitchens (default 1)"},
-              {"threads", "T", "worker threads (default: one per core)"},
-              {"json", "", "the result as one JSON object"},
-              kQuietOption,
-           },
-           {kModelOption}, kWorldOptions}),
+                    {"plugins", "DIR", "plugin directory that provides the skill (and gets the words)"},
+                    {"rollouts", "N", "rollouts of the skill (default 400)"},
+                    {"affordance", "MODEL", "the value model to start from (default models/affordance.uvfa)"},
+                    {"out", "MODEL", "where to write it (default: MODEL itself, replaced atomically)"},
+                    {"words-only", "", "only the words: no rollouts, the value model untouched"},
+                    {"seed", "S", "seed of the kitchens (default 1)"},
+                    {"threads", "T", "worker threads (default: one per core)"},
+                    {"json", "", "the result as one JSON object"},
+                    kQuietOption,
+                },
+                {kModelOption},
+                kWorldOptions}),
           run};
 }
 

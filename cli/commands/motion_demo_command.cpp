@@ -19,12 +19,17 @@ namespace {
 constexpr double kPregraspStandoff = 0.10;  // m above the object's top
 
 nlohmann::json report_json(const sim::MotionReport& r) {
-  return {{"ok", r.ok}, {"reason", r.reason}, {"planning_ms", r.planning_seconds * 1e3}, {"duration_s", r.duration}, {"waypoints", r.waypoints}};
+  return {{"ok", r.ok},
+          {"reason", r.reason},
+          {"planning_ms", r.planning_seconds * 1e3},
+          {"duration_s", r.duration},
+          {"waypoints", r.waypoints}};
 }
 
 std::string pose_text(const sim::BasePose& p) {
   std::ostringstream out;
-  out << std::fixed << std::setprecision(2) << "(" << p.x << ", " << p.y << ", " << std::setprecision(0) << p.theta * 180.0 / M_PI << " deg)";
+  out << std::fixed << std::setprecision(2) << "(" << p.x << ", " << p.y << ", " << std::setprecision(0)
+      << p.theta * 180.0 / M_PI << " deg)";
   return out.str();
 }
 
@@ -48,14 +53,15 @@ int run(const Args& args) {
     std::cout << std::fixed << std::setprecision(1);
     if (base.ok) {
       std::cout << "base: " << scene.start_location() << " -> " << target_location.name << " " << pose_text(approach)
-                << ", planned in " << base.planning_seconds * 1e3 << " ms (" << options.planner << ", " << base.waypoints
-                << " waypoints), driven in " << base.duration << " s\n";
+                << ", planned in " << base.planning_seconds * 1e3 << " ms (" << options.planner << ", "
+                << base.waypoints << " waypoints), driven in " << base.duration << " s\n";
     } else {
       std::cout << "base: " << base.reason << "\n";
     }
   }
 
-  const Eigen::Vector3d above = object.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * object.height() + kPregraspStandoff);
+  const Eigen::Vector3d above =
+      object.pose.translation() + Eigen::Vector3d(0, 0, 0.5 * object.height() + kPregraspStandoff);
   const Eigen::Isometry3d target = sim::top_down_pose(above, sim.state().base.theta);
   sim::MotionReport arm;
   if (base.ok) arm = sim.move_arm_to_pose(target, options);
@@ -68,8 +74,8 @@ int run(const Args& args) {
     } else if (arm.ok) {
       std::cout << "arm: pre-grasp " << kPregraspStandoff * 100 << " cm above the " << object.name << ", planned in "
                 << arm.planning_seconds * 1e3 << " ms (" << arm.waypoints << " waypoints), moved in " << arm.duration
-                << " s; tool within " << std::setprecision(2) << position_error * 1e3 << " mm and " << std::setprecision(4)
-                << orientation_error << " rad of the target\n";
+                << " s; tool within " << std::setprecision(2) << position_error * 1e3 << " mm and "
+                << std::setprecision(4) << orientation_error << " rad of the target\n";
     } else {
       std::cout << "arm: " << arm.reason << "\n";
     }
@@ -103,12 +109,12 @@ Command motion_demo_command() {
           "moves the arm from its tucked pose to a pre-grasp pose 10 cm above the object, both\n"
           "planned with OMPL and checked with FCL, and prints what it did.\n",
           join({{
-              {"object", "NAME", "the object to approach (default: 7up can)"},
-              {"planner", "NAME", "OMPL planner: RRTConnect (default), RRTstar, PRM, BITstar, KPIECE1, ..."},
-              {"seed", "S", "planner seed (default 1); the same seed gives the same motions"},
-              {"json", "", "print one JSON object instead of text"},
-           },
-           kWorldOptions}),
+                    {"object", "NAME", "the object to approach (default: 7up can)"},
+                    {"planner", "NAME", "OMPL planner: RRTConnect (default), RRTstar, PRM, BITstar, KPIECE1, ..."},
+                    {"seed", "S", "planner seed (default 1); the same seed gives the same motions"},
+                    {"json", "", "print one JSON object instead of text"},
+                },
+                kWorldOptions}),
           run};
 }
 

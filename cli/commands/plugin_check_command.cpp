@@ -44,7 +44,8 @@ int run(const Args& args) {
 }  // namespace
 
 Command plugin_check_command() {
-  return {"plugin-check", "load one skill plugin and say whether it loads and which skills it adds",
+  return {"plugin-check",
+          "load one skill plugin and say whether it loads and which skills it adds",
           "usage: saycan plugin-check FILE [--scene FILE] [--json]\n"
           "\n"
           "Loads the plugin FILE into the built-in skills of the scene, as `saycan run --plugins DIR`\n"
@@ -52,9 +53,7 @@ Command plugin_check_command() {
           "when it does not load. The commands that take a plugin directory run this first, as a child\n"
           "process, for each plugin: one whose loading crashes the child or takes more than 30 s is\n"
           "skipped, with its reason, and never enters their own process.\n",
-          {
-              kSceneOption,
-              {"json", "", "{\"file\", \"loads\", \"skills\": [texts], \"error\"?}, and nothing on stderr"}},
+          {kSceneOption, {"json", "", "{\"file\", \"loads\", \"skills\": [texts], \"error\"?}, and nothing on stderr"}},
           run};
 }
 

@@ -17,7 +17,8 @@ namespace saycan::cli {
 namespace {
 
 std::string state_summary(const sim::SymbolicState& state) {
-  std::string out = "robot at " + state.robot_at.value_or("no location") + ", holding " + state.holding.value_or("nothing");
+  std::string out =
+      "robot at " + state.robot_at.value_or("no location") + ", holding " + state.holding.value_or("nothing");
   for (const auto& [drawer, open] : state.drawers_open) out += ", " + drawer + " " + (open ? "open" : "closed");
   return out;
 }
@@ -27,7 +28,8 @@ std::string moved_objects(const sim::SymbolicState& before, const sim::SymbolicS
   std::string out;
   for (const auto& [name, place] : after.objects) {
     const auto it = before.objects.find(name);
-    if (it != before.objects.end() && it->second != place) out += (out.empty() ? "" : ", ") + name + ": " + it->second + " -> " + place;
+    if (it != before.objects.end() && it->second != place)
+      out += (out.empty() ? "" : ", ") + name + ": " + it->second + " -> " + place;
   }
   return out.empty() ? "no object moved" : out;
 }
@@ -59,7 +61,8 @@ int run(const Args& args) {
     const auto files = language_model_files(args);
     for (std::size_t m = 0; m < files.size(); ++m) {
       const planner::PromptFormat& format = planner.prompt_formats()[m];
-      if (format.style() != planner::PromptStyle::native) std::cout << "prompt of " << files[m] << ": " << format.describe() << "\n";
+      if (format.style() != planner::PromptStyle::native)
+        std::cout << "prompt of " << files[m] << ": " << format.describe() << "\n";
     }
   }
   const auto planning_began = std::chrono::steady_clock::now();
@@ -85,12 +88,14 @@ int run(const Args& args) {
     std::cout << j.dump(2) << "\n";
   } else {
     char timing[160];
-    std::snprintf(timing, sizeof timing, "%zu steps, %.2f s planning and execution (%.2f s with loading), decision median %.1f ms",
+    std::snprintf(timing, sizeof timing,
+                  "%zu steps, %.2f s planning and execution (%.2f s with loading), decision median %.1f ms",
                   result.steps.size(), planning_s, total_s, bench::median(decisions));
     if (!result.corrections.empty()) std::cout << planner::read_as_text(result.instruction, result.corrections) << "\n";
     std::cout << result.message << "\n"
               << timing << "\n"
-              << "final state: " << state_summary(result.final_state) << "; " << moved_objects(initial, result.final_state) << "\n";
+              << "final state: " << state_summary(result.final_state) << "; "
+              << moved_objects(initial, result.final_state) << "\n";
   }
   if (result.end != planner::RunEnd::done) {
     std::cout.flush();
@@ -113,17 +118,18 @@ Command run_command() {
           "Prints each step's best rows, the chosen one marked, then how the run ended. Exits 1 when\n"
           "it did not end by choosing \"done\".\n",
           join({{
-              {"all", "", "print every skill's row, not the best five"},
-              {"json", "",
-               "the whole run as one JSON object: {\"instruction\", \"mode\", \"steps\": [{\"skill\", \"ok\", "
-               "\"reason\", \"decision_ms\", \"scores\": [...]}], \"done\", \"final_state\", ...}"},
-              {"html", "FILE",
-               "also write the run as a self-contained page: the tables, a heat map of the combined scores, the "
-               "kitchen from above with the robot's path"},
-              {"seed", "S", "start from a seeded random kitchen (as `saycan world --seed S` shows)"},
-              {"noise", "", "the noise model on: grasps may slip, the base stops a little off"},
-           },
-           kPlannerOptions, kWorldOptions}),
+                    {"all", "", "print every skill's row, not the best five"},
+                    {"json", "",
+                     "the whole run as one JSON object: {\"instruction\", \"mode\", \"steps\": [{\"skill\", \"ok\", "
+                     "\"reason\", \"decision_ms\", \"scores\": [...]}], \"done\", \"final_state\", ...}"},
+                    {"html", "FILE",
+                     "also write the run as a self-contained page: the tables, a heat map of the combined scores, the "
+                     "kitchen from above with the robot's path"},
+                    {"seed", "S", "start from a seeded random kitchen (as `saycan world --seed S` shows)"},
+                    {"noise", "", "the noise model on: grasps may slip, the base stops a little off"},
+                },
+                kPlannerOptions,
+                kWorldOptions}),
           run};
 }
 

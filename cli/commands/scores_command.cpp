@@ -67,14 +67,14 @@ Command scores_command() {
           "each with its step's chosen skill and outcome; with --follow, every new one as it arrives,\n"
           "until interrupted. Without --robot-id, every robot's.\n",
           join({{
-              {"follow", "", "keep printing tables as they arrive"},
-              {"request", "ID", "only this request's tables"},
-              {"all", "", "every row of each table, not the best five"},
-              {"json", "",
-               "{\"tables\": [{\"request_id\", \"robot_id\", \"mode\", \"step\": {\"index\", \"skill\", \"ok\", "
-               "\"reason\", \"scores\", ...}}]}; with --follow one such table object per line"},
-           },
-           kServiceInspectOptions}),
+                    {"follow", "", "keep printing tables as they arrive"},
+                    {"request", "ID", "only this request's tables"},
+                    {"all", "", "every row of each table, not the best five"},
+                    {"json", "",
+                     "{\"tables\": [{\"request_id\", \"robot_id\", \"mode\", \"step\": {\"index\", \"skill\", \"ok\", "
+                     "\"reason\", \"scores\", ...}}]}; with --follow one such table object per line"},
+                },
+                kServiceInspectOptions}),
           run};
 }
 

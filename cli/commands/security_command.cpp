@@ -23,7 +23,8 @@ int run_init(const Args& args) {
     throw UsageError(e.what());
   }
   std::cout << "identity CA " << service::security_files::identity_ca(dir).string() << ", permissions CA "
-            << service::security_files::permissions_ca(dir).string() << ", governance " << service::security_files::governance(dir).string() << "\n";
+            << service::security_files::permissions_ca(dir).string() << ", governance "
+            << service::security_files::governance(dir).string() << "\n";
   return 0;
 }
 
@@ -44,8 +45,10 @@ int run_add(const Args& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  std::cout << request.name << ": " << service::role_name(request.role) << (request.cancel_any ? " with cancel-any" : "")
-            << (request.robot_id.empty() ? "" : " of robot " + request.robot_id) << "; use --security " << (dir / request.name).string() << ", or add "
+  std::cout << request.name << ": " << service::role_name(request.role)
+            << (request.cancel_any ? " with cancel-any" : "")
+            << (request.robot_id.empty() ? "" : " of robot " + request.robot_id) << "; use --security "
+            << (dir / request.name).string() << ", or add "
             << service::security_files::cyclone_config(dir, request.name).string() << " to CYCLONEDDS_URI\n";
   return 0;
 }
@@ -53,7 +56,8 @@ int run_add(const Args& args) {
 }  // namespace
 
 Command security_init_command() {
-  return {"security init", "make the CAs and the signed governance of a secured DDS domain",
+  return {"security init",
+          "make the CAs and the signed governance of a secured DDS domain",
           "usage: saycan security init DIR [--days N]\n"
           "\n"
           "Makes an identity CA (identity_ca.pem, .key) and a permissions CA (permissions_ca.pem,\n"
@@ -66,24 +70,26 @@ Command security_init_command() {
 }
 
 Command security_add_command() {
-  return {"security add", "issue a DDS Security identity and its permissions for one role",
-          "usage: saycan security add DIR NAME --role ROLE [--robot-id ID] [--cancel-any] [--days N]\n"
-          "\n"
-          "Issues NAME a key (NAME.key), a certificate from DIR's identity CA (NAME.pem, subject\n"
-          "CN=NAME,O=saycan) and permissions signed by DIR's permissions CA (NAME.permissions.p7s).\n"
-          "A saycan command joins with it by `saycan send --security DIR/NAME`; NAME.xml holds it as a\n"
-          "Cyclone DDS configuration, for any DDS program: CYCLONEDDS_URI=\"...,file://DIR/NAME.xml\".\n"
-          "Issuing a name again replaces it.\n",
-          {
-              {"role", "ROLE",
-               "service: a robot's service, which writes status, score tables, skills, world and owner for --robot-id's "
-               "robot only and reads instructions and cancels; operator: writes instructions and cancels, reads every "
-               "robot's state; observer: reads every robot's state, writes nothing"},
-              {"robot-id", "ID", "the service's robot id (required for --role service)"},
-              {"cancel-any", "", "an operator that may cancel any request, not only its own"},
-              kDaysOption,
-          },
-          run_add};
+  return {
+      "security add",
+      "issue a DDS Security identity and its permissions for one role",
+      "usage: saycan security add DIR NAME --role ROLE [--robot-id ID] [--cancel-any] [--days N]\n"
+      "\n"
+      "Issues NAME a key (NAME.key), a certificate from DIR's identity CA (NAME.pem, subject\n"
+      "CN=NAME,O=saycan) and permissions signed by DIR's permissions CA (NAME.permissions.p7s).\n"
+      "A saycan command joins with it by `saycan send --security DIR/NAME`; NAME.xml holds it as a\n"
+      "Cyclone DDS configuration, for any DDS program: CYCLONEDDS_URI=\"...,file://DIR/NAME.xml\".\n"
+      "Issuing a name again replaces it.\n",
+      {
+          {"role", "ROLE",
+           "service: a robot's service, which writes status, score tables, skills, world and owner for --robot-id's "
+           "robot only and reads instructions and cancels; operator: writes instructions and cancels, reads every "
+           "robot's state; observer: reads every robot's state, writes nothing"},
+          {"robot-id", "ID", "the service's robot id (required for --role service)"},
+          {"cancel-any", "", "an operator that may cancel any request, not only its own"},
+          kDaysOption,
+      },
+      run_add};
 }
 
 }  // namespace saycan::cli

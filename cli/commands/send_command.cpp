@@ -51,7 +51,9 @@ int run(const Args& args) {
     watch.accepted = [](const service::Status& s) {
       std::cout << "request " << s.request_id << " accepted by robot " << s.robot_id << "\n" << std::flush;
     };
-    watch.table = [&](const service::ScoreTable& t) { std::cout << planner::step_text(t.step, t.mode, top) << "\n" << std::flush; };
+    watch.table = [&](const service::ScoreTable& t) {
+      std::cout << planner::step_text(t.step, t.mode, top) << "\n" << std::flush;
+    };
   }
   const auto result = service::send_instruction(client, instruction, timeout_of(args), watch, &interrupted);
   if (!result.final) {
@@ -84,14 +86,14 @@ Command send_command() {
           "Exit status: 0 SUCCEEDED, 1 FAILED or CANCELED, 2 REJECTED or no service answering within\n"
           "the timeout.\n",
           join({{
-              {"mode", "M", "saycan, no-affordance or affordance-only (default: the service's)"},
-              {"step-limit", "N", "steps at most, 1 to 100 (default: the service's)"},
-              {"all", "", "print every row of each table, not the best five"},
-              {"json", "",
-               "at the end: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\", "
-               "\"steps\": [{\"index\", \"skill\", \"ok\", \"reason\", \"scores\", ...}]}"},
-           },
-           kServiceClientOptions}),
+                    {"mode", "M", "saycan, no-affordance or affordance-only (default: the service's)"},
+                    {"step-limit", "N", "steps at most, 1 to 100 (default: the service's)"},
+                    {"all", "", "print every row of each table, not the best five"},
+                    {"json", "",
+                     "at the end: {\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\", "
+                     "\"steps\": [{\"index\", \"skill\", \"ok\", \"reason\", \"scores\", ...}]}"},
+                },
+                kServiceClientOptions}),
           run};
 }
 

@@ -5,25 +5,26 @@
 #include "cli/planner_loading.hpp"
 #include "cli/world_loading.hpp"
 #include "service/message_json.hpp"
-#include "service/planning_service.hpp"
 #include "service/plain_name.hpp"
+#include "service/planning_service.hpp"
 #include "service/terminal_text.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <pthread.h>
 #include <csignal>
 #include <iostream>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
-#include <pthread.h>
 
 namespace saycan::cli {
 namespace {
 
 // The robot id names the run log's file, so it is kept to what any file system takes.
 std::string checked_robot_id(const std::string& id) {
-  if (!service::is_plain_name(id)) throw UsageError(std::string("--robot-id expects ") + service::kPlainNameRule + ", got '" + id + "'");
+  if (!service::is_plain_name(id))
+    throw UsageError(std::string("--robot-id expects ") + service::kPlainNameRule + ", got '" + id + "'");
   return id;
 }
 
@@ -37,7 +38,8 @@ std::shared_ptr<const service::SkillSet> load_skill_set(const Args& args, const 
   if (reloading && !skipped.empty()) throw std::runtime_error(skipped.front().error);
   for (const auto& s : skipped) std::cerr << "saycan serve: skipped " << s.error << "\n";
   auto affordance = load_affordance(args, scene, registry);
-  return std::make_shared<const service::SkillSet>(service::SkillSet{std::move(registry), std::move(affordance), load_language_models(args)});
+  return std::make_shared<const service::SkillSet>(
+      service::SkillSet{std::move(registry), std::move(affordance), load_language_models(args)});
 }
 
 int run(const Args& args) {
@@ -48,8 +50,10 @@ int run(const Args& args) {
   service_options.robot_id = checked_robot_id(args.value_or("robot-id", kDefaultRobotId));
   service_options.domain = domain_of(args);
   service_options.security = security_of(args);
-  service_options.queue_limit = static_cast<std::size_t>(args.integer_or("queue", service::kDefaultQueueLimit, 1, 10000));
-  service_options.step_pause = std::chrono::milliseconds(static_cast<long long>(args.number_or("step-pause", 0.0, 0.0, 3600.0) * 1000.0));
+  service_options.queue_limit =
+      static_cast<std::size_t>(args.integer_or("queue", service::kDefaultQueueLimit, 1, 10000));
+  service_options.step_pause =
+      std::chrono::milliseconds(static_cast<long long>(args.number_or("step-pause", 0.0, 0.0, 3600.0) * 1000.0));
   service_options.planner = planner_options(args);
   if (const auto dir = args.value("log")) service_options.log_dir = *dir;
   service_options.log_max_bytes = static_cast<std::uintmax_t>(
@@ -75,11 +79,16 @@ int run(const Args& args) {
   service_options.on_final = [&](const service::Status& s) {
     std::lock_guard lock(out_mutex);
     if (json) {
-      std::cout << service::dumped({{"event", "final"}, {"request_id", service::terminal_text(s.request_id)}, {"state", service::state_name(s.state)},
-                              {"step", s.step}, {"message", service::terminal_text(s.message)}}, -1)
+      std::cout << service::dumped({{"event", "final"},
+                                    {"request_id", service::terminal_text(s.request_id)},
+                                    {"state", service::state_name(s.state)},
+                                    {"step", s.step},
+                                    {"message", service::terminal_text(s.message)}},
+                                   -1)
                 << std::endl;
     } else {
-      std::cout << service::terminal_text(s.request_id) << " " << service::terminal_text(service::status_text(s)) << std::endl;
+      std::cout << service::terminal_text(s.request_id) << " " << service::terminal_text(service::status_text(s))
+                << std::endl;
     }
   };
   service_options.on_note = [&](const std::string& note) {
@@ -94,12 +103,18 @@ int run(const Args& args) {
     std::lock_guard lock(out_mutex);
     const std::string domain = args.value("domain") ? *args.value("domain") : "default";
     if (json) {
-      std::cout << service::dumped({{"event", "ready"}, {"robot_id", service_options.robot_id}, {"domain", domain}, {"skills", skill_count},
-                              {"queue", service_options.queue_limit}, {"log", log ? nlohmann::json(log->string()) : nlohmann::json()}}, -1)
+      std::cout << service::dumped({{"event", "ready"},
+                                    {"robot_id", service_options.robot_id},
+                                    {"domain", domain},
+                                    {"skills", skill_count},
+                                    {"queue", service_options.queue_limit},
+                                    {"log", log ? nlohmann::json(log->string()) : nlohmann::json()}},
+                                   -1)
                 << std::endl;
     } else {
-      std::cout << "saycan serve: robot " << service_options.robot_id << " ready on DDS domain " << domain << ", " << skill_count
-                << " skills, queue of " << service_options.queue_limit << (log ? ", log " + log->string() : "") << std::endl;
+      std::cout << "saycan serve: robot " << service_options.robot_id << " ready on DDS domain " << domain << ", "
+                << skill_count << " skills, queue of " << service_options.queue_limit
+                << (log ? ", log " + log->string() : "") << std::endl;
     }
   }
 
@@ -132,38 +147,40 @@ int run(const Args& args) {
 }  // namespace
 
 Command serve_command() {
-  return {"serve", "run the planning service of one robot on a DDS domain",
-          "usage: saycan serve [--robot-id ID] [--domain N] [--log DIR] [OPTIONS]\n"
-          "\n"
-          "Serves instructions for one robot over DDS (topics rt/saycan/instruction, cancel, status,\n"
-          "score_table, skills, world, owner; see idl/saycan.idl) until SIGINT or SIGTERM. Refuses to\n"
-          "start when another service answers for the same robot id on the domain. Prints one line\n"
-          "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
-          "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
-          "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP\n"
-          "it reads --plugins DIR, the affordance model and the words learned for DIR's skills again\n"
-          "and plans with them from the next request on, keeping the queue, and publishes the new\n"
-          "skills; when a plugin or manifest fails to load, the skills in use stay and the reason goes\n"
-          "to stderr. The planner's options (--mode, --step-limit, ...) are the defaults for requests\n"
-          "that name none. With --security, a service identity for this robot id (saycan security\n"
-          "add), cancels are honoured only from the identity that sent the request, or an operator\n"
-          "with cancel-any.\n",
-          join({kDdsOptions,
-                {
-              {"robot-id", "ID", "the robot id this service answers for (default robot)"},
-              {"log", "DIR",
-               "append every request, step and status to DIR/ID.jsonl; a service started again on it answers FAILED "
-               "for what was left running. One service per directory (DIR/serve.lock); a broken last line is moved to "
-               "DIR/ID.jsonl.broken on restart"},
-              {"log-max-mb", "X", "rotate the log past X MB (default 64): ID.jsonl.1 ... ID.jsonl.4"},
-              {"queue", "N", "requests that may wait (default 16)"},
-              {"step-pause", "S", "wait S seconds after each step, to watch a run step by step"},
-              kRobotOption,
-              kSceneOption,
-              {"json", "", "the ready line and each finished request as JSON lines"},
-                },
-                kPlannerOptions}),
-          run};
+  return {
+      "serve", "run the planning service of one robot on a DDS domain",
+      "usage: saycan serve [--robot-id ID] [--domain N] [--log DIR] [OPTIONS]\n"
+      "\n"
+      "Serves instructions for one robot over DDS (topics rt/saycan/instruction, cancel, status,\n"
+      "score_table, skills, world, owner; see idl/saycan.idl) until SIGINT or SIGTERM. Refuses to\n"
+      "start when another service answers for the same robot id on the domain. Prints one line\n"
+      "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
+      "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
+      "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP\n"
+      "it reads --plugins DIR, the affordance model and the words learned for DIR's skills again\n"
+      "and plans with them from the next request on, keeping the queue, and publishes the new\n"
+      "skills; when a plugin or manifest fails to load, the skills in use stay and the reason goes\n"
+      "to stderr. The planner's options (--mode, --step-limit, ...) are the defaults for requests\n"
+      "that name none. With --security, a service identity for this robot id (saycan security\n"
+      "add), cancels are honoured only from the identity that sent the request, or an operator\n"
+      "with cancel-any.\n",
+      join(
+          {kDdsOptions,
+           {
+               {"robot-id", "ID", "the robot id this service answers for (default robot)"},
+               {"log", "DIR",
+                "append every request, step and status to DIR/ID.jsonl; a service started again on it answers FAILED "
+                "for what was left running. One service per directory (DIR/serve.lock); a broken last line is moved to "
+                "DIR/ID.jsonl.broken on restart"},
+               {"log-max-mb", "X", "rotate the log past X MB (default 64): ID.jsonl.1 ... ID.jsonl.4"},
+               {"queue", "N", "requests that may wait (default 16)"},
+               {"step-pause", "S", "wait S seconds after each step, to watch a run step by step"},
+               kRobotOption,
+               kSceneOption,
+               {"json", "", "the ready line and each finished request as JSON lines"},
+           },
+           kPlannerOptions}),
+      run};
 }
 
 }  // namespace saycan::cli

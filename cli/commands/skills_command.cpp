@@ -1,8 +1,8 @@
 // saycan skills: every skill the robot has in this scene, with what the affordance model
 // reads of it and where it came from: built in, a plugin, or a manifest.
 #include "cli/cli.hpp"
-#include "cli/planner_loading.hpp"
 #include "cli/domain_options.hpp"
+#include "cli/planner_loading.hpp"
 #include "cli/plugin_vetting.hpp"
 #include "cli/service_query.hpp"
 #include "cli/text_table.hpp"
@@ -29,7 +29,8 @@ void print_table(const skills::SkillRegistry& registry) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& e : registry.entries()) {
     const auto& goal = e.skill->goal();
-    rows.push_back({e.skill->text(), e.skill->family(), goal.object ? goal.object->name : "-", goal.location ? goal.location->name : "-", e.origin});
+    rows.push_back({e.skill->text(), e.skill->family(), goal.object ? goal.object->name : "-",
+                    goal.location ? goal.location->name : "-", e.origin});
   }
   std::cout << aligned_columns({"SKILL", "FAMILY", "OBJECT", "LOCATION", "ORIGIN"}, rows);
 }
@@ -43,7 +44,8 @@ int run_service(const Args& args) {
     if (!robot || l.robot_id == *robot) lists[l.robot_id] = l;
   };
   service::ServiceClient client(domain_of(args), security_of(args));
-  await_service(client, [&] { return !lists.empty(); }, robot, service::ServiceClient::Clock::now() + timeout_of(args), handlers);
+  await_service(
+      client, [&] { return !lists.empty(); }, robot, service::ServiceClient::Clock::now() + timeout_of(args), handlers);
   settle(client, handlers);
   if (args.flag("json")) {
     nlohmann::json services = nlohmann::json::array();
@@ -54,7 +56,8 @@ int run_service(const Args& args) {
   for (const auto& [id, l] : lists) {
     std::vector<std::vector<std::string>> rows;
     for (const auto& k : l.skills) rows.push_back({k.text, k.family, k.origin});
-    std::cout << "robot " << id << ": " << l.skills.size() << " skills\n" << aligned_columns({"SKILL", "FAMILY", "ORIGIN"}, rows);
+    std::cout << "robot " << id << ": " << l.skills.size() << " skills\n"
+              << aligned_columns({"SKILL", "FAMILY", "ORIGIN"}, rows);
   }
   return 0;
 }
@@ -67,7 +70,8 @@ int run(const Args& args) {
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
   skills::PluginLoadReport report;
-  if (const auto dir = args.value("plugins")) report = skills::load_plugin_directory(*dir, registry, scene, child_process_vetter(args));
+  if (const auto dir = args.value("plugins"))
+    report = skills::load_plugin_directory(*dir, registry, scene, child_process_vetter(args));
   // A plugin that does not load is the plugin's problem, not the listing's: it is reported and
   // the command still succeeds with everything else.
   for (const auto& s : report.skipped) std::cerr << "saycan skills: skipped " << s.error << "\n";
@@ -75,7 +79,10 @@ int run(const Args& args) {
   if (args.flag("json")) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& e : registry.entries()) {
-      list.push_back({{"text", e.skill->text()}, {"family", e.skill->family()}, {"params", params_json(e.skill->goal())}, {"origin", e.origin}});
+      list.push_back({{"text", e.skill->text()},
+                      {"family", e.skill->family()},
+                      {"params", params_json(e.skill->goal())},
+                      {"origin", e.origin}});
     }
     std::cout << nlohmann::json{{"skills", list}}.dump(2) << "\n";
     return 0;
@@ -92,24 +99,27 @@ int run(const Args& args) {
 }  // namespace
 
 Command skills_command() {
-  return {"skills", "list every skill: family, parameters and origin (built-in, plugin, manifest)",
-          "usage: saycan skills [--plugins DIR] [--json]\n"
-          "       saycan skills --service [--robot-id ID] [--domain N] [--json]\n"
-          "\n"
-          "Lists the built-in skills of the scene and those that the plugin directory adds: each\n"
-          "*.so in it is a skill plugin, each *.json a manifest composing skills from others.\n"
-          "A plugin or manifest that fails to load is skipped with one line on stderr,\n"
-          "'saycan skills: skipped FILE: reason', and the others are still listed. With --service,\n"
-          "the skills each running service publishes.\n",
-          join({{
-              kPluginsOption,
-              {"json", "",
-               "{\"skills\": [{\"text\", \"family\", \"params\": {\"object\", \"location\"}, \"origin\"}]}; with "
-               "--service {\"services\": [{\"robot_id\", \"skills\": [{\"text\", \"family\", \"origin\"}]}]}, or that "
-               "one service's object with --robot-id"},
+  return {
+      "skills", "list every skill: family, parameters and origin (built-in, plugin, manifest)",
+      "usage: saycan skills [--plugins DIR] [--json]\n"
+      "       saycan skills --service [--robot-id ID] [--domain N] [--json]\n"
+      "\n"
+      "Lists the built-in skills of the scene and those that the plugin directory adds: each\n"
+      "*.so in it is a skill plugin, each *.json a manifest composing skills from others.\n"
+      "A plugin or manifest that fails to load is skipped with one line on stderr,\n"
+      "'saycan skills: skipped FILE: reason', and the others are still listed. With --service,\n"
+      "the skills each running service publishes.\n",
+      join(
+          {{
+               kPluginsOption,
+               {"json", "",
+                "{\"skills\": [{\"text\", \"family\", \"params\": {\"object\", \"location\"}, \"origin\"}]}; with "
+                "--service {\"services\": [{\"robot_id\", \"skills\": [{\"text\", \"family\", \"origin\"}]}]}, or that "
+                "one service's object with --robot-id"},
            },
-           kWorldOptions, kServiceQueryOptions}),
-          run};
+           kWorldOptions,
+           kServiceQueryOptions}),
+      run};
 }
 
 }  // namespace saycan::cli

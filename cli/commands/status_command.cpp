@@ -17,7 +17,8 @@ using Clock = service::ServiceClient::Clock;
 
 int run(const Args& args) {
   if (args.positional().size() > 1) throw UsageError("give at most one request id");
-  const std::optional<std::string> id = args.positional().empty() ? std::nullopt : std::optional(args.positional().front());
+  const std::optional<std::string> id =
+      args.positional().empty() ? std::nullopt : std::optional(args.positional().front());
   const auto robot = args.value("robot-id");
   const bool json = args.flag("json");
 
@@ -56,7 +57,8 @@ int run(const Args& args) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& r : order) {
     const auto& s = latest[r];
-    rows.push_back({s.request_id, s.robot_id, service::state_name(s.state), std::to_string(s.step), s.instruction, s.message});
+    rows.push_back(
+        {s.request_id, s.robot_id, service::state_name(s.state), std::to_string(s.step), s.instruction, s.message});
   }
   std::cout << aligned_columns({"REQUEST", "ROBOT", "STATE", "STEP", "INSTRUCTION", "MESSAGE"}, rows);
   return 0;
@@ -65,20 +67,21 @@ int run(const Args& args) {
 }  // namespace
 
 Command status_command() {
-  return {"status", "the requests of the services on a DDS domain, or one request",
-          "usage: saycan status [REQUEST_ID] [--robot-id ID] [--domain N] [--json]\n"
-          "\n"
-          "Lists the latest status of every request the services on the domain still show (the last\n"
-          "100 finished per robot, those waiting and running; from before a restart too\n"
-          "when the service keeps a log, `saycan serve --log DIR`),\n"
-          "or of one request. Without --robot-id, every robot's.\n",
-          join({{
-              {"json", "",
-               "{\"requests\": [{\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\"}]}, "
-               "or that one object for REQUEST_ID"},
-           },
-           kServiceInspectOptions}),
-          run};
+  return {
+      "status", "the requests of the services on a DDS domain, or one request",
+      "usage: saycan status [REQUEST_ID] [--robot-id ID] [--domain N] [--json]\n"
+      "\n"
+      "Lists the latest status of every request the services on the domain still show (the last\n"
+      "100 finished per robot, those waiting and running; from before a restart too\n"
+      "when the service keeps a log, `saycan serve --log DIR`),\n"
+      "or of one request. Without --robot-id, every robot's.\n",
+      join({{
+                {"json", "",
+                 "{\"requests\": [{\"request_id\", \"robot_id\", \"state\", \"step\", \"message\", \"instruction\"}]}, "
+                 "or that one object for REQUEST_ID"},
+            },
+            kServiceInspectOptions}),
+      run};
 }
 
 }  // namespace saycan::cli

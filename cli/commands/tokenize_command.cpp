@@ -32,16 +32,15 @@ int run(const Args& args) {
 }  // namespace
 
 Command tokenize_command() {
-  return {"tokenize", "print the token ids a GGUF model's tokenizer gives a text",
+  return {"tokenize",
+          "print the token ids a GGUF model's tokenizer gives a text",
           "usage: saycan tokenize --model GGUF [--json] [--] TEXT\n"
           "\n"
           "Tokenizes TEXT with the tokenizer in the GGUF file's metadata (SentencePiece or byte-level\n"
           "BPE), exactly as llama.cpp does, and prints the ids separated by spaces, as llama.cpp's\n"
           "tokenizer tests do: no BOS, and control tokens such as <|im_start|> written in TEXT are\n"
           "plain text. Put TEXT after -- when it starts with a dash.\n",
-          {
-              {"model", "GGUF", "a model or vocabulary-only GGUF file"},
-              {"json", "", "{\"tokens\": [ID, ...]}"}},
+          {{"model", "GGUF", "a model or vocabulary-only GGUF file"}, {"json", "", "{\"tokens\": [ID, ...]}"}},
           run};
 }
 

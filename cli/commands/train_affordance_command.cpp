@@ -44,7 +44,8 @@ int run(const Args& args) {
     return all.state_ids[static_cast<std::size_t>(a)] < all.state_ids[static_cast<std::size_t>(b)];
   });
   auto [train, validation] = affordance::split_by_state(affordance::select_rows(all, order), validation_share, seed);
-  if (train.size() == 0 || validation.size() == 0) throw std::runtime_error("too few rollouts in " + *data_path + " to train and validate");
+  if (train.size() == 0 || validation.size() == 0)
+    throw std::runtime_error("too few rollouts in " + *data_path + " to train and validate");
 
   affordance::UvfaShape shape;
   shape.state_dim = layout.state_size();
@@ -59,8 +60,8 @@ int run(const Args& args) {
   options.max_epochs = static_cast<int>(args.integer_or("epochs", 200, 1, 100000));
   options.on_epoch = [&](const affordance::EpochReport& e) {
     if (!quiet) {
-      std::cerr << std::fixed << std::setprecision(4) << e.phase << " epoch " << e.epoch << ": train " << e.train_loss << ", validation BCE "
-                << e.val_loss << ", AUC " << e.val_auc << (e.best ? " *" : "") << "\n";
+      std::cerr << std::fixed << std::setprecision(4) << e.phase << " epoch " << e.epoch << ": train " << e.train_loss
+                << ", validation BCE " << e.val_loss << ", AUC " << e.val_auc << (e.best ? " *" : "") << "\n";
     }
   };
   const auto began = std::chrono::steady_clock::now();
@@ -73,7 +74,8 @@ int run(const Args& args) {
       for (std::size_t i = 0; i < part->state_ids.size(); ++i) {
         const auto& goal = registry.entries().at(static_cast<std::size_t>(part->goal_ids[i])).skill->goal();
         int slot = 0;
-        for (std::size_t o = 0; o < scene.objects().size(); ++o) slot = goal.object && scene.objects()[o].name == goal.object->name ? static_cast<int>(o) + 1 : slot;
+        for (std::size_t o = 0; o < scene.objects().size(); ++o)
+          slot = goal.object && scene.objects()[o].name == goal.object->name ? static_cast<int>(o) + 1 : slot;
         part->state_ids[i] = part->state_ids[i] * 64 + slot;
       }
     }
@@ -85,45 +87,55 @@ int run(const Args& args) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   const auto e = affordance::evaluate(model, validation);
-  const nlohmann::json metadata = {{"recipe", recipe}, {"seed", seed}, {"train_samples", train.size()},
-                                   {"validation_samples", validation.size()}, {"validation_auc", e.auc}};
+  const nlohmann::json metadata = {{"recipe", recipe},
+                                   {"seed", seed},
+                                   {"train_samples", train.size()},
+                                   {"validation_samples", validation.size()},
+                                   {"validation_auc", e.auc}};
   affordance::save_model(*out, model, layout.describe(), metadata.dump());
   if (args.flag("json")) {
-    std::cout << nlohmann::json{{"recipe", recipe}, {"train_samples", train.size()}, {"validation_samples", validation.size()}, {"seconds", seconds},
-                                {"validation", {{"auc", e.auc}, {"ece", e.ece}, {"brier", e.brier}, {"bce", e.bce}}}, {"out", *out}}
+    std::cout << nlohmann::json{{"recipe", recipe},
+                                {"train_samples", train.size()},
+                                {"validation_samples", validation.size()},
+                                {"seconds", seconds},
+                                {"validation", {{"auc", e.auc}, {"ece", e.ece}, {"brier", e.brier}, {"bce", e.bce}}},
+                                {"out", *out}}
                      .dump(2)
               << "\n";
     return 0;
   }
-  std::cout << std::fixed << std::setprecision(3) << "trained (" << recipe << ") on " << train.size() << " rollouts in " << std::setprecision(1)
-            << seconds << " s; held-out " << validation.size() << ": AUC " << std::setprecision(3) << e.auc << ", ECE " << e.ece
-            << ", Brier " << e.brier << "; wrote " << *out << "\n";
+  std::cout << std::fixed << std::setprecision(3) << "trained (" << recipe << ") on " << train.size() << " rollouts in "
+            << std::setprecision(1) << seconds << " s; held-out " << validation.size() << ": AUC "
+            << std::setprecision(3) << e.auc << ", ECE " << e.ece << ", Brier " << e.brier << "; wrote " << *out
+            << "\n";
   return 0;
 }
 
 }  // namespace
 
 Command train_affordance_command() {
-  return {"train-affordance", "train the UVFA affordance model on rollout data",
-          "usage: saycan train-affordance --data FILE --out MODEL [--seed S] [--recipe bce|two-stage] [--epochs N]\n"
-          "\n"
-          "Fits V(s, g) = sigmoid(phi(s) . psi(g) + b) to the rollouts in FILE, keeping a share of the\n"
-          "start states out for validation (progress per epoch on stderr; training stops when the\n"
-          "validation loss stops improving), and writes the model file MODEL.\n",
-          join({{
-              {"data", "FILE", "rollouts from `saycan collect`"},
-              {"out", "MODEL", "the model file to write (.uvfa)"},
-              {"seed", "S", "initialisation, split and minibatch order (default 1)"},
-              {"recipe", "R",
-               "bce: end to end on binary cross-entropy (default); two-stage: factor the state x goal matrix, regress "
-               "the streams onto it, then fine-tune"},
-              {"epochs", "N", "at most (default 200)"},
-              {"validation", "F", "share of start states held out (default 0.15)"},
-              {"json", "", "the summary as one JSON object"},
-              kQuietOption,
+  return {
+      "train-affordance", "train the UVFA affordance model on rollout data",
+      "usage: saycan train-affordance --data FILE --out MODEL [--seed S] [--recipe bce|two-stage] [--epochs N]\n"
+      "\n"
+      "Fits V(s, g) = sigmoid(phi(s) . psi(g) + b) to the rollouts in FILE, keeping a share of the\n"
+      "start states out for validation (progress per epoch on stderr; training stops when the\n"
+      "validation loss stops improving), and writes the model file MODEL.\n",
+      join(
+          {{
+               {"data", "FILE", "rollouts from `saycan collect`"},
+               {"out", "MODEL", "the model file to write (.uvfa)"},
+               {"seed", "S", "initialisation, split and minibatch order (default 1)"},
+               {"recipe", "R",
+                "bce: end to end on binary cross-entropy (default); two-stage: factor the state x goal matrix, regress "
+                "the streams onto it, then fine-tune"},
+               {"epochs", "N", "at most (default 200)"},
+               {"validation", "F", "share of start states held out (default 0.15)"},
+               {"json", "", "the summary as one JSON object"},
+               kQuietOption,
            },
            kWorldOptions}),
-          run};
+      run};
 }
 
 }  // namespace saycan::cli

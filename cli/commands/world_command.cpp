@@ -21,9 +21,11 @@ void print_world(const sim::SymbolicState& state, const sim::BasePose& base) {
   std::cout << "robot    " << state.robot_at.value_or("between locations") << " (" << base.x << ", " << base.y << ", "
             << std::setprecision(0) << base.theta * 180.0 / M_PI << " deg)\n";
   std::cout << "holding  " << state.holding.value_or("nothing") << "\n";
-  for (const auto& [name, open] : state.drawers_open) std::cout << std::left << std::setw(9) << name << (open ? "open" : "closed") << "\n";
+  for (const auto& [name, open] : state.drawers_open)
+    std::cout << std::left << std::setw(9) << name << (open ? "open" : "closed") << "\n";
   std::cout << "objects\n";
-  for (const auto& [name, place] : state.objects) std::cout << "  " << std::left << std::setw(17) << name << place << "\n";
+  for (const auto& [name, place] : state.objects)
+    std::cout << "  " << std::left << std::setw(17) << name << place << "\n";
 }
 
 // The worlds the running services publish: each robot's kitchen as its last step left it.
@@ -35,7 +37,9 @@ int run_service(const Args& args) {
     if (!robot || w.robot_id == *robot) worlds[w.robot_id] = w;
   };
   service::ServiceClient client(domain_of(args), security_of(args));
-  await_service(client, [&] { return !worlds.empty(); }, robot, service::ServiceClient::Clock::now() + timeout_of(args), handlers);
+  await_service(
+      client, [&] { return !worlds.empty(); }, robot, service::ServiceClient::Clock::now() + timeout_of(args),
+      handlers);
   settle(client, handlers);
   if (args.flag("json")) {
     nlohmann::json list = nlohmann::json::array();
@@ -72,22 +76,24 @@ int run(const Args& args) {
 }  // namespace
 
 Command world_command() {
-  return {"world", "print the kitchen's symbolic state (default or randomised)",
-          "usage: saycan world [--seed S] [--json]\n"
-          "       saycan world --service [--robot-id ID] [--domain N] [--json]\n"
-          "\n"
-          "Prints where the robot is, what it holds, the drawer's state and where every object is,\n"
-          "all derived from the simulated geometry. Without --seed it is the scene as loaded; with\n"
-          "--seed S it is the seeded random kitchen that data collection draws. With --service it is the\n"
-          "world of each running service, as its robot's last step left it.\n",
-          join({{
-              {"seed", "S", "randomise the kitchen with this seed"},
-              {"json", "",
-               "{\"robot_at\", \"holding\", \"drawer\", \"objects\": {NAME: PLACE}, \"base\": [x, y, theta]}; with "
-               "--service each with its \"robot_id\", in {\"services\": [...]} unless --robot-id"},
-           },
-           kWorldOptions, kServiceQueryOptions}),
-          run};
+  return {
+      "world", "print the kitchen's symbolic state (default or randomised)",
+      "usage: saycan world [--seed S] [--json]\n"
+      "       saycan world --service [--robot-id ID] [--domain N] [--json]\n"
+      "\n"
+      "Prints where the robot is, what it holds, the drawer's state and where every object is,\n"
+      "all derived from the simulated geometry. Without --seed it is the scene as loaded; with\n"
+      "--seed S it is the seeded random kitchen that data collection draws. With --service it is the\n"
+      "world of each running service, as its robot's last step left it.\n",
+      join({{
+                {"seed", "S", "randomise the kitchen with this seed"},
+                {"json", "",
+                 "{\"robot_at\", \"holding\", \"drawer\", \"objects\": {NAME: PLACE}, \"base\": [x, y, theta]}; with "
+                 "--service each with its \"robot_id\", in {\"services\": [...]} unless --robot-id"},
+            },
+            kWorldOptions,
+            kServiceQueryOptions}),
+      run};
 }
 
 }  // namespace saycan::cli

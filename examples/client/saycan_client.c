@@ -53,8 +53,8 @@ static void new_request_id(char out[37]) {
   for (int i = 0; i < 16; ++i) b[i] = (unsigned char)(rand() & 0xFF);
   b[6] = (unsigned char)((b[6] & 0x0F) | 0x40);
   b[8] = (unsigned char)((b[8] & 0x3F) | 0x80);
-  snprintf(out, 37, "%02x%02x%02x%02x-%02x%02x-%02x%02x-%02x%02x-%02x%02x%02x%02x%02x%02x", b[0], b[1], b[2], b[3], b[4], b[5], b[6],
-           b[7], b[8], b[9], b[10], b[11], b[12], b[13], b[14], b[15]);
+  snprintf(out, 37, "%02x%02x%02x%02x-%02x%02x-%02x%02x-%02x%02x-%02x%02x%02x%02x%02x%02x", b[0], b[1], b[2], b[3],
+           b[4], b[5], b[6], b[7], b[8], b[9], b[10], b[11], b[12], b[13], b[14], b[15]);
 }
 
 int main(int argc, char** argv) {
@@ -76,11 +76,13 @@ int main(int argc, char** argv) {
   dds_qos_t* commands = command_qos();
   dds_qos_t* statuses = state_qos(32);
   dds_qos_t* tables = state_qos(64);
-  dds_entity_t instruction_topic =
-      checked(dds_create_topic(participant, &saycan_msg_dds__Instruction__desc, "rt/saycan/instruction", commands, NULL), "topic");
-  dds_entity_t status_topic = checked(dds_create_topic(participant, &saycan_msg_dds__Status__desc, "rt/saycan/status", statuses, NULL), "topic");
-  dds_entity_t table_topic =
-      checked(dds_create_topic(participant, &saycan_msg_dds__ScoreTable__desc, "rt/saycan/score_table", tables, NULL), "topic");
+  dds_entity_t instruction_topic = checked(
+      dds_create_topic(participant, &saycan_msg_dds__Instruction__desc, "rt/saycan/instruction", commands, NULL),
+      "topic");
+  dds_entity_t status_topic = checked(
+      dds_create_topic(participant, &saycan_msg_dds__Status__desc, "rt/saycan/status", statuses, NULL), "topic");
+  dds_entity_t table_topic = checked(
+      dds_create_topic(participant, &saycan_msg_dds__ScoreTable__desc, "rt/saycan/score_table", tables, NULL), "topic");
   dds_entity_t writer = checked(dds_create_writer(participant, instruction_topic, commands, NULL), "writer");
   /* Every partition: a service on a DDS Security domain publishes in its robot's own. */
   dds_qos_t* every_partition = dds_create_qos();
@@ -145,8 +147,8 @@ int main(int argc, char** argv) {
       for (uint32_t r = 0; r < t->rows._length; ++r) {
         if (strcmp(t->rows._buffer[r].skill, t->chosen) == 0) best = t->rows._buffer[r].combined;
       }
-      printf("step %d: %s (score %.3f of %u skills) %s%s\n", t->step, t->chosen, best, t->rows._length, t->ok ? "ok" : "failed: ",
-             t->ok ? "" : t->reason);
+      printf("step %d: %s (score %.3f of %u skills) %s%s\n", t->step, t->chosen, best, t->rows._length,
+             t->ok ? "ok" : "failed: ", t->ok ? "" : t->reason);
     }
     if (n > 0) dds_return_loan(table_reader, samples, n);
 
@@ -154,7 +156,8 @@ int main(int argc, char** argv) {
     n = dds_take(status_reader, samples, infos, 16, 16);
     for (int i = 0; i < n; ++i) {
       const saycan_msg_dds__Status_* s = samples[i];
-      if (!infos[i].valid_data || strcmp(s->request_id, request_id) != 0 || strcmp(s->robot_id, robot_id) != 0) continue;
+      if (!infos[i].valid_data || strcmp(s->request_id, request_id) != 0 || strcmp(s->robot_id, robot_id) != 0)
+        continue;
       answered = true;
       if (strcmp(s->state, "ACCEPTED") == 0 || strcmp(s->state, "RUNNING") == 0) continue;
       printf("%s: %s\n", s->state, s->message);

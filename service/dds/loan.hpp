@@ -11,13 +11,13 @@
 
 namespace saycan::service::dds {
 
-template <class Sample, std::size_t Capacity = 32>
-class Loan {
+template <class Sample, std::size_t Capacity = 32> class Loan {
  public:
   // Takes up to Capacity samples (removing them from the reader's history).
   explicit Loan(dds_entity_t reader) : reader_(reader) {
     buffers_.fill(nullptr);
-    count_ = static_cast<std::size_t>(check(dds_take(reader, buffers_.data(), infos_.data(), Capacity, Capacity), "cannot take samples"));
+    count_ = static_cast<std::size_t>(
+        check(dds_take(reader, buffers_.data(), infos_.data(), Capacity, Capacity), "cannot take samples"));
   }
   ~Loan() {
     if (count_ > 0) dds_return_loan(reader_, buffers_.data(), static_cast<int32_t>(count_));

@@ -13,7 +13,8 @@ namespace saycan::service::dds {
 class Participant : public Entity {
  public:
   explicit Participant(dds_domainid_t domain, const Qos& qos = Qos())
-      : Entity(dds_create_participant(domain, qos.get(), nullptr), "cannot join DDS domain " + std::to_string(domain)) {}
+      : Entity(dds_create_participant(domain, qos.get(), nullptr), "cannot join DDS domain " + std::to_string(domain)) {
+  }
 };
 
 }  // namespace saycan::service::dds

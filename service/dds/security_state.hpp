@@ -23,11 +23,13 @@ inline bool is_secured(const Participant& participant) {
   for (;;) {
     void* samples[16] = {};
     dds_sample_info_t infos[16];
-    const auto n = check(dds_take(reader.handle(), samples, infos, 16, 16), "cannot read the built-in participant topic");
+    const auto n =
+        check(dds_take(reader.handle(), samples, infos, 16, 16), "cannot read the built-in participant topic");
     for (int i = 0; i < n; ++i) {
       const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[i]);
       char* value = nullptr;
-      if (infos[i].valid_data && std::memcmp(&p->key, &self, sizeof self) == 0 && dds_qget_prop(p->qos, DDS_SEC_PROP_AUTH_IDENTITY_CERT, &value)) {
+      if (infos[i].valid_data && std::memcmp(&p->key, &self, sizeof self) == 0 &&
+          dds_qget_prop(p->qos, DDS_SEC_PROP_AUTH_IDENTITY_CERT, &value)) {
         secured = true;
         dds_free(value);
       }

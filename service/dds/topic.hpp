@@ -10,11 +10,12 @@
 
 namespace saycan::service::dds {
 
-template <class Sample>
-class Topic : public Entity {
+template <class Sample> class Topic : public Entity {
  public:
-  Topic(const Participant& participant, const dds_topic_descriptor_t& descriptor, const std::string& name, const Qos& qos)
-      : Entity(dds_create_topic(participant.handle(), &descriptor, name.c_str(), qos.get(), nullptr), "cannot create topic " + name),
+  Topic(const Participant& participant, const dds_topic_descriptor_t& descriptor, const std::string& name,
+        const Qos& qos)
+      : Entity(dds_create_topic(participant.handle(), &descriptor, name.c_str(), qos.get(), nullptr),
+               "cannot create topic " + name),
         name_(name) {}
 
   const std::string& name() const { return name_; }

@@ -24,9 +24,11 @@ class WaitSet : public Entity {
   // The tokens of the conditions that triggered; none when `timeout` passed first.
   std::vector<dds_attach_t> wait(std::chrono::nanoseconds timeout) const {
     std::array<dds_attach_t, 16> triggered{};
-    const auto n = check(dds_waitset_wait(handle(), triggered.data(), triggered.size(), static_cast<dds_duration_t>(timeout.count())),
-                         "cannot wait on a waitset");
-    return {triggered.begin(), triggered.begin() + std::min<std::size_t>(static_cast<std::size_t>(n), triggered.size())};
+    const auto n = check(
+        dds_waitset_wait(handle(), triggered.data(), triggered.size(), static_cast<dds_duration_t>(timeout.count())),
+        "cannot wait on a waitset");
+    return {triggered.begin(),
+            triggered.begin() + std::min<std::size_t>(static_cast<std::size_t>(n), triggered.size())};
   }
 };
 

@@ -11,12 +11,12 @@
 
 namespace saycan::service::dds {
 
-template <class Sample>
-class Writer : public Entity {
+template <class Sample> class Writer : public Entity {
  public:
   // `parent`: a participant, or a publisher whose partitions it takes.
   Writer(const Entity& parent, const Topic<Sample>& topic, const Qos& qos)
-      : Entity(dds_create_writer(parent.handle(), topic.handle(), qos.get(), nullptr), "cannot create a writer of " + topic.name()),
+      : Entity(dds_create_writer(parent.handle(), topic.handle(), qos.get(), nullptr),
+               "cannot create a writer of " + topic.name()),
         topic_(topic.name()) {}
 
   void write(const Sample& sample) const { check(dds_write(handle(), &sample), "cannot write to " + topic_); }

@@ -27,8 +27,7 @@ inline void write_bytes(const std::filesystem::path& p, const std::vector<std::u
 }
 
 // The message of the `Error` that `f` throws, or a failure if it throws nothing or another type.
-template <class Error, class F>
-std::string error_message(F&& f) {
+template <class Error, class F> std::string error_message(F&& f) {
   try {
     f();
   } catch (const Error& e) {

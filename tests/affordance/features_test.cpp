@@ -1,8 +1,8 @@
 // The value function's inputs: the layout follows the scene, the state is read per object
 // with the whole state shared, goals carry attributes rather than identities, and the scorer
 // gives every skill the value the model gives its features.
-#include "affordance/affordance_scorer.hpp"
 #include "affordance/features.hpp"
+#include "affordance/affordance_scorer.hpp"
 #include "affordance/rollout_collector.hpp"
 #include "skills/builtin_skills.hpp"
 #include "support/shipped_kitchen.hpp"
@@ -34,8 +34,10 @@ TEST(Features, LayoutSizesMatchWhatIsProduced) {
   sim::Kitchen kitchen(s.robot, s.scene);
   EXPECT_EQ(static_cast<int>(layout.state(kitchen, std::string("apple")).size()), layout.state_size());
   EXPECT_EQ(static_cast<int>(layout.state(kitchen, std::nullopt).size()), layout.state_size());
-  for (const auto& e : s.registry.entries()) EXPECT_EQ(static_cast<int>(layout.goal(e.skill->goal()).size()), layout.goal_size()) << e.skill->text();
-  EXPECT_NE(layout.describe().find("categories=[cleaning,drink,fruit,snack,other]"), std::string::npos) << layout.describe();
+  for (const auto& e : s.registry.entries())
+    EXPECT_EQ(static_cast<int>(layout.goal(e.skill->goal()).size()), layout.goal_size()) << e.skill->text();
+  EXPECT_NE(layout.describe().find("categories=[cleaning,drink,fruit,snack,other]"), std::string::npos)
+      << layout.describe();
 }
 
 TEST(Features, ASceneWithOtherVocabulariesHasAnotherLayout) {
@@ -70,9 +72,12 @@ TEST(Features, GoalsOfDifferentObjectsDifferByAttributesOnly) {
   auto& s = shipped();
   const affordance::FeatureLayout layout(s.scene);
   // Two cans of the same size and mass: nothing tells their picks apart but where they are.
-  EXPECT_EQ(layout.goal(s.registry.at("pick up the coke can").goal()), layout.goal(s.registry.at("pick up the pepsi can").goal()));
-  EXPECT_NE(layout.goal(s.registry.at("pick up the coke can").goal()), layout.goal(s.registry.at("pick up the apple").goal()));
-  EXPECT_NE(layout.goal(s.registry.at("pick up the coke can").goal()), layout.goal(s.registry.at("find a coke can").goal()));
+  EXPECT_EQ(layout.goal(s.registry.at("pick up the coke can").goal()),
+            layout.goal(s.registry.at("pick up the pepsi can").goal()));
+  EXPECT_NE(layout.goal(s.registry.at("pick up the coke can").goal()),
+            layout.goal(s.registry.at("pick up the apple").goal()));
+  EXPECT_NE(layout.goal(s.registry.at("pick up the coke can").goal()),
+            layout.goal(s.registry.at("find a coke can").goal()));
 }
 
 TEST(Features, CollectorRecordsWhatItWasAskedAndHoldsObjectsOut) {
@@ -84,7 +89,8 @@ TEST(Features, CollectorRecordsWhatItWasAskedAndHoldsObjectsOut) {
   options.excluded_objects = {"lime", "tea bottle"};
   std::vector<affordance::RolloutSample> samples;
   const auto report = affordance::collect_rollouts(
-      s.robot, s.scene, s.registry, layout, options, [&](const affordance::RolloutSample& r) { samples.push_back(r); }, [](long long) {});
+      s.robot, s.scene, s.registry, layout, options, [&](const affordance::RolloutSample& r) { samples.push_back(r); },
+      [](long long) {});
   EXPECT_EQ(report.rollouts, 60);
   ASSERT_EQ(samples.size(), 60u);
   int successes = 0;
@@ -110,7 +116,8 @@ TEST(Features, CollectorDrawsPossibleSkillsTheShareItIsAsked) {
     affordance::CollectOptions options;
     options.rollouts = 80;
     options.possible_share = possible_share;
-    return affordance::collect_rollouts(s.robot, s.scene, s.registry, layout, options, [](const affordance::RolloutSample&) {}, [](long long) {})
+    return affordance::collect_rollouts(
+               s.robot, s.scene, s.registry, layout, options, [](const affordance::RolloutSample&) {}, [](long long) {})
         .successes;
   };
   // Drawn among all 53 skills, most cannot work where the kitchen stands; drawn among the
@@ -139,7 +146,8 @@ TEST(Features, ScorerGivesEverySkillItsModelValue) {
     const auto& goal = s.registry.entries()[i].skill->goal();
     const auto st = layout.state(kitchen, affordance::FeatureLayout::object_of(goal));
     const auto g = layout.goal(goal);
-    EXPECT_NEAR(values[static_cast<Eigen::Index>(i)], model.value(model.embed_state(st.data()), model.embed_goal(g.data())), 1e-5)
+    EXPECT_NEAR(values[static_cast<Eigen::Index>(i)],
+                model.value(model.embed_state(st.data()), model.embed_goal(g.data())), 1e-5)
         << s.registry.entries()[i].skill->text();
   }
 }

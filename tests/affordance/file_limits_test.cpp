@@ -35,8 +35,7 @@ std::filesystem::path sparse_file(const TempDir& dir, const std::string& name, c
   return file;
 }
 
-template <class Read>
-std::string error_of(Read read) {
+template <class Read> std::string error_of(Read read) {
   try {
     read();
   } catch (const AffordanceFileError& e) {

@@ -81,7 +81,8 @@ TEST(Mlp, GradientsMatchFiniteDifferences) {
                    "bias " + std::to_string(i) + " of layer " + std::to_string(l));
     }
   }
-  for (Eigen::Index i = 0; i < x.size(); ++i) expect_close(dx.data()[i], slope(xp.data()[i]), "input " + std::to_string(i));
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    expect_close(dx.data()[i], slope(xp.data()[i]), "input " + std::to_string(i));
 }
 
 TEST(Mlp, BackwardOverwritesGradients) {

@@ -2,8 +2,8 @@
 // file is refused with a message that says which kind, made by damaging a good file byte-wise.
 #include "affordance/model_file.hpp"
 
-#include "sim/binary_io.hpp"
 #include "affordance_test_util.hpp"
+#include "sim/binary_io.hpp"
 #include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -16,11 +16,11 @@
 namespace {
 
 using namespace saycan::affordance;
-using saycan::sim::fnv1a64;
 using affordance_test::error_message;
 using affordance_test::read_bytes;
-using saycan::test::TempDir;
 using affordance_test::write_bytes;
+using saycan::sim::fnv1a64;
+using saycan::test::TempDir;
 
 const std::string kLayout = R"({"state": {"robot": {"dim": 5}, "objects": {"count": 15, "dim": 12}},
                                 "goal": {"family": 6, "category": 4, "mass": 1}})";
@@ -37,13 +37,14 @@ UvfaModel test_model() {
 struct Offsets {
   std::size_t metadata_size;
   std::size_t state_sizes() const { return 8 + 4 + 4 + kLayout.size() + 4 + metadata_size; }  // the count
-  std::size_t goal_sizes() const { return state_sizes() + 4 + 4 * 4; }  // 4 state sizes
-  std::size_t weights() const { return goal_sizes() + 4 + 3 * 4 + 4 + 4; }  // 3 goal sizes, k, b
+  std::size_t goal_sizes() const { return state_sizes() + 4 + 4 * 4; }                        // 4 state sizes
+  std::size_t weights() const { return goal_sizes() + 4 + 3 * 4 + 4 + 4; }                    // 3 goal sizes, k, b
 };
 
 void fix_checksum(std::vector<std::uint8_t>& bytes) {
   const std::uint64_t h = fnv1a64(std::span(bytes).first(bytes.size() - 8));
-  for (int i = 0; i < 8; ++i) bytes[bytes.size() - 8 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(h >> (8 * i));
+  for (int i = 0; i < 8; ++i)
+    bytes[bytes.size() - 8 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(h >> (8 * i));
 }
 
 void put_f32(std::vector<std::uint8_t>& bytes, std::size_t at, float v) {
@@ -211,7 +212,8 @@ TEST_F(ModelFileTest, ImpossibleSizesAreRefusedBeforeUse) {
   EXPECT_NE(refusal(bytes).find("layer size 0 of the goal stream is 2147483647"), std::string::npos);
   bytes = bytes_;
   put_u32(bytes, at_.state_sizes() + 8, 1u << 20);  // a hidden size: 7 × 2^20 floats are not in the file
-  EXPECT_NE(refusal(bytes).find("truncated at byte " + std::to_string(bytes.size()) + " while reading the weights of layer 1"),
+  EXPECT_NE(refusal(bytes).find("truncated at byte " + std::to_string(bytes.size()) +
+                                " while reading the weights of layer 1"),
             std::string::npos);
   bytes = bytes_;
   put_u32(bytes, at_.weights() - 8, 5);  // embedding size

@@ -17,8 +17,8 @@ namespace {
 using namespace saycan::affordance;
 using affordance_test::error_message;
 using affordance_test::read_bytes;
-using saycan::test::TempDir;
 using affordance_test::write_bytes;
+using saycan::test::TempDir;
 
 const std::string kLayout = R"({"state": {"dim": 3}, "goal": {"dim": 2}})";
 constexpr std::size_t kRecordSize = 4 + 4 + 4 * (3 + 2) + 17 + 8;
@@ -75,7 +75,8 @@ TEST(RolloutFile, RoundTripAsRecordsAndAsMatrices) {
   EXPECT_EQ(r.valid_bytes(), std::filesystem::file_size(path));
   EXPECT_EQ(r.valid_bytes() - 5 * kRecordSize, 8 + 4 + 4 + kLayout.size() + 4 + 4 + 8);  // the header
   EXPECT_NO_THROW(r.require_layout(R"({"goal": {"dim": 2}, "state": {"dim": 3}})"));
-  const std::string m = error_message<RolloutFileError>([&] { r.require_layout(R"({"state": {"dim": 4}, "goal": {"dim": 2}})"); });
+  const std::string m =
+      error_message<RolloutFileError>([&] { r.require_layout(R"({"state": {"dim": 4}, "goal": {"dim": 2}})"); });
   EXPECT_NE(m.find("at /state/dim the file has 3, this build expects 4"), std::string::npos) << m;
 }
 

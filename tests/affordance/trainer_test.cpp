@@ -77,9 +77,10 @@ Problem make_problem() {
 }
 
 UvfaModel small_model(std::uint64_t seed = 1) {
-  return UvfaModel(UvfaShape{.state_dim = kStateDim, .goal_dim = kGoalDim, .state_hidden = {32, 32},
-                             .goal_hidden = {32}, .embedding = 8},
-                   seed);
+  return UvfaModel(
+      UvfaShape{
+          .state_dim = kStateDim, .goal_dim = kGoalDim, .state_hidden = {32, 32}, .goal_hidden = {32}, .embedding = 8},
+      seed);
 }
 
 TrainOptions quick_options() {
@@ -154,9 +155,10 @@ TEST(Trainer, StopsEarlyAndKeepsTheBestParameters) {
   std::vector<Eigen::Index> few(40);
   std::iota(few.begin(), few.end(), Eigen::Index{0});
   const Dataset tiny = select_rows(p.train, few);
-  UvfaModel model(UvfaShape{.state_dim = kStateDim, .goal_dim = kGoalDim, .state_hidden = {64, 64},
-                            .goal_hidden = {64}, .embedding = 16},
-                  4);
+  UvfaModel model(
+      UvfaShape{
+          .state_dim = kStateDim, .goal_dim = kGoalDim, .state_hidden = {64, 64}, .goal_hidden = {64}, .embedding = 16},
+      4);
   TrainOptions o;
   o.max_epochs = 2000;
   o.batch_size = 8;
@@ -187,9 +189,10 @@ TEST(Trainer, StopsWhenTheParametersAreNotFinite) {
 
 TEST(Trainer, RejectsMismatchedOrEmptyData) {
   const Problem p = make_problem();
-  UvfaModel wrong(UvfaShape{.state_dim = kStateDim + 1, .goal_dim = kGoalDim, .state_hidden = {4}, .goal_hidden = {4},
-                            .embedding = 2},
-                  1);
+  UvfaModel wrong(
+      UvfaShape{
+          .state_dim = kStateDim + 1, .goal_dim = kGoalDim, .state_hidden = {4}, .goal_hidden = {4}, .embedding = 2},
+      1);
   EXPECT_THROW(train_bce(wrong, p.train, p.validation), std::invalid_argument);
   UvfaModel model = small_model();
   Dataset empty;

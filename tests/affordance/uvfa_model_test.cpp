@@ -15,7 +15,8 @@ namespace {
 using namespace saycan::affordance;
 
 UvfaModel small_model() {
-  UvfaModel m(UvfaShape{.state_dim = 10, .goal_dim = 6, .state_hidden = {16, 16}, .goal_hidden = {8}, .embedding = 5}, 3);
+  UvfaModel m(UvfaShape{.state_dim = 10, .goal_dim = 6, .state_hidden = {16, 16}, .goal_hidden = {8}, .embedding = 5},
+              3);
   m.bias() = -0.3f;
   return m;
 }
@@ -58,7 +59,8 @@ TEST(UvfaModel, SigmoidIsStableAtExtremes) {
 }
 
 TEST(UvfaModel, StreamsStartDifferentEvenWithEqualShapes) {
-  const UvfaModel m(UvfaShape{.state_dim = 4, .goal_dim = 4, .state_hidden = {8}, .goal_hidden = {8}, .embedding = 3}, 1);
+  const UvfaModel m(UvfaShape{.state_dim = 4, .goal_dim = 4, .state_hidden = {8}, .goal_hidden = {8}, .embedding = 3},
+                    1);
   EXPECT_NE(m.state_stream().layers()[0].weight, m.goal_stream().layers()[0].weight);
 }
 

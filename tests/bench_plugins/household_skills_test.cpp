@@ -60,9 +60,9 @@ TEST_F(HouseholdSkills, TheDirectoryHoldsTheSixSkillsWithTheirFamilies) {
   EXPECT_EQ(report_.loaded[0].skills, 5u);
   EXPECT_EQ(report_.loaded[1].file.filename(), "wipe_table.so");
   EXPECT_EQ(report_.loaded[1].skills, 1u);
-  const std::map<std::string, std::string> families = {{"empty the trash can", "empty"}, {"wave to the user", "wave"},
-                                                       {"shake the water bottle", "shake"}, {"weigh the orange", "weigh"},
-                                                       {"sweep the floor", "sweep"}, {"wipe the table", "wipe"}};
+  const std::map<std::string, std::string> families = {
+      {"empty the trash can", "empty"}, {"wave to the user", "wave"}, {"shake the water bottle", "shake"},
+      {"weigh the orange", "weigh"},    {"sweep the floor", "sweep"}, {"wipe the table", "wipe"}};
   for (const auto& [text, family] : families) {
     const auto* e = registry_.entry(text);
     ASSERT_NE(e, nullptr) << text;
@@ -159,7 +159,8 @@ TEST_F(HouseholdSkills, EmptyingNeedsTheRobotThereWithAnEmptyGripperAndSomething
   EXPECT_EQ(run("empty the trash can").reason, "the robot must be at the trash can (it is at the table)");
   kitchen_->stand_at("trash can");
   ASSERT_TRUE(kitchen_->hold("orange"));
-  EXPECT_EQ(run("empty the trash can").reason, "the gripper must be empty to take hold of the trash can (it holds the orange)");
+  EXPECT_EQ(run("empty the trash can").reason,
+            "the gripper must be empty to take hold of the trash can (it holds the orange)");
   EXPECT_EQ(kitchen_->symbolic().objects.at("coke can"), "trash can");
 }
 

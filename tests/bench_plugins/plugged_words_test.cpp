@@ -38,13 +38,13 @@ class PluggedWords : public ::testing::Test {
     sim::Kitchen kitchen(shipped_robot(), shipped_scene());
     start_ = new sim::SymbolicState(kitchen.symbolic());
     model_ = new lm::LanguageModel(lm::LanguageModel::load(SAYCAN_MODELS_DIR "/saycan-lm.gguf"));
-    adaptation_ = new planner::PhrasingAdaptation(
-        planner::adapt_to_phrasings(*model_, *registry_, shipped_scene(), phrasings, planner::varied_states(*start_, shipped_scene(), 240, 1)));
+    adaptation_ = new planner::PhrasingAdaptation(planner::adapt_to_phrasings(
+        *model_, *registry_, shipped_scene(), phrasings, planner::varied_states(*start_, shipped_scene(), 240, 1)));
   }
 
   // p_LM of `skill` as the first step of `request`, the robot at `at` holding `held` (or nothing).
-  static double p_lm(const lm::LanguageModel& model, const std::string& request, const std::string& at, const std::string& held,
-                     const std::string& skill) {
+  static double p_lm(const lm::LanguageModel& model, const std::string& request, const std::string& at,
+                     const std::string& held, const std::string& skill) {
     const auto texts = registry_->texts();
     planner::RelevanceScorer relevance(std::span(&model, 1), texts, planner::SkillLikelihood::among_skills);
     sim::SymbolicState s = *start_;
@@ -73,9 +73,12 @@ planner::PhrasingAdaptation* PluggedWords::adaptation_ = nullptr;
 struct Case {
   std::string skill, at, held;
 };
-const std::vector<Case> kCases = {{"wipe the table", "table", "sponge"},          {"wave to the user", "user", ""},
-                                  {"shake the water bottle", "table", "water bottle"}, {"weigh the orange", "far counter", "orange"},
-                                  {"sweep the floor", "close counter", ""},        {"empty the trash can", "trash can", ""}};
+const std::vector<Case> kCases = {{"wipe the table", "table", "sponge"},
+                                  {"wave to the user", "user", ""},
+                                  {"shake the water bottle", "table", "water bottle"},
+                                  {"weigh the orange", "far counter", "orange"},
+                                  {"sweep the floor", "close counter", ""},
+                                  {"empty the trash can", "trash can", ""}};
 
 TEST_F(PluggedWords, TheModelSaysEachSkillAfterItsOwnTextOnlyOnceItLearnedItsWords) {
   EXPECT_LT(adaptation_->loss_after, adaptation_->loss_before);
@@ -91,7 +94,8 @@ TEST_F(PluggedWords, TheModelSaysEachSkillAfterItsOwnTextOnlyOnceItLearnedItsWor
     EXPECT_GT(p_lm(adapted, c.skill, c.at, c.held, c.skill), 0.3);
   }
   // A request for a built-in skill is answered as before.
-  EXPECT_NEAR(p_lm(adapted, "bring me the apple", "table", "", "find an apple"), p_lm(*model_, "bring me the apple", "table", "", "find an apple"), 0.05);
+  EXPECT_NEAR(p_lm(adapted, "bring me the apple", "table", "", "find an apple"),
+              p_lm(*model_, "bring me the apple", "table", "", "find an apple"), 0.05);
 }
 
 TEST_F(PluggedWords, TheWordsFileKeepsThemForThisModelOnly) {

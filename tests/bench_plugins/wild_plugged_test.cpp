@@ -24,8 +24,8 @@ namespace {
 
 constexpr std::size_t kStepLimit = 12;  // the planner's, "done" included
 const std::string kFile = SAYCAN_BENCH_DIR "/wild_plugged.jsonl";
-const std::set<std::string> kPlugged = {"wipe the table", "empty the trash can", "wave to the user",
-                                        "shake the water bottle", "weigh the orange", "sweep the floor"};
+const std::set<std::string> kPlugged = {"wipe the table",         "empty the trash can", "wave to the user",
+                                        "shake the water bottle", "weigh the orange",    "sweep the floor"};
 
 class WildPlugged : public ::testing::Test {
  protected:
@@ -106,7 +106,8 @@ TEST_F(WildPlugged, NoRequestOfTheTestSetIsAPhrasingOrInTheDevelopmentSet) {
   }
   EXPECT_GE(phrasings, 30u);
   for (const auto& b : planner::read_benchmark(SAYCAN_BENCH_DIR "/plugged_dev.jsonl", shipped_scene())) {
-    if (b.success.skills().size() == 1 && *b.success.skills().begin() == b.instruction) continue;  // the skill's own text
+    if (b.success.skills().size() == 1 && *b.success.skills().begin() == b.instruction)
+      continue;  // the skill's own text
     EXPECT_EQ(test_set.count(normalised(b.instruction)), 0u) << b.id;
   }
 }
@@ -118,7 +119,9 @@ TEST(WildPluggedWithoutPlugins, IsRefusedNamingTheSkillAndTheOption) {
     planner::check_skills(planner::read_benchmark(kFile, shipped_scene()), builtin);
     FAIL() << "no error";
   } catch (const planner::BenchmarkError& e) {
-    EXPECT_NE(std::string(e.what()).find("wild_plugged.jsonl:1: success: did: no skill 'wipe the table'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("wild_plugged.jsonl:1: success: did: no skill 'wipe the table'"),
+              std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("--plugins DIR"), std::string::npos) << e.what();
   }
 }

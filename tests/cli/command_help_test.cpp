@@ -26,7 +26,8 @@ TEST(CommandHelp, DescribesEveryAcceptedOptionOnce) {
   for (const auto& command : command_table()) {
     SCOPED_TRACE(command.name);
     std::set<std::string> declared;
-    for (const auto& o : command.options) EXPECT_TRUE(declared.insert(o.name).second) << "--" << o.name << " declared twice";
+    for (const auto& o : command.options)
+      EXPECT_TRUE(declared.insert(o.name).second) << "--" << o.name << " declared twice";
     const auto lines = lines_of(command.help());
     for (const auto& o : command.options) {
       const auto head = head_of(o);
@@ -47,7 +48,8 @@ TEST(CommandHelp, MentionsOnlyAcceptedOptions) {
     const std::string text = std::regex_replace(command.help(), std::regex("`saycan [^`]*`"), "");
     for (std::sregex_iterator it(text.begin(), text.end(), option), end; it != end; ++it) {
       const std::string name = (*it)[2];
-      EXPECT_TRUE(declared.count(name) || name == "help") << "the help mentions --" << name << ", which the command does not accept";
+      EXPECT_TRUE(declared.count(name) || name == "help")
+          << "the help mentions --" << name << ", which the command does not accept";
     }
   }
 }
@@ -105,7 +107,8 @@ TEST(OptionsHelp, WrapsALongHelpUnderItsFirstLine) {
   const std::string help(30, 'x');
   const auto text = options_help({{"a", "", help + " " + help + " " + help + " " + help}, {"longer", "N", "short"}});
   const std::string column(14, ' ');  // "  --longer N" and two spaces
-  EXPECT_EQ(text, "  --a" + column.substr(5) + help + " " + help + "\n" + column + help + " " + help + "\n" + "  --longer N  short\n");
+  EXPECT_EQ(text, "  --a" + column.substr(5) + help + " " + help + "\n" + column + help + " " + help + "\n" +
+                      "  --longer N  short\n");
 }
 
 }  // namespace

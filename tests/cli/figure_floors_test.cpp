@@ -9,7 +9,9 @@
 namespace saycan::cli {
 namespace {
 
-FigureFloors floors_of(const std::vector<std::string>& words) { return FigureFloors(Args(words, {min_option("plan_success")})); }
+FigureFloors floors_of(const std::vector<std::string>& words) {
+  return FigureFloors(Args(words, {min_option("plan_success")}));
+}
 
 const nlohmann::json kFigures = nlohmann::json::parse(R"({
   "plan_success": 0.91, "seeds": 1, "mode": "saycan", "top1_bench": null,
@@ -31,14 +33,17 @@ std::pair<std::string, bool> failure(const FigureFloors& floors) {
 
 TEST(FigureFloors, PassesFiguresAtOrAboveTheirFloors) {
   EXPECT_NO_THROW(floors_of({}).check(kFigures));
-  EXPECT_NO_THROW(floors_of({"--min", "plan_success=0.91", "--min=families.crowd.plan_success=1", "--min", "seeds=-2"}).check(kFigures));
+  EXPECT_NO_THROW(floors_of({"--min", "plan_success=0.91", "--min=families.crowd.plan_success=1", "--min", "seeds=-2"})
+                      .check(kFigures));
 }
 
 TEST(FigureFloors, NamesEveryFigureBelowItsFloorWithItsValueAndTheFloor) {
-  const auto [message, usage] = failure(floors_of({"--min", "plan_success=0.95", "--min", "families.crowd.plan_success=0.5",
-                                                   "--min", "families.drawer.plan_success=0.75"}));
+  const auto [message, usage] =
+      failure(floors_of({"--min", "plan_success=0.95", "--min", "families.crowd.plan_success=0.5", "--min",
+                         "families.drawer.plan_success=0.75"}));
   EXPECT_FALSE(usage);
-  EXPECT_EQ(message, "plan_success is 0.91, below its floor 0.95; families.drawer.plan_success is 0.5, below its floor 0.75");
+  EXPECT_EQ(message,
+            "plan_success is 0.91, below its floor 0.95; families.drawer.plan_success is 0.5, below its floor 0.75");
 }
 
 TEST(FigureFloors, AFigureNotMeasuredFallsShort) {
@@ -59,8 +64,8 @@ TEST(FigureFloors, AnUnknownKeyListsTheFigures) {
 }
 
 TEST(FigureFloors, RefusesAFloorThatIsNotKeyEqualsNumberBeforeAnyFigure) {
-  for (const char* given : {"plan_success", "=0.9", "plan_success=", "plan_success=high", "plan_success=0.9x", "plan_success=nan",
-                            "plan_success=inf"}) {
+  for (const char* given : {"plan_success", "=0.9", "plan_success=", "plan_success=high", "plan_success=0.9x",
+                            "plan_success=nan", "plan_success=inf"}) {
     try {
       floors_of({"--min", given});
       ADD_FAILURE() << given << " was taken";

@@ -25,7 +25,8 @@ TEST(AccessToken, OnlyTheExactBearerHeaderAuthorizes) {
 }
 
 TEST(AccessToken, ReadsAFileAndRefusesBadOnes) {
-  const auto dir = std::filesystem::temp_directory_path() / ("saycan-token-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("saycan-token-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   std::filesystem::create_directories(dir);
   const auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(dir / name) << text;

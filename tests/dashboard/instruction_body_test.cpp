@@ -33,7 +33,8 @@ TEST(InstructionBody, SaysWhatIsWrong) {
   EXPECT_EQ(refusal(R"({"text": "x", "step_limit": 0})"), "\"step_limit\" must be a whole number from 1 to 100");
   EXPECT_EQ(refusal(R"({"text": "x", "step_limit": 1e300})"), "\"step_limit\" must be a whole number from 1 to 100");
   EXPECT_EQ(refusal(R"({"text": "x", "mode": 1})"), "\"mode\" must be a string of at most 64 bytes");
-  EXPECT_EQ(refusal("{\"text\": \"" + std::string(1001, 'a') + "\"}"), "\"text\" is 1001 bytes, over the 1000 a service accepts");
+  EXPECT_EQ(refusal("{\"text\": \"" + std::string(1001, 'a') + "\"}"),
+            "\"text\" is 1001 bytes, over the 1000 a service accepts");
   EXPECT_EQ(refusal(std::string(5000, '[')), "the body is not JSON");
 }
 

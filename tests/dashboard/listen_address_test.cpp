@@ -17,8 +17,8 @@ TEST(ListenAddress, ParsesHostsAndPorts) {
 }
 
 TEST(ListenAddress, RefusesWhatIsNotHostColonPort) {
-  for (const char* bad : {"8080", "127.0.0.1", "127.0.0.1:", "127.0.0.1:65536", "127.0.0.1:-1", "127.0.0.1:99999999999", "host:80",
-                          "[::1:80", "[zz]:80", "127.0.0.1:8o"}) {
+  for (const char* bad : {"8080", "127.0.0.1", "127.0.0.1:", "127.0.0.1:65536", "127.0.0.1:-1", "127.0.0.1:99999999999",
+                          "host:80", "[::1:80", "[zz]:80", "127.0.0.1:8o"}) {
     EXPECT_THROW(parse_listen_address(bad), std::invalid_argument) << bad;
   }
 }

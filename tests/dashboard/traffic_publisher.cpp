@@ -36,7 +36,8 @@ planner::StepRecord step_record(int index) {
   for (int k = 0; k < kSkills; ++k) {
     const std::string skill = k == kSkills - 1 ? "done" : "skill " + std::to_string(k + 1);
     const bool chosen = skill == step.chosen;
-    step.rows.push_back({skill, chosen ? 0.6 : 0.4 / kSkills, 1.0, chosen ? 0.6 : 0.4 / kSkills, chosen ? 1 : k + 2, false, 0});
+    step.rows.push_back(
+        {skill, chosen ? 0.6 : 0.4 / kSkills, 1.0, chosen ? 0.6 : 0.4 / kSkills, chosen ? 1 : k + 2, false, 0});
   }
   return step;
 }
@@ -60,8 +61,10 @@ int main(int argc, char** argv) {
 
   service::dds::Participant participant(domain);
   service::Topics topics(participant);
-  service::dds::Writer<saycan_msg_dds__Status_> status(participant, topics.status, service::state_qos(service::kStatusDepth));
-  service::dds::Writer<saycan_msg_dds__ScoreTable_> tables(participant, topics.score_table, service::state_qos(service::kScoreTableDepth));
+  service::dds::Writer<saycan_msg_dds__Status_> status(participant, topics.status,
+                                                       service::state_qos(service::kStatusDepth));
+  service::dds::Writer<saycan_msg_dds__ScoreTable_> tables(participant, topics.score_table,
+                                                           service::state_qos(service::kScoreTableDepth));
   service::dds::Writer<saycan_msg_dds__Skills_> skills(participant, topics.skills, service::state_qos(1));
   service::dds::Writer<saycan_msg_dds__World_> world(participant, topics.world, service::state_qos(1));
 
@@ -86,15 +89,21 @@ int main(int argc, char** argv) {
     for (std::size_t r = 0; r < ids.size(); ++r) {
       if (step == 1) {
         requests[r] = service::new_request_id();
-        service::write(status, service::Status{requests[r], ids[r], service::RequestState::running, 0, "", "bring me a snack"});
+        service::write(status,
+                       service::Status{requests[r], ids[r], service::RequestState::running, 0, "", "bring me a snack"});
       }
       std::printf("table %s %d %.3f\n", requests[r].c_str(), step, epoch_ms());
       std::fflush(stdout);
       service::write(tables, service::ScoreTable{requests[r], ids[r], planner::Mode::saycan, step_record(step)});
-      service::write(world, service::World{ids[r], state, locations[static_cast<std::size_t>(step) % locations.size()].nav});
+      service::write(world,
+                     service::World{ids[r], state, locations[static_cast<std::size_t>(step) % locations.size()].nav});
       const bool last = step == kSteps;
-      const service::Status s{requests[r], ids[r], last ? service::RequestState::succeeded : service::RequestState::running, step,
-                              last ? "done after 5 steps" : "ok", "bring me a snack"};
+      const service::Status s{requests[r],
+                              ids[r],
+                              last ? service::RequestState::succeeded : service::RequestState::running,
+                              step,
+                              last ? "done after 5 steps" : "ok",
+                              "bring me a snack"};
       service::write(status, s);
       if (last) {
         // As a service does: the last 100 final statuses stay on the topic, older ones go.

@@ -273,11 +273,14 @@ inline std::vector<std::uint8_t> quantise_block(GgmlType type, const float* x, s
       const int half = six ? 32 : 4;
       const int parts = six ? 127 : 31;
       std::array<float, 16> scale{};
-      for (int i = 0; i < 16; ++i) scale[static_cast<std::size_t>(i)] = signed_max(x + 16 * i, 16) / static_cast<float>(-half);
+      for (int i = 0; i < 16; ++i)
+        scale[static_cast<std::size_t>(i)] = signed_max(x + 16 * i, 16) / static_cast<float>(-half);
       const float d = as_fp16(signed_max(scale.data(), 16) / static_cast<float>(parts));
       std::array<int, 16> sc{};
-      for (int i = 0; i < 16; ++i) sc[static_cast<std::size_t>(i)] = level(scale[static_cast<std::size_t>(i)], d, -parts - 1, parts);
-      for (int e = 0; e < 256; ++e) q[e] = level(x[e], d * static_cast<float>(sc[static_cast<std::size_t>(e / 16)]), -half, half - 1);
+      for (int i = 0; i < 16; ++i)
+        sc[static_cast<std::size_t>(i)] = level(scale[static_cast<std::size_t>(i)], d, -parts - 1, parts);
+      for (int e = 0; e < 256; ++e)
+        q[e] = level(x[e], d * static_cast<float>(sc[static_cast<std::size_t>(e / 16)]), -half, half - 1);
       return six ? pack_q6_k(d, sc, q, values) : pack_q3_k(d, sc, q, values);
     }
     default: throw std::invalid_argument("no test quantiser for this type");

@@ -11,11 +11,11 @@
 #include <map>
 #include <stdexcept>
 
+#include "block_packing.hpp"
+#include "gguf_writer.hpp"
 #include "lm/gguf_error.hpp"
 #include "lm/gguf_file.hpp"
 #include "lm/half_float.hpp"
-#include "block_packing.hpp"
-#include "gguf_writer.hpp"
 
 namespace saycan::lm {
 namespace {
@@ -64,9 +64,8 @@ template <class T> std::vector<T> pattern(std::size_t n, int modulo, int shift) 
   return v;
 }
 
-constexpr std::array kQuantisedTypes{GgmlType::Q4_0, GgmlType::Q4_1, GgmlType::Q5_0, GgmlType::Q5_1,
-                                    GgmlType::IQ4_NL, GgmlType::Q2_K, GgmlType::Q3_K, GgmlType::Q4_K,
-                                    GgmlType::Q5_K, GgmlType::Q6_K};
+constexpr std::array kQuantisedTypes{GgmlType::Q4_0, GgmlType::Q4_1, GgmlType::Q5_0, GgmlType::Q5_1, GgmlType::IQ4_NL,
+                                     GgmlType::Q2_K, GgmlType::Q3_K, GgmlType::Q4_K, GgmlType::Q5_K, GgmlType::Q6_K};
 
 // Block b of a test tensor of `type`; its weights appended to `values`. The scales are powers
 // of two and the levels small integers, so d·scale·q − dmin·min is exact in float.
@@ -104,8 +103,8 @@ std::vector<std::uint8_t> pack_block(GgmlType type, int b, std::vector<float>& v
       // Values above 15 exercise the high bits split across bytes.
       s8 = {1, 63, 7, 16, 33, 48, 15, 60 + b};
       m8 = {0, 5, 62, 17, 31, 63, 32, b};
-      return test::pack_q4_q5_k(type == GgmlType::Q5_K, d, dmin, s8, m8,
-                                wrap(type == GgmlType::Q5_K ? 32 : 16, 0), values);
+      return test::pack_q4_q5_k(type == GgmlType::Q5_K, d, dmin, s8, m8, wrap(type == GgmlType::Q5_K ? 32 : 16, 0),
+                                values);
     case GgmlType::Q6_K:
       for (int i = 0; i < 16; ++i) s16[static_cast<std::size_t>(i)] = (i * 37 + 19 * b) % 256 - 128;
       return test::pack_q6_k(d, s16, wrap(64, -32), values);

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "lm/gguf_error.hpp"
 #include "gguf_writer.hpp"
+#include "lm/gguf_error.hpp"
 
 namespace saycan::lm {
 namespace {

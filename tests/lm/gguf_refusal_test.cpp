@@ -3,9 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "gguf_writer.hpp"
 #include "lm/gguf_error.hpp"
 #include "lm/gguf_file.hpp"
-#include "gguf_writer.hpp"
 
 namespace saycan::lm {
 namespace {
@@ -15,9 +15,7 @@ using test::GgufWriter;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-void parse(const std::vector<std::uint8_t>& bytes) {
-  (void)GgufFile::from_bytes(test::as_span(bytes), "bad.gguf");
-}
+void parse(const std::vector<std::uint8_t>& bytes) { (void)GgufFile::from_bytes(test::as_span(bytes), "bad.gguf"); }
 
 std::string refusal(const std::vector<std::uint8_t>& bytes) {
   try {
@@ -60,8 +58,8 @@ TEST(GgufRefusal, BadMagic) {
 TEST(GgufRefusal, UnknownVersions) {
   for (std::uint32_t version : {0u, 1u, 4u, 0xffffffffu}) {
     const auto bytes = header(0, 0, version).bytes;
-    EXPECT_THAT(refusal(bytes), HasSubstr("unsupported GGUF version " + std::to_string(version) +
-                                          " (supported: 2, 3)"));
+    EXPECT_THAT(refusal(bytes),
+                HasSubstr("unsupported GGUF version " + std::to_string(version) + " (supported: 2, 3)"));
   }
   EXPECT_THAT(refusal(header(0, 0, 0x03000000u).bytes), HasSubstr("big-endian"));
 }
@@ -93,10 +91,12 @@ TEST(GgufRefusal, StringLengthBeyondTheEnd) {
   ByteSink s = header(0, 1);
   s.put<std::uint64_t>(1000);  // key length
   s.bytes.insert(s.bytes.end(), 20, 'a');
-  EXPECT_THAT(refusal(s.bytes), HasSubstr("metadata entry #0 at byte 24: key has length 1000 but only 20 bytes remain"));
+  EXPECT_THAT(refusal(s.bytes),
+              HasSubstr("metadata entry #0 at byte 24: key has length 1000 but only 20 bytes remain"));
 
   GgufWriter w;
-  w.add_raw("general.name", static_cast<std::uint32_t>(GgufValueType::String), {0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x7f});
+  w.add_raw("general.name", static_cast<std::uint32_t>(GgufValueType::String),
+            {0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x7f});
   EXPECT_THAT(refusal(w.bytes()), HasSubstr("metadata key 'general.name'"));
   EXPECT_THAT(refusal(w.bytes()), HasSubstr("string value has length 9223372036854775807"));
 }
@@ -120,12 +120,15 @@ TEST(GgufRefusal, TensorDataBeyondTheEnd) {
 TEST(GgufRefusal, MisalignedTensorOffset) {
   GgufWriter w;
   w.add_tensor("a", {4}, GgmlType::F32, std::vector<std::uint8_t>(16, 0), 4);
-  EXPECT_THAT(refusal(w.bytes()), HasSubstr("tensor 'a' at byte 24: data offset 4 is not a multiple of the alignment 32"));
+  EXPECT_THAT(refusal(w.bytes()),
+              HasSubstr("tensor 'a' at byte 24: data offset 4 is not a multiple of the alignment 32"));
 }
 
 TEST(GgufRefusal, HugeCounts) {
-  EXPECT_THAT(refusal(header(0, 1ull << 60).bytes), HasSubstr("header at byte 16: metadata count 1152921504606846976 is more than the file can hold"));
-  EXPECT_THAT(refusal(header(1ull << 62, 0).bytes), HasSubstr("header at byte 8: tensor count 4611686018427387904 is more than the file can hold"));
+  EXPECT_THAT(refusal(header(0, 1ull << 60).bytes),
+              HasSubstr("header at byte 16: metadata count 1152921504606846976 is more than the file can hold"));
+  EXPECT_THAT(refusal(header(1ull << 62, 0).bytes),
+              HasSubstr("header at byte 8: tensor count 4611686018427387904 is more than the file can hold"));
   // Limits hold even when the file is large enough.
   GgufLimits tight;
   tight.max_metadata = 1;
@@ -142,7 +145,9 @@ TEST(GgufRefusal, HugeCounts) {
   array_count.put<std::uint64_t>(1ull << 40);
   GgufWriter w;
   w.add_raw("tokenizer.ggml.tokens", static_cast<std::uint32_t>(GgufValueType::Array), array_count.bytes);
-  EXPECT_THAT(refusal(w.bytes()), HasSubstr("metadata key 'tokenizer.ggml.tokens' at byte 61: array of 1099511627776 string elements cannot fit"));
+  EXPECT_THAT(
+      refusal(w.bytes()),
+      HasSubstr("metadata key 'tokenizer.ggml.tokens' at byte 61: array of 1099511627776 string elements cannot fit"));
 }
 
 TEST(GgufRefusal, UnknownValueAndTensorTypes) {
@@ -186,7 +191,8 @@ TEST(GgufRefusal, OverlappingTensorData) {
   GgufWriter tail;
   tail.add_tensor("late", {8}, GgmlType::F32, std::vector<std::uint8_t>(32, 0), 32);
   tail.add_tensor("early", {16}, GgmlType::F32, std::vector<std::uint8_t>(64, 0), 0);
-  EXPECT_THAT(refusal(tail.bytes()), HasSubstr("tensor 'late' at byte 24: data [32, +32) overlaps tensor 'early' at [0, +64)"));
+  EXPECT_THAT(refusal(tail.bytes()),
+              HasSubstr("tensor 'late' at byte 24: data [32, +32) overlaps tensor 'early' at [0, +64)"));
 
   // Adjacent data and empty tensors share no bytes.
   GgufWriter adjacent;
@@ -210,8 +216,8 @@ TEST(GgufRefusal, DuplicatesAndBadAlignment) {
   for (std::uint32_t alignment : {0u, 3u, 48u}) {
     GgufWriter w;
     w.add<std::uint32_t>("general.alignment", alignment);
-    EXPECT_THAT(refusal(w.bytes()), HasSubstr("general.alignment: alignment " + std::to_string(alignment) +
-                                              " is not a power of two"));
+    EXPECT_THAT(refusal(w.bytes()),
+                HasSubstr("general.alignment: alignment " + std::to_string(alignment) + " is not a power of two"));
   }
   GgufWriter wrong_type;
   wrong_type.add<std::uint64_t>("general.alignment", 32);
@@ -237,8 +243,9 @@ TEST(GgufRefusal, MissingEmptyAndDirectoryFiles) {
   EXPECT_THAT([&] { GgufFile::open(dir.path() / "absent.gguf"); },
               ThrowsMessage<GgufError>(HasSubstr("absent.gguf: cannot open")));
   const auto empty = dir.write("empty.gguf", {});
-  EXPECT_THAT([&] { GgufFile::open(empty); },
-              ThrowsMessage<GgufError>(HasSubstr("empty.gguf: header at byte 0: magic needs 4 bytes but only 0 remain")));
+  EXPECT_THAT(
+      [&] { GgufFile::open(empty); },
+      ThrowsMessage<GgufError>(HasSubstr("empty.gguf: header at byte 0: magic needs 4 bytes but only 0 remain")));
   EXPECT_THAT([&] { GgufFile::open(dir.path()); }, ThrowsMessage<GgufError>(HasSubstr("not a regular file")));
 }
 

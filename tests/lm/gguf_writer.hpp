@@ -1,13 +1,13 @@
 #pragma once
 // Test-side GGUF writer: builds small files byte by byte, so tests control every field,
 // including the ones a hostile file would lie about.
+#include <unistd.h>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unistd.h>
 #include <vector>
 
 #include "lm/ggml_type.hpp"
@@ -107,10 +107,10 @@ class GgufWriter {
     alignment_ = alignment;
   }
 
-  void add_tensor(std::string name, std::vector<std::uint64_t> dims, GgmlType type,
-                  std::vector<std::uint8_t> data, std::optional<std::uint64_t> offset_override = {}) {
-    tensors_.push_back({std::move(name), std::move(dims), static_cast<std::uint32_t>(type), std::move(data),
-                        offset_override});
+  void add_tensor(std::string name, std::vector<std::uint64_t> dims, GgmlType type, std::vector<std::uint8_t> data,
+                  std::optional<std::uint64_t> offset_override = {}) {
+    tensors_.push_back(
+        {std::move(name), std::move(dims), static_cast<std::uint32_t>(type), std::move(data), offset_override});
   }
   void add_tensor_raw_type(std::string name, std::vector<std::uint64_t> dims, std::uint32_t type_id,
                            std::vector<std::uint8_t> data) {

@@ -6,9 +6,9 @@
 // Exits 0 on success, 2 on a usage error, 1 on any other failure, with one line on stderr.
 #include <algorithm>
 #include <cstdio>
-#include <iterator>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,9 +57,9 @@ int run(const std::vector<std::string>& words) {
   }
   using saycan::lm::GgmlType;
   const std::string type = args.value_or("type", "");
-  constexpr GgmlType kTypes[] = {GgmlType::F32,  GgmlType::Q8_0,   GgmlType::Q4_0, GgmlType::Q4_1,
-                                 GgmlType::Q5_0, GgmlType::Q5_1,   GgmlType::IQ4_NL, GgmlType::Q2_K,
-                                 GgmlType::Q3_K, GgmlType::Q4_K,   GgmlType::Q5_K, GgmlType::Q6_K};
+  constexpr GgmlType kTypes[] = {GgmlType::F32,  GgmlType::Q8_0, GgmlType::Q4_0,   GgmlType::Q4_1,
+                                 GgmlType::Q5_0, GgmlType::Q5_1, GgmlType::IQ4_NL, GgmlType::Q2_K,
+                                 GgmlType::Q3_K, GgmlType::Q4_K, GgmlType::Q5_K,   GgmlType::Q6_K};
   const auto* chosen = std::find_if(std::begin(kTypes), std::end(kTypes),
                                     [&](GgmlType t) { return saycan::lm::ggml_type_name(t) == type; });
   if (chosen == std::end(kTypes)) throw UsageError("--type '" + type + "' is not one of the matrix types (see --help)");
@@ -99,9 +99,8 @@ int run(const std::vector<std::string>& words) {
   if (!file.flush()) throw std::runtime_error("cannot write " + *out);
   std::size_t parameters = 0;
   for (const auto& [name, values] : model.weights) parameters += values.size();
-  std::cout << "wrote " << *out << ": " << spec.architecture << " " << type << ", " << parameters
-            << " parameters, " << model.spec.n_vocab << " tokens" << (vocab ? " with the tokenizer of the vocabulary file" : "")
-            << "\n";
+  std::cout << "wrote " << *out << ": " << spec.architecture << " " << type << ", " << parameters << " parameters, "
+            << model.spec.n_vocab << " tokens" << (vocab ? " with the tokenizer of the vocabulary file" : "") << "\n";
   return 0;
 }
 

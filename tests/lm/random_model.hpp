@@ -53,7 +53,7 @@ struct RandomModelSpec {
 };
 
 struct RandomModel {
-  RandomModelSpec spec;  // n_vocab as written
+  RandomModelSpec spec;             // n_vocab as written
   std::vector<std::uint8_t> bytes;  // the GGUF file
   // Every tensor by its GGUF name, as the floats the file holds (after quantisation), in the
   // Hugging Face layout: row-major [out][in] matrices, Q and K (weights and biases) not
@@ -208,7 +208,8 @@ inline RandomModel make_random_model(RandomModelSpec spec) {
   const auto vector = [&](const std::string& name, std::size_t n, float offset, float scale,
                           std::size_t permute_heads = 0) {
     std::vector<float> hf = random.values(n, offset, scale);
-    w.add_tensor(name, {n}, GgmlType::F32, f32_bytes(permute_heads != 0 ? permute_for_llama_rope(hf, permute_heads, 1) : hf));
+    w.add_tensor(name, {n}, GgmlType::F32,
+                 f32_bytes(permute_heads != 0 ? permute_for_llama_rope(hf, permute_heads, 1) : hf));
     model.weights[name] = std::move(hf);
   };
   const auto fan_in = [](std::size_t n) { return std::sqrt(3.0f / static_cast<float>(n)); };

@@ -100,7 +100,8 @@ class ReferenceTransformer {
   void norm_heads(std::vector<double>& x, const std::vector<float>& weight) const {
     for (std::size_t h = 0; h < x.size() / weight.size(); ++h) {
       const auto head = x.begin() + static_cast<std::ptrdiff_t>(h * weight.size());
-      const std::vector<double> normed = rms_norm(std::vector<double>(head, head + static_cast<std::ptrdiff_t>(weight.size())), weight);
+      const std::vector<double> normed =
+          rms_norm(std::vector<double>(head, head + static_cast<std::ptrdiff_t>(weight.size())), weight);
       std::copy(normed.begin(), normed.end(), head);
     }
   }
@@ -113,7 +114,8 @@ class ReferenceTransformer {
     const double t = static_cast<double>(pos) / (s_.rope_scaling_factor != 0.0f ? s_.rope_scaling_factor : 1.0);
     for (std::size_t h = 0; h < n_heads; ++h) {
       for (std::size_t i = 0; i < hd / 2; ++i) {
-        double inv_freq = std::pow(static_cast<double>(s_.rope_freq_base), -2.0 * static_cast<double>(i) / static_cast<double>(hd));
+        double inv_freq =
+            std::pow(static_cast<double>(s_.rope_freq_base), -2.0 * static_cast<double>(i) / static_cast<double>(hd));
         if (s_.rope_freqs) inv_freq /= w("rope_freqs.weight")[i];
         const double c = std::cos(t * inv_freq), s = std::sin(t * inv_freq);
         double& a = x[h * hd + i];

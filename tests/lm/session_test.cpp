@@ -140,8 +140,8 @@ TEST_P(SessionTest, LogitsAllRowsAreEachPrefixsLastLogits) {
 
 // Candidates sharing prefixes, one a prefix of another, a duplicate, a single token.
 const std::vector<std::vector<Token>> kCandidates = {
-    {40, 41, 42, 43}, {40, 41, 42, 50}, {40, 41, 60}, {40, 41, 42}, {70}, {71, 72, 73, 74, 75, 76},
-    {40, 41, 42, 43}, {70, 3},          {40, 90},
+    {40, 41, 42, 43},         {40, 41, 42, 50}, {40, 41, 60}, {40, 41, 42}, {70},
+    {71, 72, 73, 74, 75, 76}, {40, 41, 42, 43}, {70, 3},      {40, 90},
 };
 
 TEST_P(SessionTest, TheSameInputGivesTheSameBitsInEverySession) {
@@ -187,7 +187,8 @@ double among_alone(const std::vector<Token>& prompt, const std::vector<Token>& c
     context.insert(context.end(), candidate.begin(), candidate.begin() + static_cast<long>(i));
     std::set<Token> next;
     for (const auto& other : all) {
-      if (other.size() > i && std::equal(candidate.begin(), candidate.begin() + static_cast<long>(i), other.begin())) next.insert(other[i]);
+      if (other.size() > i && std::equal(candidate.begin(), candidate.begin() + static_cast<long>(i), other.begin()))
+        next.insert(other[i]);
     }
     Session fresh(net);
     const std::vector<float> logits = fresh.logits_all(context);
@@ -360,7 +361,7 @@ TEST_P(SessionTest, OutputRowsSetTheirTokensLogitsFromTheFeaturesAndTheContext) 
   const auto moved = with_shift.predict(two);
   EXPECT_NEAR(moved.logits[40], before.logits[40] + 0.5f - 2.0f, 1e-5);
   EXPECT_THROW(OutputRows({41}, row, d, 3, {41}, {0.0f, 0.0f, 0.0f}), LmError);  // both kinds
-  EXPECT_THROW(OutputRows({41}, row, d, 3, {40}, {0.0f}), LmError);             // a shift of another width
+  EXPECT_THROW(OutputRows({41}, row, d, 3, {40}, {0.0f}), LmError);              // a shift of another width
   // Without the context they were fitted with, the rows do not apply.
   Session without(adapted);
   without.set_prompt(kPrompt);

@@ -23,8 +23,8 @@ using test::RandomModelSpec;
 
 const std::filesystem::path kVocabDir = std::filesystem::path(SAYCAN_SHARED_DIR) / "peer" / "llama.cpp-vocab";
 
-const std::vector<std::string> kSkills = {" find an apple", " pick up the apple", " pick up the coke can",
-                                          " put down the apple", " go to the user", " done"};
+const std::vector<std::string> kSkills = {" find an apple",      " pick up the apple", " pick up the coke can",
+                                          " put down the apple", " go to the user",    " done"};
 const std::string kPrompt = "Human: bring me an apple\nRobot: 1.";
 
 class TextScorerTest : public ::testing::TestWithParam<const char*> {

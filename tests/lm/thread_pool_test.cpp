@@ -45,9 +45,11 @@ TEST(ThreadPool, BackToBackCallsRunEveryItemOnce) {
 
 TEST(ThreadPool, RethrowsATasksExceptionAndStaysUsable) {
   ThreadPool pool(2);
-  EXPECT_THROW(pool.for_each(50, [](std::size_t item, std::size_t) {
-    if (item == 17) throw std::runtime_error("item 17");
-  }), std::runtime_error);
+  EXPECT_THROW(pool.for_each(50,
+                             [](std::size_t item, std::size_t) {
+                               if (item == 17) throw std::runtime_error("item 17");
+                             }),
+               std::runtime_error);
   std::atomic<int> total = 0;
   pool.for_each(10, [&](std::size_t item, std::size_t) { total += static_cast<int>(item); });
   EXPECT_EQ(total, 45);

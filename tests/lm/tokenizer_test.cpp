@@ -35,7 +35,8 @@ struct VocabFile {
   std::vector<std::uint8_t> bytes;
   GgufFile file;
 
-  explicit VocabFile(const GgufWriter& writer) : bytes(writer.bytes()), file(GgufFile::from_bytes(test::as_span(bytes), "vocab.gguf")) {}
+  explicit VocabFile(const GgufWriter& writer)
+      : bytes(writer.bytes()), file(GgufFile::from_bytes(test::as_span(bytes), "vocab.gguf")) {}
   Tokenizer tokenizer() const { return Tokenizer::from_gguf(file); }
 };
 
@@ -144,7 +145,7 @@ TEST(SpmTokenizer, ContinuationHasNoAddedSpace) {
 TEST(SpmTokenizer, SpellsWhatIsNoTokenInBytes) {
   const VocabFile f(Spm::writer());
   const Tokenizer t = f.tokenizer();
-  EXPECT_THAT(t.encode("a\xff"), ElementsAre(Spm::kSpaceA, Spm::byte(0xFF)));        // invalid UTF-8
+  EXPECT_THAT(t.encode("a\xff"), ElementsAre(Spm::kSpaceA, Spm::byte(0xFF)));                       // invalid UTF-8
   EXPECT_THAT(t.encode("a\xe2\x82"), ElementsAre(Spm::kSpaceA, Spm::byte(0xE2), Spm::byte(0x82)));  // cut short
   EXPECT_THAT(t.encode("\xc3\xa4"), ElementsAre(Spm::kSpace, Spm::byte(0xC3), Spm::byte(0xA4)));    // ä
 }
@@ -231,11 +232,11 @@ TEST(TokenizerMetadata, RefusesWhatItCannotTokenize) {
   bert.add_string("tokenizer.ggml.model", "bert");
   bert.add_string_array("tokenizer.ggml.tokens", {"a"});
   EXPECT_THAT([&] { VocabFile(bert).tokenizer(); },
-              ThrowsMessage<GgufError>(
-                  HasSubstr("vocab.gguf: tokenizer.ggml.model: tokenizer 'bert' is not supported (supported: llama, gpt2)")));
+              ThrowsMessage<GgufError>(HasSubstr(
+                  "vocab.gguf: tokenizer.ggml.model: tokenizer 'bert' is not supported (supported: llama, gpt2)")));
   EXPECT_THAT([&] { VocabFile(Bpe::writer("falcon")).tokenizer(); },
               ThrowsMessage<GgufError>(AllOf(HasSubstr("tokenizer.ggml.pre: pre-tokenizer 'falcon'"),
-                                                        HasSubstr("llama-bpe"), HasSubstr("qwen2"), HasSubstr("smollm"))));
+                                             HasSubstr("llama-bpe"), HasSubstr("qwen2"), HasSubstr("smollm"))));
 
   GgufWriter no_merges;
   no_merges.add_string("tokenizer.ggml.model", "gpt2");
@@ -261,7 +262,7 @@ TEST(TokenizerMetadata, SpecialIdsOutsideTheVocabularyAreIgnored) {
   GgufWriter w;
   w.add_string("tokenizer.ggml.model", "llama");
   w.add_string_array("tokenizer.ggml.tokens", {"<unk>", "<s>"});  // the default EOS, 2, is no token
-  w.add<std::uint32_t>("tokenizer.ggml.bos_token_id", 7);        // keeps the default, 1
+  w.add<std::uint32_t>("tokenizer.ggml.bos_token_id", 7);         // keeps the default, 1
   const VocabFile f(w);
   EXPECT_EQ(f.tokenizer().bos(), 1);
   EXPECT_EQ(f.tokenizer().eos(), std::nullopt);

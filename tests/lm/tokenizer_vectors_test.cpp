@@ -91,8 +91,8 @@ TEST_P(TokenizerVectors, MatchLlamaCpp) {
     if (got == v.expected) {
       ++matching;
     } else {
-      ADD_FAILURE() << "input '" << v.input << "'\n  llama.cpp: " << ids_text(v.expected) << "\n  ours:      "
-                    << ids_text(got);
+      ADD_FAILURE() << "input '" << v.input << "'\n  llama.cpp: " << ids_text(v.expected)
+                    << "\n  ours:      " << ids_text(got);
     }
   }
   std::cout << "[ vectors  ] " << GetParam() << ": " << matching << " of " << vectors.size() << " match\n";

@@ -33,7 +33,8 @@ Transformer load(const RandomModel& model) {
 
 std::vector<Token> some_tokens(std::size_t n, std::size_t n_vocab, std::uint64_t seed) {
   std::vector<Token> tokens;
-  for (std::size_t i = 0; i < n; ++i) tokens.push_back(static_cast<Token>((seed * 7919 + i * i * 31 + i * 17) % n_vocab));
+  for (std::size_t i = 0; i < n; ++i)
+    tokens.push_back(static_cast<Token>((seed * 7919 + i * i * 31 + i * 17) % n_vocab));
   return tokens;
 }
 
@@ -259,19 +260,23 @@ TEST(TransformerRefuses, AnUnsupportedArchitectureListingTheSupported) {
 }
 
 TEST(TransformerRefuses, AMissingTensor) {
-  const std::string error =
-      load_error(kKeepKeys, replace_tensor("blk.1.ffn_up.weight", [](test::GgufWriter&) {}));
+  const std::string error = load_error(kKeepKeys, replace_tensor("blk.1.ffn_up.weight", [](test::GgufWriter&) {}));
   EXPECT_EQ(error, "edited.gguf: tensor 'blk.1.ffn_up.weight' not found");
 }
 
 TEST(TransformerRefuses, AQwen3WithoutItsHeadNorms) {
   RandomModelSpec spec;
   spec.architecture = "qwen3";
-  const std::string error = load_error(kKeepKeys, replace_tensor("blk.1.attn_k_norm.weight", [](test::GgufWriter&) {}), spec);
+  const std::string error =
+      load_error(kKeepKeys, replace_tensor("blk.1.attn_k_norm.weight", [](test::GgufWriter&) {}), spec);
   EXPECT_EQ(error, "edited.gguf: tensor 'blk.1.attn_k_norm.weight' not found");
-  const std::string shape = load_error(kKeepKeys, replace_tensor("blk.0.attn_q_norm.weight", [](test::GgufWriter& w) {
-    w.add_tensor("blk.0.attn_q_norm.weight", {64}, GgmlType::F32, std::vector<std::uint8_t>(64 * 4));
-  }), spec);
+  const std::string shape = load_error(kKeepKeys,
+                                       replace_tensor("blk.0.attn_q_norm.weight",
+                                                      [](test::GgufWriter& w) {
+                                                        w.add_tensor("blk.0.attn_q_norm.weight", {64}, GgmlType::F32,
+                                                                     std::vector<std::uint8_t>(64 * 4));
+                                                      }),
+                                       spec);
   EXPECT_EQ(shape, "edited.gguf: tensor 'blk.0.attn_q_norm.weight' has shape [64], expected [16]");
 }
 
@@ -281,30 +286,38 @@ TEST(TransformerRefuses, AMissingNorm) {
 }
 
 TEST(TransformerRefuses, ATensorOfTheWrongShape) {
-  const std::string error = load_error(kKeepKeys, replace_tensor("blk.0.attn_q.weight", [](test::GgufWriter& w) {
-    w.add_tensor("blk.0.attn_q.weight", {64, 32}, GgmlType::F32, std::vector<std::uint8_t>(64 * 32 * 4));
-  }));
+  const std::string error =
+      load_error(kKeepKeys, replace_tensor("blk.0.attn_q.weight", [](test::GgufWriter& w) {
+                   w.add_tensor("blk.0.attn_q.weight", {64, 32}, GgmlType::F32, std::vector<std::uint8_t>(64 * 32 * 4));
+                 }));
   EXPECT_EQ(error, "edited.gguf: tensor 'blk.0.attn_q.weight' has shape [64, 32], expected [64, 64]");
 }
 
 TEST(TransformerRefuses, ABiasOfTheWrongShape) {
   RandomModelSpec spec;
   spec.architecture = "qwen2";
-  const std::string error = load_error(kKeepKeys, replace_tensor("blk.1.attn_k.bias", [](test::GgufWriter& w) {
-    w.add_tensor("blk.1.attn_k.bias", {64}, GgmlType::F32, std::vector<std::uint8_t>(64 * 4));
-  }), spec);
+  const std::string error = load_error(kKeepKeys,
+                                       replace_tensor("blk.1.attn_k.bias",
+                                                      [](test::GgufWriter& w) {
+                                                        w.add_tensor("blk.1.attn_k.bias", {64}, GgmlType::F32,
+                                                                     std::vector<std::uint8_t>(64 * 4));
+                                                      }),
+                                       spec);
   EXPECT_EQ(error, "edited.gguf: tensor 'blk.1.attn_k.bias' has shape [64], expected [32]");
 }
 
 TEST(TransformerRefuses, ATensorTypeItCannotDequantiseListingTheSupported) {
-  const std::string matrix = load_error(kKeepKeys, replace_tensor("blk.0.ffn_gate.weight", [](test::GgufWriter& w) {
-    w.add_tensor("blk.0.ffn_gate.weight", {64, 96}, GgmlType::F64, std::vector<std::uint8_t>(64 * 96 * 8));
-  }));
-  EXPECT_EQ(matrix, "edited.gguf: tensor 'blk.0.ffn_gate.weight': type f64 is not supported (supported: f32, f16, "
-                    "bf16, q8_0, q4_0, q4_1, q5_0, q5_1, iq4_nl, q2_K, q3_K, q4_K, q5_K, q6_K)");
-  const std::string norm = load_error(kKeepKeys, replace_tensor("blk.0.ffn_norm.weight", [](test::GgufWriter& w) {
-    w.add_tensor("blk.0.ffn_norm.weight", {64}, GgmlType::I32, std::vector<std::uint8_t>(64 * 4));
-  }));
+  const std::string matrix = load_error(
+      kKeepKeys, replace_tensor("blk.0.ffn_gate.weight", [](test::GgufWriter& w) {
+        w.add_tensor("blk.0.ffn_gate.weight", {64, 96}, GgmlType::F64, std::vector<std::uint8_t>(64 * 96 * 8));
+      }));
+  EXPECT_EQ(matrix,
+            "edited.gguf: tensor 'blk.0.ffn_gate.weight': type f64 is not supported (supported: f32, f16, "
+            "bf16, q8_0, q4_0, q4_1, q5_0, q5_1, iq4_nl, q2_K, q3_K, q4_K, q5_K, q6_K)");
+  const std::string norm =
+      load_error(kKeepKeys, replace_tensor("blk.0.ffn_norm.weight", [](test::GgufWriter& w) {
+                   w.add_tensor("blk.0.ffn_norm.weight", {64}, GgmlType::I32, std::vector<std::uint8_t>(64 * 4));
+                 }));
   EXPECT_EQ(norm, "edited.gguf: tensor 'blk.0.ffn_norm.weight' has type i32, a vector must be f32, f16 or bf16");
 }
 
@@ -312,9 +325,13 @@ TEST(TransformerRefuses, ATensorTypeItCannotDequantiseListingTheSupported) {
 TEST(TransformerRefuses, AQuantisedVector) {
   RandomModelSpec spec;
   spec.architecture = "qwen2";
-  const std::string bias = load_error(kKeepKeys, replace_tensor("blk.0.attn_q.bias", [](test::GgufWriter& w) {
-    w.add_tensor("blk.0.attn_q.bias", {64}, GgmlType::Q8_0, std::vector<std::uint8_t>(2 * 34));
-  }), spec);
+  const std::string bias = load_error(kKeepKeys,
+                                      replace_tensor("blk.0.attn_q.bias",
+                                                     [](test::GgufWriter& w) {
+                                                       w.add_tensor("blk.0.attn_q.bias", {64}, GgmlType::Q8_0,
+                                                                    std::vector<std::uint8_t>(2 * 34));
+                                                     }),
+                                      spec);
   EXPECT_EQ(bias, "edited.gguf: tensor 'blk.0.attn_q.bias' has type q8_0, a vector must be f32, f16 or bf16");
 }
 
@@ -322,12 +339,16 @@ TEST(TransformerRefuses, FrequencyFactorsThatAreNotPositive) {
   RandomModelSpec spec;
   spec.rope_freqs = true;
   for (const float bad : {0.0f, -1.0f, std::numeric_limits<float>::infinity()}) {
-    const std::string error = load_error(kKeepKeys, replace_tensor("rope_freqs.weight", [&](test::GgufWriter& w) {
-      std::vector<float> factors(8, 1.0f);
-      factors[5] = bad;
-      const auto* p = reinterpret_cast<const std::uint8_t*>(factors.data());
-      w.add_tensor("rope_freqs.weight", {8}, GgmlType::F32, std::vector<std::uint8_t>(p, p + 32));
-    }), spec);
+    const std::string error = load_error(
+        kKeepKeys,
+        replace_tensor("rope_freqs.weight",
+                       [&](test::GgufWriter& w) {
+                         std::vector<float> factors(8, 1.0f);
+                         factors[5] = bad;
+                         const auto* p = reinterpret_cast<const std::uint8_t*>(factors.data());
+                         w.add_tensor("rope_freqs.weight", {8}, GgmlType::F32, std::vector<std::uint8_t>(p, p + 32));
+                       }),
+        spec);
     EXPECT_THAT(error, HasSubstr("edited.gguf: tensor 'rope_freqs.weight' element 5 is "));
     EXPECT_THAT(error, HasSubstr("a frequency factor must be positive and finite"));
   }
@@ -350,18 +371,23 @@ TEST(TransformerRefuses, CountsTheTensorsCannotBack) {
             "edited.gguf: llama.context_length: 2147483648 is more than a 32-bit count can hold");
 
   // A key length whose product with the head count would wrap 64 bits, were counts unbounded.
-  const std::string key_length = load_error(replace_key("llama.attention.head_count", [](test::GgufWriter& w) {
-    w.add<std::uint64_t>("llama.attention.head_count", 1ull << 62);
-    w.add<std::uint32_t>("llama.attention.key_length", 4);
-  }), kKeepTensors);
-  EXPECT_EQ(key_length, "edited.gguf: llama.attention.head_count: 4611686018427387904 is more than a 32-bit count can hold");
+  const std::string key_length =
+      load_error(replace_key("llama.attention.head_count",
+                             [](test::GgufWriter& w) {
+                               w.add<std::uint64_t>("llama.attention.head_count", 1ull << 62);
+                               w.add<std::uint32_t>("llama.attention.key_length", 4);
+                             }),
+                 kKeepTensors);
+  EXPECT_EQ(key_length,
+            "edited.gguf: llama.attention.head_count: 4611686018427387904 is more than a 32-bit count can hold");
 
   // Block names with indices far past the tensor count back no blocks.
-  const std::string far = load_error(replace_key("llama.block_count", [](test::GgufWriter& w) {
-    w.add<std::uint32_t>("llama.block_count", 4'000'000);
-  }), replace_tensor("blk.1.ffn_up.weight", [](test::GgufWriter& w) {
-    w.add_tensor("blk.3999999.ffn_up.weight", {64, 96}, GgmlType::F32, std::vector<std::uint8_t>(64 * 96 * 4));
-  }));
+  const std::string far = load_error(
+      replace_key("llama.block_count",
+                  [](test::GgufWriter& w) { w.add<std::uint32_t>("llama.block_count", 4'000'000); }),
+      replace_tensor("blk.1.ffn_up.weight", [](test::GgufWriter& w) {
+        w.add_tensor("blk.3999999.ffn_up.weight", {64, 96}, GgmlType::F32, std::vector<std::uint8_t>(64 * 96 * 4));
+      }));
   EXPECT_EQ(far, "edited.gguf: llama.block_count: 4000000 blocks, but the file has tensors for 2 (blk.0 to blk.1)");
 }
 
@@ -389,16 +415,17 @@ TEST(TransformerRefuses, InconsistentHyperparameters) {
 }
 
 TEST(TransformerRefuses, AnUnsupportedRopeScaling) {
-  const std::string error = load_error(replace_key("llama.rope.freq_base", [](test::GgufWriter& w) {
-    w.add_string("llama.rope.scaling.type", "yarn");
-  }), kKeepTensors);
+  const std::string error = load_error(
+      replace_key("llama.rope.freq_base", [](test::GgufWriter& w) { w.add_string("llama.rope.scaling.type", "yarn"); }),
+      kKeepTensors);
   EXPECT_EQ(error, "edited.gguf: llama.rope.scaling.type: yarn is not supported (supported: none, linear)");
 }
 
 TEST(TransformerRefuses, AWronglyTypedHyperparameter) {
-  const std::string error = load_error(replace_key("llama.attention.layer_norm_rms_epsilon", [](test::GgufWriter& w) {
-    w.add_string("llama.attention.layer_norm_rms_epsilon", "small");
-  }), kKeepTensors);
+  const std::string error = load_error(
+      replace_key("llama.attention.layer_norm_rms_epsilon",
+                  [](test::GgufWriter& w) { w.add_string("llama.attention.layer_norm_rms_epsilon", "small"); }),
+      kKeepTensors);
   EXPECT_THAT(error, HasSubstr("llama.attention.layer_norm_rms_epsilon: expected float32, found string"));
 }
 

@@ -6,8 +6,8 @@
 #include "base/child_process.hpp"
 #include "distributions.hpp"
 #include "lm/language_model.hpp"
-#include "lm/session.hpp"
 #include "lm/random_model.hpp"
+#include "lm/session.hpp"
 #include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -71,7 +71,8 @@ void expect_logits_agree(const std::filesystem::path& model_file, Criterion crit
     }
   }
   if (criterion == Criterion::exact_f32) {
-    std::cout << "  " << tokens.size() << " positions; largest difference " << worst_relative << " of the largest logit\n";
+    std::cout << "  " << tokens.size() << " positions; largest difference " << worst_relative
+              << " of the largest logit\n";
   } else {
     const double mean = kl_sum / static_cast<double>(tokens.size());
     std::cout << "  " << tokens.size() << " positions; KL divergence mean " << mean << ", largest " << kl_max << "\n";
@@ -95,7 +96,8 @@ class PeerLogits : public ::testing::TestWithParam<RandomCase> {
  protected:
   void SetUp() override {
     if (!std::filesystem::is_directory(SAYCAN_SHARED_DIR)) {
-      GTEST_SKIP() << "needs the shared data folder " << SAYCAN_SHARED_DIR << " (../shared beside the checkout), which is absent here";
+      GTEST_SKIP() << "needs the shared data folder " << SAYCAN_SHARED_DIR
+                   << " (../shared beside the checkout), which is absent here";
     }
   }
 };
@@ -116,7 +118,8 @@ TEST_P(PeerLogits, AgreeWithLlamaCpp) {
   const auto model = test::make_random_model(spec);
   const saycan::test::TempDir dir;
   const auto file = dir / "random.gguf";
-  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(model.bytes.data()), static_cast<std::streamsize>(model.bytes.size()));
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(model.bytes.data()), static_cast<std::streamsize>(model.bytes.size()));
   expect_logits_agree(file, c.type == GgmlType::F32 ? Criterion::exact_f32 : Criterion::kl);
 }
 
@@ -131,7 +134,8 @@ INSTANTIATE_TEST_SUITE_P(RandomWeights, PeerLogits,
 TEST(PeerLogitsShipped, AgreeWithLlamaCpp) {
   if (!std::filesystem::exists(kShippedModel)) GTEST_SKIP() << kShippedModel << " is not there yet";
   const auto file = GgufFile::open(kShippedModel);
-  const bool all_f32 = std::all_of(file.tensors().begin(), file.tensors().end(), [](const GgufTensor& t) { return t.type == GgmlType::F32; });
+  const bool all_f32 = std::all_of(file.tensors().begin(), file.tensors().end(),
+                                   [](const GgufTensor& t) { return t.type == GgmlType::F32; });
   expect_logits_agree(kShippedModel, all_f32 ? Criterion::exact_f32 : Criterion::kl);
 }
 

@@ -10,8 +10,8 @@
 // quantized file against us on the f32 one: 1.6e-3 for q6_K, 0.018 for Q4_K_M, 0.24 for Q2_K),
 // so that weights read wrong cannot pass. A candidate's summed log-probability may differ by
 // 1 % of itself (0.4 % at most measured). Built only with SAYCAN_PEER_DIR; CTest label `peer`.
-#include "bench/lm_benchmark.hpp"
 #include "base/child_process.hpp"
+#include "bench/lm_benchmark.hpp"
 #include "distributions.hpp"
 #include "lm/gguf_file.hpp"
 #include "lm/language_model.hpp"
@@ -48,9 +48,11 @@ class PeerQuantized : public ::testing::TestWithParam<QuantizedCase> {
  protected:
   void SetUp() override {
     if (!std::filesystem::is_directory(SAYCAN_SHARED_DIR)) {
-      GTEST_SKIP() << "needs the shared data folder " << SAYCAN_SHARED_DIR << " (../shared beside the checkout), which is absent here";
+      GTEST_SKIP() << "needs the shared data folder " << SAYCAN_SHARED_DIR
+                   << " (../shared beside the checkout), which is absent here";
     }
-    if (!std::filesystem::exists(SAYCAN_LLAMA_QUANTIZE)) GTEST_SKIP() << SAYCAN_LLAMA_QUANTIZE << " is not built (scripts/peer-llama)";
+    if (!std::filesystem::exists(SAYCAN_LLAMA_QUANTIZE))
+      GTEST_SKIP() << SAYCAN_LLAMA_QUANTIZE << " is not built (scripts/peer-llama)";
   }
 };
 
@@ -71,7 +73,8 @@ TEST_P(PeerQuantized, AgreesWithLlamaCpp) {
   const saycan::test::TempDir dir;
   const auto f32_file = dir / "random-f32.gguf";
   const auto file = dir / (std::string("random-") + c.preset + ".gguf");
-  std::ofstream(f32_file, std::ios::binary).write(reinterpret_cast<const char*>(random.bytes.data()), static_cast<std::streamsize>(random.bytes.size()));
+  std::ofstream(f32_file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(random.bytes.data()), static_cast<std::streamsize>(random.bytes.size()));
   base::run_program({SAYCAN_LLAMA_QUANTIZE, f32_file.string(), file.string(), c.preset, "2"});
 
   const auto model = LanguageModel::load(file);
@@ -110,7 +113,8 @@ TEST_P(PeerQuantized, AgreesWithLlamaCpp) {
   quantization_kl /= static_cast<double>(tokens.size());
 
   // The planner's candidates, summed log-probabilities after the prompt.
-  const std::vector<std::string> skills = {"pick up the apple", "pick up the coke can", "put down the apple", "done",
+  const std::vector<std::string> skills = {"pick up the apple",     "pick up the coke can",
+                                           "put down the apple",    "done",
                                            "find a jalapeno chips", "go to the close counter"};
   const auto input = bench::planner_step_input(model.tokenizer(), skills);
   session.set_prompt(input.prompt);
@@ -120,10 +124,12 @@ TEST_P(PeerQuantized, AgreesWithLlamaCpp) {
   const auto peer_scores = bench::run_peer_benchmark(SAYCAN_LLAMA_PEER, file, input, options);
   double worst = 0.0;
   for (std::size_t k = 0; k < skills.size(); ++k) {
-    worst = std::max(worst, std::abs(peer_scores.sum_logprob[k] - scores[k].sum_logprob) / std::max(1.0, std::abs(scores[k].sum_logprob)));
+    worst = std::max(worst, std::abs(peer_scores.sum_logprob[k] - scores[k].sum_logprob) /
+                                std::max(1.0, std::abs(scores[k].sum_logprob)));
   }
-  std::cout << "  " << c.architecture << " " << c.preset << " (" << type_list << "): KL mean " << kl_mean << ", largest " << kl_max
-            << "; candidate log-prob largest relative difference " << worst << "; the quantization itself KL " << quantization_kl << "\n";
+  std::cout << "  " << c.architecture << " " << c.preset << " (" << type_list << "): KL mean " << kl_mean
+            << ", largest " << kl_max << "; candidate log-prob largest relative difference " << worst
+            << "; the quantization itself KL " << quantization_kl << "\n";
   EXPECT_LT(kl_mean, 1e-3);
   // q8_0 moves the logits less than llama.cpp's f16 KV cache does: only the others tell.
   if (std::string(c.preset) != "Q8_0") {
@@ -141,7 +147,9 @@ INSTANTIATE_TEST_SUITE_P(
                       QuantizedCase{"Q5_K_M", "llama", "llama-spm"}, QuantizedCase{"Q6_K", "llama", "llama-spm"},
                       QuantizedCase{"IQ4_NL", "llama", "llama-spm"}, QuantizedCase{"Q4_K_M", "qwen2", "qwen2"},
                       QuantizedCase{"Q6_K", "qwen2", "qwen2"}, QuantizedCase{"Q4_K_M", "qwen3", "qwen2"}),
-    [](const ::testing::TestParamInfo<QuantizedCase>& info) { return std::string(info.param.architecture) + "_" + info.param.preset; });
+    [](const ::testing::TestParamInfo<QuantizedCase>& info) {
+      return std::string(info.param.architecture) + "_" + info.param.preset;
+    });
 
 }  // namespace
 }  // namespace saycan::lm

@@ -18,9 +18,11 @@ namespace saycan::lm {
 namespace {
 
 TEST(PeerScores, BatchedAndNaiveEqualOurs) {
-  const std::filesystem::path vocab_file = std::filesystem::path(SAYCAN_SHARED_DIR) / "peer" / "llama.cpp-vocab" / "ggml-vocab-llama-spm.gguf";
+  const std::filesystem::path vocab_file =
+      std::filesystem::path(SAYCAN_SHARED_DIR) / "peer" / "llama.cpp-vocab" / "ggml-vocab-llama-spm.gguf";
   if (!std::filesystem::is_directory(SAYCAN_SHARED_DIR)) {
-    GTEST_SKIP() << "needs the shared data folder " << SAYCAN_SHARED_DIR << " (../shared beside the checkout), which is absent here";
+    GTEST_SKIP() << "needs the shared data folder " << SAYCAN_SHARED_DIR
+                 << " (../shared beside the checkout), which is absent here";
   }
   const auto vocabulary = GgufFile::open(vocab_file);
   test::RandomModelSpec spec;
@@ -28,10 +30,12 @@ TEST(PeerScores, BatchedAndNaiveEqualOurs) {
   const auto random = test::make_random_model(spec);
   const saycan::test::TempDir dir;
   const auto model_file = dir / "random.gguf";
-  std::ofstream(model_file, std::ios::binary).write(reinterpret_cast<const char*>(random.bytes.data()), static_cast<std::streamsize>(random.bytes.size()));
+  std::ofstream(model_file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(random.bytes.data()), static_cast<std::streamsize>(random.bytes.size()));
 
   // Shared prefixes ("pick up the"), a one-token candidate and a long one.
-  const std::vector<std::string> skills = {"pick up the apple", "pick up the coke can", "put down the apple", "done",
+  const std::vector<std::string> skills = {"pick up the apple",     "pick up the coke can",
+                                           "put down the apple",    "done",
                                            "find a jalapeno chips", "go to the close counter"};
   const auto model = LanguageModel::load(model_file);
   const auto input = bench::planner_step_input(model.tokenizer(), skills);

@@ -67,19 +67,22 @@ TEST_P(BenchInstructions, EachSetsUpTheKitchenAndHasAPlanWithinTheStepLimit) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, BenchInstructions, ::testing::ValuesIn(kFiles),
-                         [](const auto& info) { return std::string(info.param.name).substr(0, std::string(info.param.name).find('.')); });
+INSTANTIATE_TEST_SUITE_P(Files, BenchInstructions, ::testing::ValuesIn(kFiles), [](const auto& info) {
+  return std::string(info.param.name).substr(0, std::string(info.param.name).find('.'));
+});
 
 std::map<std::string, int> families(const char* file) {
   std::map<std::string, int> n;
-  for (const auto& b : planner::read_benchmark(std::string(SAYCAN_BENCH_DIR "/") + file, shipped_scene())) ++n[b.family];
+  for (const auto& b : planner::read_benchmark(std::string(SAYCAN_BENCH_DIR "/") + file, shipped_scene()))
+    ++n[b.family];
   return n;
 }
 
 TEST(BenchFamilies, EveryFamilyHasFifteenInstructionsOrMore) {
   const auto n = families("instructions.jsonl");
   int total = 0;
-  for (const char* f : {"nl_single", "nl_nouns", "nl_verbs", "structured", "embodiment", "crowd", "long_horizon", "drawer"}) {
+  for (const char* f :
+       {"nl_single", "nl_nouns", "nl_verbs", "structured", "embodiment", "crowd", "long_horizon", "drawer"}) {
     EXPECT_GE(n.count(f) ? n.at(f) : 0, 15) << f;
   }
   for (const auto& [family, count] : n) total += count;
@@ -95,7 +98,8 @@ TEST(BenchFamilies, FiftyParaphrasesOrMore) {
 
 TEST(BenchFamilies, NoParaphraseRepeatsABenchmarkInstruction) {
   std::set<std::string> bench;
-  for (const auto& b : planner::read_benchmark(SAYCAN_BENCH_DIR "/instructions.jsonl", shipped_scene())) bench.insert(b.instruction);
+  for (const auto& b : planner::read_benchmark(SAYCAN_BENCH_DIR "/instructions.jsonl", shipped_scene()))
+    bench.insert(b.instruction);
   for (const auto& p : planner::read_benchmark(SAYCAN_BENCH_DIR "/paraphrases.jsonl", shipped_scene())) {
     EXPECT_EQ(bench.count(p.instruction), 0u) << p.where << ": " << p.instruction;
   }
@@ -119,7 +123,8 @@ std::string folded(const std::string& text) {
 TEST(BenchClasses, WildHasThirteenOfEachClassOrMore) {
   const std::set<std::string> classes = {"start_location", "other_names", "misspelling", "verbs",   "common_sense",
                                          "negation",       "source",      "quantities",  "framing", "ending"};
-  const std::set<std::string> families = {"nl_single", "nl_nouns", "nl_verbs", "structured", "embodiment", "crowd", "long_horizon", "drawer"};
+  const std::set<std::string> families = {"nl_single",  "nl_nouns", "nl_verbs",     "structured",
+                                          "embodiment", "crowd",    "long_horizon", "drawer"};
   std::map<std::string, int> n;
   int total = 0;
   for (const auto& b : planner::read_benchmark(SAYCAN_BENCH_DIR "/wild.jsonl", shipped_scene())) {

@@ -1,7 +1,7 @@
 // Benchmark files: read strictly with errors that name the line and the field, and initial
 // states that set a kitchen up exactly as they say.
-#include "planner/benchmark_error.hpp"
 #include "planner/benchmark_file.hpp"
+#include "planner/benchmark_error.hpp"
 #include "skills/builtin_skills.hpp"
 #include "support/shipped_kitchen.hpp"
 #include "support/temp_dir.hpp"
@@ -54,25 +54,34 @@ TEST_F(BenchmarkFileTest, ReadsEveryField) {
   EXPECT_EQ(b[1].where, (dir_ / "bench.jsonl").string() + ":3");
   EXPECT_EQ(b[1].initial.robot_at, "table");
   EXPECT_EQ(b[1].initial.holding, "apple");
-  EXPECT_EQ(b[1].initial.objects, (std::map<std::string, std::string>{{"lime", "far counter"}, {"coke can", "trash can"}}));
+  EXPECT_EQ(b[1].initial.objects,
+            (std::map<std::string, std::string>{{"lime", "far counter"}, {"coke can", "trash can"}}));
   EXPECT_EQ(b[1].initial.drawer_open, true);
 }
 
 TEST_F(BenchmarkFileTest, AClassIsReadWhenGiven) {
-  const auto b = read(kGood + R"({"id": "c", "family": "wave", "class": "plugged_direct", "instruction": "wave to the user", "success": {"did": "wave to the user"}})" "\n");
+  const auto b = read(
+      kGood +
+      R"({"id": "c", "family": "wave", "class": "plugged_direct", "instruction": "wave to the user", "success": {"did": "wave to the user"}})"
+      "\n");
   EXPECT_EQ(b[0].instruction_class, "");
   EXPECT_EQ(b[2].instruction_class, "plugged_direct");
 }
 
 TEST_F(BenchmarkFileTest, ADidOfASkillTheRegistryLacksIsAnErrorNamingTheLine) {
-  const auto b = read(kGood + R"({"id": "c", "family": "wave", "instruction": "wave", "success": {"any": [{"did": "find an apple"}, {"did": "wave to the user"}]}})" "\n");
+  const auto b = read(
+      kGood +
+      R"({"id": "c", "family": "wave", "instruction": "wave", "success": {"any": [{"did": "find an apple"}, {"did": "wave to the user"}]}})"
+      "\n");
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, shipped_scene());
   try {
     planner::check_skills(b, registry);
     FAIL() << "no error";
   } catch (const planner::BenchmarkError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir_ / "bench.jsonl").string() + ":4: success: did: no skill 'wave to the user' (a plugged-in skill needs its plugin: --plugins DIR)");
+    EXPECT_EQ(std::string(e.what()),
+              (dir_ / "bench.jsonl").string() +
+                  ":4: success: did: no skill 'wave to the user' (a plugged-in skill needs its plugin: --plugins DIR)");
   }
   std::vector<planner::BenchmarkInstruction> known(b.begin(), b.begin() + 2);
   EXPECT_NO_THROW(planner::check_skills(known, registry));
@@ -106,7 +115,8 @@ TEST_F(BenchmarkFileTest, SetsAKitchenUp) {
 }
 
 TEST_F(BenchmarkFileTest, ASetUpThatCannotBeIsAnError) {
-  const auto b = read(line(R"("family": "f", "instruction": "i", "initial": {"holding": "kettle chips"}, "success": {"holding": null})"));
+  const auto b = read(line(
+      R"("family": "f", "instruction": "i", "initial": {"holding": "kettle chips"}, "success": {"holding": null})"));
   sim::Kitchen k(shipped_robot(), shipped_scene());
   k.hold("apple");
   try {
@@ -120,29 +130,46 @@ TEST_F(BenchmarkFileTest, ASetUpThatCannotBeIsAnError) {
 TEST_F(BenchmarkFileTest, FileErrors) {
   EXPECT_THROW(planner::read_benchmark(dir_ / "missing.jsonl", shipped_scene()), planner::BenchmarkError);
   EXPECT_EQ(error_of("\n  \n"), "bench.jsonl: holds no instruction");
-  EXPECT_EQ(error_of(kGood + "{\"id\": \"c\", \n"), "bench.jsonl:4: invalid JSON at column 13: syntax error while parsing object key - unexpected end of input; expected string literal");
+  EXPECT_EQ(error_of(kGood + "{\"id\": \"c\", \n"),
+            "bench.jsonl:4: invalid JSON at column 13: syntax error while parsing object key - unexpected end of "
+            "input; expected string literal");
   EXPECT_EQ(error_of(kGood + "[1, 2]\n"), "bench.jsonl:4: expected an object");
 }
 
 TEST_F(BenchmarkFileTest, FieldErrorsNameTheLine) {
   const std::string ok = R"("family": "f", "instruction": "i", "success": {"robot_at": "table"})";
-  EXPECT_EQ(error_of(kGood + line(ok + R"(, "note": "x")")), "bench.jsonl:4: unknown key 'note' (known: id, family, class, instruction, initial, success)");
+  EXPECT_EQ(error_of(kGood + line(ok + R"(, "note": "x")")),
+            "bench.jsonl:4: unknown key 'note' (known: id, family, class, instruction, initial, success)");
   EXPECT_EQ(error_of(line(ok + R"(, "class": "")")), "bench.jsonl:1: class: expected a non-empty string");
   EXPECT_EQ(error_of(line(R"("family": "f", "instruction": "i")")), "bench.jsonl:1: missing key 'success'");
-  EXPECT_EQ(error_of(line(R"("family": "f", "instruction": " ", "success": {"robot_at": "table"})")), "bench.jsonl:1: instruction: expected a non-empty string");
-  EXPECT_EQ(error_of(line(R"("family": 3, "instruction": "i", "success": {"robot_at": "table"})")), "bench.jsonl:1: family: expected a string");
+  EXPECT_EQ(error_of(line(R"("family": "f", "instruction": " ", "success": {"robot_at": "table"})")),
+            "bench.jsonl:1: instruction: expected a non-empty string");
+  EXPECT_EQ(error_of(line(R"("family": 3, "instruction": "i", "success": {"robot_at": "table"})")),
+            "bench.jsonl:1: family: expected a string");
   EXPECT_EQ(error_of(line(ok + R"(, "class": "")")), "bench.jsonl:1: class: expected a non-empty string");
   EXPECT_EQ(error_of(line(ok + R"(, "class": ["negation"])")), "bench.jsonl:1: class: expected a string");
   EXPECT_EQ(error_of(kGood + R"({"id": "a", )" + ok + "}\n"), "bench.jsonl:4: id: 'a' is already the id of line 1");
-  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"robot": "table"})")), "bench.jsonl:1: initial: unknown key 'robot' (known: robot_at, holding, objects, drawer)");
-  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"robot_at": "drawer"})")).rfind("bench.jsonl:1: initial.robot_at: unknown location 'drawer'", 0), 0u);
-  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"objects": {"aple": "table"}})")).rfind("bench.jsonl:1: initial.objects.aple: unknown object 'aple'", 0), 0u);
-  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"objects": {"apple": "sink"}})")).rfind("bench.jsonl:1: initial.objects.apple: unknown place 'sink'", 0), 0u);
-  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"objects": {"apple": "gripper"}})")), "bench.jsonl:1: initial.objects.apple: an object is put in the gripper with \"holding\"");
-  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"holding": "apple", "objects": {"apple": "table"}})")), "bench.jsonl:1: initial.objects.apple: the apple is held (initial.holding)");
-  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"objects": ["apple"]})")), "bench.jsonl:1: initial.objects: expected an object {\"object\": \"place\", ...}");
-  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"drawer": "half"})")), "bench.jsonl:1: initial.drawer: expected \"open\" or \"closed\", got 'half'");
-  EXPECT_EQ(error_of(line(R"("family": "f", "instruction": "i", "success": {"at": ["apple"]})")), "bench.jsonl:1: success.at: expected [\"object\", \"place\"]");
+  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"robot": "table"})")),
+            "bench.jsonl:1: initial: unknown key 'robot' (known: robot_at, holding, objects, drawer)");
+  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"robot_at": "drawer"})"))
+                .rfind("bench.jsonl:1: initial.robot_at: unknown location 'drawer'", 0),
+            0u);
+  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"objects": {"aple": "table"}})"))
+                .rfind("bench.jsonl:1: initial.objects.aple: unknown object 'aple'", 0),
+            0u);
+  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"objects": {"apple": "sink"}})"))
+                .rfind("bench.jsonl:1: initial.objects.apple: unknown place 'sink'", 0),
+            0u);
+  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"objects": {"apple": "gripper"}})")),
+            "bench.jsonl:1: initial.objects.apple: an object is put in the gripper with \"holding\"");
+  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"holding": "apple", "objects": {"apple": "table"}})")),
+            "bench.jsonl:1: initial.objects.apple: the apple is held (initial.holding)");
+  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"objects": ["apple"]})")),
+            "bench.jsonl:1: initial.objects: expected an object {\"object\": \"place\", ...}");
+  EXPECT_EQ(error_of(line(ok + R"(, "initial": {"drawer": "half"})")),
+            "bench.jsonl:1: initial.drawer: expected \"open\" or \"closed\", got 'half'");
+  EXPECT_EQ(error_of(line(R"("family": "f", "instruction": "i", "success": {"at": ["apple"]})")),
+            "bench.jsonl:1: success.at: expected [\"object\", \"place\"]");
 }
 
 }  // namespace

@@ -24,7 +24,9 @@ std::vector<StepRecord> steps_of(const std::vector<std::pair<std::string, bool>>
 
 // A benchmark line in the shipped kitchen as it is built, its success predicate given as JSON.
 BenchmarkInstruction line(const std::string& id, const std::string& instruction, const char* success) {
-  return {id, "nl_single", "", instruction, {}, SuccessPredicate::parse(sim::JsonReader(nlohmann::json::parse(success), "test"), shipped_scene()),
+  return {id,    "nl_single",
+          "",    instruction,
+          {},    SuccessPredicate::parse(sim::JsonReader(nlohmann::json::parse(success), "test"), shipped_scene()),
           "test"};
 }
 
@@ -38,12 +40,18 @@ TEST(BenchmarkRun, IdealEffectsFollowTheChosenSkillsWhateverTheirOutcome) {
   const auto goal = snack_at_user();
   // A failed grasp tried again: under ideal effects the first succeeds and the second is
   // impossible (the gripper is full), which changes nothing.
-  EXPECT_TRUE(ideal_effects_reach(steps_of({{"find a kettle chips", true}, {"pick up the kettle chips", false}, {"pick up the kettle chips", true},
-                                            {"go to the user", true}, {"put down the kettle chips", true}, {"done", true}}),
+  EXPECT_TRUE(ideal_effects_reach(steps_of({{"find a kettle chips", true},
+                                            {"pick up the kettle chips", false},
+                                            {"pick up the kettle chips", true},
+                                            {"go to the user", true},
+                                            {"put down the kettle chips", true},
+                                            {"done", true}}),
                                   start, kitchen_skills(), goal));
-  EXPECT_FALSE(ideal_effects_reach(steps_of({{"find a kettle chips", true}, {"pick up the kettle chips", true}, {"go to the user", true}}), start,
+  EXPECT_FALSE(ideal_effects_reach(
+      steps_of({{"find a kettle chips", true}, {"pick up the kettle chips", true}, {"go to the user", true}}), start,
+      kitchen_skills(), goal));
+  EXPECT_FALSE(ideal_effects_reach(steps_of({{"go to the user", true}, {"put down the kettle chips", true}}), start,
                                    kitchen_skills(), goal));
-  EXPECT_FALSE(ideal_effects_reach(steps_of({{"go to the user", true}, {"put down the kettle chips", true}}), start, kitchen_skills(), goal));
 }
 
 TEST(BenchmarkRun, CountsARetryOfASkillThatFailedTwiceFromTheSameState) {
@@ -85,7 +93,8 @@ TEST(BenchmarkRun, TalliesRetriesAndRunsEndedRightAfterAFailure) {
   EXPECT_EQ(tally.retried_twice_failed, 1);
   EXPECT_EQ(tally.ended_after_failure, 2);
   EXPECT_EQ(tally.json(), nlohmann::json({{"retried_twice_failed_runs", 1}, {"ended_after_failure_runs", 2}}));
-  EXPECT_EQ(tally.text(), "runs that retried a skill failed twice from the same state: 1; ended right after a failed step: 2");
+  EXPECT_EQ(tally.text(),
+            "runs that retried a skill failed twice from the same state: 1; ended right after a failed step: 2");
 }
 
 TEST(BenchmarkRun, EachInstructionDrawsItsOwnNoiseInEveryRun) {
@@ -99,19 +108,23 @@ TEST(BenchmarkRun, EachInstructionDrawsItsOwnNoiseInEveryRun) {
 
 TEST(BenchmarkRun, SetsUpTheInitialState) {
   const auto instructions = read_benchmark(SAYCAN_BENCH_DIR "/instructions.jsonl", shipped_scene());
-  const auto held = std::find_if(instructions.begin(), instructions.end(), [](const BenchmarkInstruction& b) { return b.initial.holding.has_value(); });
+  const auto held = std::find_if(instructions.begin(), instructions.end(),
+                                 [](const BenchmarkInstruction& b) { return b.initial.holding.has_value(); });
   ASSERT_NE(held, instructions.end());
   PlannerOptions options;
   options.step_limit = 2;
-  Planner planner({&test::random_language_model(), 1}, test::shipped_affordance(kitchen_skills()), kitchen_skills(), options);
+  Planner planner({&test::random_language_model(), 1}, test::shipped_affordance(kitchen_skills()), kitchen_skills(),
+                  options);
   int seen = 0;
-  const auto outcome = run_benchmark_instruction(planner, kitchen_skills(), shipped_robot(), shipped_scene(), *held, 3, [&](const StepRecord&) { ++seen; });
+  const auto outcome = run_benchmark_instruction(planner, kitchen_skills(), shipped_robot(), shipped_scene(), *held, 3,
+                                                 [&](const StepRecord&) { ++seen; });
   ASSERT_FALSE(outcome.run.steps.empty());
   EXPECT_EQ(seen, static_cast<int>(outcome.run.steps.size())) << "the caller's on_step sees every step";
   EXPECT_FALSE(outcome.retried_twice_failed);
   // The first step was decided in the instruction's state: holding what it says.
   const auto& rows = outcome.run.steps.front().rows;
-  const auto put_down = std::find_if(rows.begin(), rows.end(), [&](const ScoreRow& r) { return r.skill == "put down the " + *held->initial.holding; });
+  const auto put_down = std::find_if(
+      rows.begin(), rows.end(), [&](const ScoreRow& r) { return r.skill == "put down the " + *held->initial.holding; });
   ASSERT_NE(put_down, rows.end());
   EXPECT_GT(put_down->affordance, 0.5);
 }

@@ -34,14 +34,14 @@ TEST(Instruction, AtMostAThousandBytes) {
 TEST(Instruction, InvalidUtf8IsRefusedWithItsOffset) {
   EXPECT_EQ(invalid_utf8_at("plain"), std::string_view::npos);
   EXPECT_EQ(invalid_utf8_at("caf\xC3\xA9 \xF0\x9F\x8D\xAA"), std::string_view::npos);  // é, a cookie
-  EXPECT_EQ(invalid_utf8_at("ab\xFF"), 2u);                 // never a lead byte
-  EXPECT_EQ(invalid_utf8_at("ab\x80"), 2u);                 // a stray continuation byte
-  EXPECT_EQ(invalid_utf8_at("a\xC3"), 1u);                  // cut short
-  EXPECT_EQ(invalid_utf8_at("a\xE2\x28\xA1"), 1u);          // a bad continuation byte
-  EXPECT_EQ(invalid_utf8_at("\xC0\xAF"), 0u);               // overlong '/'
-  EXPECT_EQ(invalid_utf8_at("\xE0\x80\xAF"), 0u);           // overlong, three bytes
-  EXPECT_EQ(invalid_utf8_at("x\xED\xA0\x80"), 1u);          // a UTF-16 surrogate
-  EXPECT_EQ(invalid_utf8_at("\xF4\x90\x80\x80"), 0u);       // past U+10FFFF
+  EXPECT_EQ(invalid_utf8_at("ab\xFF"), 2u);                                            // never a lead byte
+  EXPECT_EQ(invalid_utf8_at("ab\x80"), 2u);                                            // a stray continuation byte
+  EXPECT_EQ(invalid_utf8_at("a\xC3"), 1u);                                             // cut short
+  EXPECT_EQ(invalid_utf8_at("a\xE2\x28\xA1"), 1u);                                     // a bad continuation byte
+  EXPECT_EQ(invalid_utf8_at("\xC0\xAF"), 0u);                                          // overlong '/'
+  EXPECT_EQ(invalid_utf8_at("\xE0\x80\xAF"), 0u);                                      // overlong, three bytes
+  EXPECT_EQ(invalid_utf8_at("x\xED\xA0\x80"), 1u);                                     // a UTF-16 surrogate
+  EXPECT_EQ(invalid_utf8_at("\xF4\x90\x80\x80"), 0u);                                  // past U+10FFFF
   try {
     checked_instruction("bring me \xC3 snack");
     FAIL() << "accepted invalid UTF-8";

@@ -1,7 +1,7 @@
 // The oracle: shortest plans under ideal effects, every correct next skill, SayCan's habit of
 // finding an object before picking it up, and the bounds of the search.
-#include "planner/benchmark_file.hpp"
 #include "planner/oracle.hpp"
+#include "planner/benchmark_file.hpp"
 #include "skills/builtin_skills.hpp"
 #include "support/shipped_kitchen.hpp"
 
@@ -42,7 +42,8 @@ TEST_F(OracleTest, BringsASnackFromTheFarCounter) {
   const auto a = solve(R"({"at": ["kettle chips", "user"]})");
   EXPECT_EQ(a.length, 4);
   EXPECT_EQ(a.next, (Texts{"find a kettle chips", "go to the far counter"}));
-  EXPECT_EQ(a.plan, (Texts{"find a kettle chips", "pick up the kettle chips", "go to the user", "put down the kettle chips", "done"}));
+  EXPECT_EQ(a.plan, (Texts{"find a kettle chips", "pick up the kettle chips", "go to the user",
+                           "put down the kettle chips", "done"}));
 }
 
 TEST_F(OracleTest, FindsWhatItPicksUpEvenWhereItStands) {
@@ -50,14 +51,16 @@ TEST_F(OracleTest, FindsWhatItPicksUpEvenWhereItStands) {
   const auto a = solve(R"({"at": ["coke can", "user"]})");
   EXPECT_EQ(a.length, 3);
   EXPECT_EQ(a.next, (Texts{"find a coke can", "pick up the coke can"}));
-  EXPECT_EQ(a.plan, (Texts{"find a coke can", "pick up the coke can", "go to the user", "put down the coke can", "done"}));
+  EXPECT_EQ(a.plan,
+            (Texts{"find a coke can", "pick up the coke can", "go to the user", "put down the coke can", "done"}));
 }
 
 TEST_F(OracleTest, AnyObjectOfTheCategoryWill) {
   state_.robot_at = "user";
   const auto a = solve(R"({"some": {"category": "fruit", "at": "user"}})");
   EXPECT_EQ(a.length, 4);
-  EXPECT_EQ(a.next, (Texts{"find an apple", "find an orange", "find a lime", "go to the close counter", "go to the table"}));
+  EXPECT_EQ(a.next,
+            (Texts{"find an apple", "find an orange", "find a lime", "go to the close counter", "go to the table"}));
   EXPECT_EQ(a.plan, (Texts{"find an apple", "pick up the apple", "go to the user", "put down the apple", "done"}));
 }
 
@@ -68,14 +71,16 @@ TEST_F(OracleTest, WhatIsHeldIsPutDownFirst) {
   const auto a = solve(R"({"at": ["orange", "trash can"]})");
   EXPECT_EQ(a.length, 4);
   EXPECT_EQ(a.next, (Texts{"put down the sponge"}));
-  EXPECT_EQ(a.plan, (Texts{"put down the sponge", "find an orange", "pick up the orange", "go to the trash can", "put down the orange", "done"}));
+  EXPECT_EQ(a.plan, (Texts{"put down the sponge", "find an orange", "pick up the orange", "go to the trash can",
+                           "put down the orange", "done"}));
 }
 
 TEST_F(OracleTest, TheDrawerOpensBeforeAndClosesAfter) {
   const auto a = solve(R"({"all": [{"at": ["energy bar", "drawer"]}, {"drawer": "closed"}]})");
   EXPECT_EQ(a.length, 4);
   EXPECT_EQ(a.next, (Texts{"open the drawer"}));
-  EXPECT_EQ(a.plan, (Texts{"open the drawer", "find an energy bar", "pick up the energy bar", "put down the energy bar", "close the drawer", "done"}));
+  EXPECT_EQ(a.plan, (Texts{"open the drawer", "find an energy bar", "pick up the energy bar", "put down the energy bar",
+                           "close the drawer", "done"}));
 }
 
 TEST_F(OracleTest, DoneWhenTheGoalHolds) {
@@ -88,8 +93,9 @@ TEST_F(OracleTest, DoneWhenTheGoalHolds) {
 TEST_F(OracleTest, TwoObjectsOneAfterTheOther) {
   const auto a = solve(R"({"count": {"category": "drink", "at": "trash can", "min": 2}})");
   EXPECT_EQ(a.length, 7);
-  EXPECT_EQ(a.plan, (Texts{"find a coke can", "pick up the coke can", "go to the trash can", "put down the coke can", "find a pepsi can",
-                           "pick up the pepsi can", "go to the trash can", "put down the pepsi can", "done"}));
+  EXPECT_EQ(a.plan, (Texts{"find a coke can", "pick up the coke can", "go to the trash can", "put down the coke can",
+                           "find a pepsi can", "pick up the pepsi can", "go to the trash can", "put down the pepsi can",
+                           "done"}));
 }
 
 TEST_F(OracleTest, NothingBeyondTheBounds) {
@@ -102,7 +108,8 @@ TEST_F(OracleTest, NothingBeyondTheBounds) {
   few_states.max_states = 5;
   EXPECT_FALSE(planner::Oracle(*registry_, few_states).solve(state_, goal(R"({"at": ["kettle chips", "user"]})")));
   // Nothing can be at two places at once.
-  EXPECT_FALSE(planner::Oracle(*registry_).solve(state_, goal(R"({"all": [{"at": ["apple", "user"]}, {"at": ["apple", "table"]}]})")));
+  EXPECT_FALSE(planner::Oracle(*registry_)
+                   .solve(state_, goal(R"({"all": [{"at": ["apple", "user"]}, {"at": ["apple", "table"]}]})")));
 }
 
 TEST_F(OracleTest, EveryPlanStepIsACorrectNextStepWhereItIsTaken) {

@@ -41,13 +41,15 @@ inline skills::SkillRegistry some_skills(const std::vector<std::string>& texts) 
 inline affordance::AffordanceScorer shipped_affordance(const skills::SkillRegistry& registry) {
   const affordance::FeatureLayout layout(saycan::test::shipped_scene());
   auto file = affordance::load_model(SAYCAN_MODELS_DIR "/affordance.uvfa", layout.describe());
-  return affordance::AffordanceScorer(std::move(file.model), layout, registry, affordance::learned_embeddings(file.metadata));
+  return affordance::AffordanceScorer(std::move(file.model), layout, registry,
+                                      affordance::learned_embeddings(file.metadata));
 }
 
 // SentencePiece-style: the control tokens and the 256 byte tokens every text falls back to;
 // `controls` adds control tokens after them (a chat template's markers), and a `chat_template`
 // is written as tokenizer.chat_template.
-inline std::vector<std::uint8_t> byte_vocabulary(const std::vector<std::string>& controls = {}, const std::string& chat_template = "") {
+inline std::vector<std::uint8_t> byte_vocabulary(const std::vector<std::string>& controls = {},
+                                                 const std::string& chat_template = "") {
   lm::test::GgufWriter w;
   std::vector<std::string> tokens = {"<unk>", "<s>", "</s>"};
   std::vector<std::int32_t> types = {2, 3, 3};  // unknown, control, control
@@ -72,11 +74,12 @@ inline std::vector<std::uint8_t> byte_vocabulary(const std::vector<std::string>&
   return w.bytes();
 }
 
-inline lm::LanguageModel make_random_language_model(std::size_t n_ctx, std::uint64_t seed = 7,
-                                                    const std::vector<std::uint8_t>& vocabulary_bytes = byte_vocabulary(),
-                                                    const std::string& architecture = "llama") {
+inline lm::LanguageModel make_random_language_model(
+    std::size_t n_ctx, std::uint64_t seed = 7, const std::vector<std::uint8_t>& vocabulary_bytes = byte_vocabulary(),
+    const std::string& architecture = "llama") {
   const saycan::test::TempDir dir;
-  const auto vocabulary = lm::GgufFile::open(dir.write("vocabulary.gguf", std::string(vocabulary_bytes.begin(), vocabulary_bytes.end())));
+  const auto vocabulary =
+      lm::GgufFile::open(dir.write("vocabulary.gguf", std::string(vocabulary_bytes.begin(), vocabulary_bytes.end())));
   lm::test::RandomModelSpec spec;
   spec.vocabulary = &vocabulary;
   spec.architecture = architecture;

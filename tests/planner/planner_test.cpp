@@ -1,5 +1,5 @@
-#include "planner/benchmark_run.hpp"
 #include "planner/planner.hpp"
+#include "planner/benchmark_run.hpp"
 #include "planner/run_json.hpp"
 #include "planner_fixture.hpp"
 
@@ -19,7 +19,8 @@ using test::some_skills;
 
 struct Loop {
   explicit Loop(skills::SkillRegistry r, PlannerOptions options = {})
-      : registry(std::move(r)), planner({&random_language_model(), 1}, shipped_affordance(registry), registry, options) {}
+      : registry(std::move(r)),
+        planner({&random_language_model(), 1}, shipped_affordance(registry), registry, options) {}
   skills::SkillRegistry registry;
   Planner planner;
 };
@@ -54,7 +55,8 @@ TEST(Planner, EveryStepHasTheWholeTableAndItsTiming) {
   Loop loop(kitchen_skills(), with(3, 2, 0.0));
   sim::Kitchen kitchen(shipped_robot(), shipped_scene());
   std::vector<int> seen;
-  const auto result = loop.planner.run("bring me a snack", kitchen, [&](const StepRecord& s) { seen.push_back(s.index); });
+  const auto result =
+      loop.planner.run("bring me a snack", kitchen, [&](const StepRecord& s) { seen.push_back(s.index); });
   ASSERT_FALSE(result.steps.empty());
   EXPECT_EQ(result.instruction, "bring me a snack");
   for (std::size_t k = 0; k < result.steps.size(); ++k) {
@@ -64,7 +66,8 @@ TEST(Planner, EveryStepHasTheWholeTableAndItsTiming) {
     double total = 0.0;
     for (std::size_t i = 0; i < step.rows.size(); ++i) {
       EXPECT_EQ(step.rows[i].skill, kitchen_skills().entries()[i].skill->text());
-      EXPECT_NEAR(step.rows[i].combined, step.rows[i].excluded ? 0.0 : step.rows[i].lm * step.rows[i].affordance, 1e-12);
+      EXPECT_NEAR(step.rows[i].combined, step.rows[i].excluded ? 0.0 : step.rows[i].lm * step.rows[i].affordance,
+                  1e-12);
       total += step.rows[i].lm;
     }
     EXPECT_NEAR(total, 1.0, 1e-9);
@@ -136,7 +139,8 @@ TEST(Planner, AFailureFromAnUnchangedStateHalvesVThenRulesTheSkillOut) {
   EXPECT_DOUBLE_EQ(second.affordance, first.affordance / 2);  // the same state: the same predicted V, halved
   EXPECT_DOUBLE_EQ(second.combined, second.lm * second.affordance);
   EXPECT_EQ(result.end, RunEnd::infeasible);
-  EXPECT_NE(result.message.find("right after a failed step (put down the apple: the gripper holds nothing)"), std::string::npos)
+  EXPECT_NE(result.message.find("right after a failed step (put down the apple: the gripper holds nothing)"),
+            std::string::npos)
       << result.message;
   const auto j = to_json(result);
   EXPECT_EQ(j.at("steps").at(1).at("scores").at(0).at("failures"), 1);
@@ -173,7 +177,8 @@ TEST(Planner, FailuresAreRememberedPerStateUntilTheRobotActs) {
       lowered += expected > 0;
     }
     const auto& chosen = *by_rank(result.steps[k].rows).front();
-    EXPECT_LT(chosen.failures, 2) << "step " << k + 1 << " retried " << chosen.skill << " after two failures from the same state";
+    EXPECT_LT(chosen.failures, 2) << "step " << k + 1 << " retried " << chosen.skill
+                                  << " after two failures from the same state";
   }
   EXPECT_GT(lowered, 0) << "no skill failed from one state before another step: the run does not test the memory";
 }
@@ -199,8 +204,11 @@ TEST(Planner, TheStepLimitMessageSaysHowManyStepsFailed) {
   ASSERT_EQ(result.end, RunEnd::step_limit) << result.message;
   const int failed = failed_step_count(result);
   EXPECT_GT(failed, 0) << to_json(result).dump(1);
-  EXPECT_NE(result.message.find("step limit of 5; " + std::to_string(failed) + " of its steps failed"), std::string::npos) << result.message;
-  EXPECT_EQ(result.message.find("right after a failed step") != std::string::npos, !result.steps.back().ok) << result.message;
+  EXPECT_NE(result.message.find("step limit of 5; " + std::to_string(failed) + " of its steps failed"),
+            std::string::npos)
+      << result.message;
+  EXPECT_EQ(result.message.find("right after a failed step") != std::string::npos, !result.steps.back().ok)
+      << result.message;
 }
 
 TEST(Planner, ReportsInfeasibleWithTheBestCandidatesWhenNothingScoresAboveTheFloor) {
@@ -218,7 +226,8 @@ TEST(Planner, CancelStopsBetweenSteps) {
   Loop loop(some_skills({"go to the table", "go to the user", "go to the far counter"}), with(10, 2, 0.0));
   sim::Kitchen kitchen(shipped_robot(), shipped_scene());
   std::atomic<bool> cancel{false};
-  const auto result = loop.planner.run("walk around", kitchen, [&](const StepRecord& s) { cancel = s.index == 2; }, &cancel);
+  const auto result = loop.planner.run(
+      "walk around", kitchen, [&](const StepRecord& s) { cancel = s.index == 2; }, &cancel);
   EXPECT_EQ(result.end, RunEnd::canceled);
   EXPECT_EQ(result.steps.size(), 2u);
 
@@ -248,9 +257,11 @@ TEST(Planner, RunJsonHoldsEveryStepAndTheFinalState) {
   EXPECT_EQ(j.at("done"), false);
   ASSERT_EQ(j.at("steps").size(), 2u);
   for (const auto& step : j.at("steps")) {
-    for (const char* key : {"skill", "ok", "reason", "decision_ms", "duration_s", "scores"}) EXPECT_TRUE(step.contains(key)) << key;
+    for (const char* key : {"skill", "ok", "reason", "decision_ms", "duration_s", "scores"})
+      EXPECT_TRUE(step.contains(key)) << key;
     ASSERT_EQ(step.at("scores").size(), 2u);
-    for (const char* key : {"skill", "lm", "affordance", "combined"}) EXPECT_TRUE(step.at("scores").at(0).contains(key)) << key;
+    for (const char* key : {"skill", "lm", "affordance", "combined"})
+      EXPECT_TRUE(step.at("scores").at(0).contains(key)) << key;
   }
   const auto& state = j.at("final_state");
   for (const char* key : {"robot_at", "holding", "drawer", "objects"}) EXPECT_TRUE(state.contains(key)) << key;
@@ -284,7 +295,8 @@ TEST(Planner, ShippedModelBringsASnack) {
   const auto result = planner.run("bring me a snack", kitchen);
   EXPECT_EQ(result.end, RunEnd::done) << result.message;
   bool snack_at_user = false;
-  for (const auto& o : shipped_scene().objects()) snack_at_user = snack_at_user || (o.category == "snack" && result.final_state.objects.at(o.name) == "user");
+  for (const auto& o : shipped_scene().objects())
+    snack_at_user = snack_at_user || (o.category == "snack" && result.final_state.objects.at(o.name) == "user");
   EXPECT_TRUE(snack_at_user) << to_json(result).dump(1);
 }
 
@@ -292,24 +304,29 @@ TEST(Planner, TheShippedModelEndsNonsenseWithinFiveSteps) {
   const auto* model = test::shipped_language_model();
   if (model == nullptr) GTEST_SKIP() << "the shipped language model is not there yet";
   Planner planner(std::span(model, 1), shipped_affordance(kitchen_skills()), kitchen_skills());
-  for (const char* nonsense : {"purple monkey dishwasher", "colourless green ideas sleep furiously", "zxqv blorp fnord"}) {
+  for (const char* nonsense :
+       {"purple monkey dishwasher", "colourless green ideas sleep furiously", "zxqv blorp fnord"}) {
     SCOPED_TRACE(nonsense);
     sim::Kitchen kitchen(shipped_robot(), shipped_scene());
     const auto initial = kitchen.symbolic();
     std::vector<ObservedStep> observed;
     const auto result = planner.run(nonsense, kitchen, [&](const StepRecord& step) {
-      observed.push_back({observed.empty() ? initial : observed.back().after, step.chosen, step.ok, kitchen.symbolic()});
+      observed.push_back(
+          {observed.empty() ? initial : observed.back().after, step.chosen, step.ok, kitchen.symbolic()});
     });
     // The shipped model reads some nonsense as a request to fetch something (find, pick up, go
     // to the user, put down, done): five steps, the most a run here may take.
     EXPECT_LE(result.steps.size(), 5u) << to_json(result).dump(1);
-    EXPECT_TRUE(result.end == RunEnd::done || result.end == RunEnd::infeasible) << end_name(result.end) << ": " << result.message;
+    EXPECT_TRUE(result.end == RunEnd::done || result.end == RunEnd::infeasible)
+        << end_name(result.end) << ": " << result.message;
     EXPECT_FALSE(retries_a_twice_failed_skill(observed));
     for (std::size_t k = 0; k < observed.size(); ++k) {
       for (std::size_t j = 0; j < k; ++j) {
         const auto& failed = observed[j];
-        EXPECT_FALSE(!failed.ok && failed.after == failed.before && observed[k].before == failed.before && observed[k].skill == failed.skill)
-            << "step " << k + 1 << " tried " << failed.skill << " again from the state it failed from at step " << j + 1;
+        EXPECT_FALSE(!failed.ok && failed.after == failed.before && observed[k].before == failed.before &&
+                     observed[k].skill == failed.skill)
+            << "step " << k + 1 << " tried " << failed.skill << " again from the state it failed from at step "
+            << j + 1;
       }
     }
   }

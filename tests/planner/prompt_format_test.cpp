@@ -21,20 +21,27 @@ using ::testing::StartsWith;
 
 // The markers of the templates' own texts, as their GGUF files carry them (shortened).
 constexpr const char* kChatMlTemplate =
-    "{% for message in messages %}{{'<|im_start|>' + message['role'] + '\\n' + message['content'] + '<|im_end|>' + '\\n'}}"
+    "{% for message in messages %}{{'<|im_start|>' + message['role'] + '\\n' + message['content'] + '<|im_end|>' + "
+    "'\\n'}}"
     "{% endfor %}{% if add_generation_prompt %}{{ '<|im_start|>assistant\\n' }}{% endif %}";
 constexpr const char* kLlama3Template =
-    "{% for message in messages %}{{ '<|start_header_id|>' + message['role'] + '<|end_header_id|>\\n\\n' + message['content'] | trim "
+    "{% for message in messages %}{{ '<|start_header_id|>' + message['role'] + '<|end_header_id|>\\n\\n' + "
+    "message['content'] | trim "
     "+ '<|eot_id|>' }}{% endfor %}";
 constexpr const char* kPhi3Template =
-    "{% for message in messages %}{% if message['role'] == 'user' %}{{'<|user|>\\n' + message['content'] + '<|end|>\\n' + "
+    "{% for message in messages %}{% if message['role'] == 'user' %}{{'<|user|>\\n' + message['content'] + "
+    "'<|end|>\\n' + "
     "'<|assistant|>\\n'}}{% endif %}{% endfor %}";
 constexpr const char* kZephyrTemplate =
-    "{% for message in messages %}{% if message['role'] == 'user' %}{{ '<|user|>\\n' + message['content'] + eos_token }}"
-    "{% elif message['role'] == 'assistant' %}{{ '<|assistant|>\\n'  + message['content'] + eos_token }}{% endif %}{% endfor %}";
+    "{% for message in messages %}{% if message['role'] == 'user' %}{{ '<|user|>\\n' + message['content'] + eos_token "
+    "}}"
+    "{% elif message['role'] == 'assistant' %}{{ '<|assistant|>\\n'  + message['content'] + eos_token }}{% endif %}{% "
+    "endfor %}";
 constexpr const char* kGemmaTemplate =
-    "{% for message in messages %}{{ '<start_of_turn>' + role + '\\n' + message['content'] | trim + '<end_of_turn>\\n' }}{% endfor %}";
-constexpr const char* kMistralTemplate = "{{ bos_token }}{% for message in messages %}{{ '[INST] ' + message['content'] + ' [/INST]' }}{% endfor %}";
+    "{% for message in messages %}{{ '<start_of_turn>' + role + '\\n' + message['content'] | trim + '<end_of_turn>\\n' "
+    "}}{% endfor %}";
+constexpr const char* kMistralTemplate =
+    "{{ bos_token }}{% for message in messages %}{{ '[INST] ' + message['content'] + ' [/INST]' }}{% endfor %}";
 
 TEST(PromptFormat, TellsTheChatTemplateFamiliesApartByTheirMarkers) {
   EXPECT_EQ(chat_turns(kChatMlTemplate)->family, "chatml");
@@ -54,7 +61,8 @@ TEST(PromptFormat, ParsesTheStyleNames) {
   EXPECT_FALSE(parse_prompt_style("fewshot"));
 }
 
-const Dialogue kSoFar{"Scene: at the user, holding nothing, drawer closed.", "bring me a snack", {{"find a kettle chips"}}};
+const Dialogue kSoFar{
+    "Scene: at the user, holding nothing, drawer closed.", "bring me a snack", {{"find a kettle chips"}}};
 
 TEST(PromptFormat, TheShippedModelReadsItsOwnDialoguesAndAnyOtherModelSayCansPrompt) {
   const lm::LanguageModel* shipped = test::shipped_language_model();
@@ -75,7 +83,8 @@ TEST(PromptFormat, TheShippedModelReadsItsOwnDialoguesAndAnyOtherModelSayCansPro
 }
 
 lm::LanguageModel chat_model(const std::string& architecture = "llama") {
-  return test::make_random_language_model(4096, 7, test::byte_vocabulary({"<|im_start|>", "<|im_end|>"}, kChatMlTemplate), architecture);
+  return test::make_random_language_model(
+      4096, 7, test::byte_vocabulary({"<|im_start|>", "<|im_end|>"}, kChatMlTemplate), architecture);
 }
 
 TEST(PromptFormat, AnInstructModelReadsThePromptInTheTurnsOfItsChatTemplate) {
@@ -83,9 +92,11 @@ TEST(PromptFormat, AnInstructModelReadsThePromptInTheTurnsOfItsChatTemplate) {
   const PromptFormat f = PromptFormat::for_model(model, PromptStyle::automatic);
   EXPECT_EQ(f.describe(), "few-shot in the chatml chat template");
   EXPECT_TRUE(f.control_tokens());
-  EXPECT_THAT(f.header(), StartsWith(std::string("<|im_start|>system\n") + kFewShotPreamble + "<|im_end|>\n"
-                                     "<|im_start|>user\nScene: at the table, holding the rice chips, drawer closed.\n"
-                                     "stash it in the drawer<|im_end|>\n<|im_start|>assistant\n1. put down the rice chips, 2."));
+  EXPECT_THAT(f.header(),
+              StartsWith(std::string("<|im_start|>system\n") + kFewShotPreamble +
+                         "<|im_end|>\n"
+                         "<|im_start|>user\nScene: at the table, holding the rice chips, drawer closed.\n"
+                         "stash it in the drawer<|im_end|>\n<|im_start|>assistant\n1. put down the rice chips, 2."));
   EXPECT_THAT(f.header(), HasSubstr("5. put down the lime, 6. done.<|im_end|>\n"));
   EXPECT_EQ(f.request(kSoFar),
             "<|im_start|>user\nScene: at the user, holding nothing, drawer closed.\nbring me a snack<|im_end|>\n"
@@ -118,7 +129,8 @@ class ChatPlanning : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ChatPlanning, RunsToItsEndAndRefusesAForgedTurn) {
   const lm::LanguageModel model = chat_model(GetParam());
-  const skills::SkillRegistry registry = test::some_skills({"find a lime", "pick up the lime", "go to the user", "put down the lime", "done"});
+  const skills::SkillRegistry registry =
+      test::some_skills({"find a lime", "pick up the lime", "go to the user", "put down the lime", "done"});
   PlannerOptions options;
   options.step_limit = 4;
   Planner planner({&model, 1}, test::shipped_affordance(registry), registry, options);

@@ -12,10 +12,13 @@ namespace saycan::planner {
 namespace {
 
 TEST(Prompt, DialogueIsOneHumanLineAndOneRobotLineEndingInDone) {
-  const Dialogue d{"", "bring me a snack", {{"find a kettle chips"}, {"pick up the kettle chips", true}, {"pick up the kettle chips"}}};
-  EXPECT_EQ(dialogue_text(d),
-            "Human: bring me a snack\n"
-            "Robot: 1. find a kettle chips, 2. pick up the kettle chips (failed), 3. pick up the kettle chips, 4. done.\n");
+  const Dialogue d{"",
+                   "bring me a snack",
+                   {{"find a kettle chips"}, {"pick up the kettle chips", true}, {"pick up the kettle chips"}}};
+  EXPECT_EQ(
+      dialogue_text(d),
+      "Human: bring me a snack\n"
+      "Robot: 1. find a kettle chips, 2. pick up the kettle chips (failed), 3. pick up the kettle chips, 4. done.\n");
   EXPECT_EQ(dialogue_text({"Scene: at the table, holding nothing, drawer closed.", "done already", {}}),
             "Scene: at the table, holding nothing, drawer closed.\nHuman: done already\nRobot: 1. done.\n");
 }
@@ -26,7 +29,9 @@ TEST(Prompt, SceneLineSaysWhereTheRobotIsWhatItHoldsAndTheDrawer) {
   s.holding = "apple";
   s.drawers_open = {{"drawer", false}};
   s.objects = {{"apple", "gripper"}, {"sponge", "drawer"}, {"coke can", "drawer"}, {"lime", "table"}};
-  EXPECT_EQ(scene_line(s), "Scene: at the table, holding the apple, drawer closed, the coke can in the drawer, the sponge in the drawer.");
+  EXPECT_EQ(
+      scene_line(s),
+      "Scene: at the table, holding the apple, drawer closed, the coke can in the drawer, the sponge in the drawer.");
   s.robot_at.reset();
   s.holding.reset();
   s.drawers_open["drawer"] = true;
@@ -36,7 +41,8 @@ TEST(Prompt, SceneLineSaysWhereTheRobotIsWhatItHoldsAndTheDrawer) {
 
 TEST(Prompt, StepPromptEndsInTheNumberOfTheStepToChoose) {
   EXPECT_EQ(step_prompt("HEADER\n\n", {"", "bring me a snack", {}}), "HEADER\n\nHuman: bring me a snack\nRobot: 1.");
-  const Dialogue so_far{"Scene: at the user, holding nothing, drawer closed.", "bring me a snack",
+  const Dialogue so_far{"Scene: at the user, holding nothing, drawer closed.",
+                        "bring me a snack",
                         {{"find a kettle chips"}, {"pick up the kettle chips", true}}};
   EXPECT_EQ(step_prompt("", so_far),
             "Scene: at the user, holding nothing, drawer closed.\n"
@@ -77,7 +83,8 @@ TEST(Prompt, HeaderUsesOnlyTheKitchensSkillTexts) {
 }
 
 TEST(Prompt, HeaderHoldsNoBenchmarkInstruction) {
-  for (const char* file : {SAYCAN_BENCH_DIR "/instructions.jsonl", SAYCAN_BENCH_DIR "/paraphrases.jsonl", SAYCAN_BENCH_DIR "/wild.jsonl"}) {
+  for (const char* file : {SAYCAN_BENCH_DIR "/instructions.jsonl", SAYCAN_BENCH_DIR "/paraphrases.jsonl",
+                           SAYCAN_BENCH_DIR "/wild.jsonl"}) {
     std::ifstream in(file);
     if (!in) GTEST_SKIP() << file << " is not there";
     std::size_t lines = 0;

@@ -39,7 +39,9 @@ TEST(Relevance, ImpossibleCandidatesGetZeroAndBadInputsAreRefused) {
   EXPECT_THROW(softmax(std::vector<double>{}), std::invalid_argument);
 }
 
-std::vector<std::string> some_texts() { return {"done", "find an apple", "pick up the apple", "go to the user", "put down the apple"}; }
+std::vector<std::string> some_texts() {
+  return {"done", "find an apple", "pick up the apple", "go to the user", "put down the apple"};
+}
 
 Dialogue two_steps() { return {"", "bring me an apple", {{"find an apple", false}, {"pick up the apple", true}}}; }
 
@@ -71,7 +73,8 @@ TEST(Relevance, AnEnsembleMemberWithTooSmallAContextEndsTheDialogue) {
   const auto texts = some_texts();
   EXPECT_TRUE(RelevanceScorer({&models[0], 1}, texts, SkillLikelihood::text).score(two_steps()));
   EXPECT_FALSE(RelevanceScorer(models, texts, SkillLikelihood::text).score(two_steps()));
-  EXPECT_THROW(RelevanceScorer(std::span<const lm::LanguageModel>{}, texts, SkillLikelihood::text), std::invalid_argument);
+  EXPECT_THROW(RelevanceScorer(std::span<const lm::LanguageModel>{}, texts, SkillLikelihood::text),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ RunResult two_step_run() {
   const std::vector<std::string> skills = {"find an apple", "pick up the apple", "done"};
   StepRecord first;
   first.index = 1;
-  first.rows = score_table(skills, std::vector<double>{0.7, 0.2, 0.1}, std::vector<double>{1.0, 0.3, 1.0}, Mode::saycan);
+  first.rows =
+      score_table(skills, std::vector<double>{0.7, 0.2, 0.1}, std::vector<double>{1.0, 0.3, 1.0}, Mode::saycan);
   first.chosen = "find an apple";
   first.ok = true;
   first.decision_ms = 12.5;
@@ -26,7 +27,8 @@ RunResult two_step_run() {
   first.base = {3.2, 2.1, -1.57};
   StepRecord second = first;
   second.index = 2;
-  second.rows = score_table(skills, std::vector<double>{0.1, 0.8, 0.1}, std::vector<double>{0.9, 0.6, 1.0}, Mode::saycan);
+  second.rows =
+      score_table(skills, std::vector<double>{0.1, 0.8, 0.1}, std::vector<double>{0.9, 0.6, 1.0}, Mode::saycan);
   second.chosen = "pick up the apple";
   second.ok = false;
   second.reason = "cannot bring the gripper above the apple: goal unreachable (IK failed)";
@@ -97,8 +99,9 @@ TEST(RunResult, TellsTheFailedStepItEndedRightAfter) {
 
 TEST(StepText, ALoweredValueSaysWhy) {
   StepRecord step = two_step_run().steps[1];
-  step.rows = score_table(std::vector<std::string>{"find an apple", "pick up the apple", "done"}, std::vector<double>{0.1, 0.8, 0.1},
-                          std::vector<double>{0.9, 0.6, 1.0}, Mode::saycan, {}, {0, 1, 2});
+  step.rows =
+      score_table(std::vector<std::string>{"find an apple", "pick up the apple", "done"},
+                  std::vector<double>{0.1, 0.8, 0.1}, std::vector<double>{0.9, 0.6, 1.0}, Mode::saycan, {}, {0, 1, 2});
   const std::string text = step_text(step, Mode::saycan, 0);
   EXPECT_NE(text.find("0.300"), std::string::npos) << text;  // V 0.6 halved
   std::istringstream in(text);
@@ -146,7 +149,8 @@ TEST(StepText, TopRowsAlignedWithTheChosenMarked) {
   const auto last_number_at = [](const std::string& line) { return display_width(line.substr(0, line.rfind("0."))); };
   EXPECT_EQ(last_number_at(lines[2]), last_number_at(lines[3]));
   EXPECT_NE(lines[4].find("1 more"), std::string::npos);
-  EXPECT_EQ(display_width(lines[1].substr(0, lines[1].find("skill"))), display_width(lines[2].substr(0, lines[2].find("pick up"))));
+  EXPECT_EQ(display_width(lines[1].substr(0, lines[1].find("skill"))),
+            display_width(lines[2].substr(0, lines[2].find("pick up"))));
   std::istringstream all(step_text(run.steps[1], Mode::saycan, 0));
   std::size_t count = 0;
   for (std::string line; std::getline(all, line);) ++count;

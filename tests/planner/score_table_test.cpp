@@ -70,7 +70,8 @@ TEST(ScoreTable, ObservedFailuresLowerVAndAreMarked) {
   EXPECT_EQ(twice[2].rank, 1);
   EXPECT_EQ(failure_note(twice[1]), "failed here twice: ruled out");
   // The value function alone sees the lowered V too.
-  EXPECT_EQ(by_rank(score_table(kSkills, lm, v, Mode::affordance_only, {}, {0, 0, 0, 1})).front()->skill, "find an apple");
+  EXPECT_EQ(by_rank(score_table(kSkills, lm, v, Mode::affordance_only, {}, {0, 0, 0, 1})).front()->skill,
+            "find an apple");
 }
 
 TEST(ScoreTable, RefusesMismatchedOrNonFiniteScores) {

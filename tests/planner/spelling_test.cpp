@@ -1,12 +1,11 @@
 // Typing errors mended before the model reads a request: what is mended, to what, and what is
 // left alone (whole words of the vocabulary, short words, ties, words run into non-ASCII).
+#include "planner/spelling.hpp"
 #include "planner/planner.hpp"
 #include "planner/run_json.hpp"
-#include "planner/spelling.hpp"
 #include "planner_fixture.hpp"
 
 #include <gtest/gtest.h>
-
 
 using namespace saycan::planner;
 using saycan::test::shipped_robot;
@@ -17,7 +16,9 @@ namespace {
 // A SentencePiece-style vocabulary of the given whole words ("▁word"), each with its score.
 saycan::lm::Vocabulary vocabulary_of(const std::vector<std::pair<std::string, float>>& words) {
   saycan::lm::test::GgufWriter w;
-  std::vector<std::string> tokens = {"<unk>", "ing", "\xE2\x96\x81" "a1b"};
+  std::vector<std::string> tokens = {"<unk>", "ing",
+                                     "\xE2\x96\x81"
+                                     "a1b"};
   std::vector<float> scores = {0, -1, -1};
   for (const auto& [word, score] : words) {
     tokens.push_back("\xE2\x96\x81" + word);
@@ -28,7 +29,8 @@ saycan::lm::Vocabulary vocabulary_of(const std::vector<std::pair<std::string, fl
   w.add_array("tokenizer.ggml.scores", scores);
   const auto bytes = w.bytes();
   const saycan::test::TempDir dir;
-  return saycan::lm::Vocabulary::from_gguf(saycan::lm::GgufFile::open(dir.write("v.gguf", std::string(bytes.begin(), bytes.end()))), {});
+  return saycan::lm::Vocabulary::from_gguf(
+      saycan::lm::GgufFile::open(dir.write("v.gguf", std::string(bytes.begin(), bytes.end()))), {});
 }
 
 const std::vector<std::string> kKitchen = {"pick up the pepsi can", "find a kettle chips", "go to the table",
@@ -51,7 +53,8 @@ TEST(EditDistance, StopsPastItsLimit) {
 TEST(SpellingCorrector, MendsAWordNoVocabularyHoldsToTheNearestKitchenWord) {
   const SpellingCorrector spelling(vocabulary_of({{"bring", -5}, {"me", -3}}), kKitchen);
   std::vector<Correction> mended;
-  EXPECT_EQ(spelling.correct("bring me a pepsy and the chps, on the tabel!", &mended), "bring me a pepsi and the chips, on the table!");
+  EXPECT_EQ(spelling.correct("bring me a pepsy and the chps, on the tabel!", &mended),
+            "bring me a pepsi and the chips, on the table!");
   ASSERT_EQ(mended.size(), 3u);
   EXPECT_EQ(mended[0].typed, "pepsy");
   EXPECT_EQ(mended[0].read, "pepsi");
@@ -60,14 +63,15 @@ TEST(SpellingCorrector, MendsAWordNoVocabularyHoldsToTheNearestKitchenWord) {
 
 TEST(SpellingCorrector, AllowsTwoEditsOnlyInLongWords) {
   const SpellingCorrector spelling(vocabulary_of({}), kKitchen);
-  EXPECT_EQ(spelling.read_as("jalapenno"), "jalapeno");  // one edit
+  EXPECT_EQ(spelling.read_as("jalapenno"), "jalapeno");   // one edit
   EXPECT_EQ(spelling.read_as("jallapenno"), "jalapeno");  // two, in a word of ten letters
   EXPECT_EQ(spelling.read_as("engery"), "");              // two, in a word of six
 }
 
 TEST(SpellingCorrector, LeavesWholeWordsShortWordsAndTies) {
   // "pepsy" is a word of this vocabulary, so it is what was meant; "cam" is too short to judge.
-  const SpellingCorrector spelling(vocabulary_of({{"pepsy", -9}}), std::vector<std::string>{"the cats and the bats", "pepsi"});
+  const SpellingCorrector spelling(vocabulary_of({{"pepsy", -9}}),
+                                   std::vector<std::string>{"the cats and the bats", "pepsi"});
   EXPECT_EQ(spelling.correct("a pepsy, the cam"), "a pepsy, the cam");
   EXPECT_EQ(spelling.read_as("rats"), "");  // "cats" and "bats" are one edit each
   EXPECT_EQ(spelling.read_as("ing"), "");   // a piece inside words is no whole word
@@ -85,7 +89,8 @@ TEST(SpellingCorrector, OffersOnlyTheKitchensWords) {
 TEST(SpellingCorrector, ReadsLowerCaseAndLeavesWordsRunIntoOtherScripts) {
   const SpellingCorrector spelling(vocabulary_of({}), kKitchen);
   EXPECT_EQ(spelling.correct("Pepsy PEPSY, I said: the Coke"), "pepsi pepsi, i said: the coke");
-  EXPECT_EQ(spelling.correct("pepsy\xC3\xA9 \xC3\xA9pepsy 42pepsy \xC3\x89"), "pepsy\xC3\xA9 \xC3\xA9pepsy 42pepsi \xC3\x89");
+  EXPECT_EQ(spelling.correct("pepsy\xC3\xA9 \xC3\xA9pepsy 42pepsy \xC3\x89"),
+            "pepsy\xC3\xA9 \xC3\xA9pepsy 42pepsi \xC3\x89");
   EXPECT_EQ(spelling.correct(""), "");
 }
 

@@ -1,8 +1,8 @@
 // Success predicates: every form of docs/architecture.md read and evaluated, the objects (and for
 // `did`, the skills) each one is about, and errors that name the field at fault.
+#include "planner/success_predicate.hpp"
 #include "planner/benchmark_error.hpp"
 #include "planner/benchmark_file.hpp"
-#include "planner/success_predicate.hpp"
 #include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
@@ -77,7 +77,8 @@ TEST_F(SuccessPredicateTest, SomeAndCountOfACategory) {
 }
 
 TEST_F(SuccessPredicateTest, Combinations) {
-  const auto p = parse(R"({"all": [{"at": ["apple", "table"]}, {"any": [{"robot_at": "user"}, {"not": {"drawer": "closed"}}]}]})");
+  const auto p =
+      parse(R"({"all": [{"at": ["apple", "table"]}, {"any": [{"robot_at": "user"}, {"not": {"drawer": "closed"}}]}]})");
   EXPECT_FALSE(p.holds(state_));
   state_.objects["apple"] = "table";
   EXPECT_FALSE(p.holds(state_));
@@ -113,23 +114,43 @@ TEST_F(SuccessPredicateTest, DidHoldsOnlyWhenThatSkillSucceededInTheRun) {
 TEST_F(SuccessPredicateTest, ErrorsNameTheLineAndTheField) {
   EXPECT_EQ(error_of(R"({"did": ["wave to the user"]})"), "test.jsonl:3: success.did: expected a skill's text");
   EXPECT_EQ(error_of(R"({"did": " "})"), "test.jsonl:3: success.did: expected a skill's text");
-  EXPECT_EQ(error_of(R"({"at": ["aple", "user"]})").rfind("test.jsonl:3: success.at[0]: unknown object 'aple' (objects: coke can, ", 0), 0u)
+  EXPECT_EQ(error_of(R"({"at": ["aple", "user"]})")
+                .rfind("test.jsonl:3: success.at[0]: unknown object 'aple' (objects: coke can, ", 0),
+            0u)
       << error_of(R"({"at": ["aple", "user"]})");
-  EXPECT_EQ(error_of(R"({"all": [{"robot_at": "table"}, {"at": ["apple", "sink"]}]})").rfind("test.jsonl:3: success.all[1].at[1]: unknown place 'sink' (places: ", 0), 0u);
-  EXPECT_EQ(error_of(R"({"robot_at": "drawer"})").rfind("test.jsonl:3: success.robot_at: unknown location 'drawer'", 0), 0u);
-  EXPECT_EQ(error_of(R"({"some": {"category": "veg", "at": "user"}})").rfind("test.jsonl:3: success.some.category: unknown category 'veg' (categories: drink, fruit, snack, cleaning)", 0), 0u);
+  EXPECT_EQ(error_of(R"({"all": [{"robot_at": "table"}, {"at": ["apple", "sink"]}]})")
+                .rfind("test.jsonl:3: success.all[1].at[1]: unknown place 'sink' (places: ", 0),
+            0u);
+  EXPECT_EQ(error_of(R"({"robot_at": "drawer"})").rfind("test.jsonl:3: success.robot_at: unknown location 'drawer'", 0),
+            0u);
+  EXPECT_EQ(
+      error_of(R"({"some": {"category": "veg", "at": "user"}})")
+          .rfind(
+              "test.jsonl:3: success.some.category: unknown category 'veg' (categories: drink, fruit, snack, cleaning)",
+              0),
+      0u);
   EXPECT_EQ(error_of(R"({"at": "apple"})"), "test.jsonl:3: success.at: expected [\"object\", \"place\"]");
-  EXPECT_EQ(error_of(R"({"on": ["apple", "table"]})").rfind("test.jsonl:3: success: unknown predicate 'on' (known: ", 0), 0u);
-  EXPECT_EQ(error_of(R"({"at": ["apple", "table"], "robot_at": "table"})").rfind("test.jsonl:3: success: expected a predicate: an object with one key", 0), 0u);
+  EXPECT_EQ(
+      error_of(R"({"on": ["apple", "table"]})").rfind("test.jsonl:3: success: unknown predicate 'on' (known: ", 0), 0u);
+  EXPECT_EQ(error_of(R"({"at": ["apple", "table"], "robot_at": "table"})")
+                .rfind("test.jsonl:3: success: expected a predicate: an object with one key", 0),
+            0u);
   EXPECT_EQ(error_of(R"([])").rfind("test.jsonl:3: success: expected a predicate", 0), 0u);
-  EXPECT_EQ(error_of(R"({"drawer": "ajar"})"), "test.jsonl:3: success.drawer: expected \"open\" or \"closed\", got 'ajar'");
+  EXPECT_EQ(error_of(R"({"drawer": "ajar"})"),
+            "test.jsonl:3: success.drawer: expected \"open\" or \"closed\", got 'ajar'");
   EXPECT_EQ(error_of(R"({"holding": 3})"), "test.jsonl:3: success.holding: expected a string");
   EXPECT_EQ(error_of(R"({"any": []})"), "test.jsonl:3: success.any: expected a non-empty array of predicates");
-  EXPECT_EQ(error_of(R"({"not": {"robot_at": "sofa"}})").rfind("test.jsonl:3: success.not.robot_at: unknown location 'sofa'", 0), 0u);
-  EXPECT_EQ(error_of(R"({"some": {"category": "fruit", "at": "user", "min": 2}})"), "test.jsonl:3: success.some: unknown key 'min' (known: category, at)");
-  EXPECT_EQ(error_of(R"({"count": {"category": "fruit", "at": "user"}})"), "test.jsonl:3: success.count: missing key 'min'");
-  EXPECT_EQ(error_of(R"({"count": {"category": "fruit", "at": "user", "min": 1.5}})"), "test.jsonl:3: success.count.min: expected a whole number of at least 1");
-  EXPECT_EQ(error_of(R"({"count": {"category": "fruit", "at": "user", "min": 4}})"), "test.jsonl:3: success.count.min: the category has only 3 objects (apple, orange, lime)");
+  EXPECT_EQ(error_of(R"({"not": {"robot_at": "sofa"}})")
+                .rfind("test.jsonl:3: success.not.robot_at: unknown location 'sofa'", 0),
+            0u);
+  EXPECT_EQ(error_of(R"({"some": {"category": "fruit", "at": "user", "min": 2}})"),
+            "test.jsonl:3: success.some: unknown key 'min' (known: category, at)");
+  EXPECT_EQ(error_of(R"({"count": {"category": "fruit", "at": "user"}})"),
+            "test.jsonl:3: success.count: missing key 'min'");
+  EXPECT_EQ(error_of(R"({"count": {"category": "fruit", "at": "user", "min": 1.5}})"),
+            "test.jsonl:3: success.count.min: expected a whole number of at least 1");
+  EXPECT_EQ(error_of(R"({"count": {"category": "fruit", "at": "user", "min": 4}})"),
+            "test.jsonl:3: success.count.min: the category has only 3 objects (apple, orange, lime)");
 }
 
 }  // namespace

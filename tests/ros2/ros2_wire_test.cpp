@@ -113,8 +113,7 @@ struct Heard {
   std::map<std::string, int> tables;  // whole score tables: rows, one of rank 1, the chosen skill named
   int worlds = 0;                     // with objects in places
 
-  template <class Sample, class Each>
-  static void take(dds_entity_t reader, Each&& each) {
+  template <class Sample, class Each> static void take(dds_entity_t reader, Each&& each) {
     void* samples[16] = {};
     dds_sample_info_t infos[16];
     for (;;) {

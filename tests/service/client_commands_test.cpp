@@ -41,7 +41,8 @@ TEST(ClientCommands, SendStatusScoresSkillsWorldAndCancel) {
   EXPECT_NE(rejected.out.find("REJECTED: the instruction is empty"), std::string::npos) << rejected.out;
   EXPECT_EQ(rejected.err, "saycan send: REJECTED: the instruction is empty\n");
 
-  const auto nobody = run(saycan({"send", "bring me a snack", "--domain", "78", "--robot-id", robot + "-absent", "--timeout", "1"}));
+  const auto nobody =
+      run(saycan({"send", "bring me a snack", "--domain", "78", "--robot-id", robot + "-absent", "--timeout", "1"}));
   EXPECT_EQ(nobody.exit, 2);
   EXPECT_EQ(nobody.err, "saycan send: no service for robot '" + robot + "-absent' found within 1.0 s\n");
 
@@ -86,7 +87,8 @@ TEST(ClientCommands, ControlCharactersFromTheWireArePrintedEscaped) {
   EXPECT_EQ(listing.out.find('\x1b'), std::string::npos) << listing.out;
   EXPECT_NE(listing.out.find("\\x1b[2J"), std::string::npos) << listing.out;
   const auto json = run(saycan({"status", id, "--json", "--domain", "87"}));
-  EXPECT_EQ(nlohmann::json::parse(json.out).at("instruction"), "go to the \\x1b[2J\\x1b]0;owned\\x07table\\u202e") << json.out;
+  EXPECT_EQ(nlohmann::json::parse(json.out).at("instruction"), "go to the \\x1b[2J\\x1b]0;owned\\x07table\\u202e")
+      << json.out;
 }
 
 TEST(ClientCommands, CancelStopsARunningRequest) {

@@ -22,8 +22,7 @@ namespace {
 using namespace std::chrono_literals;
 
 // Polls `done` until it holds or two seconds pass.
-template <class Done>
-bool eventually(Done&& done) {
+template <class Done> bool eventually(Done&& done) {
   const auto deadline = std::chrono::steady_clock::now() + 2s;
   while (!done()) {
     if (std::chrono::steady_clock::now() > deadline) return false;

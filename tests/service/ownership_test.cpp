@@ -23,7 +23,9 @@ TEST(Ownership, ASecondServiceForTheSameRobotIdRefusesToStartAndNamesTheFirst) {
   auto first = serve(82, robot);
   const auto why = refusal(serve_options(82, robot));
   EXPECT_NE(why.find("saycan serve exited"), std::string::npos) << why;
-  EXPECT_NE(why.find("robot id '" + robot + "' is already served on this DDS domain by saycan serve on host "), std::string::npos) << why;
+  EXPECT_NE(why.find("robot id '" + robot + "' is already served on this DDS domain by saycan serve on host "),
+            std::string::npos)
+      << why;
   EXPECT_NE(why.find(", pid " + std::to_string(first.pid()) + ", since "), std::string::npos) << why;
 
   // The first serves on, alone: one final status, steps from one service.
@@ -60,8 +62,9 @@ TEST(Ownership, TwoServicesNeverWriteOneLogDirectory) {
   const auto a = robot_id("log-a"), b = robot_id("log-b");
   auto first = serve(84, a, {"--log", dir.path().string()});
   const auto why = refusal(serve_options(84, b, {"--log", dir.path().string()}));
-  EXPECT_NE(why.find("the log directory " + dir.path().string() + " is in use by saycan serve of robot " + a + " on host "),
-            std::string::npos)
+  EXPECT_NE(
+      why.find("the log directory " + dir.path().string() + " is in use by saycan serve of robot " + a + " on host "),
+      std::string::npos)
       << why;
   EXPECT_NE(why.find(", pid " + std::to_string(first.pid())), std::string::npos) << why;
   // Killed, the first lets go of the directory (the kernel drops its lock).

@@ -19,7 +19,9 @@ std::vector<std::string> lines_of(const std::filesystem::path& file) {
   return out;
 }
 
-Instruction instruction(const std::string& id, const std::string& text = "bring me a snack") { return {id, "r", text, "", 0}; }
+Instruction instruction(const std::string& id, const std::string& text = "bring me a snack") {
+  return {id, "r", text, "", 0};
+}
 
 TEST(RunLog, AnOversizedInstructionIsLoggedByItsSizeAndDigest) {
   saycan::test::TempDir dir;
@@ -28,7 +30,8 @@ TEST(RunLog, AnOversizedInstructionIsLoggedByItsSizeAndDigest) {
     log.request(instruction("big", std::string(10 << 20, 'x')));
     log.request({std::string(100000, 'i'), "r", "go", "", 0});
     log.request({"mode", "r", "go", std::string(5000, 'm'), 0});
-    log.status({"big", "r", RequestState::rejected, 0, "the instruction is 10485760 bytes long; at most 1000 are accepted", ""});
+    log.status({"big", "r", RequestState::rejected, 0,
+                "the instruction is 10485760 bytes long; at most 1000 are accepted", ""});
   }
   const auto lines = lines_of(dir / "r.jsonl");
   ASSERT_EQ(lines.size(), 4u);
@@ -57,17 +60,22 @@ TEST(RunLog, ABrokenLastLineIsMovedAsideAndTheFileLeftWhole) {
     log.request(instruction("b"));
   }
   const std::string whole = saycan::test::file_text(dir / "r.jsonl");
-  { std::ofstream(dir / "r.jsonl", std::ios::binary | std::ios::app) << R"({"time": "2026-01-02T03:04:05.678Z", "event": "sta)"; }
+  {
+    std::ofstream(dir / "r.jsonl", std::ios::binary | std::ios::app)
+        << R"({"time": "2026-01-02T03:04:05.678Z", "event": "sta)";
+  }
 
   {
     RunLog log(dir.path(), "r");
-    EXPECT_NE(log.past().moved_aside.find("moved the broken last line of " + (dir / "r.jsonl").string()), std::string::npos)
+    EXPECT_NE(log.past().moved_aside.find("moved the broken last line of " + (dir / "r.jsonl").string()),
+              std::string::npos)
         << log.past().moved_aside;
     EXPECT_TRUE(log.past().skipped.empty());
     ASSERT_EQ(log.past().unfinished.size(), 1u);
     EXPECT_EQ(log.past().unfinished[0].request_id, "b");
     EXPECT_EQ(saycan::test::file_text(dir / "r.jsonl"), whole);
-    EXPECT_EQ(saycan::test::file_text(dir / "r.jsonl.broken"), "{\"time\": \"2026-01-02T03:04:05.678Z\", \"event\": \"sta\n");
+    EXPECT_EQ(saycan::test::file_text(dir / "r.jsonl.broken"),
+              "{\"time\": \"2026-01-02T03:04:05.678Z\", \"event\": \"sta\n");
     log.status({"b", "r", RequestState::failed, 0, "service restarted before it ran", ""});
   }
   for (const auto& line : lines_of(dir / "r.jsonl")) EXPECT_TRUE(nlohmann::json::accept(line)) << line;
@@ -116,7 +124,9 @@ TEST(RunLog, OneLogDirectoryHasOneWriter) {
     FAIL() << "a second log opened on a locked directory";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("the log directory " + dir.path().string() + " is in use by saycan serve of robot a on host "), std::string::npos) << what;
+    EXPECT_NE(what.find("the log directory " + dir.path().string() + " is in use by saycan serve of robot a on host "),
+              std::string::npos)
+        << what;
     EXPECT_NE(what.find(", pid " + std::to_string(::getpid())), std::string::npos) << what;
   }
 }

@@ -1,11 +1,11 @@
 // DDS Security over real DDS on loopback: identities issued by the code `saycan security` runs,
 // a secured `saycan serve`, and clients in this process with identities of their own (each on a
 // domain of its own, 100 to 106, 152 and 153).
+#include "service/ros2_names.hpp"
 #include "service/security_authority.hpp"
 #include "service/security_documents.hpp"
 #include "service/security_files.hpp"
 #include "service/security_identity.hpp"
-#include "service/ros2_names.hpp"
 #include "service/wire.hpp"
 #include "service_fixture.hpp"
 #include "support/program_run.hpp"
@@ -61,8 +61,8 @@ class Secured : public ::testing::Test {
 
 // A topic of the robot's ROS 2 topics (service/ros2_mirror.hpp), as a ROS 2 node has it.
 template <class Sample>
-dds::Topic<Sample> ros2_topic_of(const dds::Participant& participant, const dds_topic_descriptor_t& descriptor, const std::string& robot,
-                                 const std::string& name) {
+dds::Topic<Sample> ros2_topic_of(const dds::Participant& participant, const dds_topic_descriptor_t& descriptor,
+                                 const std::string& robot, const std::string& name) {
   return dds::Topic<Sample>(participant, descriptor, ros2_topic(robot, name), command_qos());
 }
 
@@ -81,7 +81,8 @@ TEST_F(Secured, AParticipantWithoutACertificateSeesNoServiceAndCannotSend) {
   Recorder alice(100, id("alice"));
   ASSERT_TRUE(alice.find(robot_));
 
-  const auto sent = run(saycan({"send", "bring me the apple", "--domain", "100", "--robot-id", robot_, "--timeout", "3"}));
+  const auto sent =
+      run(saycan({"send", "bring me the apple", "--domain", "100", "--robot-id", robot_, "--timeout", "3"}));
   EXPECT_EQ(sent.exit, 2) << sent.err;
   EXPECT_NE(sent.err.find("no service for robot"), std::string::npos) << sent.err;
   const auto listed = run(saycan({"status", "--domain", "100", "--timeout", "2", "--json"}));
@@ -91,7 +92,8 @@ TEST_F(Secured, AParticipantWithoutACertificateSeesNoServiceAndCannotSend) {
   const auto elsewhere = dir_ / "elsewhere";
   init_authority(elsewhere, std::chrono::days(1));
   add_identity(elsewhere, {"mallory", Role::operator_, "", true, system_clock::now() - 1h, system_clock::now() + 1h});
-  const auto mallory = run(saycan({"send", "bring me the apple", "--domain", "100", "--robot-id", robot_, "--timeout", "3", "--security", (elsewhere / "mallory").string()}));
+  const auto mallory = run(saycan({"send", "bring me the apple", "--domain", "100", "--robot-id", robot_, "--timeout",
+                                   "3", "--security", (elsewhere / "mallory").string()}));
   EXPECT_EQ(mallory.exit, 2) << mallory.err;
   EXPECT_NE(mallory.err.find("no service for robot"), std::string::npos) << mallory.err;
 }
@@ -101,11 +103,13 @@ TEST_F(Secured, AnObserverReadsScoreTablesButCannotSendOrCancel) {
   auto service = secured_service(101);
   Recorder olga(101, id("olga"));
   ASSERT_TRUE(olga.until([&] { return olga.skills().count(robot_) != 0; }));
-  const auto sent = run(saycan({"send", "bring me the apple", "--domain", "101", "--robot-id", robot_, "--step-limit", "3", "--json", "--security", id("alice").text()}));
+  const auto sent = run(saycan({"send", "bring me the apple", "--domain", "101", "--robot-id", robot_, "--step-limit",
+                                "3", "--json", "--security", id("alice").text()}));
   const auto request = nlohmann::json::parse(sent.out).at("request_id").get<std::string>();
   EXPECT_TRUE(olga.until([&] { return !olga.tables(request).empty() && olga.final(request).has_value(); }, 30s));
 
-  const auto refused = run(saycan({"send", "bring me the apple", "--domain", "101", "--robot-id", robot_, "--security", id("olga").text()}));
+  const auto refused = run(
+      saycan({"send", "bring me the apple", "--domain", "101", "--robot-id", robot_, "--security", id("olga").text()}));
   EXPECT_EQ(refused.exit, 1);
   EXPECT_NE(refused.err.find("permissions do not allow sending instructions"), std::string::npos) << refused.err;
   EXPECT_THROW(olga.client().send({new_request_id(), robot_, "bring me the apple", "", 0}), std::runtime_error);
@@ -113,8 +117,10 @@ TEST_F(Secured, AnObserverReadsScoreTablesButCannotSendOrCancel) {
   // Its permissions, not only the client, forbid it: DDS refuses it the writers.
   const dds::Participant participant(101, participant_qos(id("olga")));
   const Topics topics(participant);
-  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Instruction_>(participant, topics.instruction, command_qos()); }));
-  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Cancel_>(participant, topics.cancel, command_qos()); }));
+  EXPECT_TRUE(refused_by_security(
+      [&] { dds::Writer<saycan_msg_dds__Instruction_>(participant, topics.instruction, command_qos()); }));
+  EXPECT_TRUE(
+      refused_by_security([&] { dds::Writer<saycan_msg_dds__Cancel_>(participant, topics.cancel, command_qos()); }));
 }
 
 TEST_F(Secured, AnOperatorCannotCancelAnotherOperatorsRequest) {
@@ -129,7 +135,8 @@ TEST_F(Secured, AnOperatorCannotCancelAnotherOperatorsRequest) {
   const auto first = alice.send(robot_, "bring me the apple");
   const auto by_bob = cancel_as(first, "bob");
   EXPECT_EQ(by_bob.exit, 1);
-  EXPECT_NE(by_bob.err.find("refused to cancel " + first + ": it came from another identity"), std::string::npos) << by_bob.err;
+  EXPECT_NE(by_bob.err.find("refused to cancel " + first + ": it came from another identity"), std::string::npos)
+      << by_bob.err;
   alice.listen(200ms);
   EXPECT_FALSE(alice.final(first).has_value());
   bool told = false;
@@ -157,7 +164,8 @@ TEST_F(Secured, AForgedStatusFromANonServiceIdentityNeverReachesAClient) {
   const dds::Participant other(103, participant_qos(id("other-svc")));
   const Topics topics(other);
   const dds::Publisher this_partition(other, dds::Qos().partitions({robot_partition(robot_)}));
-  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(this_partition, topics.status, state_qos(1)); }));
+  EXPECT_TRUE(
+      refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(this_partition, topics.status, state_qos(1)); }));
   EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(other, topics.status, state_qos(1)); }));
   const dds::Publisher own_partition(other, dds::Qos().partitions({robot_partition(other_robot_)}));
   const dds::Writer<saycan_msg_dds__Status_> writer(own_partition, topics.status, state_qos(8));
@@ -166,8 +174,10 @@ TEST_F(Secured, AForgedStatusFromANonServiceIdentityNeverReachesAClient) {
   write(writer, forged);
   write(writer, own);
 
-  const auto heard = run(saycan({"status", "--domain", "103", "--robot-id", robot_, "--json", "--timeout", "10", "--security", id("alice").text()}));
-  const auto everything = run(saycan({"status", "--domain", "103", "--json", "--timeout", "10", "--security", id("alice").text()}));
+  const auto heard = run(saycan({"status", "--domain", "103", "--robot-id", robot_, "--json", "--timeout", "10",
+                                 "--security", id("alice").text()}));
+  const auto everything =
+      run(saycan({"status", "--domain", "103", "--json", "--timeout", "10", "--security", id("alice").text()}));
   EXPECT_EQ(heard.exit, 0) << heard.err;
   EXPECT_EQ(heard.out.find(forged.request_id), std::string::npos) << heard.out;
   EXPECT_EQ(everything.out.find(forged.request_id), std::string::npos) << everything.out;
@@ -181,8 +191,10 @@ TEST_F(Secured, AnOperatorHasNoWriterToForgeAStatusWith) {
   const Topics topics(bob);
   EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(bob, topics.status, state_qos(1)); }));
   const dds::Publisher in_partition(bob, dds::Qos().partitions({robot_partition(robot_)}));
-  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(in_partition, topics.status, state_qos(1)); }));
-  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__ScoreTable_>(in_partition, topics.score_table, state_qos(1)); }));
+  EXPECT_TRUE(
+      refused_by_security([&] { dds::Writer<saycan_msg_dds__Status_>(in_partition, topics.status, state_qos(1)); }));
+  EXPECT_TRUE(refused_by_security(
+      [&] { dds::Writer<saycan_msg_dds__ScoreTable_>(in_partition, topics.score_table, state_qos(1)); }));
   // What it may write, it can.
   EXPECT_NO_THROW(dds::Writer<saycan_msg_dds__Instruction_>(bob, topics.instruction, command_qos()));
 }
@@ -191,7 +203,8 @@ TEST_F(Secured, AnIdentityInCycloneddsUriIsHeldToItsRoleAsOneGivenBySecurity) {
   SAYCAN_REQUIRE_MODEL();
   const char* uri = std::getenv("CYCLONEDDS_URI");
   const auto with = [&](const std::string& name) {
-    return (uri != nullptr ? std::string(uri) + "," : std::string()) + "file://" + files::cyclone_config(dir_, name).string();
+    return (uri != nullptr ? std::string(uri) + "," : std::string()) + "file://" +
+           files::cyclone_config(dir_, name).string();
   };
   std::optional<ServeProcess> service;
   {
@@ -224,8 +237,10 @@ TEST_F(Secured, AnOperatorIsServedOnTheRos2TopicsButHasNoWriterToForgeAStatusThe
   SAYCAN_REQUIRE_MODEL();
   auto service = secured_service(152);
   const dds::Participant bob(152, participant_qos(id("bob")));
-  const auto status = ros2_topic_of<saycan_msgs_msg_dds__Status_>(bob, saycan_msgs_msg_dds__Status__desc, robot_, "status");
-  const auto instruction = ros2_topic_of<saycan_msgs_msg_dds__Instruction_>(bob, saycan_msgs_msg_dds__Instruction__desc, robot_, "instruction");
+  const auto status =
+      ros2_topic_of<saycan_msgs_msg_dds__Status_>(bob, saycan_msgs_msg_dds__Status__desc, robot_, "status");
+  const auto instruction = ros2_topic_of<saycan_msgs_msg_dds__Instruction_>(bob, saycan_msgs_msg_dds__Instruction__desc,
+                                                                            robot_, "instruction");
   EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msgs_msg_dds__Status_>(bob, status, state_qos(1)); }));
 
   const dds::Reader<saycan_msgs_msg_dds__Status_> statuses(bob, status, command_qos());
@@ -253,25 +268,30 @@ TEST_F(Secured, AnOperatorIsServedOnTheRos2TopicsButHasNoWriterToForgeAStatusThe
 TEST_F(Secured, AServiceMayWriteOnlyItsOwnRobotsRos2Topics) {
   const dds::Participant other(153, participant_qos(id("other-svc")));
   EXPECT_TRUE(refused_by_security([&] {
-    const auto this_robot = ros2_topic_of<saycan_msgs_msg_dds__Status_>(other, saycan_msgs_msg_dds__Status__desc, robot_, "status");
+    const auto this_robot =
+        ros2_topic_of<saycan_msgs_msg_dds__Status_>(other, saycan_msgs_msg_dds__Status__desc, robot_, "status");
     dds::Writer<saycan_msgs_msg_dds__Status_>(other, this_robot, state_qos(1));
   }));
-  const auto own_robot = ros2_topic_of<saycan_msgs_msg_dds__Status_>(other, saycan_msgs_msg_dds__Status__desc, other_robot_, "status");
+  const auto own_robot =
+      ros2_topic_of<saycan_msgs_msg_dds__Status_>(other, saycan_msgs_msg_dds__Status__desc, other_robot_, "status");
   EXPECT_NO_THROW(dds::Writer<saycan_msgs_msg_dds__Status_>(other, own_robot, state_qos(1)));
 }
 
 TEST_F(Secured, AnExpiredOrWronglySignedCertificateIsRefusedNamingTheCause) {
-  issue("late", Role::operator_, "", false, system_clock::now() - std::chrono::hours(72), system_clock::now() - std::chrono::hours(24));
+  issue("late", Role::operator_, "", false, system_clock::now() - std::chrono::hours(72),
+        system_clock::now() - std::chrono::hours(24));
   const auto elsewhere = dir_ / "elsewhere";
   init_authority(elsewhere, std::chrono::days(1));
   add_identity(elsewhere, {"mallory", Role::operator_, "", false, system_clock::now() - 1h, system_clock::now() + 1h});
-  for (const auto& file : {files::certificate(elsewhere, "mallory"), files::key(elsewhere, "mallory"), files::permissions(elsewhere, "mallory")}) {
+  for (const auto& file : {files::certificate(elsewhere, "mallory"), files::key(elsewhere, "mallory"),
+                           files::permissions(elsewhere, "mallory")}) {
     std::filesystem::copy_file(file, dir_ / file.filename());
   }
   // bob's certificate with permissions that another permissions CA signed.
   issue("forger", Role::operator_);
   add_identity(elsewhere, {"forger", Role::operator_, "", true, system_clock::now() - 1h, system_clock::now() + 1h});
-  std::filesystem::copy_file(files::permissions(elsewhere, "forger"), files::permissions(dir_, "forger"), std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(files::permissions(elsewhere, "forger"), files::permissions(dir_, "forger"),
+                             std::filesystem::copy_options::overwrite_existing);
 
   const auto refusal = [&](const std::string& name) {
     try {
@@ -282,8 +302,10 @@ TEST_F(Secured, AnExpiredOrWronglySignedCertificateIsRefusedNamingTheCause) {
     return std::string("accepted");
   };
   EXPECT_NE(refusal("late").find("late.pem expired on"), std::string::npos) << refusal("late");
-  EXPECT_NE(refusal("mallory").find("mallory.pem is not signed by the identity CA"), std::string::npos) << refusal("mallory");
-  EXPECT_NE(refusal("forger").find("forger.permissions.p7s is not signed by the permissions CA"), std::string::npos) << refusal("forger");
+  EXPECT_NE(refusal("mallory").find("mallory.pem is not signed by the identity CA"), std::string::npos)
+      << refusal("mallory");
+  EXPECT_NE(refusal("forger").find("forger.permissions.p7s is not signed by the permissions CA"), std::string::npos)
+      << refusal("forger");
   EXPECT_NE(refusal("nobody").find("no identity certificate"), std::string::npos) << refusal("nobody");
 
   // DDS itself refuses them too, given the files without the check.

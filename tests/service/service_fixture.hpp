@@ -33,8 +33,10 @@ inline std::filesystem::path test_model() {
 // A robot id no other run of the same test (another build's, at the same time) uses.
 inline std::string robot_id(const std::string& name) { return name + "-" + std::to_string(::getpid()); }
 
-inline std::vector<std::string> serve_options(dds_domainid_t domain, const std::string& robot, std::vector<std::string> extra = {}) {
-  std::vector<std::string> o = {"--domain", std::to_string(domain), "--robot-id", robot, "--model", test_model().string()};
+inline std::vector<std::string> serve_options(dds_domainid_t domain, const std::string& robot,
+                                              std::vector<std::string> extra = {}) {
+  std::vector<std::string> o = {"--domain", std::to_string(domain), "--robot-id", robot,
+                                "--model",  test_model().string()};
   o.insert(o.end(), extra.begin(), extra.end());
   return o;
 }
@@ -50,17 +52,18 @@ inline ServeProcess serve(dds_domainid_t domain, const std::string& robot, std::
 }
 
 // Skips the test when there is no model to serve with.
-#define SAYCAN_REQUIRE_MODEL()                                                                                     \
-  do {                                                                                                             \
-    if (!std::filesystem::exists(::saycan::service::test::test_model())) {                                         \
+#define SAYCAN_REQUIRE_MODEL()                                                                                        \
+  do {                                                                                                                \
+    if (!std::filesystem::exists(::saycan::service::test::test_model())) {                                            \
       GTEST_SKIP() << "no language model at " << ::saycan::service::test::test_model() << " (set SAYCAN_TEST_MODEL)"; \
-    }                                                                                                              \
+    }                                                                                                                 \
   } while (false)
 
 // A client that keeps everything it hears.
 class Recorder {
  public:
-  explicit Recorder(dds_domainid_t domain, const std::optional<SecurityIdentity>& security = std::nullopt) : client_(domain, security) {
+  explicit Recorder(dds_domainid_t domain, const std::optional<SecurityIdentity>& security = std::nullopt)
+      : client_(domain, security) {
     handlers_.status = [this](const Status& s) { statuses_[s.request_id].push_back(s); };
     handlers_.score_table = [this](const ScoreTable& t) { tables_[t.request_id].push_back(t); };
     handlers_.skills = [this](const SkillList& l) { skills_[l.robot_id] = l; };
@@ -74,7 +77,8 @@ class Recorder {
     return until([&] { return client_.has_service(robot) && client_.services_matched() > 0; }, timeout);
   }
   // Sends an instruction of a new request id until the service answers; returns the id.
-  std::string send(const std::string& robot, const std::string& text, int step_limit = 0, const std::string& mode = "") {
+  std::string send(const std::string& robot, const std::string& text, int step_limit = 0,
+                   const std::string& mode = "") {
     const Instruction i{new_request_id(), robot, text, mode, step_limit};
     submit(i);
     return i.request_id;

@@ -75,7 +75,8 @@ TEST(Service, TheFinalStatusSaysHowAMistypedRequestWasRead) {
   const auto id = r.send(robot, "bring me the jalepeno chps");
   const auto final = r.wait_final(id);
   EXPECT_EQ(final.instruction, "bring me the jalepeno chps");
-  EXPECT_NE(final.message.find("read as \"bring me the jalapeno chips\" (jalepeno -> jalapeno, chps -> chips)"), std::string::npos)
+  EXPECT_NE(final.message.find("read as \"bring me the jalapeno chips\" (jalepeno -> jalapeno, chps -> chips)"),
+            std::string::npos)
       << final.message;
 }
 
@@ -94,7 +95,8 @@ TEST(Service, CancelStopsARunningRequestBetweenStepsAndAWaitingOneAtOnce) {
   const auto w = r.wait_final(waiting, 5s);
   EXPECT_EQ(w.state, RequestState::canceled);
   EXPECT_EQ(w.step, 0);
-  EXPECT_EQ(states_of(r.statuses(waiting)), (std::vector<RequestState>{RequestState::accepted, RequestState::canceled}));
+  EXPECT_EQ(states_of(r.statuses(waiting)),
+            (std::vector<RequestState>{RequestState::accepted, RequestState::canceled}));
 
   const auto began = Clock::now();
   r.cancel(running, robot);
@@ -185,7 +187,8 @@ TEST(Service, SighupReadsTheWordsLearnedForThePluggedInSkills) {
     return -1.0;
   };
   const double without = first_step_lm();
-  std::filesystem::copy_file(std::filesystem::path(SAYCAN_BENCH_PLUGIN_DIR) / "saycan-lm.words", plugins / "saycan-lm.words");
+  std::filesystem::copy_file(std::filesystem::path(SAYCAN_BENCH_PLUGIN_DIR) / "saycan-lm.words",
+                             plugins / "saycan-lm.words");
   service.send_signal(SIGHUP);
   ASSERT_TRUE(service.wait_for_output("reloaded", 30s)) << service.output();
   const double with = first_step_lm();
@@ -276,10 +279,12 @@ TEST(Service, AnExpiredRequestIdIsAnsweredWithAStatusThatSaysSo) {
   for (const auto& i : sent) ASSERT_TRUE(r.final(i.request_id)) << i.request_id;
   const auto& oldest = sent.front();
   r.client().send(oldest);
-  ASSERT_TRUE(r.until([&] { return r.statuses(oldest.request_id).size() >= 2; }, 5s)) << "a resent expired id went unanswered";
+  ASSERT_TRUE(r.until([&] { return r.statuses(oldest.request_id).size() >= 2; }, 5s))
+      << "a resent expired id went unanswered";
   const auto again = r.statuses(oldest.request_id).back();
   EXPECT_EQ(again.state, RequestState::rejected);
-  EXPECT_NE(again.message.find("this request ended earlier (REJECTED after 0 steps); its final status had expired"), std::string::npos)
+  EXPECT_NE(again.message.find("this request ended earlier (REJECTED after 0 steps); its final status had expired"),
+            std::string::npos)
       << again.message;
   // It did not run again, and a request id still kept is not answered twice.
   EXPECT_FALSE(r.has_state(oldest.request_id, RequestState::accepted));
@@ -355,7 +360,8 @@ TEST(Service, ALateJoinerSeesTheSkillsTheWorldAndPastStatuses) {
     final = early.wait_final(id);
   }
   Recorder late(75);
-  ASSERT_TRUE(late.until([&] { return late.final(id).has_value() && late.skills().count(robot) && late.worlds().count(robot); }));
+  ASSERT_TRUE(late.until(
+      [&] { return late.final(id).has_value() && late.skills().count(robot) && late.worlds().count(robot); }));
   EXPECT_EQ(late.final(id)->state, final.state);
   EXPECT_EQ(late.final(id)->message, final.message);
   EXPECT_EQ(late.skills().at(robot).skills.size(), 53u);
@@ -370,7 +376,8 @@ TEST(Service, TwoServicesShareADomainEachAnsweringForItsRobot) {
   auto service_a = serve(76, a);
   auto service_b = serve(76, b);
   Recorder r(76);
-  ASSERT_TRUE(r.until([&] { return r.client().has_service(a) && r.client().has_service(b) && r.client().services_matched() == 2; }));
+  ASSERT_TRUE(r.until(
+      [&] { return r.client().has_service(a) && r.client().has_service(b) && r.client().services_matched() == 2; }));
   const auto to_a = r.send(a, "bring me a snack", 3);
   const auto to_b = r.send(b, "bring me a drink", 3);
   const auto fa = r.wait_final(to_a), fb = r.wait_final(to_b);

@@ -18,15 +18,21 @@ TEST(TerminalText, ControlCharactersAreEscaped) {
   EXPECT_EQ(terminal_text(std::string("nul\0end", 7)), "nul\\x00end");
   EXPECT_EQ(terminal_text("\x1b]0;owned\x07"), "\\x1b]0;owned\\x07");
   // C1 as UTF-8 (U+009B, the one-byte CSI) and a right-to-left override.
-  EXPECT_EQ(terminal_text("\xc2\x9b" "31m"), "\\u009b31m");
-  EXPECT_EQ(terminal_text("abc\xe2\x80\xae" "fed"), "abc\\u202efed");
+  EXPECT_EQ(terminal_text("\xc2\x9b"
+                          "31m"),
+            "\\u009b31m");
+  EXPECT_EQ(terminal_text("abc\xe2\x80\xae"
+                          "fed"),
+            "abc\\u202efed");
 }
 
 TEST(TerminalText, InvalidUtf8IsEscapedByteByByte) {
   EXPECT_EQ(terminal_text("\xff\xfe"), "\\xff\\xfe");
   EXPECT_EQ(terminal_text("cut \xe2\x80"), "cut \\xe2\\x80");
   EXPECT_EQ(terminal_text("\xc0\xaf"), "\\xc0\\xaf");  // overlong '/'
-  EXPECT_EQ(terminal_text("\x9b" "2J"), "\\x9b2J");     // a bare C1 byte
+  EXPECT_EQ(terminal_text("\x9b"
+                          "2J"),
+            "\\x9b2J");  // a bare C1 byte
 }
 
 TEST(TerminalText, EveryTextOfAMessageIsEscaped) {

@@ -1,9 +1,9 @@
 // Every message through its topic and back, in one process: what the wire conversion writes is
 // what it reads.
+#include "service/wire.hpp"
 #include "service/dds/reader.hpp"
 #include "service/dds/writer.hpp"
 #include "service/topics.hpp"
-#include "service/wire.hpp"
 
 #include <gtest/gtest.h>
 
@@ -75,7 +75,9 @@ TEST(Wire, ScoreTablesCarryEveryRowInOrder) {
   t.robot_id = "kitchen";
   t.mode = planner::Mode::affordance_only;
   t.step.index = 2;
-  t.step.rows = {{"find an apple", 0.5, 0.9, 0.45, 2, false}, {"pick up the apple", 0.25, 0.8, 0.2, 3, true}, {"done", 0.75, 1.0, 0.75, 1, false}};
+  t.step.rows = {{"find an apple", 0.5, 0.9, 0.45, 2, false},
+                 {"pick up the apple", 0.25, 0.8, 0.2, 3, true},
+                 {"done", 0.75, 1.0, 0.75, 1, false}};
   t.step.chosen = "done";
   t.step.ok = false;
   t.step.reason = "it slipped";
@@ -101,7 +103,8 @@ TEST(Wire, ScoreTablesCarryEveryRowInOrder) {
 }
 
 TEST(Wire, SkillsAndWorlds) {
-  const SkillList l{"kitchen", {{"find an apple", "find", "built-in"}, {"wipe the table", "wipe", "plugins/wipe_table.so"}}};
+  const SkillList l{"kitchen",
+                    {{"find an apple", "find", "built-in"}, {"wipe the table", "wipe", "plugins/wipe_table.so"}}};
   const auto skills = round_trip(67, &Topics::skills, l, state_qos(1));
   ASSERT_EQ(skills.skills.size(), 2u);
   EXPECT_EQ(skills.skills[1].text, "wipe the table");

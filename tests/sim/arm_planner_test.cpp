@@ -86,7 +86,8 @@ class ArmPlannerTest : public ::testing::Test {
         world.pose(mid);
         Eigen::Isometry3d block = Eigen::Isometry3d::Identity();
         block.translation() = world.link_poses_world()[shipped_robot().model->link_index(link)].translation();
-        world.add_obstacle("block", {PlacedShape{Shape::box({0.05, 0.05, 0.05}), Eigen::Isometry3d::Identity()}}, block);
+        world.add_obstacle("block", {PlacedShape{Shape::box({0.05, 0.05, 0.05}), Eigen::Isometry3d::Identity()}},
+                           block);
         if (world.in_collision(mid) && !world.in_collision(goal) && !world.in_collision(start_)) return goals[0];
         world.remove_obstacle("block");
       }
@@ -107,7 +108,8 @@ TEST_F(ArmPlannerTest, ReachesAPregraspPoseAlongACollisionFreePath) {
   ASSERT_GE(plan.waypoints.size(), 2u);
   EXPECT_TRUE(plan.waypoints.front().isApprox(shipped_robot().arm->extract(start_.q)));
   sim_->world().pose(start_);
-  const Eigen::Isometry3d reached = sim_->world().link_poses_world()[shipped_robot().arm->base_link()] * shipped_robot().arm->tip_pose(plan.waypoints.back());
+  const Eigen::Isometry3d reached = sim_->world().link_poses_world()[shipped_robot().arm->base_link()] *
+                                    shipped_robot().arm->tip_pose(plan.waypoints.back());
   EXPECT_LT((reached.translation() - target.translation()).norm(), 1e-3);
   expect_dense_valid(plan, start_);
 }
@@ -189,7 +191,8 @@ TEST_F(ArmPlannerTest, PoseInsideTheCounterIsAGoalInCollision) {
   for (const auto& o : shipped_scene().objects()) sim_->world().remove_obstacle(o.name);
   ArmPlanner planner(sim_->world(), *shipped_robot().arm);
   const auto& can = shipped_scene().object("coke can");
-  const auto inside = top_down_pose(Eigen::Vector3d(can.pose.translation().x() + 0.12, can.pose.translation().y(), 0.85), start_.base.theta);
+  const auto inside = top_down_pose(
+      Eigen::Vector3d(can.pose.translation().x() + 0.12, can.pose.translation().y(), 0.85), start_.base.theta);
   const auto plan = planner.plan_to_pose(start_, inside, {});
   EXPECT_EQ(plan.status, PlanStatus::GoalInCollision);
   EXPECT_EQ(plan.reason.rfind("goal in collision (", 0), 0u) << plan.reason;
@@ -205,7 +208,9 @@ TEST_F(ArmPlannerTest, ReportsATimeoutAsNoPlanWithinTheLimit) {
   const auto plan = planner.plan_to_joints(start_, goal, options);
   EXPECT_EQ(plan.status, PlanStatus::Timeout);
   // The budget is the one asked, or ten times it in a sanitizer build.
-  EXPECT_TRUE(plan.reason == "no plan within 1e-06 s (RRTConnect)" || plan.reason == "no plan within 1e-05 s (RRTConnect)") << plan.reason;
+  EXPECT_TRUE(plan.reason == "no plan within 1e-06 s (RRTConnect)" ||
+              plan.reason == "no plan within 1e-05 s (RRTConnect)")
+      << plan.reason;
 }
 
 TEST_F(ArmPlannerTest, EveryNamedPlannerSolvesAShortArmMotion) {

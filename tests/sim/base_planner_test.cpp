@@ -39,7 +39,8 @@ TEST_F(BasePlannerTest, PlansBetweenEveryPairOfLocationsWithoutTouchingAnything)
       for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
         const auto& a = plan.waypoints[i - 1];
         const auto& b = plan.waypoints[i];
-        const int n = base_segments(a, b, 0.0) * 5 + static_cast<int>(std::abs(angle_difference(b.theta, a.theta)) / 0.002);
+        const int n =
+            base_segments(a, b, 0.0) * 5 + static_cast<int>(std::abs(angle_difference(b.theta, a.theta)) / 0.002);
         for (int k = 0; k <= n; ++k) {
           const double s = static_cast<double>(k) / n;
           probe.base = {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.theta + s * angle_difference(b.theta, a.theta)};

@@ -22,7 +22,9 @@ Eigen::Isometry3d at(double x, double y, double z) {
   return t;
 }
 
-std::vector<PlacedShape> box(double x, double y, double z) { return {PlacedShape{Shape::box({x, y, z}), Eigen::Isometry3d::Identity()}}; }
+std::vector<PlacedShape> box(double x, double y, double z) {
+  return {PlacedShape{Shape::box({x, y, z}), Eigen::Isometry3d::Identity()}};
+}
 
 // The report does not promise which of the two comes first.
 bool names_pair(const CollisionReport& r, const std::string& a, const std::string& b) {
@@ -69,7 +71,8 @@ TEST_F(CollisionWorldTest, MinDistanceNamesTheNearestPair) {
   world_.add_obstacle("crate", box(0.2, 0.2, 0.2), at(0.40, 0.0, 0.2));
   const DistanceReport d = world_.min_distance(state_);
   EXPECT_NEAR(d.distance, 0.05, 0.005);
-  EXPECT_TRUE((d.first == "link base_link" && d.second == "crate") || (d.first == "crate" && d.second == "link base_link"))
+  EXPECT_TRUE((d.first == "link base_link" && d.second == "crate") ||
+              (d.first == "crate" && d.second == "link base_link"))
       << d.first << " / " << d.second;
 }
 
@@ -91,7 +94,7 @@ std::shared_ptr<const RobotModel> chassis_only() {
       <collision><origin xyz="0 0 0.2"/><geometry><box size="0.5 0.5 0.3"/></geometry></collision>
     </link>
   </robot>)",
-                                                                                               ""));
+                                                                                            ""));
   return model;
 }
 
@@ -103,7 +106,8 @@ TEST(CollisionWorldDistance, ABoxHalfAMetreFromTheChassisFace) {
   world.add_obstacle("crate", box(0.2, 0.2, 0.2), at(0.85, 0.0, 0.2));  // near face at x = 0.75
   DistanceReport d = world.min_distance(state);
   EXPECT_NEAR(d.distance, 0.5, 0.01);
-  EXPECT_TRUE((d.first == "link base_link" && d.second == "crate") || (d.first == "crate" && d.second == "link base_link"))
+  EXPECT_TRUE((d.first == "link base_link" && d.second == "crate") ||
+              (d.first == "crate" && d.second == "link base_link"))
       << d.first << " / " << d.second;
   // Turned by 45 degrees, a corner points at the crate from 0.25 * sqrt(2) away.
   state.base = {0.0, 0.0, std::numbers::pi / 4};
@@ -156,7 +160,8 @@ TEST_F(CollisionWorldTest, ObstaclesCanBeMovedRemovedAndListed) {
 
 TEST_F(CollisionWorldTest, AnObstacleOfSeveralShapesCollidesThroughAnyOfThem) {
   // A table: top and one leg; only the leg reaches the chassis.
-  std::vector<PlacedShape> table{{Shape::box({0.6, 0.6, 0.04}), at(0, 0, 0.72)}, {Shape::cylinder(0.03, 0.7), at(-0.27, 0, 0.35)}};
+  std::vector<PlacedShape> table{{Shape::box({0.6, 0.6, 0.04}), at(0, 0, 0.72)},
+                                 {Shape::cylinder(0.03, 0.7), at(-0.27, 0, 0.35)}};
   world_.add_obstacle("table", table, at(1.0, 0.0, 0.0));
   EXPECT_FALSE(world_.in_collision(state_));
   world_.set_obstacle_pose("table", at(0.5, 0.0, 0.0));  // leg at x = 0.23, inside the chassis
@@ -302,7 +307,8 @@ TEST_F(CollisionWorldTest, LinkPosesAreInTheWorldFrame) {
   const auto& poses = world_.link_poses_world();
   ASSERT_EQ(poses.size(), shipped_robot()->links().size());
   // The tool frame is 0.06 ahead of the base's centre; the base faces +y.
-  EXPECT_TRUE(poses[shipped_robot()->link_index("tool_frame")].translation().isApprox(Eigen::Vector3d(1.0, 2.06, 1.96), 1e-12));
+  EXPECT_TRUE(
+      poses[shipped_robot()->link_index("tool_frame")].translation().isApprox(Eigen::Vector3d(1.0, 2.06, 1.96), 1e-12));
 }
 
 }  // namespace
@@ -310,7 +316,8 @@ TEST_F(CollisionWorldTest, LinkPosesAreInTheWorldFrame) {
 namespace {
 
 TEST(CollisionWorldWithoutGeometry, ARobotWithNoCollisionShapesIsNeverInCollision) {
-  const auto bare = std::make_shared<const RobotModel>(RobotModel::from_urdf_string(R"(<robot name="bare"><link name="a"/></robot>)", ""));
+  const auto bare = std::make_shared<const RobotModel>(
+      RobotModel::from_urdf_string(R"(<robot name="bare"><link name="a"/></robot>)", ""));
   const auto matrix = std::make_shared<const SelfCollisionMatrix>(SelfCollisionMatrix::compute(*bare, 10));
   CollisionWorld world(bare, matrix);
   world.add_obstacle("crate", box(1, 1, 1), Eigen::Isometry3d::Identity());

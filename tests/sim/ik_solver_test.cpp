@@ -1,8 +1,8 @@
 // IK round trips on the shipped arm: poses that some configuration within the limits reaches
 // are solved to the 1 mm / 0.01 rad contract, checked by forward kinematics rather than by the
 // errors the solver reports about itself.
-#include "sim/error.hpp"
 #include "sim/ik_solver.hpp"
+#include "sim/error.hpp"
 #include "sim_test_util.hpp"
 
 #include <gtest/gtest.h>

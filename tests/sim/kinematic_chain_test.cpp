@@ -1,8 +1,8 @@
 // The shipped arm as a chain: the geometric Jacobian against finite differences of the tip
 // pose, agreement with the whole-model forward kinematics, and the chains it must refuse.
+#include "sim/kinematic_chain.hpp"
 #include "sim/error.hpp"
 #include "sim/ik_solver.hpp"
-#include "sim/kinematic_chain.hpp"
 #include "sim_test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@ TEST(KinematicChain, ShippedArmHasSevenJointsFromShoulderToWrist) {
   const auto& arm = shipped_arm();
   ASSERT_EQ(arm.dof(), 7);
   const char* names[] = {"shoulder_pan_joint", "shoulder_lift_joint", "upper_arm_roll_joint", "elbow_joint",
-                         "forearm_roll_joint", "wrist_flex_joint", "wrist_roll_joint"};
+                         "forearm_roll_joint", "wrist_flex_joint",    "wrist_roll_joint"};
   for (int i = 0; i < 7; ++i) EXPECT_EQ(arm.model().joints()[arm.joints()[i]].name, names[i]);
   EXPECT_TRUE(arm.is_continuous(6));
   for (int i = 0; i < 6; ++i) EXPECT_FALSE(arm.is_continuous(i));
@@ -39,7 +39,8 @@ TEST(KinematicChain, TipPoseIsTheToolFrameRelativeToTheArmBase) {
     Eigen::VectorXd q = model.neutral_positions();
     arm.insert(c, q);
     model.link_transforms(q, poses);
-    const Eigen::Isometry3d expected = poses[model.link_index("arm_base_link")].inverse() * poses[model.link_index("tool_frame")];
+    const Eigen::Isometry3d expected =
+        poses[model.link_index("arm_base_link")].inverse() * poses[model.link_index("tool_frame")];
     EXPECT_TRUE(arm.tip_pose(c).isApprox(expected, 1e-12));
     Eigen::Isometry3d pose;
     Jacobian J;
@@ -69,8 +70,10 @@ TEST(KinematicChain, JacobianMatchesFiniteDifferences) {
       // The rotation from b to a, in the base frame, over the step: the angular velocity.
       const Eigen::Vector3d angular = orientation_error(a.linear(), b.linear()) / (2 * h);
       SCOPED_TRACE(testing::Message() << "sample " << sample << " joint " << k);
-      EXPECT_LT((J.col(k).head<3>() - linear).norm(), 1e-6) << J.col(k).head<3>().transpose() << " vs " << linear.transpose();
-      EXPECT_LT((J.col(k).tail<3>() - angular).norm(), 1e-6) << J.col(k).tail<3>().transpose() << " vs " << angular.transpose();
+      EXPECT_LT((J.col(k).head<3>() - linear).norm(), 1e-6)
+          << J.col(k).head<3>().transpose() << " vs " << linear.transpose();
+      EXPECT_LT((J.col(k).tail<3>() - angular).norm(), 1e-6)
+          << J.col(k).tail<3>().transpose() << " vs " << angular.transpose();
     }
   }
 }
@@ -89,7 +92,8 @@ TEST(KinematicChain, PrismaticJacobianColumnIsItsAxis) {
     Eigen::VectorXd plus = q, minus = q;
     plus[k] += h;
     minus[k] -= h;
-    const Eigen::Vector3d linear = (finger.tip_pose(plus).translation() - finger.tip_pose(minus).translation()) / (2 * h);
+    const Eigen::Vector3d linear =
+        (finger.tip_pose(plus).translation() - finger.tip_pose(minus).translation()) / (2 * h);
     EXPECT_LT((J.col(k).head<3>() - linear).norm(), 1e-6);
   }
   EXPECT_TRUE(J.col(1).tail<3>().isZero());
@@ -114,7 +118,8 @@ TEST(KinematicChain, RefusesUnknownLinks) {
 
 TEST(KinematicChain, RefusesATipThatDoesNotDescendFromTheBase) {
   // Reversed, and sideways between the two fingers.
-  for (auto [base, tip] : {std::pair{"tool_frame", "arm_base_link"}, std::pair{"left_finger_link", "right_finger_link"}}) {
+  for (auto [base, tip] :
+       {std::pair{"tool_frame", "arm_base_link"}, std::pair{"left_finger_link", "right_finger_link"}}) {
     try {
       KinematicChain(shipped_robot(), base, tip);
       FAIL() << "expected SimError for " << base << " -> " << tip;

@@ -1,7 +1,7 @@
 // The kitchen's state: the symbolic view derived from geometry, seeded randomisation that
 // yields valid and varied states, the drawer's slide carrying its contents, and noise.
-#include "sim/error.hpp"
 #include "sim/kitchen.hpp"
+#include "sim/error.hpp"
 #include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
@@ -27,7 +27,8 @@ TEST_F(KitchenTest, DefaultSymbolicStateIsTheScenesPlacement) {
 }
 
 TEST_F(KitchenTest, RandomisationIsSeeded) {
-  Kitchen a(shipped_robot(), shipped_scene(), 5), b(shipped_robot(), shipped_scene(), 5), c(shipped_robot(), shipped_scene(), 6);
+  Kitchen a(shipped_robot(), shipped_scene(), 5), b(shipped_robot(), shipped_scene(), 5),
+      c(shipped_robot(), shipped_scene(), 6);
   a.randomize();
   b.randomize();
   c.randomize();
@@ -40,7 +41,8 @@ TEST_F(KitchenTest, RandomisationIsSeeded) {
   }
   bool differs = !(a.symbolic() == c.symbolic());
   for (const auto& o : shipped_scene().objects()) {
-    if (a.world().has_obstacle(o.name) && c.world().has_obstacle(o.name)) differs = differs || !a.object_pose(o.name).isApprox(c.object_pose(o.name));
+    if (a.world().has_obstacle(o.name) && c.world().has_obstacle(o.name))
+      differs = differs || !a.object_pose(o.name).isApprox(c.object_pose(o.name));
   }
   EXPECT_TRUE(differs);
 }
@@ -51,7 +53,8 @@ TEST_F(KitchenTest, RandomStatesAreValidAndVaried) {
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     Kitchen k(shipped_robot(), shipped_scene(), seed);
     k.randomize();
-    ASSERT_FALSE(k.world().in_collision(k.sim().state())) << "seed " << seed << ": " << k.world().check(k.sim().state()).first;
+    ASSERT_FALSE(k.world().in_collision(k.sim().state()))
+        << "seed " << seed << ": " << k.world().check(k.sim().state()).first;
     const auto s = k.symbolic();
     ASSERT_TRUE(s.robot_at) << "seed " << seed;
     robot_places.insert(*s.robot_at);
@@ -78,7 +81,8 @@ TEST_F(KitchenTest, RandomStatesAreValidAndVaried) {
     }
   }
   EXPECT_EQ(robot_places.size(), shipped_scene().locations().size());
-  for (const char* p : {"close counter", "far counter", "table", "drawer", "user", "trash can", "gripper"}) EXPECT_TRUE(places.count(p)) << p;
+  for (const char* p : {"close counter", "far counter", "table", "drawer", "user", "trash can", "gripper"})
+    EXPECT_TRUE(places.count(p)) << p;
   EXPECT_GT(holding, 20);
   EXPECT_GT(drawer_open, 40);
   EXPECT_GT(near_back_edge, 20);

@@ -87,7 +87,8 @@ void expect_collides_as_scaled_box(const std::shared_ptr<const RobotModel>& mode
   RobotState state;
   state.q = model->neutral_positions();
   const double r = 0.01;
-  world.add_obstacle("probe", {PlacedShape{Shape::sphere(r), Eigen::Isometry3d::Identity()}}, Eigen::Isometry3d::Identity());
+  world.add_obstacle("probe", {PlacedShape{Shape::sphere(r), Eigen::Isometry3d::Identity()}},
+                     Eigen::Isometry3d::Identity());
   for (int axis = 0; axis < 3; ++axis) {
     for (double side : {-1.0, 1.0}) {
       SCOPED_TRACE(testing::Message() << "axis " << axis << " side " << side);
@@ -97,7 +98,8 @@ void expect_collides_as_scaled_box(const std::shared_ptr<const RobotModel>& mode
       world.set_obstacle_pose("probe", p);
       const CollisionReport inside = world.check(state);
       EXPECT_TRUE(inside.collision);
-      EXPECT_TRUE((inside.first == "link body" && inside.second == "probe") || (inside.first == "probe" && inside.second == "link body"));
+      EXPECT_TRUE((inside.first == "link body" && inside.second == "probe") ||
+                  (inside.first == "probe" && inside.second == "link body"));
       p.translation()[axis] += side * (r + 0.01 + 0.5 * r);
       world.set_obstacle_pose("probe", p);
       EXPECT_FALSE(world.in_collision(state));
@@ -133,8 +135,10 @@ TEST(Mesh, StlByPackageUriFoundThroughRosPackagePath) {
   dir.write("workspace/src/other_thing/.keep", "");
   dir.write("workspace/src/cube_description/meshes/cube.stl", ascii_stl_cube());
   // The URDF lives elsewhere, so only ROS_PACKAGE_PATH can lead to the package.
-  const auto urdf = dir.write("elsewhere/robot.urdf", one_mesh_robot("package://cube_description/meshes/cube.stl", kScale));
-  ScopedEnv env("ROS_PACKAGE_PATH", (dir.path() / "nothing_here").string() + ":" + (dir.path() / "workspace/src").string());
+  const auto urdf =
+      dir.write("elsewhere/robot.urdf", one_mesh_robot("package://cube_description/meshes/cube.stl", kScale));
+  ScopedEnv env("ROS_PACKAGE_PATH",
+                (dir.path() / "nothing_here").string() + ":" + (dir.path() / "workspace/src").string());
   const auto model = std::make_shared<const RobotModel>(RobotModel::from_urdf_file(urdf));
   EXPECT_EQ(std::filesystem::path(model->links()[model->link_index("body")].collisions[0].shape.mesh_file),
             dir.path() / "workspace/src/cube_description/meshes/cube.stl");
@@ -224,7 +228,8 @@ TEST(Mesh, ColladaZUpStaysZUpAndItsUnitApplies) {
   const auto urdf = dir.write("robot.urdf", one_mesh_robot("meshes/slab.dae", ""));
   const auto model = std::make_shared<const RobotModel>(RobotModel::from_urdf_file(urdf));
   // The mount lifts it by 1 m: it spans z 1 .. 3 and x, y -0.5 .. 0.5.
-  EXPECT_NEAR(model->links()[model->link_index("body")].collisions[0].shape.bounding_radius, std::sqrt(0.5 + 4.0), 1e-6);
+  EXPECT_NEAR(model->links()[model->link_index("body")].collisions[0].shape.bounding_radius, std::sqrt(0.5 + 4.0),
+              1e-6);
   EXPECT_TRUE(probe_hits(model, {0.0, 0.0, 2.995}));   // its top face
   EXPECT_TRUE(probe_hits(model, {0.495, 0.0, 2.5}));   // a side face, high up
   EXPECT_FALSE(probe_hits(model, {0.0, 1.995, 1.0}));  // where a Y-up reading would put its top
@@ -309,7 +314,8 @@ TEST(Mesh, AThirdPartyMeshArmLoadsAndPlansAroundAnObstacle) {
   arm.insert(Eigen::Vector3d(0.0, 0.9, 0.6), mid.q);
   world.pose(mid);
   const Eigen::Vector3d elbow = world.link_poses_world()[model->link_index("fore")].translation();
-  world.add_obstacle("post", {PlacedShape{Shape::box({0.1, 0.1, 2.0 * elbow.z() - 0.05}), Eigen::Isometry3d::Identity()}},
+  world.add_obstacle("post",
+                     {PlacedShape{Shape::box({0.1, 0.1, 2.0 * elbow.z() - 0.05}), Eigen::Isometry3d::Identity()}},
                      Eigen::Isometry3d(Eigen::Translation3d(elbow.x(), elbow.y(), 0.0)));
   ASSERT_TRUE(world.in_collision(mid));
 

@@ -1,8 +1,8 @@
 // Forward kinematics against values worked out by hand on a small planar arm, and the shape of
 // the shipped robot's model.
+#include "sim/robot_model.hpp"
 #include "sim/error.hpp"
 #include "sim/kinematic_chain.hpp"
-#include "sim/robot_model.hpp"
 #include "sim_test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -109,10 +109,10 @@ TEST_F(PlanarArm, TipPositionMatchesHandComputedValues) {
     Eigen::Vector3d tip;
   };
   const Case cases[] = {
-      {0.0, 0.0, 0.0, {0.8, 0.0, 0.1}},                 // stretched along x
-      {0.0, kPi / 2, 0.0, {0.0, 0.8, 0.1}},             // stretched along y
-      {0.0, kPi / 2, -kPi / 2, {0.3, 0.5, 0.1}},        // elbow square
-      {0.4, 0.0, kPi, {0.2, 0.4, 0.1}},                 // folded back, carriage moved
+      {0.0, 0.0, 0.0, {0.8, 0.0, 0.1}},           // stretched along x
+      {0.0, kPi / 2, 0.0, {0.0, 0.8, 0.1}},       // stretched along y
+      {0.0, kPi / 2, -kPi / 2, {0.3, 0.5, 0.1}},  // elbow square
+      {0.4, 0.0, kPi, {0.2, 0.4, 0.1}},           // folded back, carriage moved
       {0.25, -0.3, 0.7, expected_tip(0.25, -0.3, 0.7)},
   };
   for (const auto& c : cases) {
@@ -129,11 +129,13 @@ TEST_F(PlanarArm, IntermediateLinksAndMimicFollowTheirJoints) {
   const Eigen::VectorXd v = q(0.3, 0.4, -1.1);
   EXPECT_TRUE(link_pose(v, "carriage").translation().isApprox(Eigen::Vector3d(0, 0.3, 0.1), 1e-12));
   const Eigen::Isometry3d lower = link_pose(v, "lower");
-  EXPECT_TRUE(lower.translation().isApprox(Eigen::Vector3d(0.5 * std::cos(0.4), 0.3 + 0.5 * std::sin(0.4), 0.1), 1e-12));
+  EXPECT_TRUE(
+      lower.translation().isApprox(Eigen::Vector3d(0.5 * std::cos(0.4), 0.3 + 0.5 * std::sin(0.4), 0.1), 1e-12));
   EXPECT_NEAR(wrap(yaw(lower) - (0.4 - 1.1)), 0.0, 1e-12);
   // flag sits 0.25 along the upper link and turns by the shoulder angle plus -2 * 0.4 + 0.1.
   const Eigen::Isometry3d flag = link_pose(v, "flag");
-  EXPECT_TRUE(flag.translation().isApprox(Eigen::Vector3d(0.25 * std::cos(0.4), 0.3 + 0.25 * std::sin(0.4), 0.1), 1e-12));
+  EXPECT_TRUE(
+      flag.translation().isApprox(Eigen::Vector3d(0.25 * std::cos(0.4), 0.3 + 0.25 * std::sin(0.4), 0.1), 1e-12));
   EXPECT_NEAR(wrap(yaw(flag) - (0.4 - 0.8 + 0.1)), 0.0, 1e-12);
   EXPECT_NEAR(model_->joint_value(model_->joint_index("follower"), v), -0.7, 1e-15);
 }

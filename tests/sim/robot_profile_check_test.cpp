@@ -15,8 +15,8 @@
 #include <string>
 
 using namespace saycan::sim;
-using saycan::test::ScopedEnv;
 using saycan::test::file_text;
+using saycan::test::ScopedEnv;
 using saycan::test::TempDir;
 
 namespace {
@@ -45,7 +45,8 @@ class RobotProfileCheck : public ::testing::Test {
     } catch (const SimError& e) {
       const std::string message = e.what();
       EXPECT_NE(message.find(profile.string()), std::string::npos) << message;
-      for (const auto& part : parts) EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+      for (const auto& part : parts)
+        EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
     }
   }
 
@@ -61,7 +62,8 @@ TEST_F(RobotProfileCheck, TheShippedProfileLoads) {
 
 TEST_F(RobotProfileCheck, AFingerJointOnTheArmIsRefused) {
   const auto profile = write_robot([](nlohmann::json& p) { p["gripper"]["finger_joint"] = "elbow_joint"; });
-  expect_refused(profile, {"gripper.finger_joint", "'elbow_joint' is a joint of the arm", "below gripper.link 'gripper_link'", "left_finger_joint"});
+  expect_refused(profile, {"gripper.finger_joint", "'elbow_joint' is a joint of the arm",
+                           "below gripper.link 'gripper_link'", "left_finger_joint"});
 }
 
 TEST_F(RobotProfileCheck, AFixedOrUnknownFingerJointIsRefused) {
@@ -79,7 +81,9 @@ TEST_F(RobotProfileCheck, AFingerJointThatFollowsAnotherIsRefused) {
 TEST_F(RobotProfileCheck, AFingerJointAboveTheGripperIsRefused) {
   // The gripper named by one finger's link: the finger joints are then above it.
   const auto profile = write_robot([](nlohmann::json& p) { p["gripper"]["link"] = "left_finger_link"; });
-  expect_refused(profile, {"gripper.finger_joint", "'left_finger_joint' does not hang below gripper.link 'left_finger_link'", "(in saycan_robot.urdf: none)"});
+  expect_refused(profile,
+                 {"gripper.finger_joint", "'left_finger_joint' does not hang below gripper.link 'left_finger_link'",
+                  "(in saycan_robot.urdf: none)"});
 }
 
 TEST_F(RobotProfileCheck, ClosedAndOpenOutsideTheJointLimitsAreRefused) {
@@ -90,8 +94,9 @@ TEST_F(RobotProfileCheck, ClosedAndOpenOutsideTheJointLimitsAreRefused) {
 }
 
 TEST_F(RobotProfileCheck, AMissingTuckedOrCarryPoseIsRefused) {
-  expect_refused(write_robot([](nlohmann::json& p) { p["poses"].erase("tucked"); }),
-                 {"poses.tucked", "missing; expected 7 joint values of the arm (shoulder_pan_joint, shoulder_lift_joint"});
+  expect_refused(
+      write_robot([](nlohmann::json& p) { p["poses"].erase("tucked"); }),
+      {"poses.tucked", "missing; expected 7 joint values of the arm (shoulder_pan_joint, shoulder_lift_joint"});
   expect_refused(write_robot([](nlohmann::json& p) { p.erase("poses"); }), {"poses.tucked", "missing"});
   expect_refused(write_robot([](nlohmann::json& p) { p["poses"].erase("carry"); }), {"poses.carry", "missing"});
 }
@@ -103,7 +108,8 @@ TEST_F(RobotProfileCheck, APoseOfTheWrongLengthIsRefused) {
 
 TEST_F(RobotProfileCheck, APoseOutsideTheJointLimitsIsRefused) {
   const auto profile = write_robot([](nlohmann::json& p) { p["poses"]["tucked"][3] = 3.0; });
-  expect_refused(profile, {"poses.tucked[3]", "3 is outside the limits of elbow_joint in saycan_robot.urdf, [-2.5, 2.5]"});
+  expect_refused(profile,
+                 {"poses.tucked[3]", "3 is outside the limits of elbow_joint in saycan_robot.urdf, [-2.5, 2.5]"});
 }
 
 TEST_F(RobotProfileCheck, AContinuousJointTakesAnyAngleInAPose) {
@@ -114,10 +120,13 @@ TEST_F(RobotProfileCheck, AContinuousJointTakesAnyAngleInAPose) {
 TEST_F(RobotProfileCheck, AnArmJointVelocityThatIsNotAPositiveNumberIsRefused) {
   // Each had become 1.0 rad/s without a word.
   for (const std::string velocity : {"0", "-1", "nan", "inf"}) {
-    const auto profile = write_robot([](nlohmann::json&) {}, [&](std::string& urdf) {
-      const std::string elbow = "lower=\"-2.5\" upper=\"2.5\" effort=\"30\" velocity=\"1.7\"";
-      urdf.replace(urdf.find(elbow), elbow.size(), "lower=\"-2.5\" upper=\"2.5\" effort=\"30\" velocity=\"" + velocity + "\"");
-    });
+    const auto profile =
+        write_robot([](nlohmann::json&) {},
+                    [&](std::string& urdf) {
+                      const std::string elbow = "lower=\"-2.5\" upper=\"2.5\" effort=\"30\" velocity=\"1.7\"";
+                      urdf.replace(urdf.find(elbow), elbow.size(),
+                                   "lower=\"-2.5\" upper=\"2.5\" effort=\"30\" velocity=\"" + velocity + "\"");
+                    });
     SCOPED_TRACE(velocity);
     if (velocity == "0" || velocity == "-1") {
       expect_refused(profile, {"arm: joint elbow_joint of saycan_robot.urdf has velocity limit " + velocity,

@@ -36,9 +36,7 @@ Eigen::Vector3d half_extents(const Shape& s) {
 
 struct Box3 {
   Eigen::Vector3d min, max;
-  bool overlaps(const Box3& o) const {
-    return ((min.array() < o.max.array()) && (o.min.array() < max.array())).all();
-  }
+  bool overlaps(const Box3& o) const { return ((min.array() < o.max.array()) && (o.min.array() < max.array())).all(); }
 };
 
 Box3 aabb(const Shape& shape, const Eigen::Vector3d& centre) {
@@ -68,8 +66,11 @@ TEST_F(SceneTest, KitchenHasTheFifteenObjectsByCategory) {
 TEST_F(SceneTest, KitchenHasTheFiveLocations) {
   std::map<std::string, std::string> kinds;
   for (const auto& l : kitchen().locations()) kinds[l.name] = l.kind;
-  const std::map<std::string, std::string> expected = {
-      {"close counter", "counter"}, {"far counter", "counter"}, {"table", "table"}, {"user", "person"}, {"trash can", "bin"}};
+  const std::map<std::string, std::string> expected = {{"close counter", "counter"},
+                                                       {"far counter", "counter"},
+                                                       {"table", "table"},
+                                                       {"user", "person"},
+                                                       {"trash can", "bin"}};
   EXPECT_EQ(kinds, expected);
   EXPECT_EQ(kitchen().locations().size(), 5u);  // no duplicates hidden by the map
   EXPECT_EQ(kitchen().start_location(), "close counter");
@@ -207,9 +208,9 @@ class SceneValidationTest : public ::testing::Test {
   nlohmann::json kitchen_;
 };
 
-#define EXPECT_CONTAINS(text, part)                                                     \
-  do {                                                                                  \
-    const std::string text_ = (text);                                                   \
+#define EXPECT_CONTAINS(text, part)                                                           \
+  do {                                                                                        \
+    const std::string text_ = (text);                                                         \
     EXPECT_NE(text_.find(part), std::string::npos) << "'" << (part) << "' not in: " << text_; \
   } while (0)
 
@@ -244,7 +245,7 @@ TEST_F(SceneValidationTest, MovedObjectsAreCheckedOnTheirNewSurface) {
   j["objects"][2]["at"] = "close counter";
   j["objects"][2]["xy"] = {1.8, 4.8};
   j["objects"][3]["at"] = "table";
-  j["objects"][3]["xy"] = {3.0, 1.6};  // the orange's spot, but the orange comes later
+  j["objects"][3]["xy"] = {3.0, 1.6};                    // the orange's spot, but the orange comes later
   EXPECT_THROW(Scene::load(write(j.dump())), SimError);  // guard: that spot is taken
   j["objects"][3]["xy"] = {3.6, 1.2};
   EXPECT_EQ(Scene::load(write(j.dump())).object("7up can").place, "close counter");
@@ -314,7 +315,7 @@ TEST_F(SceneValidationTest, NegativeSizes) {
 
 TEST_F(SceneValidationTest, WrongShapesAndTypes) {
   EXPECT_CONTAINS(load_error([](auto& j) { j["objects"][6]["box"] = {0.1, 0.1, 0.1}; }), "objects[6]");  // two shapes
-  EXPECT_CONTAINS(load_error([](auto& j) { j["objects"][6].erase("sphere"); }), "objects[6]");         // none
+  EXPECT_CONTAINS(load_error([](auto& j) { j["objects"][6].erase("sphere"); }), "objects[6]");           // none
   EXPECT_CONTAINS(load_error([](auto& j) { j["objects"][0]["xy"] = {0.8, 4.58, 0.0}; }), "objects[0].xy");
   EXPECT_CONTAINS(load_error([](auto& j) { j["objects"][0]["mass"] = "heavy"; }), "objects[0].mass");
   EXPECT_CONTAINS(load_error([](auto& j) { j["objects"][0]["name"] = 7; }), "objects[0].name");

@@ -16,15 +16,17 @@
 #include <vector>
 
 using namespace saycan::sim;
-using saycan::test::ScopedEnv;
 using saycan::test::file_text;
+using saycan::test::ScopedEnv;
 using saycan::test::TempDir;
 
 namespace {
 
 const std::filesystem::path kShipped = SAYCAN_MODELS_DIR "/robot";
 
-void write_text(const std::filesystem::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::binary) << text;
+}
 
 std::vector<std::filesystem::path> files_in(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> files;

@@ -1,9 +1,9 @@
 // Which link pairs the shipped robot checks against each other, and the self-collisions the
 // collision world finds with that matrix: the rest poses are free, a folded arm is not.
+#include "sim/self_collision_matrix.hpp"
 #include "sim/collision_world.hpp"
 #include "sim/error.hpp"
 #include "sim/robot_bodies.hpp"
-#include "sim/self_collision_matrix.hpp"
 #include "sim_test_util.hpp"
 
 #include <fcl/narrowphase/collision.h>
@@ -16,7 +16,8 @@ using saycan::sim::test::shipped_robot;
 
 namespace {
 
-SelfCollisionMatrix::Reason reason(const RobotModel& model, const SelfCollisionMatrix& m, const char* a, const char* b) {
+SelfCollisionMatrix::Reason reason(const RobotModel& model, const SelfCollisionMatrix& m, const char* a,
+                                   const char* b) {
   const int i = model.link_index(a), k = model.link_index(b);
   for (const auto& p : m.pairs()) {
     if ((p.first == i && p.second == k) || (p.first == k && p.second == i)) return p.reason;
@@ -50,7 +51,7 @@ TEST(SelfCollisionMatrix, PairsJoinedByAJointAreAdjacentAndUnchecked) {
   const auto& m = *shipped_matrix();
   using R = SelfCollisionMatrix::Reason;
   const std::pair<const char*, const char*> adjacent[] = {
-      {"upper_arm_link", "upper_arm_roll_link"}, {"base_link", "torso_link"},         {"torso_link", "arm_base_link"},
+      {"upper_arm_link", "upper_arm_roll_link"}, {"base_link", "torso_link"},           {"torso_link", "arm_base_link"},
       {"gripper_link", "left_finger_link"},      {"gripper_link", "right_finger_link"}, {"wrist_link", "gripper_link"}};
   for (auto [a, b] : adjacent) {
     EXPECT_EQ(reason(model, m, a, b), R::Adjacent) << a << " / " << b;
@@ -94,7 +95,8 @@ TEST(SelfCollisionMatrix, PairsThatTouchOnlyInRareFoldsAreStillChecked) {
   for (std::uint64_t seed : {2u, 3u, 4u}) {
     const auto m = SelfCollisionMatrix::compute(model, 10000, seed);
     for (const auto& c : kRareContacts) {
-      EXPECT_TRUE(m.enabled(model.link_index(c.a), model.link_index(c.b))) << "seed " << seed << ": " << c.a << " / " << c.b;
+      EXPECT_TRUE(m.enabled(model.link_index(c.a), model.link_index(c.b)))
+          << "seed " << seed << ": " << c.a << " / " << c.b;
     }
   }
 }
@@ -175,7 +177,9 @@ TEST_F(SelfCollisionTest, AnArmFoldedIntoTheTorsoCollides) {
   const CollisionReport r = world_.check(folded);
   ASSERT_TRUE(r.collision);
   EXPECT_TRUE(is_link(r.first) && is_link(r.second)) << r.first << " / " << r.second;
-  const auto body = [](const std::string& n) { return n == "link torso_link" || n == "link arm_base_link" || n == "link base_link"; };
+  const auto body = [](const std::string& n) {
+    return n == "link torso_link" || n == "link arm_base_link" || n == "link base_link";
+  };
   EXPECT_TRUE(body(r.first) || body(r.second)) << r.first << " / " << r.second;
   EXPECT_TRUE(world_.in_collision(folded));
   EXPECT_LE(world_.min_distance(folded).distance, 0.0);

@@ -21,7 +21,8 @@ inline std::shared_ptr<const RobotModel> shipped_robot() {
 }
 
 inline std::shared_ptr<const SelfCollisionMatrix> shipped_matrix() {
-  static const auto matrix = std::make_shared<const SelfCollisionMatrix>(SelfCollisionMatrix::compute(*shipped_robot()));
+  static const auto matrix =
+      std::make_shared<const SelfCollisionMatrix>(SelfCollisionMatrix::compute(*shipped_robot()));
   return matrix;
 }
 

@@ -26,10 +26,9 @@ const Eigen::VectorXd kArmLimits = vec({1.4, 1.4, 1.7, 1.7, 2.2, 2.3, 2.3});
 
 std::vector<Eigen::VectorXd> arm_path() {
   return {
-      vec({0.0, -0.35, 0.0, 2.5, 0.0, 1.0, 0.0}),
-      vec({0.5, -0.35, 0.0, 2.5, 0.0, 1.0, 0.0}),   // one joint
-      vec({0.5, 0.2, -0.8, 1.2, 0.3, -0.4, 2.0}),   // all of them, at different rates
-      vec({0.5, 0.2, -0.8, 1.2, 0.3, -0.4, 2.0}),   // a repeated point: no motion, no time
+      vec({0.0, -0.35, 0.0, 2.5, 0.0, 1.0, 0.0}),    vec({0.5, -0.35, 0.0, 2.5, 0.0, 1.0, 0.0}),  // one joint
+      vec({0.5, 0.2, -0.8, 1.2, 0.3, -0.4, 2.0}),  // all of them, at different rates
+      vec({0.5, 0.2, -0.8, 1.2, 0.3, -0.4, 2.0}),  // a repeated point: no motion, no time
       vec({-0.2, 0.25, -0.8, 1.1, 0.3, -0.4, -1.0}),
   };
 }
@@ -90,12 +89,11 @@ TEST(Trajectory, SinglePointArmPath) {
 TEST(Trajectory, BaseSpeedLimitsHold) {
   const double v = 0.6, w = 1.2;
   const std::vector<BasePose> path = {
-      {1.2, 4.0, 1.5708},
-      {1.2, 4.0, 0.0},    // turn on the spot
-      {3.2, 4.0, 0.0},    // straight drive
-      {3.5, 3.6, -0.3},   // both; the drive leads
-      {3.5, 3.6, 3.0},    // the short way from -0.3 is across +-pi: 2.98 rad, not 3.3
-      {3.8, 3.6, -3.0},   // 0.28 rad across +-pi, not 6 rad: the 0.3 m drive leads
+      {1.2, 4.0, 1.5708}, {1.2, 4.0, 0.0},  // turn on the spot
+      {3.2, 4.0, 0.0},                      // straight drive
+      {3.5, 3.6, -0.3},                     // both; the drive leads
+      {3.5, 3.6, 3.0},                      // the short way from -0.3 is across +-pi: 2.98 rad, not 3.3
+      {3.8, 3.6, -3.0},                     // 0.28 rad across +-pi, not 6 rad: the 0.3 m drive leads
   };
   const auto t = time_parameterize(path, v, w);
   ASSERT_EQ(t.times.size(), path.size());

@@ -64,7 +64,8 @@ TEST(UrdfErrors, TextThatIsNotXml) {
 }
 
 TEST(UrdfErrors, AJointNamingALinkThatDoesNotExist) {
-  const std::string m = load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("j", "fixed", "ghost_link", "b")));
+  const std::string m =
+      load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("j", "fixed", "ghost_link", "b")));
   EXPECT_MENTIONS(m, "ghost_link");
   EXPECT_MENTIONS(m, "not found");
   const std::string c = load_error(robot(R"(<link name="a"/>)" + joint("j", "fixed", "a", "phantom_child")));
@@ -72,46 +73,49 @@ TEST(UrdfErrors, AJointNamingALinkThatDoesNotExist) {
 }
 
 TEST(UrdfErrors, AJointCycleWithoutARoot) {
-  const std::string m =
-      load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("a_to_b", "fixed", "a", "b") + joint("b_to_a", "fixed", "b", "a")));
+  const std::string m = load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("a_to_b", "fixed", "a", "b") +
+                                         joint("b_to_a", "fixed", "b", "a")));
   EXPECT_MENTIONS(m, "root");
 }
 
 TEST(UrdfErrors, AJointCycleUnderARoot) {
   // urdfdom accepts this one (the root exists, link a merely has two parents); walking it
   // used to loop for ever.
-  const std::string m = load_error(robot(R"(<link name="root"/><link name="a"/><link name="b"/>)" +
-                                         joint("root_to_a", "fixed", "root", "a") + joint("a_to_b", "revolute", "a", "b", kLimit) +
-                                         joint("b_to_a", "fixed", "b", "a")));
+  const std::string m = load_error(
+      robot(R"(<link name="root"/><link name="a"/><link name="b"/>)" + joint("root_to_a", "fixed", "root", "a") +
+            joint("a_to_b", "revolute", "a", "b", kLimit) + joint("b_to_a", "fixed", "b", "a")));
   EXPECT_MENTIONS(m, "link 'a'");
   EXPECT_MENTIONS(m, "root_to_a");
   EXPECT_MENTIONS(m, "b_to_a");
 }
 
 TEST(UrdfErrors, AJointFromALinkToItself) {
-  const std::string m = load_error(robot(R"(<link name="root"/><link name="a"/>)" + joint("root_to_a", "fixed", "root", "a") +
-                                         joint("loop", "fixed", "a", "a")));
+  const std::string m = load_error(robot(R"(<link name="root"/><link name="a"/>)" +
+                                         joint("root_to_a", "fixed", "root", "a") + joint("loop", "fixed", "a", "a")));
   EXPECT_MENTIONS(m, "'a'");
 }
 
 TEST(UrdfErrors, JointsThisLoaderCannotUse) {
-  EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("hover", "floating", "a", "b"))), "hover");
+  EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("hover", "floating", "a", "b"))),
+                  "hover");
   EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("j", "wobbly", "a", "b"))), "wobbly");
-  EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("j", "revolute", "a", "b"))), "limits");
+  EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("j", "revolute", "a", "b"))),
+                  "limits");
   EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" +
                                    joint("twist", "revolute", "a", "b", R"(<axis xyz="0 0 0"/>)" + kLimit))),
                   "zero axis");
-  EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" +
-                                   joint("j", "revolute", "a", "b", R"(<limit lower="1" upper="-1" effort="1" velocity="1"/>)"))),
-                  "lower limit above upper");
+  EXPECT_MENTIONS(
+      load_error(robot(R"(<link name="a"/><link name="b"/>)" +
+                       joint("j", "revolute", "a", "b", R"(<limit lower="1" upper="-1" effort="1" velocity="1"/>)"))),
+      "lower limit above upper");
   EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" +
                                    joint("copycat", "revolute", "a", "b", kLimit + R"(<mimic joint="nobody"/>)"))),
                   "nobody");
 }
 
 TEST(UrdfErrors, BadPrimitiveGeometryNamesTheLink) {
-  const std::string m =
-      load_error(robot(R"(<link name="crate"><collision><geometry><box size="0.1 -0.2 0.3"/></geometry></collision></link>)"));
+  const std::string m = load_error(
+      robot(R"(<link name="crate"><collision><geometry><box size="0.1 -0.2 0.3"/></geometry></collision></link>)"));
   EXPECT_MENTIONS(m, "crate");
   EXPECT_MENTIONS(m, "box");
 }
@@ -126,24 +130,26 @@ TEST(UrdfErrors, AMalformedCollisionIsNotSilentlyDropped) {
   const std::string empty = load_error(robot(R"(<link name="shell"><collision><geometry/></collision></link>)"));
   EXPECT_MENTIONS(empty, "shell");
   // A broken visual stops urdfdom before it reads the collisions that follow it.
-  const std::string visual = load_error(robot(
-      R"(<link name="arm"><visual><geometry><cylinder radius="x" length="1"/></geometry></visual>)"
-      R"(<collision><geometry><box size="1 1 1"/></geometry></collision></link>)"));
+  const std::string visual =
+      load_error(robot(R"(<link name="arm"><visual><geometry><cylinder radius="x" length="1"/></geometry></visual>)"
+                       R"(<collision><geometry><box size="1 1 1"/></geometry></collision></link>)"));
   EXPECT_MENTIONS(visual, "arm");
 }
 
 TEST(UrdfErrors, AMissingMeshFileNamesTheFileAndTheLink) {
   TempDir dir;
-  const auto urdf = dir.write("robot.urdf", robot(R"(<link name="gripper_shell"><collision><geometry>)"
-                                                  R"(<mesh filename="meshes/absent_shell.stl"/></geometry></collision></link>)"));
+  const auto urdf =
+      dir.write("robot.urdf", robot(R"(<link name="gripper_shell"><collision><geometry>)"
+                                    R"(<mesh filename="meshes/absent_shell.stl"/></geometry></collision></link>)"));
   const std::string m = file_error(urdf);
   EXPECT_MENTIONS(m, "absent_shell.stl");
   EXPECT_MENTIONS(m, "gripper_shell");
   EXPECT_MENTIONS(m, urdf.string());
   // The same through a package that cannot be found: the URI is what to fix.
-  const std::string p = load_error(robot(R"(<link name="cover"><collision><geometry>)"
-                                         R"(<mesh filename="package://no_such_package_here/meshes/c.dae"/></geometry></collision></link>)"),
-                                   dir.path());
+  const std::string p = load_error(
+      robot(R"(<link name="cover"><collision><geometry>)"
+            R"(<mesh filename="package://no_such_package_here/meshes/c.dae"/></geometry></collision></link>)"),
+      dir.path());
   EXPECT_MENTIONS(p, "package://no_such_package_here/meshes/c.dae");
   EXPECT_MENTIONS(p, "cover");
 }
@@ -158,8 +164,8 @@ TEST(UrdfErrors, AnUnreadableMeshFileNamesTheFileAndTheLink) {
   dir.write("meshes/empty.obj", "");
   for (const char* name : {"noise.stl", "words.stl", "empty.obj"}) {
     const auto urdf = dir.write(std::string("robot_") + name + ".urdf",
-                                robot(R"(<link name="panel"><collision><geometry><mesh filename="meshes/)" + std::string(name) +
-                                      R"("/></geometry></collision></link>)"));
+                                robot(R"(<link name="panel"><collision><geometry><mesh filename="meshes/)" +
+                                      std::string(name) + R"("/></geometry></collision></link>)"));
     const std::string m = file_error(urdf);
     EXPECT_MENTIONS(m, name);
     EXPECT_MENTIONS(m, "panel");
@@ -176,7 +182,9 @@ TEST(UrdfErrors, AMeshOfNonFiniteVerticesIsRefused) {
   for (int i = 0; i < 12; ++i) stl.append(reinterpret_cast<const char*>(&nan), 4);
   stl.append(2, '\0');
   dir.write("nan.stl", stl);
-  const auto urdf = dir.write("robot.urdf", robot(R"(<link name="ghost"><collision><geometry><mesh filename="nan.stl"/></geometry></collision></link>)"));
+  const auto urdf = dir.write(
+      "robot.urdf",
+      robot(R"(<link name="ghost"><collision><geometry><mesh filename="nan.stl"/></geometry></collision></link>)"));
   const std::string m = file_error(urdf);
   EXPECT_MENTIONS(m, "nan.stl");
   EXPECT_MENTIONS(m, "finite");
@@ -206,8 +214,10 @@ TEST(UrdfErrors, AFileErrorNamesTheFile) {
 TEST(UrdfErrors, AFailedParseLeavesLoggingAsItWas) {
   // The capture of urdfdom's messages is undone even after failures: the next good load works
   // and a failing one still reports its own message, not the previous one's.
-  EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("j", "fixed", "first_ghost", "b"))), "first_ghost");
-  const std::string second = load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("j", "fixed", "second_ghost", "b")));
+  EXPECT_MENTIONS(load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("j", "fixed", "first_ghost", "b"))),
+                  "first_ghost");
+  const std::string second =
+      load_error(robot(R"(<link name="a"/><link name="b"/>)" + joint("j", "fixed", "second_ghost", "b")));
   EXPECT_MENTIONS(second, "second_ghost");
   EXPECT_EQ(second.find("first_ghost"), std::string::npos) << second;
   EXPECT_NO_THROW(RobotModel::from_urdf_string(robot(R"(<link name="a"/>)"), ""));

@@ -70,7 +70,8 @@ TEST_F(Manifests, AFailingStepStopsTheSkillAndIsNamed) {
   dir_.write("m.json", R"({"skills": [{"text": "throw away the coke can",
     "steps": ["find a coke can", "pick up the coke can", "go to the trash can", "put down the coke can"]}]})");
   skills::load_manifest(dir_.path() / "m.json", registry_);
-  for (const char* step : {"find a sponge", "pick up the sponge"}) ASSERT_TRUE(registry_.at(step).execute(*kitchen_).ok) << step;
+  for (const char* step : {"find a sponge", "pick up the sponge"})
+    ASSERT_TRUE(registry_.at(step).execute(*kitchen_).ok) << step;
 
   const auto& skill = registry_.at("throw away the coke can");
   auto state = kitchen_->symbolic();
@@ -167,8 +168,10 @@ TEST_F(Manifests, AMalformedManifestNamesTheLineAndTheEntry) {
   EXPECT_EQ(error_of("{\"skills\": [\n  {\"text\": \"a\"}\n]}"), file_ + ":2: skills[0]: missing \"steps\"");
   EXPECT_EQ(error_of("{\"skills\": [\n  {\"text\": \"a\",\n   \"steps\": []}\n]}"),
             file_ + ":3: skills[0].steps must be a non-empty array of skill texts");
-  EXPECT_EQ(error_of("{\"skills\": [{\"text\": \"a\", \"steps\": [\"done\",\n 7]}]}"), file_ + ":2: skills[0].steps[1] must be a skill text");
-  EXPECT_EQ(error_of("{\"skills\": [{\"text\": \"\", \"steps\": [\"done\"]}]}"), file_ + ":1: skills[0].text must be a non-empty string");
+  EXPECT_EQ(error_of("{\"skills\": [{\"text\": \"a\", \"steps\": [\"done\",\n 7]}]}"),
+            file_ + ":2: skills[0].steps[1] must be a skill text");
+  EXPECT_EQ(error_of("{\"skills\": [{\"text\": \"\", \"steps\": [\"done\"]}]}"),
+            file_ + ":1: skills[0].text must be a non-empty string");
   EXPECT_EQ(error_of("{\"skills\": [{\"text\": \"a\", \"steps\": [\"done\"], \"cost\": 3}]}"),
             file_ + ":1: skills[0]: unknown key 'cost' (known: text, steps)");
 }

@@ -40,45 +40,62 @@ class Phrasings : public ::testing::Test {
 };
 
 TEST_F(Phrasings, ReadsEachSkillsRequestsInOrder) {
-  const auto p = skills::load_phrasings(
-      write("{\"phrasings\": {\"pick up the apple\": [\"grab the apple\", \"take the apple\"],\n"
-            "               \"go to the table\": [\"head over to the table\"]}}"),
-      registry_);
+  const auto p =
+      skills::load_phrasings(write("{\"phrasings\": {\"pick up the apple\": [\"grab the apple\", \"take the apple\"],\n"
+                                   "               \"go to the table\": [\"head over to the table\"]}}"),
+                             registry_);
   ASSERT_EQ(p.size(), 2u);
   const auto& apple = p[0].skill == "pick up the apple" ? p[0] : p[1];
   EXPECT_THAT(apple.requests, ::testing::ElementsAre("grab the apple", "take the apple"));
 }
 
 TEST_F(Phrasings, RefusesEachMistakeNamingItsLine) {
-  EXPECT_THAT(error(write("{\"phrasings\": {\n\"fly to the moon\": [\"up we go\"]}}")), HasSubstr("skills.phrasings:2: unknown skill 'fly to the moon'"));
+  EXPECT_THAT(error(write("{\"phrasings\": {\n\"fly to the moon\": [\"up we go\"]}}")),
+              HasSubstr("skills.phrasings:2: unknown skill 'fly to the moon'"));
   EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": []}}")), HasSubstr("non-empty array"));
-  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [\"go\",\n 7]}}")), HasSubstr(":2: a phrasing of 'go to the table' must be a non-empty string"));
+  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [\"go\",\n 7]}}")),
+              HasSubstr(":2: a phrasing of 'go to the table' must be a non-empty string"));
   EXPECT_THAT(error(write("{\"skills\": []}")), HasSubstr("expected {\"phrasings\""));
-  EXPECT_THAT(error(write("{\"phrasings\": {\n\"go to the table\": [\"go\"")), HasSubstr("skills.phrasings:2: invalid JSON"));
-  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [\"" + std::string(501, 'a') + "\"]}}")), HasSubstr("limit of 500 bytes"));
+  EXPECT_THAT(error(write("{\"phrasings\": {\n\"go to the table\": [\"go\"")),
+              HasSubstr("skills.phrasings:2: invalid JSON"));
+  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [\"" + std::string(501, 'a') + "\"]}}")),
+              HasSubstr("limit of 500 bytes"));
   // Values of the wrong type.
   EXPECT_THAT(error(write("[\"go to the table\"]")), HasSubstr("skills.phrasings:1: expected {\"phrasings\""));
-  EXPECT_THAT(error(write("{\"phrasings\": [\"go to the table\"]}")), HasSubstr("skills.phrasings:1: expected {\"phrasings\""));
-  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": \"go\"}}")), HasSubstr("the phrasings of 'go to the table' must be a non-empty array"));
-  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [{\"go\": 1}]}}")), HasSubstr("a phrasing of 'go to the table' must be a non-empty string"));
-  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [\"\"]}}")), HasSubstr("a phrasing of 'go to the table' must be a non-empty string"));
+  EXPECT_THAT(error(write("{\"phrasings\": [\"go to the table\"]}")),
+              HasSubstr("skills.phrasings:1: expected {\"phrasings\""));
+  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": \"go\"}}")),
+              HasSubstr("the phrasings of 'go to the table' must be a non-empty array"));
+  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [{\"go\": 1}]}}")),
+              HasSubstr("a phrasing of 'go to the table' must be a non-empty string"));
+  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [\"\"]}}")),
+              HasSubstr("a phrasing of 'go to the table' must be a non-empty string"));
 }
 
 TEST_F(Phrasings, RefusesCountsPastTheirLimitsAndDeepNesting) {
   std::string many = "{\"phrasings\": {";
-  for (std::size_t i = 0; i <= skills::kPhrasedSkills; ++i) many += (i ? ", \"" : "\"") + std::to_string(i) + "\": [\"go\"]";
-  EXPECT_THAT(error(write(many + "}}")), HasSubstr("skills.phrasings:1: phrasings of 1001 skills, more than the limit of 1000"));
+  for (std::size_t i = 0; i <= skills::kPhrasedSkills; ++i)
+    many += (i ? ", \"" : "\"") + std::to_string(i) + "\": [\"go\"]";
+  EXPECT_THAT(error(write(many + "}}")),
+              HasSubstr("skills.phrasings:1: phrasings of 1001 skills, more than the limit of 1000"));
   std::string requests = "{\"phrasings\": {\"go to the table\": [";
   for (std::size_t i = 0; i <= skills::kPhrasingsPerSkill; ++i) requests += i ? ", \"go\"" : "\"go\"";
-  EXPECT_THAT(error(write(requests + "]}}")), HasSubstr("501 phrasings of 'go to the table', more than the limit of 500"));
-  const std::string deep = "{\"phrasings\": {\"go to the table\": " + std::string(100, '[') + std::string(100, ']') + "}}";
-  EXPECT_THAT(error(write(deep)), HasSubstr("skills.phrasings: invalid JSON: arrays and objects nested more than 64 deep (the limit for JSON)"));
+  EXPECT_THAT(error(write(requests + "]}}")),
+              HasSubstr("501 phrasings of 'go to the table', more than the limit of 500"));
+  const std::string deep =
+      "{\"phrasings\": {\"go to the table\": " + std::string(100, '[') + std::string(100, ']') + "}}";
+  EXPECT_THAT(
+      error(write(deep)),
+      HasSubstr("skills.phrasings: invalid JSON: arrays and objects nested more than 64 deep (the limit for JSON)"));
   // A number no double holds: nlohmann's out_of_range escaped the reader before.
-  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [1e999]}}")), HasSubstr("skills.phrasings: invalid JSON: number overflow parsing '1e999'"));
+  EXPECT_THAT(error(write("{\"phrasings\": {\"go to the table\": [1e999]}}")),
+              HasSubstr("skills.phrasings: invalid JSON: number overflow parsing '1e999'"));
 }
 
 TEST_F(Phrasings, ParsesTextNamingTheFileItCameFrom) {
-  EXPECT_EQ(skills::parse_phrasings("{\"phrasings\": {\"go to the table\": [\"go\"]}}", "mine.phrasings", registry_).size(), 1u);
+  EXPECT_EQ(
+      skills::parse_phrasings("{\"phrasings\": {\"go to the table\": [\"go\"]}}", "mine.phrasings", registry_).size(),
+      1u);
   try {
     skills::parse_phrasings("{\"phrasings\": {\n\"fly\": [\"up\"]}}", "mine.phrasings", registry_);
     ADD_FAILURE() << "read";
@@ -92,7 +109,8 @@ TEST_F(Phrasings, ReadsOnlyRegularFilesWithinTheSizeLimit) {
   const auto fifo = dir_.path() / "fifo.phrasings";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_THAT(error(fifo), HasSubstr("not a regular file"));  // and does not block on it
-  const std::string big = "{\"phrasings\": {\"go to the table\": [\"" + std::string(skills::kPhrasingsFileBytes, ' ') + "\"]}}";
+  const std::string big =
+      "{\"phrasings\": {\"go to the table\": [\"" + std::string(skills::kPhrasingsFileBytes, ' ') + "\"]}}";
   EXPECT_THAT(error(write(big)), HasSubstr("more than 1 MiB, the limit for a phrasings file"));
 }
 

@@ -36,7 +36,9 @@ class Plugins : public ::testing::Test {
     kitchen_ = std::make_unique<sim::Kitchen>(shipped_robot(), shipped_scene());
   }
 
-  skills::PluginLoadReport load(const fs::path& dir) { return skills::load_plugin_directory(dir, registry_, shipped_scene()); }
+  skills::PluginLoadReport load(const fs::path& dir) {
+    return skills::load_plugin_directory(dir, registry_, shipped_scene());
+  }
 
   skills::SkillOutcome run(const std::string& text) { return test::run_skill(registry_, *kitchen_, text); }
 
@@ -135,7 +137,8 @@ TEST_F(Plugins, APluginSkillOutlivesTheRegistryThatLoadedIt) {
 TEST_F(Plugins, BrokenPluginsAreSkippedWithTheirReasonAndTheGoodOneStillLoads) {
   TempDir dir;
   fs::copy_file(kPluginDir / "wipe_table.so", dir.path() / "wipe_table.so");
-  for (const char* broken : {"missing_entry.so", "wrong_abi.so", "throwing_entry.so", "failing_entry.so", "duplicate_text.so"}) {
+  for (const char* broken :
+       {"missing_entry.so", "wrong_abi.so", "throwing_entry.so", "failing_entry.so", "duplicate_text.so"}) {
     fs::copy_file(kTestPluginDir / broken, dir.path() / broken);
   }
   write_garbage(dir, "garbage.so");
@@ -159,10 +162,12 @@ TEST_F(Plugins, BrokenPluginsAreSkippedWithTheirReasonAndTheGoodOneStillLoads) {
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const auto& [file, reason] = expected[i];
     EXPECT_EQ(report.skipped[i].file, dir.path() / file);
-    EXPECT_EQ(report.skipped[i].error.rfind((dir.path() / file).string() + ": " + reason, 0), 0u) << report.skipped[i].error;
+    EXPECT_EQ(report.skipped[i].error.rfind((dir.path() / file).string() + ": " + reason, 0), 0u)
+        << report.skipped[i].error;
   }
   // All or nothing: what the failing plugins added before they failed is gone.
-  for (const char* text : {"skill before the duplicate", "skill before the failure", "skill before the throw", "skill from the wrong abi"}) {
+  for (const char* text : {"skill before the duplicate", "skill before the failure", "skill before the throw",
+                           "skill from the wrong abi"}) {
     EXPECT_EQ(registry_.find(text), nullptr) << text;
   }
   EXPECT_EQ(registry_.size(), 54u);

@@ -35,8 +35,9 @@ skills::SkillRegistry* SkillFamilies::registry_ = nullptr;
 
 TEST_F(SkillFamilies, TheKitchenHasFiftyThreeSkills) {
   EXPECT_EQ(registry_->size(), 53u);
-  for (const char* text : {"find a coke can", "find an apple", "find an energy bar", "go to the close counter", "go to the user",
-                           "pick up the 7up can", "put down the sponge", "open the drawer", "close the drawer", "done"}) {
+  for (const char* text :
+       {"find a coke can", "find an apple", "find an energy bar", "go to the close counter", "go to the user",
+        "pick up the 7up can", "put down the sponge", "open the drawer", "close the drawer", "done"}) {
     EXPECT_NE(registry_->find(text), nullptr) << text;
   }
 }
@@ -67,7 +68,8 @@ TEST_F(SkillFamilies, MovesAnObjectToTheTable) {
 }
 
 TEST_F(SkillFamilies, OpensTheDrawerPutsSomethingInAndClosesIt) {
-  for (const char* step : {"open the drawer", "find a sponge", "pick up the sponge", "go to the close counter", "put down the sponge", "close the drawer"}) {
+  for (const char* step : {"open the drawer", "find a sponge", "pick up the sponge", "go to the close counter",
+                           "put down the sponge", "close the drawer"}) {
     const auto o = run(step);
     ASSERT_TRUE(o.ok) << step << ": " << o.reason;
   }
@@ -108,8 +110,9 @@ TEST_F(SkillFamilies, ATallThingGoesIntoTheDrawerAndComesBackOut) {
       SCOPED_TRACE(std::string(object) + ", seed " + std::to_string(seed));
       kitchen_ = std::make_unique<sim::Kitchen>(shipped_robot(), shipped_scene(), seed);
       const std::string found = "find " + skills::with_article(object), pick = "pick up the " + std::string(object);
-      for (const std::string& step : {std::string("open the drawer"), found, pick, std::string("go to the close counter"),
-                                      "put down the " + std::string(object), std::string("go to the table"), found, pick}) {
+      for (const std::string& step :
+           {std::string("open the drawer"), found, pick, std::string("go to the close counter"),
+            "put down the " + std::string(object), std::string("go to the table"), found, pick}) {
         const auto r = run(step);
         ASSERT_TRUE(r.ok) << step << ": " << r.reason;
         if (step.starts_with("put down")) {
@@ -210,7 +213,8 @@ TEST_F(SkillFamilies, WithNoiseADrawerSkillSaysWhetherItWorkedTheDrawer) {
       EXPECT_EQ(o.ok, k.drawer_open("drawer") == open) << "seed " << seed << ": " << o.reason;
       if (o.ok) {
         ++worked;
-        EXPECT_LT((shipped_robot().arm->extract(k.sim().state().q) - tucked).cwiseAbs().maxCoeff(), 1e-6) << "seed " << seed;
+        EXPECT_LT((shipped_robot().arm->extract(k.sim().state().q) - tucked).cwiseAbs().maxCoeff(), 1e-6)
+            << "seed " << seed;
         const auto& base = k.sim().state().base;
         if (std::hypot(base.x - approach.x, base.y - approach.y) > 0.7 * skills::kApproachDistance) ++backed_away;
       }

@@ -12,7 +12,8 @@
 namespace saycan::test {
 
 // Runs the skill `text` and checks that, when it succeeds, the state is what its ideal effect says.
-inline skills::SkillOutcome run_skill(const skills::SkillRegistry& registry, sim::Kitchen& kitchen, const std::string& text) {
+inline skills::SkillOutcome run_skill(const skills::SkillRegistry& registry, sim::Kitchen& kitchen,
+                                      const std::string& text) {
   const auto& skill = registry.at(text);
   auto expected = kitchen.symbolic();
   const bool possible = skill.apply_ideal(expected);

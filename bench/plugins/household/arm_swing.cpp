@@ -24,7 +24,8 @@ bool move_to(skills::Execution& run, const Eigen::VectorXd& q, const std::string
 
 }  // namespace
 
-Eigen::VectorXd arm_pose_with(const sim::Robot& robot, const std::string& pose, const std::map<std::string, double>& joints) {
+Eigen::VectorXd arm_pose_with(const sim::Robot& robot, const std::string& pose,
+                              const std::map<std::string, double>& joints) {
   Eigen::VectorXd q = robot.arm_pose(pose);
   for (const auto& [name, value] : joints) {
     const int index = arm_joint(*robot.arm, name);
@@ -44,7 +45,8 @@ bool swing_about(skills::Execution& run, const Eigen::VectorXd& pose, const Swin
   if (!move_to(run, pose, what)) return false;
   for (int k = 0; k < 2 * swing.swings; ++k) {
     Eigen::VectorXd to = pose;
-    to[index] = std::clamp(pose[index] + (k % 2 == 0 ? swing.amplitude : -swing.amplitude), arm.lower()[index], arm.upper()[index]);
+    to[index] = std::clamp(pose[index] + (k % 2 == 0 ? swing.amplitude : -swing.amplitude), arm.lower()[index],
+                           arm.upper()[index]);
     if (!move_to(run, to, what)) return false;
   }
   return move_to(run, pose, what);

@@ -14,7 +14,8 @@ namespace saycan::household {
 
 // A named pose of the robot's profile ("tucked", "carry") with some joints, by URDF name, set
 // otherwise; throws SimError naming a joint the arm does not have.
-Eigen::VectorXd arm_pose_with(const sim::Robot& robot, const std::string& pose, const std::map<std::string, double>& joints);
+Eigen::VectorXd arm_pose_with(const sim::Robot& robot, const std::string& pose,
+                              const std::map<std::string, double>& joints);
 
 struct Swing {
   std::string joint;     // the joint that swings, by its URDF name

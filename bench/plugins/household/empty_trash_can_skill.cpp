@@ -33,7 +33,8 @@ skills::SkillOutcome EmptyTrashCanSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);
   auto& sim = kitchen.sim();
   if (const auto why = not_at(kitchen, location_)) return run.fail(*why);
-  if (sim.held()) return run.fail("the gripper must be empty to take hold of the " + can_ + " (it holds the " + *sim.held() + ")");
+  if (sim.held())
+    return run.fail("the gripper must be empty to take hold of the " + can_ + " (it holds the " + *sim.held() + ")");
   std::vector<std::string> contents;
   for (const auto& o : kitchen.scene().objects()) {
     if (kitchen.place_of(o.name) == location_) contents.push_back(o.name);
@@ -47,10 +48,11 @@ skills::SkillOutcome EmptyTrashCanSkill::execute(sim::Kitchen& kitchen) const {
   const Eigen::Vector2d towards = (shoulder - centre_.head<2>()).normalized();
   const Eigen::Vector2d rim = centre_.head<2>() + radius_ * towards;
   const double top = centre_.z() + 0.5 * height_;
-  const Eigen::Isometry3d hold =
-      sim::top_down_pose(Eigen::Vector3d(rim.x(), rim.y(), top + kAboveRim), std::atan2(towards.y(), towards.x()) + 0.5 * std::numbers::pi);
+  const Eigen::Isometry3d hold = sim::top_down_pose(Eigen::Vector3d(rim.x(), rim.y(), top + kAboveRim),
+                                                    std::atan2(towards.y(), towards.x()) + 0.5 * std::numbers::pi);
   const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, kApproach) * hold;
-  if (!run.reach(above, "cannot reach above the " + can_ + "'s rim") || !run.straight(hold, "cannot bring the gripper to the " + can_ + "'s rim")) {
+  if (!run.reach(above, "cannot reach above the " + can_ + "'s rim") ||
+      !run.straight(hold, "cannot bring the gripper to the " + can_ + "'s rim")) {
     return come_to_rest(run);
   }
 
@@ -60,8 +62,10 @@ skills::SkillOutcome EmptyTrashCanSkill::execute(sim::Kitchen& kitchen) const {
   const Eigen::Isometry3d lifted = Eigen::Translation3d(0, 0, kLift) * hold;
   const Eigen::Vector3d pivot = lifted.translation();
   const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(towards.x(), towards.y(), 0.0));
-  const Eigen::Isometry3d tipped = Eigen::Translation3d(pivot) * Eigen::AngleAxisd(kTip, axis) * Eigen::Translation3d(-pivot) * lifted;
-  const bool emptied = run.straight(lifted, "cannot lift the " + can_) && run.straight(tipped, "cannot tip the " + can_) &&
+  const Eigen::Isometry3d tipped =
+      Eigen::Translation3d(pivot) * Eigen::AngleAxisd(kTip, axis) * Eigen::Translation3d(-pivot) * lifted;
+  const bool emptied = run.straight(lifted, "cannot lift the " + can_) &&
+                       run.straight(tipped, "cannot tip the " + can_) &&
                        run.straight(lifted, "cannot bring the " + can_ + " upright");
   // Set down where it stood, even after a failure: the can must not stay in the gripper.
   run.straight(hold, "cannot set the " + can_ + " down");

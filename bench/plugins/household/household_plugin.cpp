@@ -29,7 +29,8 @@ const saycan::sim::SceneObject* object_of(const Scene& scene, const std::string&
 // The furniture of a location that is one upright cylinder, as a trash can is.
 const saycan::sim::Furniture* can_of(const Scene& scene, const std::string& name) {
   for (const auto& f : scene.furniture()) {
-    if (f.name == name && f.shapes.size() == 1 && f.shapes.front().shape.kind == saycan::sim::Shape::Kind::Cylinder) return &f;
+    if (f.name == name && f.shapes.size() == 1 && f.shapes.front().shape.kind == saycan::sim::Shape::Kind::Cylinder)
+      return &f;
   }
   return nullptr;
 }

@@ -31,7 +31,8 @@ SweepSkill::SweepSkill() : Skill("sweep the floor", {"sweep", std::nullopt, std:
 skills::SkillOutcome SweepSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);
   auto& sim = kitchen.sim();
-  if (!kitchen.robot_location()) return run.fail("the robot must stand at a location to sweep the floor (it is between locations)");
+  if (!kitchen.robot_location())
+    return run.fail("the robot must stand at a location to sweep the floor (it is between locations)");
   if (sim.held()) return run.fail("the gripper must be empty to sweep the floor (it holds the " + *sim.held() + ")");
 
   auto& world = kitchen.world();
@@ -70,7 +71,8 @@ skills::SkillOutcome SweepSkill::execute(sim::Kitchen& kitchen) const {
     const double s = k % 2 == 0 ? -kHalfStroke : kHalfStroke;
     if (!run.straight(Eigen::Translation3d(Eigen::Vector3d(s * across)) * *centre, "cannot sweep the floor")) break;
   }
-  if (run.outcome().ok) run.straight(Eigen::Translation3d(0, 0, kLiftAfter) * sim.tip_pose(), "cannot lift the gripper off the floor");
+  if (run.outcome().ok)
+    run.straight(Eigen::Translation3d(0, 0, kLiftAfter) * sim.tip_pose(), "cannot lift the gripper off the floor");
   return come_to_rest(run);
 }
 

@@ -11,12 +11,14 @@ namespace {
 
 // The upper arm upright and the forearm leaning a little towards the person, the hand high
 // where they see it; the wrist waves it by 0.6 rad to either side.
-const std::map<std::string, double> kRaised = {{"shoulder_lift_joint", 0.0}, {"elbow_joint", 0.6}, {"wrist_flex_joint", 0.0}};
+const std::map<std::string, double> kRaised = {
+    {"shoulder_lift_joint", 0.0}, {"elbow_joint", 0.6}, {"wrist_flex_joint", 0.0}};
 const Swing kWave = {"wrist_flex_joint", 0.6, 2};
 
 }  // namespace
 
-WaveSkill::WaveSkill(const sim::Location& user) : Skill("wave to the " + user.name, {"wave", std::nullopt, skills::attributes_of(user)}), user_(user.name) {}
+WaveSkill::WaveSkill(const sim::Location& user)
+    : Skill("wave to the " + user.name, {"wave", std::nullopt, skills::attributes_of(user)}), user_(user.name) {}
 
 skills::SkillOutcome WaveSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);

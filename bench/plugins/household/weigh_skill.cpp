@@ -20,7 +20,8 @@ skills::SkillOutcome WeighSkill::execute(sim::Kitchen& kitchen) const {
   if (!run.tuck("cannot bring the " + object_ + " to the carry pose")) return run.outcome();
   const Eigen::Isometry3d carried = kitchen.sim().tip_pose();
   const Eigen::Isometry3d lifted = Eigen::Translation3d(0, 0, kLift) * carried;
-  if (run.straight(lifted, "cannot lift the " + object_ + " to weigh it")) run.straight(carried, "cannot lower the " + object_);
+  if (run.straight(lifted, "cannot lift the " + object_ + " to weigh it"))
+    run.straight(carried, "cannot lower the " + object_);
   return come_to_rest(run);
 }
 

@@ -24,5 +24,6 @@ const saycan::sim::SceneObject* sponge_of(const saycan::sim::Scene& scene) {
 SAYCAN_SKILL_PLUGIN(context) {
   const auto* table = table_of(context.scene());
   const auto* sponge = sponge_of(context.scene());
-  if (table != nullptr && sponge != nullptr) context.add(std::make_shared<saycan::examples::WipeTableSkill>(*table, *sponge));
+  if (table != nullptr && sponge != nullptr)
+    context.add(std::make_shared<saycan::examples::WipeTableSkill>(*table, *sponge));
 }

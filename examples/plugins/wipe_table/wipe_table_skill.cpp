@@ -9,15 +9,15 @@
 namespace saycan::examples {
 namespace {
 
-constexpr int kStrokes = 3;              // parallel strokes, nearest the robot first
-constexpr double kNearestStroke = 0.38;  // m ahead of the arm's base: nearer, the arm folds onto the robot
-constexpr double kReach = 0.62;          // m from the arm's base that the arm reaches comfortably
-constexpr double kFarthestStroke = 0.56; // m: farther, a stroke within reach is too short to matter
-constexpr double kHover = 0.01;          // m between the sponge and the table top
-constexpr double kApproach = 0.08;       // m above a stroke's start and end
-constexpr double kClearance = 0.02;      // m kept from what stands on the table, around and above
-constexpr double kShortestStroke = 0.08; // m
-constexpr double kEdgeInset = 0.005;     // m between the outermost strokes and the table's edges
+constexpr int kStrokes = 3;               // parallel strokes, nearest the robot first
+constexpr double kNearestStroke = 0.38;   // m ahead of the arm's base: nearer, the arm folds onto the robot
+constexpr double kReach = 0.62;           // m from the arm's base that the arm reaches comfortably
+constexpr double kFarthestStroke = 0.56;  // m: farther, a stroke within reach is too short to matter
+constexpr double kHover = 0.01;           // m between the sponge and the table top
+constexpr double kApproach = 0.08;        // m above a stroke's start and end
+constexpr double kClearance = 0.02;       // m kept from what stands on the table, around and above
+constexpr double kShortestStroke = 0.08;  // m
+constexpr double kEdgeInset = 0.005;      // m between the outermost strokes and the table's edges
 
 struct Interval {
   double from, to;
@@ -28,8 +28,8 @@ struct Interval {
 double footprint(const sim::SceneObject& object) { return 0.5 * skills::attributes_of(object).size.head<2>().norm(); }
 
 // The part of the line origin + s * direction inside the rectangle, within `range`, or nothing.
-std::optional<Interval> clip(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, const Eigen::Vector2d& min,
-                             const Eigen::Vector2d& max, Interval range) {
+std::optional<Interval> clip(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                             const Eigen::Vector2d& min, const Eigen::Vector2d& max, Interval range) {
   for (int a = 0; a < 2; ++a) {
     if (std::abs(direction[a]) < 1e-9) {
       if (origin[a] < min[a] || origin[a] > max[a]) return std::nullopt;
@@ -72,7 +72,8 @@ std::vector<Stroke> plan_strokes(sim::Kitchen& kitchen, const sim::Surface& surf
   const double heading = kitchen.sim().state().base.theta;
   const Eigen::Vector2d ahead(std::cos(heading), std::sin(heading)), across(-std::sin(heading), std::cos(heading));
   const double margin = footprint(kitchen.scene().object(sponge));
-  const Eigen::Vector2d min = surface.min + Eigen::Vector2d::Constant(margin), max = surface.max - Eigen::Vector2d::Constant(margin);
+  const Eigen::Vector2d min = surface.min + Eigen::Vector2d::Constant(margin),
+                        max = surface.max - Eigen::Vector2d::Constant(margin);
 
   // The strokes span the depths straight ahead that are both within reach and on the table,
   // a little inside its edges: a stroke on the very edge, at a heading a hair off the table's
@@ -114,7 +115,8 @@ std::vector<Stroke> plan_strokes(sim::Kitchen& kitchen, const sim::Surface& surf
     };
     Stroke stroke = {point(free->from, 0.0)};
     for (const auto& h : hops) {
-      for (const auto& p : {point(h.from, 0.0), point(h.from, h.lift), point(h.to, h.lift), point(h.to, 0.0)}) stroke.push_back(p);
+      for (const auto& p : {point(h.from, 0.0), point(h.from, h.lift), point(h.to, h.lift), point(h.to, 0.0)})
+        stroke.push_back(p);
     }
     stroke.push_back(point(free->to, 0.0));
     if (k % 2 == 1) std::reverse(stroke.begin(), stroke.end());
@@ -126,14 +128,17 @@ std::vector<Stroke> plan_strokes(sim::Kitchen& kitchen, const sim::Surface& surf
 }  // namespace
 
 WipeTableSkill::WipeTableSkill(const sim::Location& table, const sim::SceneObject& sponge)
-    : Skill("wipe the " + table.name, {"wipe", std::nullopt, skills::attributes_of(table)}), table_(table.name), sponge_(sponge.name) {}
+    : Skill("wipe the " + table.name, {"wipe", std::nullopt, skills::attributes_of(table)}),
+      table_(table.name),
+      sponge_(sponge.name) {}
 
 skills::SkillOutcome WipeTableSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);
   auto& sim = kitchen.sim();
   if (sim.held() != sponge_) return run.fail("the gripper must hold the " + sponge_);
   if (const auto here = kitchen.robot_location(); here != table_) {
-    return run.fail("the robot must be at the " + table_ + " (it is " + (here ? "at the " + *here : "between locations") + ")");
+    return run.fail("the robot must be at the " + table_ + " (it is " +
+                    (here ? "at the " + *here : "between locations") + ")");
   }
   const auto& surface = *kitchen.scene().location(table_).surface;
   const auto strokes = plan_strokes(kitchen, surface, sponge_);
@@ -175,6 +180,8 @@ skills::SkillOutcome WipeTableSkill::execute(sim::Kitchen& kitchen) const {
   return run.outcome();
 }
 
-bool WipeTableSkill::apply_ideal(sim::SymbolicState& state) const { return state.holding == sponge_ && state.robot_at == table_; }
+bool WipeTableSkill::apply_ideal(sim::SymbolicState& state) const {
+  return state.holding == sponge_ && state.robot_at == table_;
+}
 
 }  // namespace saycan::examples
