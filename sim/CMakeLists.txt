@@ -9,6 +9,7 @@ add_library(saycan_sim
   robot_bodies.cpp
   self_collision_matrix.cpp
   cache_dir.cpp
+  robot_digest.cpp
   self_collision_cache.cpp
   collision_world.cpp
   json_reader.cpp

@@ -3,11 +3,11 @@
 #include "base/byte_reader.hpp"
 #include "sim/binary_io.hpp"
 #include "sim/regular_file.hpp"
-#include "sim/shape.hpp"
+#include "sim/robot_digest.hpp"
+#include "sim/self_collision_sampling.hpp"
 
 #include <cstdio>
 #include <optional>
-#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -17,48 +17,19 @@ namespace {
 
 constexpr std::string_view kMagic = "SAYCANSC";
 constexpr std::uint32_t kFormatVersion = 1;
-// The sampling every robot is loaded with (compute()'s defaults); both are in the digest.
-constexpr int kSamples = 10000;
-constexpr std::uint64_t kSeed = 1;
+// The sampling every robot is loaded with; both are in the digest.
+constexpr int kSamples = kSelfCollisionSamples;
+constexpr std::uint64_t kSeed = kSelfCollisionSeed;
 // magic, format version, digest, link count, pair count; then 9 bytes a pair; then the checksum.
 constexpr std::size_t kHeaderBytes = 8 + 4 + 8 + 4 + 4;
 constexpr std::size_t kPairBytes = 4 + 4 + 1;
-
-// Each piece goes in with its length first, so that bytes moved from one piece to the next
-// (a URDF shortened by what a mesh path gained) change the digest.
-class Digest {
- public:
-  void add(std::span<const std::uint8_t> bytes) {
-    ByteWriter length;
-    length.u64(bytes.size());
-    hash_ = fnv1a64(bytes, fnv1a64(length.bytes(), hash_));
-  }
-  void add(std::string_view text) { add({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}); }
-  // The robot's files, each read before by its own reader within its cap: a mesh's is the largest.
-  void add_file(const std::filesystem::path& file) {
-    add(RegularFile(file, "a robot file").read_all_bytes(kMaxMeshBytes));
-  }
-  std::uint64_t value() const { return hash_; }
-
- private:
-  std::uint64_t hash_ = fnv1a64({});
-};
 
 std::uint64_t digest_of(const RobotModel& model, const std::filesystem::path& urdf,
                         const std::filesystem::path& profile) {
   Digest d;
   d.add(std::to_string(SelfCollisionMatrix::kAlgorithmVersion) + " " + std::to_string(kSamples) + " " +
         std::to_string(kSeed));
-  d.add_file(urdf);
-  // The resolved path as well as the bytes: package:// may resolve elsewhere in another shell.
-  std::set<std::string> meshes;
-  for (const auto& link : model.links())
-    for (const auto& c : link.collisions)
-      if (c.shape.kind == Shape::Kind::Mesh) meshes.insert(c.shape.mesh_file);
-  for (const auto& mesh : meshes) {
-    d.add(mesh);
-    d.add_file(mesh);
-  }
+  add_robot_files(d, model, urdf, MeshPaths::Resolved);
   if (profile.empty()) d.add("");
   else d.add_file(profile);
   return d.value();

@@ -1,5 +1,7 @@
 #include "sim/self_collision_matrix.hpp"
 
+#include "sim/self_collision_sampling.hpp"
+
 #include "sim/error.hpp"
 #include "sim/robot_bodies.hpp"
 
@@ -51,14 +53,19 @@ const char* to_string(SelfCollisionMatrix::Reason reason) {
 }
 
 SelfCollisionMatrix SelfCollisionMatrix::compute(const RobotModel& model, int samples, std::uint64_t seed) {
-  SelfCollisionMatrix m;
+  return sample_self_collision_matrix(model, samples, seed, {});
+}
+
+SelfCollisionMatrix sample_self_collision_matrix(const RobotModel& model, int samples, std::uint64_t seed,
+                                                 const SamplingProgress& progress) {
+  using Reason = SelfCollisionMatrix::Reason;
+  std::vector<SelfCollisionMatrix::Pair> pairs;
   const int n = static_cast<int>(model.links().size());
-  m.enabled_.assign(n, std::vector<char>(n, 0));
   for (int a = 0; a < n; ++a) {
     if (model.links()[a].collisions.empty()) continue;
     for (int b = a + 1; b < n; ++b) {
       if (model.links()[b].collisions.empty()) continue;
-      m.pairs_.push_back({a, b, adjacent(model, a, b) ? Reason::Adjacent : Reason::Enabled});
+      pairs.push_back({a, b, adjacent(model, a, b) ? Reason::Adjacent : Reason::Enabled});
     }
   }
 
@@ -67,8 +74,8 @@ SelfCollisionMatrix SelfCollisionMatrix::compute(const RobotModel& model, int sa
   // kept, because disabling a pair that can touch lets a planner pass through the robot.
   RobotBodies bodies(model);
   std::vector<Eigen::Isometry3d> poses;
-  std::vector<int> hits(m.pairs_.size(), 0);
-  std::vector<char> came_close(m.pairs_.size(), 0);
+  std::vector<int> hits(pairs.size(), 0);
+  std::vector<char> came_close(pairs.size(), 0);
   std::mt19937_64 rng(seed);
   const auto& vars = model.variable_joints();
   Eigen::VectorXd q = model.neutral_positions();
@@ -82,15 +89,15 @@ SelfCollisionMatrix SelfCollisionMatrix::compute(const RobotModel& model, int sa
     }
     model.link_transforms(q, poses);
     bodies.update(Eigen::Isometry3d::Identity(), poses);
-    for (std::size_t p = 0; p < m.pairs_.size(); ++p) {
-      if (m.pairs_[p].reason != Reason::Enabled) continue;
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      if (pairs[p].reason != Reason::Enabled) continue;
       bool touching = false;
       for (const auto& ba : bodies.bodies()) {
-        if (ba.link != m.pairs_[p].first) continue;
+        if (ba.link != pairs[p].first) continue;
         fcl::AABBd near_a = ba.object->getAABB();
         near_a.expand(margin);
         for (const auto& bb : bodies.bodies()) {
-          if (bb.link != m.pairs_[p].second || touching) continue;
+          if (bb.link != pairs[p].second || touching) continue;
           if (!near_a.overlap(bb.object->getAABB())) continue;
           fcl::CollisionResultd result;
           touching = fcl::collide(ba.object.get(), bb.object.get(), request, result) > 0;
@@ -103,16 +110,16 @@ SelfCollisionMatrix SelfCollisionMatrix::compute(const RobotModel& model, int sa
       }
       hits[p] += touching ? 1 : 0;
     }
+    if (progress && ((s + 1) % 100 == 0 || s + 1 == samples)) progress(s + 1);
   }
-  for (std::size_t p = 0; p < m.pairs_.size(); ++p) {
-    auto& pair = m.pairs_[p];
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    auto& pair = pairs[p];
     if (pair.reason != Reason::Enabled) continue;
     // Without samples there is no evidence to disable anything on.
     if (samples > 0 && hits[p] == 0 && !came_close[p]) pair.reason = Reason::Never;
     else if (samples > 0 && hits[p] >= samples * 95 / 100) pair.reason = Reason::Always;
-    if (pair.reason == Reason::Enabled) m.enabled_[pair.first][pair.second] = m.enabled_[pair.second][pair.first] = 1;
   }
-  return m;
+  return SelfCollisionMatrix::from_pairs(n, std::move(pairs));
 }
 
 SelfCollisionMatrix SelfCollisionMatrix::from_pairs(int link_count, std::vector<Pair> pairs) {
