@@ -11,6 +11,7 @@ add_library(saycan_sim
   cache_dir.cpp
   robot_digest.cpp
   self_collision_cache.cpp
+  srdf.cpp
   collision_world.cpp
   json_reader.cpp
   regular_file.cpp
@@ -35,11 +36,12 @@ target_include_directories(saycan_sim PUBLIC ${SAYCAN_SOURCE_ROOT} ${OMPL_INCLUD
 target_compile_definitions(saycan_sim PRIVATE SAYCAN_DEFAULT_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
 target_link_libraries(saycan_sim
   PUBLIC saycan_base Eigen3::Eigen fcl ${OMPL_LIBRARIES} nlohmann_json::nlohmann_json
-  PRIVATE ${urdfdom_LIBRARIES} ccd assimp::assimp)
+  PRIVATE ${urdfdom_LIBRARIES} tinyxml ccd assimp::assimp)
 
 # libFuzzer targets for the files this part reads (scripts/fuzz; seeds in fuzz/corpus/).
 if(SAYCAN_BUILD_FUZZERS)
   saycan_add_fuzzer(urdf_fuzzer SOURCES fuzz/urdf_fuzzer.cpp LIBRARIES saycan_sim)
   saycan_add_fuzzer(profile_fuzzer SOURCES fuzz/profile_fuzzer.cpp LIBRARIES saycan_sim)
   saycan_add_fuzzer(scene_fuzzer SOURCES fuzz/scene_fuzzer.cpp LIBRARIES saycan_sim)
+  saycan_add_fuzzer(srdf_fuzzer SOURCES fuzz/srdf_fuzzer.cpp LIBRARIES saycan_sim)
 endif()
