@@ -12,6 +12,7 @@ add_library(saycan_sim
   robot_digest.cpp
   self_collision_cache.cpp
   srdf.cpp
+  robot_srdf.cpp
   collision_world.cpp
   json_reader.cpp
   regular_file.cpp

@@ -3,6 +3,7 @@
 #include "sim/cache_dir.hpp"
 #include "sim/json_reader.hpp"
 #include "sim/robot_profile_check.hpp"
+#include "sim/robot_srdf.hpp"
 #include "sim/self_collision_cache.hpp"
 
 #include <cstdlib>
@@ -12,7 +13,8 @@ namespace saycan::sim {
 RobotProfile RobotProfile::load(const std::filesystem::path& file) {
   const auto json = JsonReader::parse_file(file, kMaxProfileBytes, "a robot profile");
   const JsonReader root(json, file.filename().string());
-  root.require_object({"urdf", "arm", "gripper", "poses", "base"});
+  // "srdf" and "srdf_when_stale" are read with the robot's SRDF (robot_srdf.hpp).
+  root.require_object({"urdf", "srdf", "srdf_when_stale", "arm", "gripper", "poses", "base"});
   RobotProfile p;
   p.urdf = file.parent_path() / root.at("urdf").string();
   const auto arm = root.at("arm");
@@ -48,9 +50,13 @@ Robot make_robot(RobotProfile profile, const std::filesystem::path& profile_file
   Robot r;
   auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(profile.urdf));
   r.arm = std::make_shared<KinematicChain>(model, profile.arm_base_link, profile.arm_tip_link);
+  const auto srdf = profile_file.empty() ? std::nullopt : read_profile_srdf(profile_file);
+  // The profile's own poses win over the SRDF's of the same name: the profile is what is edited.
+  if (srdf) profile.arm_poses.merge(arm_poses_of(*srdf, *r.arm));
   check_profile(profile, profile_file, *model, *r.arm);
+  auto matrix = srdf ? matrix_of(*srdf, profile_file, *model, profile.urdf) : std::nullopt;
   r.self_collision = std::make_shared<SelfCollisionMatrix>(
-      cached_self_collision_matrix(*model, profile.urdf, profile_file, cache_dir()));
+      matrix ? std::move(*matrix) : cached_self_collision_matrix(*model, profile.urdf, profile_file, cache_dir()));
   r.model = std::move(model);
   r.profile = std::move(profile);
   return r;

@@ -43,8 +43,8 @@ struct Robot {
   std::shared_ptr<const SelfCollisionMatrix> self_collision;
   std::shared_ptr<const KinematicChain> arm;
 
-  // Both check the profile against the URDF (robot_profile_check.hpp) and take the
-  // self-collision matrix from the cache when it holds this robot's (self_collision_cache.hpp).
+  // Both check the profile against the URDF (robot_profile_check.hpp). load reads the matrix from the SRDF
+  // that the profile names (robot_srdf.hpp); else both take it from the cache (self_collision_cache.hpp).
   static Robot load(const std::filesystem::path& profile_file);
   static Robot from_profile(RobotProfile profile);
 

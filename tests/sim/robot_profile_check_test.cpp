@@ -30,6 +30,7 @@ class RobotProfileCheck : public ::testing::Test {
   std::filesystem::path write_robot(const std::function<void(nlohmann::json&)>& edit,
                                     const std::function<void(std::string&)>& edit_urdf = {}) {
     auto profile = nlohmann::json::parse(file_text(kShipped / "saycan_robot.json"));
+    profile.erase("srdf");  // an edited URDF would make the shipped SRDF stale
     edit(profile);
     std::string urdf = file_text(kShipped / "saycan_robot.urdf");
     if (edit_urdf) edit_urdf(urdf);

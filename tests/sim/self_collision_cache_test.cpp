@@ -1,6 +1,7 @@
 // The self-collision matrix is sampled once per robot and read back on later loads; a cache
 // file that does not check out is ignored and replaced, and a cache that cannot be written
 // costs only the time.
+#include "same_matrix.hpp"
 #include "sim/cache_dir.hpp"
 #include "sim/robot.hpp"
 #include "sim/self_collision_matrix.hpp"
@@ -10,12 +11,14 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <string>
 #include <vector>
 
 using namespace saycan::sim;
+using saycan::sim::test::expect_same_matrix;
 using saycan::test::file_text;
 using saycan::test::ScopedEnv;
 using saycan::test::TempDir;
@@ -41,30 +44,21 @@ ino_t inode(const std::filesystem::path& file) {
   return st.st_ino;
 }
 
-void expect_same(const SelfCollisionMatrix& a, const SelfCollisionMatrix& b) {
-  ASSERT_EQ(a.link_count(), b.link_count());
-  ASSERT_EQ(a.pairs().size(), b.pairs().size());
-  for (std::size_t i = 0; i < a.pairs().size(); ++i) {
-    EXPECT_EQ(a.pairs()[i].first, b.pairs()[i].first) << i;
-    EXPECT_EQ(a.pairs()[i].second, b.pairs()[i].second) << i;
-    EXPECT_EQ(a.pairs()[i].reason, b.pairs()[i].reason) << i;
-  }
-  for (int x = 0; x < a.link_count(); ++x)
-    for (int y = 0; y < a.link_count(); ++y) EXPECT_EQ(a.enabled(x, y), b.enabled(x, y)) << x << " " << y;
-}
-
 class SelfCollisionCache : public ::testing::Test {
  protected:
   SelfCollisionCache() {
     dir_.write("robot/saycan_robot.urdf", file_text(kShipped / "saycan_robot.urdf"));
-    profile_ = dir_.write("robot/saycan_robot.json", file_text(kShipped / "saycan_robot.json"));
+    // Without its SRDF, whose matrix a load would read instead.
+    auto profile = nlohmann::json::parse(file_text(kShipped / "saycan_robot.json"));
+    profile.erase("srdf");
+    profile_ = dir_.write("robot/saycan_robot.json", profile.dump(2));
   }
 
   // What sampling gives, without any cache.
   static const SelfCollisionMatrix& sampled() {
     static const Robot robot = [] {
       const ScopedEnv no_cache("SAYCAN_CACHE_DIR", "/proc/saycan-no-cache");
-      return Robot::load(kShipped / "saycan_robot.json");
+      return Robot::from_profile(RobotProfile::load(kShipped / "saycan_robot.json"));
     }();
     return *robot.self_collision;
   }
@@ -88,8 +82,8 @@ TEST_F(SelfCollisionCache, TheSecondLoadReadsTheMatrixTheFirstWrote) {
   EXPECT_EQ(inode(files[0]), written);
   EXPECT_EQ(file_text(files[0]), bytes);
   EXPECT_EQ(files_in(cache_).size(), 1u);
-  expect_same(*second.self_collision, *first.self_collision);
-  expect_same(*second.self_collision, sampled());
+  expect_same_matrix(*second.self_collision, *first.self_collision);
+  expect_same_matrix(*second.self_collision, sampled());
 }
 
 TEST_F(SelfCollisionCache, AChangedProfileOrUrdfIsADifferentEntry) {
@@ -125,7 +119,7 @@ TEST_F(SelfCollisionCache, ACorruptFileIsIgnoredAndReplaced) {
     SCOPED_TRACE(bad.size());
     write_text(files[0], bad);
     const Robot robot = Robot::load(profile_);
-    expect_same(*robot.self_collision, sampled());
+    expect_same_matrix(*robot.self_collision, sampled());
     EXPECT_EQ(file_text(files[0]), good);
   }
 }
@@ -136,7 +130,7 @@ TEST_F(SelfCollisionCache, ACacheThatCannotBeWrittenStillLoads) {
   write_text(dir_ / "blocker", "");
   const ScopedEnv blocked("SAYCAN_CACHE_DIR", (dir_ / "blocker" / "saycan").string());
   const Robot robot = Robot::load(profile_);
-  expect_same(*robot.self_collision, sampled());
+  expect_same_matrix(*robot.self_collision, sampled());
   EXPECT_FALSE(std::filesystem::exists(dir_ / "blocker" / "saycan"));
 }
 
