@@ -36,6 +36,7 @@ add_library(saycan_cli STATIC
   commands/eval_command.cpp
   commands/eval_lm_command.cpp
   commands/dashboard_command.cpp
+  commands/robot_setup_command.cpp
 )
 target_include_directories(saycan_cli PUBLIC ${SAYCAN_SOURCE_ROOT})
 target_link_libraries(saycan_cli PUBLIC saycan_sim saycan_skills saycan_affordance saycan_bench saycan_lm saycan_planner saycan_service saycan_dashboard)

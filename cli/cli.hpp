@@ -93,5 +93,6 @@ Command eval_command();
 Command eval_lm_command();
 Command plugin_check_command();
 Command dashboard_command();
+Command robot_setup_command();
 
 }  // namespace saycan::cli

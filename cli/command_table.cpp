@@ -9,7 +9,7 @@ std::vector<Command> command_table() {
           scores_command(),          status_command(),        cancel_command(),     security_init_command(),
           security_add_command(),    bench_service_command(), bench_soak_command(), bench_decision_command(),
           tokenize_command(),        run_command(),           eval_command(),       eval_lm_command(),
-          plugin_check_command(),    dashboard_command()};
+          plugin_check_command(),    dashboard_command(),     robot_setup_command()};
 }
 
 }  // namespace saycan::cli

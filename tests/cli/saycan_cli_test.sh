@@ -53,6 +53,24 @@ touch "$work/blocker"
 SAYCAN_CACHE_DIR="$work/blocker/saycan" expect 0 "pre-grasp 10.0 cm above the lime" -- motion-demo --object lime
 expect 0 '"checks_per_second"' -- bench motion --json --quiet --queries 3
 
+# saycan robot-setup: the matrix sampled once into the SRDF the profile names, which later loads
+# read; a URDF edited since is refused with what to run.
+mkdir "$work/setup"
+cp "$robot_dir/saycan_robot.urdf" "$robot_dir/saycan_robot.json" "$work/setup/"
+expect 0 "usage: saycan robot-setup PROFILE.json" -- robot-setup --help
+expect 2 "expected one robot profile, PROFILE.json" -- robot-setup
+expect 1 "robot profile '$work/none.json': .*none.json.*cannot be opened" -- robot-setup "$work/none.json"
+expect 1 "cannot write $work/blocker/robot.srdf: no folder $work/blocker" -- robot-setup "$work/setup/saycan_robot.json" --output "$work/blocker/robot.srdf"
+expect 1 "srdf: $work/setup/saycan_robot.srdf does not exist; run \`saycan robot-setup $work/setup/saycan_robot.json\` to make it" -- motion-demo --robot "$work/setup/saycan_robot.json"
+expect 0 "^wrote $work/setup/saycan_robot.srdf: [0-9]+ pairs of links not checked \([0-9]+ Adjacent, .*\), 2 poses, digest [0-9a-f]{16}; sampled 200 states" -- robot-setup "$work/setup/saycan_robot.json" --samples 200 --quiet
+expect 0 "pre-grasp 10.0 cm above the lime" -- motion-demo --object lime --robot "$work/setup/saycan_robot.json"
+echo '<!-- edited -->' >>"$work/setup/saycan_robot.urdf"
+expect 1 "saycan_robot.srdf is stale: .*run \`saycan robot-setup $work/setup/saycan_robot.json\` to remake it" -- motion-demo --robot "$work/setup/saycan_robot.json"
+echo "my notes" >"$work/setup/saycan_robot.srdf"
+expect 1 "saycan_robot.srdf is not an SRDF; --force replaces it" -- robot-setup "$work/setup/saycan_robot.json" --samples 200
+expect 0 "^wrote $work/setup/saycan_robot.srdf" -- robot-setup "$work/setup/saycan_robot.json" --samples 200 --force
+expect 0 "pre-grasp 10.0 cm above the lime" -- motion-demo --object lime --robot "$work/setup/saycan_robot.json"
+
 # --min KEY=VALUE: every benchmark command holds its figures to floors, exit 1 when one is short.
 for command in "bench motion" "bench skills" "bench lm" "bench service" "bench decision" eval eval-lm eval-affordance; do
   # shellcheck disable=SC2086  # "bench motion" is two words
