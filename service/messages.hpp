@@ -37,6 +37,12 @@ struct CancelRequest {
   std::string robot_id;
 };
 
+// Asks the robot's service to read its skills again; answered with a Status of its request id.
+struct ReloadRequest {
+  std::string request_id;
+  std::string robot_id;
+};
+
 struct Status {
   std::string request_id;
   std::string robot_id;

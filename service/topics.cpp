@@ -15,4 +15,8 @@ Topics::Topics(const dds::Participant& participant)
       world(participant, saycan_msg_dds__World__desc, "rt/saycan/world", state_qos(1)),
       owner(participant, saycan_msg_dds__Owner__desc, "rt/saycan/owner", state_qos(1)) {}
 
+dds::Topic<saycan_msg_dds__Reload_> reload_topic(const dds::Participant& participant) {
+  return {participant, saycan_msg_dds__Reload__desc, kReloadTopic, command_qos()};
+}
+
 }  // namespace saycan::service

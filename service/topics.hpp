@@ -3,6 +3,7 @@
 //
 //   rt/saycan/instruction   Instruction_   reliable, volatile, keep all
 //   rt/saycan/cancel        Cancel_        reliable, volatile, keep all
+//   rt/saycan/reload        Reload_        reliable, volatile, keep all (reload_topic)
 //   rt/saycan/status        Status_        reliable, transient-local, keep last 1 per request
 //   rt/saycan/score_table   ScoreTable_    reliable, transient-local, keep last 64 per robot
 //   rt/saycan/skills        Skills_        reliable, transient-local, keep last 1 per robot
@@ -43,5 +44,11 @@ struct Topics {
   dds::Topic<saycan_msg_dds__World_> world;
   dds::Topic<saycan_msg_dds__Owner_> owner;
 };
+
+// Not one of Topics: a participant may create only the topics its permissions name, and those
+// issued before reloads went over DDS do not name this one. Only the service and `saycan
+// reload` create it.
+inline constexpr const char* kReloadTopic = "rt/saycan/reload";
+dds::Topic<saycan_msg_dds__Reload_> reload_topic(const dds::Participant& participant);
 
 }  // namespace saycan::service

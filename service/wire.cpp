@@ -43,6 +43,14 @@ template <class Sample> Sample status_sample(const Status& m, const std::string&
   return s;
 }
 
+// A command that names nothing but its request and its robot (a cancel, a reload).
+template <class Sample, class Message> void write_command(const dds::Writer<Sample>& writer, const Message& m) {
+  Sample s{};
+  s.request_id = c_str(m.request_id);
+  s.robot_id = c_str(m.robot_id);
+  writer.write(s);
+}
+
 template <class Sample> void write_status(const dds::Writer<Sample>& writer, const Status& m) {
   const std::string state = state_name(m.state);
   writer.write(status_sample<Sample>(m, state));
@@ -122,12 +130,8 @@ void write(const dds::Writer<saycan_msg_dds__Instruction_>& writer, const Instru
   writer.write(s);
 }
 
-void write(const dds::Writer<saycan_msg_dds__Cancel_>& writer, const CancelRequest& m) {
-  saycan_msg_dds__Cancel_ s{};
-  s.request_id = c_str(m.request_id);
-  s.robot_id = c_str(m.robot_id);
-  writer.write(s);
-}
+void write(const dds::Writer<saycan_msg_dds__Cancel_>& writer, const CancelRequest& m) { write_command(writer, m); }
+void write(const dds::Writer<saycan_msg_dds__Reload_>& writer, const ReloadRequest& m) { write_command(writer, m); }
 
 void write(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status& m) { write_status(writer, m); }
 void write(const dds::Writer<saycan_msgs_msg_dds__Status_>& writer, const Status& m) { write_status(writer, m); }
@@ -155,6 +159,7 @@ Instruction from_sample(const saycan_msg_dds__Instruction_& s) {
 }
 
 CancelRequest from_sample(const saycan_msg_dds__Cancel_& s) { return {text(s.request_id), text(s.robot_id)}; }
+ReloadRequest from_sample(const saycan_msg_dds__Reload_& s) { return {text(s.request_id), text(s.robot_id)}; }
 
 Instruction from_sample(const saycan_msgs_msg_dds__Instruction_& s, const std::string& robot_id) {
   return {text(s.request_id), robot_id, text(s.text), text(s.mode), s.step_limit};

@@ -15,6 +15,7 @@ namespace saycan::service {
 
 void write(const dds::Writer<saycan_msg_dds__Instruction_>& writer, const Instruction& message);
 void write(const dds::Writer<saycan_msg_dds__Cancel_>& writer, const CancelRequest& message);
+void write(const dds::Writer<saycan_msg_dds__Reload_>& writer, const ReloadRequest& message);
 void write(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status& message);
 void write(const dds::Writer<saycan_msg_dds__ScoreTable_>& writer, const ScoreTable& message);
 void write(const dds::Writer<saycan_msg_dds__Skills_>& writer, const SkillList& message);
@@ -32,6 +33,7 @@ void unregister(const dds::Writer<saycan_msg_dds__Status_>& writer, const Status
 
 Instruction from_sample(const saycan_msg_dds__Instruction_& sample);
 CancelRequest from_sample(const saycan_msg_dds__Cancel_& sample);
+ReloadRequest from_sample(const saycan_msg_dds__Reload_& sample);
 // From a ROS 2 topic of the robot `robot_id`.
 Instruction from_sample(const saycan_msgs_msg_dds__Instruction_& sample, const std::string& robot_id);
 CancelRequest from_sample(const saycan_msgs_msg_dds__Cancel_& sample, const std::string& robot_id);
