@@ -27,7 +27,7 @@ dds::Qos robot_partition_qos(bool secured, const std::string& robot_id) {
 }
 
 constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3, kRos2InstructionToken = 4,
-                       kRos2CancelToken = 5;
+                       kRos2CancelToken = 5, kReloadToken = 6;
 
 // Why a request id cannot be used, or "" when it can: it keys the request's status.
 std::string request_id_problem(const std::string& id) {
@@ -70,6 +70,17 @@ PlanningService::PlanningService(ServiceOptions options, std::shared_ptr<const S
   waitset_.attach(instruction_ready_, kInstructionToken);
   waitset_.attach(cancel_ready_, kCancelToken);
   waitset_.attach(stop_, kStopToken);
+  try {
+    reload_topic_.emplace(reload_topic(participant_));
+    reload_reader_.emplace(participant_, *reload_topic_, command_qos());
+    reload_ready_.emplace(*reload_reader_);
+    waitset_.attach(*reload_ready_, kReloadToken);
+  } catch (const dds::DdsError& e) {
+    reload_reader_.reset();
+    if (options_.on_note)
+      options_.on_note(std::string("reload requests over DDS are not served (") + e.what() +
+                       "); permissions issued before rt/saycan/reload existed do not name it");
+  }
   if (is_ros2_name_token(options_.robot_id)) {
     ros2_.emplace(participant_, cancel_subscriber_, options_.robot_id);
     ros2_->attach(waitset_, kRos2InstructionToken, kRos2CancelToken);
@@ -113,6 +124,7 @@ PlanningService::PlanningService(ServiceOptions options, std::shared_ptr<const S
 
   receiver_ = std::thread([this] { receive(); });
   worker_ = std::thread([this] { work(); });
+  reloader_ = std::thread([this] { reload_requested(); });
 }
 
 PlanningService::~PlanningService() { stop(); }
@@ -126,6 +138,12 @@ void PlanningService::stop() {
   if (stopped_.exchange(true)) return;
   stop_.trigger();
   receiver_.join();
+  {
+    std::lock_guard lock(reload_requests_mutex_);
+    reloads_closed_ = true;
+  }
+  reload_wanted_.notify_all();
+  reloader_.join();
   for (const auto& r : queue_.close())
     publish({r.id, options_.robot_id, RequestState::canceled, 0, "the service stopped before it ran", r.text});
   worker_.join();
@@ -153,6 +171,10 @@ void PlanningService::receive() {
     cancel_reader_.take_with_info([&](const saycan_msg_dds__Cancel_& s, const dds_sample_info_t& info) {
       answered("a cancel", [&] { on_cancel(from_sample(s), sender_of(cancel_reader_.handle(), info)); });
     });
+    if (reload_reader_) {
+      reload_reader_->take(
+          [&](const saycan_msg_dds__Reload_& s) { answered("a reload", [&] { on_reload_request(from_sample(s)); }); });
+    }
     if (ros2_) {
       ros2_->take(
           [&](const Instruction& in, dds_entity_t reader, const dds_sample_info_t& info) {
@@ -172,32 +194,16 @@ std::optional<dds::Publication> PlanningService::sender_of(dds_entity_t reader, 
 
 void PlanningService::on_instruction(const Instruction& in, const std::optional<dds::Publication>& sender) {
   if (in.robot_id != options_.robot_id) return;  // another robot's service answers it
-  if (in.request_id.empty()) {
-    if (options_.on_note) options_.on_note("ignored an instruction without a request id");
-    return;
-  }
-  if (const auto problem = request_id_problem(in.request_id); !problem.empty()) {
+  const auto log_request = [&] {
     if (log_) log_->request(in);
-    publish_once({in.request_id, options_.robot_id, RequestState::rejected, 0, problem, ""});
-    return;
-  }
-  {
-    std::unique_lock lock(status_mutex_);
-    if (seen_.count(in.request_id)) {
-      // A resend: it runs once, and its status is there for the client, or said to be gone.
-      const auto answer = answer_to_resend(in.request_id);
-      lock.unlock();
-      if (answer) publish(*answer, false);
-      return;
-    }
-    remember(in.request_id, RequestState::accepted, 0, sender ? std::optional(sender->identity) : std::nullopt);
-  }
+  };
+  if (!first_sight(in.request_id, "an instruction", sender, log_request)) return;
 
   // The text goes back in the status only if it is one a client can print.
   const bool printable =
       in.text.size() <= planner::kMaxInstructionBytes && planner::invalid_utf8_at(in.text) == std::string::npos;
   Status status{in.request_id, options_.robot_id, RequestState::rejected, 0, "", printable ? in.text : ""};
-  if (log_) log_->request(in);
+  log_request();
   Request request{in.request_id, "", options_.planner.mode,
                   in.step_limit == 0 ? options_.planner.step_limit : in.step_limit};
   try {
@@ -220,6 +226,30 @@ void PlanningService::on_instruction(const Instruction& in, const std::optional<
   publish(status);
   // Only this thread adds requests, so there is still room.
   queue_.push(std::move(request));
+}
+
+bool PlanningService::first_sight(const std::string& request_id, const char* what,
+                                  const std::optional<dds::Publication>& sender,
+                                  const std::function<void()>& log_request) {
+  if (request_id.empty()) {
+    if (options_.on_note) options_.on_note(std::string("ignored ") + what + " without a request id");
+    return false;
+  }
+  if (const auto problem = request_id_problem(request_id); !problem.empty()) {
+    log_request();
+    publish_once({request_id, options_.robot_id, RequestState::rejected, 0, problem, ""});
+    return false;
+  }
+  std::unique_lock lock(status_mutex_);
+  if (seen_.count(request_id)) {
+    // A resend: it runs once, and its status is there for the client, or said to be gone.
+    const auto answer = answer_to_resend(request_id);
+    lock.unlock();
+    if (answer) publish(*answer, false);
+    return false;
+  }
+  remember(request_id, RequestState::accepted, 0, sender ? std::optional(sender->identity) : std::nullopt);
+  return true;
 }
 
 void PlanningService::on_cancel(const CancelRequest& cancel, const std::optional<dds::Publication>& sender) {
@@ -300,6 +330,57 @@ void PlanningService::work() {
     }
     queue_.finish();
   }
+}
+
+void PlanningService::on_reload_request(const ReloadRequest& request) {
+  if (request.robot_id != options_.robot_id) return;
+  // Not logged: the run log is of instructions, which a restarted service answers for.
+  if (!first_sight(request.request_id, "a reload", std::nullopt, [] {})) return;
+  publish({request.request_id, options_.robot_id, RequestState::accepted, 0, "reloading the skills", ""}, false);
+  {
+    std::lock_guard lock(reload_requests_mutex_);
+    reload_requests_.push_back(request.request_id);
+  }
+  reload_wanted_.notify_one();
+}
+
+void PlanningService::reload_requested() {
+  std::unique_lock lock(reload_requests_mutex_);
+  for (;;) {
+    reload_wanted_.wait(lock, [&] { return reloads_closed_ || !reload_requests_.empty(); });
+    if (reloads_closed_) break;
+    const auto id = reload_requests_.front();
+    reload_requests_.pop_front();
+    lock.unlock();
+    try {
+      const auto outcome = reload();
+      publish({id, options_.robot_id, outcome.reloaded ? RequestState::succeeded : RequestState::failed, 0,
+               outcome.message, ""},
+              false);
+    } catch (const std::exception& e) {
+      if (options_.on_note) options_.on_note("cannot answer reload " + id + ": " + e.what());
+    }
+    lock.lock();
+  }
+  for (const auto& id : reload_requests_)
+    publish({id, options_.robot_id, RequestState::canceled, 0, "the service stopped before it reloaded", ""}, false);
+}
+
+ReloadOutcome PlanningService::reload() {
+  std::lock_guard lock(reload_mutex_);
+  ReloadOutcome outcome;
+  try {
+    if (!options_.load_skills) throw std::runtime_error("this service cannot read its skills again");
+    auto skills = options_.load_skills();
+    outcome.skills = skills->registry.size();
+    replace_skills(std::move(skills));
+    outcome.reloaded = true;
+    outcome.message = "reloaded, " + std::to_string(outcome.skills) + " skills from the next request on";
+  } catch (const std::exception& e) {
+    outcome.message = std::string("reload failed, the skills in use stay: ") + e.what();
+  }
+  if (options_.on_reload) options_.on_reload(outcome);
+  return outcome;
 }
 
 void PlanningService::replace_skills(std::shared_ptr<const SkillSet> skills) {

@@ -30,9 +30,13 @@
 // answered with the request's status and a message saying why it was refused. Without one,
 // anybody on the domain may cancel anything, as there is nobody to tell apart.
 //
-// The skills and the value function can be replaced while it serves (saycan serve does on
-// SIGHUP): between two requests, so that a run plans with one set from its first step to its
-// last, and without touching the queue.
+// It reads its skills again (ServiceOptions::load_skills) when asked, by saycan serve on SIGHUP
+// or by a client on rt/saycan/reload, both through reload(): it reads them while it keeps
+// serving, and changes over between two requests, so that a run plans with one set from its
+// first step to its last, without touching the queue. A reload request is answered on the
+// status topic like an instruction (ACCEPTED, then SUCCEEDED with the new skill count or FAILED
+// with why the skills in use stay). Secured, only an operator's permissions allow writing
+// rt/saycan/reload (service/security_documents.hpp): DDS matches nobody else's writer.
 #pragma once
 
 #include "affordance/affordance_scorer.hpp"
@@ -60,6 +64,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <deque>
 #include <filesystem>
 #include <functional>
@@ -76,6 +81,21 @@ namespace saycan::service {
 
 inline constexpr std::size_t kDefaultQueueLimit = 16;
 
+// The skills a service plans with, the value function built over that registry (same skills,
+// same order) and the language models with the words learned for those skills
+// (planner/learned_words.hpp): they are replaced together.
+struct SkillSet {
+  skills::SkillRegistry registry;
+  affordance::AffordanceScorer affordance;
+  std::vector<lm::LanguageModel> models;
+};
+
+struct ReloadOutcome {
+  bool reloaded = false;   // false: the skills in use stay
+  std::size_t skills = 0;  // the new set's, when reloaded
+  std::string message;     // "reloaded, 55 skills from the next request on", or why not
+};
+
 struct ServiceOptions {
   std::string robot_id = "robot";
   dds_domainid_t domain = DDS_DOMAIN_DEFAULT;
@@ -91,15 +111,11 @@ struct ServiceOptions {
   // Every final status, and one line for what could not be answered.
   std::function<void(const Status&)> on_final;
   std::function<void(const std::string&)> on_note;
-};
-
-// The skills a service plans with, the value function built over that registry (same skills,
-// same order) and the language models with the words learned for those skills
-// (planner/learned_words.hpp): they are replaced together.
-struct SkillSet {
-  skills::SkillRegistry registry;
-  affordance::AffordanceScorer affordance;
-  std::vector<lm::LanguageModel> models;
+  // Reads the skills again, throwing to say why the set in use must stay; without it every
+  // reload fails so.
+  std::function<std::shared_ptr<const SkillSet>()> load_skills;
+  // The outcome of every reload, whoever asked for it.
+  std::function<void(const ReloadOutcome&)> on_reload;
 };
 
 class PlanningService {
@@ -116,9 +132,9 @@ class PlanningService {
   // CANCELED at once; returns when their statuses have been acknowledged (or a second passed).
   void stop();
 
-  // Plans with `skills` from the next request on: at once when none is running, else as soon
-  // as the running one ends; the waiting requests stay queued. Publishes the new skills.
-  void replace_skills(std::shared_ptr<const SkillSet> skills);
+  // Reads the skills with ServiceOptions::load_skills and plans with them from the next
+  // request on (replace_skills); reports the outcome to on_reload too. One at a time.
+  ReloadOutcome reload();
 
   const ServiceOptions& options() const { return options_; }
   // Where the run log is, when there is one.
@@ -130,6 +146,11 @@ class PlanningService {
   // `sender`: who wrote it, when secured and still known.
   void on_instruction(const Instruction& instruction, const std::optional<dds::Publication>& sender);
   void on_cancel(const CancelRequest& cancel, const std::optional<dds::Publication>& sender);
+  // Whether to act on a request (an instruction, a reload): its id is new, usable, and now
+  // remembered with its sender. An id that cannot be used is answered REJECTED, after
+  // `log_request`; a resent one as answer_to_resend says; `what` names it when it has none.
+  bool first_sight(const std::string& request_id, const char* what, const std::optional<dds::Publication>& sender,
+                   const std::function<void()>& log_request);
   // Why the cancel's sender may not cancel the request, or "" (with status_mutex_ held).
   std::string cancel_refusal(const std::string& request_id, const std::optional<dds::Publication>& sender) const;
   std::optional<dds::Publication> sender_of(dds_entity_t reader, const dds_sample_info_t& info) const;
@@ -147,6 +168,13 @@ class PlanningService {
   void publish_world();
   void publish_skills();
   void adopt_pending_skills();  // with skills_mutex_ held
+  // Plans with `skills` from the next request on: at once when none is running, else as soon
+  // as the running one ends; the waiting requests stay queued. Publishes the new skills.
+  void replace_skills(std::shared_ptr<const SkillSet> skills);
+  void on_reload_request(const ReloadRequest& request);
+  // Runs the reloads asked for over DDS, off the receiving thread, which keeps answering while
+  // the skills are read.
+  void reload_requested();
 
   ServiceOptions options_;
   // The set the worker plans with; a replacement waits in pending_skills_ while a request
@@ -173,6 +201,10 @@ class PlanningService {
   dds::Writer<saycan_msg_dds__Skills_> skills_writer_;
   dds::Writer<saycan_msg_dds__World_> world_writer_;
   dds::ReadCondition instruction_ready_, cancel_ready_;
+  // None when this identity's permissions do not name rt/saycan/reload.
+  std::optional<dds::Topic<saycan_msg_dds__Reload_>> reload_topic_;
+  std::optional<dds::Reader<saycan_msg_dds__Reload_>> reload_reader_;
+  std::optional<dds::ReadCondition> reload_ready_;
   dds::GuardCondition stop_;
   dds::WaitSet waitset_;
 
@@ -193,7 +225,14 @@ class PlanningService {
   std::mutex status_mutex_;
   std::deque<Status> retained_;  // final statuses still handed to late joiners
   std::atomic<bool> stopped_{false};
-  std::thread receiver_, worker_;
+  std::mutex reload_mutex_;  // one reload at a time, whoever asked
+  // The request ids of the reloads asked for over DDS and not yet run, guarded by
+  // reload_requests_mutex_; reloads_closed_ once the service stops.
+  std::deque<std::string> reload_requests_;
+  bool reloads_closed_ = false;
+  std::mutex reload_requests_mutex_;
+  std::condition_variable reload_wanted_;
+  std::thread receiver_, worker_, reloader_;
 };
 
 }  // namespace saycan::service

@@ -1,5 +1,6 @@
 // saycan serve: the planning service of one robot on a DDS domain, until SIGINT or SIGTERM;
-// SIGHUP reads the plugins, the manifests, the affordance model and the learned words again.
+// SIGHUP, or `saycan reload` over DDS, reads the plugins, the manifests, the affordance model
+// and the learned words again.
 #include "cli/cli.hpp"
 #include "cli/domain_options.hpp"
 #include "cli/planner_loading.hpp"
@@ -95,6 +96,18 @@ int run(const Args& args) {
     std::lock_guard lock(out_mutex);
     std::cerr << "saycan serve: " << service::terminal_text(note) << std::endl;
   };
+  // Read while the service keeps serving; it changes over between requests.
+  service_options.load_skills = [&] { return load_skill_set(args, scene, true); };
+  service_options.on_reload = [&](const service::ReloadOutcome& outcome) {
+    std::lock_guard lock(out_mutex);
+    if (!outcome.reloaded) {
+      std::cerr << "saycan serve: " << service::terminal_text(outcome.message) << std::endl;
+    } else if (json) {
+      std::cout << service::dumped({{"event", "reloaded"}, {"skills", outcome.skills}}, -1) << std::endl;
+    } else {
+      std::cout << "saycan serve: " << outcome.message << std::endl;
+    }
+  };
 
   const std::size_t skill_count = skill_set->registry.size();
   service::PlanningService service(service_options, std::move(skill_set), kitchen);
@@ -122,21 +135,7 @@ int run(const Args& args) {
   for (;;) {
     sigwait(&signals, &signal);
     if (signal != SIGHUP) break;
-    // Read while the service keeps serving; it changes over between requests.
-    try {
-      auto reloaded = load_skill_set(args, scene, true);
-      const std::size_t n = reloaded->registry.size();
-      service.replace_skills(std::move(reloaded));
-      std::lock_guard lock(out_mutex);
-      if (json) {
-        std::cout << service::dumped({{"event", "reloaded"}, {"skills", n}}, -1) << std::endl;
-      } else {
-        std::cout << "saycan serve: reloaded, " << n << " skills from the next request on" << std::endl;
-      }
-    } catch (const std::exception& e) {
-      std::lock_guard lock(out_mutex);
-      std::cerr << "saycan serve: reload failed, the skills in use stay: " << e.what() << std::endl;
-    }
+    service.reload();
   }
   service.stop();
   std::lock_guard lock(out_mutex);
@@ -156,14 +155,15 @@ Command serve_command() {
       "start when another service answers for the same robot id on the domain. Prints one line\n"
       "when ready, then one per finished request. One instruction runs at a time; others wait in\n"
       "a queue (beyond it: REJECTED). The kitchen stays as each run leaves it. On SIGINT/SIGTERM the\n"
-      "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP\n"
-      "it reads --plugins DIR, the affordance model and the words learned for DIR's skills again\n"
-      "and plans with them from the next request on, keeping the queue, and publishes the new\n"
-      "skills; when a plugin or manifest fails to load, the skills in use stay and the reason goes\n"
-      "to stderr. The planner's options (--mode, --step-limit, ...) are the defaults for requests\n"
+      "running request ends CANCELED after its current step, the waiting ones at once. On SIGHUP,\n"
+      "or when `saycan reload` asks over DDS (rt/saycan/reload), it reads --plugins DIR, the\n"
+      "affordance model and the words learned for DIR's skills again and plans with them from the\n"
+      "next request on, keeping the queue, and publishes the new skills; when a plugin or manifest\n"
+      "fails to load, the skills in use stay and the reason goes to stderr (and to whoever asked).\n"
+      "The planner's options (--mode, --step-limit, ...) are the defaults for requests\n"
       "that name none. With --security, a service identity for this robot id (saycan security\n"
       "add), cancels are honoured only from the identity that sent the request, or an operator\n"
-      "with cancel-any.\n",
+      "with cancel-any, and reloads only from an operator.\n",
       join(
           {kDdsOptions,
            {
