@@ -1,6 +1,7 @@
 #include "service/security_documents.hpp"
 
 #include "service/ros2_names.hpp"
+#include "service/topics.hpp"
 
 #include <ctime>
 #include <stdexcept>
@@ -11,7 +12,9 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-const Names kCommandTopics = {"rt/saycan/instruction", "rt/saycan/cancel"};
+// An operator's to write, a service's to read: the reload topic's rules are the cancel topic's
+// (but the cancel-any partition, which is for cancels only).
+const Names kCommandTopics = {"rt/saycan/instruction", "rt/saycan/cancel", kReloadTopic};
 const Names kStateTopics = {"rt/saycan/status", "rt/saycan/score_table", "rt/saycan/skills", "rt/saycan/world"};
 const std::string kOwnerTopic = "rt/saycan/owner";
 
@@ -112,8 +115,8 @@ std::string governance_xml() {
 std::string permissions_xml(const Grant& grant) {
   std::string rules;
   // Operators and observers may read everything, every robot's: their readers ask for every
-  // partition. (Every participant creates all seven topics, and may create only those its
-  // permissions name.)
+  // partition. (Every participant creates the seven topics of Topics, and the service and
+  // `saycan reload` the reload topic, and may create only those its permissions name.)
   const auto read_all = [&] {
     auto read = kCommandTopics;
     read.insert(read.end(), kStateTopics.begin(), kStateTopics.end());

@@ -2,20 +2,23 @@
 // one permissions document per participant, naming what its role may publish and subscribe.
 //
 // Governance: no participant joins without authenticating (join access control), discovery and
-// liveliness are encrypted, the command topics (instruction, cancel, and every robot's ROS 2
-// ones) are encrypted and signed, the state topics signed; every topic is access-controlled for
-// reading and writing.
+// liveliness are encrypted, the command topics (instruction, cancel, reload, and every robot's
+// ROS 2 instruction and cancel) are encrypted and signed, the state topics signed; every topic
+// is access-controlled for reading and writing.
 //
 // Permissions, by role:
 //   service    publishes status, score tables, skills, world and owner in its robot's partition
-//              (robot_partition) and nowhere else; subscribes to instructions and cancels, and to
-//              the owner topic in its own partition (another service of its robot id); and on its
-//              robot's ROS 2 topics (rt/<robot id>/saycan/..., service/ros2_names.hpp) publishes
-//              the same in the default partition and subscribes to instructions and cancels
-//   operator   publishes instructions and cancels in the default partition, on the keyed topics
-//              and every robot's ROS 2 ones, and with cancel-any cancels in kCancelAnyPartition
-//              too; subscribes to every topic, every partition
-//   observer   subscribes to every topic, every partition; publishes nothing
+//              (robot_partition) and nowhere else; subscribes to instructions, cancels and
+//              reloads, and to the owner topic in its own partition (another service of its
+//              robot id); and on its robot's ROS 2 topics (rt/<robot id>/saycan/...,
+//              service/ros2_names.hpp) publishes the same in the default partition and
+//              subscribes to instructions and cancels
+//   operator   publishes instructions, cancels and reloads in the default partition, on the
+//              keyed topics, and instructions and cancels on every robot's ROS 2 ones, and with
+//              cancel-any cancels in kCancelAnyPartition too; subscribes to every topic, every
+//              partition
+//   observer   subscribes to every topic, every partition; publishes nothing, so it may neither
+//              send, cancel nor reload
 #pragma once
 
 #include <chrono>
