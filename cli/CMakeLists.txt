@@ -27,6 +27,7 @@ add_library(saycan_cli STATIC
   commands/scores_command.cpp
   commands/status_command.cpp
   commands/cancel_command.cpp
+  commands/reload_command.cpp
   commands/security_command.cpp
   commands/bench_service_command.cpp
   commands/bench_soak_command.cpp

@@ -82,6 +82,7 @@ Command send_command();
 Command scores_command();
 Command status_command();
 Command cancel_command();
+Command reload_command();
 Command security_init_command();
 Command security_add_command();
 Command bench_service_command();

@@ -1,9 +1,8 @@
 // Sending one instruction and following it to its end, as `saycan send` and the service
-// benchmark do. The instruction is sent once the robot's service is known (its skills have
-// arrived) and matched, and sent again, with the same request id, every half second until the
-// service answers: the service runs a request id once, so a sample lost to a service that had
-// not yet matched this client costs only the wait. Once answered, it waits for the final
-// status however long the run takes, unless the service goes away.
+// benchmark do (and a reload, as `saycan reload` does). The instruction is sent once the robot's service is known (its
+// skills have arrived) and matched, and sent again, with the same request id, every half second until the service
+// answers: the service runs a request id once, so a sample lost to a service that had not yet matched this client costs
+// only the wait. Once answered, it waits for the final status however long the run takes, unless the service goes away.
 #pragma once
 
 #include "service/messages.hpp"
@@ -41,5 +40,10 @@ struct SendWatch {
 // (by a signal handler, say; it is looked at ten times a second), the request is canceled.
 SendResult send_instruction(ServiceClient& client, const Instruction& instruction, std::chrono::milliseconds timeout,
                             const SendWatch& watch = {}, const std::atomic<bool>* cancel = nullptr);
+
+// Asks the robot's service to reload its skills (saycan reload), the same way: sent again until
+// answered, then followed to its final status (SUCCEEDED, or FAILED with the skills in use
+// kept). Throws std::runtime_error when this identity's permissions do not allow it.
+SendResult send_reload(ServiceClient& client, const ReloadRequest& reload, std::chrono::milliseconds timeout);
 
 }  // namespace saycan::service

@@ -67,6 +67,23 @@ void ServiceClient::cancel(const CancelRequest& cancel) const {
   write(*cancel_writer_, cancel);
 }
 
+void ServiceClient::reload(const ReloadRequest& reload) {
+  const auto refused = [&](const std::string& why) {
+    return std::runtime_error(std::string("this identity's permissions do not allow reloading (writing ") +
+                              kReloadTopic + "): " + why);
+  };
+  if (!reload_writer_) {
+    try {
+      if (!reload_topic_) reload_topic_.emplace(reload_topic(participant_));
+    } catch (const dds::DdsError& e) {
+      throw refused(e.what());
+    }
+    reload_writer_ = permitted_writer(secured_, participant_, *reload_topic_);
+    if (!reload_writer_) throw refused("only an operator's do");
+  }
+  write(*reload_writer_, reload);
+}
+
 int ServiceClient::services_matched() const { return instruction_writer().matched_readers(); }
 
 bool ServiceClient::from_robot(dds_entity_t reader, const dds_sample_info_t& info, const char* robot_id) {

@@ -1,5 +1,5 @@
-// A program's connection to the saycan services of one DDS domain: it sends instructions and
-// cancels, and hands over what the services publish (statuses, score tables, skills, worlds)
+// A program's connection to the saycan services of one DDS domain: it sends instructions,
+// cancels and reloads, and hands over what the services publish (statuses, score tables, skills, worlds)
 // as it arrives, late-joiner history included. Every text it hands over has its control
 // characters escaped (service/terminal_text.hpp): whoever prints it prints no raw ones.
 //
@@ -47,9 +47,11 @@ class ServiceClient {
 
   explicit ServiceClient(dds_domainid_t domain, const std::optional<SecurityIdentity>& security = std::nullopt);
 
-  // These three throw std::runtime_error when this identity's permissions allow no such writer.
+  // These four throw std::runtime_error when this identity's permissions allow no such writer.
   void send(const Instruction& instruction) const;
   void cancel(const CancelRequest& cancel) const;
+  // Its writer is made on the first reload, as few clients ever send one.
+  void reload(const ReloadRequest& reload);
   // How many services' instruction readers this client's writer is matched with.
   int services_matched() const;
   // The robots whose services this client has heard of (their skills) and not seen go.
@@ -77,6 +79,8 @@ class ServiceClient {
   dds::Publisher cancel_any_publisher_;
   std::optional<dds::Writer<saycan_msg_dds__Instruction_>> instruction_writer_;
   std::optional<dds::Writer<saycan_msg_dds__Cancel_>> cancel_writer_;
+  std::optional<dds::Topic<saycan_msg_dds__Reload_>> reload_topic_;
+  std::optional<dds::Writer<saycan_msg_dds__Reload_>> reload_writer_;
   dds::Reader<saycan_msg_dds__Status_> status_reader_;
   dds::Reader<saycan_msg_dds__ScoreTable_> score_table_reader_;
   dds::Reader<saycan_msg_dds__Skills_> skills_reader_;
