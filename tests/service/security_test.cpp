@@ -1,6 +1,6 @@
 // DDS Security over real DDS on loopback: identities issued by the code `saycan security` runs,
 // a secured `saycan serve`, and clients in this process with identities of their own (each on a
-// domain of its own, 100 to 106, 152 and 153).
+// domain of its own, 100 to 106, 113, 152 and 153).
 #include "service/ros2_names.hpp"
 #include "service/security_authority.hpp"
 #include "service/security_documents.hpp"
@@ -121,6 +121,31 @@ TEST_F(Secured, AnObserverReadsScoreTablesButCannotSendOrCancel) {
       [&] { dds::Writer<saycan_msg_dds__Instruction_>(participant, topics.instruction, command_qos()); }));
   EXPECT_TRUE(
       refused_by_security([&] { dds::Writer<saycan_msg_dds__Cancel_>(participant, topics.cancel, command_qos()); }));
+}
+
+TEST_F(Secured, OnlyAnOperatorMayAskAServiceToReload) {
+  SAYCAN_REQUIRE_MODEL();
+  saycan::test::TempDir plugins;
+  auto service = secured_service(113, {"--plugins", plugins.path().string()});
+  const auto reload_as = [&](const std::string& name) {
+    return run(saycan({"reload", "--domain", "113", "--robot-id", robot_, "--security", id(name).text()}));
+  };
+
+  const auto by_alice = reload_as("alice");
+  EXPECT_EQ(by_alice.exit, 0) << by_alice.err;
+  EXPECT_NE(by_alice.out.find("reloaded, 53 skills"), std::string::npos) << by_alice.out;
+  ASSERT_TRUE(service.wait_for_output("saycan serve: reloaded", 10s)) << service.output();
+
+  const auto by_olga = reload_as("olga");
+  EXPECT_EQ(by_olga.exit, 1);
+  EXPECT_NE(by_olga.err.find("permissions do not allow reloading"), std::string::npos) << by_olga.err;
+  // Its permissions, not only the client, forbid it: DDS refuses it the writer.
+  const dds::Participant participant(113, participant_qos(id("olga")));
+  const auto topic = reload_topic(participant);
+  EXPECT_TRUE(refused_by_security([&] { dds::Writer<saycan_msg_dds__Reload_>(participant, topic, command_qos()); }));
+  // The service reloaded once, for the operator.
+  const auto output = service.output();
+  EXPECT_EQ(output.find("saycan serve: reloaded"), output.rfind("saycan serve: reloaded")) << output;
 }
 
 TEST_F(Secured, AnOperatorCannotCancelAnotherOperatorsRequest) {

@@ -2,6 +2,7 @@
 // domain of its own, and clients in this process.
 #include "service_fixture.hpp"
 
+#include "support/program_run.hpp"
 #include "support/temp_dir.hpp"
 
 #include <nlohmann/json.hpp>
@@ -120,25 +121,29 @@ std::set<std::string> published_skills(const Recorder& r, const std::string& rob
   return texts;
 }
 
-TEST(Service, SighupReloadsThePluginsBetweenRequestsAndKeepsThemWhenOneFailsToLoad) {
-  SAYCAN_REQUIRE_MODEL();
-  const auto robot = robot_id("reload");
+// How a service's skills are reloaded in a test, by signal or by `saycan reload`: each checks
+// how the service answered, the first when it reloaded, the second when it kept its skills.
+struct Reloads {
+  std::function<void(const ServeProcess&)> taken, refused;
+};
+
+// A plugin added while a request runs and another waits: the running one ends with the old
+// skills, the waiting one stays queued and runs with the new. Then a plugin that cannot be
+// loaded: the reload is refused whole, and the skills in use stay.
+void reloads_between_requests(dds_domainid_t domain, const std::string& robot, const Reloads& reload) {
   saycan::test::TempDir plugins;
   std::filesystem::copy_file(std::filesystem::path(SAYCAN_PLUGIN_DIR) / "throw_away.json", plugins / "throw_away.json");
-  auto service = serve(81, robot, {"--plugins", plugins.path().string(), "--step-pause", "1"});
-  Recorder r(81);
+  auto service = serve(domain, robot, {"--plugins", plugins.path().string(), "--step-pause", "2"});
+  Recorder r(domain);
   ASSERT_TRUE(r.find(robot));
   ASSERT_TRUE(r.until([&] { return published_skills(r, robot).size() == 54; }));
 
-  // A plugin added while a request runs and another waits: the running one ends with the old
-  // skills, the waiting one stays queued and runs with the new.
   const auto running = r.send(robot, "bring me a snack", 3);
   ASSERT_TRUE(r.until([&] { return !r.tables(running).empty(); }));
   const auto waiting = r.send(robot, "bring me a fruit", 2);
   ASSERT_TRUE(r.until([&] { return r.has_state(waiting, RequestState::accepted); }));
   std::filesystem::copy_file(std::filesystem::path(SAYCAN_PLUGIN_DIR) / "wipe_table.so", plugins / "wipe_table.so");
-  service.send_signal(SIGHUP);
-  ASSERT_TRUE(service.wait_for_output("reloaded, 55 skills", 30s)) << service.output();
+  reload.taken(service);
 
   r.wait_final(running);
   const auto w = r.wait_final(waiting);
@@ -148,11 +153,8 @@ TEST(Service, SighupReloadsThePluginsBetweenRequestsAndKeepsThemWhenOneFailsToLo
   for (const auto& t : r.tables(waiting)) EXPECT_EQ(t.step.rows.size(), 55u);
   ASSERT_TRUE(r.until([&] { return published_skills(r, robot).count("wipe the table") == 1; }));
 
-  // A plugin that cannot be loaded: the reload is refused whole, naming it, and the skills in
-  // use stay.
   std::filesystem::copy_file(std::filesystem::path(SAYCAN_TEST_PLUGIN_DIR) / "wrong_abi.so", plugins / "wrong_abi.so");
-  service.send_signal(SIGHUP);
-  ASSERT_TRUE(service.wait_for_output("reload failed, the skills in use stay: ", 30s)) << service.output();
+  reload.refused(service);
   // The line may reach the pipe in pieces (it did under the sanitizers): wait for its reason too.
   EXPECT_TRUE(service.wait_for_output("wrong_abi.so", 10s)) << service.output();
   r.listen(300ms);
@@ -161,6 +163,50 @@ TEST(Service, SighupReloadsThePluginsBetweenRequestsAndKeepsThemWhenOneFailsToLo
   r.wait_final(after);
   ASSERT_FALSE(r.tables(after).empty());
   for (const auto& t : r.tables(after)) EXPECT_EQ(t.step.rows.size(), 55u);
+}
+
+TEST(Service, SighupReloadsThePluginsBetweenRequestsAndKeepsThemWhenOneFailsToLoad) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto signaled = [](const std::string& printed) {
+    return [printed](const ServeProcess& service) {
+      service.send_signal(SIGHUP);
+      EXPECT_TRUE(service.wait_for_output(printed, 30s)) << service.output();
+    };
+  };
+  reloads_between_requests(81, robot_id("reload"),
+                           {signaled("saycan serve: reloaded, 55 skills"),
+                            signaled("saycan serve: reload failed, the skills in use stay: ")});
+}
+
+// saycan reload asks over DDS for what SIGHUP does, and prints the service's answer.
+TEST(Service, SaycanReloadReloadsThePluginsOverDdsAndSaysWhenTheSkillsInUseStay) {
+  SAYCAN_REQUIRE_MODEL();
+  const auto robot = robot_id("dds-reload");
+  const auto reload = [&] { return saycan::test::run(saycan({"reload", "--domain", "94", "--robot-id", robot})); };
+  const auto taken = [&](const ServeProcess& service) {
+    const auto reloaded = reload();
+    EXPECT_EQ(reloaded.exit, 0) << reloaded.out << reloaded.err;
+    EXPECT_EQ(reloaded.out, "robot " + robot + ": reloaded, 55 skills from the next request on\n") << reloaded.err;
+    EXPECT_TRUE(service.wait_for_output("saycan serve: reloaded, 55 skills", 10s)) << service.output();
+  };
+  const auto refused = [&](const ServeProcess&) {
+    const auto kept = reload();
+    EXPECT_EQ(kept.exit, 1) << kept.out << kept.err;
+    EXPECT_NE(kept.out.find("robot " + robot + ": reload failed, the skills in use stay: "), std::string::npos)
+        << kept.out;
+    EXPECT_NE(kept.out.find("wrong_abi.so"), std::string::npos) << kept.out;
+  };
+  reloads_between_requests(94, robot, {taken, refused});
+}
+
+TEST(Service, SaycanReloadSaysSoWhenNoServiceAnswers) {
+  const auto absent =
+      saycan::test::run(saycan({"reload", "--domain", "95", "--robot-id", robot_id("absent"), "--timeout", "1"}));
+  EXPECT_EQ(absent.exit, 2);
+  EXPECT_NE(absent.err.find("saycan reload: no service for robot '" + robot_id("absent") + "' found within 1.0 s"),
+            std::string::npos)
+      << absent.err;
+  EXPECT_EQ(saycan::test::run(saycan({"reload", "now", "--domain", "95"})).exit, 2);
 }
 
 // learn-skill writes a plugin directory's words while its service runs: SIGHUP takes them up.
