@@ -13,6 +13,7 @@ add_library(saycan_service
   request_queue.cpp
   host_name.cpp
   log_directory_lock.cpp
+  remembered_requests.cpp
   run_log.cpp
   robot_claim.cpp
   planning_service.cpp
