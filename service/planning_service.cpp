@@ -15,9 +15,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Final statuses handed to late joiners; older ones are forgotten (the log keeps them all).
-constexpr std::size_t kRetainedStatuses = 100;
-constexpr std::size_t kRememberedRequests = 100000;
 constexpr std::size_t kMaxPlanners = 8;
 
 // The robot's partition for a secured service, so that its permissions can bind it to its
@@ -93,19 +90,20 @@ PlanningService::PlanningService(ServiceOptions options, std::shared_ptr<const S
 
   if (options_.log_dir) {
     log_.emplace(*options_.log_dir, options_.robot_id, options_.log_max_bytes);
-    const auto& past = log_->past();
+    auto past = log_->take_past();
     for (const auto& line : past.skipped) {
       if (options_.on_note) options_.on_note("skipped " + line);
     }
     if (!past.moved_aside.empty() && options_.on_note) options_.on_note(past.moved_aside);
+    if (past.requests.forgotten() > 0 && options_.on_note) {
+      options_.on_note("the log holds more request ids than the last " + std::to_string(past.requests.limit()) +
+                       " that are remembered; an older one sent again runs as a new request");
+    }
     {
       std::lock_guard lock(status_mutex_);
-      for (const auto& id : past.request_ids) remember(id, RequestState::accepted, 0);
-      for (const auto& s : past.finished) remember(s.request_id, s.state, s.step);
+      seen_ = std::move(past.requests);
     }
-    const std::size_t from = past.finished.size() > kRetainedStatuses ? past.finished.size() - kRetainedStatuses : 0;
-    for (std::size_t i = from; i < past.finished.size(); ++i) {
-      auto s = past.finished[i];
+    for (auto s : past.finished) {
       s.robot_id = options_.robot_id;
       publish(s, false);
     }
@@ -241,7 +239,7 @@ bool PlanningService::first_sight(const std::string& request_id, const char* wha
     return false;
   }
   std::unique_lock lock(status_mutex_);
-  if (seen_.count(request_id)) {
+  if (seen_.find(request_id)) {
     // A resend: it runs once, and its status is there for the client, or said to be gone.
     const auto answer = answer_to_resend(request_id);
     lock.unlock();
@@ -256,12 +254,12 @@ void PlanningService::on_cancel(const CancelRequest& cancel, const std::optional
   if (cancel.robot_id != options_.robot_id) return;
   if (secured_) {
     std::lock_guard lock(status_mutex_);
-    const auto it = seen_.find(cancel.request_id);
-    if (it == seen_.end() || is_final(it->second.state)) return;  // nothing to cancel
+    const auto* seen = seen_.find(cancel.request_id);
+    if (!seen || is_final(seen->state)) return;  // nothing to cancel
     if (const auto refusal = cancel_refusal(cancel.request_id, sender); !refusal.empty()) {
       // Under the same lock as the final status, so that the answer never follows it and
       // takes its place on the topic.
-      publish_locked({cancel.request_id, options_.robot_id, it->second.state, it->second.step, refusal, ""}, true);
+      publish_locked({cancel.request_id, options_.robot_id, seen->state, seen->step, refusal, ""}, true);
       return;
     }
   }
@@ -278,7 +276,7 @@ std::string PlanningService::cancel_refusal(const std::string& request_id,
   for (const auto& p : sender->partitions) {
     if (p == kCancelAnyPartition) return "";  // access control let only a cancel-any operator write there
   }
-  const auto& requester = seen_.at(request_id).sender;
+  const auto& requester = seen_.find(request_id)->sender;
   if (requester && *requester == sender->identity) return "";
   return std::string(kCancelRefused) +
          "it came from another identity than the one that sent the request, and only that one or an operator holding "
@@ -287,17 +285,11 @@ std::string PlanningService::cancel_refusal(const std::string& request_id,
 
 void PlanningService::remember(const std::string& request_id, RequestState state, int step,
                                std::optional<std::array<std::uint8_t, 6>> sender) {
-  const auto [it, added] = seen_.insert_or_assign(request_id, Seen{state, step, sender});
-  if (!added) return;
-  seen_order_.push_back(request_id);
-  if (seen_order_.size() > kRememberedRequests) {
-    seen_.erase(seen_order_.front());
-    seen_order_.pop_front();
-  }
+  seen_.remember(request_id, {state, step, sender});
 }
 
 std::optional<Status> PlanningService::answer_to_resend(const std::string& request_id) const {
-  const auto& seen = seen_.at(request_id);
+  const auto& seen = *seen_.find(request_id);
   if (!is_final(seen.state)) return std::nullopt;  // waiting or running: its status is out there
   for (const auto& s : retained_) {
     if (s.request_id == request_id) return std::nullopt;  // still handed to every reader
@@ -464,9 +456,9 @@ void PlanningService::publish_locked(const Status& status, bool logged) {
   if (logged && log_) log_->status(status);
   write(status_writer_, status);
   if (ros2_) ros2_->publish(status);
-  if (const auto it = seen_.find(status.request_id); it != seen_.end()) {
-    it->second.state = status.state;
-    it->second.step = status.step;
+  if (auto* seen = seen_.find(status.request_id)) {
+    seen->state = status.state;
+    seen->step = status.step;
   }
   if (!is_final(status.state)) return;
   if (logged && options_.on_final) options_.on_final(status);

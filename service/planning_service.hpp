@@ -14,7 +14,8 @@
 // printable ASCII) is answered REJECTED once, to whoever listens then, and neither remembered
 // nor kept for late joiners, so that such ids cannot fill the service's memory. A resent
 // request id whose final status has expired (only the last 100 are kept on the topic) is
-// answered with its final state again and a message that says so, never with silence.
+// answered with its final state again and a message that says so, never with silence; the
+// last 100,000 request ids are remembered (RememberedRequests), an older one is taken as new.
 //
 // It starts only when no other live service answers for its robot id on the domain
 // (RobotClaim), and with a log only when no other service writes to that directory.
@@ -53,6 +54,7 @@
 #include "service/dds/waitset.hpp"
 #include "service/dds/writer.hpp"
 #include "service/messages.hpp"
+#include "service/remembered_requests.hpp"
 #include "service/request_queue.hpp"
 #include "service/robot_claim.hpp"
 #include "service/ros2_mirror.hpp"
@@ -75,7 +77,6 @@
 #include <span>
 #include <string>
 #include <thread>
-#include <unordered_map>
 
 namespace saycan::service {
 
@@ -209,16 +210,9 @@ class PlanningService {
   dds::WaitSet waitset_;
 
   RequestQueue queue_;
-  // Request ids answered (the log's included), the most recent ones, oldest first, with the
-  // state each last reached; guarded by status_mutex_.
-  struct Seen {
-    RequestState state;
-    int step;
-    // The identity that sent it, when secured and known.
-    std::optional<std::array<std::uint8_t, 6>> sender;
-  };
-  std::unordered_map<std::string, Seen> seen_;
-  std::deque<std::string> seen_order_;
+  // Request ids answered (the log's included), the most recent ones, with the state each
+  // last reached; guarded by status_mutex_.
+  RememberedRequests seen_;
   // One planner per mode and step limit asked for, kept so that its language model session
   // keeps the prompt's common beginning evaluated from one request to the next.
   std::map<std::pair<planner::Mode, int>, planner::Planner> planners_;

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstring>
 #include <ctime>
+#include <deque>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -65,13 +66,17 @@ std::string status_line(const Status& status) {
   return dumped(j, -1);
 }
 
-// What the lines of a log say of each request, file after file.
+// What the lines of a log say of each request, file after file. It holds no more than a
+// service keeps, whatever the log's length: the open requests, the last final statuses and
+// the remembered ids.
 class PastReader {
  public:
   struct Broken {
     std::uintmax_t at = 0;  // where the broken last line starts
     std::string why;
   };
+
+  explicit PastReader(std::size_t remembered) { past_.requests = RememberedRequests(remembered); }
 
   // Reads `path` (no file: nothing). Returns whether its last line ended in a newline, and
   // sets `broken` when its last line could not be read.
@@ -99,45 +104,74 @@ class PastReader {
   }
 
   RunLog::Past finish() && {
-    for (const auto& id : order_) {
-      past_.request_ids.push_back(id);
-      if (!is_final(last_[id].state)) past_.unfinished.push_back(last_[id]);
+    std::vector<std::pair<std::size_t, Status>> open;
+    for (auto& [id, o] : open_) open.emplace_back(o.first_seen, std::move(o.status));
+    std::sort(open.begin(), open.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [seq, s] : open) {
+      // An open request older than the remembered ones is remembered again: it is answered
+      // FAILED, and a resend of it must hear so rather than run.
+      if (!past_.requests.find(s.request_id)) past_.requests.remember(s.request_id, {s.state, s.step, std::nullopt});
+      past_.unfinished.push_back(std::move(s));
     }
+    past_.finished.assign(std::make_move_iterator(finished_.begin()), std::make_move_iterator(finished_.end()));
     return std::move(past_);
   }
 
  private:
+  struct Open {
+    std::size_t first_seen;
+    Status status;
+  };
+
+  // The request's status as it stands, opened when this is the first line of it seen since it
+  // ended (or ever).
+  Status& open(const std::string& id) {
+    auto [it, added] = open_.try_emplace(id, Open{next_++, Status{}});
+    if (added) {
+      it->second.status.request_id = id;
+      if (const auto* seen = past_.requests.find(id)) {
+        it->second.status.state = seen->state;
+        it->second.status.step = seen->step;
+      }
+    }
+    return it->second.status;
+  }
+
   void take(const nlohmann::json& j) {
     const auto event = j.at("event").get<std::string>();
     // About a request id too long to be used (it was rejected), or a line too long to keep.
     if (event == "omitted" || (!j.contains("request_id") && j.contains("request_id_bytes"))) return;
     const auto id = j.at("request_id").get<std::string>();
     if (event == "request") {
-      if (!last_.count(id)) order_.push_back(id);
-      last_[id] = Status{id, "", RequestState::accepted, 0, "", j.value("instruction", "")};
+      auto& s = open(id);
+      s = Status{id, "", RequestState::accepted, 0, "", j.value("instruction", "")};
+      past_.requests.remember(id, {s.state, s.step, std::nullopt});
     } else if (event == "status") {
       const auto state = parse_state(j.at("state").get<std::string>());
       if (!state) throw std::runtime_error("unknown state " + j.at("state").dump());
-      if (!last_.count(id)) order_.push_back(id);
-      auto& s = last_[id];
-      s.request_id = id;
+      auto& s = open(id);
       s.state = *state;
       s.step = j.at("step").get<int>();
       s.message = j.value("message", "");
-      if (is_final(*state)) past_.finished.push_back(s);
+      past_.requests.remember(id, {s.state, s.step, std::nullopt});
+      if (is_final(*state)) {
+        finished_.push_back(std::move(s));
+        if (finished_.size() > kRetainedStatuses) finished_.pop_front();
+        open_.erase(id);
+      }
     } else if (event == "step") {
-      if (!last_.count(id)) order_.push_back(id);
-      auto& s = last_[id];
-      s.request_id = id;
+      auto& s = open(id);
       s.step = std::max(s.step, j.at("step").at("index").get<int>());
+      past_.requests.remember(id, {s.state, s.step, std::nullopt});
     } else {
       throw std::runtime_error("unknown event '" + event + "'");
     }
   }
 
   RunLog::Past past_;
-  std::map<std::string, Status> last_;  // by request id
-  std::vector<std::string> order_;
+  std::map<std::string, Open> open_;  // by request id: those not final yet
+  std::size_t next_ = 0;
+  std::deque<Status> finished_;  // the last kRetainedStatuses
 };
 
 std::filesystem::path rotated(const std::filesystem::path& path, int k) {
@@ -162,13 +196,14 @@ void move_aside(const std::filesystem::path& path, std::uintmax_t at) {
 
 }  // namespace
 
-RunLog::RunLog(const std::filesystem::path& dir, const std::string& robot_id, std::uintmax_t max_bytes)
+RunLog::RunLog(const std::filesystem::path& dir, const std::string& robot_id, std::uintmax_t max_bytes,
+               std::size_t remembered)
     : lock_(dir,
             "saycan serve of robot " + robot_id + " on host " + host_name() + ", pid " + std::to_string(::getpid())),
       path_(dir / (robot_id + ".jsonl")),
       max_bytes_(max_bytes),
       file_(nullptr, &std::fclose) {
-  PastReader reader;
+  PastReader reader(remembered);
   std::optional<PastReader::Broken> broken;
   reader.read(rotated(path_, 1), broken);
   broken.reset();  // a rotated file was whole when it was rotated; a bad line there was skipped

@@ -2,7 +2,11 @@
 // request as it came, every step (its whole score table) and every status. Each line is
 // flushed as it is written, so a killed service loses at most the line it was writing. A
 // service started again reads the log first: what it left unfinished is answered (FAILED),
-// and past runs are shown again to whoever asks for statuses.
+// the last final statuses are shown again to whoever asks for statuses, and the most recent
+// request ids are remembered, so that a resent one does not run again. What it keeps of the
+// log is bounded (kRetainedStatuses statuses, kRememberedRequests ids by their hash), not the
+// log's length: a service restarted on a log of a million requests holds no more than on one
+// of a hundred thousand.
 //
 //   {"time": "2026-01-02T03:04:05.678Z", "event": "request", "request_id", "instruction", "mode", "step_limit"}
 //   {"time", "event": "step", "request_id", "step": {planner::to_json(StepRecord)}}
@@ -25,6 +29,7 @@
 #include "planner/run_result.hpp"
 #include "service/log_directory_lock.hpp"
 #include "service/messages.hpp"
+#include "service/remembered_requests.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -40,24 +45,31 @@ namespace saycan::service {
 inline constexpr std::uintmax_t kDefaultLogMaxBytes = 64ull << 20;
 inline constexpr int kRotatedLogsKept = 4;
 inline constexpr std::size_t kMaxLogLineBytes = 1 << 20;
+// Final statuses handed to late joiners on the status topic, a restarted service's included.
+inline constexpr std::size_t kRetainedStatuses = 100;
 
 class RunLog {
  public:
   struct Past {
-    std::vector<Status> unfinished;        // last status ACCEPTED or RUNNING
-    std::vector<Status> finished;          // in the order they ended
-    std::vector<std::string> request_ids;  // every request the log knows
-    std::vector<std::string> skipped;      // lines that could not be read, as "FILE:LINE: why"
-    std::string moved_aside;               // what was done with a broken last line, or ""
+    std::vector<Status> unfinished;  // last status ACCEPTED or RUNNING, in the order they came
+    std::vector<Status> finished;    // the last kRetainedStatuses to end, in the order they ended
+    // The most recent requests the log knows, with the state each last reached; the unfinished
+    // ones among them whatever their age.
+    RememberedRequests requests;
+    std::vector<std::string> skipped;  // lines that could not be read, as "FILE:LINE: why"
+    std::string moved_aside;           // what was done with a broken last line, or ""
   };
 
-  // Locks DIR (making it), reads what the log holds (ROBOT.jsonl.1, then ROBOT.jsonl), then
-  // opens it for appending. Throws std::runtime_error naming the file, or the directory's
-  // holder, when it cannot be locked, read or written.
-  RunLog(const std::filesystem::path& dir, const std::string& robot_id, std::uintmax_t max_bytes = kDefaultLogMaxBytes);
+  // Locks DIR (making it), reads what the log holds (ROBOT.jsonl.1, then ROBOT.jsonl),
+  // remembering the last `remembered` request ids, then opens it for appending. Throws
+  // std::runtime_error naming the file, or the directory's holder, when it cannot be locked,
+  // read or written.
+  RunLog(const std::filesystem::path& dir, const std::string& robot_id, std::uintmax_t max_bytes = kDefaultLogMaxBytes,
+         std::size_t remembered = kRememberedRequests);
 
   const std::filesystem::path& path() const { return path_; }
-  const Past& past() const { return past_; }
+  // What the log held when it was opened, handed over once: its new holder keeps the only copy.
+  Past take_past() { return std::move(past_); }
 
   void request(const Instruction& instruction);
   void step(const std::string& request_id, const planner::StepRecord& step);

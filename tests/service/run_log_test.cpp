@@ -45,10 +45,15 @@ TEST(RunLog, AnOversizedInstructionIsLoggedByItsSizeAndDigest) {
 
   // Read again, the log knows the rejected request and nothing of the unusable id.
   RunLog again(dir.path(), "r");
-  EXPECT_TRUE(again.past().skipped.empty());
-  ASSERT_EQ(again.past().finished.size(), 1u);
-  EXPECT_EQ(again.past().finished[0].request_id, "big");
-  EXPECT_EQ(again.past().request_ids, (std::vector<std::string>{"big", "mode"}));
+  const auto past = again.take_past();
+  EXPECT_TRUE(past.skipped.empty());
+  ASSERT_EQ(past.finished.size(), 1u);
+  EXPECT_EQ(past.finished[0].request_id, "big");
+  EXPECT_EQ(past.requests.size(), 2u);
+  ASSERT_TRUE(past.requests.find("big"));
+  EXPECT_EQ(past.requests.find("big")->state, RequestState::rejected);
+  ASSERT_TRUE(past.requests.find("mode"));
+  EXPECT_EQ(past.requests.find("mode")->state, RequestState::accepted);
 }
 
 TEST(RunLog, ABrokenLastLineIsMovedAsideAndTheFileLeftWhole) {
@@ -67,12 +72,12 @@ TEST(RunLog, ABrokenLastLineIsMovedAsideAndTheFileLeftWhole) {
 
   {
     RunLog log(dir.path(), "r");
-    EXPECT_NE(log.past().moved_aside.find("moved the broken last line of " + (dir / "r.jsonl").string()),
-              std::string::npos)
-        << log.past().moved_aside;
-    EXPECT_TRUE(log.past().skipped.empty());
-    ASSERT_EQ(log.past().unfinished.size(), 1u);
-    EXPECT_EQ(log.past().unfinished[0].request_id, "b");
+    const auto past = log.take_past();
+    EXPECT_NE(past.moved_aside.find("moved the broken last line of " + (dir / "r.jsonl").string()), std::string::npos)
+        << past.moved_aside;
+    EXPECT_TRUE(past.skipped.empty());
+    ASSERT_EQ(past.unfinished.size(), 1u);
+    EXPECT_EQ(past.unfinished[0].request_id, "b");
     EXPECT_EQ(saycan::test::file_text(dir / "r.jsonl"), whole);
     EXPECT_EQ(saycan::test::file_text(dir / "r.jsonl.broken"),
               "{\"time\": \"2026-01-02T03:04:05.678Z\", \"event\": \"sta\n");
@@ -80,9 +85,10 @@ TEST(RunLog, ABrokenLastLineIsMovedAsideAndTheFileLeftWhole) {
   }
   for (const auto& line : lines_of(dir / "r.jsonl")) EXPECT_TRUE(nlohmann::json::accept(line)) << line;
   RunLog again(dir.path(), "r");
-  EXPECT_TRUE(again.past().moved_aside.empty());
-  EXPECT_TRUE(again.past().unfinished.empty());
-  EXPECT_EQ(again.past().finished.size(), 2u);
+  const auto past = again.take_past();
+  EXPECT_TRUE(past.moved_aside.empty());
+  EXPECT_TRUE(past.unfinished.empty());
+  EXPECT_EQ(past.finished.size(), 2u);
 }
 
 TEST(RunLog, ItRotatesAndCarriesTheOpenRequestsOver) {
@@ -110,10 +116,43 @@ TEST(RunLog, ItRotatesAndCarriesTheOpenRequestsOver) {
   EXPECT_EQ(open[0].at("event"), "request");
   EXPECT_EQ(open[1].at("state"), "RUNNING");
   RunLog again(dir.path(), "r", 4096);
-  ASSERT_EQ(again.past().unfinished.size(), 1u);
-  EXPECT_EQ(again.past().unfinished[0].request_id, "open");
-  EXPECT_EQ(again.past().unfinished[0].state, RequestState::running);
-  EXPECT_EQ(again.past().finished.back().request_id, "done-199");
+  const auto past = again.take_past();
+  ASSERT_EQ(past.unfinished.size(), 1u);
+  EXPECT_EQ(past.unfinished[0].request_id, "open");
+  EXPECT_EQ(past.unfinished[0].state, RequestState::running);
+  EXPECT_EQ(past.finished.back().request_id, "done-199");
+}
+
+// What a restarted service holds of its log is bounded by the caps, not by the log's length:
+// the cause of the soak's memory growth was a service keeping every request its log knew.
+TEST(RunLog, ALogOfManyMoreRequestsThanRememberedHoldsOnlyTheCaps) {
+  saycan::test::TempDir dir;
+  constexpr std::size_t kRemembered = 500, kRequests = 5000;
+  {
+    RunLog log(dir.path(), "r", kDefaultLogMaxBytes, kRemembered);
+    log.request(instruction("open-first"));
+    log.status({"open-first", "r", RequestState::running, 1, "", ""});
+    for (std::size_t i = 0; i < kRequests; ++i) {
+      const auto id = "done-" + std::to_string(i);
+      log.request(instruction(id));
+      log.status({id, "r", RequestState::succeeded, 1, "done after 1 step", ""});
+    }
+  }
+  RunLog again(dir.path(), "r", kDefaultLogMaxBytes, kRemembered);
+  const auto past = again.take_past();
+  EXPECT_EQ(past.requests.size(), kRemembered);
+  EXPECT_EQ(past.requests.forgotten(), kRequests + 1 - kRemembered + 1);  // the open one is remembered again
+  EXPECT_EQ(past.finished.size(), kRetainedStatuses);
+  EXPECT_EQ(past.finished.front().request_id, "done-" + std::to_string(kRequests - kRetainedStatuses));
+  EXPECT_EQ(past.finished.back().request_id, "done-" + std::to_string(kRequests - 1));
+  ASSERT_TRUE(past.requests.find("done-" + std::to_string(kRequests - 1)));
+  EXPECT_EQ(past.requests.find("done-" + std::to_string(kRequests - 1))->state, RequestState::succeeded);
+  EXPECT_FALSE(past.requests.find("done-0"));
+  // The oldest request is still open: it is answered FAILED on restart, so it stays known.
+  ASSERT_EQ(past.unfinished.size(), 1u);
+  EXPECT_EQ(past.unfinished[0].request_id, "open-first");
+  ASSERT_TRUE(past.requests.find("open-first"));
+  EXPECT_EQ(past.requests.find("open-first")->state, RequestState::running);
 }
 
 TEST(RunLog, OneLogDirectoryHasOneWriter) {
