@@ -30,6 +30,7 @@ set(SAYCAN_LM_INFERENCE_SOURCES
   transformer.cpp
   thread_pool.cpp
   forward_pass.cpp
+  gelu.cpp
   token_trie.cpp
   session.cpp
   language_model.cpp

@@ -34,7 +34,8 @@ struct Batch {
 class ForwardPass {
  public:
   // The model and the pool must outlive the pass, which keeps its work buffers between runs.
-  ForwardPass(const Transformer& model, ThreadPool& pool);
+  // n_ctx: the positions of the session it serves, which choose Phi-3's LongRoPE factors.
+  ForwardPass(const Transformer& model, ThreadPool& pool, std::size_t n_ctx);
 
   // Evaluates the batch in the slots after cache.size(), which grows by the batch's size,
   // and returns the logits of batch.logit_rows (logit_rows.size() × n_vocab, row-major),
@@ -55,8 +56,9 @@ class ForwardPass {
 
   const Transformer& model_;
   ThreadPool& pool_;
+  const std::vector<float>& rope_factors_;
   // Work buffers, row-major, one row per token of the chunk (shapes in forward_pass.cpp).
-  FloatBuffer x_, xb_, q_, att_, hb_, hb2_, rope_, mask_, hidden_, logits_;
+  FloatBuffer x_, xb_, q_, att_, hb_, hb2_, rope_, rope_sliding_, mask_, window_mask_, hidden_, logits_;
   std::vector<float> context_;
   FloatBuffer features_;  // logit rows × feature_width(), when there is a context
 };

@@ -1,7 +1,8 @@
 #pragma once
 // The keys (after RoPE) and values of every layer for the tokens a session holds, one row of
-// n_embd_kv floats per cache slot. A slot is not a position: candidate tokens evaluated
-// together sit in slots after the prompt whatever their positions. Storage grows on demand
+// n_embd_kv floats per cache slot, and each slot's position. A slot is not a position:
+// candidate tokens evaluated together sit in slots after the prompt whatever their positions.
+// A sliding-window layer masks keys by position. Storage grows on demand
 // and is kept when the cache is cut back, so a session that scores after its prompt again and
 // again allocates nothing.
 #include <cstddef>
@@ -22,17 +23,20 @@ class KvCache {
       for (auto& k : keys_) k.resize(slots * n_embd_kv_);
       for (auto& v : values_) v.resize(slots * n_embd_kv_);
     }
+    if (slots > positions_.size()) positions_.resize(slots);
     size_ = slots;
   }
 
   float* keys(std::size_t layer) { return keys_[layer].data(); }
   float* values(std::size_t layer) { return values_[layer].data(); }
+  std::size_t* positions() { return positions_.data(); }
 
  private:
   std::size_t n_embd_kv_;
   std::size_t size_ = 0;
   std::vector<std::vector<float>> keys_;
   std::vector<std::vector<float>> values_;
+  std::vector<std::size_t> positions_;
 };
 
 }  // namespace saycan::lm

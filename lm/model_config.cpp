@@ -20,9 +20,9 @@ struct ArchitectureEntry {
 };
 
 constexpr ArchitectureEntry kArchitectures[] = {
-    {Architecture::llama, "llama", RopeLayout::normal},
-    {Architecture::qwen2, "qwen2", RopeLayout::neox},
-    {Architecture::qwen3, "qwen3", RopeLayout::neox},
+    {Architecture::llama, "llama", RopeLayout::normal}, {Architecture::qwen2, "qwen2", RopeLayout::neox},
+    {Architecture::qwen3, "qwen3", RopeLayout::neox},   {Architecture::phi3, "phi3", RopeLayout::neox},
+    {Architecture::gemma2, "gemma2", RopeLayout::neox}, {Architecture::gemma3, "gemma3", RopeLayout::neox},
 };
 
 }  // namespace
@@ -64,6 +64,10 @@ class ConfigReader {
     return static_cast<std::size_t>(value);
   }
   std::size_t count_or(std::string_view key, std::size_t fallback) const { return has(key) ? count(key) : fallback; }
+  // A count where 0 means none, as a missing key does.
+  std::size_t count_or_none(std::string_view key) const {
+    return has(key) && file_.get_integer(prefix_ + std::string(key)) == 0 ? 0 : count_or(key, 0);
+  }
 
   float number(std::string_view key) const { return finite(key, file_.get<float>(prefix_ + std::string(key))); }
   float number_or(std::string_view key, float fallback) const { return has(key) ? number(key) : fallback; }
@@ -99,6 +103,44 @@ std::size_t blocks_present(const GgufFile& file) {
     if (digits > 0 && digits < name.size() && name[digits] == '.' && index < n_tensors) present[index] = true;
   }
   return static_cast<std::size_t>(std::find(present.begin(), present.end(), false) - present.begin());
+}
+
+// What Gemma 2 and 3 share: GeGLU, the embedding scaled by √n_embd, and the 27B models'
+// queries scaled by the hidden size per head rather than the head size, recognised, as
+// llama.cpp does, by their layer count.
+void read_gemma(ModelConfig& c, std::size_t layers_of_27b) {
+  c.gate_activation = GateActivation::gelu_tanh;
+  c.embedding_scale = std::sqrt(static_cast<float>(c.n_embd));
+  if (c.n_layer == layers_of_27b) c.attention_scale = 1.0f / std::sqrt(static_cast<float>(c.n_embd / c.n_head));
+}
+
+// Gemma 2's keys, with llama.cpp's defaults: soft caps of 50 and 30, a window of 4096 on every
+// other layer.
+void read_gemma2(const ConfigReader& r, ModelConfig& c) {
+  read_gemma(c, 46);
+  c.attn_softcap = r.number_or("attn_logit_softcapping", 50.0f);
+  c.final_softcap = r.number_or("final_logit_softcapping", 30.0f);
+  if (!(c.attn_softcap > 0.0f)) r.fail("attn_logit_softcapping", "must be positive");
+  if (!(c.final_softcap > 0.0f)) r.fail("final_logit_softcapping", "must be positive");
+  c.sliding_window = r.count_or("attention.sliding_window", 4096);
+  c.sliding_window_period = r.count_or("attention.sliding_window_pattern", 2);
+  c.rope_freq_base_sliding = r.number_or("rope.freq_base_swa", c.rope_freq_base);
+  if (c.rope_freq_base_sliding <= 0.0f) r.fail("rope.freq_base_swa", "must be positive");
+}
+
+// Gemma 3's, with llama.cpp's defaults: a final soft cap only if the file has one, a window
+// only if the file has one, on five layers of every six, whose RoPE has base 10000 unless the
+// file says otherwise and no linear scaling.
+void read_gemma3(const ConfigReader& r, ModelConfig& c) {
+  read_gemma(c, 62);
+  c.final_softcap = r.number_or("final_logit_softcapping", 0.0f);
+  if (c.final_softcap < 0.0f) r.fail("final_logit_softcapping", "is negative");
+  c.sliding_window = r.count_or_none("attention.sliding_window");
+  if (c.sliding_window == 0) return;
+  c.sliding_window_period = r.count_or("attention.sliding_window_pattern", 6);
+  c.rope_freq_base_sliding = r.number_or("rope.freq_base_swa", 10000.0f);
+  if (c.rope_freq_base_sliding <= 0.0f) r.fail("rope.freq_base_swa", "must be positive");
+  c.rope_freq_scale_sliding = 1.0f;
 }
 
 }  // namespace
@@ -163,6 +205,12 @@ ModelConfig ModelConfig::from_gguf(const GgufFile& file) {
   if (factor < 0.0f) r.fail(factor_key, "is negative");
   c.rope_freq_scale = scaling == "none" || factor == 0.0f ? 1.0f : 1.0f / factor;
   c.rope_attn_factor = r.number_or("rope.scaling.attn_factor", 1.0f);
+  c.n_ctx_orig = r.count_or("rope.scaling.original_context_length", c.n_ctx);
+  c.rope_freq_base_sliding = c.rope_freq_base;
+  c.rope_freq_scale_sliding = c.rope_freq_scale;
+  c.attention_scale = 1.0f / std::sqrt(static_cast<float>(c.head_dim));
+  if (c.architecture == Architecture::gemma2) read_gemma2(r, c);
+  if (c.architecture == Architecture::gemma3) read_gemma3(r, c);
 
   if (r.has("vocab_size")) {
     c.n_vocab = r.count("vocab_size");

@@ -25,7 +25,7 @@ Session::Session(const Transformer& model, SessionOptions options)
     : model_(&model),
       n_ctx_(options.n_ctx == 0 ? model.config().n_ctx : options.n_ctx),
       pool_(std::make_unique<ThreadPool>(options.threads)),
-      pass_(std::make_unique<ForwardPass>(model, *pool_)),
+      pass_(std::make_unique<ForwardPass>(model, *pool_, n_ctx_)),
       cache_(model.config().n_layer, model.config().n_embd_kv()) {}
 
 Session::Session(const LanguageModel& model, SessionOptions options) : Session(model.transformer(), options) {}

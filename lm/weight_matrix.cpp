@@ -47,6 +47,14 @@ WeightMatrix WeightMatrix::view(const GgufTensor& tensor, std::string_view sourc
   return m;
 }
 
+WeightMatrix WeightMatrix::row_range(std::size_t first, std::size_t count) const {
+  WeightMatrix m = *this;
+  m.data_ = data_.subspan(first * row_bytes_, count * row_bytes_);
+  m.rows_ = count;
+  if (f32_ != nullptr) m.f32_ = f32_ + first * cols_;
+  return m;
+}
+
 void WeightMatrix::row(std::size_t i, float* dst) const {
   if (f32_ != nullptr) {
     std::memcpy(dst, f32_ + i * cols_, cols_ * sizeof(float));

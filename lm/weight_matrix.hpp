@@ -24,6 +24,10 @@ class WeightMatrix {
   // rows are not whole blocks.
   static WeightMatrix view(const GgufTensor& tensor, std::string_view source);
 
+  // Rows [first, first + count) of this matrix, viewing the same bytes: the parts of a fused
+  // tensor (phi3's attn_qkv and ffn_up), which multiply alike whole or in parts.
+  WeightMatrix row_range(std::size_t first, std::size_t count) const;
+
   std::size_t rows() const { return rows_; }
   std::size_t cols() const { return cols_; }
   GgmlType type() const { return type_; }
