@@ -1,4 +1,4 @@
-// make_random_gguf: writes a small Llama-, Qwen2- or Qwen3-layout GGUF model with random weights (see
+// make_random_gguf: writes a small Llama-, Qwen2-, Qwen3-, Phi-3- or Gemma 2-layout GGUF model with random weights (see
 // random_model.hpp), for holding our engine against llama.cpp on the same file.
 //
 //   make_random_gguf --arch llama --type q8_0 --vocab ggml-vocab-llama-spm.gguf --out m.gguf
@@ -19,7 +19,7 @@
 namespace {
 
 const saycan::cli::Options kOptions = {
-    {"arch", "A", "llama, qwen2 or qwen3"},
+    {"arch", "A", "llama, qwen2, qwen3, phi3, gemma2 or gemma3"},
     {"type", "TYPE", "of the matrices: f32, q8_0, q4_0, q4_1, q5_0, q5_1, iq4_nl, q2_K, q3_K, q4_K, q5_K, q6_K"},
     {"out", "FILE", "the model file to write"},
     {"vocab", "FILE",
@@ -36,6 +36,10 @@ const saycan::cli::Options kOptions = {
     {"rope-scale", "F", "linear RoPE scaling factor (default none)"},
     {"untied", "", "a separate output matrix (default: tied to token_embd)"},
     {"qkv-bias", "", "Q/K/V biases for llama and qwen3 too (qwen2 always has them)"},
+    {"longrope", "N", "phi3: LongRoPE factors for an original context of N (default none)"},
+    {"window", "N", "gemma2, gemma3: the sliding window (default 4096; gemma3: 0 for none)"},
+    {"attn-softcap", "C", "gemma2: the soft cap of the attention scores (default 50)"},
+    {"final-softcap", "C", "gemma2, gemma3: the soft cap of the logits (default 30 for gemma2, none for gemma3)"},
     {"seed", "S", "random seed (default 1)"},
     {"help", "", "this text"},
 };
@@ -44,16 +48,17 @@ int run(const std::vector<std::string>& words) {
   using saycan::cli::UsageError;
   const saycan::cli::Args args(words, kOptions);
   if (args.flag("help")) {
-    std::cout << "usage: make_random_gguf --arch llama|qwen2|qwen3 --type TYPE --out FILE [options]\n"
-              << saycan::cli::options_help(kOptions)
-              << "Rows of --embd and --ff must be whole blocks: multiples of 32, or of 256 for the K-quants.\n";
+    std::cout
+        << "usage: make_random_gguf --arch llama|qwen2|qwen3|phi3|gemma2|gemma3 --type TYPE --out FILE [options]\n"
+        << saycan::cli::options_help(kOptions)
+        << "Rows of --embd and --ff must be whole blocks: multiples of 32, or of 256 for the K-quants.\n";
     return 0;
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   saycan::lm::test::RandomModelSpec spec;
   spec.architecture = args.value_or("arch", "");
-  if (spec.architecture != "llama" && spec.architecture != "qwen2" && spec.architecture != "qwen3") {
-    throw UsageError("--arch must be llama, qwen2 or qwen3");
+  if (!saycan::lm::test::is_random_model_architecture(spec.architecture)) {
+    throw UsageError("--arch must be llama, qwen2, qwen3, phi3, gemma2 or gemma3");
   }
   using saycan::lm::GgmlType;
   const std::string type = args.value_or("type", "");
@@ -78,6 +83,11 @@ int run(const std::vector<std::string>& words) {
   spec.rope_scaling_factor = static_cast<float>(args.number_or("rope-scale", 0.0, 0.0, 1e6));
   spec.tied_output = !args.flag("untied");
   spec.qkv_bias = args.flag("qkv-bias");
+  spec.longrope_original_ctx = static_cast<std::size_t>(args.integer_or("longrope", 0, 0, kMax));
+  spec.sliding_window = static_cast<std::size_t>(args.integer_or("window", 4096, 0, kMax));
+  spec.attn_softcap = static_cast<float>(args.number_or("attn-softcap", 50.0, 1e-3, 1e6));
+  if (args.value("final-softcap"))
+    spec.final_softcap = static_cast<float>(args.number_or("final-softcap", 30.0, 1e-3, 1e6));
   spec.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1, 0, (1ll << 62)));
   if (spec.n_embd % spec.n_head != 0 || (spec.n_embd / spec.n_head) % 2 != 0) {
     throw UsageError("--heads must divide --embd into heads of an even size");

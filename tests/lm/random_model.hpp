@@ -1,8 +1,10 @@
 #pragma once
-// Small Llama-, Qwen2- and Qwen3-layout GGUF models with random weights, written as llama.cpp's
-// convert_hf_to_gguf.py writes a Hugging Face checkpoint of that shape: the standard tensor
-// names, llama's Q and K rows permuted for its interleaved RoPE, every key llama.cpp needs to
-// load the file. With a vocabulary file the model gets its tokenizer (every tokenizer.* key
+// Small Llama-, Qwen2-, Qwen3-, Phi-3-, Gemma 2- and Gemma 3-layout GGUF models with random weights,
+// written as llama.cpp's convert_hf_to_gguf.py writes a Hugging Face checkpoint of that shape:
+// the standard tensor names, llama's Q and K rows permuted for its interleaved RoPE, Phi-3's
+// fused attn_qkv and ffn_up (gate rows, then up rows), Gemma's norms as the converter writes
+// them (with its +1 already added: around 1 here too), every key llama.cpp needs to load the
+// file. With a vocabulary file the model gets its tokenizer (every tokenizer.* key
 // copied), so that llama.cpp and our engine can be run on it side by side; without one only
 // <arch>.vocab_size says how many tokens there are.
 //
@@ -18,6 +20,7 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,8 +34,10 @@
 namespace saycan::lm::test {
 
 struct RandomModelSpec {
-  std::string architecture = "llama";  // "llama" (normal RoPE), "qwen2" (NeoX RoPE, QKV biases) or
-                                       // "qwen3" (NeoX RoPE, Q and K heads normalised)
+  std::string architecture = "llama";  // "llama" (normal RoPE), "qwen2" (NeoX RoPE, QKV biases),
+                                       // "qwen3" (NeoX RoPE, Q and K heads normalised), "phi3"
+                                       // (NeoX RoPE, fused QKV and gate-up), "gemma2" or "gemma3"
+                                       // (see below)
   GgmlType type = GgmlType::F32;       // of the matrices: f32, q8_0 or a type block_packing.hpp
                                        // quantises (rows must be whole blocks); norms and biases are f32
   std::size_t n_vocab = 256;           // unless a vocabulary file gives it
@@ -48,6 +53,18 @@ struct RandomModelSpec {
   bool tied_output = true;           // no output.weight: the output is token_embd
   bool qkv_bias = false;             // attn_q/k/v biases also for llama (qwen2 always has them)
   bool rope_freqs = false;           // a rope_freqs.weight tensor of frequency factors (Llama 3)
+  // phi3: rope_factors_long and rope_factors_short (LongRoPE), with this original context
+  // length and attention factor; 0 writes neither.
+  std::size_t longrope_original_ctx = 0;
+  float longrope_attn_factor = 1.0f;
+  // gemma2: the soft caps of the attention scores and the logits, and the sliding window of
+  // every other layer (from the first); Gemma 2's own values by default. Always tied.
+  // gemma3: Q and K heads normalised; the window (0: none) on five layers of every six, whose
+  // RoPE base is rope_freq_base_sliding; a final soft cap only if final_softcap is set.
+  float attn_softcap = 50.0f;
+  std::optional<float> final_softcap = std::nullopt;  // gemma2: 30 unless set
+  std::size_t sliding_window = 4096;
+  float rope_freq_base_sliding = 10000.0f;
   std::uint64_t seed = 1;
   const GgufFile* vocabulary = nullptr;  // its tokenizer.* metadata is copied
 };
@@ -156,12 +173,23 @@ inline std::vector<float> permute_for_llama_rope(const std::vector<float>& hf, s
 
 }  // namespace random_model_detail
 
+// The architectures make_random_model writes.
+inline bool is_random_model_architecture(const std::string& architecture) {
+  return architecture == "llama" || architecture == "qwen2" || architecture == "qwen3" || architecture == "phi3" ||
+         architecture == "gemma2" || architecture == "gemma3";
+}
+
 inline RandomModel make_random_model(RandomModelSpec spec) {
   using namespace random_model_detail;
-  if (spec.architecture != "llama" && spec.architecture != "qwen2" && spec.architecture != "qwen3") {
-    throw std::invalid_argument("random model: architecture '" + spec.architecture + "' (llama, qwen2 or qwen3)");
+  if (!is_random_model_architecture(spec.architecture)) {
+    throw std::invalid_argument("random model: architecture '" + spec.architecture +
+                                "' (llama, qwen2, qwen3, phi3, gemma2 or gemma3)");
   }
   const bool llama = spec.architecture == "llama";
+  const bool phi3 = spec.architecture == "phi3";
+  const bool gemma2 = spec.architecture == "gemma2";
+  const bool gemma3 = spec.architecture == "gemma3";
+  if (gemma2) spec.tied_output = true;
   if (spec.vocabulary != nullptr) spec.n_vocab = spec.vocabulary->get_raw_array("tokenizer.ggml.tokens").size;
   const std::size_t head_dim = spec.n_embd / spec.n_head;
   const std::size_t n_embd_kv = head_dim * spec.n_head_kv;
@@ -185,6 +213,27 @@ inline RandomModel make_random_model(RandomModelSpec spec) {
     w.add_string(arch + ".rope.scaling.type", "linear");
     w.add<float>(arch + ".rope.scaling.factor", spec.rope_scaling_factor);
   }
+  if (phi3) {
+    // What the converter writes: the original context, and a window of 0 (none).
+    w.add<std::uint32_t>(
+        arch + ".rope.scaling.original_context_length",
+        static_cast<std::uint32_t>(spec.longrope_original_ctx != 0 ? spec.longrope_original_ctx : spec.n_ctx));
+    w.add<std::uint32_t>(arch + ".attention.sliding_window", 0);
+    if (spec.longrope_original_ctx != 0) w.add<float>(arch + ".rope.scaling.attn_factor", spec.longrope_attn_factor);
+  }
+  if (gemma2 || gemma3) {
+    w.add<std::uint32_t>(arch + ".attention.key_length", static_cast<std::uint32_t>(head_dim));
+    w.add<std::uint32_t>(arch + ".attention.value_length", static_cast<std::uint32_t>(head_dim));
+  }
+  if (gemma2) {
+    w.add<float>(arch + ".attn_logit_softcapping", spec.attn_softcap);
+    w.add<float>(arch + ".final_logit_softcapping", spec.final_softcap.value_or(30.0f));
+  }
+  if (gemma3 && spec.final_softcap) w.add<float>(arch + ".final_logit_softcapping", *spec.final_softcap);
+  if (gemma2 || (gemma3 && spec.sliding_window != 0)) {
+    w.add<std::uint32_t>(arch + ".attention.sliding_window", static_cast<std::uint32_t>(spec.sliding_window));
+  }
+  if (gemma3 && spec.sliding_window != 0) w.add<float>(arch + ".rope.freq_base_swa", spec.rope_freq_base_sliding);
   w.add<std::uint32_t>(arch + ".vocab_size", static_cast<std::uint32_t>(spec.n_vocab));
   w.add<std::uint32_t>("general.file_type", llama_file_type(spec.type));
   if (spec.vocabulary != nullptr) {
@@ -220,27 +269,43 @@ inline RandomModel make_random_model(RandomModelSpec spec) {
   for (std::size_t il = 0; il < spec.n_layer; ++il) {
     const std::string blk = "blk." + std::to_string(il) + ".";
     vector(blk + "attn_norm.weight", spec.n_embd, 1.0f, 0.2f);
-    matrix(blk + "attn_q.weight", spec.n_embd, spec.n_embd, fan_in(spec.n_embd), llama ? spec.n_head : 0);
-    matrix(blk + "attn_k.weight", n_embd_kv, spec.n_embd, fan_in(spec.n_embd), llama ? spec.n_head_kv : 0);
-    matrix(blk + "attn_v.weight", n_embd_kv, spec.n_embd, fan_in(spec.n_embd), 0);
+    if (phi3) {
+      // Q's rows, then K's, then V's, as Phi-3's qkv_proj holds them.
+      matrix(blk + "attn_qkv.weight", spec.n_embd + 2 * n_embd_kv, spec.n_embd, fan_in(spec.n_embd), 0);
+    } else {
+      matrix(blk + "attn_q.weight", spec.n_embd, spec.n_embd, fan_in(spec.n_embd), llama ? spec.n_head : 0);
+      matrix(blk + "attn_k.weight", n_embd_kv, spec.n_embd, fan_in(spec.n_embd), llama ? spec.n_head_kv : 0);
+      matrix(blk + "attn_v.weight", n_embd_kv, spec.n_embd, fan_in(spec.n_embd), 0);
+    }
     if (spec.architecture == "qwen2" || spec.qkv_bias) {
       vector(blk + "attn_q.bias", spec.n_embd, 0.0f, 0.2f, llama ? spec.n_head : 0);
       vector(blk + "attn_k.bias", n_embd_kv, 0.0f, 0.2f, llama ? spec.n_head_kv : 0);
       vector(blk + "attn_v.bias", n_embd_kv, 0.0f, 0.2f);
     }
-    if (spec.architecture == "qwen3") {
+    if (spec.architecture == "qwen3" || gemma3) {
       vector(blk + "attn_q_norm.weight", head_dim, 1.0f, 0.3f);
       vector(blk + "attn_k_norm.weight", head_dim, 1.0f, 0.3f);
     }
     matrix(blk + "attn_output.weight", spec.n_embd, spec.n_embd, fan_in(spec.n_embd), 0);
+    if (gemma2 || gemma3) vector(blk + "post_attention_norm.weight", spec.n_embd, 1.0f, 0.2f);
     vector(blk + "ffn_norm.weight", spec.n_embd, 1.0f, 0.2f);
-    matrix(blk + "ffn_gate.weight", spec.n_ff, spec.n_embd, fan_in(spec.n_embd), 0);
-    matrix(blk + "ffn_up.weight", spec.n_ff, spec.n_embd, fan_in(spec.n_embd), 0);
+    if (phi3) {
+      // The gate's rows, then up's, as Phi-3's gate_up_proj holds them.
+      matrix(blk + "ffn_up.weight", 2 * spec.n_ff, spec.n_embd, fan_in(spec.n_embd), 0);
+    } else {
+      matrix(blk + "ffn_gate.weight", spec.n_ff, spec.n_embd, fan_in(spec.n_embd), 0);
+      matrix(blk + "ffn_up.weight", spec.n_ff, spec.n_embd, fan_in(spec.n_embd), 0);
+    }
     matrix(blk + "ffn_down.weight", spec.n_embd, spec.n_ff, fan_in(spec.n_ff), 0);
+    if (gemma2 || gemma3) vector(blk + "post_ffw_norm.weight", spec.n_embd, 1.0f, 0.2f);
   }
   vector("output_norm.weight", spec.n_embd, 1.0f, 0.2f);
   if (!spec.tied_output) matrix("output.weight", spec.n_vocab, spec.n_embd, fan_in(spec.n_embd), 0);
   if (spec.rope_freqs) vector("rope_freqs.weight", head_dim / 2, 2.5f, 1.5f);
+  if (phi3 && spec.longrope_original_ctx != 0) {
+    vector("rope_factors_long.weight", head_dim / 2, 4.0f, 3.0f);
+    vector("rope_factors_short.weight", head_dim / 2, 1.5f, 0.4f);
+  }
 
   model.spec = spec;
   model.bytes = w.bytes();

@@ -35,6 +35,11 @@ class SessionTest : public ::testing::TestWithParam<const char*> {
     s.type = arch == "llama" ? GgmlType::F32 : GgmlType::Q8_0;
     s.n_ctx = 256;
     s.seed = 5;
+    // So that the candidates run with what these architectures add: Phi-3's long RoPE factors
+    // (every session's context is past the original), Gemma's window, which the prompt outgrows.
+    s.longrope_original_ctx = 8;
+    s.longrope_attn_factor = 1.2f;
+    s.sliding_window = 6;
     return s;
   }
 
@@ -319,10 +324,13 @@ TEST_P(SessionTest, PredictGivesTheLogitsOfEachTokensPredecessorAndKeepsThePromp
   EXPECT_EQ(session.feature_width(), net_.config().n_embd);
   Session fresh(net_);
   const std::vector<float> all = fresh.logits_all(concat(kPrompt, continuation));
+  // Gemma's GELU rounds to half precision, so a float rounding that differs between the two
+  // batches can move an activation by a half-precision step (see transformer_test.cpp).
+  const double tolerance = std::string(GetParam()).starts_with("gemma") ? 1e-4 : 1e-5;
   for (std::size_t i = 0; i < continuation.size(); ++i) {
     EXPECT_LT(relative_error(std::span(predicted.logits).subspan(i * n_vocab(), n_vocab()),
                              std::span(all).subspan((kPrompt.size() - 1 + i) * n_vocab(), n_vocab())),
-              1e-5)
+              tolerance)
         << i;
   }
   EXPECT_THAT(session.prompt(), ::testing::ElementsAreArray(kPrompt));
@@ -373,7 +381,7 @@ TEST_P(SessionTest, OutputRowsSetTheirTokensLogitsFromTheFeaturesAndTheContext) 
   EXPECT_THROW(OutputRows({41}, std::vector<float>(d - 1), d), LmError);
 }
 
-INSTANTIATE_TEST_SUITE_P(Session, SessionTest, ::testing::Values("llama", "qwen2"));
+INSTANTIATE_TEST_SUITE_P(Session, SessionTest, ::testing::Values("llama", "qwen2", "phi3", "gemma2", "gemma3"));
 
 }  // namespace
 }  // namespace saycan::lm

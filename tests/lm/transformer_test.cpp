@@ -38,9 +38,10 @@ std::vector<Token> some_tokens(std::size_t n, std::size_t n_vocab, std::uint64_t
   return tokens;
 }
 
-// Every position's logits agree with the reference to 1e-4 of that position's largest logit,
-// with the same argmax.
-void expect_matches_reference(const RandomModel& model, const std::vector<Token>& tokens, std::size_t threads = 0) {
+// Every position's logits agree with the reference to `tolerance` of that position's largest
+// logit, with the same argmax.
+void expect_matches_reference(const RandomModel& model, const std::vector<Token>& tokens, std::size_t threads = 0,
+                              double tolerance = 1e-4) {
   const Transformer net = load(model);
   Session session(net, {.n_ctx = 0, .threads = threads});
   const std::vector<float> ours = session.logits_all(tokens);
@@ -56,7 +57,7 @@ void expect_matches_reference(const RandomModel& model, const std::vector<Token>
       if (ours[t * n_vocab + v] > ours[t * n_vocab + ours_argmax]) ours_argmax = v;
       if (expected[t][v] > expected[t][ref_argmax]) ref_argmax = v;
     }
-    EXPECT_LE(worst, 1e-4 * largest) << "position " << t;
+    EXPECT_LE(worst, tolerance * largest) << "position " << t;
     EXPECT_EQ(ours_argmax, ref_argmax) << "position " << t;
   }
 }
@@ -106,6 +107,39 @@ std::vector<Variant> variants() {
   // Qwen3: no biases, each query and key head normalised before RoPE.
   v.push_back({"qwen3_f32_untied_gqa", spec_of("qwen3", GgmlType::F32, false, 2)});
   v.push_back({"qwen3_q8_0_tied_mqa", spec_of("qwen3", GgmlType::Q8_0, true, 1)});
+  // Phi-3: fused QKV and gate-up; with LongRoPE, the short factors when the context is within
+  // the original one, the long ones past it.
+  v.push_back({"phi3_f32_untied_gqa", spec_of("phi3", GgmlType::F32, false, 2)});
+  RandomModelSpec phi3_short = spec_of("phi3", GgmlType::Q8_0, true, 4);
+  phi3_short.longrope_original_ctx = 4096;
+  phi3_short.longrope_attn_factor = 1.19f;
+  v.push_back({"phi3_q8_0_longrope_short", phi3_short});
+  RandomModelSpec phi3_long = phi3_short;
+  phi3_long.type = GgmlType::F32;
+  phi3_long.longrope_original_ctx = 256;
+  v.push_back({"phi3_f32_longrope_long", phi3_long});
+  // Gemma 2: scaled embedding, post-norms, GeGLU, soft caps low enough to bite, and a window
+  // the 40 tokens outgrow on layers 0 and 2.
+  RandomModelSpec gemma2 = spec_of("gemma2", GgmlType::F32, true, 2);
+  gemma2.attn_softcap = 2.0f;
+  gemma2.final_softcap = 1.5f;
+  gemma2.sliding_window = 8;
+  gemma2.n_layer = 3;
+  v.push_back({"gemma2_f32_softcap_window", gemma2});
+  v.push_back({"gemma2_q8_0_mqa", spec_of("gemma2", GgmlType::Q8_0, true, 1)});
+  // Gemma 3: Gemma 2 without the attention's soft cap, with Q/K norms and a window on layers
+  // 0 to 4 of 6 that rotate at their own base, layer 5 at the scaled global one.
+  v.push_back({"gemma3_f32_untied_window",
+               {.architecture = "gemma3",
+                .n_layer = 6,
+                .rope_freq_base = 1000000.0f,
+                .rope_scaling_factor = 8.0f,
+                .tied_output = false,
+                .sliding_window = 8}});
+  RandomModelSpec gemma3_capped = spec_of("gemma3", GgmlType::Q8_0, true, 1);
+  gemma3_capped.sliding_window = 0;
+  gemma3_capped.final_softcap = 2.0f;
+  v.push_back({"gemma3_q8_0_tied_capped", gemma3_capped});
   // Every other type the engine dequantises, on rows of 256 so the K-quants fit, the two
   // architectures taking turns.
   const std::pair<const char*, GgmlType> quantised[] = {
@@ -128,7 +162,12 @@ TEST_P(ForwardPassVariant, LogitsMatchTheReference) {
   RandomModelSpec spec = GetParam().spec;
   spec.seed = 11;
   const RandomModel model = make_random_model(spec);
-  expect_matches_reference(model, some_tokens(40, spec.n_vocab, 3));
+  // Gemma's GELU, as ggml computes it, rounds its input and its result to half precision. Where
+  // our float input and the reference's double one fall on either side of a rounding boundary,
+  // that activation differs by a half-precision step, and a position's logits by up to 3.3e-4
+  // of the largest on these models (1e-6 elsewhere); an exact GELU would be up to 9.6e-4 off.
+  const bool gelu_at_half_precision = spec.architecture.starts_with("gemma");
+  expect_matches_reference(model, some_tokens(40, spec.n_vocab, 3), 0, gelu_at_half_precision ? 5e-4 : 1e-4);
 }
 
 INSTANTIATE_TEST_SUITE_P(Transformer, ForwardPassVariant, ::testing::ValuesIn(variants()),
@@ -172,6 +211,46 @@ TEST(Transformer, ReadsTheHyperparameters) {
   EXPECT_EQ(net.weights().layers[0].q.weight.type(), GgmlType::Q8_0);
   EXPECT_EQ(net.weights().layers[0].q.bias.size(), 64u);
   EXPECT_EQ(load(make_random_model(spec_of("llama", GgmlType::F32, true, 2))).config().rope_layout, RopeLayout::normal);
+}
+
+TEST(Transformer, ReadsGemmaAndPhi3Hyperparameters) {
+  RandomModelSpec gemma2 = spec_of("gemma2", GgmlType::F32, true, 2);
+  gemma2.n_layer = 3;
+  gemma2.sliding_window = 64;
+  const ModelConfig g = load(make_random_model(gemma2)).config();
+  EXPECT_EQ(g.architecture, Architecture::gemma2);
+  EXPECT_EQ(g.gate_activation, GateActivation::gelu_tanh);
+  EXPECT_FLOAT_EQ(g.embedding_scale, 8.0f);
+  EXPECT_FLOAT_EQ(g.attention_scale, 0.25f);
+  EXPECT_FLOAT_EQ(g.attn_softcap, 50.0f);
+  EXPECT_FLOAT_EQ(g.final_softcap, 30.0f);
+  EXPECT_EQ(g.sliding_window, 64u);
+  EXPECT_TRUE(g.is_sliding(0));
+  EXPECT_FALSE(g.is_sliding(1));
+  EXPECT_TRUE(g.is_sliding(2));
+
+  RandomModelSpec gemma3 = spec_of("gemma3", GgmlType::F32, true, 2);
+  gemma3.n_layer = 7;
+  const ModelConfig g3 = load(make_random_model(gemma3)).config();
+  EXPECT_FLOAT_EQ(g3.attn_softcap, 0.0f);
+  EXPECT_FLOAT_EQ(g3.final_softcap, 0.0f);
+  EXPECT_TRUE(g3.is_sliding(4));
+  EXPECT_FALSE(g3.is_sliding(5));
+  EXPECT_TRUE(g3.is_sliding(6));
+  gemma3.sliding_window = 0;
+  EXPECT_FALSE(load(make_random_model(gemma3)).config().is_sliding(0));
+
+  RandomModelSpec phi3 = spec_of("phi3", GgmlType::F32, false, 2);
+  phi3.longrope_original_ctx = 256;
+  const Transformer net = load(make_random_model(phi3));
+  EXPECT_EQ(net.config().gate_activation, GateActivation::silu);
+  EXPECT_EQ(net.config().n_ctx_orig, 256u);
+  EXPECT_EQ(net.weights().layers[0].q.weight.rows(), 64u);
+  EXPECT_EQ(net.weights().layers[0].k.weight.rows(), 32u);
+  EXPECT_EQ(net.weights().layers[0].up.weight.rows(), 96u);
+  // A session of the original context or less uses the short factors, a longer one the long.
+  EXPECT_EQ(&net.weights().rope_factors(net.config(), 256), &net.weights().rope_factors_short);
+  EXPECT_EQ(&net.weights().rope_factors(net.config(), 257), &net.weights().rope_factors_long);
 }
 
 // --- refusals ---
@@ -256,7 +335,9 @@ TEST(TransformerRefuses, AnUnsupportedArchitectureListingTheSupported) {
   const std::string error = load_error(
       replace_key("general.architecture", [](test::GgufWriter& w) { w.add_string("general.architecture", "gemma"); }),
       kKeepTensors);
-  EXPECT_EQ(error, "edited.gguf: general.architecture: 'gemma' is not supported (supported: llama, qwen2, qwen3)");
+  EXPECT_EQ(error,
+            "edited.gguf: general.architecture: 'gemma' is not supported (supported: llama, qwen2, qwen3, phi3, "
+            "gemma2, gemma3)");
 }
 
 TEST(TransformerRefuses, AMissingTensor) {
@@ -355,6 +436,17 @@ TEST(TransformerRefuses, FrequencyFactorsThatAreNotPositive) {
 }
 
 // Counts a hostile header inflates are refused before anything is sized by them.
+TEST(TransformerRefuses, LongRopeWithOnlyOneSetOfFactors) {
+  RandomModelSpec spec;
+  spec.architecture = "phi3";
+  spec.longrope_original_ctx = 256;
+  const std::string error = load_error(
+      kKeepKeys, [](test::GgufWriter&, const GgufTensor& t) { return t.name == "rope_factors_short.weight"; }, spec);
+  EXPECT_EQ(error,
+            "edited.gguf: tensor 'rope_factors_short.weight' not found (LongRoPE needs both the long and the short "
+            "factors)");
+}
+
 TEST(TransformerRefuses, CountsTheTensorsCannotBack) {
   const auto with_u32 = [](const std::string& key, std::uint32_t value) {
     return load_error(replace_key(key, [=](test::GgufWriter& w) { w.add<std::uint32_t>(key, value); }), kKeepTensors);
