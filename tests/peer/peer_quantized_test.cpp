@@ -146,7 +146,10 @@ INSTANTIATE_TEST_SUITE_P(
                       QuantizedCase{"Q3_K_M", "llama", "llama-spm"}, QuantizedCase{"Q4_K_M", "llama", "llama-spm"},
                       QuantizedCase{"Q5_K_M", "llama", "llama-spm"}, QuantizedCase{"Q6_K", "llama", "llama-spm"},
                       QuantizedCase{"IQ4_NL", "llama", "llama-spm"}, QuantizedCase{"Q4_K_M", "qwen2", "qwen2"},
-                      QuantizedCase{"Q6_K", "qwen2", "qwen2"}, QuantizedCase{"Q4_K_M", "qwen3", "qwen2"}),
+                      QuantizedCase{"Q6_K", "qwen2", "qwen2"}, QuantizedCase{"Q4_K_M", "qwen3", "qwen2"},
+                      QuantizedCase{"Q8_0", "phi3", "phi-3"}, QuantizedCase{"Q4_K_M", "phi3", "phi-3"},
+                      QuantizedCase{"Q8_0", "gemma2", "llama-spm"}, QuantizedCase{"Q4_K_M", "gemma2", "llama-spm"},
+                      QuantizedCase{"Q4_K_M", "gemma3", "llama-spm"}),
     [](const ::testing::TestParamInfo<QuantizedCase>& info) {
       return std::string(info.param.architecture) + "_" + info.param.preset;
     });

@@ -13,19 +13,34 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 namespace saycan::lm {
 namespace {
 
-TEST(PeerScores, BatchedAndNaiveEqualOurs) {
-  const std::filesystem::path vocab_file =
-      std::filesystem::path(SAYCAN_SHARED_DIR) / "peer" / "llama.cpp-vocab" / "ggml-vocab-llama-spm.gguf";
+// An architecture, and the window of its sliding layers (0: its default): one the prompt
+// outgrows, so that the candidates, scored as a trie after the cached prompt, see only its end.
+struct ScoresCase {
+  const char* architecture;
+  const char* vocabulary;  // ggml-vocab-<this>.gguf
+  std::size_t sliding_window;
+};
+
+void PrintTo(const ScoresCase& c, std::ostream* os) { *os << c.architecture; }
+
+class PeerScores : public ::testing::TestWithParam<ScoresCase> {};
+
+TEST_P(PeerScores, BatchedAndNaiveEqualOurs) {
+  const std::filesystem::path vocab_file = std::filesystem::path(SAYCAN_SHARED_DIR) / "peer" / "llama.cpp-vocab" /
+                                           (std::string("ggml-vocab-") + GetParam().vocabulary + ".gguf");
   if (!std::filesystem::is_directory(SAYCAN_SHARED_DIR)) {
     GTEST_SKIP() << "needs the shared data folder " << SAYCAN_SHARED_DIR
                  << " (../shared beside the checkout), which is absent here";
   }
   const auto vocabulary = GgufFile::open(vocab_file);
   test::RandomModelSpec spec;
+  spec.architecture = GetParam().architecture;
+  if (GetParam().sliding_window != 0) spec.sliding_window = GetParam().sliding_window;
   spec.vocabulary = &vocabulary;
   const auto random = test::make_random_model(spec);
   const saycan::test::TempDir dir;
@@ -46,14 +61,26 @@ TEST(PeerScores, BatchedAndNaiveEqualOurs) {
   bench::LmBenchmarkOptions options;
   options.repeats = 1;
   const auto peer = bench::run_peer_benchmark(SAYCAN_LLAMA_PEER, model_file, input, options);
+  double worst = 0.0;
   for (std::size_t k = 0; k < skills.size(); ++k) {
     // llama.cpp keeps its KV cache in f16 here (its default), which moves a log-prob by a few
     // parts in 10^4; scoring the wrong position or sequence would move it by whole units.
     const double tolerance = 1e-3 * std::max(1.0, std::abs(ours[k].sum_logprob));
     EXPECT_NEAR(peer.sum_logprob[k], ours[k].sum_logprob, tolerance) << skills[k];
     EXPECT_NEAR(peer.sum_logprob_naive[k], ours[k].sum_logprob, tolerance) << skills[k];
+    worst = std::max(worst, std::abs(peer.sum_logprob[k] - ours[k].sum_logprob));
   }
+  std::cout << "  " << GetParam().architecture << ": a prompt of " << input.prompt.size()
+            << " tokens; candidate log-prob largest difference " << worst << "\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(Architectures, PeerScores,
+                         ::testing::Values(ScoresCase{"llama", "llama-spm", 0}, ScoresCase{"phi3", "phi-3", 0},
+                                           ScoresCase{"gemma2", "llama-spm", 16},
+                                           ScoresCase{"gemma3", "llama-spm", 16}),
+                         [](const ::testing::TestParamInfo<ScoresCase>& info) {
+                           return std::string(info.param.architecture);
+                         });
 
 }  // namespace
 }  // namespace saycan::lm
