@@ -142,9 +142,11 @@ TEST_F(RobotSrdf, AMoveItSrdfWrittenByHandLoads) {
   EXPECT_FALSE(robot.self_collision->enabled(m.link_index("left_finger_link"), m.link_index("right_finger_link")));
   // Every pair the SRDF does not disable is checked.
   EXPECT_EQ(robot.self_collision->enabled_count(), static_cast<int>(robot.self_collision->pairs().size()) - 2);
-  for (const auto& p : robot.self_collision->pairs())
-    if (m.links()[p.first].name == "left_finger_link" && m.links()[p.second].name == "right_finger_link")
+  for (const auto& p : robot.self_collision->pairs()) {
+    if (m.links()[p.first].name == "left_finger_link" && m.links()[p.second].name == "right_finger_link") {
       EXPECT_EQ(p.reason, SelfCollisionMatrix::Reason::Always);  // MoveIt's Default
+    }
+  }
   ASSERT_EQ(robot.profile.arm_poses.size(), 2u);
   EXPECT_EQ(robot.arm_pose("tucked"), sampled().arm_pose("tucked"));
   EXPECT_DOUBLE_EQ(robot.arm_pose("carry")[6], 0.5);  // in the chain's order, not the SRDF's

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -17,9 +18,12 @@ class TempDir {
   TempDir() {
     const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
     // The process id too: another build's tests may run the same test at the same time. The
-    // test's name keeps paths apart within a process, where the mesh cache is keyed by path.
+    // test's name and a count keep paths apart within a process, where the mesh cache is keyed
+    // by path and one test may hold several (saycan::test::run makes one of its own).
+    static std::atomic<int> made{0};
     path_ = std::filesystem::temp_directory_path() /
-            ("saycan_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" + std::to_string(::getpid()));
+            ("saycan_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" + std::to_string(::getpid()) +
+             "_" + std::to_string(made++));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
