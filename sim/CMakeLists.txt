@@ -17,6 +17,7 @@ add_library(saycan_sim
   json_reader.cpp
   regular_file.cpp
   binary_io.cpp
+  finger_closure.cpp
   robot_profile_check.cpp
   robot.cpp
   scene.cpp

@@ -280,6 +280,19 @@ double CollisionWorld::held_reach(int link, const RobotState& state) {
   return reach;
 }
 
+bool CollisionWorld::held_touches(const std::vector<int>& links, const RobotState& state) {
+  if (!held_) return false;
+  pose(state);
+  Query query;
+  for (const auto& body : bodies_.bodies()) {
+    if (std::find(links.begin(), links.end(), body.link) == links.end()) continue;
+    for (const auto& obj : held_->objects) {
+      if (query.test(obj.get(), body.object.get())) return true;
+    }
+  }
+  return false;
+}
+
 void CollisionWorld::run(const RobotState& state, Query& query) {
   pose(state);
   auto& bodies = bodies_.bodies();

@@ -62,6 +62,9 @@ class CollisionWorld {
   Eigen::Isometry3d held_pose(const RobotState& state);
   // How far the held object's geometry reaches from `link`'s origin at `state`; 0 if none.
   double held_reach(int link, const RobotState& state);
+  // Whether the held object meets a body of one of `links` at `state`, though that contact
+  // is allowed: how far the fingers may close on it. False when nothing is held.
+  bool held_touches(const std::vector<int>& links, const RobotState& state);
 
   // The hot path of planning: true at the first contact found.
   bool in_collision(const RobotState& state);

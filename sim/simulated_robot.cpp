@@ -1,5 +1,7 @@
 #include "sim/simulated_robot.hpp"
 
+#include "sim/finger_closure.hpp"
+
 namespace saycan::sim {
 
 SimulatedRobot::SimulatedRobot(const Robot& robot, const Scene& scene)
@@ -17,7 +19,8 @@ void SimulatedRobot::set_fingers(double value) {
 
 void SimulatedRobot::grasp(const std::string& obstacle) {
   world_.attach(obstacle, robot_.profile.gripper_link, state_);
-  set_fingers(robot_.profile.gripper_closed);
+  set_fingers(finger_value_closed_on_held(world_, robot_, state_));
+  world_.pose(state_);  // the search left the world posed with the fingers where it last tried
 }
 
 std::optional<std::string> SimulatedRobot::release() {

@@ -40,7 +40,8 @@ class SimulatedRobot {
   MotionReport move_arm_to_pose(const Eigen::Isometry3d& tip_in_world, const MotionOptions& options = {});
   MotionReport move_arm_straight(const Eigen::Isometry3d& tip_in_world);
 
-  // Closes the fingers on `obstacle` and holds it: from now on it moves with the gripper.
+  // Closes the fingers on `obstacle` until they touch it (finger_closure.hpp) and holds it:
+  // from now on it moves with the gripper.
   void grasp(const std::string& obstacle);
   // Opens the fingers; what was held stays where it is now. Returns its name, if any.
   std::optional<std::string> release();
