@@ -42,10 +42,10 @@ SkillOutcome PickSkill::execute(sim::Kitchen& kitchen) const {
     return run.fail("the " + object_ + " is not here (it is " + place_phrase(place) + ")");
   const auto& object = kitchen.scene().object(object_);
   const double width = sim::grasp_width(object);
-  if (width > kitchen.robot().profile.gripper_max_opening) {
+  if (const double opening = kitchen.robot().profile.gripper_max_opening; width > opening) {
     std::ostringstream why;
-    why << "the " << object_ << " is too wide for the gripper (" << std::fixed << std::setprecision(1) << width * 100
-        << " cm)";
+    why << "cannot grasp the " << object_ << ": " << std::fixed << std::setprecision(3) << width
+        << " m wide, the gripper opens to " << opening << " m";
     return run.fail(why.str());
   }
   const Eigen::Isometry3d pose = kitchen.object_pose(object_);
