@@ -18,6 +18,7 @@ add_library(saycan_sim
   regular_file.cpp
   binary_io.cpp
   finger_closure.cpp
+  shape_distance.cpp
   robot_profile_check.cpp
   robot.cpp
   scene.cpp

@@ -1,10 +1,10 @@
 #include "sim/collision_world.hpp"
 
 #include "sim/error.hpp"
+#include "sim/shape_distance.hpp"
 
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <limits>
@@ -56,7 +56,7 @@ struct CollisionWorld::Query {
   // Returns true when the pass may stop.
   bool test(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) {
     if (want_distance) {
-      const double d = distance(a, b);
+      const double d = shape_distance(a, b, distance_request);
       if (d < nearest.distance) nearest = {d, name(a), name(b)};
       return false;
     }
@@ -68,28 +68,6 @@ struct CollisionWorld::Query {
   }
 
   static std::string name(const fcl::CollisionObjectd* o) { return static_cast<const Tag*>(o->getUserData())->name; }
-
-  // FCL 0.7's libccd GJK stops short on shapes with parallel faces or axes, the common case
-  // of boxes and cylinders standing upright (fcl issue #508): a box 0.5 m from the chassis
-  // came out at 0.66 m, in one argument order only, and aligned cylinders fare as badly. Each
-  // answer is the distance between two points of the shapes, so it is never too small: the
-  // least of both solvers in both orders is right wherever one of them is.
-  double distance(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const {
-    const auto once = [](const fcl::CollisionObjectd* x, const fcl::CollisionObjectd* y,
-                         const fcl::DistanceRequestd& request) {
-      fcl::DistanceResultd result;
-      fcl::distance(x, y, request, result);
-      return result.min_distance;
-    };
-    double d = once(a, b, distance_request);
-    if (d <= 0.0) return d;
-    if (a->getObjectType() == fcl::OT_BVH && b->getObjectType() == fcl::OT_BVH) return d;  // triangles only, no GJK
-    fcl::DistanceRequestd independent = distance_request;
-    independent.gjk_solver_type = fcl::GST_INDEP;
-    for (double other : {once(b, a, distance_request), once(a, b, independent), once(b, a, independent)})
-      d = std::min(d, other);
-    return d;
-  }
 };
 
 bool CollisionWorld::on_gather(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
