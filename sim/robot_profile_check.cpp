@@ -1,9 +1,13 @@
 #include "sim/robot_profile_check.hpp"
 
 #include "sim/error.hpp"
+#include "sim/finger_closure.hpp"
+#include "sim/robot_bodies.hpp"
+#include "sim/shape_distance.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,6 +17,10 @@ namespace {
 
 // The poses the skills move to: `tucked` to drive and rest, `carry` to drive holding something.
 constexpr const char* kRequiredPoses[] = {"tucked", "carry"};
+
+// m by which gripper.max_opening may exceed the gap measured between the open fingers: the
+// distance solvers' error, far below what an object's size could be written to.
+constexpr double kOpeningTolerance = 1e-4;
 
 std::string number(double v) {
   std::ostringstream out;
@@ -55,8 +63,22 @@ class Checker {
   }
 
   void gripper_link() const {
-    if (model_.find_link(profile_.gripper_link) < 0)
-      fail("gripper.link", "'" + profile_.gripper_link + "' is not a link of " + urdf_);
+    const std::string bad = "'" + profile_.gripper_link + "'";
+    const int gripper = model_.find_link(profile_.gripper_link);
+    if (gripper < 0) fail("gripper.link", bad + " is not a link of " + urdf_);
+    // What the gripper holds is carried by the arm: a gripper link that a joint moves apart
+    // from the tip (or that is the base's) would leave a held object behind.
+    const int tip = arm_.tip_link();
+    const bool above = model_.is_ancestor(gripper, tip);
+    const int upper = above ? gripper : tip;
+    int lower = above ? tip : gripper;
+    bool fixed = model_.is_ancestor(upper, lower);
+    for (; fixed && lower != upper; lower = model_.joints()[model_.links()[lower].parent_joint].parent_link)
+      fixed = !model_.joints()[model_.links()[lower].parent_joint].moves();
+    if (!fixed) {
+      fail("gripper.link", bad + " does not move with arm.tip_link '" + profile_.arm_tip_link +
+                               "'; expected the tip link or a link joined to it by fixed joints only");
+    }
   }
 
   void finger_joint() const {
@@ -81,6 +103,46 @@ class Checker {
          {std::pair{"open", profile_.gripper_open}, std::pair{"closed", profile_.gripper_closed}}) {
       if (!(value >= joint.lower && value <= joint.upper))
         fail(std::string("gripper.") + name, number(value) + " is outside " + limits(joint));
+    }
+    if (profile_.gripper_closed == profile_.gripper_open) {
+      fail("gripper.closed", number(profile_.gripper_closed) + " is gripper.open's value; expected another value in " +
+                                 limits(joint) + ", where the fingers are closed");
+    }
+  }
+
+  // The pick skills take what is no wider than max_opening: wider than the open fingers are
+  // apart, an object would be held with the fingers inside it.
+  void max_opening() const {
+    const int j = model_.joint_index(profile_.finger_joint);
+    const auto sides = finger_sides(model_, j);
+    // One finger against a fixed jaw: nothing here to tell the gap by.
+    if (sides.size() < 2) return;
+    RobotBodies bodies(model_);
+    Eigen::VectorXd q = model_.neutral_positions();
+    q[model_.joints()[j].variable] = profile_.gripper_open;
+    std::vector<Eigen::Isometry3d> poses;
+    model_.link_transforms(q, poses);
+    bodies.update(Eigen::Isometry3d::Identity(), poses);
+    const auto on = [&](const std::vector<int>& side, int link) {
+      return std::find(side.begin(), side.end(), link) != side.end();
+    };
+    double gap = std::numeric_limits<double>::infinity();
+    std::string between;
+    for (const auto& a : bodies.bodies()) {
+      if (!on(sides[0], a.link)) continue;
+      for (const auto& b : bodies.bodies()) {
+        if (on(sides[0], b.link) || !on(finger_links(model_, j), b.link)) continue;
+        if (const double d = shape_distance(a.object.get(), b.object.get()); d < gap) {
+          gap = d;
+          between = model_.links()[a.link].name + " and " + model_.links()[b.link].name;
+        }
+      }
+    }
+    if (!std::isfinite(gap)) return;  // fingers without collision geometry
+    if (profile_.gripper_max_opening > gap + kOpeningTolerance) {
+      fail("gripper.max_opening",
+           number(profile_.gripper_max_opening) + " m is wider than the fingers open; expected at most " + number(gap) +
+               " m, the gap between " + between + " at gripper.open (" + number(profile_.gripper_open) + ")");
     }
   }
 
@@ -135,6 +197,7 @@ void check_profile(const RobotProfile& profile, const std::filesystem::path& pro
   const Checker check(profile, profile_file, model, arm);
   check.gripper_link();
   check.finger_joint();
+  check.max_opening();
   check.poses();
   check.arm_velocities();
 }

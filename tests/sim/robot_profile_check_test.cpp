@@ -80,11 +80,10 @@ TEST_F(RobotProfileCheck, AFingerJointThatFollowsAnotherIsRefused) {
 }
 
 TEST_F(RobotProfileCheck, AFingerJointAboveTheGripperIsRefused) {
-  // The gripper named by one finger's link: the finger joints are then above it.
-  const auto profile = write_robot([](nlohmann::json& p) { p["gripper"]["link"] = "left_finger_link"; });
-  expect_refused(profile,
-                 {"gripper.finger_joint", "'left_finger_joint' does not hang below gripper.link 'left_finger_link'",
-                  "(in saycan_robot.urdf: none)"});
+  // The gripper named by the tool frame, fixed below the palm: the finger joints hang beside it.
+  const auto profile = write_robot([](nlohmann::json& p) { p["gripper"]["link"] = "tool_frame"; });
+  expect_refused(profile, {"gripper.finger_joint", "'left_finger_joint' does not hang below gripper.link 'tool_frame'",
+                           "(in saycan_robot.urdf: none)"});
 }
 
 TEST_F(RobotProfileCheck, ClosedAndOpenOutsideTheJointLimitsAreRefused) {
@@ -92,6 +91,43 @@ TEST_F(RobotProfileCheck, ClosedAndOpenOutsideTheJointLimitsAreRefused) {
                  {"gripper.closed", "0.2 is outside the limits of left_finger_joint in saycan_robot.urdf, [0, 0.045]"});
   expect_refused(write_robot([](nlohmann::json& p) { p["gripper"]["open"] = -0.01; }),
                  {"gripper.open", "-0.01 is outside the limits of left_finger_joint"});
+}
+
+TEST_F(RobotProfileCheck, ClosedAtTheOpenValueIsRefused) {
+  const auto profile = write_robot([](nlohmann::json& p) { p["gripper"]["closed"] = 0.0; });
+  expect_refused(profile, {"gripper.closed",
+                           "0 is gripper.open's value; expected another value in the limits of "
+                           "left_finger_joint in saycan_robot.urdf, [0, 0.045]"});
+}
+
+TEST_F(RobotProfileCheck, AMaxOpeningWiderThanTheOpenFingersIsRefused) {
+  // The shipped fingers are 0.1 m apart when open.
+  expect_refused(write_robot([](nlohmann::json& p) { p["gripper"]["max_opening"] = 0.12; }),
+                 {"gripper.max_opening", "0.12 m is wider than the fingers open; expected at most 0.1 m",
+                  "between left_finger_link and right_finger_link at gripper.open (0)"});
+  // Narrower than the fingers open is a choice the profile may make.
+  EXPECT_NO_THROW(Robot::load(write_robot([](nlohmann::json& p) { p["gripper"]["max_opening"] = 0.06; })));
+}
+
+TEST_F(RobotProfileCheck, AGripperLinkTheArmDoesNotCarryIsRefused) {
+  // The base, the wrist link with the wrist's roll between it and the tip, and a finger.
+  for (const std::string link : {"base_link", "wrist_link", "left_finger_link"}) {
+    SCOPED_TRACE(link);
+    expect_refused(write_robot([&](nlohmann::json& p) { p["gripper"]["link"] = link; }),
+                   {"gripper.link", "'" + link + "' does not move with arm.tip_link 'tool_frame'",
+                    "expected the tip link or a link joined to it by fixed joints only"});
+  }
+}
+
+TEST_F(RobotProfileCheck, NumbersThatMustBePositiveAreRefusedAtZeroOrBelow) {
+  for (const auto& [section, key] : {std::pair{"base", "max_linear_velocity"},
+                                     std::pair{"base", "max_angular_velocity"}, std::pair{"gripper", "max_opening"}}) {
+    for (const double value : {0.0, -1.0}) {
+      SCOPED_TRACE(std::string(key) + " " + std::to_string(value));
+      expect_refused(write_robot([&](nlohmann::json& p) { p[section][key] = value; }),
+                     {std::string(section) + "." + key, "expected a positive number, got " + std::to_string(value)});
+    }
+  }
 }
 
 TEST_F(RobotProfileCheck, AMissingTuckedOrCarryPoseIsRefused) {
