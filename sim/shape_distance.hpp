@@ -13,6 +13,6 @@ namespace saycan::sim {
 // least of both solvers in both orders is right wherever one of them is. Zero or less when
 // they meet.
 double shape_distance(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b,
-                      const fcl::DistanceRequestd& request = {});
+                      const fcl::DistanceRequestd& request = fcl::DistanceRequestd());
 
 }  // namespace saycan::sim
