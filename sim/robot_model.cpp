@@ -5,13 +5,16 @@
 #include "sim/xml_depth.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 namespace saycan::sim {
@@ -134,6 +137,33 @@ PlacedShape convert_collision(const urdf::Collision& c, const std::string& link,
   return placed;
 }
 
+// urdfdom fails on a tree without a root, or one whose link has two parents, while it holds a
+// loop of shared pointers it never frees: both are refused here, before it reads the file.
+void check_one_root(const std::string& xml) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (robot == nullptr) return;  // urdfdom says what is wrong with it
+  std::map<std::string, std::string> parent_joint;
+  for (const auto* j = robot->FirstChildElement("joint"); j != nullptr; j = j->NextSiblingElement("joint")) {
+    const auto* child = j->FirstChildElement("child");
+    const char* link = child != nullptr ? child->Attribute("link") : nullptr;
+    if (link == nullptr) continue;
+    const std::string joint = j->Attribute("name") != nullptr ? j->Attribute("name") : "";
+    if (const auto [it, first] = parent_joint.emplace(link, joint); !first) {
+      throw SimError("not a valid URDF: link '" + std::string(link) + "' is the child of two joints, '" + it->second +
+                     "' and '" + joint + "'");
+    }
+  }
+  std::set<std::string> links;
+  for (const auto* l = robot->FirstChildElement("link"); l != nullptr; l = l->NextSiblingElement("link")) {
+    if (const char* name = l->Attribute("name")) links.insert(name);
+  }
+  if (!links.empty() && std::ranges::all_of(links, [&](const std::string& l) { return parent_joint.contains(l); })) {
+    throw SimError("not a valid URDF: no root link, every link is the child of a joint (a loop of joints)");
+  }
+}
+
 }  // namespace
 
 RobotModel RobotModel::from_urdf_file(const std::filesystem::path& path) {
@@ -163,6 +193,7 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
                      " deep (the limit for URDF)");
     }
   }
+  check_one_root(xml);
   urdf::ModelInterfaceSharedPtr urdf_model;
   // urdfdom's links own their children, so a loop of joints (refused below) is a loop of
   // shared pointers that would outlive the model; nothing reads the links after this function.
