@@ -246,14 +246,6 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
       throw SimError("joint '" + name + "' names child link '" + j->child_link_name + "', which does not exist");
     joint.parent_link = parent->second;
     joint.child_link = child->second;
-    // urdfdom accepts a link that is the child of two joints (a loop closed under a root),
-    // and the walk from the root below would then go round that loop for ever.
-    if (joint.parent_link == joint.child_link)
-      throw SimError("joint '" + name + "' connects link '" + j->child_link_name + "' to itself");
-    if (const int other = model.links_[joint.child_link].parent_joint; other >= 0) {
-      throw SimError("link '" + j->child_link_name + "' is the child of both joint '" + model.joints_[other].name +
-                     "' and joint '" + name + "'; the joints must form a tree");
-    }
     joint.origin = to_isometry(j->parent_to_joint_origin_transform);
     switch (j->type) {
       case urdf::Joint::FIXED: joint.type = JointType::Fixed; break;
@@ -286,8 +278,8 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
     model.joints_.push_back(std::move(joint));
   }
 
-  // urdfdom has refused a tree without a root and the loop above a link of two parents, so a
-  // walk from the root reaches every link at most once; the visited marks make sure of it.
+  // check_one_root refused a link of two parents and a tree without a root, so a walk from the
+  // root reaches every link at most once; the visited marks make sure of it.
   model.root_ = link_ids.at(urdf_model->getRoot()->name);
   std::vector<char> visited(model.links_.size(), 0);
   std::vector<int> stack{model.root_};
