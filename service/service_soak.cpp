@@ -257,11 +257,12 @@ SoakResult run_soak(const SoakOptions& options) {
 
   // The supervisor: memory every second, a kill and a restart every restart_every requests.
   // A restarted service starts small again, so growth is measured between the first and the
-  // last service at their ends (just before each kill, and before the final stop): what a
-  // later one keeps more of, from the longer log it read, shows there.
+  // last service that each served a whole period, just before their kills: what a later one
+  // keeps more of, from the longer log it read, shows there. The service running at the end
+  // has served less than a period, and may have just started.
   int next_restart = options.restart_every;
   auto next_sample = began + kWarmUp;
-  std::optional<double> rss_start;
+  std::optional<double> rss_start, rss_last_kill;
   const auto sample = [&] {
     const double rss = rss_mb(serve->pid());
     result.rss_max_mb = std::max(result.rss_max_mb, rss);
@@ -277,6 +278,7 @@ SoakResult run_soak(const SoakOptions& options) {
     if (options.restart_every > 0 && now < end && sent >= next_restart) {
       const double rss = sample();
       if (!rss_start) rss_start = rss;
+      rss_last_kill = rss;
       serve->kill();
       ++result.restarts;
       serve.emplace(options.saycan, serve_options);
@@ -286,8 +288,9 @@ SoakResult run_soak(const SoakOptions& options) {
   }
   for (auto& t : clients) t.join();
   result.wall_s = std::chrono::duration<double>(Clock::now() - began).count();
-  result.rss_end_mb = sample();
-  result.rss_start_mb = rss_start.value_or(result.rss_end_mb);
+  const double at_end = sample();
+  result.rss_end_mb = rss_last_kill.value_or(at_end);
+  result.rss_start_mb = rss_start.value_or(at_end);
   serve->stop();
 
   const auto finals = logged_finals(options.log_dir, robot);

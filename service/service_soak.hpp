@@ -43,8 +43,8 @@ struct SoakResult {
   std::map<std::string, int> kinds;              // "valid", "invalid", "cancel", "duplicate", "burst"
   std::map<std::string, int> final_states;       // the first final state heard, per request
   std::map<int, int> logged_finals_per_request;  // final statuses in the log -> requests with that many
-  // The first service's before its kill (after kWarmUp when never killed), the last one's at
-  // the end, the most seen.
+  // The first service's before its kill (after kWarmUp when never killed), the last killed
+  // one's before its kill (the one at the end when never killed), the most seen.
   double rss_start_mb = 0.0, rss_end_mb = 0.0, rss_max_mb = 0.0;
   double wall_s = 0.0;
   std::vector<std::string> problems;  // the first lost or duplicated requests, for a person

@@ -79,7 +79,7 @@ int run(const Args& args) {
     std::cout << "\n  final statuses per request in the log:";
     for (const auto& [n, requests] : r.logged_finals_per_request) std::cout << " " << n << ": " << requests;
     std::cout << "\n  service resident memory: " << r.rss_start_mb << " MB (the first service, before its kill), "
-              << r.rss_end_mb << " MB (the last, at the end; " << std::showpos << growth << std::noshowpos
+              << r.rss_end_mb << " MB (the last killed, before its kill; " << std::showpos << growth << std::noshowpos
               << " MB), at most " << r.rss_max_mb << " MB\n";
     for (const auto& p : r.problems) std::cout << "  " << p << "\n";
   }
@@ -102,10 +102,10 @@ Command bench_soak_command() {
           "requests were lost (no final status heard) or duplicated (more than one final status in\n"
           "the log, or two different final states heard), the final states, how many final statuses\n"
           "the log holds per request, and the service's resident memory: the first service's before\n"
-          "its kill, the last one's at the end (a restarted service starts small again, so this shows\n"
-          "what later ones keep more of), the most seen. Exits 1 when any request was lost or duplicated or the log "
-          "holds other than one\n"
-          "final status for it.\n",
+          "its kill, the last killed one's before its kill (each served K requests; a restarted\n"
+          "service starts small again, so this shows what later ones keep more of), the most seen.\n"
+          "Exits 1 when any request was lost or duplicated or the log holds other than one final\n"
+          "status for it.\n",
           join({{
                     {"minutes", "N", "how long clients send (default 2; fractions allowed)"},
                     {"clients", "N", "client threads (default 4)"},
