@@ -31,7 +31,9 @@ if(SAYCAN_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SAYCAN_BUILD_FUZZERS needs clang (CMAKE_CXX_COMPILER=clang++)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # The C++ only: the C of idl/ is the type tables DDS's compiler generates, which no fuzzer
+  # drives, and it is built by whichever C compiler is found.
+  add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address,undefined;-fno-sanitize-recover=undefined;-fno-omit-frame-pointer>")
   add_link_options(-fsanitize=address,undefined)
 endif()
 # saycan_add_fuzzer(NAME SOURCES file... LIBRARIES library...)

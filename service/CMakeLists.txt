@@ -8,6 +8,7 @@ add_library(saycan_service
   message_json.cpp
   terminal_text.cpp
   request_id.cpp
+  instruction_admission.cpp
   service_client.cpp
   send_instruction.cpp
   request_queue.cpp
@@ -28,3 +29,8 @@ add_library(saycan_service
 target_include_directories(saycan_service PUBLIC ${SAYCAN_SOURCE_ROOT})
 target_link_libraries(saycan_service PUBLIC saycan_idl saycan_planner PRIVATE OpenSSL::Crypto)
 
+# libFuzzer targets for what comes from clients and the run log (scripts/fuzz; seeds in fuzz/corpus/).
+if(SAYCAN_BUILD_FUZZERS)
+  saycan_add_fuzzer(runlog_fuzzer SOURCES fuzz/runlog_fuzzer.cpp LIBRARIES saycan_service)
+  saycan_add_fuzzer(instruction_fuzzer SOURCES fuzz/instruction_fuzzer.cpp LIBRARIES saycan_service)
+endif()

@@ -1,10 +1,9 @@
 #include "service/planning_service.hpp"
 
 #include "planner/instruction.hpp"
-#include "planner/step_limit.hpp"
+#include "service/instruction_admission.hpp"
 #include "service/ros2_names.hpp"
 #include "service/security_documents.hpp"
-#include "service/terminal_text.hpp"
 #include "service/wire.hpp"
 
 #include <chrono>
@@ -25,18 +24,6 @@ dds::Qos robot_partition_qos(bool secured, const std::string& robot_id) {
 
 constexpr dds_attach_t kInstructionToken = 1, kCancelToken = 2, kStopToken = 3, kRos2InstructionToken = 4,
                        kRos2CancelToken = 5, kReloadToken = 6;
-
-// Why a request id cannot be used, or "" when it can: it keys the request's status.
-std::string request_id_problem(const std::string& id) {
-  if (id.size() > kMaxRequestIdBytes)
-    return "the request id is " + std::to_string(id.size()) + " bytes long; at most " +
-           std::to_string(kMaxRequestIdBytes) + " are accepted";
-  for (const char c : id) {
-    if (c <= ' ' || c > '~')
-      return "the request id '" + terminal_text(id) + "' holds a character other than printable ASCII";
-  }
-  return "";
-}
 
 std::string steps_text(std::size_t n) { return std::to_string(n) + (n == 1 ? " step" : " steps"); }
 
@@ -197,20 +184,11 @@ void PlanningService::on_instruction(const Instruction& in, const std::optional<
   };
   if (!first_sight(in.request_id, "an instruction", sender, log_request)) return;
 
-  // The text goes back in the status only if it is one a client can print.
-  const bool printable =
-      in.text.size() <= planner::kMaxInstructionBytes && planner::invalid_utf8_at(in.text) == std::string::npos;
-  Status status{in.request_id, options_.robot_id, RequestState::rejected, 0, "", printable ? in.text : ""};
+  Status status{in.request_id, options_.robot_id, RequestState::rejected, 0, "", echoed_text(in.text)};
   log_request();
-  Request request{in.request_id, "", options_.planner.mode,
-                  in.step_limit == 0 ? options_.planner.step_limit : in.step_limit};
+  Request request;
   try {
-    request.text = planner::checked_instruction(in.text);
-    if (!in.mode.empty()) request.mode = planner::parse_mode(in.mode);
-    if (in.step_limit < 0 || in.step_limit > planner::kMaxStepLimit) {
-      throw std::invalid_argument("the step limit " + std::to_string(in.step_limit) + " is out of range (1 to " +
-                                  std::to_string(planner::kMaxStepLimit) + ", or 0 for the default)");
-    }
+    request = admitted_request(in, options_.planner.mode, options_.planner.step_limit);
     if (queue_.full()) {
       throw std::invalid_argument("the queue is full: " + std::to_string(queue_.limit()) + " requests are waiting");
     }
