@@ -2,6 +2,7 @@
 # motion planning, trajectories, the kitchen scene).
 add_library(saycan_sim
   shape.cpp
+  convex_hull.cpp
   robot_model.cpp
   xml_depth.cpp
   kinematic_chain.cpp
