@@ -3,6 +3,7 @@
 add_library(saycan_sim
   shape.cpp
   convex_hull.cpp
+  hull_cache.cpp
   robot_model.cpp
   xml_depth.cpp
   kinematic_chain.cpp
@@ -48,4 +49,5 @@ if(SAYCAN_BUILD_FUZZERS)
   saycan_add_fuzzer(profile_fuzzer SOURCES fuzz/profile_fuzzer.cpp LIBRARIES saycan_sim)
   saycan_add_fuzzer(scene_fuzzer SOURCES fuzz/scene_fuzzer.cpp LIBRARIES saycan_sim)
   saycan_add_fuzzer(srdf_fuzzer SOURCES fuzz/srdf_fuzzer.cpp LIBRARIES saycan_sim)
+  saycan_add_fuzzer(hull_fuzzer SOURCES fuzz/hull_fuzzer.cpp LIBRARIES saycan_sim)
 endif()

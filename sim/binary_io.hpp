@@ -37,6 +37,7 @@ class ByteWriter {
   void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
   void i64(std::int64_t v) { u64(static_cast<std::uint64_t>(v)); }
   void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void raw(std::string_view s) { bytes_.insert(bytes_.end(), s.begin(), s.end()); }
   void string(std::string_view s) {  // u32 length, then the bytes
     u32(static_cast<std::uint32_t>(s.size()));

@@ -2,11 +2,11 @@
 
 #include "base/byte_reader.hpp"
 #include "sim/binary_io.hpp"
+#include "sim/cache_dir.hpp"
 #include "sim/regular_file.hpp"
 #include "sim/robot_digest.hpp"
 #include "sim/self_collision_sampling.hpp"
 
-#include <cstdio>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -33,12 +33,6 @@ std::uint64_t digest_of(const RobotModel& model, const std::filesystem::path& ur
   if (profile.empty()) d.add("");
   else d.add_file(profile);
   return d.value();
-}
-
-std::filesystem::path cache_file(const std::filesystem::path& dir, std::uint64_t digest) {
-  char name[64];
-  std::snprintf(name, sizeof name, "self_collision-%016llx.bin", static_cast<unsigned long long>(digest));
-  return dir / name;
 }
 
 std::vector<std::uint8_t> encode(const SelfCollisionMatrix& m, std::uint64_t digest) {
@@ -119,7 +113,7 @@ SelfCollisionMatrix cached_self_collision_matrix(const RobotModel& model, const 
   std::uint64_t digest = 0;
   try {
     digest = digest_of(model, urdf, profile);
-    file = cache_file(dir, digest);
+    file = cache_file(dir, "self_collision", digest);
     std::error_code ec;
     // A file of another size than this robot's matrix is not read at all, however large.
     if (std::filesystem::is_regular_file(file, ec) && std::filesystem::file_size(file, ec) == file_size_for(model)) {

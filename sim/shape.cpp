@@ -1,6 +1,8 @@
 #include "sim/shape.hpp"
 
+#include "sim/cache_dir.hpp"
 #include "sim/error.hpp"
+#include "sim/hull_cache.hpp"
 #include "sim/regular_file.hpp"
 
 #include <assimp/config.h>
@@ -8,6 +10,7 @@
 #include <assimp/scene.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -64,8 +67,19 @@ void collect_triangles(const aiScene& scene, const aiNode& node, const aiMatrix4
 
 struct MeshBuild {
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  std::shared_ptr<fcl::CollisionGeometryd> hull;
   double bounding_radius;
 };
+
+std::shared_ptr<fcl::CollisionGeometryd> fcl_convex(const ConvexHull& hull) {
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->reserve(4 * hull.triangles.size());
+  for (const auto& t : hull.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  auto convex = std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
+  convex->computeLocalAABB();
+  return convex;
+}
 
 MeshBuild build_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   // Checked here, since Assimp would wait on a FIFO and read a device for ever; Assimp reads
@@ -104,7 +118,8 @@ MeshBuild build_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   model->addSubModel(vertices, triangles);
   model->endModel();
   model->computeLocalAABB();
-  return {model, radius};
+  const auto lookup = cached_convex_hull(vertices, cache_dir());
+  return {model, lookup.hull.dimension == 3 ? fcl_convex(lookup.hull) : nullptr, radius};
 }
 
 }  // namespace
@@ -164,6 +179,7 @@ Shape Shape::mesh(const std::string& path, const Eigen::Vector3d& scale) {
   s.dimensions = scale;
   s.mesh_file = path;
   s.geometry = build.geometry;
+  s.hull = build.hull;
   s.bounding_radius = build.bounding_radius;
   return s;
 }

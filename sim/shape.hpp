@@ -23,12 +23,16 @@ struct Shape {
   Eigen::Vector3d dimensions = Eigen::Vector3d::Zero();
   std::string mesh_file;  // Mesh only: the resolved path it was read from
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  // Mesh only: the convex hull of its vertices (an fcl::Convex), which the planning loop checks
+  // instead of the mesh (sim/collision_world.hpp); null when the vertices span no volume.
+  std::shared_ptr<fcl::CollisionGeometryd> hull;
   double bounding_radius = 0.0;  // of a sphere about the shape's origin that holds it
 
   static Shape box(const Eigen::Vector3d& size);
   static Shape cylinder(double radius, double length);
   static Shape sphere(double radius);
-  // Reads STL, DAE, OBJ (anything assimp reads) into a BVH; throws SimError naming the file.
+  // Reads STL, DAE, OBJ (anything assimp reads) into a BVH, and its hull through the hull cache
+  // (sim/hull_cache.hpp); throws SimError naming the file.
   static Shape mesh(const std::string& path, const Eigen::Vector3d& scale);
 
   std::string describe() const;
