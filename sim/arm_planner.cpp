@@ -17,15 +17,19 @@ namespace {
 
 std::string describe(const CollisionReport& c) { return c.first + " with " + c.second; }
 
+using Geometry = CollisionWorld::Geometry;
+
 // The arm's joint space as an OMPL problem: the chain's joints move, everything else stays
-// as in the start state, and steps are checked at the resolution of the arm's motion bound.
+// as in the start state, and steps are checked at the resolution of the arm's motion bound,
+// against the links' exact shapes or their hulls.
 struct ArmProblem {
   RobotState probe;
   Eigen::VectorXd a, b;
   ArmMotionBound bound;
   OmplProblem ompl;
 
-  ArmProblem(CollisionWorld& world, const KinematicChain& arm, const RobotState& start)
+  ArmProblem(CollisionWorld& world, const KinematicChain& arm, const RobotState& start,
+             Geometry geometry = Geometry::Exact)
       : probe(start), a(arm.dof()), b(arm.dof()), bound(arm, world.held_reach(arm.tip_link(), start)) {
     const int n = arm.dof();
     auto space = std::make_shared<ob::RealVectorStateSpace>(n);
@@ -36,10 +40,10 @@ struct ArmProblem {
     }
     space->setBounds(bounds);
     ompl.space = space;
-    ompl.valid = [this, &world, &arm](const ob::State* s) {
+    ompl.valid = [this, &world, &arm, geometry](const ob::State* s) {
       read(s, a);
       arm.insert(a, probe.q);
-      return !world.in_collision(probe);
+      return !world.in_collision(probe, geometry);
     };
     ompl.segments = [this](const ob::State* s1, const ob::State* s2) {
       read(s1, a);
@@ -168,14 +172,42 @@ ArmPlan ArmPlanner::plan(const RobotState& start, const std::vector<Eigen::Vecto
     return result;
   }
 
-  ArmProblem problem(world_, arm_, start);
   const int n = arm_.dof();
   const Eigen::VectorXd from = arm_.extract(start.q);
-  const auto solved = solve_ompl(problem.ompl, std::vector<double>(from.data(), from.data() + n), goal_reals, options);
+  const std::vector<double> from_reals(from.data(), from.data() + n);
+  ArmProblem exact(world_, arm_, start);
+  auto solved = Plan<std::vector<double>>{};
+  // The search checks hulls where the links have meshes, towards the goals that are free for
+  // the hulls too. A start the hulls find blocked (a concave link around an obstacle), or a
+  // search on them that fails (a passage only the meshes fit through), searches again on the
+  // exact shapes. A path found on hulls is checked densely on the exact shapes, and one that
+  // fails is planned again on them: no path is returned that the exact check has not passed.
+  std::vector<std::vector<double>> hull_goals;
+  if (world_.has_hulls() && !world_.in_collision(start, Geometry::Hulls)) {
+    for (const auto& g : goal_reals) {
+      arm_.insert(Eigen::Map<const Eigen::VectorXd>(g.data(), n), probe.q);
+      if (!world_.in_collision(probe, Geometry::Hulls)) hull_goals.push_back(g);
+    }
+  }
+  double seconds = 0.0;
+  int checks = 0;
+  bool search_exact = true;
+  if (!hull_goals.empty()) {
+    ArmProblem hulls(world_, arm_, start, Geometry::Hulls);
+    solved = solve_ompl(hulls.ompl, from_reals, hull_goals, options, &exact.ompl);
+    seconds += solved.planning_seconds;
+    checks += solved.states_checked;
+    search_exact = !solved.ok();
+  }
+  if (search_exact) {
+    solved = solve_ompl(exact.ompl, from_reals, goal_reals, options);
+    seconds += solved.planning_seconds;
+    checks += solved.states_checked;
+  }
   result.status = solved.status;
   result.reason = solved.reason;
-  result.planning_seconds = solved.planning_seconds;
-  result.states_checked = solved.states_checked;
+  result.planning_seconds = seconds;
+  result.states_checked = checks;
   for (const auto& w : solved.waypoints) result.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(w.data(), n));
   return result;
 }

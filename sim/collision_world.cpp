@@ -13,6 +13,7 @@ namespace saycan::sim {
 
 struct CollisionWorld::Tag {
   std::string name;
+  const fcl::CollisionObjectd* hull = nullptr;  // of a link's mesh, posed with it
 };
 
 // A broadphase query object whose box is set directly rather than computed from a shape.
@@ -48,6 +49,7 @@ bool boxes_overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
 struct CollisionWorld::Query {
   bool want_distance = false;
   bool stop_at_first = true;
+  bool hulls_first = false;  // test meshes' hulls before the meshes: the exact check
   CollisionReport contact;
   DistanceReport nearest{std::numeric_limits<double>::infinity(), "", ""};
   fcl::CollisionRequestd collision_request;
@@ -62,12 +64,22 @@ struct CollisionWorld::Query {
     }
     if (!boxes_overlap(a->getAABB(), b->getAABB())) return false;
     fcl::CollisionResultd result;
+    if (hulls_first) {
+      // A hull holds its mesh: hulls apart, meshes apart, and the BVHs need not be walked.
+      const auto* ha = hull(a);
+      const auto* hb = hull(b);
+      if ((ha || hb) && fcl::collide(ha ? ha : a, hb ? hb : b, collision_request, result) == 0) return false;
+      result.clear();
+    }
     if (fcl::collide(a, b, collision_request, result) == 0) return false;
     if (!contact.collision) contact = {true, name(a), name(b)};
     return stop_at_first;
   }
 
   static std::string name(const fcl::CollisionObjectd* o) { return static_cast<const Tag*>(o->getUserData())->name; }
+  static const fcl::CollisionObjectd* hull(const fcl::CollisionObjectd* o) {
+    return static_cast<const Tag*>(o->getUserData())->hull;
+  }
 };
 
 bool CollisionWorld::on_gather(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
@@ -91,6 +103,11 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot,
       environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()),
       probe_(std::make_unique<AabbProbe>()) {
   const auto& bodies = bodies_.bodies();
+  for (const auto& link : robot_->links()) {
+    for (const auto& c : link.collisions) {
+      if (c.shape.hull && !hull_bodies_) hull_bodies_.emplace(*robot_, Geometry::Hulls);
+    }
+  }
   body_groups_.resize(2);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     // Bodies fixed to the root (the base) and bodies behind a moving joint (the arm); the
@@ -103,8 +120,10 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot,
       l = robot_->joints()[pj].parent_link;
     }
     body_groups_[moves ? 1 : 0].push_back(static_cast<int>(i));
-    body_tags_.push_back(std::make_unique<Tag>(Tag{"link " + robot_->links()[bodies[i].link].name}));
+    body_tags_.push_back(
+        std::make_unique<Tag>(Tag{"link " + robot_->links()[bodies[i].link].name, bodies[i].hull.get()}));
     bodies[i].object->setUserData(body_tags_.back().get());
+    if (hull_bodies_) hull_bodies_->bodies()[i].object->setUserData(body_tags_.back().get());
     for (std::size_t k = i + 1; k < bodies.size(); ++k) {
       if (bodies[i].link != bodies[k].link && self_collision_->enabled(bodies[i].link, bodies[k].link)) {
         self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(k));
@@ -118,6 +137,7 @@ CollisionWorld::CollisionWorld(const CollisionWorld& other)
     : robot_(other.robot_),
       self_collision_(other.self_collision_),
       bodies_(other.bodies_),
+      hull_bodies_(other.hull_bodies_),
       self_pairs_(other.self_pairs_),
       body_groups_(other.body_groups_),
       environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()),
@@ -127,8 +147,9 @@ CollisionWorld::CollisionWorld(const CollisionWorld& other)
       held_offset_(other.held_offset_),
       held_may_touch_(other.held_may_touch_) {
   for (std::size_t i = 0; i < bodies_.bodies().size(); ++i) {
-    body_tags_.push_back(std::make_unique<Tag>(*other.body_tags_[i]));
+    body_tags_.push_back(std::make_unique<Tag>(Tag{other.body_tags_[i]->name, bodies_.bodies()[i].hull.get()}));
     bodies_.bodies()[i].object->setUserData(body_tags_.back().get());
+    if (hull_bodies_) hull_bodies_->bodies()[i].object->setUserData(body_tags_.back().get());
   }
   auto copy = [](const Obstacle& from) {
     auto o = std::make_unique<Obstacle>();
@@ -200,13 +221,34 @@ std::vector<std::string> CollisionWorld::obstacle_names() const {
   return names;
 }
 
-void CollisionWorld::pose(const RobotState& state) {
+void CollisionWorld::pose(const RobotState& state) { posed(state, Geometry::Exact); }
+
+// Only the bodies a query checks are posed: the others keep the pose of their last query.
+RobotBodies& CollisionWorld::posed(const RobotState& state, Geometry geometry) {
+  RobotBodies& bodies = geometry == Geometry::Hulls && hull_bodies_ ? *hull_bodies_ : bodies_;
   robot_->link_transforms(state.q, link_poses_);
   const Eigen::Isometry3d root = state.base.isometry();
-  bodies_.update(root, link_poses_);
+  bodies.update(root, link_poses_);
   world_link_poses_.resize(link_poses_.size());
   for (std::size_t i = 0; i < link_poses_.size(); ++i) world_link_poses_[i] = root * link_poses_[i];
   if (held_) held_->place(world_link_poses_[held_link_] * held_offset_);
+  return bodies;
+}
+
+void CollisionWorld::set_planning_geometry(const std::string& link,
+                                           const std::shared_ptr<fcl::CollisionGeometryd>& geometry) {
+  const int l = robot_->link_index(link);
+  if (!geometry) throw SimError("no planning geometry given for link '" + link + "'");
+  if (!hull_bodies_) hull_bodies_.emplace(bodies_);
+  bool found = false;
+  for (auto& body : hull_bodies_->bodies()) {
+    if (body.link != l) continue;
+    void* tag = body.object->getUserData();
+    body.object = std::make_unique<fcl::CollisionObjectd>(geometry);
+    body.object->setUserData(tag);
+    found = true;
+  }
+  if (!found) throw SimError("link '" + link + "' has no collision geometry to stand in for");
 }
 
 void CollisionWorld::attach(const std::string& name, const std::string& link, const RobotState& state) {
@@ -262,6 +304,7 @@ bool CollisionWorld::held_touches(const std::vector<int>& links, const RobotStat
   if (!held_) return false;
   pose(state);
   Query query;
+  query.hulls_first = true;
   for (const auto& body : bodies_.bodies()) {
     if (std::find(links.begin(), links.end(), body.link) == links.end()) continue;
     for (const auto& obj : held_->objects) {
@@ -271,9 +314,8 @@ bool CollisionWorld::held_touches(const std::vector<int>& links, const RobotStat
   return false;
 }
 
-void CollisionWorld::run(const RobotState& state, Query& query) {
-  pose(state);
-  auto& bodies = bodies_.bodies();
+void CollisionWorld::run(const RobotState& state, Query& query, Geometry geometry) {
+  auto& bodies = posed(state, geometry).bodies();
   if (query.want_distance) {
     // Distance needs every pair, so the broadphase only enumerates them.
     for (auto& b : bodies) environment_->distance(b.object.get(), &query, on_distance);
@@ -318,15 +360,17 @@ void CollisionWorld::run(const RobotState& state, Query& query) {
   }
 }
 
-bool CollisionWorld::in_collision(const RobotState& state) {
+bool CollisionWorld::in_collision(const RobotState& state, Geometry geometry) {
   Query query;
-  run(state, query);
+  query.hulls_first = geometry == Geometry::Exact;
+  run(state, query, geometry);
   return query.contact.collision;
 }
 
-CollisionReport CollisionWorld::check(const RobotState& state) {
+CollisionReport CollisionWorld::check(const RobotState& state, Geometry geometry) {
   Query query;
-  run(state, query);
+  query.hulls_first = geometry == Geometry::Exact;
+  run(state, query, geometry);
   return query.contact;
 }
 

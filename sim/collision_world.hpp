@@ -3,6 +3,11 @@
 // a dynamic AABB tree, and at most one object held in the gripper, which moves with its link
 // and collides with everything but the gripper. Queries take a full robot state.
 //
+// A query checks the links' exact shapes, or, for the planning loop, each mesh's convex hull
+// in its place (Geometry::Hulls): a hull holds its mesh, so a state free for the hulls is free
+// for the meshes, and a convex pair is tested by GJK/MPR instead of a BVH descent. Primitive
+// shapes are the same either way, and so are obstacles and the held object.
+//
 // A world is not thread-safe (queries pose its objects); copy it to give each thread its own.
 #pragma once
 
@@ -40,6 +45,8 @@ class CollisionWorld {
   CollisionWorld& operator=(const CollisionWorld&) = delete;
   ~CollisionWorld();
 
+  using Geometry = RobotBodies::Geometry;
+
   const RobotModel& robot() const { return *robot_; }
   std::shared_ptr<const RobotModel> robot_ptr() const { return robot_; }
 
@@ -67,9 +74,16 @@ class CollisionWorld {
   bool held_touches(const std::vector<int>& links, const RobotState& state);
 
   // The hot path of planning: true at the first contact found.
-  bool in_collision(const RobotState& state);
+  bool in_collision(const RobotState& state, Geometry geometry = Geometry::Exact);
   // The same check, naming the first pair found in contact.
-  CollisionReport check(const RobotState& state);
+  CollisionReport check(const RobotState& state, Geometry geometry = Geometry::Exact);
+  // Whether Geometry::Hulls checks anything else than Geometry::Exact: some link has a mesh.
+  bool has_hulls() const { return hull_bodies_.has_value(); }
+  // Puts `geometry` in the place of the hulls of `link`'s bodies: an approximation of a
+  // caller's own, which the planner trusts no more than a hull (its paths are checked on the
+  // exact shapes before they are returned).
+  void set_planning_geometry(const std::string& link, const std::shared_ptr<fcl::CollisionGeometryd>& geometry);
+
   // The smallest distance between any two bodies that are checked, and which they are.
   DistanceReport min_distance(const RobotState& state);
 
@@ -84,7 +98,8 @@ class CollisionWorld {
   struct Query;
   class AabbProbe;
 
-  void run(const RobotState& state, Query& query);
+  void run(const RobotState& state, Query& query, Geometry geometry = Geometry::Exact);
+  RobotBodies& posed(const RobotState& state, Geometry geometry);
   static bool on_gather(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data);
   static bool on_distance(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& distance);
   void register_obstacle(Obstacle& o);
@@ -92,6 +107,7 @@ class CollisionWorld {
   std::shared_ptr<const RobotModel> robot_;
   std::shared_ptr<const SelfCollisionMatrix> self_collision_;
   RobotBodies bodies_;
+  std::optional<RobotBodies> hull_bodies_;  // indexed as bodies_; only when they differ
   std::vector<std::unique_ptr<Tag>> body_tags_;
   std::vector<std::pair<int, int>> self_pairs_;  // body indices to check against each other
   std::vector<std::vector<int>> body_groups_;    // bodies queried together against the environment

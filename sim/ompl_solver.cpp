@@ -124,17 +124,23 @@ ob::SpaceInformationPtr checked_space(const OmplProblem& problem, int& checks) {
   return si;
 }
 
-}  // namespace
-
-int check_path_dense(const OmplProblem& problem, const std::vector<std::vector<double>>& path) {
-  int checks = 0;
+// check_path_dense, counting its checks into `checks`.
+int counted_path_check(const OmplProblem& problem, const std::vector<std::vector<double>>& path, int& checks) {
   auto si = checked_space(problem, checks);
   si->setup();
   return first_invalid_segment(*si, path);
 }
 
+}  // namespace
+
+int check_path_dense(const OmplProblem& problem, const std::vector<std::vector<double>>& path) {
+  int checks = 0;
+  return counted_path_check(problem, path, checks);
+}
+
 Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vector<double>& start,
-                                     const std::vector<std::vector<double>>& goals, const MotionOptions& options) {
+                                     const std::vector<std::vector<double>>& goals, const MotionOptions& options,
+                                     const OmplProblem* final_check) {
   using Clock = std::chrono::steady_clock;
   const auto began = Clock::now();
   Plan<std::vector<double>> plan;
@@ -209,8 +215,10 @@ Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vect
     plan.waypoints.push_back(std::move(reals));
   }
   // The accepted path is checked again, segment by segment, at the dense resolution: the
-  // simplifier's output is not trusted blindly.
-  if (const int bad = first_invalid_segment(*si, plan.waypoints); bad >= 0) {
+  // simplifier's output is not trusted blindly, nor an approximation the search checked.
+  const int bad = final_check ? counted_path_check(*final_check, plan.waypoints, checks)
+                              : first_invalid_segment(*si, plan.waypoints);
+  if (bad >= 0) {
     plan.waypoints.clear();
     plan.status = PlanStatus::InvalidPath;
     plan.reason = "the planned path failed dense validation at segment " + std::to_string(bad);

@@ -21,9 +21,12 @@ struct OmplProblem {
 };
 
 // Plans from `start` to any of `goals` (all already known to be valid). The waypoints are the
-// space's reals (copyToReals) of each state of the accepted path.
+// space's reals (copyToReals) of each state of the accepted path. The accepted path is checked
+// densely once more, against `final_check` when given (the exact shapes, where `problem`
+// searched on approximations of them), else against `problem`.
 Plan<std::vector<double>> solve_ompl(const OmplProblem& problem, const std::vector<double>& start,
-                                     const std::vector<std::vector<double>>& goals, const MotionOptions& options);
+                                     const std::vector<std::vector<double>>& goals, const MotionOptions& options,
+                                     const OmplProblem* final_check = nullptr);
 
 // Checks a given path (of the space's reals) the same way: -1 when it is valid, else the index
 // of the first waypoint that is invalid or cannot be reached densely from the one before.

@@ -7,10 +7,13 @@ void set_pose(fcl::CollisionObjectd& object, const Eigen::Isometry3d& pose) {
   object.computeAABB();
 }
 
-RobotBodies::RobotBodies(const RobotModel& model) {
+RobotBodies::RobotBodies(const RobotModel& model, Geometry geometry) {
   for (int l = 0; l < static_cast<int>(model.links().size()); ++l) {
     for (const auto& placed : model.links()[l].collisions) {
-      bodies_.push_back({l, placed.origin, std::make_unique<fcl::CollisionObjectd>(placed.shape.geometry)});
+      const auto& shape = placed.shape;
+      const bool exact = geometry == Geometry::Exact || !shape.hull;
+      bodies_.push_back({l, placed.origin, std::make_unique<fcl::CollisionObjectd>(exact ? shape.geometry : shape.hull),
+                         exact && shape.hull ? std::make_unique<fcl::CollisionObjectd>(shape.hull) : nullptr});
     }
   }
 }
@@ -18,12 +21,17 @@ RobotBodies::RobotBodies(const RobotModel& model) {
 RobotBodies::RobotBodies(const RobotBodies& other) {
   bodies_.reserve(other.bodies_.size());
   for (const auto& b : other.bodies_) {
-    bodies_.push_back({b.link, b.origin, std::make_unique<fcl::CollisionObjectd>(*b.object)});
+    bodies_.push_back({b.link, b.origin, std::make_unique<fcl::CollisionObjectd>(*b.object),
+                       b.hull ? std::make_unique<fcl::CollisionObjectd>(*b.hull) : nullptr});
   }
 }
 
 void RobotBodies::update(const Eigen::Isometry3d& root_pose, const std::vector<Eigen::Isometry3d>& link_poses) {
-  for (auto& b : bodies_) set_pose(*b.object, root_pose * link_poses[b.link] * b.origin);
+  for (auto& b : bodies_) {
+    const Eigen::Isometry3d pose = root_pose * link_poses[b.link] * b.origin;
+    set_pose(*b.object, pose);
+    if (b.hull) set_pose(*b.hull, pose);
+  }
 }
 
 }  // namespace saycan::sim
