@@ -4,6 +4,7 @@
 #include "sim/arm_planner.hpp"
 #include "sim/base_planner.hpp"
 #include "sim/grasp_pose.hpp"
+#include "sim/hull_excess.hpp"
 #include "sim/simulated_robot.hpp"
 
 #include <algorithm>
@@ -43,16 +44,37 @@ MotionBenchmarkResult run_motion_benchmark(const sim::Robot& robot, const sim::S
       }
     }
     sim::CollisionWorld& world = home.world();
-    std::size_t checks = 0, collisions = 0;
-    const auto began = Clock::now();
-    double elapsed = 0.0;
-    while (elapsed < options.check_seconds) {
-      for (const auto& s : states) collisions += world.in_collision(s) ? 1 : 0;
-      checks += states.size();
-      elapsed = seconds_since(began);
+    // The check the planning loop makes (hulls in place of meshes), then the exact one that
+    // every returned path passes; on a robot without meshes they are the same check.
+    auto rate = [&](sim::CollisionWorld::Geometry geometry, double& share) {
+      std::size_t checks = 0, collisions = 0;
+      const auto began = Clock::now();
+      double elapsed = 0.0;
+      while (elapsed < options.check_seconds) {
+        for (const auto& s : states) collisions += world.in_collision(s, geometry) ? 1 : 0;
+        checks += states.size();
+        elapsed = seconds_since(began);
+      }
+      share = static_cast<double>(collisions) / static_cast<double>(checks);
+      return static_cast<double>(checks) / elapsed;
+    };
+    r.hulls = world.has_hulls();
+    r.checks_per_second = rate(sim::CollisionWorld::Geometry::Hulls, r.check_collision_share);
+    r.exact_checks_per_second = r.checks_per_second;
+    r.exact_check_collision_share = r.check_collision_share;
+    if (r.hulls) r.exact_checks_per_second = rate(sim::CollisionWorld::Geometry::Exact, r.exact_check_collision_share);
+  }
+
+  if (r.hulls) {
+    progress("hulls against meshes");
+    for (const auto& link : robot.model->links()) {
+      for (const auto& c : link.collisions) {
+        if (const double excess = sim::hull_excess(c.shape); excess > r.hull_excess_m) {
+          r.hull_excess_m = excess;
+          r.hull_excess_link = link.name;
+        }
+      }
     }
-    r.check_collision_share = static_cast<double>(collisions) / static_cast<double>(checks);
-    r.checks_per_second = static_cast<double>(checks) / elapsed;
   }
 
   // Arm plans: tucked to 10 cm above an object, the robot at the object's location.

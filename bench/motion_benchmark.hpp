@@ -20,8 +20,13 @@ struct MotionBenchmarkOptions {
 };
 
 struct MotionBenchmarkResult {
-  double checks_per_second = 0.0;
-  double check_collision_share = 0.0;  // of the sampled states checked, how many collide
+  double checks_per_second = 0.0;        // the planning loop's check: hulls where links have meshes
+  double check_collision_share = 0.0;    // of the sampled states checked, how many collide
+  double exact_checks_per_second = 0.0;  // the exact shapes, as returned paths are checked
+  double exact_check_collision_share = 0.0;
+  bool hulls = false;            // whether the planning loop checks hulls (some link has a mesh)
+  double hull_excess_m = 0.0;    // the farthest any link's hull reaches beyond its mesh (sim/hull_excess.hpp)
+  std::string hull_excess_link;  // the link it is measured on
   double plan_median_ms = 0.0;
   double plan_p95_ms = 0.0;
   double plan_success_rate = 0.0;

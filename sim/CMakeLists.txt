@@ -4,6 +4,7 @@ add_library(saycan_sim
   shape.cpp
   convex_hull.cpp
   hull_cache.cpp
+  hull_excess.cpp
   robot_model.cpp
   xml_depth.cpp
   kinematic_chain.cpp

@@ -30,6 +30,11 @@ int run(const Args& args) {
   const nlohmann::json out = {
       {"checks_per_second", r.checks_per_second},
       {"check_collision_share", r.check_collision_share},
+      {"exact_checks_per_second", r.exact_checks_per_second},
+      {"exact_check_collision_share", r.exact_check_collision_share},
+      {"hulls", r.hulls},
+      {"hull_excess_mm", r.hull_excess_m * 1e3},
+      {"hull_excess_link", r.hull_excess_link},
       {"plan_median_ms", r.plan_median_ms},
       {"plan_p95_ms", r.plan_p95_ms},
       {"plan_success_rate", r.plan_success_rate},
@@ -52,6 +57,12 @@ int run(const Args& args) {
   std::cout << std::fixed;
   std::cout << "validity checks     " << std::setprecision(0) << r.checks_per_second << " /s (one thread; "
             << std::setprecision(0) << r.check_collision_share * 100 << "% of sampled states collide)\n";
+  if (r.hulls) {
+    std::cout << "  on exact meshes   " << std::setprecision(0) << r.exact_checks_per_second << " /s ("
+              << r.exact_check_collision_share * 100 << "% collide; the planning loop checks convex hulls)\n";
+    std::cout << "  hull beyond mesh  at most " << std::setprecision(1) << r.hull_excess_m * 1e3 << " mm (link "
+              << r.hull_excess_link << ")\n";
+  }
   std::cout << "arm plans           median " << std::setprecision(2) << r.plan_median_ms << " ms, p95 " << r.plan_p95_ms
             << " ms, solved " << r.plan_solved << "/" << r.plan_reachable << " reachable (" << options.planner << ")\n";
   std::cout << "inverse kinematics  median " << std::setprecision(1) << r.ik_median_us << " us, success "
