@@ -4,6 +4,7 @@
 #include "sim/shape_distance.hpp"
 
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBB.h>
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
@@ -43,6 +44,22 @@ bool boxes_overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
          a.min_[2] <= b.max_[2] && b.min_[2] <= a.max_[2];
 }
 
+// Whether the boxes that bound two objects in their own frames are apart (separating axes):
+// far tighter than the world boxes about their bounding spheres, which a link's neighbours
+// and the furniture it passes often meet, and a few dozen flops against a GJK or a BVH
+// descent. False when a box is unbounded (a plane).
+bool local_boxes_apart(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) {
+  const fcl::AABBd& la = a->collisionGeometry()->aabb_local;
+  const fcl::AABBd& lb = b->collisionGeometry()->aabb_local;
+  const Eigen::Vector3d ha = 0.5 * (la.max_ - la.min_), hb = 0.5 * (lb.max_ - lb.min_);
+  if (!ha.allFinite() || !hb.allFinite()) return false;
+  const fcl::Transform3d& ta = a->getTransform();
+  const fcl::Transform3d& tb = b->getTransform();
+  const Eigen::Matrix3d ra_t = ta.linear().transpose();
+  const Eigen::Vector3d t = ra_t * (tb * lb.center() - ta * la.center());
+  return fcl::obbDisjoint<double>(ra_t * tb.linear(), t, ha, hb);
+}
+
 }  // namespace
 
 // What one pass over the world looks for, and what it found.
@@ -62,7 +79,7 @@ struct CollisionWorld::Query {
       if (d < nearest.distance) nearest = {d, name(a), name(b)};
       return false;
     }
-    if (!boxes_overlap(a->getAABB(), b->getAABB())) return false;
+    if (!boxes_overlap(a->getAABB(), b->getAABB()) || local_boxes_apart(a, b)) return false;
     fcl::CollisionResultd result;
     if (hulls_first) {
       // A hull holds its mesh: hulls apart, meshes apart, and the BVHs need not be walked.

@@ -30,7 +30,8 @@ void RobotBodies::update(const Eigen::Isometry3d& root_pose, const std::vector<E
   for (auto& b : bodies_) {
     const Eigen::Isometry3d pose = root_pose * link_poses[b.link] * b.origin;
     set_pose(*b.object, pose);
-    if (b.hull) set_pose(*b.hull, pose);
+    // Only the narrow phase reads the hull's pose; the broad phase goes by the mesh's box.
+    if (b.hull) b.hull->setTransform(pose.linear(), pose.translation());
   }
 }
 
