@@ -7,6 +7,8 @@
 #include "sim/hull_excess.hpp"
 #include "sim/simulated_robot.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <random>
@@ -18,6 +20,12 @@ using Clock = std::chrono::steady_clock;
 constexpr double kPregraspStandoff = 0.10;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 }  // namespace
 
@@ -46,9 +54,10 @@ MotionBenchmarkResult run_motion_benchmark(const sim::Robot& robot, const sim::S
     sim::CollisionWorld& world = home.world();
     // The check the planning loop makes (hulls in place of meshes), then the exact one that
     // every returned path passes; on a robot without meshes they are the same check.
-    auto rate = [&](sim::CollisionWorld::Geometry geometry, double& share) {
+    auto rate = [&](sim::CollisionWorld::Geometry geometry, double& share, double& per_cpu_second) {
       std::size_t checks = 0, collisions = 0;
       const auto began = Clock::now();
+      const double cpu_began = thread_cpu_seconds();
       double elapsed = 0.0;
       while (elapsed < options.check_seconds) {
         for (const auto& s : states) collisions += world.in_collision(s, geometry) ? 1 : 0;
@@ -56,13 +65,18 @@ MotionBenchmarkResult run_motion_benchmark(const sim::Robot& robot, const sim::S
         elapsed = seconds_since(began);
       }
       share = static_cast<double>(collisions) / static_cast<double>(checks);
+      per_cpu_second = static_cast<double>(checks) / (thread_cpu_seconds() - cpu_began);
       return static_cast<double>(checks) / elapsed;
     };
     r.hulls = world.has_hulls();
-    r.checks_per_second = rate(sim::CollisionWorld::Geometry::Hulls, r.check_collision_share);
+    r.checks_per_second = rate(sim::CollisionWorld::Geometry::Hulls, r.check_collision_share, r.checks_per_cpu_second);
     r.exact_checks_per_second = r.checks_per_second;
     r.exact_check_collision_share = r.check_collision_share;
-    if (r.hulls) r.exact_checks_per_second = rate(sim::CollisionWorld::Geometry::Exact, r.exact_check_collision_share);
+    r.exact_checks_per_cpu_second = r.checks_per_cpu_second;
+    if (r.hulls) {
+      r.exact_checks_per_second =
+          rate(sim::CollisionWorld::Geometry::Exact, r.exact_check_collision_share, r.exact_checks_per_cpu_second);
+    }
   }
 
   if (r.hulls) {
@@ -81,7 +95,7 @@ MotionBenchmarkResult run_motion_benchmark(const sim::Robot& robot, const sim::S
   {
     std::vector<const sim::SceneObject*> targets;
     for (const auto& o : scene.objects()) targets.push_back(&o);
-    std::vector<double> times;
+    std::vector<double> times, cpu_times;
     for (int k = 0; k < options.queries; ++k) {
       progress("arm plan " + std::to_string(k + 1) + "/" + std::to_string(options.queries));
       const auto& object = *targets[static_cast<std::size_t>(k) % targets.size()];
@@ -101,13 +115,17 @@ MotionBenchmarkResult run_motion_benchmark(const sim::Robot& robot, const sim::S
       mo.time_limit = 1.0;
       mo.seed = options.seed + static_cast<std::uint64_t>(k);
       const auto began = Clock::now();
+      const double cpu_began = thread_cpu_seconds();
       const auto plan = planner.plan_to_pose(start, target, mo);
       const double ms = seconds_since(began) * 1e3;
+      cpu_times.push_back((thread_cpu_seconds() - cpu_began) * 1e3);
       times.push_back(ms);
       r.plan_solved += plan.ok() && ms <= 1000.0 ? 1 : 0;
     }
     r.plan_median_ms = median(times);
     r.plan_p95_ms = percentile(times, 0.95);
+    r.plan_cpu_median_ms = median(cpu_times);
+    r.plan_cpu_p95_ms = percentile(cpu_times, 0.95);
     r.plan_success_rate = r.plan_reachable ? static_cast<double>(r.plan_solved) / r.plan_reachable : 0.0;
   }
 

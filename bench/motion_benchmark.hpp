@@ -29,6 +29,11 @@ struct MotionBenchmarkResult {
   std::string hull_excess_link;  // the link it is measured on
   double plan_median_ms = 0.0;
   double plan_p95_ms = 0.0;
+  // The same in the thread's CPU time, which other work on the machine leaves as it is.
+  double checks_per_cpu_second = 0.0;
+  double exact_checks_per_cpu_second = 0.0;
+  double plan_cpu_median_ms = 0.0;
+  double plan_cpu_p95_ms = 0.0;
   double plan_success_rate = 0.0;
   int plan_reachable = 0;  // queries whose goal has a collision-free IK solution
   int plan_solved = 0;

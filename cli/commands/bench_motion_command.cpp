@@ -37,6 +37,10 @@ int run(const Args& args) {
       {"hull_excess_link", r.hull_excess_link},
       {"plan_median_ms", r.plan_median_ms},
       {"plan_p95_ms", r.plan_p95_ms},
+      {"checks_per_cpu_second", r.checks_per_cpu_second},
+      {"exact_checks_per_cpu_second", r.exact_checks_per_cpu_second},
+      {"plan_cpu_median_ms", r.plan_cpu_median_ms},
+      {"plan_cpu_p95_ms", r.plan_cpu_p95_ms},
       {"plan_success_rate", r.plan_success_rate},
       {"plan_reachable_queries", r.plan_reachable},
       {"ik_success_rate", r.ik_success_rate},
@@ -64,7 +68,8 @@ int run(const Args& args) {
               << r.hull_excess_link << ")\n";
   }
   std::cout << "arm plans           median " << std::setprecision(2) << r.plan_median_ms << " ms, p95 " << r.plan_p95_ms
-            << " ms, solved " << r.plan_solved << "/" << r.plan_reachable << " reachable (" << options.planner << ")\n";
+            << " ms (CPU " << r.plan_cpu_median_ms << ", " << r.plan_cpu_p95_ms << "), solved " << r.plan_solved << "/"
+            << r.plan_reachable << " reachable (" << options.planner << ")\n";
   std::cout << "inverse kinematics  median " << std::setprecision(1) << r.ik_median_us << " us, success "
             << std::setprecision(3) << r.ik_success_rate << "\n";
   std::cout << "base plans          median " << std::setprecision(2) << r.base_plan_median_ms << " ms over "
