@@ -30,8 +30,17 @@ int run(const Args& args) {
   const nlohmann::json out = {
       {"checks_per_second", r.checks_per_second},
       {"check_collision_share", r.check_collision_share},
+      {"exact_checks_per_second", r.exact_checks_per_second},
+      {"exact_check_collision_share", r.exact_check_collision_share},
+      {"hulls", r.hulls},
+      {"hull_excess_mm", r.hull_excess_m * 1e3},
+      {"hull_excess_link", r.hull_excess_link},
       {"plan_median_ms", r.plan_median_ms},
       {"plan_p95_ms", r.plan_p95_ms},
+      {"checks_per_cpu_second", r.checks_per_cpu_second},
+      {"exact_checks_per_cpu_second", r.exact_checks_per_cpu_second},
+      {"plan_cpu_median_ms", r.plan_cpu_median_ms},
+      {"plan_cpu_p95_ms", r.plan_cpu_p95_ms},
       {"plan_success_rate", r.plan_success_rate},
       {"plan_reachable_queries", r.plan_reachable},
       {"ik_success_rate", r.ik_success_rate},
@@ -52,8 +61,15 @@ int run(const Args& args) {
   std::cout << std::fixed;
   std::cout << "validity checks     " << std::setprecision(0) << r.checks_per_second << " /s (one thread; "
             << std::setprecision(0) << r.check_collision_share * 100 << "% of sampled states collide)\n";
+  if (r.hulls) {
+    std::cout << "  on exact meshes   " << std::setprecision(0) << r.exact_checks_per_second << " /s ("
+              << r.exact_check_collision_share * 100 << "% collide; the planning loop checks convex hulls)\n";
+    std::cout << "  hull beyond mesh  at most " << std::setprecision(1) << r.hull_excess_m * 1e3 << " mm (link "
+              << r.hull_excess_link << ")\n";
+  }
   std::cout << "arm plans           median " << std::setprecision(2) << r.plan_median_ms << " ms, p95 " << r.plan_p95_ms
-            << " ms, solved " << r.plan_solved << "/" << r.plan_reachable << " reachable (" << options.planner << ")\n";
+            << " ms (CPU " << r.plan_cpu_median_ms << ", " << r.plan_cpu_p95_ms << "), solved " << r.plan_solved << "/"
+            << r.plan_reachable << " reachable (" << options.planner << ")\n";
   std::cout << "inverse kinematics  median " << std::setprecision(1) << r.ik_median_us << " us, success "
             << std::setprecision(3) << r.ik_success_rate << "\n";
   std::cout << "base plans          median " << std::setprecision(2) << r.base_plan_median_ms << " ms over "
