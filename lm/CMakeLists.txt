@@ -25,6 +25,12 @@ set(SAYCAN_LM_TOKENIZER_SOURCES
 # and prefix-shared candidate scoring.
 set(SAYCAN_LM_INFERENCE_SOURCES
   model_config.cpp
+  activation_quantizer.cpp
+  weight_packing.cpp
+  kernel_choice.cpp
+  integer_kernel_scalar.cpp
+  integer_kernel_avx2.cpp
+  integer_kernel_avx512.cpp
   weight_matrix.cpp
   model_weights.cpp
   transformer.cpp
@@ -52,6 +58,14 @@ if(SAYCAN_LM_NATIVE)
     target_compile_options(saycan_lm PRIVATE -march=native)
   endif()
 endif()
+# The integer kernels for AVX2 and AVX-512 are compiled for those alone, whatever the rest is
+# compiled for, and chosen at run time (lm/kernel_choice.cpp). The kernels and the activations'
+# quantisation round every float operation on its own, so that every kernel gives the same bits
+# and the activations are rounded as ggml rounds them.
+set_source_files_properties(integer_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+set_source_files_properties(integer_kernel_avx512.cpp PROPERTIES
+  COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx512vnni;-mfma;-ffp-contract=off")
+set_source_files_properties(integer_kernel_scalar.cpp activation_quantizer.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 # libFuzzer target for the GGUF reader and the vocabulary, config and weights layers above
 # it. It compiles lm/'s sources itself so they get the fuzzer's coverage instrumentation.

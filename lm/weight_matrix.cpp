@@ -5,9 +5,12 @@
 #include <cstring>
 #include <string>
 
+#include "lm/activation_quantizer.hpp"
 #include "lm/dequantize.hpp"
 #include "lm/eigen.hpp"
+#include "lm/kernel_choice.hpp"
 #include "lm/lm_error.hpp"
+#include "lm/weight_packing.hpp"
 
 namespace saycan::lm {
 
@@ -65,6 +68,10 @@ void WeightMatrix::row(std::size_t i, float* dst) const {
 
 void WeightMatrix::multiply(const float* x, std::size_t n, float* y, ThreadPool& pool) const {
   if (n == 0 || rows_ == 0) return;
+  if (const std::optional<integer::Format> format = integer_format(type_)) {
+    multiply_integer(*format, x, n, y, pool);
+    return;
+  }
   std::size_t panel_rows =
       round_up((rows_ + kPanelsPerThread * pool.size() - 1) / (kPanelsPerThread * pool.size()), kPanelRowMultiple);
   if (f32_ == nullptr)
@@ -90,6 +97,29 @@ void WeightMatrix::multiply(const float* x, std::size_t n, float* y, ThreadPool&
     MatrixMap Y(y + r0, static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(m),
                 Eigen::OuterStride<>(static_cast<Eigen::Index>(rows_)));
     Y.noalias() = X * W.transpose();
+  });
+}
+
+void WeightMatrix::multiply_integer(const integer::Format& format, const float* x, std::size_t n, float* y,
+                                    ThreadPool& pool) const {
+  // The calling thread's: sessions on several threads may share this matrix.
+  thread_local QuantizedActivations quantized;
+  quantized.quantize(format, x, n, cols_, pool);
+  // A lambda names a thread_local as the running thread's own, so the workers see it by this.
+  const integer::QuantizedRows& activations = quantized.rows();
+  const integer::Kernel kernel = integer_kernel(chosen_kernel_isa());
+  const std::size_t panel_rows =
+      round_up((rows_ + kPanelsPerThread * pool.size() - 1) / (kPanelsPerThread * pool.size()), integer::kGroupRows);
+  const std::size_t n_panels = (rows_ + panel_rows - 1) / panel_rows;
+  pool.for_each(n_panels, [&](std::size_t panel, std::size_t) {
+    thread_local ByteBuffer packed;
+    const std::size_t end = std::min(rows_, (panel + 1) * panel_rows);
+    for (std::size_t r0 = panel * panel_rows; r0 < end; r0 += integer::kGroupRows) {
+      const std::size_t m = std::min(integer::kGroupRows, end - r0);
+      const integer::PackedGroup group =
+          pack_group(type_, format, data_.data() + r0 * row_bytes_, row_bytes_, m, cols_, packed);
+      kernel(format, group, activations, 0, n, m, y + r0, rows_);
+    }
   });
 }
 

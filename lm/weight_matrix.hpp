@@ -1,10 +1,11 @@
 #pragma once
 // The weight matrix of a linear layer as GGUF stores it: rows() rows of cols() weights (ggml
-// dims [cols, rows]), each row a whole number of blocks of its type. Products dequantise it a
-// panel of rows at a time into a per-thread buffer, so quantised weights stay quantised in
-// memory (a panel is dequantised once per product and used by every token of the batch: on
-// the models measured that is 5% of a scoring step for q8_0, 12% for f16); f32 weights are
-// used in place.
+// dims [cols, rows]), each row a whole number of blocks of its type. Quantised weights stay
+// quantised in memory. Their products run in integers, as llama.cpp's do: the activations
+// quantised to 8 bits once per product, a group of 16 rows repacked at a time into a
+// per-thread buffer and used by every token of the batch (integer_kernels.hpp). f16 and bf16
+// are dequantised a panel of rows at a time into a per-thread buffer (on the models measured
+// that is 12% of a scoring step for f16) and multiplied in f32; f32 weights are used in place.
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -12,6 +13,7 @@
 
 #include "lm/ggml_type.hpp"
 #include "lm/gguf_tensor.hpp"
+#include "lm/integer_kernels.hpp"
 #include "lm/thread_pool.hpp"
 
 namespace saycan::lm {
@@ -39,6 +41,8 @@ class WeightMatrix {
   void row(std::size_t i, float* dst) const;
 
  private:
+  void multiply_integer(const integer::Format& format, const float* x, std::size_t n, float* y, ThreadPool& pool) const;
+
   GgmlType type_ = GgmlType::F32;
   std::span<const std::byte> data_;
   std::size_t rows_ = 0;

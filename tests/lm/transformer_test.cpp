@@ -15,6 +15,7 @@
 #include "lm/gguf_error.hpp"
 #include "lm/lm_error.hpp"
 #include "lm/session.hpp"
+#include "lm/weight_packing.hpp"
 #include "random_model.hpp"
 #include "reference_transformer.hpp"
 
@@ -38,10 +39,23 @@ std::vector<Token> some_tokens(std::size_t n, std::size_t n_vocab, std::uint64_t
   return tokens;
 }
 
+// The logits' tolerance, relative to a position's largest, when the matrices are multiplied in
+// integers. The reference quantises the activations as the engine does, but computes them in
+// double: where its value and the engine's float one fall on either side of a rounding
+// boundary of the 8-bit grid (a relative change of 1e-6 makes most of these models fail 1e-4),
+// that activation differs by a step of its block, and a position's logits by up to 2% of the
+// largest (1.7% measured). A weight read wrong moves them by far more.
+constexpr double kIntegerProductTolerance = 5e-2;
+
+double tolerance_for(GgmlType type, double otherwise) {
+  return integer_format(type) ? kIntegerProductTolerance : otherwise;
+}
+
 // Every position's logits agree with the reference to `tolerance` of that position's largest
-// logit, with the same argmax.
+// logit, with the same argmax where the tolerance is tight enough to hold it.
 void expect_matches_reference(const RandomModel& model, const std::vector<Token>& tokens, std::size_t threads = 0,
                               double tolerance = 1e-4) {
+  tolerance = tolerance_for(model.spec.type, tolerance);
   const Transformer net = load(model);
   Session session(net, {.n_ctx = 0, .threads = threads});
   const std::vector<float> ours = session.logits_all(tokens);
@@ -58,7 +72,7 @@ void expect_matches_reference(const RandomModel& model, const std::vector<Token>
       if (expected[t][v] > expected[t][ref_argmax]) ref_argmax = v;
     }
     EXPECT_LE(worst, tolerance * largest) << "position " << t;
-    EXPECT_EQ(ours_argmax, ref_argmax) << "position " << t;
+    if (tolerance < kIntegerProductTolerance) EXPECT_EQ(ours_argmax, ref_argmax) << "position " << t;
   }
 }
 

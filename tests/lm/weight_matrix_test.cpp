@@ -1,5 +1,7 @@
 // Products with weights of every dequantisable type, a panel at a time on several threads,
-// against the dequantised matrix multiplied the plain way.
+// against the dequantised matrix multiplied the plain way: by the activations as they are for
+// the float types, by the activations quantised as the integer products quantise them for the
+// others (integer_kernel_test.cpp holds those to the f32 activations).
 #include "lm/weight_matrix.hpp"
 
 #include <gmock/gmock.h>
@@ -7,11 +9,14 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <vector>
 
+#include "lm/activation_quantizer.hpp"
 #include "lm/dequantize.hpp"
 #include "lm/half_float.hpp"
 #include "lm/lm_error.hpp"
+#include "lm/weight_packing.hpp"
 #include "random_model.hpp"
 
 namespace saycan::lm {
@@ -38,6 +43,20 @@ std::vector<std::uint8_t> random_bytes(GgmlType type, std::size_t rows, std::siz
     case GgmlType::Q8_0: return test::random_model_detail::q8_0_bytes(values);
     default: return test::quantise(type, values);
   }
+}
+
+// x as the product sees it: quantised to 8 bits and back for the types multiplied in integers.
+std::vector<float> as_multiplied(GgmlType type, const std::vector<float>& x, std::size_t n, std::size_t cols) {
+  const std::optional<integer::Format> format = integer_format(type);
+  if (!format) return x;
+  QuantizedActivations activations;
+  activations.quantize(*format, x.data(), n, cols);
+  const integer::QuantizedRows& q = activations.rows();
+  std::vector<float> seen(x.size());
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    seen[i] = q.d[i / format->super_block] * static_cast<float>(q.q[i]);
+  }
+  return seen;
 }
 
 GgufTensor tensor_over(const std::vector<std::uint8_t>& bytes, GgmlType type, std::size_t rows, std::size_t cols) {
@@ -67,9 +86,10 @@ TEST_P(WeightMatrixType, ProductsEqualThePlainProductOfTheDequantisedMatrix) {
     EXPECT_EQ(m.rows(), rows);
     EXPECT_EQ(m.cols(), cols);
     for (std::size_t n : {1u, 7u}) {
-      const std::vector<float> x = random.values(n * cols, 0.0f, 1.0f);
+      const std::vector<float> input = random.values(n * cols, 0.0f, 1.0f);
+      const std::vector<float> x = as_multiplied(type, input, n, cols);
       std::vector<float> y(n * rows);
-      m.multiply(x.data(), n, y.data(), pool);
+      m.multiply(input.data(), n, y.data(), pool);
       for (std::size_t t = 0; t < n; ++t) {
         for (std::size_t r = 0; r < rows; ++r) {
           double expected = 0.0, magnitude = 0.0;
@@ -77,7 +97,9 @@ TEST_P(WeightMatrixType, ProductsEqualThePlainProductOfTheDequantisedMatrix) {
             expected += static_cast<double>(w[r * cols + c]) * x[t * cols + c];
             magnitude += std::fabs(static_cast<double>(w[r * cols + c]) * x[t * cols + c]);
           }
-          ASSERT_NEAR(y[t * rows + r], expected, 1e-5 * magnitude) << "row " << r << " token " << t;
+          // q4_1's and q5_1's mins meet q8_1's s, Σa rounded to half precision.
+          const double slack = type == GgmlType::Q4_1 || type == GgmlType::Q5_1 ? 2e-3 : 1e-5;
+          ASSERT_NEAR(y[t * rows + r], expected, slack * magnitude) << "row " << r << " token " << t;
         }
       }
     }
