@@ -21,6 +21,22 @@ int nearest_int(float v) {
   return (bits & 0x007fffff) - 0x00400000;
 }
 
+// max |x|, in lanes that the compiler keeps in vector registers (a plain running maximum is
+// one long chain, which it may not reorder).
+float largest_magnitude(const float* x, std::size_t n) {
+  constexpr std::size_t kLanes = 16;
+  float lanes[kLanes] = {};
+  for (std::size_t j = 0; j < n; j += kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const float ax = std::fabs(x[j + l]);
+      lanes[l] = ax > lanes[l] ? ax : lanes[l];
+    }
+  }
+  float amax = 0.0f;
+  for (float lane : lanes) amax = lane > amax ? lane : amax;
+  return amax;
+}
+
 float round_to_half(float v) { return fp16_to_float(float_to_fp16(v)); }
 
 // Rows per item of the pool's work.
@@ -62,8 +78,7 @@ void QuantizedActivations::quantize_row(const integer::Format& format, const flo
   std::int8_t* q = q_.data() + i * cols;
   if (format.activations != integer::Activations::Q8_K) {
     for (std::size_t b = 0; b < n_sb; ++b, x += 32, q += 32) {
-      float amax = 0.0f;
-      for (std::size_t j = 0; j < 32; ++j) amax = std::max(amax, std::fabs(x[j]));
+      const float amax = largest_magnitude(x, 32);
       const float d = amax / 127.0f;
       const float id = amax != 0.0f ? 127.0f / amax : 0.0f;
       std::int32_t sum = 0;
@@ -80,23 +95,18 @@ void QuantizedActivations::quantize_row(const integer::Format& format, const flo
   }
   const std::size_t sub = format.sub_block;
   for (std::size_t b = 0; b < n_sb; ++b, x += kQK_K, q += kQK_K) {
-    float max = 0.0f;
-    float amax = 0.0f;
-    for (std::size_t j = 0; j < kQK_K; ++j) {
-      const float ax = std::fabs(x[j]);
-      if (ax > amax) {
-        amax = ax;
-        max = x[j];
-      }
-    }
+    // ggml keeps the first element of the largest magnitude; its sign sets the scale's.
+    const float amax = largest_magnitude(x, kQK_K);
+    std::size_t first = 0;
+    while (first < kQK_K && std::fabs(x[first]) != amax) ++first;
     std::int16_t* bsums = bsums_.data() + (i * n_sb + b) * format.sub_blocks;
-    if (amax == 0.0f) {
+    if (amax == 0.0f || first == kQK_K) {
       d_[i * n_sb + b] = 0.0f;
       std::fill(q, q + kQK_K, std::int8_t{0});
       std::fill(bsums, bsums + format.sub_blocks, std::int16_t{0});
       continue;
     }
-    const float iscale = -127.0f / max;
+    const float iscale = -127.0f / x[first];
     for (std::size_t j = 0; j < kQK_K; ++j) q[j] = static_cast<std::int8_t>(std::min(127, nearest_int(iscale * x[j])));
     for (std::size_t j = 0; j < format.sub_blocks; ++j) {
       int sum = 0;
