@@ -41,11 +41,18 @@ float round_to_half(float v) { return fp16_to_float(float_to_fp16(v)); }
 
 // Rows per item of the pool's work.
 constexpr std::size_t kRowsPerItem = 8;
+// Below this many elements the calling thread quantises alone: handing the rows out costs a
+// wake-up of every thread, which on a busy machine is more than the work.
+constexpr std::size_t kParallelElements = std::size_t{1} << 18;
 
 }  // namespace
 
 void QuantizedActivations::quantize(const integer::Format& format, const float* x, std::size_t n, std::size_t cols,
                                     ThreadPool& pool) {
+  if (n * cols < kParallelElements) {
+    quantize(format, x, n, cols);
+    return;
+  }
   quantize(format, nullptr, n, cols);
   pool.for_each((n + kRowsPerItem - 1) / kRowsPerItem, [&](std::size_t item, std::size_t) {
     for (std::size_t i = item * kRowsPerItem; i < std::min(n, (item + 1) * kRowsPerItem); ++i) {
