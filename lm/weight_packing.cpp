@@ -53,11 +53,13 @@ template <bool kHasMin, bool kFiveBits> void unpack_q4_q5(const std::byte* src, 
   out.d = load_fp16(src);
   if constexpr (kHasMin) out.m = load_fp16(src + 2);
   const std::byte* p = src + (kHasMin ? 4 : 2);
-  const std::uint32_t qh = kFiveBits ? load_u32(p) : 0;
   const std::byte* qs = p + (kFiveBits ? 4 : 0);
-  for (int j = 0; j < 16; ++j) {
-    out.u[j] = static_cast<std::uint8_t>((u8(qs[j]) & 0x0f) | (((qh >> j) & 1) << 4));
-    out.u[j + 16] = static_cast<std::uint8_t>((u8(qs[j]) >> 4) | (((qh >> (j + 16)) & 1) << 4));
+  // Loops of one kind of step each, which the compiler turns into vector code.
+  for (int j = 0; j < 16; ++j) out.u[j] = u8(qs[j]) & 0x0f;
+  for (int j = 0; j < 16; ++j) out.u[j + 16] = u8(qs[j]) >> 4;
+  if constexpr (kFiveBits) {
+    const std::uint32_t qh = load_u32(p);
+    for (int j = 0; j < 32; ++j) out.u[j] = static_cast<std::uint8_t>(out.u[j] | (((qh >> j) & 1) << 4));
   }
 }
 
@@ -121,20 +123,25 @@ template <bool kFiveBits> void unpack_q4_q5_k(const std::byte* src, Unpacked& ou
   out.m = load_fp16(src + 2);
   std::uint8_t scales[12];
   std::memcpy(scales, src + 4, sizeof scales);
+  for (int j = 0; j < 8; ++j) {
+    std::uint8_t sc = 0;
+    std::uint8_t m = 0;
+    quant::k_scale_min(j, scales, sc, m);
+    out.sc[j] = sc;
+    out.c[j] = m;
+  }
   const std::byte* qh = src + 16;
   const std::byte* q = src + (kFiveBits ? 48 : 16);
-  std::uint8_t* u = out.u;
-  for (int is = 0; is < 8; is += 2, q += 32) {
-    for (int part = 0; part < 2; ++part) {
-      std::uint8_t sc = 0;
-      std::uint8_t m = 0;
-      quant::k_scale_min(is + part, scales, sc, m);
-      out.sc[is + part] = sc;
-      out.c[is + part] = m;
+  // Sub-blocks 2i and 2i + 1 are the low and the high nibbles of the same 32 bytes; their fifth
+  // bits are bits 2i and 2i + 1 of qh.
+  for (int i = 0; i < 4; ++i, q += 32) {
+    std::uint8_t* u = out.u + 64 * i;
+    for (int l = 0; l < 32; ++l) u[l] = u8(q[l]) & 0x0f;
+    for (int l = 0; l < 32; ++l) u[l + 32] = u8(q[l]) >> 4;
+    if constexpr (kFiveBits) {
+      for (int l = 0; l < 32; ++l) u[l] = static_cast<std::uint8_t>(u[l] | (((u8(qh[l]) >> (2 * i)) & 1) << 4));
       for (int l = 0; l < 32; ++l) {
-        int x = part == 0 ? (u8(q[l]) & 0x0f) : (u8(q[l]) >> 4);
-        if constexpr (kFiveBits) x |= ((u8(qh[l]) >> (is + part)) & 1) << 4;
-        *u++ = static_cast<std::uint8_t>(x);
+        u[l + 32] = static_cast<std::uint8_t>(u[l + 32] | (((u8(qh[l]) >> (2 * i + 1)) & 1) << 4));
       }
     }
   }
