@@ -294,7 +294,10 @@ SoakResult run_soak(const SoakOptions& options) {
   serve->stop();
 
   const auto finals = logged_finals(options.log_dir, robot);
-  for (const auto& [id, e] : ledger.entries()) {
+  for (const auto& entry : ledger.entries()) {
+    // Named, not bound: a lambda below captures them.
+    const auto& id = entry.first;
+    const auto& e = entry.second;
     ++result.requests;
     ++result.kinds[kind_name(e.kind)];
     const auto logged = finals.find(id);
