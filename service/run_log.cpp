@@ -2,6 +2,7 @@
 
 #include "planner/instruction.hpp"
 #include "planner/run_json.hpp"
+#include "planner/step_limit.hpp"
 #include "service/host_name.hpp"
 #include "service/message_json.hpp"
 #include "sim/binary_io.hpp"
@@ -137,6 +138,14 @@ class PastReader {
     return it->second.status;
   }
 
+  // A step count as the log writes it: a whole number from 0 up. nlohmann's get<int> would
+  // convert 1e39 or -3.5 without a word (undefined for the first).
+  static int step_count(const nlohmann::json& v) {
+    if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() > planner::kMaxStepLimit)
+      throw std::runtime_error("a step of " + v.dump() + " is not a count of steps");
+    return v.get<int>();
+  }
+
   void take(const nlohmann::json& j) {
     const auto event = j.at("event").get<std::string>();
     // About a request id too long to be used (it was rejected), or a line too long to keep.
@@ -151,7 +160,7 @@ class PastReader {
       if (!state) throw std::runtime_error("unknown state " + j.at("state").dump());
       auto& s = open(id);
       s.state = *state;
-      s.step = j.at("step").get<int>();
+      s.step = step_count(j.at("step"));
       s.message = j.value("message", "");
       past_.requests.remember(id, {s.state, s.step, std::nullopt});
       if (is_final(*state)) {
@@ -161,7 +170,7 @@ class PastReader {
       }
     } else if (event == "step") {
       auto& s = open(id);
-      s.step = std::max(s.step, j.at("step").at("index").get<int>());
+      s.step = std::max(s.step, step_count(j.at("step").at("index")));
       past_.requests.remember(id, {s.state, s.step, std::nullopt});
     } else {
       throw std::runtime_error("unknown event '" + event + "'");

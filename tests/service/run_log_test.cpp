@@ -91,6 +91,30 @@ TEST(RunLog, ABrokenLastLineIsMovedAsideAndTheFileLeftWhole) {
   EXPECT_EQ(past.finished.size(), 2u);
 }
 
+TEST(RunLog, AStepThatIsNoCountOfStepsSkipsItsLine) {
+  saycan::test::TempDir dir;
+  {
+    RunLog log(dir.path(), "r");
+    log.request(instruction("a"));
+  }
+  {
+    std::ofstream out(dir / "r.jsonl", std::ios::binary | std::ios::app);
+    for (const char* step : {"1.35e39", "-1", "2.5", "101", "\"3\""})
+      out << R"({"event": "status", "request_id": "a", "state": "RUNNING", "step": )" << step << "}\n";
+    out << R"({"event": "step", "request_id": "a", "step": {"index": 1e300}})"
+        << "\n"
+        << R"({"event": "status", "request_id": "a", "state": "RUNNING", "step": 2})"
+        << "\n";
+  }
+  RunLog log(dir.path(), "r");
+  const auto past = log.take_past();
+  ASSERT_EQ(past.skipped.size(), 6u);
+  for (const auto& why : past.skipped) EXPECT_NE(why.find("r.jsonl:"), std::string::npos) << why;
+  ASSERT_EQ(past.unfinished.size(), 1u);
+  EXPECT_EQ(past.unfinished[0].request_id, "a");
+  EXPECT_EQ(past.unfinished[0].step, 2);
+}
+
 TEST(RunLog, ItRotatesAndCarriesTheOpenRequestsOver) {
   saycan::test::TempDir dir;
   {
