@@ -24,6 +24,12 @@ constexpr std::size_t kPanelRowMultiple = 16;
 
 std::size_t round_up(std::size_t n, std::size_t multiple) { return (n + multiple - 1) / multiple * multiple; }
 
+// Rows per panel: kPanelsPerThread panels for each of the pool's threads, in whole multiples.
+std::size_t panel_rows_for(std::size_t rows, const ThreadPool& pool, std::size_t multiple) {
+  const std::size_t panels = kPanelsPerThread * pool.size();
+  return round_up((rows + panels - 1) / panels, multiple);
+}
+
 }  // namespace
 
 WeightMatrix WeightMatrix::view(const GgufTensor& tensor, std::string_view source) {
@@ -72,8 +78,7 @@ void WeightMatrix::multiply(const float* x, std::size_t n, float* y, ThreadPool&
     multiply_integer(*format, x, n, y, pool);
     return;
   }
-  std::size_t panel_rows =
-      round_up((rows_ + kPanelsPerThread * pool.size() - 1) / (kPanelsPerThread * pool.size()), kPanelRowMultiple);
+  std::size_t panel_rows = panel_rows_for(rows_, pool, kPanelRowMultiple);
   if (f32_ == nullptr)
     panel_rows = std::min(panel_rows, round_up(std::max<std::size_t>(1, kPanelFloats / cols_), kPanelRowMultiple));
   const std::size_t n_panels = (rows_ + panel_rows - 1) / panel_rows;
@@ -108,8 +113,7 @@ void WeightMatrix::multiply_integer(const integer::Format& format, const float* 
   // A lambda names a thread_local as the running thread's own, so the workers see it by this.
   const integer::QuantizedRows& activations = quantized.rows();
   const integer::Kernel kernel = integer_kernel(chosen_kernel_isa());
-  const std::size_t panel_rows =
-      round_up((rows_ + kPanelsPerThread * pool.size() - 1) / (kPanelsPerThread * pool.size()), integer::kGroupRows);
+  const std::size_t panel_rows = panel_rows_for(rows_, pool, integer::kGroupRows);
   const std::size_t n_panels = (rows_ + panel_rows - 1) / panel_rows;
   pool.for_each(n_panels, [&](std::size_t panel, std::size_t) {
     thread_local ByteBuffer packed;

@@ -120,11 +120,12 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot,
       environment_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()),
       probe_(std::make_unique<AabbProbe>()) {
   const auto& bodies = bodies_.bodies();
-  for (const auto& link : robot_->links()) {
-    for (const auto& c : link.collisions) {
-      if (c.shape.hull && !hull_bodies_) hull_bodies_.emplace(*robot_, Geometry::Hulls);
-    }
-  }
+  const auto has_hull = [](const Link& link) {
+    return std::any_of(link.collisions.begin(), link.collisions.end(),
+                       [](const auto& c) { return c.shape.hull != nullptr; });
+  };
+  if (std::any_of(robot_->links().begin(), robot_->links().end(), has_hull))
+    hull_bodies_.emplace(*robot_, Geometry::Hulls);
   body_groups_.resize(2);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     // Bodies fixed to the root (the base) and bodies behind a moving joint (the arm); the

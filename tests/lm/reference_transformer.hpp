@@ -11,13 +11,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "lm/activation_quantizer.hpp"
 #include "lm/half_float.hpp"
-#include "lm/weight_packing.hpp"
+#include "multiplied_activations.hpp"
 #include "random_model.hpp"
 
 namespace saycan::lm::test {
@@ -140,7 +138,8 @@ class ReferenceTransformer {
   // W x + b for the tensors name.weight ([out][in]) and name.bias if there is one.
   std::vector<double> linear(const std::string& name, const std::vector<double>& input) const {
     const std::vector<float>& weight = w(name + ".weight");
-    const std::vector<double> x = as_multiplied(input);
+    const std::vector<double> x =
+        as_multiplied(s_.type, std::vector<float>(input.begin(), input.end()), 1, input.size());
     std::vector<double> y(weight.size() / x.size(), 0.0);
     for (std::size_t r = 0; r < y.size(); ++r) {
       for (std::size_t c = 0; c < x.size(); ++c) y[r] += weight[r * x.size() + c] * x[c];
@@ -149,21 +148,6 @@ class ReferenceTransformer {
       for (std::size_t r = 0; r < y.size(); ++r) y[r] += bias->second[r];
     }
     return y;
-  }
-
-  // The activations as a product by the file's matrices sees them.
-  std::vector<double> as_multiplied(const std::vector<double>& x) const {
-    const std::optional<integer::Format> format = integer_format(s_.type);
-    if (!format) return x;
-    const std::vector<float> narrowed(x.begin(), x.end());
-    QuantizedActivations quantized;
-    quantized.quantize(*format, narrowed.data(), 1, narrowed.size());
-    const integer::QuantizedRows& q = quantized.rows();
-    std::vector<double> seen(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      seen[i] = static_cast<double>(q.d[i / format->super_block]) * q.q[i];
-    }
-    return seen;
   }
 
   std::vector<double> rms_norm(const std::vector<double>& x, const std::vector<float>& weight) const {

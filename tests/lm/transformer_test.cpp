@@ -72,7 +72,9 @@ void expect_matches_reference(const RandomModel& model, const std::vector<Token>
       if (expected[t][v] > expected[t][ref_argmax]) ref_argmax = v;
     }
     EXPECT_LE(worst, tolerance * largest) << "position " << t;
-    if (tolerance < kIntegerProductTolerance) EXPECT_EQ(ours_argmax, ref_argmax) << "position " << t;
+    if (tolerance < kIntegerProductTolerance) {
+      EXPECT_EQ(ours_argmax, ref_argmax) << "position " << t;
+    }
   }
 }
 

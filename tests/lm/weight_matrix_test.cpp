@@ -9,14 +9,12 @@
 
 #include <cmath>
 #include <cstring>
-#include <optional>
 #include <vector>
 
-#include "lm/activation_quantizer.hpp"
 #include "lm/dequantize.hpp"
 #include "lm/half_float.hpp"
 #include "lm/lm_error.hpp"
-#include "lm/weight_packing.hpp"
+#include "multiplied_activations.hpp"
 #include "random_model.hpp"
 
 namespace saycan::lm {
@@ -43,20 +41,6 @@ std::vector<std::uint8_t> random_bytes(GgmlType type, std::size_t rows, std::siz
     case GgmlType::Q8_0: return test::random_model_detail::q8_0_bytes(values);
     default: return test::quantise(type, values);
   }
-}
-
-// x as the product sees it: quantised to 8 bits and back for the types multiplied in integers.
-std::vector<float> as_multiplied(GgmlType type, const std::vector<float>& x, std::size_t n, std::size_t cols) {
-  const std::optional<integer::Format> format = integer_format(type);
-  if (!format) return x;
-  QuantizedActivations activations;
-  activations.quantize(*format, x.data(), n, cols);
-  const integer::QuantizedRows& q = activations.rows();
-  std::vector<float> seen(x.size());
-  for (std::size_t i = 0; i < seen.size(); ++i) {
-    seen[i] = q.d[i / format->super_block] * static_cast<float>(q.q[i]);
-  }
-  return seen;
 }
 
 GgufTensor tensor_over(const std::vector<std::uint8_t>& bytes, GgmlType type, std::size_t rows, std::size_t cols) {
@@ -87,7 +71,7 @@ TEST_P(WeightMatrixType, ProductsEqualThePlainProductOfTheDequantisedMatrix) {
     EXPECT_EQ(m.cols(), cols);
     for (std::size_t n : {1u, 7u}) {
       const std::vector<float> input = random.values(n * cols, 0.0f, 1.0f);
-      const std::vector<float> x = as_multiplied(type, input, n, cols);
+      const std::vector<double> x = test::as_multiplied(type, input, n, cols);
       std::vector<float> y(n * rows);
       m.multiply(input.data(), n, y.data(), pool);
       for (std::size_t t = 0; t < n; ++t) {
