@@ -20,8 +20,4 @@ class InstructionError : public std::invalid_argument {
 // The instruction as the prompt writes it; throws InstructionError saying what is wrong.
 std::string checked_instruction(std::string_view text);
 
-// The byte offset of the first invalid UTF-8 sequence (overlong forms, surrogates and code
-// points past U+10FFFF are invalid), or npos when there is none.
-std::size_t invalid_utf8_at(std::string_view text);
-
 }  // namespace saycan::planner

@@ -1,5 +1,6 @@
 #include "service/instruction_admission.hpp"
 
+#include "base/utf8.hpp"
 #include "planner/instruction.hpp"
 #include "planner/mode.hpp"
 #include "planner/step_limit.hpp"
@@ -33,7 +34,7 @@ Request admitted_request(const Instruction& in, planner::Mode default_mode, int 
 
 std::string echoed_text(const std::string& text) {
   const bool printable =
-      text.size() <= planner::kMaxInstructionBytes && planner::invalid_utf8_at(text) == std::string::npos;
+      text.size() <= planner::kMaxInstructionBytes && base::invalid_utf8_at(text) == std::string::npos;
   return printable ? text : "";
 }
 

@@ -1,6 +1,6 @@
 #include "service/terminal_text.hpp"
 
-#include "planner/instruction.hpp"
+#include "base/utf8.hpp"
 
 #include <cstdio>
 #include <map>
@@ -45,7 +45,7 @@ std::string terminal_text(std::string_view text) {
     }
     const std::size_t length = sequence_length(lead);
     const auto sequence = text.substr(i, length);
-    if (length == 0 || sequence.size() < length || planner::invalid_utf8_at(sequence) != std::string_view::npos) {
+    if (length == 0 || sequence.size() < length || base::invalid_utf8_at(sequence) != std::string_view::npos) {
       out += escaped("\\x%02x", lead);
       ++i;
       continue;

@@ -1,5 +1,6 @@
 #include "sim/robot_model.hpp"
 
+#include "base/utf8.hpp"
 #include "sim/error.hpp"
 #include "sim/regular_file.hpp"
 #include "sim/xml_depth.hpp"
@@ -188,6 +189,8 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::files
     const auto first = text.find_first_not_of(" \t\r\n");
     if (first == std::string_view::npos) throw SimError("not a valid URDF: the document is empty");
     if (text[first] != '<') throw SimError("not a valid URDF: the document is not XML (it does not begin with '<')");
+    if (const auto at = base::invalid_utf8_at(text); at != std::string_view::npos)
+      throw SimError("not a valid URDF: byte " + std::to_string(at) + " is not valid UTF-8");
     if (xml_nesting_depth(text, kMaxUrdfDepth) > kMaxUrdfDepth) {
       throw SimError("not a valid URDF: elements nested more than " + std::to_string(kMaxUrdfDepth) +
                      " deep (the limit for URDF)");

@@ -1,5 +1,6 @@
 #include "sim/srdf.hpp"
 
+#include "base/utf8.hpp"
 #include "sim/error.hpp"
 #include "sim/regular_file.hpp"
 #include "sim/xml_depth.hpp"
@@ -71,6 +72,8 @@ bool is_digest(std::string_view text) {
 // Refuses, before TinyXML sees it, what it would take too long or too deep to refuse itself.
 void check_shape(std::string_view text) {
   if (text.find('\0') != std::string_view::npos) throw SimError("not an SRDF: it holds a NUL byte");
+  if (const auto at = base::invalid_utf8_at(text); at != std::string_view::npos)
+    throw SimError("not an SRDF: byte " + std::to_string(at) + " is not valid UTF-8");
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string_view::npos) throw SimError("not an SRDF: the document is empty");
   if (text[first] != '<') throw SimError("not an SRDF: the document is not XML (it does not begin with '<')");

@@ -1,9 +1,13 @@
 #include "planner/instruction.hpp"
 
+#include "base/utf8.hpp"
+
 #include <gtest/gtest.h>
 
 namespace saycan::planner {
 namespace {
+
+using base::invalid_utf8_at;
 
 TEST(Instruction, WhitespaceBecomesSingleSpaces) {
   EXPECT_EQ(checked_instruction("bring me a snack"), "bring me a snack");

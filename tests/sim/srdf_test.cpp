@@ -106,6 +106,15 @@ TEST(Srdf, RefusesWhatIsNotAnSrdf) {
   EXPECT_EQ(refusal(std::string("<robot name=\"r\">\0</robot>", 20)), "not an SRDF: it holds a NUL byte");
 }
 
+// TinyXML steps over a multi-byte character by the length its lead byte claims: an invalid one
+// near the end made it read past the text (found by the SRDF's fuzz target, whose input is
+// kept as a seed). Such text is refused before TinyXML sees it.
+TEST(Srdf, RefusesTextThatIsNotUtf8) {
+  EXPECT_EQ(refusal("<robot name=\"r\"><disable_collisions \xFB\xFB"), "not an SRDF: byte 36 is not valid UTF-8");
+  EXPECT_EQ(refusal("<robot name=\"caf\xC3\"/>"), "not an SRDF: byte 16 is not valid UTF-8");
+  EXPECT_EQ(Srdf::parse("<robot name=\"caf\xC3\xA9\"/>").robot_name, "caf\xC3\xA9");
+}
+
 TEST(Srdf, RefusesDeepNestingBeforeParsing) {
   std::string deep = "<robot name=\"r\">";
   for (int i = 0; i < 50000; ++i) deep += "<a>";

@@ -61,6 +61,9 @@ TEST(UrdfErrors, TextThatIsNotXml) {
   EXPECT_MENTIONS(load_error(""), "empty");
   EXPECT_MENTIONS(load_error("<robot name=\"x\"><link name=\"a\">"), "not a valid URDF");  // cut short
   EXPECT_MENTIONS(load_error("<html><body/></html>"), "robot");
+  // Refused before TinyXML, whose UTF-8 mode reads past an invalid lead byte near the end.
+  EXPECT_MENTIONS(load_error("<?xml version=\"1.0\" encoding=\"UTF-8\"?><robot name=\"x\"><link \xFB"),
+                  "byte 60 is not valid UTF-8");
 }
 
 TEST(UrdfErrors, AJointNamingALinkThatDoesNotExist) {
