@@ -72,6 +72,10 @@ SelfCollisionMatrix sample_self_collision_matrix(const RobotModel& model, int sa
   // A pair that touches only in a sliver of joint space (the gripper folded onto the
   // shoulder) is easily missed by every sample; one that merely comes close in some sample is
   // kept, because disabling a pair that can touch lets a planner pass through the robot.
+  // A mesh is first tried as its hull, which holds it: hulls apart by the margin, meshes too,
+  // so the meshes' BVHs are walked only where the hulls meet, and a distance is taken between
+  // hulls (never more than the meshes'), which can only keep a pair enabled that the meshes
+  // alone would have disabled. Sampling a meshed arm so takes seconds instead of minutes.
   RobotBodies bodies(model);
   std::vector<Eigen::Isometry3d> poses;
   std::vector<int> hits(pairs.size(), 0);
@@ -99,11 +103,17 @@ SelfCollisionMatrix sample_self_collision_matrix(const RobotModel& model, int sa
         for (const auto& bb : bodies.bodies()) {
           if (bb.link != pairs[p].second || touching) continue;
           if (!near_a.overlap(bb.object->getAABB())) continue;
-          fcl::CollisionResultd result;
-          touching = fcl::collide(ba.object.get(), bb.object.get(), request, result) > 0;
-          if (!touching && !came_close[p]) {
+          const auto* outer_a = ba.hull ? ba.hull.get() : ba.object.get();
+          const auto* outer_b = bb.hull ? bb.hull.get() : bb.object.get();
+          fcl::CollisionResultd outer;
+          if (fcl::collide(outer_a, outer_b, request, outer) > 0) {
+            came_close[p] = 1;
+            fcl::CollisionResultd result;
+            touching = (outer_a == ba.object.get() && outer_b == bb.object.get()) ||
+                       fcl::collide(ba.object.get(), bb.object.get(), request, result) > 0;
+          } else if (!came_close[p]) {
             fcl::DistanceResultd distance;
-            fcl::distance(ba.object.get(), bb.object.get(), distance_request, distance);
+            fcl::distance(outer_a, outer_b, distance_request, distance);
             came_close[p] = distance.min_distance < kNeverMargin ? 1 : 0;
           }
         }

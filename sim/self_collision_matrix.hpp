@@ -24,7 +24,7 @@ class SelfCollisionMatrix {
 
   // Raise it with every change to compute() that can change its answer: cached matrices
   // (self_collision_cache.hpp) are keyed by it.
-  static constexpr int kAlgorithmVersion = 1;
+  static constexpr int kAlgorithmVersion = 2;
 
   static SelfCollisionMatrix compute(const RobotModel& model, int samples = 10000, std::uint64_t seed = 1);
   // A matrix read back from a file (self_collision_cache.hpp); throws SimError when a pair

@@ -5,6 +5,7 @@
 #include "sim/error.hpp"
 #include "sim/robot_bodies.hpp"
 #include "sim_test_util.hpp"
+#include "support/meshed_robot.hpp"
 
 #include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
@@ -99,6 +100,26 @@ TEST(SelfCollisionMatrix, PairsThatTouchOnlyInRareFoldsAreStillChecked) {
           << "seed " << seed << ": " << c.a << " / " << c.b;
     }
   }
+}
+
+// Meshes are sampled as their hulls first, their BVHs walked only where the hulls meet: the
+// matrix of the shipped robot with each primitive a tessellated mesh must still be the
+// primitives' own, the rare folds above checked.
+TEST(SelfCollisionMatrix, AMeshedRobotSampledOnHullsFirstKeepsThePrimitivesMatrix) {
+  const saycan::test::TempDir dir;
+  const auto profile = saycan::test::write_meshed_shipped_robot(dir);
+  const auto meshed = RobotModel::from_urdf_file(profile.parent_path() / "meshed_robot.urdf");
+  const auto& shipped = *shipped_robot();
+  const auto& exact = *shipped_matrix();
+  const auto sampled = SelfCollisionMatrix::compute(meshed);
+  ASSERT_EQ(exact.pairs().size(), sampled.pairs().size());
+  for (const auto& p : exact.pairs()) {
+    const auto& a = shipped.links()[p.first].name;
+    const auto& b = shipped.links()[p.second].name;
+    EXPECT_EQ(reason(meshed, sampled, a.c_str(), b.c_str()), p.reason) << a << " / " << b;
+  }
+  for (const auto& c : kRareContacts)
+    EXPECT_TRUE(sampled.enabled(meshed.link_index(c.a), meshed.link_index(c.b))) << c.a << " / " << c.b;
 }
 
 TEST(SelfCollisionMatrix, WithoutSamplesNothingIsDisabledButAdjacentPairs) {
