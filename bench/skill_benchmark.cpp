@@ -18,6 +18,7 @@ SkillBenchmarkResult run_skill_benchmark(const sim::Robot& robot, const sim::Sce
     std::string family;
     bool ok;
     double ms;
+    std::string reason;
   };
   std::vector<Sample> samples(static_cast<std::size_t>(options.rollouts));
   std::atomic<int> next{0};
@@ -36,7 +37,8 @@ SkillBenchmarkResult run_skill_benchmark(const sim::Robot& robot, const sim::Sce
       const auto t0 = Clock::now();
       const auto outcome = skill.execute(kitchen);
       samples[static_cast<std::size_t>(k)] = {skill.family(), outcome.ok,
-                                              std::chrono::duration<double, std::milli>(Clock::now() - t0).count()};
+                                              std::chrono::duration<double, std::milli>(Clock::now() - t0).count(),
+                                              outcome.reason};
       const int finished = ++done;
       if (finished % 25 == 0) {
         std::lock_guard lock(progress_mutex);
@@ -58,6 +60,7 @@ SkillBenchmarkResult run_skill_benchmark(const sim::Robot& robot, const sim::Sce
     f.succeeded += s.ok ? 1 : 0;
     times[s.family].push_back(s.ms);
     if (s.ok) success_times[s.family].push_back(s.ms);
+    else ++f.failures[s.reason];
   }
   for (auto& [family, f] : result.families) {
     f.median_ms = median(times[family]);

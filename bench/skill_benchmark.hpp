@@ -20,8 +20,9 @@ struct SkillBenchmarkOptions {
 struct FamilyFigures {
   int rollouts = 0;
   int succeeded = 0;
-  double median_ms = 0.0;          // wall time of one execution
-  double success_median_ms = 0.0;  // of those that succeeded: the whole skill, done
+  double median_ms = 0.0;               // wall time of one execution
+  double success_median_ms = 0.0;       // of those that succeeded: the whole skill, done
+  std::map<std::string, int> failures;  // how often each reason was given
 };
 
 struct SkillBenchmarkResult {

@@ -23,6 +23,7 @@ add_library(saycan_sim
   finger_closure.cpp
   shape_distance.cpp
   robot_profile_check.cpp
+  gripper_reach.cpp
   robot.cpp
   scene.cpp
   rectangle_overlap.cpp

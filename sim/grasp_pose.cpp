@@ -9,8 +9,10 @@
 namespace saycan::sim {
 
 namespace {
-constexpr double kFingertipClearance = 0.017;  // m the tool centre stays above the surface
-}
+constexpr double kSurfaceClearance = 0.007;  // m the fingertips stay above the surface
+constexpr double kPalmClearance = 0.005;     // m the palm stays above the object's top
+constexpr double kDeepestGrasp = 0.04;       // m below the top: deeper holds no better
+}  // namespace
 
 Eigen::Isometry3d top_down_pose(const Eigen::Vector3d& point, double yaw) {
   Eigen::Matrix3d r;
@@ -36,12 +38,14 @@ double grasp_width(const SceneObject& object) {
   return 2.0 * object.shape.bounding_radius;
 }
 
-double grasp_depth(const SceneObject& object) {
+double grasp_depth(const SceneObject& object, const GripperReach& gripper) {
   const double h = object.height();
-  return std::max(0.0, std::min({0.4 * h, 0.04, h - kFingertipClearance}));
+  return std::max(0.0, std::min({0.4 * h, kDeepestGrasp, h - gripper.fingertip_extent - kSurfaceClearance,
+                                 gripper.palm_clearance - kPalmClearance}));
 }
 
-Eigen::Isometry3d top_down_grasp(const SceneObject& object, const Eigen::Isometry3d& pose, double heading) {
+Eigen::Isometry3d top_down_grasp(const SceneObject& object, const Eigen::Isometry3d& pose, double heading,
+                                 const GripperReach& gripper) {
   // Fingers close along the tool's y axis, which points at yaw - pi/2: for a box it must lie
   // along the narrow side; round shapes may be taken at any yaw.
   double yaw = heading;
@@ -55,12 +59,12 @@ Eigen::Isometry3d top_down_grasp(const SceneObject& object, const Eigen::Isometr
     yaw = std::abs(angle_difference(a, heading)) <= std::abs(angle_difference(b, heading)) ? a : b;
   }
   const Eigen::Vector3d top = pose.translation() + Eigen::Vector3d(0, 0, 0.5 * object.height());
-  return top_down_pose(top - Eigen::Vector3d(0, 0, grasp_depth(object)), yaw);
+  return top_down_pose(top - Eigen::Vector3d(0, 0, grasp_depth(object, gripper)), yaw);
 }
 
-std::vector<Eigen::Isometry3d> top_down_grasps(const SceneObject& object, const Eigen::Isometry3d& pose,
-                                               double heading) {
-  const Eigen::Isometry3d first = top_down_grasp(object, pose, heading);
+std::vector<Eigen::Isometry3d> top_down_grasps(const SceneObject& object, const Eigen::Isometry3d& pose, double heading,
+                                               const GripperReach& gripper) {
+  const Eigen::Isometry3d first = top_down_grasp(object, pose, heading, gripper);
   std::vector<double> turns{0.0, std::numbers::pi};
   if (object.shape.kind != Shape::Kind::Box) turns.insert(turns.end(), {std::numbers::pi / 2, -std::numbers::pi / 2});
   const Eigen::Vector3d centre = first.translation();

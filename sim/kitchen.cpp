@@ -378,7 +378,7 @@ bool Kitchen::hold(const std::string& object) {
   // Where the object hangs when held the way a top-down grasp takes it.
   // A box's narrow side lies across the fingers, which close along the tool's y axis.
   Eigen::Isometry3d held = Eigen::Isometry3d::Identity();
-  held.translation() = tool.translation() + tool.linear().col(2) * (0.5 * o.height() - grasp_depth(o));
+  held.translation() = tool.translation() + tool.linear().col(2) * (0.5 * o.height() - grasp_depth(o, robot().gripper));
   const Eigen::Vector3d x = tool.linear().col(0);
   const double narrow_across = o.shape.dimensions.x() <= o.shape.dimensions.y() ? std::numbers::pi / 2 : 0.0;
   held.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()) + (o.shape.kind == Shape::Kind::Box ? narrow_across : 0.0),

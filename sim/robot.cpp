@@ -54,6 +54,7 @@ Robot make_robot(RobotProfile profile, const std::filesystem::path& profile_file
   // The profile's own poses win over the SRDF's of the same name: the profile is what is edited.
   if (srdf) profile.arm_poses.merge(arm_poses_of(*srdf, *r.arm));
   check_profile(profile, profile_file, *model, *r.arm);
+  r.gripper = gripper_reach(*model, profile.gripper_link, profile.arm_tip_link);
   auto matrix = srdf ? matrix_of(*srdf, profile_file, *model, profile.urdf) : std::nullopt;
   r.self_collision = std::make_shared<SelfCollisionMatrix>(
       matrix ? std::move(*matrix) : cached_self_collision_matrix(*model, profile.urdf, profile_file, cache_dir()));

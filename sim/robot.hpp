@@ -4,6 +4,7 @@
 // SRDF accompanies a URDF in MoveIt.
 #pragma once
 
+#include "sim/gripper_reach.hpp"
 #include "sim/kinematic_chain.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/self_collision_matrix.hpp"
@@ -42,6 +43,7 @@ struct Robot {
   std::shared_ptr<const RobotModel> model;
   std::shared_ptr<const SelfCollisionMatrix> self_collision;
   std::shared_ptr<const KinematicChain> arm;
+  GripperReach gripper;  // what the hand's geometry allows a grasp
 
   // Both check the profile against the URDF (robot_profile_check.hpp). load reads the matrix from the SRDF
   // that the profile names (robot_srdf.hpp); else both take it from the cache (self_collision_cache.hpp).

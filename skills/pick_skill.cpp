@@ -4,14 +4,40 @@
 #include "skills/execution.hpp"
 #include "skills/skill_family.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <optional>
 #include <sstream>
 
 namespace saycan::skills {
 namespace {
-constexpr double kHopelessReach = 1.2;  // m: beyond this nothing is tried
+
+constexpr double kHopelessReach = 1.2;        // m: beyond this nothing is tried from where the robot stands
+constexpr double kRepositionDistance = 0.05;  // m: standing nearer than this to face the object is no move
+
+// Another arm configuration, or the fingers along the other axis, may go straight down where
+// the first grasp cannot. The grasp reached, or nullopt with the first failure in `failure`.
+std::optional<Eigen::Isometry3d> reach_grasp(sim::Kitchen& kitchen, const sim::SceneObject& object,
+                                             const Eigen::Isometry3d& pose, std::string& failure) {
+  auto& sim = kitchen.sim();
+  for (const Eigen::Isometry3d& g :
+       sim::top_down_grasps(object, pose, sim.state().base.theta, kitchen.robot().gripper)) {
+    const auto there = sim.move_arm_to_pose(Eigen::Translation3d(0, 0, kApproachDistance) * g);
+    if (!there.ok) {
+      if (failure.empty()) failure = "cannot bring the gripper above the " + object.name + ": " + there.reason;
+      continue;
+    }
+    const auto down = sim.move_arm_straight(g);
+    if (!down.ok) {
+      if (failure.empty()) failure = "cannot reach down to the " + object.name + ": " + down.reason;
+      continue;
+    }
+    return g;
+  }
+  return std::nullopt;
 }
+
+}  // namespace
 
 double horizontal_reach(sim::Kitchen& kitchen, const Eigen::Vector3d& point) {
   auto& world = kitchen.world();
@@ -49,31 +75,34 @@ SkillOutcome PickSkill::execute(sim::Kitchen& kitchen) const {
     return run.fail(why.str());
   }
   const Eigen::Isometry3d pose = kitchen.object_pose(object_);
-  const double reach = horizontal_reach(kitchen, pose.translation());
-  if (reach > kHopelessReach) {
+  // Where the robot would stand to face the object, when it stands at the object's location:
+  // a pick that this arm cannot make from here is tried once more from there.
+  std::optional<sim::BasePose> before_it;
+  if (const auto here = kitchen.robot_location(); here && *here == place) {
+    const auto& location = kitchen.scene().location(*here);
+    const auto& base = sim.state().base;
+    const sim::BasePose stand = kitchen.scene().approach_pose(location, pose.translation().head<2>());
+    if (location.surface && std::hypot(stand.x - base.x, stand.y - base.y) > kRepositionDistance) before_it = stand;
+  }
+  double reach = horizontal_reach(kitchen, pose.translation());
+  if (reach > kHopelessReach && !before_it) {
     std::ostringstream why;
     why << "the " << object_ << " is not within reach (it is " << place_phrase(place) << ", " << std::fixed
         << std::setprecision(1) << reach << " m away)";
     return run.fail(why.str());
   }
 
-  // Another arm configuration, or the fingers along the other axis, may go straight down
-  // where the first grasp cannot.
   std::string failure;
   std::optional<Eigen::Isometry3d> grasp;
-  for (const Eigen::Isometry3d& g : sim::top_down_grasps(object, pose, sim.state().base.theta)) {
-    const auto there = sim.move_arm_to_pose(Eigen::Translation3d(0, 0, kApproachDistance) * g);
-    if (!there.ok) {
-      if (failure.empty()) failure = "cannot bring the gripper above the " + object_ + ": " + there.reason;
-      continue;
+  if (reach <= kHopelessReach) grasp = reach_grasp(kitchen, object, pose, failure);
+  if (!grasp && before_it) {
+    if (!run.tuck("cannot tuck the arm") || !run.navigate(*before_it, "cannot move along the " + place)) {
+      run.recover();
+      return run.outcome();
     }
-    const auto down = sim.move_arm_straight(g);
-    if (!down.ok) {
-      if (failure.empty()) failure = "cannot reach down to the " + object_ + ": " + down.reason;
-      continue;
-    }
-    grasp = g;
-    break;
+    reach = horizontal_reach(kitchen, pose.translation());
+    failure.clear();
+    grasp = reach_grasp(kitchen, object, pose, failure);
   }
   if (!grasp) {
     run.fail(failure);

@@ -1,6 +1,8 @@
 // "pick up the coke can": the gripper comes down on the object from above (IK to a grasp
 // from the object's pose, a planned motion to above it, a straight descent), closes, lifts it
-// straight up and carries it back in the tucked pose.
+// straight up and carries it back in the tucked pose. Where the arm cannot make the grasp from
+// where the robot stands at the object's location, the robot moves along the surface to face
+// the object and tries again: an arm of less reach than the shipped one then still picks.
 #pragma once
 
 #include "skills/kitchen_layout.hpp"
