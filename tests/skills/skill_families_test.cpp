@@ -137,6 +137,16 @@ TEST_F(SkillFamilies, ARoundObjectAmongOthersOnTheFarCounterIsPickedUp) {
   }
 }
 
+TEST_F(SkillFamilies, APickTheArmCannotMakeFromWhereTheRobotStandsMovesToFaceTheObject) {
+  // From the far counter's middle, the bag at its end is beyond what the arm reaches.
+  ASSERT_TRUE(run("go to the far counter").ok);
+  const double from = kitchen_->sim().state().base.x;
+  const auto o = run("pick up the jalapeno chips");
+  ASSERT_TRUE(o.ok) << o.reason;
+  EXPECT_GT(kitchen_->sim().state().base.x - from, 0.3);
+  EXPECT_EQ(kitchen_->sim().held(), "jalapeno chips");
+}
+
 TEST_F(SkillFamilies, PickFailsWithTheHandFull) {
   ASSERT_TRUE(run("find a coke can").ok);
   ASSERT_TRUE(run("pick up the coke can").ok);
