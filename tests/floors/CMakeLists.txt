@@ -3,7 +3,8 @@
 # CI instead of only moving a table. Each figure is deterministic for its seed, so the floors are
 # tight: at most one step of eval-lm's held-out set more ranked wrong, no other loss. A change
 # that moves a figure on purpose moves its floor with the README's figure.
-# Together they take about 125 s of CPU time (eval-lm 95, eval 17, eval-affordance 10), a
+# Together they take about 135 s of CPU time (eval-lm 95, eval 17, eval-affordance 10, bench
+# skills 10), a
 # minute or so on two idle cores; label `floors` (`ctest --preset default -L floors`). The figures
 # are a Release build's, and a sanitized build would take hours over them: only Release has them.
 
@@ -34,8 +35,23 @@ add_test(NAME floor_eval_affordance_auc
     --min auc_seen=0.999 "--min=auc_by_family.close drawer=0.996" "--min=auc_by_family.open drawer=0.895"
     --min auc_by_family.pick=0.990 "--min=auc_by_family.put down=0.999")
 
+# The real skills on 2,000 random kitchens of seed 1, on the shipped robot and on the shipped
+# Panda-like arm (models/robot/panda): success per family, which counts the attempts a random
+# kitchen makes impossible (the object elsewhere, the drawer already open) alike for both.
+# Shipped robot: pick 76 of 342, put down 101 of 201, open drawer 31 of 48, close drawer 13 of
+# 23; the Panda-like arm: 95, 101, 33 and 12.
+add_test(NAME floor_bench_skills_shipped_robot
+  COMMAND saycan bench skills --rollouts 2000 --quiet --json
+    --min families.pick.success_rate=0.222 "--min=families.put down.success_rate=0.502"
+    "--min=families.open drawer.success_rate=0.645" "--min=families.close drawer.success_rate=0.565")
+add_test(NAME floor_bench_skills_panda
+  COMMAND saycan bench skills --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --rollouts 2000
+    --quiet --json --min families.pick.success_rate=0.277 "--min=families.put down.success_rate=0.502"
+    "--min=families.open drawer.success_rate=0.687" "--min=families.close drawer.success_rate=0.521")
+
 # Each runs on every core (the language model's thread pool, the rollout workers), and a pool
 # that shares its cores with another test slows down many times over: so each has both of
 # CTest's slots, and starts first, as the longest tests of the suite.
-set_tests_properties(floor_eval_plan_success floor_eval_plugged_skills floor_eval_lm_top1 floor_eval_affordance_auc PROPERTIES
+set_tests_properties(floor_eval_plan_success floor_eval_plugged_skills floor_eval_lm_top1 floor_eval_affordance_auc
+  floor_bench_skills_shipped_robot floor_bench_skills_panda PROPERTIES
   LABELS floors PROCESSORS 2 COST 10000 TIMEOUT 1200)

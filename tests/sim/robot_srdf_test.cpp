@@ -102,6 +102,20 @@ TEST_F(RobotSrdf, TheShippedSrdfIsWhatRobotSetupMakesNow) {
       << "run `saycan robot-setup models/robot/saycan_robot.json`";
 }
 
+// The second shipped robot, a Panda-like arm of meshes (tools/robot/make_panda_meshes.py): its
+// SRDF is what robot-setup makes now, and with it the robot loads within a second, its meshes'
+// hulls computed or read from the cache included.
+TEST_F(RobotSrdf, TheShippedPandaLoadsWithinASecondFromAnSrdfThatRobotSetupMakesNow) {
+  const auto panda = kShipped / "panda" / "panda_mounted.json";
+  const auto began = std::chrono::steady_clock::now();
+  const Robot robot = Robot::load(panda);
+  EXPECT_LT(seconds_since(began), 1.0);
+  EXPECT_EQ(file_text(kShipped / "panda" / "panda_mounted.srdf"),
+            set_up_robot_srdf(panda, kSelfCollisionSamples, {}).to_xml())
+      << "run `saycan robot-setup models/robot/panda/panda_mounted.json`";
+  EXPECT_EQ(robot.arm->dof(), 7);
+}
+
 TEST_F(RobotSrdf, WhatRobotSetupWritesReadsBackAsTheSameMatrixAndPoses) {
   const auto profile = copy_shipped();
   const Srdf written = set_up_robot_srdf(profile, 300, {});
