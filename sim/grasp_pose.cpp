@@ -62,14 +62,18 @@ Eigen::Isometry3d top_down_grasp(const SceneObject& object, const Eigen::Isometr
   return top_down_pose(top - Eigen::Vector3d(0, 0, grasp_depth(object, gripper)), yaw);
 }
 
+std::vector<double> holding_turns(const SceneObject& object) {
+  std::vector<double> turns{0.0, std::numbers::pi};
+  if (object.shape.kind != Shape::Kind::Box) turns.insert(turns.end(), {std::numbers::pi / 2, -std::numbers::pi / 2});
+  return turns;
+}
+
 std::vector<Eigen::Isometry3d> top_down_grasps(const SceneObject& object, const Eigen::Isometry3d& pose, double heading,
                                                const GripperReach& gripper) {
   const Eigen::Isometry3d first = top_down_grasp(object, pose, heading, gripper);
-  std::vector<double> turns{0.0, std::numbers::pi};
-  if (object.shape.kind != Shape::Kind::Box) turns.insert(turns.end(), {std::numbers::pi / 2, -std::numbers::pi / 2});
   const Eigen::Vector3d centre = first.translation();
   std::vector<Eigen::Isometry3d> out;
-  for (const double turn : turns) {
+  for (const double turn : holding_turns(object)) {
     out.push_back(Eigen::Translation3d(centre) * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) *
                   Eigen::Translation3d(-centre) * first);
   }

@@ -25,6 +25,11 @@ double grasp_depth(const SceneObject& object, const GripperReach& gripper);
 Eigen::Isometry3d top_down_grasp(const SceneObject& object, const Eigen::Isometry3d& pose, double heading,
                                  const GripperReach& gripper);
 
+// The turns about the vertical after which the fingers hold `object` as before, none first:
+// half a turn (the fingers are symmetric, the arm configuration is not), and for a round
+// shape, as wide every way, the quarter turns too.
+std::vector<double> holding_turns(const SceneObject& object);
+
 // Every top-down grasp that holds `object` as top_down_grasp's does, that one first: the
 // grasp turned half a turn about the vertical (the fingers are symmetric, the arm
 // configuration is not), and for a round shape, as wide every way, the quarter turns too,

@@ -156,27 +156,31 @@ std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitch
     if (!clear_at(others, surface, xy, placement.half, radius)) continue;
     ++attempts;
 
+    // The object turned as the fingers can hold it alike comes down with the arm otherwise
+    // folded: where one way the wrist meets the drawer's wall, another may clear it.
     const Eigen::Vector3d spot(xy.x(), xy.y(), surface.height + 0.5 * object.height() + 2e-3);
-    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-    target.linear() = placement.orientation;
-    target.translation() = spot;
-    const Eigen::Isometry3d place = target * tool_from_object;
-    const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, kApproachDistance) * place;
-    const auto there = sim.move_arm_to_pose(above);
-    if (!there.ok) {
-      last_failure = there.reason;
-      continue;
+    for (const double turn : sim::holding_turns(object)) {
+      Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+      target.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * placement.orientation;
+      target.translation() = spot;
+      const Eigen::Isometry3d place = target * tool_from_object;
+      const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, kApproachDistance) * place;
+      const auto there = sim.move_arm_to_pose(above);
+      if (!there.ok) {
+        last_failure = there.reason;
+        continue;
+      }
+      const auto down = sim.move_arm_straight(place);
+      if (!down.ok) {
+        last_failure = down.reason;
+        continue;
+      }
+      sim.release();
+      kitchen.settle(object_);
+      run.straight(above, "cannot lift the gripper off the " + object_);
+      run.tuck("cannot tuck the arm");
+      return run.outcome();
     }
-    const auto down = sim.move_arm_straight(place);
-    if (!down.ok) {
-      last_failure = down.reason;
-      continue;
-    }
-    sim.release();
-    kitchen.settle(object_);
-    run.straight(above, "cannot lift the gripper off the " + object_);
-    run.tuck("cannot tuck the arm");
-    return run.outcome();
   }
   return std::nullopt;
 }
