@@ -13,6 +13,7 @@ add_library(saycan_sim
   self_collision_matrix.cpp
   cache_dir.cpp
   robot_digest.cpp
+  robot_identity.cpp
   self_collision_cache.cpp
   srdf.cpp
   robot_srdf.cpp

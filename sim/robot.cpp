@@ -14,9 +14,16 @@ RobotProfile RobotProfile::load(const std::filesystem::path& file) {
   const auto json = JsonReader::parse_file(file, kMaxProfileBytes, "a robot profile");
   const JsonReader root(json, file.filename().string());
   // "srdf" and "srdf_when_stale" are read with the robot's SRDF (robot_srdf.hpp).
-  root.require_object({"urdf", "srdf", "srdf_when_stale", "arm", "gripper", "poses", "base"});
+  root.require_object({"urdf", "srdf", "srdf_when_stale", "affordance", "arm", "gripper", "poses", "base"});
   RobotProfile p;
+  p.file = file;
   p.urdf = file.parent_path() / root.at("urdf").string();
+  // Whether the model is there is for what loads it to say: only planning needs it.
+  if (root.has("affordance")) {
+    const auto affordance = root.at("affordance");
+    if (affordance.string().empty()) affordance.fail("expected the affordance model's file, relative to the profile");
+    p.affordance = (file.parent_path() / affordance.string()).lexically_normal();
+  }
   const auto arm = root.at("arm");
   arm.require_object({"base_link", "tip_link"});
   p.arm_base_link = arm.at("base_link").string();

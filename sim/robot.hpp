@@ -21,6 +21,7 @@ namespace saycan::sim {
 inline constexpr std::uint64_t kMaxProfileBytes = std::uint64_t{1} << 20;
 
 struct RobotProfile {
+  std::filesystem::path file;  // the profile's own; empty for a profile made in code
   std::filesystem::path urdf;
   std::string arm_base_link;
   std::string arm_tip_link;
@@ -32,8 +33,12 @@ struct RobotProfile {
   std::map<std::string, Eigen::VectorXd> arm_poses;  // chain-ordered joint values
   double base_max_linear_velocity = 0.5;             // m/s
   double base_max_angular_velocity = 1.0;            // rad/s
+  // The affordance model trained for this robot (tools/affordance/make_model.sh --robot);
+  // empty when the profile names none.
+  std::filesystem::path affordance;
 
-  // Throws SimError naming the file and entry; the URDF path is resolved against the file's folder.
+  // Throws SimError naming the file and entry; the URDF and affordance paths are resolved
+  // against the file's folder.
   // What the profile says about the URDF is checked when the robot is made from it.
   static RobotProfile load(const std::filesystem::path& file);
 };
