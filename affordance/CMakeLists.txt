@@ -1,7 +1,8 @@
 # saycan_affordance: UVFA value functions V(s, g) = σ(φ(s)·ψ(g) + b). The learning core here
-# (MLP, Adam, the two-stream model, training, metrics, the model and rollout files) knows
-# nothing of robots: states and goals are float feature vectors. Feature extraction and
-# rollout collection over skills/ and sim/ join this library.
+# (MLP, Adam, the two-stream model, training, metrics, the model and rollout files) knows of
+# robots only which one made the data and is driven (sim/robot_identity.hpp): states and goals
+# are float feature vectors. Feature extraction and rollout collection over skills/ and sim/
+# join this library.
 set(SAYCAN_AFFORDANCE_SOURCES
   mlp.cpp
   adam.cpp

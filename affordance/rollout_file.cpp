@@ -27,19 +27,24 @@ namespace {
 constexpr std::string_view kRecordMarker{"RREC", 4};
 constexpr std::size_t kRecordFraming = 4 + 4 + 8;     // marker, length, checksum
 constexpr std::size_t kFixedPayload = 1 + 4 + 4 + 8;  // success, duration, goal id, state id
-// A real layout is a few kilobytes; a larger length means the header is not one.
+// A real layout is a few kilobytes, a robot's name some letters and its digest 16 hex digits;
+// a larger length means the header is not one.
 constexpr std::uint32_t kMaxLayoutBytes = 16u << 20;
+constexpr std::uint32_t kMaxRobotTextBytes = 4096;
 constexpr std::uint32_t kMaxDim = 1u << 20;
 
 std::size_t payload_size(int state_dim, int goal_dim) {
   return 4 * (static_cast<std::size_t>(state_dim) + static_cast<std::size_t>(goal_dim)) + kFixedPayload;
 }
 
-std::vector<std::uint8_t> encode_header(std::string_view layout, int state_dim, int goal_dim) {
+std::vector<std::uint8_t> encode_header(std::string_view layout, const sim::RobotIdentity& robot, int state_dim,
+                                        int goal_dim) {
   ByteWriter w;
   w.raw(kRolloutFileMagic);
   w.u32(kRolloutFileVersion);
   w.string(layout);
+  w.string(robot.name);
+  w.string(robot.digest);
   w.u32(static_cast<std::uint32_t>(state_dim));
   w.u32(static_cast<std::uint32_t>(goal_dim));
   w.checksum();
@@ -68,17 +73,23 @@ void check_finite(std::span<const float> values, const char* what) {
 // ---------------------------------------------------------------------------------------
 // Writer
 
-RolloutWriter::RolloutWriter(const std::filesystem::path& path, std::string_view layout, int state_dim, int goal_dim,
-                             Mode mode)
+RolloutWriter::RolloutWriter(const std::filesystem::path& path, std::string_view layout,
+                             const sim::RobotIdentity& robot, int state_dim, int goal_dim, Mode mode)
     : path_(path), state_dim_(state_dim), goal_dim_(goal_dim) {
   if (state_dim < 0 || goal_dim < 0 || static_cast<std::uint32_t>(state_dim) > kMaxDim ||
       static_cast<std::uint32_t>(goal_dim) > kMaxDim)
     throw std::invalid_argument("rollout file: feature sizes " + std::to_string(state_dim) + " and " +
                                 std::to_string(goal_dim));
   if (layout.size() > kMaxLayoutBytes) throw std::invalid_argument("rollout file: the layout is too long");
+  if (robot.name.size() > kMaxRobotTextBytes || robot.digest.size() > kMaxRobotTextBytes)
+    throw std::invalid_argument("rollout file: the robot's name or digest is too long");
   std::error_code ec;
   if (mode == Mode::resume && std::filesystem::exists(path, ec)) {
     const RolloutReader existing(path);
+    // One file trains one robot's model: another's rollouts would teach it what its skills cannot do.
+    if (existing.robot() != robot)
+      throw RolloutFileError(path, "cannot resume: the file holds rollouts of robot " + existing.robot().describe() +
+                                       ", not of " + robot.describe() + "; collect into another file");
     const std::string difference = describe_layout_difference(existing.layout(), layout);
     if (!difference.empty())
       throw RolloutFileError(path, "cannot resume: the file has another feature layout: " + difference);
@@ -99,7 +110,7 @@ RolloutWriter::RolloutWriter(const std::filesystem::path& path, std::string_view
   }
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw RolloutFileError(path, "cannot create: " + errno_text(errno));
-  const auto header = encode_header(layout, state_dim, goal_dim);
+  const auto header = encode_header(layout, robot, state_dim, goal_dim);
   try {
     write_all(fd_, header.data(), header.size());
   } catch (const std::runtime_error& e) {
@@ -180,14 +191,23 @@ RolloutReader::RolloutReader(const std::filesystem::path& path) : path_(path) {
       throw fail("not a saycan rollout file (no \"SAYCANRO\" at the start)");
     r.raw(kRolloutFileMagic.size(), "the magic bytes");
     const std::uint32_t version = r.u32("the format version");
+    if (version == 1)
+      throw fail(
+          "written by format version 1, which does not record the robot that made the rollouts; "
+          "collect them again with `saycan collect`");
     if (version != kRolloutFileVersion)
       throw fail("written by format version " + std::to_string(version) + "; this build reads version " +
                  std::to_string(kRolloutFileVersion));
-    const std::uint32_t layout_size = r.u32("the length of the feature layout");
-    if (layout_size > kMaxLayoutBytes)
-      throw fail("the header's layout length " + std::to_string(layout_size) +
-                 " is impossible (the header is damaged)");
-    layout_ = r.raw(layout_size, "the feature layout");
+    auto text = [&](std::uint32_t max, const std::string& what) {
+      const std::uint32_t size = r.u32("the length of " + what);
+      if (size > max)
+        throw fail("the header's length of " + what + ", " + std::to_string(size) +
+                   ", is impossible (the header is damaged)");
+      return r.raw(size, what);
+    };
+    layout_ = text(kMaxLayoutBytes, "the feature layout");
+    robot_.name = text(kMaxRobotTextBytes, "the robot's name");
+    robot_.digest = text(kMaxRobotTextBytes, "the robot's digest");
     const std::uint32_t sd = r.u32("the state size"), gd = r.u32("the goal size");
     const std::uint64_t computed = fnv1a64(r.consumed());
     if (r.u64("the header checksum") != computed) throw fail("header checksum mismatch (the header is damaged)");

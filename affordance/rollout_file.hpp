@@ -4,10 +4,12 @@
 // buffer), and a reader accepts a file cut anywhere: it returns the whole records and reports
 // the cut tail instead of failing. Damage anywhere else is an error naming the record.
 //
-// Format version 1, little-endian, floats IEEE-754 binary32:
+// Format version 2, little-endian, floats IEEE-754 binary32:
 //
-//   header   magic 8 bytes "SAYCANRO", u32 version 1,
+//   header   magic 8 bytes "SAYCANRO", u32 version 2,
 //            u32 length + bytes: the feature layout (the caller's, usually JSON),
+//            u32 length + bytes: the robot's name (the URDF's),
+//            u32 length + bytes: the digest of its robot files (sim/robot_identity.hpp),
 //            u32 state_dim, u32 goal_dim,
 //            u64 FNV-1a 64 of the header bytes before it
 //   record   u32 marker "RREC", u32 payload length P = 4·(state_dim + goal_dim) + 17,
@@ -17,11 +19,13 @@
 //            u64 FNV-1a 64 of the marker, the length and the payload
 //
 // Every record has the same size, fixed by the header; the marker and the length make each
-// one self-delimiting and checkable on its own.
+// one self-delimiting and checkable on its own. The robot is what a model trained on the file
+// records as the robot it drives; version 1, which named none, is refused.
 #pragma once
 
 #include "affordance/dataset.hpp"
 #include "affordance/file_error.hpp"
+#include "sim/robot_identity.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -37,7 +41,7 @@ inline constexpr std::string_view kRolloutFileMagic{"SAYCANRO", 8};
 // A rollout file holds at most this, read whole into memory; the 48,000 rollouts the shipped
 // model was trained on take about 30 MB.
 inline constexpr std::uint64_t kMaxRolloutFileBytes = std::uint64_t{1} << 30;
-inline constexpr std::uint32_t kRolloutFileVersion = 1;
+inline constexpr std::uint32_t kRolloutFileVersion = 2;
 
 struct RolloutRecord {
   std::vector<float> state;
@@ -52,13 +56,14 @@ class RolloutWriter {
  public:
   enum class Mode {
     create,  // a new file; an existing one is replaced
-    resume,  // append to an existing file of the same layout and sizes, after dropping a cut
-             // tail (collection continuing after a kill); creates the file if there is none
+    resume,  // append to an existing file of the same robot, layout and sizes, after dropping
+             // a cut tail (collection continuing after a kill); creates the file if there is none
   };
 
-  // Throws RolloutFileError (cannot create, or for resume: unreadable, other layout or sizes).
-  RolloutWriter(const std::filesystem::path& path, std::string_view layout, int state_dim, int goal_dim,
-                Mode mode = Mode::create);
+  // Throws RolloutFileError (cannot create, or for resume: unreadable, another robot, other
+  // layout or sizes).
+  RolloutWriter(const std::filesystem::path& path, std::string_view layout, const sim::RobotIdentity& robot,
+                int state_dim, int goal_dim, Mode mode = Mode::create);
   ~RolloutWriter();
   RolloutWriter(const RolloutWriter&) = delete;
   RolloutWriter& operator=(const RolloutWriter&) = delete;
@@ -93,6 +98,8 @@ class RolloutReader {
 
   const std::filesystem::path& path() const { return path_; }
   const std::string& layout() const { return layout_; }
+  // The robot whose skills made the rollouts.
+  const sim::RobotIdentity& robot() const { return robot_; }
   int state_dim() const { return state_dim_; }
   int goal_dim() const { return goal_dim_; }
   std::size_t records() const { return static_cast<std::size_t>(data_.size()); }
@@ -114,6 +121,7 @@ class RolloutReader {
  private:
   std::filesystem::path path_;
   std::string layout_;
+  sim::RobotIdentity robot_;
   int state_dim_ = 0, goal_dim_ = 0;
   Dataset data_;
   std::size_t ignored_tail_ = 0, valid_bytes_ = 0;

@@ -3,6 +3,7 @@
 #include "affordance/rollout_file.hpp"
 #include "cli/cli.hpp"
 #include "cli/world_loading.hpp"
+#include "sim/robot_identity.hpp"
 #include "skills/builtin_skills.hpp"
 
 #include <nlohmann/json.hpp>
@@ -35,7 +36,7 @@ int run(const Args& args) {
   const affordance::FeatureLayout layout(scene);
 
   affordance::RolloutWriter writer(
-      *out, layout.describe(), layout.state_size(), layout.goal_size(),
+      *out, layout.describe(), sim::robot_identity(robot), layout.state_size(), layout.goal_size(),
       args.flag("resume") ? affordance::RolloutWriter::Mode::resume : affordance::RolloutWriter::Mode::create);
   const auto already = static_cast<long long>(writer.records());
   if (already > 0) {
@@ -86,9 +87,10 @@ Command collect_command() {
           "\n"
           "Draws random kitchens (seeded), attempts skills from each with their real executors and\n"
           "the noise model on, and appends one record per attempt to FILE: the state and goal\n"
-          "features, success and the simulated duration. Every record is on disk when written: a\n"
-          "file cut short by a kill stays readable up to its last whole record, and --resume\n"
-          "continues it.\n",
+          "features, success and the simulated duration. FILE records the robot (--robot) whose\n"
+          "skills made them, which the model trained on it records in turn. Every record is on\n"
+          "disk when written: a file cut short by a kill stays readable up to its last whole\n"
+          "record, and --resume continues it (a file of another robot is refused).\n",
           join({{
                     {"rollouts", "N", "attempts in all (default 1000)"},
                     {"out", "FILE", "the rollout file to write"},

@@ -1,9 +1,11 @@
-// The rollout data file: a round trip, a file cut anywhere in its last record still gives all
-// the whole records before it (the kill case), a damaged record is an error naming its index,
-// and appends from many threads interleave whole records only.
+// The rollout data file: a round trip, the robot that made it included, a file cut anywhere in
+// its last record still gives all the whole records before it (the kill case), a damaged record
+// is an error naming its index, appends from many threads interleave whole records only, and a
+// file of version 1, which named no robot, is refused with what to do.
 #include "affordance/rollout_file.hpp"
 
 #include "affordance_test_util.hpp"
+#include "sim/binary_io.hpp"
 #include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -21,6 +23,7 @@ using affordance_test::write_bytes;
 using saycan::test::TempDir;
 
 const std::string kLayout = R"({"state": {"dim": 3}, "goal": {"dim": 2}})";
+const saycan::sim::RobotIdentity kRobot{"saycan_robot", "de1a722063c4d122"};
 constexpr std::size_t kRecordSize = 4 + 4 + 4 * (3 + 2) + 17 + 8;
 
 RolloutRecord make_record(int i) {
@@ -34,7 +37,7 @@ RolloutRecord make_record(int i) {
 
 std::filesystem::path write_file(const TempDir& dir, int records) {
   const auto path = dir / "rollouts.bin";
-  RolloutWriter w(path, kLayout, 3, 2);
+  RolloutWriter w(path, kLayout, kRobot, 3, 2);
   for (int i = 0; i < records; ++i) w.append(make_record(i));
   w.close();
   return path;
@@ -58,6 +61,7 @@ TEST(RolloutFile, RoundTripAsRecordsAndAsMatrices) {
   const auto path = write_file(dir, 5);
   const RolloutReader r(path);
   EXPECT_EQ(r.layout(), kLayout);
+  EXPECT_EQ(r.robot(), kRobot);
   EXPECT_EQ(r.state_dim(), 3);
   EXPECT_EQ(r.goal_dim(), 2);
   EXPECT_EQ(r.ignored_tail_bytes(), 0u);
@@ -73,7 +77,8 @@ TEST(RolloutFile, RoundTripAsRecordsAndAsMatrices) {
   EXPECT_EQ(d.durations(2), 3.5f);
   EXPECT_EQ(d.state_ids[2], 1000000000002LL);
   EXPECT_EQ(r.valid_bytes(), std::filesystem::file_size(path));
-  EXPECT_EQ(r.valid_bytes() - 5 * kRecordSize, 8 + 4 + 4 + kLayout.size() + 4 + 4 + 8);  // the header
+  EXPECT_EQ(r.valid_bytes() - 5 * kRecordSize,
+            8 + 4 + 4 + kLayout.size() + 4 + kRobot.name.size() + 4 + kRobot.digest.size() + 4 + 4 + 8);  // the header
   EXPECT_NO_THROW(r.require_layout(R"({"goal": {"dim": 2}, "state": {"dim": 3}})"));
   const std::string m =
       error_message<RolloutFileError>([&] { r.require_layout(R"({"state": {"dim": 4}, "goal": {"dim": 2}})"); });
@@ -143,11 +148,21 @@ TEST(RolloutFile, BadHeadersAreErrors) {
   b[0] = 'X';
   EXPECT_NE(refusal(b).find("not a saycan rollout file"), std::string::npos);
   b = bytes;
-  b[8] = 2;
-  EXPECT_NE(refusal(b).find("written by format version 2; this build reads version 1"), std::string::npos);
+  b[8] = 3;
+  EXPECT_NE(refusal(b).find("written by format version 3; this build reads version 2"), std::string::npos);
   b = bytes;
   b[20] ^= 1;  // in the layout
   EXPECT_NE(refusal(b).find("header checksum mismatch"), std::string::npos);
+  b = bytes;
+  b[16 + kLayout.size() + 4] ^= 1;  // in the robot's name
+  EXPECT_NE(refusal(b).find("header checksum mismatch"), std::string::npos);
+  // A length past what a header can hold is damage, found before reading what it would cover.
+  b = bytes;
+  b[16 + kLayout.size() + 2] = 0x40;  // the robot name's length, now 4 MiB and more
+  EXPECT_NE(refusal(b).find("the header's length of the robot's name, "), std::string::npos) << refusal(b);
+  b = bytes;
+  b[16 + kLayout.size() + 4 + kRobot.name.size() + 3] = 1;  // the digest's, 16 MiB and more
+  EXPECT_NE(refusal(b).find("is impossible (the header is damaged)"), std::string::npos) << refusal(b);
   const std::size_t header = bytes.size() - kRecordSize;
   for (std::size_t cut = 0; cut < header; ++cut) {
     const std::string m = refusal({bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(cut)});
@@ -157,9 +172,33 @@ TEST(RolloutFile, BadHeadersAreErrors) {
   EXPECT_THROW(RolloutReader{dir / "absent.bin"}, RolloutFileError);
 }
 
+// Version 1 as `saycan collect` wrote it: the header without the robot.
+std::vector<std::uint8_t> version_1_file() {
+  saycan::sim::ByteWriter w;
+  w.raw(kRolloutFileMagic);
+  w.u32(1);
+  w.string(kLayout);
+  w.u32(3);
+  w.u32(2);
+  w.checksum();
+  return w.bytes();
+}
+
+TEST(RolloutFile, AVersion1FileIsRefusedSayingToCollectAgain) {
+  TempDir dir;
+  const auto path = dir / "old.bin";
+  write_bytes(path, version_1_file());
+  const std::string m = error_message<RolloutFileError>([&] { RolloutReader{path}; });
+  EXPECT_EQ(m, path.string() +
+                   ": written by format version 1, which does not record the robot that made the rollouts; collect "
+                   "them again with `saycan collect`");
+  // Nor is one resumed: its rollouts would pass for this robot's.
+  EXPECT_THROW(RolloutWriter(path, kLayout, kRobot, 3, 2, RolloutWriter::Mode::resume), RolloutFileError);
+}
+
 TEST(RolloutFile, AppendRefusesWhatItCannotWriteFaithfully) {
   TempDir dir;
-  RolloutWriter w(dir / "r.bin", kLayout, 3, 2);
+  RolloutWriter w(dir / "r.bin", kLayout, kRobot, 3, 2);
   const std::vector<float> s{1, 2, 3}, g{1, 2};
   EXPECT_THROW(w.append(std::vector<float>{1, 2}, g, true, 1, 0, 0), std::invalid_argument);
   EXPECT_THROW(w.append(s, std::vector<float>{1, 2, 3}, true, 1, 0, 0), std::invalid_argument);
@@ -174,7 +213,7 @@ TEST(RolloutFile, AppendRefusesWhatItCannotWriteFaithfully) {
 
 TEST(RolloutFile, RecordsAreReadableWhileTheWriterIsStillOpen) {
   TempDir dir;
-  RolloutWriter w(dir / "live.bin", kLayout, 3, 2);
+  RolloutWriter w(dir / "live.bin", kLayout, kRobot, 3, 2);
   for (int i = 0; i < 3; ++i) w.append(make_record(i));
   expect_records(RolloutReader(dir / "live.bin"), 3);  // no close, no flush call: already in the file
 }
@@ -184,7 +223,7 @@ TEST(RolloutFile, ConcurrentAppendsWriteWholeRecords) {
   const auto path = dir / "threads.bin";
   constexpr int kThreads = 4, kEach = 200;
   {
-    RolloutWriter w(path, kLayout, 3, 2);
+    RolloutWriter w(path, kLayout, kRobot, 3, 2);
     std::vector<std::thread> threads;
     for (int t = 0; t < kThreads; ++t)
       threads.emplace_back([&w, t] {
@@ -219,7 +258,7 @@ TEST(RolloutFile, ResumeDropsTheCutTailAndAppends) {
   bytes.resize(bytes.size() - 7);  // killed in the middle of record 2
   write_bytes(path, bytes);
   {
-    RolloutWriter w(path, kLayout, 3, 2, RolloutWriter::Mode::resume);
+    RolloutWriter w(path, kLayout, kRobot, 3, 2, RolloutWriter::Mode::resume);
     EXPECT_EQ(w.records(), 2u);
     for (int i = 2; i < 6; ++i) w.append(make_record(i));
   }
@@ -227,12 +266,21 @@ TEST(RolloutFile, ResumeDropsTheCutTailAndAppends) {
   expect_records(r, 6);
   EXPECT_EQ(r.ignored_tail_bytes(), 0u);
   // Resuming needs the same features.
-  const std::string m = error_message<RolloutFileError>(
-      [&] { RolloutWriter(path, R"({"state": {"dim": 3}, "goal": {"dim": 9}})", 3, 2, RolloutWriter::Mode::resume); });
+  const std::string m = error_message<RolloutFileError>([&] {
+    RolloutWriter(path, R"({"state": {"dim": 3}, "goal": {"dim": 9}})", kRobot, 3, 2, RolloutWriter::Mode::resume);
+  });
   EXPECT_NE(m.find("cannot resume"), std::string::npos) << m;
-  EXPECT_THROW(RolloutWriter(path, kLayout, 3, 4, RolloutWriter::Mode::resume), RolloutFileError);
+  EXPECT_THROW(RolloutWriter(path, kLayout, kRobot, 3, 4, RolloutWriter::Mode::resume), RolloutFileError);
+  // And the same robot, named with both robots when it is another.
+  const saycan::sim::RobotIdentity panda{"panda", "0123456789abcdef"};
+  const std::string other =
+      error_message<RolloutFileError>([&] { RolloutWriter(path, kLayout, panda, 3, 2, RolloutWriter::Mode::resume); });
+  EXPECT_EQ(other, path.string() +
+                       ": cannot resume: the file holds rollouts of robot saycan_robot (digest de1a722063c4d122), not "
+                       "of panda (digest 0123456789abcdef); collect into another file");
+  expect_records(RolloutReader(path), 6);  // untouched
   // Resuming a file that does not exist starts it.
-  RolloutWriter fresh(dir / "new.bin", kLayout, 3, 2, RolloutWriter::Mode::resume);
+  RolloutWriter fresh(dir / "new.bin", kLayout, kRobot, 3, 2, RolloutWriter::Mode::resume);
   fresh.append(make_record(0));
   fresh.close();
   expect_records(RolloutReader(dir / "new.bin"), 1);
