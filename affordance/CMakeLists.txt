@@ -12,6 +12,7 @@ set(SAYCAN_AFFORDANCE_SOURCES
   trainer.cpp
   layout_compare.cpp
   model_file.cpp
+  model_robot.cpp
   rollout_file.cpp
   features.cpp
   rollout_collector.cpp

@@ -2,10 +2,12 @@
 #include "affordance/dataset.hpp"
 #include "affordance/features.hpp"
 #include "affordance/model_file.hpp"
+#include "affordance/model_robot.hpp"
 #include "affordance/rollout_file.hpp"
 #include "affordance/trainer.hpp"
 #include "cli/cli.hpp"
 #include "cli/world_loading.hpp"
+#include "sim/robot_identity.hpp"
 #include "skills/builtin_skills.hpp"
 
 #include <nlohmann/json.hpp>
@@ -34,6 +36,13 @@ int run(const Args& args) {
   skills::register_builtin_skills(registry, scene);
   affordance::RolloutReader reader(*data_path);
   reader.require_layout(layout.describe());
+  // The model records the rollouts' robot as the one it drives; --robot guards against a mix-up.
+  const auto loaded = load_robot(args);
+  const auto robot = sim::robot_identity(loaded);
+  if (reader.robot() != robot)
+    throw affordance::RolloutFileError(
+        *data_path, "the rollouts are of robot " + reader.robot().describe() + ", not of robot " + robot.describe() +
+                        " of " + loaded.profile.file.string() + "; give --robot the profile they were collected with");
   if (reader.ignored_tail_bytes() > 0) std::cerr << "saycan train-affordance: " << reader.tail_message() << "\n";
   // Worker threads append in the order they finish; sorted by start state, the same data
   // trains the same model whatever the file's order.
@@ -88,6 +97,7 @@ int run(const Args& args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   const auto e = affordance::evaluate(model, validation);
   const nlohmann::json metadata = {{"recipe", recipe},
+                                   {affordance::kModelRobotKey, sim::robot_identity_json(robot)},
                                    {"seed", seed},
                                    {"train_samples", train.size()},
                                    {"validation_samples", validation.size()},
@@ -120,7 +130,8 @@ Command train_affordance_command() {
       "\n"
       "Fits V(s, g) = sigmoid(phi(s) . psi(g) + b) to the rollouts in FILE, keeping a share of the\n"
       "start states out for validation (progress per epoch on stderr; training stops when the\n"
-      "validation loss stops improving), and writes the model file MODEL.\n",
+      "validation loss stops improving), and writes the model file MODEL. The rollouts must be\n"
+      "of the robot of --robot; MODEL records it as the robot it drives.\n",
       join(
           {{
                {"data", "FILE", "rollouts from `saycan collect`"},
