@@ -3,10 +3,10 @@
 #include "cli/plugin_vetting.hpp"
 
 #include "affordance/learned_skill.hpp"
-#include "affordance/model_file.hpp"
+#include "affordance/model_robot.hpp"
 #include "planner/learned_words.hpp"
 #include "planner/step_limit.hpp"
-#include "sim/robot.hpp"
+#include "sim/robot_identity.hpp"
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
 
@@ -30,11 +30,30 @@ skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene,
   return registry;
 }
 
-affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene,
+std::filesystem::path affordance_model_file(const Args& args, const sim::Robot& robot) {
+  if (const auto given = args.value("affordance")) return *given;
+  if (robot.profile.affordance.empty()) {
+    const std::string profile = robot.profile.file.string();
+    throw std::runtime_error(
+        "robot profile '" + profile +
+        "' names no affordance model: train one for the robot with "
+        "`tools/affordance/make_model.sh --robot " +
+        profile + "` and name it in the profile (\"affordance\": \"FILE.uvfa\"), or give --affordance MODEL");
+  }
+  return robot.profile.affordance;
+}
+
+affordance::ModelFile load_affordance_model(const std::filesystem::path& file, const sim::Robot& robot,
+                                            const affordance::FeatureLayout& layout) {
+  auto model = affordance::load_model(file, layout.describe());
+  affordance::require_model_robot(file, model.metadata, sim::robot_identity(robot), robot.profile.file);
+  return model;
+}
+
+affordance::AffordanceScorer load_affordance(const Args& args, const sim::Robot& robot, const sim::Scene& scene,
                                              const skills::SkillRegistry& registry) {
   const affordance::FeatureLayout layout(scene);
-  auto file = affordance::load_model(args.value_or("affordance", (sim::models_dir() / "affordance.uvfa").string()),
-                                     layout.describe());
+  auto file = load_affordance_model(affordance_model_file(args, robot), robot, layout);
   return affordance::AffordanceScorer(std::move(file.model), layout, registry,
                                       affordance::learned_embeddings(file.metadata));
 }

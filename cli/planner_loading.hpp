@@ -4,12 +4,15 @@
 #pragma once
 
 #include "affordance/affordance_scorer.hpp"
+#include "affordance/model_file.hpp"
 #include "cli/cli.hpp"
 #include "lm/language_model.hpp"
 #include "planner/planner.hpp"
+#include "sim/robot.hpp"
 #include "skills/plugin_loader.hpp"
 #include "skills/skill_registry.hpp"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,8 @@ inline const Option kModelOption = {
     "the language model, or several, an ensemble: p_LM is then the mean of their distributions "
     "(default models/saycan-lm.gguf)"};
 inline const Option kPluginsOption = {"plugins", "DIR", "skill plugins and manifests to add to the built-in skills"};
+inline const Option kAffordanceOption = {
+    "affordance", "MODEL", "the affordance model, trained for the robot (default: the one its profile names)"};
 // How skills' texts are scored (planner/relevance.hpp), for every command that plans.
 inline const Options kLikelihoodOptions = {
     {"text-likelihood", "",
@@ -39,7 +44,7 @@ inline const Options kPlannerOptions = join({
       "model's chat template when its file has one), or auto (default: native for a model trained by tools/lm, "
       "few-shot for "
       "any other)"},
-     {"affordance", "MODEL", "the affordance model (default models/affordance.uvfa)"},
+     kAffordanceOption,
      kPluginsOption,
      {"step-limit", "N", "steps at most before giving up, 1 to 100 (default 16)"}},
     kLikelihoodOptions,
@@ -68,7 +73,13 @@ skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene, con
 // The same, with what was skipped in `skipped` instead of on stderr.
 skills::SkillRegistry load_skills(const Args& args, const sim::Scene& scene,
                                   std::vector<skills::PluginLoadReport::Skipped>& skipped);
-affordance::AffordanceScorer load_affordance(const Args& args, const sim::Scene& scene,
+// The affordance model for `robot`: --affordance MODEL, else the one its profile names (a
+// profile that names none is refused, saying how to train one). Refused, naming both robots,
+// when it was trained for another robot or records none (affordance/model_robot.hpp).
+std::filesystem::path affordance_model_file(const Args& args, const sim::Robot& robot);
+affordance::ModelFile load_affordance_model(const std::filesystem::path& file, const sim::Robot& robot,
+                                            const affordance::FeatureLayout& layout);
+affordance::AffordanceScorer load_affordance(const Args& args, const sim::Robot& robot, const sim::Scene& scene,
                                              const skills::SkillRegistry& registry);
 // The files of --model A.gguf[,B.gguf...] (several make an ensemble), or the shipped model's;
 // and those models loaded, each with the words `learn-skill` taught it for the skills of

@@ -17,11 +17,13 @@ add_test(NAME saycan_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/saycan_cli_test
 # saycan plugin-check, and a plugin whose loading crashes skipped by the commands.
 add_test(NAME plugin_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_check_test.sh $<TARGET_FILE:saycan>
   $<TARGET_FILE_DIR:wipe_table> $<TARGET_FILE_DIR:test_plugin_crashing_entry>)
-# The command line's options and every command's --help, and --min's floors on the figures,
-# without running a command.
+# The command line's options and every command's --help, --min's floors on the figures, and
+# which affordance model a command loads for its robot, without running a command.
 file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 add_executable(cli_tests ${CLI_TEST_SOURCES})
 target_link_libraries(cli_tests PRIVATE saycan_cli GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE SAYCAN_MODELS_DIR="${SAYCAN_SOURCE_ROOT}/models")
+target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "cli.")
 
 # The dashboard's parts without a network: addresses, tokens, bodies, the event stream, the

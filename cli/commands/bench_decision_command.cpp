@@ -41,8 +41,8 @@ int run(const Args& args) {
   const bool quiet = args.flag("quiet");
   const std::size_t runs = 2 * instructions.size();
   const auto result = bench::run_decision_benchmark(
-      models, [&](const skills::SkillRegistry& r) { return load_affordance(args, scene, r); }, registry, robot, scene,
-      instructions, options_,
+      models, [&](const skills::SkillRegistry& r) { return load_affordance(args, robot, scene, r); }, registry, robot,
+      scene, instructions, options_,
       [&](std::size_t done) {
         if (!quiet) std::cerr << "\r\033[Kbench decision " << done << "/" << runs << std::flush;
       });

@@ -2,11 +2,11 @@
 #include "affordance/affordance_scorer.hpp"
 #include "affordance/learned_skill.hpp"
 #include "affordance/metrics.hpp"
-#include "affordance/model_file.hpp"
 #include "affordance/rollout_collector.hpp"
 #include "bench/statistics.hpp"
 #include "cli/cli.hpp"
 #include "cli/figure_floors.hpp"
+#include "cli/planner_loading.hpp"
 #include "cli/world_loading.hpp"
 #include "skills/builtin_skills.hpp"
 #include "skills/skill_family.hpp"
@@ -57,7 +57,7 @@ int run(const Args& args) {
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
   const affordance::FeatureLayout layout(scene);
-  auto file = affordance::load_model(*model_path, layout.describe());
+  auto file = load_affordance_model(*model_path, robot, layout);
   skills::SkillRegistry registry;
   skills::register_builtin_skills(registry, scene);
   std::set<std::string> unseen;
@@ -182,11 +182,12 @@ Command eval_affordance_command() {
           "usage: saycan eval-affordance --model MODEL [--rollouts N] [--seed S] [--unseen OBJECTS] [--json]\n"
           "                              [--min KEY=VALUE]\n"
           "\n"
-          "Rolls out skills in fresh random kitchens (a seed no training recipe uses) and compares\n"
-          "the model's values with what happened: ROC AUC, expected calibration error (10 bins),\n"
-          "Brier score, and the median time to score every skill at one state. Also, at 400 fresh\n"
-          "states, the values of the skills the gripper rules out (a pick or a drawer with a full\n"
-          "hand, a put down of what it does not hold): the share above 0.05 and the 99th percentile.\n",
+          "Rolls out the skills of the robot (--robot, which MODEL must be trained for) in fresh\n"
+          "random kitchens (a seed no training recipe uses) and compares the model's values with\n"
+          "what happened: ROC AUC, expected calibration error (10 bins), Brier score, and the median\n"
+          "time to score every skill at one state. Also, at 400 fresh states, the values of the\n"
+          "skills the gripper rules out (a pick or a drawer with a full hand, a put down of what it\n"
+          "does not hold): the share above 0.05 and the 99th percentile.\n",
           join({{
                     {"model", "MODEL", "the .uvfa file"},
                     {"rollouts", "N", "evaluation rollouts (default 4000)"},

@@ -76,8 +76,10 @@ int run(const Args& args) {
   }
   const auto registry = load_skills(args, scene, "eval");
   planner::check_skills(instructions, registry);
+  // Before the language models, which take longer to load: a model of another robot is refused at once.
+  const auto affordance = load_affordance(args, robot, scene, registry);
   const auto models = load_language_models(args);
-  planner::Planner planner(models, load_affordance(args, scene, registry), registry, plan_options);
+  planner::Planner planner(models, affordance, registry, plan_options);
 
   const auto began = std::chrono::steady_clock::now();
   std::map<std::string, Tally> families, classes;

@@ -27,9 +27,9 @@ namespace {
 nlohmann::json learn_value(const Args& args, const std::string& text, const sim::Robot& robot, const sim::Scene& scene,
                            const skills::SkillRegistry& registry) {
   const auto& skill = registry.at(text);
-  const std::string model_path = args.value_or("affordance", (sim::models_dir() / "affordance.uvfa").string());
+  const std::string model_path = affordance_model_file(args, robot).string();
   const affordance::FeatureLayout layout(scene);
-  auto file = affordance::load_model(model_path, layout.describe());
+  auto file = load_affordance_model(model_path, robot, layout);
 
   affordance::CollectOptions options;
   options.rollouts = args.integer_or("rollouts", 400, 20, 1LL << 30);
@@ -192,7 +192,8 @@ Command learn_skill_command() {
           join({{
                     {"plugins", "DIR", "plugin directory that provides the skill (and gets the words)"},
                     {"rollouts", "N", "rollouts of the skill (default 400)"},
-                    {"affordance", "MODEL", "the value model to start from (default models/affordance.uvfa)"},
+                    {"affordance", "MODEL",
+                     "the value model to start from, trained for the robot (default: the one its profile names)"},
                     {"out", "MODEL", "where to write it (default: MODEL itself, replaced atomically)"},
                     {"words-only", "", "only the words: no rollouts, the value model untouched"},
                     {"seed", "S", "seed of the kitchens (default 1)"},

@@ -46,7 +46,7 @@ int run(const Args& args) {
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
   const auto registry = load_skills(args, scene, "run");
-  const auto affordance = load_affordance(args, scene, registry);
+  const auto affordance = load_affordance(args, robot, scene, registry);
   const auto models = load_language_models(args);
   planner::Planner planner(models, affordance, registry, plan_options);
 

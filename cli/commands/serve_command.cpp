@@ -29,16 +29,17 @@ std::string checked_robot_id(const std::string& id) {
   return id;
 }
 
-// The skills of --plugins DIR, the affordance model over them and the language models with
-// the words learned for them, read now. At the start a plugin or manifest that is skipped is
+// The skills of --plugins DIR, the affordance model of `robot` over them and the language
+// models with the words learned for them, read now. At the start a plugin or manifest that is skipped is
 // reported and the rest served; a reload takes the whole directory or nothing, so there it
 // throws, naming the file.
-std::shared_ptr<const service::SkillSet> load_skill_set(const Args& args, const sim::Scene& scene, bool reloading) {
+std::shared_ptr<const service::SkillSet> load_skill_set(const Args& args, const sim::Robot& robot,
+                                                        const sim::Scene& scene, bool reloading) {
   std::vector<skills::PluginLoadReport::Skipped> skipped;
   auto registry = load_skills(args, scene, skipped);
   if (reloading && !skipped.empty()) throw std::runtime_error(skipped.front().error);
   for (const auto& s : skipped) std::cerr << "saycan serve: skipped " << s.error << "\n";
-  auto affordance = load_affordance(args, scene, registry);
+  auto affordance = load_affordance(args, robot, scene, registry);
   return std::make_shared<const service::SkillSet>(
       service::SkillSet{std::move(registry), std::move(affordance), load_language_models(args)});
 }
@@ -71,7 +72,7 @@ int run(const Args& args) {
 
   const auto robot = load_robot(args);
   const auto scene = load_scene(args);
-  auto skill_set = load_skill_set(args, scene, false);
+  auto skill_set = load_skill_set(args, robot, scene, false);
   sim::Kitchen kitchen(robot, scene);
 
   // A rejected request's id and the notes may carry what a client sent: escaped, as every
@@ -97,7 +98,7 @@ int run(const Args& args) {
     std::cerr << "saycan serve: " << service::terminal_text(note) << std::endl;
   };
   // Read while the service keeps serving; it changes over between requests.
-  service_options.load_skills = [&] { return load_skill_set(args, scene, true); };
+  service_options.load_skills = [&] { return load_skill_set(args, robot, scene, true); };
   service_options.on_reload = [&](const service::ReloadOutcome& outcome) {
     std::lock_guard lock(out_mutex);
     if (!outcome.reloaded) {

@@ -158,6 +158,36 @@ expect 1 'junk.uvfa.*not a saycan affordance model' -- eval-affordance --model "
 sed 's/"category": "cleaning"/"category": "tool"/' "$models/scenes/kitchen.json" >"$work/other-kitchen.json"
 expect 1 'affordance.uvfa.*layout' -- eval-affordance --model "$models/affordance.uvfa" --scene "$work/other-kitchen.json" --rollouts 10
 
+# A value function drives the robot it was trained for: another robot (the shipped URDF under
+# another name) is refused the shipped model by every command that plans, the service at its
+# start included, and plans with its own, which its profile names.
+mkdir "$work/other"
+sed 's/<robot name="saycan_robot"/<robot name="other_robot"/' "$robot_dir/saycan_robot.urdf" >"$work/other/other_robot.urdf"
+grep -v '"srdf"\|"affordance"' "$robot_dir/saycan_robot.json" | sed 's/saycan_robot.urdf/other_robot.urdf/' >"$work/other/other_robot.json"
+other="$work/other/other_robot.json"
+expect 1 "robot profile '$other' names no affordance model: train one for the robot with \`tools/affordance/make_model.sh --robot $other\` and name it in the profile" -- run "bring me a snack" --robot "$other"
+refused="affordance.uvfa: the model was trained for robot saycan_robot \(digest [0-9a-f]{16}\), not for robot other_robot \(digest [0-9a-f]{16}\) that this drives; .*make_model.sh --robot $other"
+expect 1 "$refused" -- run "bring me a snack" --robot "$other" --affordance "$models/affordance.uvfa"
+expect 1 "$refused" -- eval "$bench_dir/instructions.jsonl" --robot "$other" --affordance "$models/affordance.uvfa" --quiet
+expect 1 "$refused" -- eval-affordance --robot "$other" --model "$models/affordance.uvfa" --rollouts 10
+expect 1 "^saycan serve: .*$refused" -- serve --robot "$other" --affordance "$models/affordance.uvfa"
+expect 1 "$refused" -- learn-skill "pick up the apple" --robot "$other" --affordance "$models/affordance.uvfa" --rollouts 20 --out "$work/x.uvfa"
+# Its rollouts say whose they are: neither resumed into nor trained on as another robot's.
+expect 1 "r.bin: cannot resume: the file holds rollouts of robot saycan_robot \(digest [0-9a-f]{16}\), not of other_robot" -- collect --robot "$other" --rollouts 50 --out "$work/r.bin" --resume --quiet
+expect 1 "r.bin: the rollouts are of robot saycan_robot .*, not of robot other_robot .* of $other; give --robot the profile" -- train-affordance --robot "$other" --data "$work/r.bin" --out "$work/x.uvfa" --quiet
+expect 0 'collected 40 rollouts' -- collect --robot "$other" --rollouts 40 --out "$work/other/r.bin" --quiet
+expect 0 'trained \(bce\)' -- train-affordance --robot "$other" --data "$work/other/r.bin" --out "$work/other/other_robot.uvfa" --quiet --epochs 3
+expect 1 "other_robot.uvfa: the model was trained for robot other_robot .*, not for robot saycan_robot" -- run "bring me a snack" --affordance "$work/other/other_robot.uvfa"
+sed -i 's/"urdf": "other_robot.urdf",/"urdf": "other_robot.urdf",\n  "affordance": "other_robot.uvfa",/' "$other"
+expect 0 '"auc_seen"' -- eval-affordance --robot "$other" --model "$work/other/other_robot.uvfa" --rollouts 20 --json --quiet
+# Whether the plan succeeds is the instruction benchmark's to say; here, that it plans.
+"$saycan" run "bring me a snack" --robot "$other" --json >"$work/out" 2>"$work/err"
+if ! grep -q '"instruction": "bring me a snack"' "$work/out"; then
+  echo "FAIL: saycan run --robot $other with the model its profile names did not plan:"
+  sed 's/^/  | /' "$work/err"
+  failures=$((failures + 1))
+fi
+
 # saycan bench lm: errors only here; scripts/peer-check runs it on a model, against llama.cpp.
 expect 0 "usage: saycan bench lm" -- bench lm --help
 expect 1 "none.gguf: cannot open" -- bench lm --no-peer --model "$work/none.gguf"
