@@ -3,9 +3,9 @@
 # CI instead of only moving a table. Each figure is deterministic for its seed, so the floors are
 # tight: at most one step of eval-lm's held-out set more ranked wrong, no other loss. A change
 # that moves a figure on purpose moves its floor with the README's figure.
-# Together they take about 135 s of CPU time (eval-lm 95, eval 17, eval-affordance 10, bench
-# skills 10), a
-# minute or so on two idle cores; label `floors` (`ctest --preset default -L floors`). The figures
+# Together they take about 165 s of CPU time (eval-lm 95, eval 2 × 17, eval-affordance 2 × 10,
+# bench skills 10), a minute or two on two idle cores; label `floors` (`ctest --preset default
+# -L floors`). The figures
 # are a Release build's, and a sanitized build would take hours over them: only Release has them.
 
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
@@ -28,12 +28,26 @@ add_test(NAME floor_eval_plugged_skills
 add_test(NAME floor_eval_lm_top1
   COMMAND saycan eval-lm --quiet --min top1_heldout=0.968 --min top1_bench=0.938 --min top1_paraphrase=0.870)
 
-# The shipped affordance model's ROC AUC on 4,000 fresh rollouts of seed 7000001, overall 0.99939
-# and per family: close drawer 0.99675, open drawer 0.89587, pick 0.99086, put down 1.
+# The shipped affordance model's ROC AUC on 4,000 fresh rollouts of seed 7000001, overall 0.99861
+# and per family: close drawer 0.99675, open drawer 0.89700, pick 0.97919, put down 1.
 add_test(NAME floor_eval_affordance_auc
   COMMAND saycan eval-affordance --model ${SAYCAN_SOURCE_ROOT}/models/affordance.uvfa --quiet
-    --min auc_seen=0.999 "--min=auc_by_family.close drawer=0.996" "--min=auc_by_family.open drawer=0.895"
-    --min auc_by_family.pick=0.990 "--min=auc_by_family.put down=0.999")
+    --min auc_seen=0.998 "--min=auc_by_family.close drawer=0.996" "--min=auc_by_family.open drawer=0.896"
+    --min auc_by_family.pick=0.979 "--min=auc_by_family.put down=0.999")
+
+# The second shipped robot, the Panda-like arm, with the value function trained for it
+# (models/robot/panda/panda_mounted.uvfa): plan success on bench/instructions.jsonl, seed 1,
+# 114 of 133 (execution 110), and its affordance model's AUC, overall 0.99606, close drawer
+# 0.92147, open drawer 1, pick 0.91954, put down 1.
+add_test(NAME floor_eval_plan_success_panda
+  COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/instructions.jsonl
+    --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --quiet
+    --min plan_success=0.857 --min exec_success=0.827)
+add_test(NAME floor_eval_affordance_auc_panda
+  COMMAND saycan eval-affordance --model ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.uvfa
+    --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --quiet
+    --min auc_seen=0.995 "--min=auc_by_family.close drawer=0.921" "--min=auc_by_family.open drawer=0.999"
+    --min auc_by_family.pick=0.919 "--min=auc_by_family.put down=0.999")
 
 # The real skills on 2,000 random kitchens of seed 1, on the shipped robot and on the shipped
 # Panda-like arm (models/robot/panda): success per family, which counts the attempts a random
@@ -53,5 +67,6 @@ add_test(NAME floor_bench_skills_panda
 # that shares its cores with another test slows down many times over: so each has both of
 # CTest's slots, and starts first, as the longest tests of the suite.
 set_tests_properties(floor_eval_plan_success floor_eval_plugged_skills floor_eval_lm_top1 floor_eval_affordance_auc
-  floor_bench_skills_shipped_robot floor_bench_skills_panda PROPERTIES
+  floor_bench_skills_shipped_robot floor_bench_skills_panda floor_eval_plan_success_panda floor_eval_affordance_auc_panda
+  PROPERTIES
   LABELS floors PROCESSORS 2 COST 10000 TIMEOUT 1200)

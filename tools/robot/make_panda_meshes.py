@@ -191,6 +191,8 @@ def profile():
         # Made by `saycan robot-setup OUT_DIR/panda_mounted.json`; until then a load samples.
         "srdf": "panda_mounted.srdf",
         "srdf_when_stale": "recompute",
+        # Made by `tools/affordance/make_model.sh --robot OUT_DIR/panda_mounted.json`.
+        "affordance": "panda_mounted.uvfa",
         "arm": {"base_link": "panda_link0", "tip_link": "panda_hand_tcp"},
         "gripper": {"link": "panda_hand", "finger_joint": "panda_finger_joint1", "open": 0.04, "closed": 0.0,
                     "max_opening": 0.08},
