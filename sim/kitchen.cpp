@@ -1,5 +1,6 @@
 #include "sim/kitchen.hpp"
 
+#include "sim/drawer_placement.hpp"
 #include "sim/error.hpp"
 #include "sim/grasp_pose.hpp"
 #include "sim/motion_bound.hpp"
@@ -215,13 +216,13 @@ bool Kitchen::place_object(const SceneObject& object, const std::string& place, 
   // On a surface a box stands at any heading, and only its footprint's circle is known clear.
   double heading = 2.0 * std::numbers::pi * unit(rng_);
   Eigen::Vector2d half = Eigen::Vector2d::Constant(r);
-  Surface drawer_front;
+  DrawerPlacement in_drawer;
   for (const auto& d : scene().drawers()) {
     if (d.name != place) continue;
-    if (box) heading = d.lying_heading(object.shape);
-    half = object.footprint(heading);
-    drawer_front = d.front(half);
-    surface = &drawer_front;
+    in_drawer = drawer_placement(d, object, robot().gripper);
+    if (box) heading = in_drawer.heading;
+    half = in_drawer.half;
+    surface = &in_drawer.floor;
     const Eigen::Vector3d slide = d.axis * drawer_opening(d.name);
     shift = slide.head<2>();
     lift = slide.z();

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <numbers>
 #include <set>
 
 namespace saycan::sim {
@@ -71,33 +70,6 @@ Eigen::Vector3d half_extents(const Shape& s) {
 }
 
 }  // namespace
-
-double Drawer::lying_heading(const Shape& box) const {
-  const double pull = std::atan2(axis.y(), axis.x());
-  return box.dimensions.x() >= box.dimensions.y() ? pull + 0.5 * std::numbers::pi : pull;
-}
-
-Surface Drawer::front(const Eigen::Vector2d& half) const {
-  // A grasp of something in the drawer closes the fingers along the pull axis (a box lies
-  // across it). Open, they reach 6.5 cm to either side of their midpoint, and the front wall
-  // stands 2 cm before the floor: the centre keeps 5 cm behind the floor's front edge. A tall
-  // thing's grasp puts the palm, 7 cm to either side, level with the counter top, whose edge
-  // lies 4 cm before the closed floor: the centre keeps 12 cm short of the travel.
-  constexpr double kFrontClearance = 0.05;
-  constexpr double kBackClearance = 0.12;
-  Surface out = interior;
-  const int along = std::abs(axis.y()) >= std::abs(axis.x()) ? 1 : 0;
-  const double lead = std::max(0.0, kFrontClearance - half[along]);
-  const double depth = std::max(lead, travel - kBackClearance) + half[along];
-  if (axis[along] < 0) {
-    out.max[along] = std::min(out.max[along], out.min[along] + depth);
-    out.min[along] += lead;
-  } else {
-    out.min[along] = std::max(out.min[along], out.max[along] - depth);
-    out.max[along] -= lead;
-  }
-  return out;
-}
 
 double SceneObject::height() const { return 2.0 * half_extents(shape).z(); }
 

@@ -54,14 +54,6 @@ struct Drawer {
   Surface interior;  // its floor, closed
 
   Eigen::Isometry3d pose(double opening) const { return Eigen::Isometry3d(Eigen::Translation3d(axis * opening)); }
-  // The heading of a box laid in the drawer: its long side across the pull axis, since opening
-  // brings out only a shallow strip of the floor from under the counter top.
-  double lying_heading(const Shape& box) const;
-  // Where an object of floor half-extents `half` (world axes) may lie in the drawer (closed
-  // coordinates): in the strip that opening brings out from under the counter top, its centre
-  // a hand's margin in front of the counter top, since from the back no top-down grasp could
-  // take it and a tall thing's grasp puts the palm level with the counter top.
-  Surface front(const Eigen::Vector2d& half) const;
 };
 
 struct SceneObject {

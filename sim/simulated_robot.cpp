@@ -3,6 +3,12 @@
 #include "sim/finger_closure.hpp"
 
 namespace saycan::sim {
+namespace {
+
+constexpr int kApproachConfigurations = 4;   // tried at the target when the first line down is blocked
+constexpr double kSameConfiguration = 0.05;  // rad: no joint further apart than this is the same
+
+}  // namespace
 
 SimulatedRobot::SimulatedRobot(const Robot& robot, const Scene& scene)
     : robot_(robot), scene_(scene), world_(robot.model, robot.self_collision) {
@@ -72,6 +78,35 @@ MotionReport SimulatedRobot::move_arm_to_pose(const Eigen::Isometry3d& tip_in_wo
 MotionReport SimulatedRobot::move_arm_straight(const Eigen::Isometry3d& tip_in_world) {
   ArmPlanner planner(world_, *robot_.arm);
   return execute_arm(planner.plan_cartesian(state_, tip_in_world));
+}
+
+SimulatedRobot::Approach SimulatedRobot::approach_from_above(const Eigen::Isometry3d& target, double distance) {
+  const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, distance) * target;
+  Approach a;
+  a.above = move_arm_to_pose(above);
+  if (!a.above.ok) return a;
+  a.down = move_arm_straight(target);
+  if (a.down.ok) return a;
+
+  ArmPlanner planner(world_, *robot_.arm);
+  PlanStatus status = PlanStatus::Success;
+  std::string reason;
+  const auto at_target =
+      planner.goal_configurations(state_, target, kApproachConfigurations, MotionOptions{}.seed, status, reason);
+  for (const Eigen::VectorXd& q : at_target) {
+    RobotState there = state_;
+    robot_.arm->insert(q, there.q);
+    const ArmPlan up = planner.plan_cartesian(there, above);
+    if (!up.ok()) continue;
+    const Eigen::VectorXd& pre = up.waypoints.back();
+    if ((pre - robot_.arm->extract(state_.q)).cwiseAbs().maxCoeff() < kSameConfiguration) continue;
+    if (!move_arm(pre).ok) continue;
+    if (const auto down = move_arm_straight(target); down.ok) {
+      a.down = down;
+      return a;
+    }
+  }
+  return a;  // the first line down's failure says why
 }
 
 Eigen::Isometry3d SimulatedRobot::tip_pose() {

@@ -40,6 +40,17 @@ class SimulatedRobot {
   MotionReport move_arm_to_pose(const Eigen::Isometry3d& tip_in_world, const MotionOptions& options = {});
   MotionReport move_arm_straight(const Eigen::Isometry3d& tip_in_world);
 
+  // Brings the tip `distance` straight above `target`, then down the straight line to it, as a
+  // grasp or a placement approaches: `above` says whether it got there, `down` whether it got
+  // down. Above is first where the planner finds the arm configuration nearest; where the line
+  // down from there is blocked, in configurations chosen at the target itself and traced back
+  // up the line, as a grasp planner picks its pre-grasp: the wrist of a 7-joint arm can stand
+  // on either side of the tool, and only one side may clear a wall beside the target.
+  struct Approach {
+    MotionReport above, down;
+  };
+  Approach approach_from_above(const Eigen::Isometry3d& target, double distance);
+
   // Closes the fingers on `obstacle` until they touch it (finger_closure.hpp) and holds it:
   // from now on it moves with the gripper.
   void grasp(const std::string& obstacle);

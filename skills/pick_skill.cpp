@@ -22,14 +22,13 @@ std::optional<Eigen::Isometry3d> reach_grasp(sim::Kitchen& kitchen, const sim::S
   auto& sim = kitchen.sim();
   for (const Eigen::Isometry3d& g :
        sim::top_down_grasps(object, pose, sim.state().base.theta, kitchen.robot().gripper)) {
-    const auto there = sim.move_arm_to_pose(Eigen::Translation3d(0, 0, kApproachDistance) * g);
-    if (!there.ok) {
-      if (failure.empty()) failure = "cannot bring the gripper above the " + object.name + ": " + there.reason;
+    const auto approach = sim.approach_from_above(g, kApproachDistance);
+    if (!approach.above.ok) {
+      if (failure.empty()) failure = "cannot bring the gripper above the " + object.name + ": " + approach.above.reason;
       continue;
     }
-    const auto down = sim.move_arm_straight(g);
-    if (!down.ok) {
-      if (failure.empty()) failure = "cannot reach down to the " + object.name + ": " + down.reason;
+    if (!approach.down.ok) {
+      if (failure.empty()) failure = "cannot reach down to the " + object.name + ": " + approach.down.reason;
       continue;
     }
     return g;

@@ -1,5 +1,6 @@
 #include "skills/put_down_skill.hpp"
 
+#include "sim/drawer_placement.hpp"
 #include "sim/grasp_pose.hpp"
 #include "skills/execution.hpp"
 #include "skills/pick_skill.hpp"
@@ -42,15 +43,15 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   const auto& object = kitchen.scene().object(object_);
   Placement placement{kitchen.world().held_pose(sim.state()).linear(), Eigen::Vector2d::Constant(footprint(object))};
   if (const auto* drawer = kitchen.drawer_at(*here); drawer && kitchen.drawer_open(drawer->name)) {
-    // A box goes in as the kitchen lays one there, turned about the vertical by the wrist.
+    // It goes in as the kitchen lays one there, a box turned about the vertical by the wrist.
+    const auto lying = sim::drawer_placement(*drawer, object, kitchen.robot().gripper);
     if (object.shape.kind == sim::Shape::Kind::Box) {
       const Eigen::Matrix3d held = placement.orientation;
-      const double lying = drawer->lying_heading(object.shape);
-      const double turn = std::remainder(lying - std::atan2(held(1, 0), held(0, 0)), std::numbers::pi);
+      const double turn = std::remainder(lying.heading - std::atan2(held(1, 0), held(0, 0)), std::numbers::pi);
       placement.orientation = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * held;
-      placement.half = object.footprint(lying);
     }
-    sim::Surface inside = drawer->front(placement.half);
+    placement.half = lying.half;
+    sim::Surface inside = lying.floor;
     const Eigen::Vector3d slide = drawer->axis * kitchen.drawer_opening(drawer->name);
     inside.min += slide.head<2>();
     inside.max += slide.head<2>();
@@ -164,20 +165,14 @@ std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitch
       target.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * placement.orientation;
       target.translation() = spot;
       const Eigen::Isometry3d place = target * tool_from_object;
-      const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, kApproachDistance) * place;
-      const auto there = sim.move_arm_to_pose(above);
-      if (!there.ok) {
-        last_failure = there.reason;
-        continue;
-      }
-      const auto down = sim.move_arm_straight(place);
-      if (!down.ok) {
-        last_failure = down.reason;
+      const auto approach = sim.approach_from_above(place, kApproachDistance);
+      if (!approach.above.ok || !approach.down.ok) {
+        last_failure = approach.above.ok ? approach.down.reason : approach.above.reason;
         continue;
       }
       sim.release();
       kitchen.settle(object_);
-      run.straight(above, "cannot lift the gripper off the " + object_);
+      run.straight(Eigen::Translation3d(0, 0, kApproachDistance) * place, "cannot lift the gripper off the " + object_);
       run.tuck("cannot tuck the arm");
       return run.outcome();
     }

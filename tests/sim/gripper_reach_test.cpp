@@ -35,6 +35,8 @@ TEST(GripperReach, TheShippedGripper) {
   const auto r = gripper_reach(*saycan::sim::test::shipped_robot(), "gripper_link", "tool_frame");
   EXPECT_NEAR(r.palm_clearance, 0.07, 1e-9);
   EXPECT_NEAR(r.fingertip_extent, 0.01, 1e-9);
+  EXPECT_NEAR(r.half_width, 0.07, 1e-9);  // the palm, 14 cm along the fingers' axis
+  EXPECT_NEAR(r.half_depth, 0.025, 1e-9);
 }
 
 TEST(GripperReach, APalmNearerTheToolLeavesLessDepth) {

@@ -1,7 +1,8 @@
 // The skills on the second shipped robot, the Panda-like arm: a shorter reach, a palm nearer
 // the fingertips and a wrist offset that meets what the shipped arm clears. Each of these
-// failed before the skills read the robot: the palm struck every object's top, and the wrist
-// struck the drawer's wall on the way into it.
+// failed before the skills read the robot: the palm struck every object's top, the wrist
+// struck the drawer's wall on the way into it, and the hand, 20 cm wide along its fingers,
+// struck the drawer's front wall over a box laid across the drawer.
 #include "skills/builtin_skills.hpp"
 #include "support/shipped_kitchen.hpp"
 #include "support/skill_run.hpp"
@@ -38,6 +39,18 @@ TEST_F(PandaSkills, PutsTheAppleInTheDrawer) {
   run_all({"open the drawer", "find an apple", "pick up the apple", "go to the close counter", "put down the apple",
            "close the drawer"});
   EXPECT_EQ(kitchen_->place_of("apple"), "drawer");
+}
+
+TEST_F(PandaSkills, PutsTheSpongeInTheDrawer) {
+  run_all({"open the drawer", "find a sponge", "pick up the sponge", "go to the close counter", "put down the sponge"});
+  EXPECT_EQ(kitchen_->place_of("sponge"), "drawer");
+}
+
+TEST_F(PandaSkills, TakesTheEnergyBarOutOfTheDrawer) {
+  kitchen_->set_drawer_opening("drawer", test::shipped_scene().drawers().front().travel);
+  kitchen_->place("energy bar", "drawer");
+  run_all({"go to the close counter", "pick up the energy bar", "go to the user", "put down the energy bar"});
+  EXPECT_EQ(kitchen_->place_of("energy bar"), "user");
 }
 
 TEST_F(PandaSkills, BringsTheWaterBottleAndASnack) {
