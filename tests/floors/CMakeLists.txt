@@ -37,31 +37,32 @@ add_test(NAME floor_eval_affordance_auc
 
 # The second shipped robot, the Panda-like arm, with the value function trained for it
 # (models/robot/panda/panda_mounted.uvfa): plan success on bench/instructions.jsonl, seed 1,
-# 114 of 133 (execution 110), and its affordance model's AUC, overall 0.99606, close drawer
-# 0.92147, open drawer 1, pick 0.91954, put down 1.
+# 120 of 133 (execution 119), and its affordance model's AUC, overall 0.99605, close drawer
+# 0.91884, open drawer 1, pick 0.92213, put down 0.99983.
 add_test(NAME floor_eval_plan_success_panda
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/instructions.jsonl
     --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --quiet
-    --min plan_success=0.857 --min exec_success=0.827)
+    --min plan_success=0.901 --min exec_success=0.894)
 add_test(NAME floor_eval_affordance_auc_panda
   COMMAND saycan eval-affordance --model ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.uvfa
     --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --quiet
-    --min auc_seen=0.995 "--min=auc_by_family.close drawer=0.921" "--min=auc_by_family.open drawer=0.999"
-    --min auc_by_family.pick=0.919 "--min=auc_by_family.put down=0.999")
+    --min auc_seen=0.995 "--min=auc_by_family.close drawer=0.918" "--min=auc_by_family.open drawer=0.999"
+    --min auc_by_family.pick=0.921 "--min=auc_by_family.put down=0.999")
 
 # The real skills on 2,000 random kitchens of seed 1, on the shipped robot and on the shipped
 # Panda-like arm (models/robot/panda): success per family, which counts the attempts a random
 # kitchen makes impossible (the object elsewhere, the drawer already open) alike for both.
 # Shipped robot: pick 76 of 342, put down 101 of 201, open drawer 31 of 48, close drawer 13 of
-# 23; the Panda-like arm: 95, 101, 33 and 12.
+# 23; the Panda-like arm, whose kitchens differ a little (its hand decides where things lie in
+# the drawer): pick 102 of 350, put down 100 of 204, open drawer 34 of 50, close drawer 15 of 25.
 add_test(NAME floor_bench_skills_shipped_robot
   COMMAND saycan bench skills --rollouts 2000 --quiet --json
     --min families.pick.success_rate=0.222 "--min=families.put down.success_rate=0.502"
     "--min=families.open drawer.success_rate=0.645" "--min=families.close drawer.success_rate=0.565")
 add_test(NAME floor_bench_skills_panda
   COMMAND saycan bench skills --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --rollouts 2000
-    --quiet --json --min families.pick.success_rate=0.277 "--min=families.put down.success_rate=0.502"
-    "--min=families.open drawer.success_rate=0.687" "--min=families.close drawer.success_rate=0.521")
+    --quiet --json --min families.pick.success_rate=0.291 "--min=families.put down.success_rate=0.490"
+    "--min=families.open drawer.success_rate=0.679" "--min=families.close drawer.success_rate=0.599")
 
 # Each runs on every core (the language model's thread pool, the rollout workers), and a pool
 # that shares its cores with another test slows down many times over: so each has both of
