@@ -22,6 +22,7 @@ import json
 import os
 import re
 
+from check_contamination import BENCH_FILES
 from dialogues import FAMILIES, Generator, Skills, render
 from lexicon import Lexicon
 
@@ -40,10 +41,9 @@ def normalised(text):
     return " ".join(re.sub(r"[^\w\s'-]|(?<!\w)['-]|['-](?!\w)", " ", text.lower()).split())
 
 
-# The benchmark files no dialogue may hold an instruction of. Named, not globbed, so that the
-# corpus behind a shipped model stays the same when a benchmark file is added; a later file is
-# kept out of it by the check that reads the corpus (check_corpus_excludes.py).
-EXCLUDED = ("bench/instructions.jsonl", "bench/paraphrases.jsonl")
+# The benchmark files no dialogue may hold an instruction of: the test sets and the development
+# sets, the same files the check that reads the corpus names (check_corpus_excludes.py).
+EXCLUDED = tuple(BENCH_FILES)
 
 
 def benchmark_instructions(paths):
