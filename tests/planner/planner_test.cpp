@@ -300,7 +300,7 @@ TEST(Planner, ShippedModelBringsASnack) {
   EXPECT_TRUE(snack_at_user) << to_json(result).dump(1);
 }
 
-TEST(Planner, TheShippedModelEndsNonsenseWithinFiveSteps) {
+TEST(Planner, TheShippedModelEndsNonsenseWithinSixSteps) {
   const auto* model = test::shipped_language_model();
   if (model == nullptr) GTEST_SKIP() << "the shipped language model is not there yet";
   Planner planner(std::span(model, 1), shipped_affordance(kitchen_skills()), kitchen_skills());
@@ -314,9 +314,10 @@ TEST(Planner, TheShippedModelEndsNonsenseWithinFiveSteps) {
       observed.push_back(
           {observed.empty() ? initial : observed.back().after, step.chosen, step.ok, kitchen.symbolic()});
     });
-    // The shipped model reads some nonsense as a request to fetch something (find, pick up, go
-    // to the user, put down, done): five steps, the most a run here may take.
-    EXPECT_LE(result.steps.size(), 5u) << to_json(result).dump(1);
+    // The shipped model reads some nonsense as an errand with one object (find, pick up, go
+    // somewhere, put down, done, the drawer opened first where it puts the object away): six
+    // steps, the most a run here may take.
+    EXPECT_LE(result.steps.size(), 6u) << to_json(result).dump(1);
     EXPECT_TRUE(result.end == RunEnd::done || result.end == RunEnd::infeasible)
         << end_name(result.end) << ": " << result.message;
     EXPECT_FALSE(retries_a_twice_failed_skill(observed));
