@@ -30,10 +30,9 @@ Eigen::Isometry3d top_down_grasp(const SceneObject& object, const Eigen::Isometr
 // shape, as wide every way, the quarter turns too.
 std::vector<double> holding_turns(const SceneObject& object);
 
-// Every top-down grasp that holds `object` as top_down_grasp's does, that one first: the
-// grasp turned half a turn about the vertical (the fingers are symmetric, the arm
-// configuration is not), and for a round shape, as wide every way, the quarter turns too,
-// which close the fingers along the other axis, clear of a neighbour beside it.
+// Every top-down grasp that holds `object` as top_down_grasp's does, that one first: it
+// turned about the object's vertical by each of holding_turns; a quarter turn closes the
+// fingers along the other axis, clear of a neighbour beside it.
 std::vector<Eigen::Isometry3d> top_down_grasps(const SceneObject& object, const Eigen::Isometry3d& pose, double heading,
                                                const GripperReach& gripper);
 
