@@ -24,6 +24,7 @@ add_library(saycan_sim
   finger_closure.cpp
   shape_distance.cpp
   robot_profile_check.cpp
+  drawer_clearance.cpp
   drawer_placement.cpp
   gripper_reach.cpp
   robot.cpp

@@ -7,13 +7,7 @@
 namespace saycan::sim {
 namespace {
 
-// The walls stand this far outside the floor: the hand may reach that far past the floor's
-// edge before it meets one.
-constexpr double kWallGap = 0.02;
-// The counter top's edge lies this far before the closed floor: the hand, level with the
-// counter top when it holds a tall thing, and what it lifts out, keep this much more out of the
-// drawer than the edge, and a centimetre besides.
-constexpr double kCounterOverhang = 0.04;
+// What the hand lifts out keeps a centimetre more out of the drawer than the furniture over it.
 constexpr double kMargin = 0.01;
 constexpr double kSlack = 5e-4;
 
@@ -38,12 +32,14 @@ Lay lay(const Drawer& drawer, const SceneObject& object, const GripperReach& han
   const double hand_side = fingers_along_pull ? hand.half_depth : hand.half_width;
 
   // How far the centre keeps from the floor's edges, and how far in from its front edge it
-  // may go before the hand or the object meets the counter top.
-  double keep_along = std::max(p.half[along], hand_along - kWallGap);
-  double keep_side = std::max(p.half[side], hand_side - kWallGap);
-  double reach_in = drawer.travel - kCounterOverhang - kMargin - std::max(hand_along, p.half[along]);
+  // may go before the hand or the object meets the furniture over the drawer or its back wall.
+  const DrawerClearance& clear = drawer.clearance;
   const Surface& in = drawer.interior;
-  const double width = in.max[side] - in.min[side];
+  const double width = in.max[side] - in.min[side], depth = in.max[along] - in.min[along];
+  double keep_along = std::max(p.half[along], hand_along - clear.wall_gap);
+  double keep_side = std::max(p.half[side], hand_side - clear.wall_gap);
+  double reach_in =
+      std::min(drawer.travel - clear.covered - kMargin - std::max(hand_along, p.half[along]), depth - keep_along);
   out.room = std::min(reach_in - keep_along, width - 2.0 * keep_side);
   // Where the hand does not fit, the object lies as near fitting as it comes: midway between
   // the bounds it cannot keep both of, within a millimetre.
@@ -59,10 +55,10 @@ Lay lay(const Drawer& drawer, const SceneObject& object, const GripperReach& han
   p.floor.max[side] = in.max[side] - keep_side + p.half[side];
   if (drawer.axis[along] < 0) {
     p.floor.min[along] = in.min[along] + keep_along - p.half[along];
-    p.floor.max[along] = std::min(in.max[along], in.min[along] + reach_in + p.half[along]);
+    p.floor.max[along] = in.min[along] + reach_in + p.half[along];
   } else {
     p.floor.max[along] = in.max[along] - keep_along + p.half[along];
-    p.floor.min[along] = std::max(in.min[along], in.max[along] - reach_in - p.half[along]);
+    p.floor.min[along] = in.max[along] - reach_in - p.half[along];
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "sim/scene.hpp"
 
+#include "sim/drawer_clearance.hpp"
 #include "sim/json_reader.hpp"
 #include "sim/rectangle_overlap.hpp"
 
@@ -57,16 +58,6 @@ std::vector<PlacedShape> read_placed_shapes(const JsonReader& shapes) {
     out.push_back(std::move(placed));
   }
   return out;
-}
-
-Eigen::Vector3d half_extents(const Shape& s) {
-  switch (s.kind) {
-    case Shape::Kind::Box: return 0.5 * s.dimensions;
-    case Shape::Kind::Cylinder: return {s.dimensions.x(), s.dimensions.x(), 0.5 * s.dimensions.y()};
-    case Shape::Kind::Sphere: return Eigen::Vector3d::Constant(s.dimensions.x());
-    case Shape::Kind::Mesh: break;
-  }
-  return Eigen::Vector3d::Constant(s.bounding_radius);
 }
 
 }  // namespace
@@ -192,6 +183,7 @@ Scene Scene::load(const std::filesystem::path& file) {
       interior.require_object({"min", "max", "height"});
       drawer.interior = {interior.at("min").numbers(2), interior.at("max").numbers(2),
                          interior.at("height").positive()};
+      drawer.clearance = drawer_clearance(drawer, scene.furniture_);
       scene.drawers_.push_back(std::move(drawer));
     }
   }

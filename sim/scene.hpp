@@ -41,6 +41,12 @@ struct Location {
   std::optional<Eigen::Vector3d> release;  // where a held object is let go: a hand, a bin's mouth
 };
 
+// The room a drawer leaves a hand reaching in (sim/drawer_clearance.hpp), in metres.
+struct DrawerClearance {
+  double wall_gap = 0.0;
+  double covered = 0.0;
+};
+
 // A drawer slides along `axis` from closed (0) to open (`travel`). Its shapes, handle and
 // interior are given closed, in the world frame; its obstacle's pose is the slide.
 struct Drawer {
@@ -51,7 +57,8 @@ struct Drawer {
   BasePose approach;  // where the base stands to pull or push it
   std::vector<PlacedShape> shapes;
   Eigen::Vector3d handle = Eigen::Vector3d::Zero();
-  Surface interior;  // its floor, closed
+  Surface interior;           // its floor, closed
+  DrawerClearance clearance;  // worked out from its shapes and the furniture when the scene loads
 
   Eigen::Isometry3d pose(double opening) const { return Eigen::Isometry3d(Eigen::Translation3d(axis * opening)); }
 };

@@ -195,4 +195,14 @@ std::string Shape::describe() const {
   return out.str();
 }
 
+Eigen::Vector3d half_extents(const Shape& s) {
+  switch (s.kind) {
+    case Shape::Kind::Box: return 0.5 * s.dimensions;
+    case Shape::Kind::Cylinder: return {s.dimensions.x(), s.dimensions.x(), 0.5 * s.dimensions.y()};
+    case Shape::Kind::Sphere: return Eigen::Vector3d::Constant(s.dimensions.x());
+    case Shape::Kind::Mesh: break;
+  }
+  return Eigen::Vector3d::Constant(s.bounding_radius);
+}
+
 }  // namespace saycan::sim

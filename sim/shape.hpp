@@ -38,6 +38,10 @@ struct Shape {
   std::string describe() const;
 };
 
+// Half its extents along its own axes, upright (a cylinder's along z); a mesh's from its
+// bounding sphere.
+Eigen::Vector3d half_extents(const Shape& s);
+
 // Places a shape in its parent frame: a link's collision element or a piece of furniture.
 struct PlacedShape {
   Shape shape;

@@ -1,12 +1,16 @@
 // Where things lie in the drawer for hands of each width: the shipped hand takes boxes laid
 // across the pull axis, as the kitchen always laid them; a hand too wide to fit between the
-// front wall and the counter top that way takes them laid along it.
+// front wall and the counter top that way takes them laid along it. The room the drawer leaves
+// comes from its walls and the counter over it.
 #include "sim/drawer_placement.hpp"
+#include "sim/drawer_clearance.hpp"
 #include "support/shipped_kitchen.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 using namespace saycan::sim;
@@ -61,6 +65,46 @@ TEST(DrawerPlacement, WhatFitsNeitherWayStillHasASpot) {
     EXPECT_GT(centre_max(p, axis), centre_min(p, axis)) << axis;
     EXPECT_LE(centre_max(p, axis) - centre_min(p, axis), 1e-3 + 1e-12) << axis;
   }
+}
+
+TEST(DrawerClearance, TheShippedDrawersWallsAndCounterTop) {
+  // Its walls stand 2 cm outside the floor, and the counter top begins 4 cm before it.
+  EXPECT_NEAR(drawer().clearance.wall_gap, 0.02, 1e-9);
+  EXPECT_NEAR(drawer().clearance.covered, 0.04, 1e-9);
+}
+
+TEST(DrawerClearance, ADeeperCounterTopAndWiderWallsMoveTheStrip) {
+  Drawer d = drawer();
+  for (auto& s : d.shapes) {  // the side walls and the front panel 3 cm further out
+    const Eigen::Vector3d at = s.origin.translation();
+    if (s.origin.translation().z() <= d.interior.height) continue;
+    if (at.x() < d.interior.min.x()) s.origin.translation().x() -= 0.01;
+    if (at.x() > d.interior.max.x()) s.origin.translation().x() += 0.01;
+    if (at.y() < d.interior.min.y()) s.origin.translation().y() -= 0.01;
+  }
+  auto furniture = shipped_scene().furniture();
+  Furniture top{"top", {PlacedShape{Shape::box({0.5, 0.7, 0.04}), Eigen::Isometry3d::Identity()}}};
+  top.shapes[0].origin.translation() = Eigen::Vector3d(1.6, 4.73, 0.95);  // its edge 6 cm before the floor
+  furniture.push_back(top);
+  d.clearance = drawer_clearance(d, furniture);
+  EXPECT_NEAR(d.clearance.wall_gap, 0.03, 1e-9);
+  EXPECT_NEAR(d.clearance.covered, 0.06, 1e-9);
+  // The shipped hand now reaches 3 cm past the floor's front edge before the wall (it stops 1 cm
+  // sooner), and the strip ends 2 cm sooner.
+  const auto p = drawer_placement(d, shipped_scene().object("energy bar"), hand(0.07, 0.025));
+  EXPECT_NEAR(centre_min(p, 1), d.interior.min.y() + 0.04, 1e-9);
+  EXPECT_NEAR(centre_max(p, 1), d.interior.min.y() + 0.06, 1e-9);
+}
+
+TEST(DrawerClearance, AnUncoveredDrawerOpensItsWholeFloor) {
+  Drawer d = drawer();
+  d.clearance = drawer_clearance(d, {});
+  EXPECT_EQ(d.clearance.covered, -std::numeric_limits<double>::infinity());
+  // The hand then keeps from the back wall as it does from the front one.
+  const auto p = drawer_placement(d, shipped_scene().object("apple"), hand(0.07, 0.025));
+  const double keep = std::max(p.half.y(), 0.07 - 0.02);
+  EXPECT_NEAR(centre_min(p, 1), d.interior.min.y() + keep, 1e-9);
+  EXPECT_NEAR(centre_max(p, 1), d.interior.max.y() - keep, 1e-9);
 }
 
 }  // namespace

@@ -22,16 +22,12 @@ namespace {
 
 const fs::path kKitchen = fs::path(SAYCAN_MODELS_DIR) / "scenes" / "kitchen.json";
 
-// Half extents of an upright shape about its origin, computed here rather than through
-// SceneObject::height() so that the test does not inherit a loader mistake.
-Eigen::Vector3d half_extents(const Shape& s) {
-  switch (s.kind) {
-    case Shape::Kind::Box: return 0.5 * s.dimensions;
-    case Shape::Kind::Cylinder: return {s.dimensions.x(), s.dimensions.x(), 0.5 * s.dimensions.y()};
-    case Shape::Kind::Sphere: return Eigen::Vector3d::Constant(s.dimensions.x());
-    case Shape::Kind::Mesh: break;
-  }
-  return Eigen::Vector3d::Constant(s.bounding_radius);
+// Half extents of an upright shape about its origin, from FCL's bounds of its geometry rather
+// than through the loader's, so that the test does not inherit a loader mistake.
+Eigen::Vector3d half_extents_here(const Shape& s) {
+  s.geometry->computeLocalAABB();
+  const auto& box = s.geometry->aabb_local;
+  return 0.5 * (box.max_ - box.min_);
 }
 
 struct Box3 {
@@ -40,7 +36,7 @@ struct Box3 {
 };
 
 Box3 aabb(const Shape& shape, const Eigen::Vector3d& centre) {
-  const Eigen::Vector3d h = half_extents(shape);
+  const Eigen::Vector3d h = half_extents_here(shape);
   return {centre - h, centre + h};
 }
 
@@ -86,7 +82,7 @@ TEST_F(SceneTest, EveryObjectStandsOnItsSurface) {
     const auto& loc = kitchen().location(o.place);
     ASSERT_TRUE(loc.surface.has_value());
     const Surface& s = *loc.surface;
-    const Eigen::Vector3d h = half_extents(o.shape);
+    const Eigen::Vector3d h = half_extents_here(o.shape);
     EXPECT_NEAR(o.height(), 2.0 * h.z(), 1e-12);
     const Eigen::Vector3d p = o.pose.translation();
     // Resting on the surface: neither sunk into it nor floating above it.
