@@ -75,9 +75,9 @@ TEST(DrawerClearance, TheShippedDrawersWallsAndCounterTop) {
 
 TEST(DrawerClearance, ADeeperCounterTopAndWiderWallsMoveTheStrip) {
   Drawer d = drawer();
-  for (auto& s : d.shapes) {  // the side walls and the front panel 3 cm further out
+  for (auto& s : d.shapes) {  // the side walls and the front panel a centimetre further out
     const Eigen::Vector3d at = s.origin.translation();
-    if (s.origin.translation().z() <= d.interior.height) continue;
+    if (at.z() <= d.interior.height) continue;
     if (at.x() < d.interior.min.x()) s.origin.translation().x() -= 0.01;
     if (at.x() > d.interior.max.x()) s.origin.translation().x() += 0.01;
     if (at.y() < d.interior.min.y()) s.origin.translation().y() -= 0.01;
