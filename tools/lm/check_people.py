@@ -3,8 +3,10 @@ kind of request means is what its plan does, and what must stay out of the words
 
     check_people.py --saycan build/default/service/saycan
 
-- an exclusion never brings what it excludes; a request for every member of a set brings each
-  once; a request that says where a thing stands goes there and picks it with every pick of the
+- an exclusion never brings what it excludes, whether it names an object, a kind or a trait
+  ruled out (narrowing.py); a request for every member of a set brings each once, for every
+  member but one each of the rest once, for a number of a kind that many; a place cleared but
+  for one object never moves it; a request that says where a thing stands goes there and picks it with every pick of the
   set accepted; clearing a place returns to it before "done";
 - a skill the kitchen lacks is the only step of its request, its text never shares a verb with
   the skills plugged in to measure the model (people.HELD_OUT_SKILL_VERBS);
@@ -15,12 +17,52 @@ kind of request means is what its plan does, and what must stay out of the words
 Exits 0 when all hold, 1 naming the first that does not.
 """
 import random
+import re
+
 from dialogues import MAX_STEPS_PEOPLE, Generator
 from lexicon import RESERVED
-from people import HELD_OUT_SKILL_VERBS, INVENTED_SKILLS, People, misspell
+from narrowing import Narrowing
+from people import HELD_OUT_SKILL_VERBS, INVENTED_SKILLS, People, load_knowledge, misspell
 from check_support import checker, kitchen
 
 check = checker("check_people")
+
+
+def said(phrase, text):
+    return re.search(r"(?<![\w-])" + re.escape(phrase) + r"(?![\w-])", text) is not None
+
+
+def check_narrowing(people, rng):
+    n = Narrowing(people, load_knowledge())
+    ruled = n.ruled
+    for _ in range(600):
+        for kind in ("except_named", "every_except"):
+            text, goals, _ = getattr(n, "_" + kind)(rng)
+            check(goals[0][1], f"'{text}' leaves nothing to bring")
+            for o in goals[0][1]:
+                for name in n.names(o):
+                    for cue in ("not", "except", "apart from", "but", "other than", "besides", "isn't", "no"):
+                        check(not said(f"{cue} the {name}", text) and not said(f"{cue} {name}", text),
+                              f"'{text}' brings the {o} it excludes")
+            if kind == "every_except":
+                rest = goals[0][1]
+                check(goals[0][3] == len(rest) and any(len(m) == len(rest) + 1 and rest < m for _, _, m in n.kinds),
+                      f"'{text}' does not bring each of the rest once: {goals}")
+        text, goals, _ = n._ruled_out(rng)
+        for o in goals[0][1]:
+            for trait in set(people.k.obj[o]["traits"]) & set(ruled):
+                for adj in ruled[trait]["adjectives"]:
+                    check(not any(said(f"{cue} {adj}", text) for cue in ("nothing", "isn't", "not", "non-")),
+                          f"'{text}' brings the {o}, which is {adj}")
+                for noun in ruled[trait]["nouns"]:
+                    check(not any(said(f"{cue} {noun}", text) for cue in ("without", "no", "with no")),
+                          f"'{text}' brings the {o}, which has {noun}")
+        text, goals, _ = n._some_of(rng)
+        check(2 <= goals[0][3] <= len(goals[0][1]), f"'{text}' asks for more than the kind has: {goals}")
+        text, goals, _ = n._clear_except(rng)
+        kept = people.k.all - goals[0][2]
+        check(len(kept) == 1 and any(said(name, text) for name in n.names(next(iter(kept)))),
+              f"'{text}' does not keep the object it names: {goals}")
 
 
 def main():
@@ -39,11 +81,13 @@ def main():
         text, goals, _ = people._every(rng)
         check(goals[0][3] == len(goals[0][1]) >= 2, f"'{text}' does not bring every member: {goals}")
 
-    gen = Generator(lexicon, sk, 3, unsaid_holds=True, people=True)
+    check_narrowing(people, rng)
+
+    gen = Generator(lexicon, sk, 3, unsaid_holds=True, people=True, narrowing=True)
     known = set(sk.texts)
     counts = {}
-    for _ in range(6000):
-        d = gen.sample("people")
+    for i in range(8000):
+        d = gen.sample("people" if i % 4 else "narrowing")
         texts = [t for t, _, _ in d["steps"]]
         words = set(d["instruction"].lower().replace(",", " ").split())
         check(not words & RESERVED, f"a reserved word in '{d['instruction']}'")

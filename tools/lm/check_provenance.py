@@ -2,8 +2,9 @@
 generator_digest.py covers every module make_corpus.py imports from its folder (through other
 modules too) and the data files there, and no other file; gguf_reader.py reads back what
 gguf_writer.py writes, of every value type, and refuses truncated and corrupt files with
-GgufError; export_gguf.py records the generator's digest and the corpus's, and refuses a corpus
-the checkpoint was not trained on; check_generator_digest.py passes a model of today's
+GgufError; export_gguf.py records the generator's digest and the corpus's, with --base the
+corpus digest of the model a fine-tuning started from, and refuses a corpus the checkpoint was
+not trained on and a base that records no corpus; check_generator_digest.py passes a model of today's
 generator, fails one of another naming it, and skips one that records none.
 
     check_provenance.py
@@ -156,6 +157,12 @@ def check_export_and_digest_check(tmp):
     check(r.returncode == 0 and "saycan.corpus_digest" not in read_metadata(path("bare.gguf"))
           and read_metadata(path("bare.gguf")).get("saycan.generator_digest") == generator_digest(),
           f"an export without --corpus: {r.stderr}")
+    r = export("tuned.gguf", "--corpus", path("corpus.txt"), "--base", path("m.gguf"))
+    check(r.returncode == 0 and read_metadata(path("tuned.gguf")).get("saycan.base_corpus_digest") == corpus_digest,
+          f"an export with --base did not record the base's corpus: {r.stderr}")
+    r = export("unbased.gguf", "--base", path("bare.gguf"))
+    check(r.returncode != 0 and "records no corpus digest" in r.stderr and not os.path.exists(path("unbased.gguf")),
+          f"a base without a corpus digest was not refused: {r.stderr}")
     r = export("wrong.gguf", "--corpus", path("other.txt"))
     check(r.returncode != 0 and "is not the corpus the checkpoint was trained on" in r.stderr
           and not os.path.exists(path("wrong.gguf")), f"an export with another corpus was not refused: {r.stderr}")

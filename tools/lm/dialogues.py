@@ -18,12 +18,16 @@ from types import SimpleNamespace
 import grammar
 from grammar import Alt, Lit, Seq, Words, optional, words
 from lexicon import Lexicon, OBJECT_NOUNS, article
-from people import People, frame, misspell
+from narrowing import Narrowing
+from people import People, frame, load_knowledge, misspell
 
 # The planner's step limit: a longer plan could never finish (12 before requests for every
 # member of a set, which the corpus of people's requests holds, raised it to 16).
 MAX_STEPS = 12
 MAX_STEPS_PEOPLE = 16
+# The second corpus's share of narrowing requests: 9 against the first corpus's 16.8 of
+# families, so that the fine-tuning on it keeps what the first taught (about a third).
+NARROWING_WEIGHT = 9.0
 
 FAMILIES = ("nl_single", "nl_nouns", "nl_verbs", "structured", "embodiment", "crowd",
             "long_horizon", "drawer")
@@ -764,15 +768,19 @@ class Generator:
     FAMILY_WEIGHTS = {"nl_single": 1.0, "nl_nouns": 1.2, "nl_verbs": 1.2, "structured": 1.3,
                       "embodiment": 1.4, "crowd": 1.2, "long_horizon": 1.3, "drawer": 1.2}
 
-    def __init__(self, lexicon, skills, seed, unsaid_holds=False, people=False):
+    def __init__(self, lexicon, skills, seed, unsaid_holds=False, people=False, narrowing=False):
         """`unsaid_holds`: a dialogue without a Scene line may hold an object it does not say
         (the dialogues the models are fine-tuned on, tools/lm/README.md). `people`: requests
         as people make them as well (people.py), framed, mistyped, from any start; without it
-        the dialogues are drawn exactly as before it existed."""
+        the dialogues are drawn exactly as before it existed. `narrowing` (with `people`): the
+        requests of narrowing.py as well, the second corpus; without it the first is drawn
+        exactly as before narrowing.py existed."""
         self.lx, self.sk = lexicon, skills
         self.unsaid_holds = unsaid_holds
         self.people = People(lexicon) if people else None
-        self.weights = dict(self.FAMILY_WEIGHTS, **({"people": 7.0} if people else {}))
+        self.narrowing = Narrowing(self.people, load_knowledge()) if people and narrowing else None
+        self.weights = dict(self.FAMILY_WEIGHTS, **({"people": 7.0} if people else {}),
+                            **({"narrowing": NARROWING_WEIGHT} if self.narrowing else {}))
         self.max_steps = MAX_STEPS_PEOPLE if people else MAX_STEPS
         self.rng = random.Random(seed)
         self.phrases = Phrases(lexicon)
@@ -819,11 +827,13 @@ class Generator:
             fam = family or rng.choices(list(self.weights), list(self.weights.values()))[0]
             if fam == "people":
                 text, goals, imperative = self.people.sample(rng)
+            elif fam == "narrowing":
+                text, goals, imperative = self.narrowing.sample(rng)
             else:
                 text, goals = self.phrases.instruction(fam, rng)
                 imperative = fam != "crowd"
             if self.people:
-                if rng.random() < (0.4 if fam == "people" else 0.2):
+                if rng.random() < (0.4 if fam in ("people", "narrowing") else 0.2):
                     text = frame(text, imperative, rng)
                 if rng.random() < 0.12:
                     text = misspell(text, rng)

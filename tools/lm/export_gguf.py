@@ -2,7 +2,9 @@
 matrices, F32 norms), readable by our engine and by llama.cpp. It also records what made the
 model: saycan.generator_digest, the digest of the dialogue generator at export time
 (generator_digest.py), and with --corpus, saycan.corpus_digest, the SHA-256 of the corpus the
-checkpoint was trained on (last, for a fine-tuning). Readers skip keys they do not know."""
+checkpoint was trained on (last, for a fine-tuning), and with --base, saycan.base_corpus_digest,
+the corpus digest the model the fine-tuning started from records. Readers skip keys they do not
+know."""
 import argparse
 import os
 import sys
@@ -12,6 +14,7 @@ import torch
 
 import gguf_writer as g
 from generator_digest import generator_digest
+from gguf_reader import read_metadata
 from model import Config, LlamaModel
 from train import file_digest
 
@@ -70,8 +73,9 @@ def corpus_digest(ckpt, corpus):
     return digest
 
 
-def export(model, sp, path, corpus=None):
-    """corpus: the SHA-256 of the training corpus, recorded when given."""
+def export(model, sp, path, corpus=None, base_corpus=None):
+    """corpus: the SHA-256 of the training corpus, base_corpus: of the first model's, recorded
+    when given."""
     c = model.c
     meta = {
         "general.architecture": g.Value(g.STRING, "llama"),
@@ -92,6 +96,8 @@ def export(model, sp, path, corpus=None):
     meta["saycan.generator_digest"] = g.Value(g.STRING, generator_digest())
     if corpus:
         meta["saycan.corpus_digest"] = g.Value(g.STRING, corpus)
+    if base_corpus:
+        meta["saycan.base_corpus_digest"] = g.Value(g.STRING, base_corpus)
     with torch.no_grad():
         t = [("token_embd.weight", model.embedding().numpy(), g.F16)]
         for i, b in enumerate(model.blocks):
@@ -117,13 +123,20 @@ def main():
     ap.add_argument("--tokenizer", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--corpus", help="the corpus the checkpoint was trained on: its SHA-256 is recorded")
+    ap.add_argument("--base", help="the GGUF file the fine-tuning started from: the corpus digest it records "
+                                   "is recorded as the base corpus")
     args = ap.parse_args()
+    base_corpus = None
+    if args.base:
+        base_corpus = read_metadata(args.base).get("saycan.corpus_digest")
+        if not base_corpus:
+            sys.exit(f"export: --base {args.base} records no corpus digest")
     ckpt = torch.load(args.checkpoint, map_location="cpu")
     corpus = corpus_digest(ckpt, args.corpus) if args.corpus else None
     model = model_of(ckpt)
     sp = spm.SentencePieceProcessor(model_file=args.tokenizer)
     tmp = args.out + ".tmp"
-    export(model, sp, tmp, corpus)
+    export(model, sp, tmp, corpus, base_corpus)
     os.replace(tmp, args.out)
     n = sum(p.numel() for p in model.parameters()) - model.own.numel() - model.proj.numel() + model.c.n_vocab * model.c.n_embd
     print(f"export: {args.out}, {os.path.getsize(args.out) / 1e6:.1f} MB, {n / 1e6:.2f} M parameters", flush=True)

@@ -2,6 +2,7 @@
 
     make_corpus.py --skills skills.json --out corpus.txt --dialogues N --seed S
                    [--unsaid-holds-out corpus-unsaid.txt] [--people-out corpus-people.txt]
+                   [--narrowing-out corpus-narrowing.txt]
                    [--heldout bench/lm_heldout.jsonl --heldout-seed S2 --heldout-per-family K]
 
 corpus.txt holds the dialogues in the prompt's format, one blank line after each. The held-out
@@ -12,8 +13,9 @@ steps shown as failed], "accept": [for each step, every skill that is as right t
 has a Scene line). --unsaid-holds-out also writes, from the same seed, the dialogues of the variant
 where the robot may hold something unsaid (tools/lm/README.md), which the models are fine-tuned
 on. --people-out writes, from the same seed, the dialogues of people's requests (people.py)
-beside those of the grammar, with unsaid holds: the corpus the model is fine-tuned on last. The
-held-out set leaves out the instructions of every corpus written, and no corpus holds an
+beside those of the grammar, with unsaid holds: the corpus the model is trained on first.
+--narrowing-out writes, from the same seed, those dialogues with requests that narrow a kind down
+(narrowing.py) as well: the corpus the model is fine-tuned on last. The held-out set leaves out the instructions of every corpus written, and no corpus holds an
 instruction of a benchmark file (bench/*.jsonl); both compared as normalised text (case,
 punctuation and white space folded).
 """
@@ -76,20 +78,26 @@ def main():
                          "does not say")
     ap.add_argument("--people-out",
                     help="also write the dialogues of people's requests beside the grammar's, with unsaid holds")
+    ap.add_argument("--narrowing-out",
+                    help="also write the people's dialogues with requests that narrow a kind down (needs --people-out)")
     ap.add_argument("--exclude", nargs="*", default=list(EXCLUDED),
                     help="benchmark files whose instructions no dialogue may be (relative to the repository)")
     ap.add_argument("--heldout")
     ap.add_argument("--heldout-seed", type=int, default=1001)
     ap.add_argument("--heldout-per-family", type=int, default=60)
     args = ap.parse_args()
+    if args.narrowing_out and not args.people_out:
+        ap.error("--narrowing-out needs --people-out")
 
     lexicon, skills = load(args.scene, args.skills)
-    corpora = [(args.out, False, False)] + ([(args.unsaid_holds_out, True, False)] if args.unsaid_holds_out else []) \
-        + ([(args.people_out, True, True)] if args.people_out else [])
+    corpora = [(args.out, False, False, False)] \
+        + ([(args.unsaid_holds_out, True, False, False)] if args.unsaid_holds_out else []) \
+        + ([(args.people_out, True, True, False)] if args.people_out else []) \
+        + ([(args.narrowing_out, True, True, True)] if args.narrowing_out else [])
     benchmark = benchmark_instructions(args.exclude)
     seen = set()
-    for path, unsaid_holds, people in corpora:
-        gen = Generator(lexicon, skills, args.seed, unsaid_holds, people)
+    for path, unsaid_holds, people, narrowing in corpora:
+        gen = Generator(lexicon, skills, args.seed, unsaid_holds, people, narrowing)
         distinct, dropped = set(), 0
         with open(path, "w") as f:
             for _ in range(args.dialogues):
@@ -105,9 +113,10 @@ def main():
               f"({dropped} dropped: a benchmark instruction)", flush=True)
 
     if args.heldout:
-        held = Generator(lexicon, skills, args.heldout_seed, people=bool(args.people_out))
+        held = Generator(lexicon, skills, args.heldout_seed, people=bool(args.people_out),
+                         narrowing=bool(args.narrowing_out))
         rows = []
-        for family in FAMILIES + (("people",) if args.people_out else ()):
+        for family in FAMILIES + (("people",) if args.people_out else ()) + (("narrowing",) if args.narrowing_out else ()):
             taken = set()
             while len(taken) < args.heldout_per_family:
                 d = held.sample(family)
