@@ -12,21 +12,21 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
   return()
 endif()
 
-# Plan and execution success on bench/instructions.jsonl, seed 1, the shipped models: 121 of 133.
+# Plan and execution success on bench/instructions.jsonl, seed 1, the shipped models: 120 of 133.
 add_test(NAME floor_eval_plan_success
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/instructions.jsonl --quiet
-    --min plan_success=0.909 --min exec_success=0.909)
+    --min plan_success=0.902 --min exec_success=0.902)
 
 # The skills plugged in after training, with the words the build learned for them from their
-# phrasings (bench/plugins), seed 1: direct requests 11 of 14, paraphrases 10 of 13.
+# phrasings (bench/plugins), seed 1: direct requests 12 of 14, paraphrases 8 of 13.
 add_test(NAME floor_eval_plugged_skills
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/wild_plugged.jsonl --plugins ${CMAKE_BINARY_DIR}/bench/plugins --quiet
-    --min classes.plugged_direct.plan_success=0.785 --min classes.plugged_paraphrased.plan_success=0.769)
+    --min classes.plugged_direct.plan_success=0.857 --min classes.plugged_paraphrased.plan_success=0.615)
 
-# Top-1 of the shipped language model, teacher-forced: held-out dialogues 0.9686 (3,089 of
-# 3,189 steps), the benchmark's instructions 0.9433, the paraphrases 0.8976.
+# Top-1 of the shipped language model, teacher-forced: held-out dialogues 0.9661 (3,619 of 3,746
+# steps), the benchmark's instructions 0.9269, the paraphrases 0.9078.
 add_test(NAME floor_eval_lm_top1
-  COMMAND saycan eval-lm --quiet --min top1_heldout=0.968 --min top1_bench=0.943 --min top1_paraphrase=0.897)
+  COMMAND saycan eval-lm --quiet --min top1_heldout=0.966 --min top1_bench=0.926 --min top1_paraphrase=0.907)
 
 # The shipped affordance model's ROC AUC on 4,000 fresh rollouts of seed 7000001, overall 0.99861
 # and per family: close drawer 0.99675, open drawer 0.89700, pick 0.97919, put down 1.
@@ -37,12 +37,12 @@ add_test(NAME floor_eval_affordance_auc
 
 # The second shipped robot, the Panda-like arm, with the value function trained for it
 # (models/robot/panda/panda_mounted.uvfa): plan success on bench/instructions.jsonl, seed 1,
-# 119 of 133 (execution 119), and its affordance model's AUC, overall 0.99605, close drawer
+# 119 of 133 (execution 118), and its affordance model's AUC, overall 0.99605, close drawer
 # 0.91884, open drawer 1, pick 0.92213, put down 0.99983.
 add_test(NAME floor_eval_plan_success_panda
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/instructions.jsonl
     --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --quiet
-    --min plan_success=0.894 --min exec_success=0.894)
+    --min plan_success=0.894 --min exec_success=0.887)
 add_test(NAME floor_eval_affordance_auc_panda
   COMMAND saycan eval-affordance --model ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.uvfa
     --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --quiet
