@@ -101,10 +101,14 @@ train() {
 stage train "training $name-base on the grammar's and people's requests (${shape[*]} ${train_schedule[*]})"
 train "$work/$name-base.pt" --corpus "$work/corpus-people.txt" "${train_schedule[@]}"
 stage base "export $name-base, and back into the checkpoint the fine-tuning starts from"
-$python tools/lm/export_gguf.py --checkpoint "$work/$name-base.pt" --tokenizer "$tokenizer" \
-  --corpus "$work/corpus-people.txt" --out "$work/$name-base.gguf"
-$python tools/lm/import_gguf.py --model "$work/$name-base.gguf" --tokenizer-out "$work/base-tokenizer.model" \
-  --out "$work/$name-base-imported.pt"
+# A resume keeps the imported checkpoint: torch.save does not write the same bytes twice, and
+# train.py --resume refuses an --init whose digest changed.
+if ! { $resume && [ -s "$work/$name-base-imported.pt" ] && [ -s "$work/base-tokenizer.model" ]; }; then
+  $python tools/lm/export_gguf.py --checkpoint "$work/$name-base.pt" --tokenizer "$tokenizer" \
+    --corpus "$work/corpus-people.txt" --out "$work/$name-base.gguf"
+  $python tools/lm/import_gguf.py --model "$work/$name-base.gguf" --tokenizer-out "$work/base-tokenizer.model" \
+    --out "$work/$name-base-imported.pt"
+fi
 tokenizer=$work/base-tokenizer.model
 stage finetune "fine-tuning $name on the requests that narrow a kind down as well (${finetune_schedule[*]})"
 train "$work/$name.pt" --corpus "$work/corpus-narrowing.txt" --init "$work/$name-base-imported.pt" \
