@@ -174,10 +174,11 @@ add_test(NAME service_soak COMMAND saycan bench soak --minutes 2 --restart-every
   --model ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf)
 set_tests_properties(service_soak PROPERTIES TIMEOUT 600
   ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
-# The cost of DDS Security: the service benchmark unsecured and secured in one run.
+# The cost of DDS Security: the service benchmark unsecured and secured in one run. Run alone:
+# its two runs are sequential, so a test sharing the cores with one of them skews the ratio.
 add_test(NAME service_bench_secured COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/secured_bench_check.py
   $<TARGET_FILE:saycan> ${SAYCAN_SOURCE_ROOT}/models/saycan-lm.gguf 112)
-set_tests_properties(service_bench_secured PROPERTIES TIMEOUT 300
+set_tests_properties(service_bench_secured PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
   ENVIRONMENT "CYCLONEDDS_URI=file://${SAYCAN_SOURCE_ROOT}/service/dds/loopback.xml")
 
 # The planner and the instruction benchmark; the benchmark tests read the shipped bench/ files.
