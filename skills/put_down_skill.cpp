@@ -6,8 +6,10 @@
 #include "skills/pick_skill.hpp"
 #include "skills/skill_family.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 namespace saycan::skills {
 namespace {
@@ -15,12 +17,20 @@ namespace {
 constexpr int kSpotSamples = 200;       // candidate spots drawn on the surface
 constexpr int kSpotAttempts = 6;        // of those, how many are tried with the arm
 constexpr double kComfortReach = 0.62;  // m from the arm's base: spots beyond are not tried
+constexpr double kComfortTurn = 1.2;    // rad either side of the robot's heading
 constexpr double kNearestSpot = 0.3;    // m: nearer, the arm would fold onto the robot
 constexpr double kSpotClearance = 0.01;
+constexpr double kOpenFingers = 0.02;   // m the fingers open past an object they let go
 
 double footprint(const sim::SceneObject& o) {
   const auto a = attributes_of(o);
   return 0.5 * a.size.head<2>().norm();
+}
+
+Eigen::Vector2d anywhere_on(const sim::Surface& surface, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double x = surface.min.x() + (surface.max.x() - surface.min.x()) * unit(rng);
+  return {x, surface.min.y() + (surface.max.y() - surface.min.y()) * unit(rng)};
 }
 
 }  // namespace
@@ -80,7 +90,7 @@ SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const
                                     const Placement& placement, const std::string& where,
                                     const sim::Location* location) const {
   std::string last_failure;
-  const auto placed = place_within_reach(kitchen, run, surface, placement, last_failure);
+  const auto placed = place_within_reach(kitchen, run, surface, placement, location == nullptr, last_failure);
   if (placed) return *placed;
   // Nothing free within reach where the robot stands (a cluttered front row): it slides along
   // the surface to stand before a free spot, and tries once more.
@@ -90,7 +100,7 @@ SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const
         run.recover();
         return run.outcome();
       }
-      if (const auto again = place_within_reach(kitchen, run, surface, placement, last_failure)) return *again;
+      if (const auto again = place_within_reach(kitchen, run, surface, placement, false, last_failure)) return *again;
     }
   }
   run.fail("cannot put the " + object_ + " down on " + where + ": " +
@@ -108,6 +118,44 @@ std::vector<std::pair<Eigen::Vector2d, double>> PutDownSkill::others_on(sim::Kit
   return others;
 }
 
+std::vector<Eigen::Vector2d> PutDownSkill::drawer_spots(sim::Kitchen& kitchen, const sim::Surface& strip,
+                                                       const Placement& placement,
+                                                       const Eigen::Vector2d& shoulder) const {
+  // Opening a drawer bares only a strip of its floor, which few spots drawn on the ring meet:
+  // they are drawn on the strip and kept in the ring. Laid against a wall or what lies there
+  // already, an object leaves the rest of the strip in one piece for the next.
+  const double radius = footprint(kitchen.scene().object(object_));
+  const double heading = kitchen.sim().state().base.theta;
+  const auto others = others_on(kitchen);
+  std::vector<std::pair<double, Eigen::Vector2d>> by_slack;
+  for (int sample = 0; sample < kSpotSamples; ++sample) {
+    const Eigen::Vector2d xy = anywhere_on(strip, kitchen.rng());
+    const Eigen::Vector2d arm = xy - shoulder;
+    const double turn = std::remainder(std::atan2(arm.y(), arm.x()) - heading, 2.0 * std::numbers::pi);
+    if (arm.norm() < kNearestSpot || arm.norm() > kComfortReach || std::abs(turn) > kComfortTurn ||
+        !clear_at(others, strip, xy, placement.half, radius))
+      continue;
+    const double slack = slack_at(others, strip, xy, placement.half, radius);
+    if (slack >= 0.0) by_slack.emplace_back(slack, xy);
+  }
+  std::sort(by_slack.begin(), by_slack.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Eigen::Vector2d> spots;
+  for (const auto& entry : by_slack) spots.push_back(entry.second);
+  return spots;
+}
+
+double PutDownSkill::slack_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others,
+                              const sim::Surface& surface, const Eigen::Vector2d& xy, const Eigen::Vector2d& half,
+                              double radius) {
+  // Along the surface's length only: across a drawer's shallow strip every spot is tight.
+  const Eigen::Vector2d size = surface.max - surface.min;
+  const int length = size.x() >= size.y() ? 0 : 1;
+  double slack = std::min(xy[length] - (surface.min[length] + half[length]),
+                          (surface.max[length] - half[length]) - xy[length]) - kOpenFingers;
+  for (const auto& [p, r] : others) slack = std::min(slack, (p - xy).norm() - (r + radius + kSpotClearance));
+  return slack;
+}
+
 bool PutDownSkill::clear_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others, const sim::Surface& surface,
                             const Eigen::Vector2d& xy, const Eigen::Vector2d& half, double radius) {
   if ((xy.array() < surface.min.array() + half.array()).any() ||
@@ -123,10 +171,8 @@ std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, co
                                                        const Placement& placement) const {
   const double radius = footprint(kitchen.scene().object(object_));
   const auto others = others_on(kitchen);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int sample = 0; sample < kSpotSamples; ++sample) {
-    const Eigen::Vector2d xy(surface.min.x() + (surface.max.x() - surface.min.x()) * unit(kitchen.rng()),
-                             surface.min.y() + (surface.max.y() - surface.min.y()) * unit(kitchen.rng()));
+    const Eigen::Vector2d xy = anywhere_on(surface, kitchen.rng());
     if (clear_at(others, surface, xy, placement.half, radius)) return xy;
   }
   return std::nullopt;
@@ -134,7 +180,7 @@ std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, co
 
 std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitchen, Execution& run,
                                                              const sim::Surface& surface, const Placement& placement,
-                                                             std::string& last_failure) const {
+                                                             bool in_drawer, std::string& last_failure) const {
   auto& sim = kitchen.sim();
   auto& world = kitchen.world();
   const auto& object = kitchen.scene().object(object_);
@@ -143,23 +189,31 @@ std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitch
   const Eigen::Isometry3d held_pose = world.held_pose(sim.state());
   const Eigen::Isometry3d tool_from_object = held_pose.inverse() * tool;
 
-  // Spots in the arm's comfortable ring ahead of the robot, on the surface, clear of what
-  // stands there already.
   const auto others = others_on(kitchen);
   world.pose(sim.state());
   const Eigen::Vector2d shoulder = world.link_poses_world()[kitchen.robot().arm->base_link()].translation().head<2>();
+  // Spots in the arm's comfortable ring ahead of the robot, on the surface, clear of what
+  // stands there already; in a drawer, the tightest of those first (drawer_spots).
+  const auto tight = in_drawer ? drawer_spots(kitchen, surface, placement, shoulder) : std::vector<Eigen::Vector2d>{};
+  std::size_t next_tight = 0;
+  int sample = 0;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  int attempts = 0;
-  for (int sample = 0; sample < kSpotSamples && attempts < kSpotAttempts; ++sample) {
-    const double angle = sim.state().base.theta + (unit(kitchen.rng()) - 0.5) * 2.4;
-    const double distance = kNearestSpot + (kComfortReach - kNearestSpot) * std::sqrt(unit(kitchen.rng()));
-    const Eigen::Vector2d xy = shoulder + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-    if (!clear_at(others, surface, xy, placement.half, radius)) continue;
-    ++attempts;
-
+  const auto next_spot = [&]() -> std::optional<Eigen::Vector2d> {
+    if (in_drawer) return next_tight < tight.size() ? std::optional(tight[next_tight++]) : std::nullopt;
+    while (sample++ < kSpotSamples) {
+      const double angle = sim.state().base.theta + (unit(kitchen.rng()) - 0.5) * 2.0 * kComfortTurn;
+      const double distance = kNearestSpot + (kComfortReach - kNearestSpot) * std::sqrt(unit(kitchen.rng()));
+      const Eigen::Vector2d xy = shoulder + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      if (clear_at(others, surface, xy, placement.half, radius)) return xy;
+    }
+    return std::nullopt;
+  };
+  for (int attempts = 0; attempts < kSpotAttempts; ++attempts) {
+    const auto xy = next_spot();
+    if (!xy) break;
     // The object turned as the fingers can hold it alike comes down with the arm otherwise
     // folded: where one way the wrist meets the drawer's wall, another may clear it.
-    const Eigen::Vector3d spot(xy.x(), xy.y(), surface.height + 0.5 * object.height() + 2e-3);
+    const Eigen::Vector3d spot(xy->x(), xy->y(), surface.height + 0.5 * object.height() + 2e-3);
     for (const double turn : sim::holding_turns(object)) {
       Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
       target.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * placement.orientation;

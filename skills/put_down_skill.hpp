@@ -33,12 +33,22 @@ class PutDownSkill : public Skill {
                         const std::string& where, const sim::Location* location) const;
   // The outcome once the object is down; nothing when no spot in reach took it. last_failure
   // then says why the last try with the arm failed, or stays empty when no spot was free.
+  // `in_drawer`: the surface is the strip of a drawer's floor that opening bares.
   std::optional<SkillOutcome> place_within_reach(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
-                                                 const Placement& placement, std::string& last_failure) const;
+                                                 const Placement& placement, bool in_drawer,
+                                                 std::string& last_failure) const;
+  // Spots of a drawer's bared strip within the arm's comfortable reach, clear of what lies
+  // there, the tightest first.
+  std::vector<Eigen::Vector2d> drawer_spots(sim::Kitchen& kitchen, const sim::Surface& strip, const Placement& placement,
+                                            const Eigen::Vector2d& shoulder) const;
   std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface,
                                            const Placement& placement) const;
   // Where the other objects stand, with their footprint radii.
   std::vector<std::pair<Eigen::Vector2d, double>> others_on(sim::Kitchen& kitchen) const;
+  // How far the footprint at xy is from the ends of the surface's length and from the others
+  // (negative: it overlaps them).
+  static double slack_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others, const sim::Surface& surface,
+                         const Eigen::Vector2d& xy, const Eigen::Vector2d& half, double radius);
   static bool clear_at(const std::vector<std::pair<Eigen::Vector2d, double>>& others, const sim::Surface& surface,
                        const Eigen::Vector2d& xy, const Eigen::Vector2d& half, double radius);
 

@@ -77,6 +77,26 @@ TEST_F(SkillFamilies, OpensTheDrawerPutsSomethingInAndClosesIt) {
   EXPECT_FALSE(kitchen_->drawer_open("drawer"));
 }
 
+TEST_F(SkillFamilies, ThreeThingsGoIntoTheDrawerOneAfterAnother) {
+  // The bared strip of the drawer's floor holds three fruit or three cans only where each is
+  // laid against a wall or the one before it; laid anywhere, the third found no room.
+  for (const auto& objects : {std::vector<std::string>{"apple", "orange", "lime"},
+                              std::vector<std::string>{"7up can", "coke can", "pepsi can"}}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      SCOPED_TRACE(objects.front() + ", seed " + std::to_string(seed));
+      kitchen_ = std::make_unique<sim::Kitchen>(shipped_robot(), shipped_scene(), seed);
+      kitchen_->set_drawer_opening("drawer", shipped_scene().drawers().front().travel);
+      for (const auto& object : objects) {
+        ASSERT_TRUE(kitchen_->hold(object));
+        kitchen_->stand_at("close counter");
+        const auto o = run("put down the " + object);
+        ASSERT_TRUE(o.ok) << object << ": " << o.reason;
+        EXPECT_EQ(kitchen_->place_of(object), "drawer");
+      }
+    }
+  }
+}
+
 TEST_F(SkillFamilies, PutDownSlidesAlongACrowdedCounterToAFreeSpot) {
   // At the start, before the close counter's front row: the spot the sponge leaves is out of
   // reach from there.
