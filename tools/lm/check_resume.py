@@ -1,7 +1,8 @@
 """Checks that train.py resumes: a tiny training stopped by SIGTERM and continued with --resume
 ends with the same weights and the same loss log as one run straight through, and a resume with
 other settings or of no checkpoint is refused by name, and one of a finished training says so.
-A fine-tuning (--init) starts from the checkpoint's weights and refuses one of another shape.
+A fine-tuning (--init) starts from the checkpoint's weights and refuses one of another shape; stopped
+and resumed it ends as one run straight through, and a resume from another --init is refused.
 
     check_resume.py            without GloVe vectors (train.py --no-glove): needs only the Debian
                                packages python3-torch, python3-numpy, python3-sentencepiece
@@ -76,32 +77,44 @@ def main():
         def run(cmd):
             return subprocess.run(cmd, capture_output=True, text=True)
 
-        straight = run(train("straight"))
-        check(straight.returncode == 0, f"the straight training failed: {straight.stderr}")
+        def stop_and_resume(straight, stopped, *extra):
+            """Trains `straight` through and `stopped` stopped by SIGTERM and resumed, alike;
+            returns the step it stopped after."""
+            r = run(train(straight, *extra))
+            check(r.returncode == 0, f"the straight training {straight} failed: {r.stderr}")
+            proc = subprocess.Popen(train(stopped, *extra), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                    text=True)
+            while not (os.path.exists(path(stopped + ".jsonl")) and os.path.getsize(path(stopped + ".jsonl")) > 0):
+                check(proc.poll() is None, f"the training {stopped} ended before its first step")
+                time.sleep(0.01)
+            proc.send_signal(signal.SIGTERM)
+            _, err = proc.communicate()
+            check(proc.returncode == 1 and "continue with --resume" in err,
+                  f"SIGTERM did not stop {stopped} with a checkpoint (exit {proc.returncode}): {err}")
+            done = torch.load(path(stopped + ".pt"))["steps"]
+            check(0 < done < 600, f"the stopped checkpoint holds {done} steps")
+            r = run(train(stopped, *extra, "--resume", "--lr", "1e-3"))
+            check(r.returncode != 0 and "was trained with other lr" in r.stderr,
+                  f"a resume with another learning rate was not refused: {r.stderr}")
+            resumed = run(train(stopped, *extra, "--resume"))
+            check(resumed.returncode == 0 and f"resuming {path(stopped + '.pt')} at step {done + 1}/" in resumed.stdout,
+                  f"--resume of {stopped} failed: {resumed.stdout}{resumed.stderr}")
+            a, b = torch.load(path(straight + ".pt")), torch.load(path(stopped + ".pt"))
+            check(b["steps"] == 600 and "resume" not in b, f"the resumed training {stopped} did not finish")
+            check(all(torch.equal(a["state"][k], b["state"][k]) for k in a["state"]),
+                  f"{stopped}, stopped at step {done} and resumed, has other weights than {straight}")
+            strip = lambda name: [line.split('"seconds"')[0] for line in open(path(name + ".jsonl"))]
+            check(strip(straight) == strip(stopped), f"the resumed loss log of {stopped} differs from {straight}'s")
+            return done
 
-        stopped = subprocess.Popen(train("stopped"), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        while not (os.path.exists(path("stopped.jsonl")) and os.path.getsize(path("stopped.jsonl")) > 0):
-            check(stopped.poll() is None, "the training to stop ended before its first step")
-            time.sleep(0.01)
-        stopped.send_signal(signal.SIGTERM)
-        _, err = stopped.communicate()
-        check(stopped.returncode == 1 and "continue with --resume" in err,
-              f"SIGTERM did not stop the training with a checkpoint (exit {stopped.returncode}): {err}")
-        done = torch.load(path("stopped.pt"))["steps"]
-        check(0 < done < 600, f"the stopped checkpoint holds {done} steps")
-        r = run(train("stopped", "--resume", "--lr", "1e-3"))
-        check(r.returncode != 0 and "was trained with other lr" in r.stderr,
-              f"a resume with another learning rate was not refused: {r.stderr}")
-        resumed = run(train("stopped", "--resume"))
-        check(resumed.returncode == 0 and f"resuming {path('stopped.pt')} at step {done + 1}/" in resumed.stdout,
-              f"--resume failed: {resumed.stdout}{resumed.stderr}")
-
-        a, b = torch.load(path("straight.pt")), torch.load(path("stopped.pt"))
-        check(b["steps"] == 600 and "resume" not in b, "the resumed training did not finish")
-        check(all(torch.equal(a["state"][k], b["state"][k]) for k in a["state"]),
-              f"stopped at step {done} and resumed, the weights differ from the straight run's")
-        strip = lambda name: [line.split('"seconds"')[0] for line in open(path(name + ".jsonl"))]
-        check(strip("straight") == strip("stopped"), "the resumed loss log differs from the straight run's")
+        done = stop_and_resume("straight", "stopped")
+        # The fine-tuning stage of make_model.sh resumes alike, and only from the same --init.
+        tuned_done = stop_and_resume("tuned-straight", "tuned-stopped", "--init", path("straight.pt"))
+        with open(path("other.pt"), "wb") as f:
+            torch.save(torch.load(path("straight.pt")) | {"note": "another file"}, f)
+        r = run(train("tuned-stopped", "--init", path("other.pt"), "--resume"))
+        check(r.returncode != 0 and "was trained with other init" in r.stderr,
+              f"a resume of a fine-tuning from another --init was not refused: {r.stderr}")
 
         r = run(train("straight", "--resume"))
         check(r.returncode == 0 and "has finished its 600 steps already" in r.stdout,
@@ -117,7 +130,8 @@ def main():
               f"{first_loss('straight')} from random ones")
         r = run(train("wide", "--init", path("straight.pt"), "--n-embd", "48"))
         check(r.returncode != 0 and "has the shape" in r.stderr, f"an --init of another shape: {r.stderr}")
-    print(f"check_resume: stopped after step {done} and resumed, the same weights and loss log as straight through")
+    print(f"check_resume: stopped after step {done} (a fine-tuning after {tuned_done}) and resumed, the same "
+          "weights and loss log as straight through")
 
 
 if __name__ == "__main__":
