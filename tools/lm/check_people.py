@@ -22,7 +22,7 @@ import re
 from dialogues import MAX_STEPS_PEOPLE, Generator
 from lexicon import RESERVED
 from narrowing import Narrowing
-from people import HELD_OUT_SKILL_VERBS, INVENTED_SKILLS, People, load_knowledge, misspell
+from people import HELD_OUT_SKILL_VERBS, INVENTED_SKILLS, People, misspell
 from check_support import checker, kitchen
 
 check = checker("check_people")
@@ -33,14 +33,14 @@ def said(phrase, text):
 
 
 def check_narrowing(people, rng):
-    n = Narrowing(people, load_knowledge())
+    n = Narrowing(people)
     ruled = n.ruled
     for _ in range(600):
         for kind in ("except_named", "every_except"):
             text, goals, _ = getattr(n, "_" + kind)(rng)
             check(goals[0][1], f"'{text}' leaves nothing to bring")
             for o in goals[0][1]:
-                for name in n.names(o):
+                for name in people.k.names(o, brands_and_looks=True):
                     for cue in ("not", "except", "apart from", "but", "other than", "besides", "isn't", "no"):
                         check(not said(f"{cue} the {name}", text) and not said(f"{cue} {name}", text),
                               f"'{text}' brings the {o} it excludes")
@@ -61,7 +61,7 @@ def check_narrowing(people, rng):
         check(2 <= goals[0][3] <= len(goals[0][1]), f"'{text}' asks for more than the kind has: {goals}")
         text, goals, _ = n._clear_except(rng)
         kept = people.k.all - goals[0][2]
-        check(len(kept) == 1 and any(said(name, text) for name in n.names(next(iter(kept)))),
+        check(len(kept) == 1 and any(said(name, text) for name in people.k.names(next(iter(kept)), brands_and_looks=True)),
               f"'{text}' does not keep the object it names: {goals}")
 
 

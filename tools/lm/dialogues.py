@@ -19,7 +19,7 @@ import grammar
 from grammar import Alt, Lit, Seq, Words, optional, words
 from lexicon import Lexicon, OBJECT_NOUNS, article
 from narrowing import Narrowing
-from people import People, frame, load_knowledge, misspell
+from people import People, frame, misspell
 
 # The planner's step limit: a longer plan could never finish (12 before requests for every
 # member of a set, which the corpus of people's requests holds, raised it to 16).
@@ -778,7 +778,7 @@ class Generator:
         self.lx, self.sk = lexicon, skills
         self.unsaid_holds = unsaid_holds
         self.people = People(lexicon) if people else None
-        self.narrowing = Narrowing(self.people, load_knowledge()) if people and narrowing else None
+        self.narrowing = Narrowing(self.people) if people and narrowing else None
         self.weights = dict(self.FAMILY_WEIGHTS, **({"people": 7.0} if people else {}),
                             **({"narrowing": NARROWING_WEIGHT} if self.narrowing else {}))
         self.max_steps = MAX_STEPS_PEOPLE if people else MAX_STEPS

@@ -1,23 +1,25 @@
 """Writes the training dialogues and the held-out evaluation set.
 
-    make_corpus.py --skills skills.json --out corpus.txt --dialogues N --seed S
-                   [--unsaid-holds-out corpus-unsaid.txt] [--people-out corpus-people.txt]
-                   [--narrowing-out corpus-narrowing.txt]
+    make_corpus.py --skills skills.json [--out corpus.txt] [--unsaid-holds-out corpus-unsaid.txt]
+                   [--people-out corpus-people.txt] [--narrowing-out corpus-narrowing.txt]
+                   [--dialogues N --seed S]
                    [--heldout bench/lm_heldout.jsonl --heldout-seed S2 --heldout-per-family K]
 
-corpus.txt holds the dialogues in the prompt's format, one blank line after each. The held-out
-set is drawn from another seed, without any instruction the corpus holds; one JSON object a
-line: {"family", "instruction", "plan": [skill texts, "done" last], "failed": [indices of
-steps shown as failed], "accept": [for each step, every skill that is as right there],
-"initial": {"robot_at", "holding", "drawer", "objects"}} ("initial" only where the dialogue
-has a Scene line). --unsaid-holds-out also writes, from the same seed, the dialogues of the variant
-where the robot may hold something unsaid (tools/lm/README.md), which the models are fine-tuned
-on. --people-out writes, from the same seed, the dialogues of people's requests (people.py)
-beside those of the grammar, with unsaid holds: the corpus the model is trained on first.
---narrowing-out writes, from the same seed, those dialogues with requests that narrow a kind down
-(narrowing.py) as well: the corpus the model is fine-tuned on last. The held-out set leaves out the instructions of every corpus written, and no corpus holds an
-instruction of a benchmark file (bench/*.jsonl); both compared as normalised text (case,
-punctuation and white space folded).
+Each corpus holds dialogues in the prompt's format, one blank line after each, all from the
+same seed:
+- --out: the grammar's requests;
+- --unsaid-holds-out: the same, where the robot may hold something unsaid (tools/lm/README.md);
+- --people-out: people's requests (people.py) beside the grammar's, with unsaid holds: the
+  corpus the model is trained on first;
+- --narrowing-out: those with requests that narrow a kind down (narrowing.py) as well: the
+  corpus the model is fine-tuned on last.
+
+The held-out set is drawn from another seed, without any instruction of a corpus written; one
+JSON object a line: {"family", "instruction", "plan": [skill texts, "done" last], "failed":
+[indices of steps shown as failed], "accept": [for each step, every skill that is as right
+there], "initial": {"robot_at", "holding", "drawer", "objects"}} ("initial" only where the
+dialogue has a Scene line). No corpus holds an instruction of a benchmark file (bench/*.jsonl).
+Both compare normalised text (case, punctuation and white space folded).
 """
 import argparse
 import json
@@ -70,7 +72,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scene", default=os.path.join(ROOT, "models/scenes/kitchen.json"))
     ap.add_argument("--skills", required=True, help="output of `saycan skills --json`")
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--out", help="write the dialogues of the grammar's requests")
     ap.add_argument("--dialogues", type=int, default=150000)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--unsaid-holds-out",
@@ -88,9 +90,11 @@ def main():
     args = ap.parse_args()
     if args.narrowing_out and not args.people_out:
         ap.error("--narrowing-out needs --people-out")
+    if not (args.out or args.unsaid_holds_out or args.people_out):
+        ap.error("nothing to write: give --out, --unsaid-holds-out or --people-out")
 
     lexicon, skills = load(args.scene, args.skills)
-    corpora = [(args.out, False, False, False)] \
+    corpora = ([(args.out, False, False, False)] if args.out else []) \
         + ([(args.unsaid_holds_out, True, False, False)] if args.unsaid_holds_out else []) \
         + ([(args.people_out, True, True, False)] if args.people_out else []) \
         + ([(args.narrowing_out, True, True, True)] if args.narrowing_out else [])

@@ -36,7 +36,7 @@ train_schedule=(--steps 10000 --lr 2e-3)
 # The fine-tuning starts from the first model as its GGUF file holds it (import_gguf.py), so
 # that a fine-tuning of the shipped first model and this recipe are one computation.
 finetune_schedule=(--steps 3000 --lr 1e-3)
-declare -A minutes=([dialogues]=5 [tokenizer]=2 [train]=105 [base]=2 [finetune]=32 [export]=2)
+declare -A minutes=([dialogues]=1 [tokenizer]=2 [train]=105 [base]=2 [finetune]=32 [export]=2)
 
 resume=false
 while (($#)); do
@@ -78,11 +78,10 @@ else
   stage dialogues "skills and dialogues"
   "$saycan" skills --json >"$work/skills.json"
   rm -f "$work/generator.digest"
-  $python tools/lm/make_corpus.py --skills "$work/skills.json" --out "$work/corpus.txt" \
-    --unsaid-holds-out "$work/corpus-unsaid.txt" --people-out "$work/corpus-people.txt" \
+  $python tools/lm/make_corpus.py --skills "$work/skills.json" --people-out "$work/corpus-people.txt" \
     --narrowing-out "$work/corpus-narrowing.txt" --seed 1 --dialogues 150000 --heldout bench/lm_heldout.jsonl --heldout-seed 1001
   echo "$generator" >"$work/generator.digest"
-  for corpus in corpus.txt corpus-unsaid.txt corpus-people.txt corpus-narrowing.txt; do
+  for corpus in corpus-people.txt corpus-narrowing.txt; do
     $python tools/lm/check_corpus_excludes.py --corpus "$work/$corpus"
   done
   stage tokenizer "tokenizer"

@@ -25,9 +25,9 @@ class Narrowing:
              "every": 1.0, "every_at": 0.8, "clear_except": 0.8, "source_first": 0.8, "from_drawer": 0.9,
              "two_requests": 1.8, "named": 1.6, "need": 1.0, "statement": 1.0}
 
-    def __init__(self, people, data):
+    def __init__(self, people):
         self.p, self.k, self.lx = people, people.k, people.lx
-        self.brands, self.looks = data["brands"], data["looks"]
+        data = self.k.data
         self.ruled = data["ruled_out"]
         self.needs = data["more_needs"]
         k = self.k
@@ -54,17 +54,8 @@ class Narrowing:
             assert len(members) >= 2, nouns
 
     # -- naming ------------------------------------------------------------------------------
-    def names(self, o):
-        """Every way to name the object alone, the brands and looks as well."""
-        out = self.k.names(o) + self.brands.get(o, []) + self.looks.get(o, [])
-        return [n for n in dict.fromkeys(out) if self._unique(n, o)]
-
-    def _unique(self, name, o):
-        return all(name not in self.k.names(q) + self.brands.get(q, []) + self.looks.get(q, [])
-                   for q in self.lx.objects if q != o)
-
     def name(self, o, rng, bare=False):
-        n = rng.choice(self.names(o))
+        n = rng.choice(self.k.names(o, brands_and_looks=True))
         return n if bare else "the " + n
 
     def flavoured(self, rng):

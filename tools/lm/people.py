@@ -101,7 +101,12 @@ class Knowledge:
         self.containers = data["containers"]
         self.categories = data["categories"]
         self.needs = data["needs"]
+        self.data = data
         self.all = frozenset(lexicon.objects)
+        # Computed once: every request drawn names objects.
+        self._names = self._unique_names({})
+        self._more_names = self._unique_names(
+            {o: data.get("brands", {}).get(o, []) + data.get("looks", {}).get(o, []) for o in lexicon.objects})
 
     def with_trait(self, trait):
         return frozenset(o for o in self.lx.objects if trait in self.obj[o]["traits"])
@@ -112,14 +117,17 @@ class Knowledge:
     def serves(self, key):
         return self.with_trait(key[6:]) if key.startswith("trait:") else self.in_category(key)
 
-    def names(self, o):
-        """Every way to name the object alone: the lexicon's nouns and the other names."""
-        out = [n.split(":")[0] for n in OBJECT_NOUNS[o]] + self.obj[o]["names"]
-        return [n for n in dict.fromkeys(out) if self._unique(n, o)]
+    def names(self, o, brands_and_looks=False):
+        """Every way to name the object alone: the lexicon's nouns and the other names, and with
+        `brands_and_looks` knowledge.json's brands and looks as well."""
+        return (self._more_names if brands_and_looks else self._names)[o]
 
-    def _unique(self, name, o):
-        return all(name not in self.obj[p]["names"] and name not in [n.split(":")[0] for n in OBJECT_NOUNS[p]]
-                   for p in self.lx.objects if p != o)
+    def _unique_names(self, more):
+        """{object: its names that no other object has}, from the nouns, the names and `more`."""
+        said = {o: [n.split(":")[0] for n in OBJECT_NOUNS[o]] + self.obj[o]["names"] + more.get(o, [])
+                for o in self.lx.objects}
+        return {o: [n for n in dict.fromkeys(said[o]) if not any(n in said[p] for p in self.lx.objects if p != o)]
+                for o in self.lx.objects}
 
     def descriptions(self):
         """(phrase after 'the' or 'a', objects) pairs: colour, container, material, flavour, trait."""
