@@ -20,7 +20,7 @@ constexpr double kComfortReach = 0.62;  // m from the arm's base: spots beyond a
 constexpr double kComfortTurn = 1.2;    // rad either side of the robot's heading
 constexpr double kNearestSpot = 0.3;    // m: nearer, the arm would fold onto the robot
 constexpr double kSpotClearance = 0.01;
-constexpr double kOpenFingers = 0.02;   // m the fingers open past an object they let go
+constexpr double kOpenFingers = 0.02;  // m the fingers open past an object they let go
 
 double footprint(const sim::SceneObject& o) {
   const auto a = attributes_of(o);
@@ -119,8 +119,8 @@ std::vector<std::pair<Eigen::Vector2d, double>> PutDownSkill::others_on(sim::Kit
 }
 
 std::vector<Eigen::Vector2d> PutDownSkill::drawer_spots(sim::Kitchen& kitchen, const sim::Surface& strip,
-                                                       const Placement& placement,
-                                                       const Eigen::Vector2d& shoulder) const {
+                                                        const Placement& placement,
+                                                        const Eigen::Vector2d& shoulder) const {
   // Opening a drawer bares only a strip of its floor, which few spots drawn on the ring meet:
   // they are drawn on the strip and kept in the ring. Laid against a wall or what lies there
   // already, an object leaves the rest of the strip in one piece for the next.
@@ -150,8 +150,9 @@ double PutDownSkill::slack_at(const std::vector<std::pair<Eigen::Vector2d, doubl
   // Along the surface's length only: across a drawer's shallow strip every spot is tight.
   const Eigen::Vector2d size = surface.max - surface.min;
   const int length = size.x() >= size.y() ? 0 : 1;
-  double slack = std::min(xy[length] - (surface.min[length] + half[length]),
-                          (surface.max[length] - half[length]) - xy[length]) - kOpenFingers;
+  double slack =
+      std::min(xy[length] - (surface.min[length] + half[length]), (surface.max[length] - half[length]) - xy[length]) -
+      kOpenFingers;
   for (const auto& [p, r] : others) slack = std::min(slack, (p - xy).norm() - (r + radius + kSpotClearance));
   return slack;
 }

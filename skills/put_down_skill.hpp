@@ -39,8 +39,8 @@ class PutDownSkill : public Skill {
                                                  std::string& last_failure) const;
   // Spots of a drawer's bared strip within the arm's comfortable reach, clear of what lies
   // there, the tightest first.
-  std::vector<Eigen::Vector2d> drawer_spots(sim::Kitchen& kitchen, const sim::Surface& strip, const Placement& placement,
-                                            const Eigen::Vector2d& shoulder) const;
+  std::vector<Eigen::Vector2d> drawer_spots(sim::Kitchen& kitchen, const sim::Surface& strip,
+                                            const Placement& placement, const Eigen::Vector2d& shoulder) const;
   std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface,
                                            const Placement& placement) const;
   // Where the other objects stand, with their footprint radii.
