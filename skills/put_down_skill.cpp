@@ -66,9 +66,12 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
     inside.min += slide.head<2>();
     inside.max += slide.head<2>();
     inside.height += slide.z();
-    return place_on(kitchen, run, inside, placement, "the " + drawer->name, nullptr);
+    std::string last_failure;
+    if (const auto placed = place_within_reach(kitchen, run, inside, placement, /*in_drawer=*/true, last_failure))
+      return *placed;
+    return cannot_place(run, "the " + drawer->name, last_failure);
   }
-  if (location.surface) return place_on(kitchen, run, *location.surface, placement, "the " + location.name, &location);
+  if (location.surface) return place_on(kitchen, run, location, placement);
   if (!location.release) return run.fail("there is nowhere to put the " + object_ + " down at the " + location.name);
 
   // Into a hand or a bin: the object is let go where the location says.
@@ -86,23 +89,29 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   return run.outcome();
 }
 
-SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
-                                    const Placement& placement, const std::string& where,
-                                    const sim::Location* location) const {
+SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const sim::Location& location,
+                                    const Placement& placement) const {
+  const sim::Surface& surface = *location.surface;
   std::string last_failure;
-  const auto placed = place_within_reach(kitchen, run, surface, placement, location == nullptr, last_failure);
-  if (placed) return *placed;
+  if (const auto placed = place_within_reach(kitchen, run, surface, placement, /*in_drawer=*/false, last_failure))
+    return *placed;
   // Nothing free within reach where the robot stands (a cluttered front row): it slides along
   // the surface to stand before a free spot, and tries once more.
-  if (location && last_failure.empty()) {
+  if (last_failure.empty()) {
     if (const auto spot = free_spot(kitchen, surface, placement)) {
-      if (!run.navigate(kitchen.scene().approach_pose(*location, *spot), "cannot move along the " + location->name)) {
+      if (!run.navigate(kitchen.scene().approach_pose(location, *spot), "cannot move along the " + location.name)) {
         run.recover();
         return run.outcome();
       }
-      if (const auto again = place_within_reach(kitchen, run, surface, placement, false, last_failure)) return *again;
+      if (const auto again = place_within_reach(kitchen, run, surface, placement, /*in_drawer=*/false, last_failure))
+        return *again;
     }
   }
+  return cannot_place(run, "the " + location.name, last_failure);
+}
+
+SkillOutcome PutDownSkill::cannot_place(Execution& run, const std::string& where,
+                                        const std::string& last_failure) const {
   run.fail("cannot put the " + object_ + " down on " + where + ": " +
            (last_failure.empty() ? "no free spot within reach" : last_failure));
   run.recover();
@@ -118,15 +127,14 @@ std::vector<std::pair<Eigen::Vector2d, double>> PutDownSkill::others_on(sim::Kit
   return others;
 }
 
-std::vector<Eigen::Vector2d> PutDownSkill::drawer_spots(sim::Kitchen& kitchen, const sim::Surface& strip,
-                                                        const Placement& placement,
-                                                        const Eigen::Vector2d& shoulder) const {
+std::vector<Eigen::Vector2d> PutDownSkill::drawer_spots(
+    sim::Kitchen& kitchen, const sim::Surface& strip, const Placement& placement, const Eigen::Vector2d& shoulder,
+    const std::vector<std::pair<Eigen::Vector2d, double>>& others) const {
   // Opening a drawer bares only a strip of its floor, which few spots drawn on the ring meet:
   // they are drawn on the strip and kept in the ring. Laid against a wall or what lies there
   // already, an object leaves the rest of the strip in one piece for the next.
   const double radius = footprint(kitchen.scene().object(object_));
   const double heading = kitchen.sim().state().base.theta;
-  const auto others = others_on(kitchen);
   std::vector<std::pair<double, Eigen::Vector2d>> by_slack;
   for (int sample = 0; sample < kSpotSamples; ++sample) {
     const Eigen::Vector2d xy = anywhere_on(strip, kitchen.rng());
@@ -195,7 +203,8 @@ std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitch
   const Eigen::Vector2d shoulder = world.link_poses_world()[kitchen.robot().arm->base_link()].translation().head<2>();
   // Spots in the arm's comfortable ring ahead of the robot, on the surface, clear of what
   // stands there already; in a drawer, the tightest of those first (drawer_spots).
-  const auto tight = in_drawer ? drawer_spots(kitchen, surface, placement, shoulder) : std::vector<Eigen::Vector2d>{};
+  const auto tight =
+      in_drawer ? drawer_spots(kitchen, surface, placement, shoulder, others) : std::vector<Eigen::Vector2d>{};
   std::size_t next_tight = 0;
   int sample = 0;
   std::uniform_real_distribution<double> unit(0.0, 1.0);

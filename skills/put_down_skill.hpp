@@ -27,10 +27,12 @@ class PutDownSkill : public Skill {
     Eigen::Matrix3d orientation;
     Eigen::Vector2d half;
   };
-  // On `surface`, from where the robot stands; at a location's surface (not in a drawer), when
-  // nothing is free within reach, from before a free spot further along.
-  SkillOutcome place_on(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface, const Placement& placement,
-                        const std::string& where, const sim::Location* location) const;
+  // On the location's surface, from where the robot stands; when nothing is free within reach,
+  // from before a free spot further along.
+  SkillOutcome place_on(sim::Kitchen& kitchen, Execution& run, const sim::Location& location,
+                        const Placement& placement) const;
+  // The failure of putting it down on `where`, with the last reason the arm gave.
+  SkillOutcome cannot_place(Execution& run, const std::string& where, const std::string& last_failure) const;
   // The outcome once the object is down; nothing when no spot in reach took it. last_failure
   // then says why the last try with the arm failed, or stays empty when no spot was free.
   // `in_drawer`: the surface is the strip of a drawer's floor that opening bares.
@@ -40,7 +42,8 @@ class PutDownSkill : public Skill {
   // Spots of a drawer's bared strip within the arm's comfortable reach, clear of what lies
   // there, the tightest first.
   std::vector<Eigen::Vector2d> drawer_spots(sim::Kitchen& kitchen, const sim::Surface& strip,
-                                            const Placement& placement, const Eigen::Vector2d& shoulder) const;
+                                            const Placement& placement, const Eigen::Vector2d& shoulder,
+                                            const std::vector<std::pair<Eigen::Vector2d, double>>& others) const;
   std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface,
                                            const Placement& placement) const;
   // Where the other objects stand, with their footprint radii.
