@@ -9,6 +9,7 @@ goal language (dialogues.Planner), as people.People's do.
 The first corpus (people.py) never draws from here, so it stays as it was before this file.
 """
 from lexicon import article
+from people import Kinds
 
 # Plural words for two, three and four, as people count a set they mean all of.
 ALL_OF = {2: ["both", "both of the", "the two", "both the"], 3: ["all three", "the three", "all three of the"],
@@ -18,7 +19,7 @@ GIVE = ["bring me", "get me", "i'd like", "can i have", "fetch me", "grab me", "
         "could you get me", "pass me"]
 
 
-class Narrowing:
+class Narrowing(Kinds):
     """Requests of the kinds above: (text, goals, imperative), drawing on a people.People."""
 
     KINDS = {"except_named": 2.2, "ruled_out": 1.8, "both_traits": 0.6, "every_except": 1.2, "some_of": 1.0,
@@ -31,8 +32,6 @@ class Narrowing:
         self.ruled = data["ruled_out"]
         self.needs = data["more_needs"]
         k = self.k
-        can = frozenset(o for o in self.lx.objects if k.obj[o]["container"] == "can")
-        bottle = frozenset(o for o in self.lx.objects if k.obj[o]["container"] == "bottle")
         cola = frozenset(o for o in self.lx.objects if "cola" in k.obj[o]["flavour"])
         food = k.in_category("snack") | k.in_category("fruit")
         # (singular nouns, plural words, members): every kind of thing a request narrows down.
@@ -42,8 +41,8 @@ class Narrowing:
             (["fruit", "piece of fruit"], ["fruit", "fruits", "pieces of fruit"], k.in_category("fruit")),
             (["soda", "soft drink", "pop"], ["sodas", "soft drinks"], k.with_trait("soda")),
             (["fizzy drink", "carbonated drink"], ["fizzy drinks", "carbonated drinks"], k.with_trait("fizzy")),
-            (["can", "canned drink"], ["cans", "canned drinks", "tins"], can),
-            (["bottle", "bottled drink"], ["bottles", "bottled drinks"], bottle),
+            (["can", "canned drink"], ["cans", "canned drinks", "tins"], k.in_container("can")),
+            (["bottle", "bottled drink"], ["bottles", "bottled drinks"], k.in_container("bottle")),
             (["bag of chips", "packet of crisps"], ["chips", "bags of chips", "crisps"], k.with_trait("chips")),
             (["bar", "snack bar"], ["bars", "snack bars"], k.with_trait("bar")),
             (["citrus fruit"], ["citrus fruits", "citrus"], k.with_trait("citrus")),
@@ -52,6 +51,9 @@ class Narrowing:
         ]
         for nouns, plurals, members in self.kinds:
             assert len(members) >= 2, nouns
+        # (flavour, object): the one-word flavours that only one object has.
+        self.unique_flavours = [(fl, o) for o in self.lx.objects for fl in k.obj[o]["flavour"]
+                                if " " not in fl and sum(fl in k.obj[q]["flavour"] for q in self.lx.objects) == 1]
 
     # -- naming ------------------------------------------------------------------------------
     def name(self, o, rng, bare=False):
@@ -60,12 +62,7 @@ class Narrowing:
 
     def flavoured(self, rng):
         """("the jalapeno-flavoured chips", {jalapeno chips}): a flavour only one object has."""
-        pairs = []
-        for o in self.lx.objects:
-            for fl in self.k.obj[o]["flavour"]:
-                if sum(fl in self.k.obj[q]["flavour"] for q in self.lx.objects) == 1 and " " not in fl:
-                    pairs.append((fl, o))
-        fl, o = rng.choice(pairs)
+        fl, o = rng.choice(self.unique_flavours)
         cont = rng.choice(self.k.containers[self.k.obj[o]["container"]] + ["one"])
         return f"the {fl}{rng.choice(['-flavoured', '-flavored', ' flavoured', ' flavored'])} {cont}", frozenset([o])
 
@@ -104,10 +101,6 @@ class Narrowing:
         return self.p.destination_request(thing, d, dtext, rng)
 
     # -- kinds ------------------------------------------------------------------------------
-    def sample(self, rng):
-        kind = rng.choices(list(self.KINDS), list(self.KINDS.values()))[0]
-        return getattr(self, "_" + kind)(rng)
-
     def _except_named(self, rng):
         """'any soda apart from the pepsi', '..., just not the coke', 'not the coke, but ...'."""
         noun, plural, members = self.kind(rng)
@@ -341,8 +334,7 @@ class Narrowing:
         elif r < 0.3:
             mat = rng.choice(["plastic", "metal", "aluminium"])
             cont = {"plastic": "bottle"}.get(mat, "can")
-            members = frozenset(o for o in self.lx.objects if mat in self.k.obj[o]["material"]
-                                and self.k.obj[o]["container"] == cont)
+            members = frozenset(o for o in self.k.in_container(cont) if mat in self.k.obj[o]["material"])
             thing = rng.choice([f"something in a {mat} {cont}", f"the drink in the {mat} {cont}",
                                 f"a {mat} {cont} of something"])
         else:

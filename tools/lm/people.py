@@ -114,6 +114,9 @@ class Knowledge:
     def in_category(self, category):
         return frozenset(o for o in self.lx.objects if self.lx.category[o] == category)
 
+    def in_container(self, container):
+        return frozenset(o for o in self.lx.objects if self.obj[o]["container"] == container)
+
     def serves(self, key):
         return self.with_trait(key[6:]) if key.startswith("trait:") else self.in_category(key)
 
@@ -250,7 +253,17 @@ def frame(text, imperative, rng):
     return text
 
 
-class People:
+class Kinds:
+    """Requests of several kinds, each drawn by a method `_<kind>(rng)`, chosen by KINDS's weights."""
+
+    KINDS = {}
+
+    def sample(self, rng):
+        kind = rng.choices(list(self.KINDS), list(self.KINDS.values()))[0]
+        return getattr(self, "_" + kind)(rng)
+
+
+class People(Kinds):
     """Requests of the classes the phrase grammar lacks: (text, goals, imperative)."""
 
     KINDS = {"described": 2.0, "need": 1.5, "exclude": 1.2, "source": 1.2, "every": 1.2, "clear": 0.8,
@@ -296,11 +309,9 @@ class People:
                             ("bar", ["bars", "snack bars"]), ("citrus", ["citrus fruits", "citrus"])):
             if members == self.k.with_trait(trait):
                 return rng.choice(word)
-        cans = frozenset(o for o in self.lx.objects if self.k.obj[o]["container"] == "can")
-        bottles = frozenset(o for o in self.lx.objects if self.k.obj[o]["container"] == "bottle")
-        if members == cans:
+        if members == self.k.in_container("can"):
             return rng.choice(["cans", "tins", "canned drinks"])
-        if members == bottles:
+        if members == self.k.in_container("bottle"):
             return rng.choice(["bottles", "bottled drinks"])
         return None
 
@@ -327,10 +338,6 @@ class People:
                            f"relocate {thing} to {dtext}", f"leave {thing} on {dtext}"])
 
     # -- kinds ------------------------------------------------------------------------------
-    def sample(self, rng):
-        kind = rng.choices(list(self.KINDS), list(self.KINDS.values()))[0]
-        return getattr(self, "_" + kind)(rng)
-
     def _described(self, rng):
         thing, members = self.describe(rng)
         d, dtext = self.dest(rng)
@@ -398,7 +405,7 @@ class People:
             noun = rng.choice({"drink": ["drink", "can", "bottle", "soda"], "snack": ["snack", "chips", "bar"],
                                "fruit": ["fruit", "piece of fruit"]}[cat])
             if noun in ("can", "bottle"):
-                members = frozenset(o for o in members if self.k.obj[o]["container"] == noun)
+                members = members & self.k.in_container(noun)
             elif noun == "soda":
                 members = self.k.with_trait("soda")
             elif noun in ("chips", "bar"):
@@ -419,8 +426,7 @@ class People:
         sets = [(w, s) for w, s in ((self.category_word(s, rng), s) for s in (
             self.k.in_category("fruit"), self.k.in_category("snack"), self.k.with_trait("soda"),
             self.k.with_trait("chips"), self.k.with_trait("bar"), self.k.with_trait("citrus"),
-            frozenset(o for o in self.lx.objects if self.k.obj[o]["container"] == "bottle"),
-            frozenset(o for o in self.lx.objects if self.k.obj[o]["container"] == "can"))) if w and len(s) <= 4]
+            self.k.in_container("bottle"), self.k.in_container("can"))) if w and len(s) <= 4]
         word, members = rng.choice(sets)
         n = len(members)
         how = rng.choice(["all the", "all of the", "every one of the", "each of the", "all",
