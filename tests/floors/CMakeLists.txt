@@ -3,7 +3,7 @@
 # CI instead of only moving a table. Each figure is deterministic for its seed, so the floors are
 # tight: at most one step of eval-lm's held-out set more ranked wrong, no other loss. A change
 # that moves a figure on purpose moves its floor with the README's figure.
-# Together they take about 165 s of CPU time (eval-lm 95, eval 2 × 17, eval-affordance 2 × 10,
+# Together they take about 180 s of CPU time (eval-lm 95, eval 3 × 17, eval-affordance 2 × 10,
 # bench skills 10), a minute or two on two idle cores; label `floors` (`ctest --preset default
 # -L floors`). The figures
 # are a Release build's, and a sanitized build would take hours over them: only Release has them.
@@ -16,6 +16,12 @@ endif()
 add_test(NAME floor_eval_plan_success
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/instructions.jsonl --quiet
     --min plan_success=0.902 --min exec_success=0.902)
+
+# People's requests of the development set written apart from the generator
+# (bench/people_wide_dev.jsonl), seed 1, the shipped models: plan 193 of 250, execution 194.
+add_test(NAME floor_eval_people_wide_dev
+  COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/people_wide_dev.jsonl --quiet
+    --min plan_success=0.772 --min exec_success=0.776)
 
 # The skills plugged in after training, with the words the build learned for them from their
 # phrasings (bench/plugins), seed 1: direct requests 12 of 14, paraphrases 8 of 13.
@@ -67,7 +73,7 @@ add_test(NAME floor_bench_skills_panda
 # Each runs on every core (the language model's thread pool, the rollout workers), and a pool
 # that shares its cores with another test slows down many times over: so each has both of
 # CTest's slots, and starts first, as the longest tests of the suite.
-set_tests_properties(floor_eval_plan_success floor_eval_plugged_skills floor_eval_lm_top1 floor_eval_affordance_auc
+set_tests_properties(floor_eval_plan_success floor_eval_people_wide_dev floor_eval_plugged_skills floor_eval_lm_top1 floor_eval_affordance_auc
   floor_bench_skills_shipped_robot floor_bench_skills_panda floor_eval_plan_success_panda floor_eval_affordance_auc_panda
   PROPERTIES
   LABELS floors PROCESSORS 2 COST 10000 TIMEOUT 1200)

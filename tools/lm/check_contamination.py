@@ -24,7 +24,8 @@ from lexicon import Lexicon
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 # Every benchmark of instructions the LM must never have trained on.
 BENCH_FILES = [os.path.join(ROOT, "bench", f) for f in (
-    "instructions.jsonl", "paraphrases.jsonl", "wild.jsonl", "people_dev.jsonl", "people_classes_dev.jsonl")]
+    "instructions.jsonl", "paraphrases.jsonl", "wild.jsonl", "people_dev.jsonl", "people_classes_dev.jsonl",
+    "people_wide_dev.jsonl")]
 
 
 def benchmark_instructions(paths):
