@@ -73,7 +73,8 @@ add_test(NAME floor_bench_skills_panda
 # Each runs on every core (the language model's thread pool, the rollout workers), and a pool
 # that shares its cores with another test slows down many times over: so each has both of
 # CTest's slots, and starts first, as the longest tests of the suite.
-set_tests_properties(floor_eval_plan_success floor_eval_people_wide_dev floor_eval_plugged_skills floor_eval_lm_top1 floor_eval_affordance_auc
-  floor_bench_skills_shipped_robot floor_bench_skills_panda floor_eval_plan_success_panda floor_eval_affordance_auc_panda
+set_tests_properties(floor_eval_plan_success floor_eval_people_wide_dev floor_eval_plugged_skills floor_eval_lm_top1
+  floor_eval_affordance_auc floor_bench_skills_shipped_robot floor_bench_skills_panda floor_eval_plan_success_panda
+  floor_eval_affordance_auc_panda
   PROPERTIES
   LABELS floors PROCESSORS 2 COST 10000 TIMEOUT 1200)
