@@ -3,9 +3,9 @@
 # CI instead of only moving a table. Each figure is deterministic for its seed, so the floors are
 # tight: at most one step of eval-lm's held-out set more ranked wrong, no other loss. A change
 # that moves a figure on purpose moves its floor with the README's figure.
-# Together they take about 180 s of CPU time (eval-lm 95, eval 3 × 17, eval-affordance 2 × 10,
-# bench skills 10), a minute or two on two idle cores; label `floors` (`ctest --preset default
-# -L floors`). The figures
+# Together they take about 110 s of CPU time, 70 s on two idle cores (eval-lm 27, the wide
+# development set 13, the other evals 1 to 6 each, eval-affordance 4 and 7, bench skills 2 and
+# 3); label `floors` (`ctest --preset default -L floors`). The figures
 # are a Release build's, and a sanitized build would take hours over them: only Release has them.
 
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")

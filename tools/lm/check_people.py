@@ -61,7 +61,8 @@ def check_narrowing(people, rng):
         check(2 <= goals[0][3] <= len(goals[0][1]), f"'{text}' asks for more than the kind has: {goals}")
         text, goals, _ = n._clear_except(rng)
         kept = people.k.all - goals[0][2]
-        check(len(kept) == 1 and any(said(name, text) for name in people.k.names(next(iter(kept)), brands_and_looks=True)),
+        kept_names = people.k.names(next(iter(kept)), brands_and_looks=True) if len(kept) == 1 else []
+        check(any(said(name, text) for name in kept_names),
               f"'{text}' does not keep the object it names: {goals}")
 
 
