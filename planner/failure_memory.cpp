@@ -18,18 +18,29 @@ double value_after_failures(double predicted, int failures) {
   return predicted / (1.0 + failures);
 }
 
-void FailureMemory::record(const sim::SymbolicState& state, const std::string& skill) {
+void FailureMemory::record(const sim::SymbolicState& state, const std::string& skill, bool refused) {
   const auto it = std::find_if(entries_.begin(), entries_.end(), same(state, skill));
   if (it != entries_.end()) {
     ++it->failures;
+    it->refused = it->refused || refused;
   } else {
-    entries_.push_back({state, skill, 1});
+    entries_.push_back({state, skill, 1, refused});
   }
 }
 
-int FailureMemory::failures(const sim::SymbolicState& state, const std::string& skill) const {
+const FailureMemory::Entry* FailureMemory::find(const sim::SymbolicState& state, const std::string& skill) const {
   const auto it = std::find_if(entries_.begin(), entries_.end(), same(state, skill));
-  return it == entries_.end() ? 0 : it->failures;
+  return it == entries_.end() ? nullptr : &*it;
+}
+
+int FailureMemory::failures(const sim::SymbolicState& state, const std::string& skill) const {
+  const Entry* entry = find(state, skill);
+  return entry == nullptr ? 0 : entry->failures;
+}
+
+bool FailureMemory::refused(const sim::SymbolicState& state, const std::string& skill) const {
+  const Entry* entry = find(state, skill);
+  return entry != nullptr && entry->refused;
 }
 
 }  // namespace saycan::planner

@@ -3,7 +3,9 @@
 // as it was, V is no longer a prediction but evidence against it. Taken as the mean of a Beta
 // prior of strength 1 around V (V successes, 1 - V failures), n failures make it V / (1 + n):
 // halved after one. After two the skill is ruled out from that state (0), so a run tries an
-// identical failing skill from an unchanged state at most twice.
+// identical failing skill from an unchanged state at most twice. A skill that refused (its
+// precondition does not hold, see Execution::refuse) is ruled out from that state at once:
+// nothing about it is uncertain, and trying it again would only refuse again.
 #pragma once
 
 #include "sim/symbolic_state.hpp"
@@ -28,16 +30,19 @@ double value_after_failures(double predicted, int failures);
 // grasps drives up to it anew), and it is forgotten.
 class FailureMemory {
  public:
-  void record(const sim::SymbolicState& state, const std::string& skill);
+  void record(const sim::SymbolicState& state, const std::string& skill, bool refused = false);
   void forget() { entries_.clear(); }
   int failures(const sim::SymbolicState& state, const std::string& skill) const;
+  bool refused(const sim::SymbolicState& state, const std::string& skill) const;
 
  private:
   struct Entry {
     sim::SymbolicState state;
     std::string skill;
     int failures = 0;
+    bool refused = false;
   };
+  const Entry* find(const sim::SymbolicState& state, const std::string& skill) const;
   std::vector<Entry> entries_;  // a run fails at most once a step: a scan is enough
 };
 

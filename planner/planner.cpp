@@ -99,12 +99,17 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen,
     const Eigen::VectorXf& values = affordance_.score(kitchen);
     const std::vector<double> affordance(values.data(), values.data() + values.size());
     std::vector<int> failures;
+    std::vector<bool> refused;
     failures.reserve(skills_.size());
-    for (const auto& skill : skills_) failures.push_back(failed.failures(state, skill));
+    refused.reserve(skills_.size());
+    for (const auto& skill : skills_) {
+      failures.push_back(failed.failures(state, skill));
+      refused.push_back(failed.refused(state, skill));
+    }
     StepRecord step;
     step.index = k;
     step.rows = score_table(skills_, *lm, affordance, options_.mode,
-                            excluded_after(result.steps, skills_, options_.max_repeats), failures);
+                            excluded_after(result.steps, skills_, options_.max_repeats), failures, refused);
     const ScoreRow& best = *by_rank(step.rows).front();
     step.decision_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
     if (!(best.combined > options_.floor)) {
@@ -120,7 +125,7 @@ RunResult Planner::run(std::string_view instruction, sim::Kitchen& kitchen,
     if (outcome.ok) {
       failed.forget();
     } else if (kitchen.symbolic() == state) {
-      failed.record(state, best.skill);
+      failed.record(state, best.skill, outcome.refused);
     }
     step.chosen = best.skill;
     step.ok = outcome.ok;

@@ -3,9 +3,9 @@
 namespace saycan::planner {
 
 nlohmann::json to_json(const ScoreRow& row) {
-  return {{"skill", row.skill},       {"lm", row.lm},     {"affordance", row.affordance},
-          {"combined", row.combined}, {"rank", row.rank}, {"excluded", row.excluded},
-          {"failures", row.failures}};
+  return {{"skill", row.skill},       {"lm", row.lm},          {"affordance", row.affordance},
+          {"combined", row.combined}, {"rank", row.rank},      {"excluded", row.excluded},
+          {"failures", row.failures}, {"refused", row.refused}};
 }
 
 nlohmann::json to_json(const StepRecord& step) {

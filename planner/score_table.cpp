@@ -11,14 +11,15 @@ namespace saycan::planner {
 
 std::vector<ScoreRow> score_table(std::span<const std::string> skills, std::span<const double> lm,
                                   std::span<const double> affordance, Mode mode, const std::vector<bool>& excluded,
-                                  const std::vector<int>& failures) {
+                                  const std::vector<int>& failures, const std::vector<bool>& refused) {
   if (lm.size() != skills.size() || affordance.size() != skills.size() ||
       (!excluded.empty() && excluded.size() != skills.size()) ||
-      (!failures.empty() && failures.size() != skills.size())) {
-    throw std::invalid_argument("score table: " + std::to_string(skills.size()) + " skills but " +
-                                std::to_string(lm.size()) + " LM scores, " + std::to_string(affordance.size()) +
-                                " affordances, " + std::to_string(excluded.size()) + " exclusions and " +
-                                std::to_string(failures.size()) + " failure counts");
+      (!failures.empty() && failures.size() != skills.size()) ||
+      (!refused.empty() && refused.size() != skills.size())) {
+    throw std::invalid_argument(
+        "score table: " + std::to_string(skills.size()) + " skills but " + std::to_string(lm.size()) + " LM scores, " +
+        std::to_string(affordance.size()) + " affordances, " + std::to_string(excluded.size()) + " exclusions, " +
+        std::to_string(failures.size()) + " failure counts and " + std::to_string(refused.size()) + " refusals");
   }
   std::vector<ScoreRow> rows(skills.size());
   for (std::size_t i = 0; i < skills.size(); ++i) {
@@ -30,7 +31,8 @@ std::vector<ScoreRow> score_table(std::span<const std::string> skills, std::span
     r.skill = skills[i];
     r.lm = lm[i];
     r.failures = failures.empty() ? 0 : failures[i];
-    r.affordance = value_after_failures(affordance[i], r.failures);
+    r.refused = !refused.empty() && refused[i];
+    r.affordance = r.refused ? 0.0 : value_after_failures(affordance[i], r.failures);
     r.excluded = !excluded.empty() && excluded[i];
     switch (mode) {
       case Mode::saycan: r.combined = r.lm * r.affordance; break;
@@ -47,6 +49,7 @@ std::vector<ScoreRow> score_table(std::span<const std::string> skills, std::span
 
 std::string failure_note(const ScoreRow& row) {
   if (row.failures == 0) return "";
+  if (row.refused) return "refused here: ruled out";
   const std::string times = row.failures == 1   ? "once"
                             : row.failures == 2 ? "twice"
                                                 : std::to_string(row.failures) + " times";

@@ -36,6 +36,9 @@ SkillOutcome CompositeSkill::execute(sim::Kitchen& kitchen) const {
     if (!step.ok) {
       total.ok = false;
       total.reason = "step " + std::to_string(i + 1) + " '" + steps_[i]->text() + "' failed: " + step.reason;
+      // Only a first step's refusal is the composite's: after steps that ran, the refusal
+      // depends on where they left the kitchen, which the same start need not reproduce.
+      total.refused = step.refused && i == 0;
       break;
     }
   }

@@ -35,12 +35,13 @@ SkillOutcome DrawerSkill::execute(sim::Kitchen& kitchen) const {
   auto& sim = kitchen.sim();
   const sim::Drawer* drawer = nullptr;
   for (const auto& d : kitchen.scene().drawers()) drawer = d.name == drawer_ ? &d : drawer;
-  if (drawer == nullptr) return run.fail("the scene has no " + drawer_);
-  if (const auto& held = sim.held()) return run.fail("the gripper holds the " + *held + " and cannot take the handle");
+  if (drawer == nullptr) return run.refuse("the scene has no " + drawer_);
+  if (const auto& held = sim.held())
+    return run.refuse("the gripper holds the " + *held + " and cannot take the handle");
   const double opening = kitchen.drawer_opening(drawer_);
   const double target = open_ ? drawer->travel : 0.0;
   if (std::abs(opening - target) < 1e-3)
-    return run.fail("the " + drawer_ + " is already " + (open_ ? "open" : "closed"));
+    return run.refuse("the " + drawer_ + " is already " + (open_ ? "open" : "closed"));
   const auto& base = sim.state().base;
   if (std::hypot(base.x - drawer->approach.x, base.y - drawer->approach.y) > kOperatingDistance) {
     return run.fail("the " + drawer_ + " is out of reach from here (it is at the " + location_ + ")");

@@ -50,7 +50,14 @@ SkillOutcome Execution::fail(std::string reason) {
   return outcome();
 }
 
-SkillOutcome Execution::outcome() const { return {ok_, reason_, kitchen_.sim().clock() - started_}; }
+SkillOutcome Execution::refuse(std::string reason) {
+  const bool before_any_motion = ok_ && kitchen_.sim().clock() == started_;
+  fail(std::move(reason));
+  refused_ = refused_ || before_any_motion;
+  return outcome();
+}
+
+SkillOutcome Execution::outcome() const { return {ok_, reason_, kitchen_.sim().clock() - started_, refused_}; }
 
 std::string with_article(const std::string& noun) {
   const bool vowel =

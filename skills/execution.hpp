@@ -26,12 +26,18 @@ class Execution {
   void recover();
 
   SkillOutcome fail(std::string reason);
+  // A failure before any motion, for a precondition that the symbolic state alone decides
+  // (what is held, where the robot or the object is, whether a drawer is open), so that the
+  // same state would be refused again. Anything that depends on poses, IK or chance is a
+  // fail(): it may go otherwise from the same symbolic state. After a motion it is a fail().
+  SkillOutcome refuse(std::string reason);
   SkillOutcome outcome() const;
 
  private:
   sim::Kitchen& kitchen_;
   double started_;
   bool ok_ = true;
+  bool refused_ = false;
   std::string reason_;
 };
 

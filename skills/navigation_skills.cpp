@@ -15,7 +15,7 @@ SkillOutcome FindSkill::execute(sim::Kitchen& kitchen) const {
   const std::string place = kitchen.place_of(object_);
   if (place == "gripper") return run.outcome();  // in hand: found where the robot is
   const auto location = layout_.location_of(place);
-  if (!location) return run.fail("the " + object_ + " is nowhere the robot can look (" + place + ")");
+  if (!location) return run.refuse("the " + object_ + " is nowhere the robot can look (" + place + ")");
   const auto& loc = kitchen.scene().location(*location);
   // On a surface the robot stops in front of the object; anywhere else at the location.
   sim::BasePose goal = loc.nav;

@@ -61,17 +61,17 @@ PickSkill::PickSkill(const sim::SceneObject& object, KitchenLayout layout)
 SkillOutcome PickSkill::execute(sim::Kitchen& kitchen) const {
   Execution run(kitchen);
   auto& sim = kitchen.sim();
-  if (const auto& held = sim.held()) return run.fail("the gripper already holds the " + *held);
+  if (const auto& held = sim.held()) return run.refuse("the gripper already holds the " + *held);
   const std::string place = kitchen.place_of(object_);
   if (!kitchen.world().has_obstacle(object_))
-    return run.fail("the " + object_ + " is not here (it is " + place_phrase(place) + ")");
+    return run.refuse("the " + object_ + " is not here (it is " + place_phrase(place) + ")");
   const auto& object = kitchen.scene().object(object_);
   const double width = sim::grasp_width(object);
   if (const double opening = kitchen.robot().profile.gripper_max_opening; width > opening) {
     std::ostringstream why;
     why << "cannot grasp the " << object_ << ": " << std::fixed << std::setprecision(3) << width
         << " m wide, the gripper opens to " << opening << " m";
-    return run.fail(why.str());
+    return run.refuse(why.str());
   }
   const Eigen::Isometry3d pose = kitchen.object_pose(object_);
   // Where the robot would stand to face the object, when it stands at the object's location:

@@ -18,7 +18,7 @@
 
 namespace saycan::skills {
 
-// "FILE: what", e.g. "plugins/wipe.so: was built for skill plugin ABI 2, this saycan has ABI 1".
+// "FILE: what", e.g. "plugins/wipe.so: was built for skill plugin ABI 3, this saycan has ABI 2".
 class PluginError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -44,10 +44,10 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
   Execution run(kitchen);
   auto& sim = kitchen.sim();
   const auto& held = sim.held();
-  if (!held) return run.fail("the gripper holds nothing");
-  if (*held != object_) return run.fail("the gripper holds the " + *held + ", not the " + object_);
+  if (!held) return run.refuse("the gripper holds nothing");
+  if (*held != object_) return run.refuse("the gripper holds the " + *held + ", not the " + object_);
   const auto here = kitchen.robot_location();
-  if (!here) return run.fail("the robot is at no place where things can be put down");
+  if (!here) return run.refuse("the robot is at no place where things can be put down");
   const auto& location = kitchen.scene().location(*here);
 
   const auto& object = kitchen.scene().object(object_);
@@ -72,7 +72,7 @@ SkillOutcome PutDownSkill::execute(sim::Kitchen& kitchen) const {
     return cannot_place(run, "the " + drawer->name, last_failure);
   }
   if (location.surface) return place_on(kitchen, run, location, placement);
-  if (!location.release) return run.fail("there is nowhere to put the " + object_ + " down at the " + location.name);
+  if (!location.release) return run.refuse("there is nowhere to put the " + object_ + " down at the " + location.name);
 
   // Into a hand or a bin: the object is let go where the location says.
   const Eigen::Isometry3d tool = sim.tip_pose();

@@ -41,6 +41,10 @@ struct SkillOutcome {
   bool ok = false;
   std::string reason;     // why it failed, for a person and for the planner's history
   double duration = 0.0;  // simulated seconds
+  // It failed before moving anything, because a precondition that the symbolic state decides
+  // does not hold (the gripper holds something else, the robot is elsewhere): from the same
+  // symbolic state it would refuse again, so the planner rules it out there at once.
+  bool refused = false;
 };
 
 class Skill {

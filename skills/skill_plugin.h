@@ -29,7 +29,7 @@
 #include <string_view>
 
 // Raise it whenever Skill, GoalDescriptor, PluginContext or anything they expose changes layout.
-#define SAYCAN_SKILL_PLUGIN_ABI 1
+#define SAYCAN_SKILL_PLUGIN_ABI 2
 
 #define SAYCAN_SKILL_PLUGIN_EXPORT __attribute__((visibility("default")))
 

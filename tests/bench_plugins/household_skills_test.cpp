@@ -118,6 +118,7 @@ TEST_F(HouseholdSkills, WeighingNeedsTheOrangeInTheGripper) {
   const auto o = run("weigh the orange");
   EXPECT_FALSE(o.ok);
   EXPECT_EQ(o.reason, "the gripper must hold the orange (it holds the apple)");
+  EXPECT_TRUE(o.refused);
 }
 
 TEST_F(HouseholdSkills, SweepsTheFloorWhereverItStands) {

@@ -62,5 +62,20 @@ TEST(FailureMemory, CountsPerSkillAndExactState) {
   EXPECT_EQ(memory.failures(at_counter(), "pick up the sponge"), 2);
 }
 
+TEST(FailureMemory, ARefusalIsRememberedBesideTheCount) {
+  FailureMemory memory;
+  const auto state = at_counter();
+  memory.record(state, "pick up the orange");
+  EXPECT_FALSE(memory.refused(state, "pick up the orange"));
+  memory.record(state, "put down the apple", /*refused=*/true);
+  EXPECT_TRUE(memory.refused(state, "put down the apple"));
+  EXPECT_EQ(memory.failures(state, "put down the apple"), 1);
+  auto holding = state;
+  holding.holding = "apple";
+  EXPECT_FALSE(memory.refused(holding, "put down the apple")) << "another state may allow it";
+  memory.forget();
+  EXPECT_FALSE(memory.refused(state, "put down the apple"));
+}
+
 }  // namespace
 }  // namespace saycan::planner

@@ -109,43 +109,66 @@ TEST(Planner, EndsWhenItChoosesDone) {
 }
 
 TEST(Planner, ARepeatedFailureIsWrittenAndThenExcluded) {
-  // Nothing is held, so putting down always fails; with only that skill it is tried
-  // max_repeats times, then nothing is left to choose.
-  Loop loop(some_skills({"put down the apple"}), with(12, 2, 0.0));
+  // The orange is at the table, out of the arm's reach from the close counter, so picking it
+  // always fails; with only that skill it is tried max_repeats times, then nothing is left.
+  Loop loop(some_skills({"pick up the orange"}), with(12, 2, 0.0));
   sim::Kitchen kitchen(shipped_robot(), shipped_scene());
-  const auto result = loop.planner.run("put the apple down", kitchen);
+  const auto result = loop.planner.run("pick up the orange", kitchen);
   ASSERT_EQ(result.steps.size(), 2u);
   for (const auto& s : result.steps) {
-    EXPECT_EQ(s.chosen, "put down the apple");
+    EXPECT_EQ(s.chosen, "pick up the orange");
     EXPECT_FALSE(s.ok);
     EXPECT_FALSE(s.reason.empty());
     EXPECT_FALSE(s.rows[0].excluded);
   }
   EXPECT_EQ(result.end, RunEnd::infeasible);
-  EXPECT_NE(result.message.find("put down the apple"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("pick up the orange"), std::string::npos) << result.message;
 }
 
 TEST(Planner, AFailureFromAnUnchangedStateHalvesVThenRulesTheSkillOut) {
-  // No rule against repeats: only the observed failures stop the put down of nothing.
-  Loop loop(some_skills({"put down the apple"}), with(12, 0, 0.0));
+  // No rule against repeats: only the observed failures stop the pick out of reach.
+  Loop loop(some_skills({"pick up the orange"}), with(12, 0, 0.0));
   sim::Kitchen kitchen(shipped_robot(), shipped_scene());
-  const auto result = loop.planner.run("put the apple down", kitchen);
+  const auto result = loop.planner.run("pick up the orange", kitchen);
   ASSERT_EQ(result.steps.size(), 2u) << to_json(result).dump(1);
   const ScoreRow& first = result.steps[0].rows[0];
   const ScoreRow& second = result.steps[1].rows[0];
   EXPECT_EQ(first.failures, 0);
   EXPECT_GT(first.affordance, 0.0);
   EXPECT_EQ(second.failures, 1);
+  EXPECT_FALSE(second.refused);
   EXPECT_DOUBLE_EQ(second.affordance, first.affordance / 2);  // the same state: the same predicted V, halved
   EXPECT_DOUBLE_EQ(second.combined, second.lm * second.affordance);
+  EXPECT_EQ(failure_note(second), "failed here once: V halved");
   EXPECT_EQ(result.end, RunEnd::infeasible);
-  EXPECT_NE(result.message.find("right after a failed step (put down the apple: the gripper holds nothing)"),
+  EXPECT_NE(result.message.find("right after a failed step (pick up the orange: the orange is not within reach"),
             std::string::npos)
       << result.message;
   const auto j = to_json(result);
   EXPECT_EQ(j.at("steps").at(1).at("scores").at(0).at("failures"), 1);
   EXPECT_EQ(j.at("steps_failed"), 2);
   EXPECT_EQ(j.at("ended_after_failure"), true);
+}
+
+TEST(Planner, ASkillThatRefusedIsRuledOutFromThatStateAtOnce) {
+  // Nothing is held, so both put downs refuse; each is tried once, not twice as a failure
+  // that might go otherwise would be.
+  Loop loop(some_skills({"put down the apple", "put down the lime"}), with(12, 0, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("put something down", kitchen);
+  ASSERT_EQ(result.steps.size(), 2u) << to_json(result).dump(1);
+  EXPECT_NE(result.steps[0].chosen, result.steps[1].chosen);
+  const auto first = static_cast<std::size_t>(result.steps[0].chosen == "put down the lime");
+  const ScoreRow& again = result.steps[1].rows[first];
+  EXPECT_EQ(again.failures, 1);
+  EXPECT_TRUE(again.refused);
+  EXPECT_EQ(again.affordance, 0.0);
+  EXPECT_EQ(again.combined, 0.0);
+  EXPECT_EQ(failure_note(again), "refused here: ruled out");
+  EXPECT_FALSE(result.steps[1].rows[1 - first].refused);
+  EXPECT_EQ(result.end, RunEnd::infeasible);
+  EXPECT_NE(result.message.find("the gripper holds nothing"), std::string::npos) << result.message;
+  EXPECT_EQ(to_json(result).at("steps").at(1).at("scores").at(first).at("refused"), true);
 }
 
 // The planner's failure counts against the states the kitchen went through: at every step each

@@ -74,6 +74,18 @@ TEST(ScoreTable, ObservedFailuresLowerVAndAreMarked) {
             "find an apple");
 }
 
+TEST(ScoreTable, ARefusalRulesTheSkillOutAfterOneFailure) {
+  const std::vector<double> lm = {0.1, 0.6, 0.2, 0.1}, v = {0.9, 0.9, 0.8, 1.0};
+  const auto rows = score_table(kSkills, lm, v, Mode::saycan, {}, {0, 1, 0, 0}, {false, true, false, false});
+  EXPECT_TRUE(rows[1].refused);
+  EXPECT_EQ(rows[1].affordance, 0.0);
+  EXPECT_EQ(rows[1].combined, 0.0);
+  EXPECT_EQ(rows[1].lm, 0.6);
+  EXPECT_EQ(rows[2].rank, 1);
+  EXPECT_EQ(failure_note(rows[1]), "refused here: ruled out");
+  EXPECT_THROW(score_table(kSkills, lm, v, Mode::saycan, {}, {0, 1, 0, 0}, {true}), std::invalid_argument);
+}
+
 TEST(ScoreTable, RefusesMismatchedOrNonFiniteScores) {
   const std::vector<double> three = {0.1, 0.2, 0.3}, four = {0.1, 0.2, 0.3, 0.4};
   EXPECT_THROW(score_table(kSkills, three, four, Mode::saycan), std::invalid_argument);

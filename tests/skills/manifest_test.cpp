@@ -82,6 +82,7 @@ TEST_F(Manifests, AFailingStepStopsTheSkillAndIsNamed) {
   const auto o = skill.execute(*kitchen_);
   EXPECT_FALSE(o.ok);
   EXPECT_EQ(o.reason, "step 2 'pick up the coke can' failed: the gripper already holds the sponge");
+  EXPECT_FALSE(o.refused) << "step 1 ran: the refusal of step 2 is not the composite's";
   EXPECT_EQ(kitchen_->robot_location(), "close counter") << "step 1 ran";
   EXPECT_EQ(kitchen_->place_of("coke can"), "close counter") << "nothing after step 2 ran";
 }

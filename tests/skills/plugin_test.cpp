@@ -3,6 +3,7 @@
 // names them, leave none of their skills behind, and do not keep the good one from loading.
 #include "skills/builtin_skills.hpp"
 #include "skills/plugin_loader.hpp"
+#include "skills/skill_plugin.h"
 #include "support/shipped_kitchen.hpp"
 #include "support/skill_run.hpp"
 #include "support/temp_dir.hpp"
@@ -90,6 +91,7 @@ TEST_F(Plugins, WipeNeedsTheSpongeInTheGripper) {
   const auto o = run("wipe the table");
   EXPECT_FALSE(o.ok);
   EXPECT_EQ(o.reason, "the gripper must hold the sponge");
+  EXPECT_TRUE(o.refused);
 
   ASSERT_TRUE(run("find an apple").ok);
   ASSERT_TRUE(run("pick up the apple").ok);
@@ -156,7 +158,8 @@ TEST_F(Plugins, BrokenPluginsAreSkippedWithTheirReasonAndTheGoodOneStillLoads) {
       {"garbage.so", "cannot be loaded: "},
       {"missing_entry.so", "does not export saycan_register_skills"},
       {"throwing_entry.so", "saycan_register_skills threw: the plugin's calibration file is missing"},
-      {"wrong_abi.so", "was built for skill plugin ABI 42, this saycan has ABI 1"},
+      {"wrong_abi.so", "was built for skill plugin ABI " + std::to_string(SAYCAN_SKILL_PLUGIN_ABI + 41) +
+                           ", this saycan has ABI " + std::to_string(SAYCAN_SKILL_PLUGIN_ABI)},
   };
   ASSERT_EQ(report.skipped.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {

@@ -173,24 +173,29 @@ TEST_F(SkillFamilies, PickFailsWithTheHandFull) {
   const auto o = run("pick up the pepsi can");
   EXPECT_FALSE(o.ok);
   EXPECT_EQ(o.reason, "the gripper already holds the coke can");
+  EXPECT_TRUE(o.refused) << "what is held decides it: the same state refuses again";
 }
 
 TEST_F(SkillFamilies, PickFailsForAnObjectElsewhere) {
   const auto o = run("pick up the orange");
   EXPECT_FALSE(o.ok);
   EXPECT_NE(o.reason.find("not within reach (it is at the table"), std::string::npos) << o.reason;
+  EXPECT_FALSE(o.refused) << "reach depends on where the base stands, not on the symbolic state alone";
 }
 
 TEST_F(SkillFamilies, PutDownFailsWithoutTheObject) {
   const auto o = run("put down the apple");
   EXPECT_FALSE(o.ok);
   EXPECT_EQ(o.reason, "the gripper holds nothing");
+  EXPECT_TRUE(o.refused);
+  EXPECT_EQ(o.duration, 0.0);
 }
 
 TEST_F(SkillFamilies, DrawerFailsWhenAlreadyInThatState) {
   const auto o = run("close the drawer");
   EXPECT_FALSE(o.ok);
   EXPECT_EQ(o.reason, "the drawer is already closed");
+  EXPECT_TRUE(o.refused);
 }
 
 TEST_F(SkillFamilies, DrawerFailsFromAcrossTheKitchen) {
@@ -198,6 +203,7 @@ TEST_F(SkillFamilies, DrawerFailsFromAcrossTheKitchen) {
   const auto o = run("open the drawer");
   EXPECT_FALSE(o.ok);
   EXPECT_NE(o.reason.find("out of reach from here"), std::string::npos) << o.reason;
+  EXPECT_FALSE(o.refused) << "the distance to the handle decides it, which a place does not fix";
 }
 
 TEST_F(SkillFamilies, DoneDoesNothing) {

@@ -32,14 +32,14 @@ EmptyTrashCanSkill::EmptyTrashCanSkill(const sim::Location& location, const sim:
 skills::SkillOutcome EmptyTrashCanSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);
   auto& sim = kitchen.sim();
-  if (const auto why = not_at(kitchen, location_)) return run.fail(*why);
+  if (const auto why = not_at(kitchen, location_)) return run.refuse(*why);
   if (sim.held())
-    return run.fail("the gripper must be empty to take hold of the " + can_ + " (it holds the " + *sim.held() + ")");
+    return run.refuse("the gripper must be empty to take hold of the " + can_ + " (it holds the " + *sim.held() + ")");
   std::vector<std::string> contents;
   for (const auto& o : kitchen.scene().objects()) {
     if (kitchen.place_of(o.name) == location_) contents.push_back(o.name);
   }
-  if (contents.empty()) return run.fail("the " + location_ + " is already empty");
+  if (contents.empty()) return run.refuse("the " + location_ + " is already empty");
 
   // The rim's top nearest the arm, the fingers closing across the wall (the tool's x along it).
   auto& world = kitchen.world();

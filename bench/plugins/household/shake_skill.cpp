@@ -18,7 +18,7 @@ ShakeSkill::ShakeSkill(const sim::SceneObject& object)
 
 skills::SkillOutcome ShakeSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);
-  if (const auto why = not_holding(kitchen, object_)) return run.fail(*why);
+  if (const auto why = not_holding(kitchen, object_)) return run.refuse(*why);
   Eigen::VectorXd carry;
   try {
     carry = kitchen.robot().arm_pose("carry");

@@ -32,8 +32,8 @@ skills::SkillOutcome SweepSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);
   auto& sim = kitchen.sim();
   if (!kitchen.robot_location())
-    return run.fail("the robot must stand at a location to sweep the floor (it is between locations)");
-  if (sim.held()) return run.fail("the gripper must be empty to sweep the floor (it holds the " + *sim.held() + ")");
+    return run.refuse("the robot must stand at a location to sweep the floor (it is between locations)");
+  if (sim.held()) return run.refuse("the gripper must be empty to sweep the floor (it holds the " + *sim.held() + ")");
 
   auto& world = kitchen.world();
   world.pose(sim.state());

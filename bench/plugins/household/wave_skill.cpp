@@ -22,7 +22,7 @@ WaveSkill::WaveSkill(const sim::Location& user)
 
 skills::SkillOutcome WaveSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);
-  if (const auto why = not_at(kitchen, user_)) return run.fail(*why);
+  if (const auto why = not_at(kitchen, user_)) return run.refuse(*why);
   Eigen::VectorXd raised;
   try {
     raised = arm_pose_with(kitchen.robot(), "tucked", kRaised);

@@ -16,7 +16,7 @@ WeighSkill::WeighSkill(const sim::SceneObject& object)
 
 skills::SkillOutcome WeighSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);
-  if (const auto why = not_holding(kitchen, object_)) return run.fail(*why);
+  if (const auto why = not_holding(kitchen, object_)) return run.refuse(*why);
   if (!run.tuck("cannot bring the " + object_ + " to the carry pose")) return run.outcome();
   const Eigen::Isometry3d carried = kitchen.sim().tip_pose();
   const Eigen::Isometry3d lifted = Eigen::Translation3d(0, 0, kLift) * carried;

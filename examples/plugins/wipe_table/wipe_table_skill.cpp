@@ -135,10 +135,10 @@ WipeTableSkill::WipeTableSkill(const sim::Location& table, const sim::SceneObjec
 skills::SkillOutcome WipeTableSkill::execute(sim::Kitchen& kitchen) const {
   skills::Execution run(kitchen);
   auto& sim = kitchen.sim();
-  if (sim.held() != sponge_) return run.fail("the gripper must hold the " + sponge_);
+  if (sim.held() != sponge_) return run.refuse("the gripper must hold the " + sponge_);
   if (const auto here = kitchen.robot_location(); here != table_) {
-    return run.fail("the robot must be at the " + table_ + " (it is " +
-                    (here ? "at the " + *here : "between locations") + ")");
+    return run.refuse("the robot must be at the " + table_ + " (it is " +
+                      (here ? "at the " + *here : "between locations") + ")");
   }
   const auto& surface = *kitchen.scene().location(table_).surface;
   const auto strokes = plan_strokes(kitchen, surface, sponge_);
