@@ -8,10 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <random>
-#include <utility>
 
 namespace saycan::skills {
 namespace {
@@ -100,13 +98,12 @@ SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const
   // Nothing free within reach where the robot stands (a cluttered front row): it slides along
   // the surface to stand before a free spot, and tries once more.
   if (last_failure.empty()) {
-    if (const auto spot = free_spot(kitchen, location, placement)) {
+    if (const auto spot = free_spot(kitchen, surface, placement)) {
       if (!run.navigate(kitchen.scene().approach_pose(location, *spot), "cannot move along the " + location.name)) {
         run.recover();
         return run.outcome();
       }
-      if (const auto again =
-              place_within_reach(kitchen, run, surface, placement, /*in_drawer=*/false, last_failure, spot))
+      if (const auto again = place_within_reach(kitchen, run, surface, placement, /*in_drawer=*/false, last_failure))
         return *again;
     }
   }
@@ -179,32 +176,20 @@ bool PutDownSkill::clear_at(const std::vector<std::pair<Eigen::Vector2d, double>
   return true;
 }
 
-std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, const sim::Location& location,
+std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, const sim::Surface& surface,
                                                        const Placement& placement) const {
-  const sim::Surface& surface = *location.surface;
   const double radius = footprint(kitchen.scene().object(object_));
   const auto others = others_on(kitchen);
-  // Behind a full front row the surface is free but beyond the arm from anywhere along it; of
-  // the spots the arm reaches from before them, the roomiest, which its approach clears best.
-  std::optional<Eigen::Vector2d> best;
-  double best_slack = -std::numeric_limits<double>::infinity();
   for (int sample = 0; sample < kSpotSamples; ++sample) {
     const Eigen::Vector2d xy = anywhere_on(surface, kitchen.rng());
-    if (!clear_at(others, surface, xy, placement.half, radius)) continue;
-    const sim::BasePose stand = kitchen.scene().approach_pose(location, xy);
-    if (std::hypot(xy.x() - stand.x, xy.y() - stand.y) > kComfortReach) continue;
-    if (const double slack = slack_at(others, surface, xy, placement.half, radius); slack > best_slack) {
-      best = xy;
-      best_slack = slack;
-    }
+    if (clear_at(others, surface, xy, placement.half, radius)) return xy;
   }
-  return best;
+  return std::nullopt;
 }
 
 std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitchen, Execution& run,
                                                              const sim::Surface& surface, const Placement& placement,
-                                                             bool in_drawer, std::string& last_failure,
-                                                             std::optional<Eigen::Vector2d> first) const {
+                                                             bool in_drawer, std::string& last_failure) const {
   auto& sim = kitchen.sim();
   auto& world = kitchen.world();
   const auto& object = kitchen.scene().object(object_);
@@ -224,7 +209,6 @@ std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitch
   int sample = 0;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto next_spot = [&]() -> std::optional<Eigen::Vector2d> {
-    if (first) return std::exchange(first, std::nullopt);
     if (in_drawer) return next_tight < tight.size() ? std::optional(tight[next_tight++]) : std::nullopt;
     while (sample++ < kSpotSamples) {
       const double angle = sim.state().base.theta + (unit(kitchen.rng()) - 0.5) * 2.0 * kComfortTurn;

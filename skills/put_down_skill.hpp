@@ -35,19 +35,16 @@ class PutDownSkill : public Skill {
   SkillOutcome cannot_place(Execution& run, const std::string& where, const std::string& last_failure) const;
   // The outcome once the object is down; nothing when no spot in reach took it. last_failure
   // then says why the last try with the arm failed, or stays empty when no spot was free.
-  // `in_drawer`: the surface is the strip of a drawer's floor that opening bares. `first`: a
-  // spot known to be free, tried before the others.
+  // `in_drawer`: the surface is the strip of a drawer's floor that opening bares.
   std::optional<SkillOutcome> place_within_reach(sim::Kitchen& kitchen, Execution& run, const sim::Surface& surface,
-                                                 const Placement& placement, bool in_drawer, std::string& last_failure,
-                                                 std::optional<Eigen::Vector2d> first = std::nullopt) const;
+                                                 const Placement& placement, bool in_drawer,
+                                                 std::string& last_failure) const;
   // Spots of a drawer's bared strip within the arm's comfortable reach, clear of what lies
   // there, the tightest first.
   std::vector<Eigen::Vector2d> drawer_spots(sim::Kitchen& kitchen, const sim::Surface& strip,
                                             const Placement& placement, const Eigen::Vector2d& shoulder,
                                             const std::vector<std::pair<Eigen::Vector2d, double>>& others) const;
-  // A spot of the location's surface clear of what stands there and within the arm's reach from
-  // where the robot would stand before it, the one with the most room; nothing when none is.
-  std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Location& location,
+  std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface,
                                            const Placement& placement) const;
   // Where the other objects stand, with their footprint radii.
   std::vector<std::pair<Eigen::Vector2d, double>> others_on(sim::Kitchen& kitchen) const;

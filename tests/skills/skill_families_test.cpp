@@ -108,20 +108,6 @@ TEST_F(SkillFamilies, PutDownSlidesAlongACrowdedCounterToAFreeSpot) {
   EXPECT_GT(std::abs(kitchen_->sim().state().base.x - x_before), 0.05);
 }
 
-TEST_F(SkillFamilies, PutDownOnTheFullFarCounterSlidesToAFreeSpotItCanReach) {
-  // Six things stand along the far counter's front; behind them is free but out of reach from
-  // any place along it, its free end is not. Seeds draw other spots.
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    kitchen_ = std::make_unique<sim::Kitchen>(shipped_robot(), shipped_scene(), seed);
-    kitchen_->stand_at("far counter");
-    ASSERT_TRUE(kitchen_->hold("rice chips"));
-    const auto o = run("put down the rice chips");
-    ASSERT_TRUE(o.ok) << o.reason;
-    EXPECT_EQ(kitchen_->place_of("rice chips"), "far counter");
-  }
-}
-
 TEST_F(SkillFamilies, WhatIsPlacedInTheDrawerCanBeTakenOutWhenItIsOpen) {
   for (const char* object : {"rice chips", "energy bar", "apple", "jalapeno chips", "kettle chips", "water bottle"}) {
     SCOPED_TRACE(object);
