@@ -87,6 +87,16 @@ TEST_F(Manifests, AFailingStepStopsTheSkillAndIsNamed) {
   EXPECT_EQ(kitchen_->place_of("coke can"), "close counter") << "nothing after step 2 ran";
 }
 
+TEST_F(Manifests, ACompositeRefusesWhenItsFirstStepRefuses) {
+  dir_.write("m.json", R"({"skills": [{"text": "put the sponge on the table",
+    "steps": ["put down the sponge", "go to the table"]}]})");
+  skills::load_manifest(dir_.path() / "m.json", registry_);
+  const auto o = registry_.at("put the sponge on the table").execute(*kitchen_);
+  EXPECT_FALSE(o.ok);
+  EXPECT_EQ(o.reason, "step 1 'put down the sponge' failed: the gripper holds nothing");
+  EXPECT_TRUE(o.refused) << "nothing ran before the refusal: the same state refuses again";
+}
+
 TEST_F(Manifests, StepsMayBeSkillsOfTheSameManifestDeclaredLater) {
   dir_.write("m.json", R"({"skills": [
     {"text": "tidy the coke can", "steps": ["fetch the coke can", "go to the trash can", "put down the coke can"]},
