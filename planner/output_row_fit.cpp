@@ -36,7 +36,8 @@ RowFitPositions::RowFitPositions(std::vector<Token> fitted, std::size_t width, s
   }
 }
 
-void RowFitPositions::add(const float* features, const float* logits, std::size_t n_vocab, Token next, float weight) {
+std::vector<bool> RowFitPositions::add_position(const float* features, const float* logits, std::size_t n_vocab,
+                                                float weight) {
   std::vector<bool> variable(n_vocab, false);
   for (Token t : fitted_) variable[static_cast<std::size_t>(t)] = true;
   for (Token t : shifted_) variable[static_cast<std::size_t>(t)] = true;
@@ -51,6 +52,18 @@ void RowFitPositions::add(const float* features, const float* logits, std::size_
   features_.insert(features_.end(), features, features + width_);
   other_log_norm_.push_back(static_cast<double>(max) + std::log(sum));
   for (Token t : shifted_) shifted_logits_.push_back(logits[static_cast<std::size_t>(t)]);
+  weight_.push_back(weight);
+  kept_of_.push_back(-1);
+  const float* context = features + (width_ - context_width_);
+  const bool same = !context_of_.empty() && std::equal(context, context + context_width_,
+                                                       contexts_.end() - static_cast<std::ptrdiff_t>(context_width_));
+  if (!same) contexts_.insert(contexts_.end(), context, context + context_width_);
+  context_of_.push_back(contexts_.size() / std::max<std::size_t>(1, context_width_) - (context_width_ == 0 ? 0 : 1));
+  return variable;
+}
+
+void RowFitPositions::add(const float* features, const float* logits, std::size_t n_vocab, Token next, float weight) {
+  add_position(features, logits, n_vocab, weight);
   int target = -1;
   if (const auto at = std::find(fitted_.begin(), fitted_.end(), next); at != fitted_.end()) {
     target = static_cast<int>(at - fitted_.begin());
@@ -59,12 +72,24 @@ void RowFitPositions::add(const float* features, const float* logits, std::size_
   }
   target_.push_back(target);
   target_logit_.push_back(target < 0 ? static_cast<double>(logits[static_cast<std::size_t>(next)]) : 0.0);
-  weight_.push_back(weight);
-  const float* context = features + (width_ - context_width_);
-  const bool same = !context_of_.empty() && std::equal(context, context + context_width_,
-                                                       contexts_.end() - static_cast<std::ptrdiff_t>(context_width_));
-  if (!same) contexts_.insert(contexts_.end(), context, context + context_width_);
-  context_of_.push_back(contexts_.size() / std::max<std::size_t>(1, context_width_) - (context_width_ == 0 ? 0 : 1));
+}
+
+void RowFitPositions::add_kept(const float* features, const float* logits, std::size_t n_vocab, float weight) {
+  const std::vector<bool> is_variable = add_position(features, logits, n_vocab, weight);
+  const double others = other_log_norm_.back();
+  std::vector<double> own;  // the fitted and shifted tokens' logits
+  for (Token t : fitted_) own.push_back(logits[static_cast<std::size_t>(t)]);
+  for (Token t : shifted_) own.push_back(logits[static_cast<std::size_t>(t)]);
+  double norm = 1.0;  // Z / exp(others)
+  for (double z : own) norm += std::exp(z - others);
+  double others_weighed = 0.0;  // Σ over the others of target × logit
+  for (std::size_t v = 0; v < n_vocab; ++v) {
+    if (!is_variable[v]) others_weighed += std::exp(static_cast<double>(logits[v]) - others) / norm * logits[v];
+  }
+  kept_of_.back() = static_cast<int>(kept_.size() / std::max<std::size_t>(1, own.size()));
+  for (double z : own) kept_.push_back(static_cast<float>(std::exp(z - others) / norm));
+  target_.push_back(-1);
+  target_logit_.push_back(others_weighed);
 }
 
 std::size_t RowFitPositions::fitted_targets() const {
@@ -110,10 +135,15 @@ struct RowFitter {
       const double log_norm = m + std::log(s);
       const int t = p.target_[ui];
       const double weight = p.weight_[ui] / total_weight;
-      loss += weight * (log_norm - (t >= 0 ? all[static_cast<std::size_t>(t)] : p.target_logit_[ui]));
+      // The target's share of each fitted or shifted token: one token's, or a kept distribution.
+      const float* kept =
+          p.kept_of_[ui] < 0 ? nullptr : &p.kept_[static_cast<std::size_t>(p.kept_of_[ui]) * all.size()];
+      double target = t >= 0 ? all[static_cast<std::size_t>(t)] : p.target_logit_[ui];
+      for (std::size_t j = 0; kept && j < all.size(); ++j) target += kept[j] * all[j];
+      loss += weight * (log_norm - target);
       for (Eigen::Index j = 0; j < k + ks; ++j) {
-        const auto d =
-            static_cast<float>(weight * (std::exp(all[static_cast<std::size_t>(j)] - log_norm) - (j == t ? 1.0 : 0.0)));
+        const double wanted = kept ? kept[j] : (j == t ? 1.0 : 0.0);
+        const auto d = static_cast<float>(weight * (std::exp(all[static_cast<std::size_t>(j)] - log_norm) - wanted));
         if (j < k) {
           g(i, j) = d;
         } else {

@@ -1,10 +1,11 @@
 #pragma once
 // Fitting output rows (lm/output_rows.hpp) so that a model says words it was never trained to
-// say where they belong: next-token cross-entropy over chosen positions of chosen texts, with
-// the network and the rest of the output layer held fixed. Two kinds of token are fitted: new
-// ones, whose whole row (over the final hidden state and the context) is learned; and shifted
-// ones, which keep the file's row and learn a row over the context only, added to their logit
-// (the built-in skills' first words: "go" must come before "wave" when the robot is elsewhere). A
+// say where they belong: cross-entropy over chosen positions of chosen texts, to the next token
+// or to the model's own distribution there, with the network and the rest of the output layer
+// held fixed. Two kinds of token are fitted: those whose whole row (over the final hidden state
+// and the context) is learned, new words and the built-in skills' first words ("go" must come
+// before "wave" when the robot is elsewhere); and shifted ones, which keep the file's row and
+// learn a row over the context only, added to their logit ("done"). A
 // position's logits are then fixed values plus linear functions of the rows, so the loss is
 // convex in them and full-batch Adam reaches its minimum in a few hundred steps of small
 // matrix products. It lives in planner/, beside what it is for
@@ -35,6 +36,11 @@ class RowFitPositions {
   // token that comes next. The logits of the new tokens are not read: those come from the
   // rows being fitted. Positions in a row with the same context share its shift.
   void add(const float* features, const float* logits, std::size_t n_vocab, Token next, float weight = 1.0f);
+  // One position whose target is the model's own distribution there (the softmax of `logits`)
+  // rather than one next token: its loss is the cross-entropy from what the model said, least
+  // where the fitted rows leave that distribution as it was. Dialogues the model already
+  // answers keep their whole distribution so, not only the token that came next.
+  void add_kept(const float* features, const float* logits, std::size_t n_vocab, float weight = 1.0f);
 
   const std::vector<Token>& fitted() const { return fitted_; }
   const std::vector<Token>& shifted() const { return shifted_; }
@@ -52,7 +58,14 @@ class RowFitPositions {
   std::vector<double> other_log_norm_;  // log Σ exp over the logits of the tokens of neither kind
   std::vector<float> shifted_logits_;   // size() × shifted: their fixed logits
   std::vector<int> target_;             // index of the next token in fitted_, then shifted_; or -1
-  std::vector<double> target_logit_;    // the next token's fixed logit, when it is of neither kind
+  std::vector<double> target_logit_;    // the next token's fixed logit, when it is of neither kind;
+                                        // at a kept position, the others' logits weighed by the target
+  std::vector<int> kept_of_;            // per position, its row of kept_, or -1
+  std::vector<float> kept_;             // per kept position, the target over fitted_, then shifted_
+
+  // Adds the features, the others' log-normaliser and the fixed logits of a position; returns
+  // which tokens are fitted or shifted.
+  std::vector<bool> add_position(const float* features, const float* logits, std::size_t n_vocab, float weight);
   std::vector<float> weight_;
   std::vector<float> contexts_;          // one per run of positions with the same context
   std::vector<std::size_t> context_of_;  // per position

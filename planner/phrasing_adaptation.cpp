@@ -11,6 +11,8 @@
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace saycan::planner {
 namespace {
@@ -22,12 +24,39 @@ namespace {
 constexpr std::size_t kStatesPerRequest = 8;
 constexpr std::size_t kStatesTried = 40;
 constexpr std::size_t kLongestPlan = 4;
+// States each built-in request is written from.
+constexpr std::size_t kStatesPerBuiltIn = 3;
 
-// A dialogue to predict, and how much its positions weigh.
+// How people put a request that is a skill's own text: plugged-in skills' texts are
+// imperatives, as the built-in ones are, and a request is seldom said bare. `%` is the text.
+constexpr const char* kFrames[] = {"could you %", "please %", "% please",         "can you %",
+                                   "% for me",    "go %",     "i'd like you to %"};
+
+// A dialogue to predict, how much its positions weigh, and whether its target is the model's
+// own distribution (a built-in dialogue, which the model answers already) or its text.
 struct Example {
   Dialogue dialogue;
   float weight = 1.0f;
+  bool kept = false;
 };
+
+// Requests of the built-in skills' kinds for every object and place of the scene, each with
+// what it asks: taking a thing to a person, into a bin, onto a counter or a table. Positions
+// where the plugged skills' rows must stay out of the way, in the kinds of requests they could
+// take over (with the water bottle in hand, "bring me the water bottle" is not a shake).
+std::vector<std::pair<std::string, nlohmann::json>> built_in_requests(const sim::Scene& scene) {
+  std::vector<std::pair<std::string, nlohmann::json>> out;
+  for (const auto& object : scene.objects()) {
+    for (const auto& place : scene.locations()) {
+      if (object.place == place.name) continue;
+      const std::string request = place.kind == "person" ? "bring me the " + object.name
+                                  : place.kind == "bin"  ? "throw away the " + object.name
+                                                         : "put the " + object.name + " on the " + place.name;
+      out.emplace_back(request, nlohmann::json{{"at", {object.name, place.name}}});
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -60,16 +89,15 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   }
 
   // Each request after the Scene lines of a few states, taken in turn from `states`, each
-  // answered by the oracle's plan for doing the skill from there; the built-in skills and the
-  // worked dialogues after one state each, weighted to balance the two.
+  // answered by the oracle's plan for meeting it from there; the built-in skills, requests of
+  // their kinds and the worked dialogues after fewer, weighted to balance the two.
   const Oracle oracle(registry);
   std::vector<Example> examples;
   std::size_t next_state = 0;
-  const auto planned = [&](const std::string& request, const std::string& skill, std::size_t wanted,
+  const auto planned = [&](const std::string& request, const nlohmann::json& asked, std::size_t wanted,
                            std::vector<Example>& out) {
     const std::size_t before = out.size();
-    const SuccessPredicate goal =
-        SuccessPredicate::parse(sim::JsonReader(nlohmann::json{{"did", skill}}, "phrasings"), scene);
+    const SuccessPredicate goal = SuccessPredicate::parse(sim::JsonReader(asked, "phrasings"), scene);
     std::size_t found = 0;
     for (std::size_t tried = 0; tried < kStatesTried && found < wanted; ++tried) {
       const sim::SymbolicState& state = states[next_state++ % states.size()];
@@ -78,11 +106,11 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
       Dialogue d{scene_line(state), request, {}};
       for (std::size_t i = 0; i + 1 < answer->plan.size(); ++i) d.steps.push_back({answer->plan[i]});
       out.push_back({std::move(d)});
-      // And from where the plan's preparation leaves the kitchen: the skill at once.
+      // And from where the plan's preparation leaves the kitchen: its last skill at once.
       if (answer->plan.size() > 2) {
         sim::SymbolicState ready = state;
         for (std::size_t i = 0; i + 2 < answer->plan.size(); ++i) registry.at(answer->plan[i]).apply_ideal(ready);
-        out.push_back({{scene_line(ready), request, {{skill}}}});
+        out.push_back({{scene_line(ready), request, {{answer->plan[answer->plan.size() - 2]}}}});
       }
       ++found;
     }
@@ -92,20 +120,25 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   for (const auto& p : phrasings) {
     std::vector<std::string> requests = {p.skill};
     requests.insert(requests.end(), p.requests.begin(), p.requests.end());
-    for (const auto& request : requests) phrased_dialogues += planned(request, p.skill, kStatesPerRequest, examples);
+    for (std::string frame : kFrames) requests.push_back(frame.replace(frame.find('%'), 1, p.skill));
+    for (const auto& request : requests)
+      phrased_dialogues += planned(request, nlohmann::json{{"did", p.skill}}, kStatesPerRequest, examples);
   }
   if (phrased_dialogues == 0)
     throw std::invalid_argument("no kitchen state given has a short plan for the phrased skills");
   std::vector<Example> builtin;
   for (const auto& entry : registry.entries()) {
     const std::string& text = entry.skill->text();
-    if (entry.origin == "built-in" && !phrased.count(text) && text != "done") planned(text, text, 1, builtin);
+    if (entry.origin == "built-in" && !phrased.count(text) && text != "done")
+      planned(text, nlohmann::json{{"did", text}}, kStatesPerBuiltIn, builtin);
   }
+  for (const auto& [request, asked] : built_in_requests(scene)) planned(request, asked, 1, builtin);
   for (const auto& d : few_shot_dialogues()) builtin.push_back({d});
   const float builtin_weight =
       static_cast<float>(phrased_dialogues) / static_cast<float>(std::max<std::size_t>(1, builtin.size()));
   for (auto& e : builtin) {
     e.weight = builtin_weight;
+    e.kept = true;
     examples.push_back(std::move(e));
   }
 
@@ -113,17 +146,21 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   lm::Session session(model);
   session.set_context(request_context(model, ""));
   const std::size_t width = session.feature_width();
-  // The first word of every other skill's text is shifted by the request: the skills the model
-  // knows are how a new one is prepared for ("go to the user" before "wave to the user"). Only
-  // the first: shifted object and place names took the built-in requests' objects with them.
+  // The first word of every other skill's text is fitted too, over the final state and the
+  // request: the skills the model knows are how a new one is prepared for ("go to the user"
+  // before "wave to the user"), and where it comes ("pick up the water bottle" after "find a
+  // water bottle", then "shake"). Only the first: fitted object and place names took the
+  // built-in requests' objects with them. "done" keeps its row, shifted by the request alone:
+  // every dialogue ends with it, and a row of its own moved where built-in requests end
+  // ("come over to me" ended at once).
+  const lm::Token done = tokenizer.encode_continuation(candidate_text("done")).front();
   std::vector<lm::Token> shifted;
   for (const auto& entry : registry.entries()) {
-    const auto tokens = tokenizer.encode_continuation(candidate_text(entry.skill->text()));
-    const lm::Token t = tokens.front();
-    if (std::find(fitted.begin(), fitted.end(), t) == fitted.end() &&
-        std::find(shifted.begin(), shifted.end(), t) == shifted.end()) {
-      shifted.push_back(t);
-    }
+    const lm::Token t = tokenizer.encode_continuation(candidate_text(entry.skill->text())).front();
+    if (std::find(fitted.begin(), fitted.end(), t) != fitted.end() ||
+        std::find(shifted.begin(), shifted.end(), t) != shifted.end())
+      continue;
+    (t == done ? shifted : fitted).push_back(t);
   }
   RowFitPositions positions(fitted, width, shifted, width - n_embd);
   const std::string& header = few_shot_header();
@@ -138,7 +175,13 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
     session.set_prompt(tokenizer.encode(prompt, /*add_bos=*/true));
     const auto predicted = session.predict(continuation);
     for (std::size_t i = 0; i < continuation.size(); ++i) {
-      positions.add(&predicted.features[i * width], &predicted.logits[i * n_vocab], n_vocab, continuation[i], e.weight);
+      const float* features = &predicted.features[i * width];
+      const float* logits = &predicted.logits[i * n_vocab];
+      if (e.kept) {
+        positions.add_kept(features, logits, n_vocab, e.weight);
+      } else {
+        positions.add(features, logits, n_vocab, continuation[i], e.weight);
+      }
     }
   }
 

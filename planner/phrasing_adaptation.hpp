@@ -3,12 +3,13 @@
 // gives them almost no probability: the output rows of tokens that never came next in training
 // were only ever pushed down, so "wipe the table" scores p_LM ≈ 0 even after the request "wipe
 // the table". The adaptation writes dialogues in the planner's own prompt (each request, with
-// the Scene lines of a few kitchen states, answered by the skill and then `done`), and beside
-// them dialogues of the built-in skills, which the model already answers; it then fits the
-// output rows of the plugged skills' new tokens (those no built-in skill text has) to predict
-// every token of those dialogues (planner/output_row_fit.hpp). Nothing else of the model
-// changes, so what the built-in dialogues need stays as it was, and the fitted rows learn to
-// stay low where the new words do not belong.
+// the Scene lines of a few kitchen states, answered by the oracle's plan for the skill), and
+// beside them dialogues of the built-in skills, which the model already answers; it then fits
+// the output rows of the plugged skills' new tokens (those no built-in skill text has) and of
+// the other skills' first words (planner/output_row_fit.hpp): to predict every token of the
+// plugged skills' dialogues, and to keep the model's own distribution at every position of the
+// built-in ones. Nothing else of the model changes, and the fitted rows learn to stay low where
+// the new words do not belong.
 #pragma once
 
 #include "lm/language_model.hpp"

@@ -141,7 +141,7 @@ if [ -n "$plugins" ]; then
   # A copy of the plugin directory, which learn-skill writes the model's words into.
   cp -r "$plugins" "$work/plugins"
   expect 0 "'wipe the table': AUC .* before .* after" -- learn-skill "wipe the table" --plugins "$work/plugins" --rollouts 40 --out "$work/learned.uvfa" --quiet
-  expect 0 "words of 1 plugged-in skills for .*saycan-lm.gguf: 1 tokens fitted on .* wrote .*plugins/saycan-lm.words" -- \
+  expect 0 "words of 1 plugged-in skills for .*saycan-lm.gguf: [0-9]* tokens fitted on .* wrote .*plugins/saycan-lm.words" -- \
     learn-skill "wipe the table" --plugins "$work/plugins" --words-only --quiet
   # With its words the model chooses the skill; words learned for another model are left out,
   # by name, and planning goes on without them.

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 using namespace saycan::planner;
 
@@ -63,6 +64,36 @@ TEST(OutputRowFit, ShiftsAKnownTokenByTheContextWhereItShouldComeInstead) {
   EXPECT_LT(fit.loss_after, 0.5 * fit.loss_before);
   EXPECT_THROW(RowFitPositions({kNew}, kWidth, {kNew}, 2), std::invalid_argument);
   EXPECT_THROW(RowFitPositions({kNew}, kWidth, {1}, 0), std::invalid_argument);
+}
+
+TEST(OutputRowFit, KeptPositionsTeachTheModelsOwnDistribution) {
+  // The model gives the new token the logit row · features; kept positions ask for that whole
+  // distribution back, so rows fitted from zero end where the model's row puts the token.
+  const float row[kWidth] = {2.0f, -1.0f, 0.5f, 1.0f};
+  RowFitPositions p({kNew}, kWidth);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  const auto logits_at = [&](const float* f) {
+    std::vector<float> logits = {3.0f, 1.0f, 0.5f, 0.0f, 0.0f, 0.0f};
+    for (std::size_t i = 0; i < kWidth; ++i) logits[kNew] += row[i] * f[i];
+    return logits;
+  };
+  for (std::size_t i = 0; i < 400; ++i) {
+    const float features[kWidth] = {noise(rng), noise(rng), noise(rng), 1.0f};
+    p.add_kept(features, logits_at(features).data(), kVocab);
+  }
+  EXPECT_EQ(p.fitted_targets(), 0u);
+  RowFitOptions options;
+  options.iterations = 2000;
+  options.pull = 0.0f;
+  const auto fit = fit_output_rows(p, std::vector<float>(kWidth, 0.0f), options);
+  EXPECT_LT(fit.loss_after, fit.loss_before);
+  for (const auto& f : {std::vector<float>{1.0f, 0.0f, 0.0f, 1.0f}, std::vector<float>{-1.0f, 1.0f, 0.5f, 1.0f}}) {
+    const auto logits = logits_at(f.data());
+    double z = 0.0;
+    for (float l : logits) z += std::exp(static_cast<double>(l));
+    EXPECT_NEAR(new_token_p(fit.rows, f.data()), std::exp(static_cast<double>(logits[kNew])) / z, 0.03);
+  }
 }
 
 TEST(OutputRowFit, RefusesNoPositionsAndRowsOfAnotherSize) {
