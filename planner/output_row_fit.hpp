@@ -75,8 +75,9 @@ struct RowFitOptions {
   int iterations = 500;
   float learning_rate = 0.02f;  // Adam's
   // Weight of Σ‖row − initial‖² (and of Σ‖shift‖²) beside the mean loss: keeps rows near
-  // where they started where the positions say little about them.
-  float pull = 1e-3f;
+  // where they started where the positions say little about them. Kept positions
+  // (add_kept) hold the rows where the model already answers, so the pull can be weak.
+  float pull = 3e-4f;
 };
 
 struct RowFitResult {

@@ -41,9 +41,10 @@ struct Example {
 };
 
 // Requests of the built-in skills' kinds for every object and place of the scene, each with
-// what it asks: taking a thing to a person, into a bin, onto a counter or a table. Positions
-// where the plugged skills' rows must stay out of the way, in the kinds of requests they could
-// take over (with the water bottle in hand, "bring me the water bottle" is not a shake).
+// what it asks: taking a thing to a person, into a bin, onto a counter or a table, into a
+// drawer. Positions where the plugged skills' rows must stay out of the way, in the kinds of
+// requests they could take over (with the water bottle in hand, "bring me the water bottle"
+// is not a shake).
 std::vector<std::pair<std::string, nlohmann::json>> built_in_requests(const sim::Scene& scene) {
   std::vector<std::pair<std::string, nlohmann::json>> out;
   for (const auto& object : scene.objects()) {
@@ -53,6 +54,10 @@ std::vector<std::pair<std::string, nlohmann::json>> built_in_requests(const sim:
                                   : place.kind == "bin"  ? "throw away the " + object.name
                                                          : "put the " + object.name + " on the " + place.name;
       out.emplace_back(request, nlohmann::json{{"at", {object.name, place.name}}});
+    }
+    for (const auto& drawer : scene.drawers()) {
+      out.emplace_back("put the " + object.name + " in the " + drawer.name,
+                       nlohmann::json{{"at", {object.name, drawer.name}}});
     }
   }
   return out;
@@ -149,18 +154,22 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   // The first word of every other skill's text is fitted too, over the final state and the
   // request: the skills the model knows are how a new one is prepared for ("go to the user"
   // before "wave to the user"), and where it comes ("pick up the water bottle" after "find a
-  // water bottle", then "shake"). Only the first: fitted object and place names took the
-  // built-in requests' objects with them. "done" keeps its row, shifted by the request alone:
-  // every dialogue ends with it, and a row of its own moved where built-in requests end
-  // ("come over to me" ended at once).
+  // water bottle", then "shake"). So are the places the robot goes to: "wipe the table" is
+  // done at the table, where a built-in request would take the sponge to the user. "done"
+  // keeps its row, shifted by the request alone: every dialogue ends with it, and a row of its
+  // own moved where built-in requests end ("come over to me" ended at once).
   const lm::Token done = tokenizer.encode_continuation(candidate_text("done")).front();
   std::vector<lm::Token> shifted;
-  for (const auto& entry : registry.entries()) {
-    const lm::Token t = tokenizer.encode_continuation(candidate_text(entry.skill->text())).front();
+  const auto fit_also = [&](lm::Token t) {
     if (std::find(fitted.begin(), fitted.end(), t) != fitted.end() ||
         std::find(shifted.begin(), shifted.end(), t) != shifted.end())
-      continue;
+      return;
     (t == done ? shifted : fitted).push_back(t);
+  };
+  for (const auto& entry : registry.entries())
+    fit_also(tokenizer.encode_continuation(candidate_text(entry.skill->text())).front());
+  for (const auto& place : scene.locations()) {
+    for (lm::Token t : tokenizer.encode_continuation(candidate_text(place.name))) fit_also(t);
   }
   RowFitPositions positions(fitted, width, shifted, width - n_embd);
   const std::string& header = few_shot_header();
