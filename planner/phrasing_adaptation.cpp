@@ -24,13 +24,20 @@ namespace {
 constexpr std::size_t kStatesPerRequest = 8;
 constexpr std::size_t kStatesTried = 40;
 constexpr std::size_t kLongestPlan = 4;
-// States each built-in request is written from.
+// States each built-in request is written from, and each author's phrasing in a setting.
 constexpr std::size_t kStatesPerBuiltIn = 3;
+constexpr std::size_t kStatesPerSetting = 4;
 
 // How people put a request that is a skill's own text: plugged-in skills' texts are
 // imperatives, as the built-in ones are, and a request is seldom said bare. `%` is the text.
 constexpr const char* kFrames[] = {"could you %", "please %", "% please",         "can you %",
                                    "% for me",    "go %",     "i'd like you to %"};
+
+// What people say around a request: a word before it, thanks after it, a reason first. Each
+// author's phrasing is also said in these, so that the request's words weigh as much in a
+// longer sentence ("my kid wants to see you wave").
+constexpr const char* kSettings[] = {"hey, %", "% thanks", "when you get a chance, %", "my friend is coming over, %",
+                                     "ok so % alright"};
 
 // A dialogue to predict, how much its positions weigh, and whether its target is the model's
 // own distribution (a built-in dialogue, which the model answers already) or its text.
@@ -128,6 +135,12 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
     for (std::string frame : kFrames) requests.push_back(frame.replace(frame.find('%'), 1, p.skill));
     for (const auto& request : requests)
       phrased_dialogues += planned(request, nlohmann::json{{"did", p.skill}}, kStatesPerRequest, examples);
+    for (const auto& request : p.requests) {
+      for (std::string setting : kSettings) {
+        phrased_dialogues += planned(setting.replace(setting.find('%'), 1, request), nlohmann::json{{"did", p.skill}},
+                                     kStatesPerSetting, examples);
+      }
+    }
   }
   if (phrased_dialogues == 0)
     throw std::invalid_argument("no kitchen state given has a short plan for the phrased skills");

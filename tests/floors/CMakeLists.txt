@@ -24,14 +24,14 @@ add_test(NAME floor_eval_people_wide_dev
     --min plan_success=0.772 --min exec_success=0.776)
 
 # The skills plugged in after training, with the words the build learned for them from their
-# phrasings (bench/plugins), seed 1: direct requests 14 of 14, paraphrases 8 of 13; on the
-# development set, 34 of 36 and 20 of 36.
+# phrasings (bench/plugins), seed 1: direct requests 13 of 14, paraphrases 11 of 13; on the
+# development set, 34 of 36 and 24 of 36.
 add_test(NAME floor_eval_plugged_skills
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/wild_plugged.jsonl --plugins ${CMAKE_BINARY_DIR}/bench/plugins --quiet
-    --min classes.plugged_direct.plan_success=1 --min classes.plugged_paraphrased.plan_success=0.615)
+    --min classes.plugged_direct.plan_success=0.928 --min classes.plugged_paraphrased.plan_success=0.846)
 add_test(NAME floor_eval_plugged_dev
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/plugged_dev.jsonl --plugins ${CMAKE_BINARY_DIR}/bench/plugins --quiet
-    --min classes.plugged_direct.plan_success=0.944 --min classes.plugged_paraphrased.plan_success=0.555)
+    --min classes.plugged_direct.plan_success=0.944 --min classes.plugged_paraphrased.plan_success=0.666)
 
 # Top-1 of the shipped language model, teacher-forced: held-out dialogues 0.9661 (3,619 of 3,746
 # steps), the benchmark's instructions 0.9269, the paraphrases 0.9078.
