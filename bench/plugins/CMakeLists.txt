@@ -11,7 +11,7 @@ add_custom_target(bench_plugins ALL
   COMMENT "Putting wipe_table.so beside household.so in ${SAYCAN_BENCH_PLUGIN_DIR}")
 add_dependencies(bench_plugins household wipe_table)
 # The plugged-in skills' words for the shipped language model, learned from their phrasings
-# (`saycan learn-skill --words-only`, under a minute), so that the ready directory plans with them.
+# (`saycan learn-skill --words-only`, a minute or two), so that the ready directory plans with them.
 set(SAYCAN_BENCH_PLUGIN_WORDS "${SAYCAN_BENCH_PLUGIN_DIR}/saycan-lm.words")
 add_custom_command(OUTPUT "${SAYCAN_BENCH_PLUGIN_WORDS}"
   COMMAND saycan learn-skill "wipe the table" --plugins "${SAYCAN_BENCH_PLUGIN_DIR}" --words-only --quiet
