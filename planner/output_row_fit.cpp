@@ -36,11 +36,17 @@ RowFitPositions::RowFitPositions(std::vector<Token> fitted, std::size_t width, s
   }
 }
 
-std::vector<bool> RowFitPositions::add_position(const float* features, const float* logits, std::size_t n_vocab,
-                                                float weight) {
-  std::vector<bool> variable(n_vocab, false);
-  for (Token t : fitted_) variable[static_cast<std::size_t>(t)] = true;
-  for (Token t : shifted_) variable[static_cast<std::size_t>(t)] = true;
+const std::vector<bool>& RowFitPositions::variable(std::size_t n_vocab) {
+  if (variable_.size() != n_vocab) {
+    variable_.assign(n_vocab, false);
+    for (Token t : fitted_) variable_[static_cast<std::size_t>(t)] = true;
+    for (Token t : shifted_) variable_[static_cast<std::size_t>(t)] = true;
+  }
+  return variable_;
+}
+
+void RowFitPositions::add_position(const float* features, const float* logits, std::size_t n_vocab, float weight) {
+  const std::vector<bool>& variable = this->variable(n_vocab);
   float max = -INFINITY;
   for (std::size_t v = 0; v < n_vocab; ++v) {
     if (!variable[v]) max = std::max(max, logits[v]);
@@ -59,7 +65,6 @@ std::vector<bool> RowFitPositions::add_position(const float* features, const flo
                                                        contexts_.end() - static_cast<std::ptrdiff_t>(context_width_));
   if (!same) contexts_.insert(contexts_.end(), context, context + context_width_);
   context_of_.push_back(contexts_.size() / std::max<std::size_t>(1, context_width_) - (context_width_ == 0 ? 0 : 1));
-  return variable;
 }
 
 void RowFitPositions::add(const float* features, const float* logits, std::size_t n_vocab, Token next, float weight) {
@@ -75,7 +80,8 @@ void RowFitPositions::add(const float* features, const float* logits, std::size_
 }
 
 void RowFitPositions::add_kept(const float* features, const float* logits, std::size_t n_vocab, float weight) {
-  const std::vector<bool> is_variable = add_position(features, logits, n_vocab, weight);
+  add_position(features, logits, n_vocab, weight);
+  const std::vector<bool>& is_variable = variable(n_vocab);
   const double others = other_log_norm_.back();
   std::vector<double> own;  // the fitted and shifted tokens' logits
   for (Token t : fitted_) own.push_back(logits[static_cast<std::size_t>(t)]);

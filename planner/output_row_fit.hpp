@@ -3,8 +3,8 @@
 // say where they belong: cross-entropy over chosen positions of chosen texts, to the next token
 // or to the model's own distribution there, with the network and the rest of the output layer
 // held fixed. Two kinds of token are fitted: those whose whole row (over the final hidden state
-// and the context) is learned, new words and the built-in skills' first words ("go" must come
-// before "wave" when the robot is elsewhere); and shifted ones, which keep the file's row and
+// and the context) is learned, new words and the built-in skills' first words and places ("go"
+// must come before "wave" when the robot is elsewhere); and shifted ones, which keep the file's row and
 // learn a row over the context only, added to their logit ("done"). A
 // position's logits are then fixed values plus linear functions of the rows, so the loss is
 // convex in them and full-batch Adam reaches its minimum in a few hundred steps of small
@@ -52,7 +52,13 @@ class RowFitPositions {
 
  private:
   friend struct RowFitter;
+  // Adds the features, the others' log-normaliser and the fixed logits of a position.
+  void add_position(const float* features, const float* logits, std::size_t n_vocab, float weight);
+  // Which of n_vocab tokens are fitted or shifted, made once for all positions.
+  const std::vector<bool>& variable(std::size_t n_vocab);
+
   std::vector<Token> fitted_, shifted_;
+  std::vector<bool> variable_;
   std::size_t width_, context_width_;
   std::vector<float> features_;         // size() × width
   std::vector<double> other_log_norm_;  // log Σ exp over the logits of the tokens of neither kind
@@ -62,10 +68,6 @@ class RowFitPositions {
                                         // at a kept position, the others' logits weighed by the target
   std::vector<int> kept_of_;            // per position, its row of kept_, or -1
   std::vector<float> kept_;             // per kept position, the target over fitted_, then shifted_
-
-  // Adds the features, the others' log-normaliser and the fixed logits of a position; returns
-  // which tokens are fitted or shifted.
-  std::vector<bool> add_position(const float* features, const float* logits, std::size_t n_vocab, float weight);
   std::vector<float> weight_;
   std::vector<float> contexts_;          // one per run of positions with the same context
   std::vector<std::size_t> context_of_;  // per position
