@@ -190,6 +190,7 @@ RowFitResult fit_output_rows(const RowFitPositions& positions, const std::vector
     grad_u += 2.0f * options.pull * u;
     adam.step({{grad_w.data(), static_cast<std::size_t>(grad_w.size()), false},
                {grad_u.data(), static_cast<std::size_t>(grad_u.size()), false}});
+    if (options.on_iteration) options.on_iteration(step);
   }
   result.loss_after = fitter.loss(w, u, nullptr, nullptr);
   result.rows.assign(w.data(), w.data() + w.size());

@@ -16,6 +16,7 @@
 //   for (i ...) positions.add(&p.features[i * width], &p.logits[i * n_vocab], n_vocab, continuation[i]);
 //   auto fit = fit_output_rows(positions, initial_rows);
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "lm/tokenizer.hpp"
@@ -80,6 +81,8 @@ struct RowFitOptions {
   // where they started where the positions say little about them. Kept positions
   // (add_kept) hold the rows where the model already answers, so the pull can be weak.
   float pull = 3e-4f;
+  // Called after each iteration with how many are done: a fit on many positions takes a while.
+  std::function<void(int done)> on_iteration;
 };
 
 struct RowFitResult {

@@ -74,7 +74,8 @@ std::vector<std::pair<std::string, nlohmann::json>> built_in_requests(const sim:
 
 PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skills::SkillRegistry& registry,
                                       const sim::Scene& scene, std::span<const skills::SkillPhrasings> phrasings,
-                                      std::span<const sim::SymbolicState> states, RowFitOptions options) {
+                                      std::span<const sim::SymbolicState> states, RowFitOptions options,
+                                      const std::function<void(const AdaptationProgress&)>& progress) {
   if (states.empty()) throw std::invalid_argument("adapt_to_phrasings: no kitchen state to write Scene lines with");
   const lm::Tokenizer& tokenizer = model.tokenizer();
   std::set<std::string> phrased;
@@ -186,6 +187,7 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
   }
   RowFitPositions positions(fitted, width, shifted, width - n_embd);
   const std::string& header = few_shot_header();
+  std::size_t read = 0;
   for (const auto& e : examples) {
     Dialogue opening = e.dialogue;
     opening.steps.clear();
@@ -205,12 +207,18 @@ PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skil
         positions.add(features, logits, n_vocab, continuation[i], e.weight);
       }
     }
+    if (progress) progress({false, ++read, examples.size()});
   }
 
   // The model's own rows over the final state, nothing yet over the request's words.
   std::vector<float> initial(fitted.size() * width, 0.0f);
   const lm::WeightMatrix& output = model.transformer().weights().output.weight;  // token_embd when tied
   for (std::size_t j = 0; j < fitted.size(); ++j) output.row(static_cast<std::size_t>(fitted[j]), &initial[j * width]);
+  if (progress && !options.on_iteration) {
+    options.on_iteration = [&](int done) {
+      progress({true, static_cast<std::size_t>(done), static_cast<std::size_t>(options.iterations)});
+    };
+  }
   RowFitResult fit = fit_output_rows(positions, initial, options);
 
   PhrasingAdaptation out;

@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -36,15 +37,24 @@ struct PhrasingAdaptation {
   double loss_after = 0.0;
 };
 
+// How far an adaptation has come: `done` of `total` dialogues read through the model, then,
+// `fitting`, of the fit's iterations.
+struct AdaptationProgress {
+  bool fitting = false;
+  std::size_t done = 0;
+  std::size_t total = 0;
+};
+
 // Fits the rows for the skills of `phrasings` (each a registered skill), the model's own rows
 // as the start. `states` are the kitchen states to write the dialogues from (at least one), to
 // be varied: where the robot stands, what it holds, where things lie; those from which the
 // skill takes no short plan are passed over. Throws std::invalid_argument
 // when the phrased skills have no token that the built-in skills lack: then there is nothing
-// the rows could teach.
+// the rows could teach. `progress`, when given, is called after each dialogue and iteration.
 PhrasingAdaptation adapt_to_phrasings(const lm::LanguageModel& model, const skills::SkillRegistry& registry,
                                       const sim::Scene& scene, std::span<const skills::SkillPhrasings> phrasings,
-                                      std::span<const sim::SymbolicState> states, RowFitOptions options = {});
+                                      std::span<const sim::SymbolicState> states, RowFitOptions options = {},
+                                      const std::function<void(const AdaptationProgress&)>& progress = {});
 
 // `count` kitchen states to learn from, drawn from `start` with `seed`: the robot at any
 // location, holding nothing half of the time and any one object otherwise, and half of the

@@ -16,8 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <thread>
 
 namespace saycan::cli {
@@ -95,6 +98,31 @@ bool has_phrasings(const std::vector<skills::SkillPhrasings>& phrasings, const s
   return std::any_of(phrasings.begin(), phrasings.end(), [&](const auto& p) { return p.skill == skill; });
 }
 
+// The words' progress on stderr: each stage's count and, from its pace so far, the time it
+// has left (a plugin with hundreds of phrasings a skill takes minutes).
+std::function<void(const planner::AdaptationProgress&)> words_progress(const Args& args, const std::string& model) {
+  if (args.flag("quiet")) return {};
+  using Clock = std::chrono::steady_clock;
+  struct Stage {
+    bool fitting = false;
+    Clock::time_point started = Clock::now(), shown{};
+  };
+  auto stage = std::make_shared<Stage>();
+  const std::string name = std::filesystem::path(model).filename().string();
+  return [stage, name](const planner::AdaptationProgress& p) {
+    const auto now = Clock::now();
+    if (p.fitting != stage->fitting) *stage = {p.fitting, now, {}};
+    if (p.done < p.total && now - stage->shown < std::chrono::milliseconds(200)) return;
+    stage->shown = now;
+    const double spent = std::chrono::duration<double>(now - stage->started).count();
+    const double left = spent / static_cast<double>(std::max<std::size_t>(p.done, 1)) *
+                        static_cast<double>(p.total - std::min(p.done, p.total));
+    std::cerr << "\r\033[Kwords for " << name << ": " << (p.fitting ? "fit iteration " : "dialogue ") << p.done << "/"
+              << p.total << ", about " << static_cast<long long>(left + 0.5) << " s left" << std::flush;
+    if (p.fitting && p.done == p.total) std::cerr << "\r\033[K" << std::flush;
+  };
+}
+
 // The language side: the words of every phrased skill of the plugin directory (and of this one,
 // and of those learned before), fitted together for each model and written beside the plugins.
 nlohmann::json learn_words(const Args& args, const std::string& text, const std::filesystem::path& dir,
@@ -121,7 +149,8 @@ nlohmann::json learn_words(const Args& args, const std::string& text, const std:
         std::cerr << "saycan learn-skill: replacing " << e.what() << "\n";
       }
     }
-    const auto adapted = planner::adapt_to_phrasings(model, registry, scene, these, states);
+    const auto adapted =
+        planner::adapt_to_phrasings(model, registry, scene, these, states, {}, words_progress(args, model_file));
     std::vector<std::string> skills;
     for (const auto& p : these) skills.push_back(p.skill);
     planner::save_words(file, model, adapted.rows, skills);
@@ -186,9 +215,9 @@ Command learn_skill_command() {
           "\n"
           "The words, with --plugins DIR: teaches the language model to say the plugged-in skills\n"
           "after the requests their authors give in DIR/*.phrasings (TEXT, and every skill learned\n"
-          "before, at least after its own text), in seconds. Only the output rows of the skills' new\n"
-          "tokens are fitted; they are written to DIR/<model>.words, which every command planning\n"
-          "with that model and --plugins DIR applies.\n",
+          "before, at least after its own text), in a minute or two for a few skills, showing its\n"
+          "progress. Only the output rows of the skills' new tokens are fitted; they are written to\n"
+          "DIR/<model>.words, which every command planning with that model and --plugins DIR applies.\n",
           join({{
                     {"plugins", "DIR", "plugin directory that provides the skill (and gets the words)"},
                     {"rollouts", "N", "rollouts of the skill (default 400)"},

@@ -142,7 +142,12 @@ if [ -n "$plugins" ]; then
   cp -r "$plugins" "$work/plugins"
   expect 0 "'wipe the table': AUC .* before .* after" -- learn-skill "wipe the table" --plugins "$work/plugins" --rollouts 40 --out "$work/learned.uvfa" --quiet
   expect 0 "words of 1 plugged-in skills for .*saycan-lm.gguf: [0-9]* tokens fitted on .* wrote .*plugins/saycan-lm.words" -- \
-    learn-skill "wipe the table" --plugins "$work/plugins" --words-only --quiet
+    learn-skill "wipe the table" --plugins "$work/plugins" --words-only
+  # The fit shows how far it has come, stage by stage, with the time left.
+  for stage in "dialogue [0-9]+/[0-9]+, about [0-9]+ s left" "fit iteration 500/500, about 0 s left"; do
+    tr '\r' '\n' <"$work/err" | grep -Eq "^.*words for saycan-lm.gguf: $stage" ||
+      { echo "FAIL: learn-skill --words-only showed no progress /$stage/:"; sed 's/^/  | /' "$work/err"; failures=$((failures + 1)); }
+  done
   # With its words the model chooses the skill; words learned for another model are left out,
   # by name, and planning goes on without them.
   echo '{"id": "wipe-1", "family": "wipe", "instruction": "wipe the table", "initial": {"robot_at": "table", "holding": "sponge"}, "success": {"did": "wipe the table"}}' >"$work/wipe.jsonl"
