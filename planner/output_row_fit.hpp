@@ -4,12 +4,12 @@
 // or to the model's own distribution there, with the network and the rest of the output layer
 // held fixed. Two kinds of token are fitted: those whose whole row (over the final hidden state
 // and the context) is learned, new words and the built-in skills' first words and places ("go"
-// must come before "wave" when the robot is elsewhere); and shifted ones, which keep the file's row and
-// learn a row over the context only, added to their logit ("done"). A
-// position's logits are then fixed values plus linear functions of the rows, so the loss is
-// convex in them and full-batch Adam reaches its minimum in a few hundred steps of small
-// matrix products. It lives in planner/, beside what it is for
-// (planner/phrasing_adaptation.hpp), and steps with the value function's optimiser.
+// must come before "wave" when the robot is elsewhere); and shifted ones, which keep the file's
+// row and learn a row over the context only, added to their logit ("done"). A position's
+// logits are then fixed values plus linear functions of the rows, so the loss is convex in them
+// and full-batch Adam reaches its minimum in a few hundred steps of small matrix products. It
+// lives in planner/, beside what it is for (planner/phrasing_adaptation.hpp), and steps with
+// the value function's optimiser.
 //
 //   RowFitPositions positions(new_tokens, session.feature_width(), shifted_tokens, context_width);
 //   auto p = session.predict(continuation);        // after session.set_prompt(prompt)
