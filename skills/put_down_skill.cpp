@@ -27,6 +27,26 @@ double footprint(const sim::SceneObject& o) {
   return 0.5 * a.size.head<2>().norm();
 }
 
+// Within the ring of spots the arm reaches comfortably from `shoulder`, ahead of `heading`.
+bool in_comfortable_reach(const Eigen::Vector2d& shoulder, double heading, const Eigen::Vector2d& xy) {
+  const Eigen::Vector2d arm = xy - shoulder;
+  const double turn = std::remainder(std::atan2(arm.y(), arm.x()) - heading, 2.0 * std::numbers::pi);
+  return arm.norm() >= kNearestSpot && arm.norm() <= kComfortReach && std::abs(turn) <= kComfortTurn;
+}
+
+// Where the arm's base stands over the floor, in the frame of the robot's base.
+Eigen::Vector2d shoulder_offset(sim::Kitchen& kitchen) {
+  auto& world = kitchen.world();
+  const sim::BasePose now = kitchen.sim().state().base;
+  world.pose(kitchen.sim().state());
+  const Eigen::Vector2d shoulder = world.link_poses_world()[kitchen.robot().arm->base_link()].translation().head<2>();
+  return Eigen::Rotation2Dd(-now.theta) * (shoulder - Eigen::Vector2d(now.x, now.y));
+}
+
+Eigen::Vector2d shoulder_at(const sim::BasePose& base, const Eigen::Vector2d& offset) {
+  return Eigen::Vector2d(base.x, base.y) + Eigen::Rotation2Dd(base.theta) * offset;
+}
+
 Eigen::Vector2d anywhere_on(const sim::Surface& surface, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double x = surface.min.x() + (surface.max.x() - surface.min.x()) * unit(rng);
@@ -98,7 +118,7 @@ SkillOutcome PutDownSkill::place_on(sim::Kitchen& kitchen, Execution& run, const
   // Nothing free within reach where the robot stands (a cluttered front row): it slides along
   // the surface to stand before a free spot, and tries once more.
   if (last_failure.empty()) {
-    if (const auto spot = free_spot(kitchen, surface, placement)) {
+    if (const auto spot = free_spot(kitchen, location, placement)) {
       if (!run.navigate(kitchen.scene().approach_pose(location, *spot), "cannot move along the " + location.name)) {
         run.recover();
         return run.outcome();
@@ -138,11 +158,7 @@ std::vector<Eigen::Vector2d> PutDownSkill::drawer_spots(
   std::vector<std::pair<double, Eigen::Vector2d>> by_slack;
   for (int sample = 0; sample < kSpotSamples; ++sample) {
     const Eigen::Vector2d xy = anywhere_on(strip, kitchen.rng());
-    const Eigen::Vector2d arm = xy - shoulder;
-    const double turn = std::remainder(std::atan2(arm.y(), arm.x()) - heading, 2.0 * std::numbers::pi);
-    if (arm.norm() < kNearestSpot || arm.norm() > kComfortReach || std::abs(turn) > kComfortTurn ||
-        !clear_at(others, strip, xy, placement.half, radius))
-      continue;
+    if (!in_comfortable_reach(shoulder, heading, xy) || !clear_at(others, strip, xy, placement.half, radius)) continue;
     const double slack = slack_at(others, strip, xy, placement.half, radius);
     if (slack >= 0.0) by_slack.emplace_back(slack, xy);
   }
@@ -176,13 +192,19 @@ bool PutDownSkill::clear_at(const std::vector<std::pair<Eigen::Vector2d, double>
   return true;
 }
 
-std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, const sim::Surface& surface,
+std::optional<Eigen::Vector2d> PutDownSkill::free_spot(sim::Kitchen& kitchen, const sim::Location& location,
                                                        const Placement& placement) const {
+  // A free spot at the back of a deep surface is out of reach from any place along its edge:
+  // only a spot within the ring of the place the robot would slide to is worth the slide.
+  const sim::Surface& surface = *location.surface;
   const double radius = footprint(kitchen.scene().object(object_));
   const auto others = others_on(kitchen);
+  const Eigen::Vector2d offset = shoulder_offset(kitchen);
   for (int sample = 0; sample < kSpotSamples; ++sample) {
     const Eigen::Vector2d xy = anywhere_on(surface, kitchen.rng());
-    if (clear_at(others, surface, xy, placement.half, radius)) return xy;
+    if (!clear_at(others, surface, xy, placement.half, radius)) continue;
+    const sim::BasePose before = kitchen.scene().approach_pose(location, xy);
+    if (in_comfortable_reach(shoulder_at(before, offset), before.theta, xy)) return xy;
   }
   return std::nullopt;
 }
@@ -199,8 +221,7 @@ std::optional<SkillOutcome> PutDownSkill::place_within_reach(sim::Kitchen& kitch
   const Eigen::Isometry3d tool_from_object = held_pose.inverse() * tool;
 
   const auto others = others_on(kitchen);
-  world.pose(sim.state());
-  const Eigen::Vector2d shoulder = world.link_poses_world()[kitchen.robot().arm->base_link()].translation().head<2>();
+  const Eigen::Vector2d shoulder = shoulder_at(sim.state().base, shoulder_offset(kitchen));
   // Spots in the arm's comfortable ring ahead of the robot, on the surface, clear of what
   // stands there already; in a drawer, the tightest of those first (drawer_spots).
   const auto tight =

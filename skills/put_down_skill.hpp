@@ -44,7 +44,9 @@ class PutDownSkill : public Skill {
   std::vector<Eigen::Vector2d> drawer_spots(sim::Kitchen& kitchen, const sim::Surface& strip,
                                             const Placement& placement, const Eigen::Vector2d& shoulder,
                                             const std::vector<std::pair<Eigen::Vector2d, double>>& others) const;
-  std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Surface& surface,
+  // A spot of the location's surface clear of what stands there, within the arm's comfortable
+  // reach from the place along the surface's edge before it.
+  std::optional<Eigen::Vector2d> free_spot(sim::Kitchen& kitchen, const sim::Location& location,
                                            const Placement& placement) const;
   // Where the other objects stand, with their footprint radii.
   std::vector<std::pair<Eigen::Vector2d, double>> others_on(sim::Kitchen& kitchen) const;

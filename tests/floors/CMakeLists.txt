@@ -18,10 +18,10 @@ add_test(NAME floor_eval_plan_success
     --min plan_success=0.902 --min exec_success=0.902)
 
 # People's requests of the development set written apart from the generator
-# (bench/people_wide_dev.jsonl), seed 1, the shipped models: plan 193 of 250, execution 194.
+# (bench/people_wide_dev.jsonl), seed 1, the shipped models: plan 194 of 250, execution 195.
 add_test(NAME floor_eval_people_wide_dev
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/people_wide_dev.jsonl --quiet
-    --min plan_success=0.772 --min exec_success=0.776)
+    --min plan_success=0.776 --min exec_success=0.780)
 
 # The skills plugged in after training, with the words the build learned for them from their
 # phrasings (bench/plugins), seed 1: direct requests 13 of 14, paraphrases 11 of 13; on the
@@ -47,12 +47,12 @@ add_test(NAME floor_eval_affordance_auc
 
 # The second shipped robot, the Panda-like arm, with the value function trained for it
 # (models/robot/panda/panda_mounted.uvfa): plan success on bench/instructions.jsonl, seed 1,
-# 119 of 133 (execution 118), and its affordance model's AUC, overall 0.99605, close drawer
+# 120 of 133 (execution 120), and its affordance model's AUC, overall 0.99605, close drawer
 # 0.91884, open drawer 1, pick 0.92213, put down 0.99983.
 add_test(NAME floor_eval_plan_success_panda
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/instructions.jsonl
     --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --quiet
-    --min plan_success=0.894 --min exec_success=0.887)
+    --min plan_success=0.902 --min exec_success=0.902)
 add_test(NAME floor_eval_affordance_auc_panda
   COMMAND saycan eval-affordance --model ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.uvfa
     --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --quiet

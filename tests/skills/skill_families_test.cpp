@@ -108,6 +108,26 @@ TEST_F(SkillFamilies, PutDownSlidesAlongACrowdedCounterToAFreeSpot) {
   EXPECT_GT(std::abs(kitchen_->sim().state().base.x - x_before), 0.05);
 }
 
+// The far counter's front row is full from where the robot stands: the free spots are at its
+// ends and at its back. A slide toward a spot at the back, out of the arm's reach from the
+// whole edge, would fail again; the slide goes only where the spot is within reach.
+TEST_F(SkillFamilies, PutDownOnTheFullFarCounterSlidesOnlyToASpotWithinReach) {
+  int slid = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    sim::Kitchen k(shipped_robot(), shipped_scene(), seed);
+    k.noise.enabled = true;
+    k.noise.slip_base = 0.0;
+    k.stand_at("far counter");
+    ASSERT_TRUE(k.hold("energy bar"));
+    const double x_before = k.sim().state().base.x;
+    const auto o = registry_->at("put down the energy bar").execute(k);
+    ASSERT_TRUE(o.ok) << "seed " << seed << ": " << o.reason;
+    EXPECT_EQ(k.place_of("energy bar"), "far counter") << "seed " << seed;
+    if (std::abs(k.sim().state().base.x - x_before) > 0.05) ++slid;
+  }
+  EXPECT_GT(slid, 0);
+}
+
 TEST_F(SkillFamilies, WhatIsPlacedInTheDrawerCanBeTakenOutWhenItIsOpen) {
   for (const char* object : {"rice chips", "energy bar", "apple", "jalapeno chips", "kettle chips", "water bottle"}) {
     SCOPED_TRACE(object);
