@@ -8,6 +8,7 @@ namespace saycan::skills {
 namespace {
 
 constexpr double kOperatingDistance = 1.0;  // m from where the base stands to work the drawer
+constexpr int kSlideAttempts = 2;           // tries of the slide, each from where the base stands anew
 
 // The tool faces the handle along the slide, fingers closing vertically across the bar.
 Eigen::Isometry3d handle_grip(const sim::Drawer& d, double opening) {
@@ -46,27 +47,41 @@ SkillOutcome DrawerSkill::execute(sim::Kitchen& kitchen) const {
   if (std::hypot(base.x - drawer->approach.x, base.y - drawer->approach.y) > kOperatingDistance) {
     return run.fail("the " + drawer_ + " is out of reach from here (it is at the " + location_ + ")");
   }
-  if (!run.navigate(drawer->approach, "cannot stand in front of the " + drawer_)) return run.outcome();
   const Eigen::Translation3d clear_of_handle(drawer->axis * kApproachDistance);
-  const Eigen::Isometry3d grip = handle_grip(*drawer, opening);
-  const Eigen::Isometry3d before = clear_of_handle * grip;
-  if (!run.reach(before, "cannot reach the " + drawer_ + " handle") ||
-      !run.straight(grip, "cannot take the " + drawer_ + " handle")) {
-    run.recover();
-    return run.outcome();
-  }
-  run.step(kitchen.slide_drawer(drawer_, target),
-           open_ ? "cannot pull the " + drawer_ + " open" : "cannot push the " + drawer_ + " closed");
-  const Eigen::Isometry3d away = clear_of_handle * handle_grip(*drawer, kitchen.drawer_opening(drawer_));
   // Where the base stopped a little off, the arm may not follow the straight line back off the
   // handle; the base then backs away along the slide, carrying the open gripper off the handle
   // as that line would have, and the drawer stays worked.
-  if (!sim.move_arm_straight(away).ok) {
+  const auto let_go = [&] {
+    const Eigen::Isometry3d away = clear_of_handle * handle_grip(*drawer, kitchen.drawer_opening(drawer_));
+    if (sim.move_arm_straight(away).ok) return true;
     sim::BasePose back = sim.state().base;
     back.x += clear_of_handle.x();
     back.y += clear_of_handle.y();
-    run.step(sim.move_base(back), "cannot let go of the " + drawer_ + " handle");
+    return run.step(sim.move_base(back), "cannot let go of the " + drawer_ + " handle");
+  };
+  const std::string slide_failure =
+      open_ ? "cannot pull the " + drawer_ + " open" : "cannot push the " + drawer_ + " closed";
+  for (int attempt = 1;; ++attempt) {
+    if (!run.navigate(drawer->approach, "cannot stand in front of the " + drawer_)) return run.outcome();
+    const Eigen::Isometry3d grip = handle_grip(*drawer, opening);
+    if (!run.reach(clear_of_handle * grip, "cannot reach the " + drawer_ + " handle") ||
+        !run.straight(grip, "cannot take the " + drawer_ + " handle")) {
+      run.recover();
+      return run.outcome();
+    }
+    const sim::MotionReport slid = kitchen.slide_drawer(drawer_, target);
+    // From some of the poses the base stops at, the slide folds the forearm onto the wrist: the
+    // arm lets go and the base stands anew, a little off elsewhere, for one more try.
+    if (slid.ok || attempt == kSlideAttempts) {
+      run.step(slid, slide_failure);
+      break;
+    }
+    if (!let_go() || !run.tuck("cannot tuck the arm")) {
+      run.recover();
+      return run.outcome();
+    }
   }
+  let_go();
   run.tuck("cannot tuck the arm");
   return run.outcome();
 }

@@ -18,10 +18,10 @@ add_test(NAME floor_eval_plan_success
     --min plan_success=0.902 --min exec_success=0.902)
 
 # People's requests of the development set written apart from the generator
-# (bench/people_wide_dev.jsonl), seed 1, the shipped models: plan 194 of 250, execution 195.
+# (bench/people_wide_dev.jsonl), seed 1, the shipped models: plan 195 of 250, execution 196.
 add_test(NAME floor_eval_people_wide_dev
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/people_wide_dev.jsonl --quiet
-    --min plan_success=0.776 --min exec_success=0.780)
+    --min plan_success=0.780 --min exec_success=0.784)
 
 # The skills plugged in after training, with the words the build learned for them from their
 # phrasings (bench/plugins), seed 1: direct requests 13 of 14, paraphrases 11 of 13; on the
@@ -62,13 +62,13 @@ add_test(NAME floor_eval_affordance_auc_panda
 # The real skills on 2,000 random kitchens of seed 1, on the shipped robot and on the shipped
 # Panda-like arm (models/robot/panda): success per family, which counts the attempts a random
 # kitchen makes impossible (the object elsewhere, the drawer already open) alike for both.
-# Shipped robot: pick 76 of 342, put down 101 of 201, open drawer 31 of 48, close drawer 13 of
+# Shipped robot: pick 76 of 342, put down 101 of 201, open drawer 33 of 48, close drawer 13 of
 # 23; the Panda-like arm, whose kitchens differ a little (its hand decides where things lie in
 # the drawer): pick 102 of 350, put down 100 of 204, open drawer 34 of 50, close drawer 15 of 25.
 add_test(NAME floor_bench_skills_shipped_robot
   COMMAND saycan bench skills --rollouts 2000 --quiet --json
     --min families.pick.success_rate=0.222 "--min=families.put down.success_rate=0.502"
-    "--min=families.open drawer.success_rate=0.645" "--min=families.close drawer.success_rate=0.565")
+    "--min=families.open drawer.success_rate=0.687" "--min=families.close drawer.success_rate=0.565")
 add_test(NAME floor_bench_skills_panda
   COMMAND saycan bench skills --robot ${SAYCAN_SOURCE_ROOT}/models/robot/panda/panda_mounted.json --rollouts 2000
     --quiet --json --min families.pick.success_rate=0.291 "--min=families.put down.success_rate=0.490"

@@ -253,6 +253,21 @@ TEST_F(SkillFamilies, WithNoiseAGraspSometimesSlips) {
   EXPECT_GT(held, 0);
 }
 
+// From some of the poses the base stops at, pulling the handle straight folds the forearm onto
+// the wrist (14 stops of these 200): the skill lets go, stands anew and pulls once more.
+TEST_F(SkillFamilies, WithNoiseTheDrawerOpensFromAlmostEveryStop) {
+  int blocked = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    sim::Kitchen k(shipped_robot(), shipped_scene(), seed);
+    k.noise.enabled = true;
+    k.stand_at("close counter");
+    const auto o = registry_->at("open the drawer").execute(k);
+    EXPECT_EQ(o.ok, k.drawer_open("drawer")) << "seed " << seed << ": " << o.reason;
+    if (o.reason.starts_with("cannot pull the drawer open")) ++blocked;
+  }
+  EXPECT_LE(blocked, 2);
+}
+
 // The base stops a little off, and from some of those poses the arm cannot back straight
 // off the handle it has just pulled or pushed; the base then backs away along the slide. The
 // skill must let go of the handle either way, and report the drawer as worked exactly when it
