@@ -28,6 +28,10 @@ void FailureMemory::record(const sim::SymbolicState& state, const std::string& s
   }
 }
 
+void FailureMemory::forget() {
+  std::erase_if(entries_, [](const Entry& entry) { return !entry.refused; });
+}
+
 const FailureMemory::Entry* FailureMemory::find(const sim::SymbolicState& state, const std::string& skill) const {
   const auto it = std::find_if(entries_.begin(), entries_.end(), same(state, skill));
   return it == entries_.end() ? nullptr : &*it;

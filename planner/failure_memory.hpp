@@ -27,11 +27,12 @@ double value_after_failures(double predicted, int failures);
 // elsewhere) says nothing about the state it left, so it is not counted; a step that succeeded
 // moved the base, the arm or an object, so what failed before it failed from another state,
 // even where the symbolic state reads the same (finding an object again after two slipped
-// grasps drives up to it anew), and it is forgotten.
+// grasps drives up to it anew), and it is forgotten. A refusal is not: the symbolic state alone
+// decided it, so it holds for as long as that state does, whatever succeeded in between.
 class FailureMemory {
  public:
   void record(const sim::SymbolicState& state, const std::string& skill, bool refused = false);
-  void forget() { entries_.clear(); }
+  void forget();  // the failures; the refusals stay
   int failures(const sim::SymbolicState& state, const std::string& skill) const;
   bool refused(const sim::SymbolicState& state, const std::string& skill) const;
 

@@ -4,6 +4,7 @@
 #include "skills/execution.hpp"
 #include "skills/skill_family.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <optional>
@@ -63,6 +64,12 @@ SkillOutcome PickSkill::execute(sim::Kitchen& kitchen) const {
   auto& sim = kitchen.sim();
   if (const auto& held = sim.held()) return run.refuse("the gripper already holds the " + *held);
   const std::string place = kitchen.place_of(object_);
+  // The arm would only push against the front of a closed drawer: the symbolic state says so
+  // before any motion, as the ideal effect does.
+  const auto& drawers = kitchen.scene().drawers();
+  if (std::any_of(drawers.begin(), drawers.end(), [&](const sim::Drawer& d) { return d.name == place; }) &&
+      !kitchen.drawer_open(place))
+    return run.refuse("the " + object_ + " is in the closed " + place);
   if (!kitchen.world().has_obstacle(object_))
     return run.refuse("the " + object_ + " is not here (it is " + place_phrase(place) + ")");
   const auto& object = kitchen.scene().object(object_);

@@ -25,13 +25,13 @@ add_test(NAME floor_eval_people_wide_dev
 
 # The skills plugged in after training, with the words the build learned for them from their
 # phrasings (bench/plugins), seed 1: direct requests 13 of 14, paraphrases 11 of 13; on the
-# development set, 34 of 36 and 24 of 36.
+# development set, 35 of 36 and 24 of 36.
 add_test(NAME floor_eval_plugged_skills
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/wild_plugged.jsonl --plugins ${CMAKE_BINARY_DIR}/bench/plugins --quiet
     --min classes.plugged_direct.plan_success=0.928 --min classes.plugged_paraphrased.plan_success=0.846)
 add_test(NAME floor_eval_plugged_dev
   COMMAND saycan eval ${SAYCAN_SOURCE_ROOT}/bench/plugged_dev.jsonl --plugins ${CMAKE_BINARY_DIR}/bench/plugins --quiet
-    --min classes.plugged_direct.plan_success=0.944 --min classes.plugged_paraphrased.plan_success=0.666)
+    --min classes.plugged_direct.plan_success=0.972 --min classes.plugged_paraphrased.plan_success=0.666)
 
 # Top-1 of the shipped language model, teacher-forced: held-out dialogues 0.9661 (3,619 of 3,746
 # steps), the benchmark's instructions 0.9269, the paraphrases 0.9078.

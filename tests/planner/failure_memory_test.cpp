@@ -73,8 +73,19 @@ TEST(FailureMemory, ARefusalIsRememberedBesideTheCount) {
   auto holding = state;
   holding.holding = "apple";
   EXPECT_FALSE(memory.refused(holding, "put down the apple")) << "another state may allow it";
-  memory.forget();
-  EXPECT_FALSE(memory.refused(state, "put down the apple"));
+}
+
+TEST(FailureMemory, ARefusalOutlastsTheStepsThatSucceed) {
+  FailureMemory memory;
+  const auto state = at_counter();
+  memory.record(state, "pick up the orange");
+  memory.record(state, "put down the apple", /*refused=*/true);
+  memory.forget();  // finding the sponge again: the symbolic state reads the same
+  EXPECT_EQ(memory.failures(state, "pick up the orange"), 0) << "a failure may go otherwise from a new pose";
+  EXPECT_TRUE(memory.refused(state, "put down the apple")) << "the same state refuses again";
+  auto holding = state;
+  holding.holding = "apple";
+  EXPECT_FALSE(memory.refused(holding, "put down the apple"));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "planner_fixture.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <atomic>
 
@@ -172,8 +173,9 @@ TEST(Planner, ASkillThatRefusedIsRuledOutFromThatStateAtOnce) {
 }
 
 // The planner's failure counts against the states the kitchen went through: at every step each
-// skill's count is the number of its earlier failures from that very state that left it as it was.
-TEST(Planner, FailuresAreRememberedPerStateUntilTheRobotActs) {
+// skill's count is the number of its earlier failures from that very state that left it as it
+// was, and that no step that succeeded has followed, unless they were refusals.
+TEST(Planner, FailuresAreRememberedPerStateUntilTheRobotActsAndRefusalsForAsLongAsTheState) {
   // The one move is excluded every other step, so the put downs of nothing get their turns.
   const std::vector<std::string> skills = {"put down the apple", "put down the lime", "go to the table"};
   Loop loop(some_skills(skills), with(10, 1, 0.0));
@@ -184,26 +186,44 @@ TEST(Planner, FailuresAreRememberedPerStateUntilTheRobotActs) {
     before.push_back(after.back());
   });
   ASSERT_FALSE(result.steps.empty());
-  int lowered = 0;
-  for (std::size_t k = 0; k < result.steps.size(); ++k) {
+  const auto& steps = result.steps;
+  int lowered = 0, kept = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
     for (std::size_t i = 0; i < skills.size(); ++i) {
       int expected = 0;
       for (std::size_t j = 0; j < k; ++j) {
-        const auto& s = result.steps[j];
-        if (s.ok) {
-          expected = 0;  // a step that succeeded acted on the world: what failed before it is forgotten
-          continue;
-        }
-        expected += s.chosen == skills[i] && before[j] == before[k] && after[j] == before[j];
+        const auto& s = steps[j];
+        if (s.ok || s.chosen != skills[i] || before[j] != before[k] || after[j] != before[j]) continue;
+        const bool refused = s.reason == "the gripper holds nothing";
+        const bool acted_since = std::any_of(steps.begin() + j + 1, steps.begin() + k, [](auto& t) { return t.ok; });
+        expected += refused || !acted_since;
+        kept += refused && acted_since;
       }
-      EXPECT_EQ(result.steps[k].rows[i].failures, expected) << "step " << k + 1 << ", " << skills[i];
+      EXPECT_EQ(steps[k].rows[i].failures, expected) << "step " << k + 1 << ", " << skills[i];
       lowered += expected > 0;
     }
-    const auto& chosen = *by_rank(result.steps[k].rows).front();
+    const auto& chosen = *by_rank(steps[k].rows).front();
     EXPECT_LT(chosen.failures, 2) << "step " << k + 1 << " retried " << chosen.skill
                                   << " after two failures from the same state";
   }
   EXPECT_GT(lowered, 0) << "no skill failed from one state before another step: the run does not test the memory";
+  EXPECT_GT(kept, 0) << "no refusal was followed by a step that succeeded: the run does not test keeping it";
+}
+
+TEST(Planner, TheStepLimitMessageSaysHowManyStepsFailed) {
+  // The pick of the orange on the table fails from the user's place; it is not a refusal, so
+  // each move forgets it and the run wanders to its step limit.
+  Loop loop(some_skills({"pick up the orange", "go to the user"}), with(5, 1, 0.0));
+  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
+  const auto result = loop.planner.run("wander and pick up the orange", kitchen);
+  ASSERT_EQ(result.end, RunEnd::step_limit) << result.message;
+  const int failed = failed_step_count(result);
+  EXPECT_GT(failed, 0) << to_json(result).dump(1);
+  EXPECT_NE(result.message.find("step limit of 5; " + std::to_string(failed) + " of its steps failed"),
+            std::string::npos)
+      << result.message;
+  EXPECT_EQ(result.message.find("right after a failed step") != std::string::npos, !result.steps.back().ok)
+      << result.message;
 }
 
 TEST(Planner, NoSkillIsChosenMoreThanMaxRepeatsInARow) {
@@ -218,20 +238,6 @@ TEST(Planner, NoSkillIsChosenMoreThanMaxRepeatsInARow) {
     EXPECT_TRUE(excluded.excluded);
     EXPECT_EQ(excluded.combined, 0.0);
   }
-}
-
-TEST(Planner, TheStepLimitMessageSaysHowManyStepsFailed) {
-  Loop loop(some_skills({"put down the apple", "go to the table"}), with(5, 1, 0.0));
-  sim::Kitchen kitchen(shipped_robot(), shipped_scene());
-  const auto result = loop.planner.run("wander and put the apple down", kitchen);
-  ASSERT_EQ(result.end, RunEnd::step_limit) << result.message;
-  const int failed = failed_step_count(result);
-  EXPECT_GT(failed, 0) << to_json(result).dump(1);
-  EXPECT_NE(result.message.find("step limit of 5; " + std::to_string(failed) + " of its steps failed"),
-            std::string::npos)
-      << result.message;
-  EXPECT_EQ(result.message.find("right after a failed step") != std::string::npos, !result.steps.back().ok)
-      << result.message;
 }
 
 TEST(Planner, ReportsInfeasibleWithTheBestCandidatesWhenNothingScoresAboveTheFloor) {

@@ -203,6 +203,20 @@ TEST_F(SkillFamilies, PickFailsForAnObjectElsewhere) {
   EXPECT_FALSE(o.refused) << "reach depends on where the base stands, not on the symbolic state alone";
 }
 
+TEST_F(SkillFamilies, PickFromTheClosedDrawerIsRefusedBeforeAnyMotion) {
+  kitchen_->place("sponge", "drawer");  // the drawer starts closed
+  ASSERT_TRUE(run("find a sponge").ok);
+  const auto o = run("pick up the sponge");
+  EXPECT_FALSE(o.ok);
+  EXPECT_EQ(o.reason, "the sponge is in the closed drawer");
+  EXPECT_TRUE(o.refused) << "the drawer's state decides it";
+  EXPECT_EQ(o.duration, 0.0);
+  ASSERT_TRUE(run("open the drawer").ok);
+  ASSERT_TRUE(run("find a sponge").ok);
+  const auto opened = run("pick up the sponge");
+  EXPECT_TRUE(opened.ok) << opened.reason;
+}
+
 TEST_F(SkillFamilies, PutDownFailsWithoutTheObject) {
   const auto o = run("put down the apple");
   EXPECT_FALSE(o.ok);
