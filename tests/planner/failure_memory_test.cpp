@@ -80,7 +80,7 @@ TEST(FailureMemory, ARefusalOutlastsTheStepsThatSucceed) {
   const auto state = at_counter();
   memory.record(state, "pick up the orange");
   memory.record(state, "put down the apple", /*refused=*/true);
-  memory.forget();  // finding the sponge again: the symbolic state reads the same
+  memory.forget();  // a step succeeded and left the symbolic state as it was
   EXPECT_EQ(memory.failures(state, "pick up the orange"), 0) << "a failure may go otherwise from a new pose";
   EXPECT_TRUE(memory.refused(state, "put down the apple")) << "the same state refuses again";
   auto holding = state;
